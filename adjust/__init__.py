@@ -1,0 +1,32 @@
+"""adjust — least-squares adjustment for photogrammetry and surveying.
+
+Locate the point from which a photograph was taken, from five or more
+landmarks identified in the photo and on a map, and say how good that point is::
+
+    >>> import adjust
+    >>> problem = adjust.load("examples/barcelona_port.toml")
+    >>> solution = adjust.solve(problem)                     # Gauss-Markov adjustment
+    >>> solution.stations["mirador"].xy                      # doctest: +SKIP
+    >>> print(solution.summary())                            # doctest: +SKIP
+
+The engine (:class:`Adjustment`) is general: parameter blocks
+(:class:`ParameterBlock`), observation groups of any :class:`Model`, full
+covariances; the photo models live in :mod:`adjust.models`.
+"""
+
+__version__ = "0.1.0"
+
+from .engine import Adjustment
+from .errors import (AdjustError, ConvergenceError, ProblemError, SingularConfigurationError,
+                     SolveError)
+from .location import build_adjustment, solve
+from .model import Model, ObservationGroup, numerical_jacobian
+from .parameters import ParameterBlock
+from .problem import Problem, from_dict, load
+from .solution import Solution
+from .statistics import AdjustmentResult
+
+__all__ = ["load", "from_dict", "solve", "build_adjustment", "Problem", "Solution",
+           "Adjustment", "AdjustmentResult", "ParameterBlock", "Model", "ObservationGroup",
+           "numerical_jacobian", "AdjustError", "ProblemError", "SolveError",
+           "SingularConfigurationError", "ConvergenceError", "__version__"]

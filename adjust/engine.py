@@ -1,0 +1,194 @@
+"""The Gauss-Markov adjustment: assembly, whitening and the solve.
+
+Model (Gauss-Markov, non-linear, iterated)::
+
+    l + v = f(x),      Σ_ll = σ0² Q_ll,      P = Q_ll⁻¹
+
+with the stochastic parameter blocks entering as pseudo-observations
+``x_prior + v_x = x``.  Each observation group is whitened with the Cholesky
+factor L of its own covariance block (Σ_g = L Lᵀ), never with a dense inverse
+of the whole Σ_ll.  The linearised system in whitened form is
+
+    ẽ = L⁻¹ (l − f(x)),   Ã = L⁻¹ ∂f/∂x,   minimise ‖ẽ − Ã δ‖²,
+
+whose normal matrix Ãᵀ Ã = Aᵀ Σ_ll⁻¹ A = N / σ0².  The iteration itself is the
+job of a backend (:mod:`adjust.backends`); the statistics at the solution are
+computed once, by :class:`adjust.statistics.AdjustmentResult`, whatever the
+backend.
+
+Reference: W. Niemeier, *Ausgleichungsrechnung*, 2nd ed., de Gruyter 2008,
+ch. 4 (Gauss-Markov model) and 9.2 (stochastic unknowns).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.linalg import cholesky, solve_triangular
+
+from .errors import ProblemError
+from .model import ObservationGroup
+from .parameters import STOCHASTIC, ParameterBlock
+
+__all__ = ["Adjustment"]
+
+
+class _PriorModel:
+    """Pseudo-observation of a stochastic block: f(x) = x."""
+
+    kind = "prior"
+
+    def __init__(self, size):
+        self._identity = np.eye(size)
+
+    def evaluate(self, block):
+        return block.copy(), [self._identity]
+
+    def residual(self, observed, predicted):
+        return observed - predicted
+
+
+class Adjustment:
+    """A least-squares adjustment problem, ready to solve.
+
+    Parameters
+    ----------
+    blocks : sequence of ParameterBlock
+    groups : sequence of ObservationGroup
+    sigma0 : float
+        A-priori standard deviation of unit weight σ0 (default 1).  The
+        covariances of the groups and of the stochastic blocks are a-priori
+        covariances Σ; the cofactors are Q = Σ / σ0².
+
+    Notes
+    -----
+    The caller's blocks and groups are not modified; :meth:`solve` returns a new
+    :class:`~adjust.statistics.AdjustmentResult`.
+    """
+
+    def __init__(self, blocks, groups, sigma0=1.0):
+        self.blocks = {}
+        for block in blocks:
+            if block.name in self.blocks:
+                raise ProblemError(f"parameter block {block.name!r} defined twice")
+            self.blocks[block.name] = block
+        self.sigma0 = float(sigma0)
+        self.groups = list(groups)
+        for group in self.groups:
+            for name in group.blocks:
+                if name not in self.blocks:
+                    raise ProblemError(f"group {group.name!r} refers to unknown parameter block {name!r}")
+        # stochastic blocks become pseudo-observation groups
+        self.prior_groups = [
+            ObservationGroup(name=f"prior:{b.name}", model=_PriorModel(b.size), blocks=(b.name,),
+                             values=b.value, covariance=b.prior_covariance,
+                             labels=tuple(f"{b.name}.{label}" for label in b.labels))
+            for b in self.blocks.values() if b.status == STOCHASTIC
+        ]
+        # columns of the design matrix: one per component of every estimated block
+        self.columns = {}
+        offset = 0
+        for block in self.blocks.values():
+            if block.estimated:
+                self.columns[block.name] = slice(offset, offset + block.size)
+                offset += block.size
+        self.n_parameters = offset
+        self.all_groups = self.groups + self.prior_groups
+        self.rows = {}
+        offset = 0
+        for group in self.all_groups:
+            self.rows[group.name] = slice(offset, offset + group.size)
+            offset += group.size
+        self.n_observations = offset
+        self._cholesky = {g.name: self._factor(g) for g in self.all_groups}
+
+    @staticmethod
+    def _factor(group):
+        try:
+            return cholesky(group.covariance, lower=True)
+        except np.linalg.LinAlgError:
+            raise ProblemError(f"covariance of {group.name} is not positive definite") from None
+
+    @property
+    def redundancy(self) -> int:
+        """Redundancy r = n − u (observations incl. pseudo-observations minus unknowns)."""
+        return self.n_observations - self.n_parameters
+
+    @property
+    def parameter_labels(self):
+        """Label ``block.component`` of every column of the design matrix."""
+        return [f"{name}.{label}" for name in self.columns for label in self.blocks[name].labels]
+
+    def start_vector(self):
+        """Initial values of the estimated parameters, as one vector."""
+        x = np.empty(self.n_parameters)
+        for name, cols in self.columns.items():
+            x[cols] = self.blocks[name].start
+        return x
+
+    def block_values(self, x):
+        """Map a parameter vector back to ``{block name: value}`` (fixed blocks included)."""
+        return {name: (x[self.columns[name]] if name in self.columns else block.value)
+                for name, block in self.blocks.items()}
+
+    def linearize(self, x):
+        """Whitened misclosures ẽ and design matrix Ã at x.
+
+        Returns
+        -------
+        misclosure : ndarray (n,)
+            ẽ = L⁻¹ (l − f(x)).
+        design : ndarray (n, u)
+            Ã = L⁻¹ ∂f/∂x.
+        """
+        values = self.block_values(x)
+        misclosure = np.empty(self.n_observations)
+        design = np.zeros((self.n_observations, self.n_parameters))
+        for group in self.all_groups:
+            rows = self.rows[group.name]
+            predicted, jacobians = group.model.evaluate(*(values[b] for b in group.blocks))
+            chol = self._cholesky[group.name]
+            misclosure[rows] = solve_triangular(chol, group.model.residual(group.values, predicted), lower=True)
+            block_design = np.zeros((group.size, self.n_parameters))
+            for name, jac in zip(group.blocks, jacobians):
+                if name in self.columns:
+                    block_design[:, self.columns[name]] += jac
+            design[rows] = solve_triangular(chol, block_design, lower=True)
+        return misclosure, design
+
+    def cost(self, x):
+        """Weighted sum of squares ẽᵀẽ = (l − f)ᵀ Σ⁻¹ (l − f) (no Jacobian)."""
+        values = self.block_values(x)
+        total = 0.0
+        for group in self.all_groups:
+            predicted = group.model.evaluate(*(values[b] for b in group.blocks))[0]
+            e = solve_triangular(self._cholesky[group.name],
+                                 group.model.residual(group.values, predicted), lower=True)
+            total += float(e @ e)
+        return total
+
+    def solve(self, backend="gauss-newton", **options):
+        """Iterate to the least-squares solution and compute its statistics.
+
+        Parameters
+        ----------
+        backend : str
+            Name of the solver backend (see :mod:`adjust.backends`).
+        **options
+            Passed to the backend (``max_iterations``, ``xtol``, ``ftol``).
+
+        Returns
+        -------
+        AdjustmentResult
+
+        Raises
+        ------
+        SingularConfigurationError
+            If the normal matrix is numerically singular.
+        ConvergenceError
+            If the iteration does not converge.
+        """
+        from .backends import get_backend
+        from .statistics import AdjustmentResult
+
+        solution = get_backend(backend)(self, **options)
+        return AdjustmentResult(self, solution)

@@ -1,0 +1,31 @@
+"""Exception classes of `adjust`.
+
+Every error a user can cause carries a message that names the file, the field or
+the landmarks involved.  The command line maps :class:`ProblemError` to exit
+status 2 (bad input) and :class:`SolveError` and its subclasses to exit status 3
+(the input is well formed but the adjustment cannot be carried out).
+"""
+
+__all__ = ["AdjustError", "ProblemError", "SolveError",
+           "SingularConfigurationError", "ConvergenceError"]
+
+
+class AdjustError(Exception):
+    """Base class of all errors raised by `adjust`."""
+
+
+class ProblemError(AdjustError, ValueError):
+    """The problem file or problem description is invalid (exit status 2)."""
+
+
+class SolveError(AdjustError):
+    """A well-formed problem that cannot be solved (exit status 3)."""
+
+
+class SingularConfigurationError(SolveError):
+    """The geometry does not determine the parameters (singular normal matrix,
+    degenerate landmark configuration)."""
+
+
+class ConvergenceError(SolveError):
+    """The iterated linearisation did not converge."""

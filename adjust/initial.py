@@ -1,0 +1,100 @@
+"""Initial values of stations and cameras from closed forms.
+
+A station is started, in order of preference, from its ``xy0``; from the
+article's closed form (two Chasles conics) on a well-conditioned five of the
+landmarks of one of its photos; or, for a calibrated photo, from the three-ray
+resection.  For more landmarks than the closed form takes, candidate subsets
+are scored by the reprojection error of *all* the photo's landmarks with the
+camera fitted linearly at the candidate station, and the best is kept.
+"""
+
+from __future__ import annotations
+
+from itertools import combinations
+from math import comb
+
+import numpy as np
+
+from adjust.models import (chasles_station, fit_camera, fit_orientation, three_ray_resection)
+from adjust.models.resection import camera_bearings
+
+from .errors import SingularConfigurationError, SolveError
+
+__all__ = ["initial_station", "initial_camera", "subsets"]
+
+#: Largest number of landmark subsets tried per photo (all of them below that).
+MAX_SUBSETS = 300
+
+
+def subsets(n, k, limit=MAX_SUBSETS, seed=0):
+    """All k-subsets of range(n) if there are at most ``limit``, else a seeded sample."""
+    if comb(n, k) <= limit:
+        return list(combinations(range(n), k))
+    rng = np.random.default_rng(seed)
+    chosen = {tuple(range(k))}
+    while len(chosen) < limit:
+        chosen.add(tuple(sorted(rng.choice(n, size=k, replace=False))))
+    return sorted(chosen)
+
+
+def _reprojection_rms(photo, points, station):
+    kappa, c, u0 = initial_camera(photo, points, station)
+    d = points - station
+    a = np.array([np.cos(kappa), np.sin(kappa)])
+    along = d @ a
+    if np.any(along <= 0):
+        return np.inf
+    predicted = u0 + c * (d[:, 0] * a[1] - d[:, 1] * a[0]) / along
+    return float(np.sqrt(np.mean((photo.u - predicted) ** 2)))
+
+
+def _candidates(photo, points):
+    n = len(photo.landmarks)
+    if n >= 5:
+        for subset in subsets(n, 5):
+            idx = list(subset)
+            try:
+                yield chasles_station(points[idx], photo.u[idx]).station, "chasles"
+            except SingularConfigurationError:
+                continue
+    if photo.camera == "calibrated" and n >= 3:
+        rays = -camera_bearings(photo.u, photo.focal, photo.principal_point)
+        for subset in subsets(n, 3):
+            idx = list(subset)
+            x = three_ray_resection(points[idx], rays[idx])
+            if x is not None:
+                yield x, "three-ray resection"
+
+
+def initial_station(problem, station_id):
+    """Initial position and its source for one station.
+
+    Raises
+    ------
+    SolveError
+        If no photo of the station yields a closed-form position (then the
+        file should give ``xy0``).
+    """
+    station = problem.stations[station_id]
+    if station.xy0 is not None:
+        return station.xy0.copy(), "xy0"
+    best = (np.inf, None, None)
+    for photo in sorted(problem.photos_of(station_id), key=lambda p: -len(p.landmarks)):
+        points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
+        for x, source in _candidates(photo, points):
+            score = _reprojection_rms(photo, points, x)
+            if score < best[0]:
+                best = (score, x, f"{source} (photo {photo.id})")
+    if best[1] is None:
+        raise SolveError(f"station {station_id!r}: no closed-form initial value (its photos do not give five "
+                         f"landmarks, or three for a calibrated camera, in a usable configuration); "
+                         f"give [[stations]] xy0")
+    return best[1], best[2]
+
+
+def initial_camera(photo, points, station):
+    """(κ, c, u0) of a photo at a known station (c, u0 as given for a calibrated camera)."""
+    if photo.camera == "calibrated":
+        kappa = fit_orientation(station, points, photo.u, photo.focal, photo.principal_point)
+        return kappa, photo.focal, photo.principal_point
+    return fit_camera(station, points, photo.u)

@@ -1,0 +1,71 @@
+"""Normal equations: factorisation, solution, inverse, and a singularity diagnosis.
+
+The whitened design matrix Ã is column-equilibrated (D = diag of its column
+norms) before the normal matrix is formed, so that parameters of very different
+units — a principal distance of ~2000 units and an angle in radians — do not
+spoil the condition number: N_s = D⁻¹ Ãᵀ Ã D⁻¹ has unit diagonal and its
+condition number measures the geometry, not the units.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import cho_factor, cho_solve
+
+from .errors import SingularConfigurationError
+
+__all__ = ["NormalEquations", "CONDITION_LIMIT"]
+
+#: Largest condition number of the equilibrated normal matrix that we accept.
+#: At κ ≈ 1e12 a solution in double precision keeps only ~4 significant digits
+#: (ε·κ ≈ 1e-4); beyond that the configuration is treated as singular.
+CONDITION_LIMIT = 1e12
+
+
+@dataclass
+class NormalEquations:
+    """Factorised normal equations of a whitened design matrix.
+
+    Parameters
+    ----------
+    design : ndarray (n, u)
+        Whitened design matrix Ã.
+    labels : list of str
+        Parameter labels, used to name the parameters a singular matrix leaves
+        undetermined.
+    """
+
+    design: np.ndarray
+    labels: list
+
+    def __post_init__(self):
+        norms = np.sqrt(np.einsum("ij,ij->j", self.design, self.design))
+        if np.any(norms == 0):
+            missing = [self.labels[i] for i in np.flatnonzero(norms == 0)]
+            raise SingularConfigurationError(
+                f"no observation depends on {', '.join(missing)}")
+        self.scale = norms
+        scaled = self.design / norms
+        normal = scaled.T @ scaled
+        eigenvalues, eigenvectors = np.linalg.eigh(normal)
+        self.condition_number = float(eigenvalues[-1] / max(eigenvalues[0], np.finfo(float).tiny))
+        if eigenvalues[0] <= eigenvalues[-1] / CONDITION_LIMIT:
+            weakest = eigenvectors[:, 0]
+            involved = [self.labels[i] for i in np.argsort(-np.abs(weakest))
+                        if abs(weakest[i]) > 0.2][:6]
+            raise SingularConfigurationError(
+                f"the normal matrix is singular (condition number {self.condition_number:.1e}): "
+                f"the observations do not determine {', '.join(involved)}")
+        self._factor = cho_factor(normal, lower=True)
+
+    def solve(self, misclosure):
+        """Least-squares step δ = (ÃᵀÃ)⁻¹ Ãᵀ ẽ."""
+        rhs = (self.design / self.scale).T @ misclosure
+        return cho_solve(self._factor, rhs) / self.scale
+
+    def inverse(self):
+        """(ÃᵀÃ)⁻¹ = Aᵀ Σ_ll⁻¹ A)⁻¹, the a-priori covariance of the estimates."""
+        inv_scaled = cho_solve(self._factor, np.eye(self.scale.size))
+        return inv_scaled / np.outer(self.scale, self.scale)

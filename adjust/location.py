@@ -1,0 +1,138 @@
+"""The photo-location problem as a Gauss-Markov adjustment, and its closed form.
+
+Blocks (see docs/models.md):
+
+==============================  ========  ====================================
+``station:<id>``                (x, y)    free
+``photo:<id>:orientation``      (κ)       free
+``photo:<id>:interior``         (c, u0)   free (projective) / fixed (calibrated)
+``landmark:<id>``               (x, y)    stochastic (``sigma``/``cov``) or fixed
+==============================  ========  ====================================
+
+Two functional models of the same photos:
+
+``collinearity`` (default)
+    each image coordinate is an observation of
+    :class:`~adjust.models.HorizontalPhoto`;
+``cross-ratio``
+    each projective photo's n − 3 cross-ratios, with their covariance
+    propagated from Σ_u, observe :class:`~adjust.models.PencilCrossRatio`
+    (the article's formulation); the camera parameters are eliminated.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance
+from adjust.models.cross_ratio import image_cross_ratios
+
+from .engine import Adjustment
+from .errors import ProblemError
+from .initial import initial_camera, initial_station
+from .model import ObservationGroup
+from .parameters import FIXED, FREE, STOCHASTIC, ParameterBlock
+from .solution import Solution
+
+__all__ = ["solve", "build_adjustment", "METHODS", "MODELS"]
+
+METHODS = ("adjustment", "closed-form")
+MODELS = ("collinearity", "cross-ratio")
+
+
+def _points(problem, photo):
+    return np.array([problem.landmarks[k].xy for k in photo.landmarks])
+
+
+def build_adjustment(problem, model="collinearity"):
+    """The :class:`~adjust.engine.Adjustment` of a problem, with initial values.
+
+    Returns
+    -------
+    adjustment : Adjustment
+    initial : dict
+        ``{station id: {"xy": [...], "source": "..."}}``.
+    """
+    if model not in MODELS:
+        raise ProblemError(f"unknown model {model!r}; choose one of {', '.join(MODELS)}")
+    if model == "cross-ratio":
+        for photo in problem.photos:
+            if photo.camera != "projective" or len(photo.landmarks) < 5:
+                raise ProblemError(f"{problem.source}: photo {photo.id!r}: the cross-ratio model takes "
+                                   f"projective photos with at least 5 landmarks")
+    blocks, initial = [], {}
+    for sid in problem.stations:
+        if not problem.photos_of(sid):
+            continue
+        xy, source = initial_station(problem, sid)
+        initial[sid] = {"xy": [float(v) for v in xy], "source": source}
+        blocks.append(ParameterBlock(f"station:{sid}", xy, ("x", "y")))
+    for lid, landmark in problem.landmarks.items():
+        blocks.append(ParameterBlock(f"landmark:{lid}", landmark.xy, ("x", "y"),
+                                     FIXED if landmark.fixed else STOCHASTIC, landmark.covariance))
+    groups = []
+    for photo in problem.photos:
+        points = _points(problem, photo)
+        station = f"station:{photo.station}"
+        landmark_blocks = tuple(f"landmark:{k}" for k in photo.landmarks)
+        if model == "collinearity":
+            kappa, c, u0 = initial_camera(photo, points, np.array(initial[photo.station]["xy"]))
+            blocks.append(ParameterBlock(f"photo:{photo.id}:orientation", [kappa], ("kappa",)))
+            blocks.append(ParameterBlock(f"photo:{photo.id}:interior", [c, u0],
+                                         ("principal_distance", "principal_point"),
+                                         FREE if photo.camera == "projective" else FIXED))
+            groups.append(ObservationGroup(
+                f"photo:{photo.id}", HorizontalPhoto(len(points)),
+                (station, f"photo:{photo.id}:orientation", f"photo:{photo.id}:interior") + landmark_blocks,
+                photo.u, photo.covariance, tuple(photo.landmarks)))
+        else:
+            values, covariance = image_cross_ratios(photo.u, photo.covariance)
+            a, b, c = photo.landmarks[:3]
+            groups.append(ObservationGroup(
+                f"photo:{photo.id}", PencilCrossRatio(len(points)), (station,) + landmark_blocks,
+                values, covariance, tuple(f"({a},{b},{c},{k})" for k in photo.landmarks[3:])))
+    return Adjustment(blocks, groups, sigma0=problem.sigma0), initial
+
+
+def solve(problem, method="adjustment", model="collinearity", **options):
+    """Locate the station(s) of a problem.
+
+    Parameters
+    ----------
+    problem : Problem
+        From :func:`adjust.load`.
+    method : {"adjustment", "closed-form"}
+        The Gauss-Markov adjustment (any number of photos and landmarks), or
+        the article's closed form (one projective photo, five landmarks).
+    model : {"collinearity", "cross-ratio"}
+        Functional model of the adjustment.
+    **options
+        Passed to the solver backend (``max_iterations``, ``xtol``, ``ftol``).
+
+    Returns
+    -------
+    Solution
+    """
+    if method == "adjustment":
+        adjustment, initial = build_adjustment(problem, model)
+        return Solution.from_adjustment(problem, adjustment.solve(**options), model, initial)
+    if method == "closed-form":
+        return _closed_form(problem)
+    raise ProblemError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+
+
+def _closed_form(problem):
+    if len(problem.photos) != 1 or problem.photos[0].camera != "projective" \
+            or len(problem.photos[0].landmarks) != 5:
+        raise ProblemError(f"{problem.source}: the closed form takes exactly one projective photo "
+                           f"with exactly five landmarks; use --method adjustment")
+    photo = problem.photos[0]
+    points = _points(problem, photo)
+    chasles = chasles_station(points, photo.u)
+    order = list(chasles.order)
+    landmark_cov = np.array([np.zeros((2, 2)) if problem.landmarks[k].fixed else problem.landmarks[k].covariance
+                             for k in photo.landmarks])
+    propagation = closed_form_covariance(points[order], photo.u[order], chasles.station,
+                                         photo.covariance[np.ix_(order, order)], landmark_cov[order])
+    camera = initial_camera(photo, points, chasles.station)
+    return Solution.from_closed_form(problem, chasles, propagation, camera)

@@ -1,0 +1,110 @@
+"""The model contract and observation groups.
+
+A *model* is a small object that, given the values of the parameter blocks it
+touches, predicts its observations and their Jacobian — the whole contract, as
+in ``scipy.optimize.least_squares`` (residuals + Jacobian) or a Ceres residual
+block.  The engine knows nothing else about it.
+
+An :class:`ObservationGroup` binds a model to the names of its parameter blocks,
+to the observed values ``l`` and to their covariance ``Σ_ll`` (a full, possibly
+correlated block).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Model", "ObservationGroup", "numerical_jacobian"]
+
+
+class Model:
+    """Base class of functional models ``l + v = f(x)``.
+
+    Subclasses implement :meth:`predict` and :meth:`jacobian`; both take the
+    values of the blocks the model touches, in the order of the group's
+    ``blocks``, each a 1-D array.  Vectorised over the model's observations.
+    """
+
+    #: short description used in reports
+    kind = "model"
+
+    def predict(self, *blocks):
+        """Predicted observations f(x), shape (m,)."""
+        raise NotImplementedError
+
+    def jacobian(self, *blocks):
+        """List of ∂f/∂x_b, one array of shape (m, k_b) per block."""
+        raise NotImplementedError
+
+    def evaluate(self, *blocks):
+        """Prediction and Jacobian together (override to share work)."""
+        return self.predict(*blocks), self.jacobian(*blocks)
+
+    def residual(self, observed, predicted):
+        """Misclosure l − f(x).  Override for observations on a circle (angles)."""
+        return observed - predicted
+
+
+def numerical_jacobian(model, blocks, step=1e-6):
+    """Central finite-difference Jacobian of ``model.predict`` (for tests and checks).
+
+    The step for a component of value ``x`` is ``step·max(1, |x|)``; the
+    truncation error is O(step²·f''').
+    """
+    blocks = [np.array(b, dtype=float) for b in blocks]
+    jacobians = []
+    for i, block in enumerate(blocks):
+        columns = []
+        for j in range(block.size):
+            h = step * max(1.0, abs(block[j]))
+            plus = [b.copy() for b in blocks]
+            minus = [b.copy() for b in blocks]
+            plus[i][j] += h
+            minus[i][j] -= h
+            columns.append((model.predict(*plus) - model.predict(*minus)) / (2 * h))
+        jacobians.append(np.column_stack(columns) if columns else np.zeros((0, 0)))
+    return jacobians
+
+
+@dataclass(frozen=True)
+class ObservationGroup:
+    """Observations of one model with their (full) covariance.
+
+    Parameters
+    ----------
+    name : str
+        Key of the group, e.g. ``"photo:P1"``.
+    model : Model
+    blocks : tuple of str
+        Names of the parameter blocks the model touches, in its argument order.
+    values : array_like, shape (m,)
+        Observed values l.
+    covariance : array_like, shape (m, m)
+        A-priori covariance Σ_ll of the group (units²), symmetric positive definite.
+    labels : tuple of str
+        One label per observation, for reports.
+    """
+
+    name: str
+    model: Model
+    blocks: tuple
+    values: np.ndarray
+    covariance: np.ndarray
+    labels: tuple
+
+    def __post_init__(self):
+        values = np.array(self.values, dtype=float).reshape(-1)
+        cov = np.array(self.covariance, dtype=float).reshape(values.size, values.size)
+        object.__setattr__(self, "values", values)
+        object.__setattr__(self, "covariance", cov)
+        object.__setattr__(self, "blocks", tuple(self.blocks))
+        object.__setattr__(self, "labels", tuple(self.labels))
+        if len(self.labels) != values.size:
+            raise ValueError(f"group {self.name}: {len(self.labels)} labels for {values.size} values")
+
+    @property
+    def size(self) -> int:
+        """Number of observations m."""
+        return self.values.size

@@ -1,0 +1,69 @@
+"""Text report of a :class:`~adjust.solution.Solution`, laid out like survey-adjustment listings."""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["render_text"]
+
+
+def _fmt(value, spec):
+    return "—" if value is None else format(value, spec)
+
+
+def render_text(solution):
+    """The report printed by ``adjust solve``."""
+    lines = []
+    title = solution.title or solution.problem.source
+    lines += [f"adjust — {title}", "=" * min(78, len(title) + 9), ""]
+    lines.append(f"method        {solution.method} ({solution.model})")
+    lines.append(f"converged     {'yes' if solution.converged else 'NO'} after {solution.iterations} iteration(s): "
+                 f"{solution.message}")
+    lines.append(f"redundancy    r = {solution.redundancy}")
+    lines.append(f"sigma0        a priori {solution.sigma0_prior:g}, a posteriori "
+                 f"{_fmt(solution.sigma0_post, '.4f') if solution.sigma0_post is not None else '— (r = 0)'}")
+    lines.append("")
+    lines.append("Stations [m]   (σ, ellipse: 1σ, a priori σ0²·Q; major-axis angle ccw from +x)")
+    lines.append(f"  {'id':<10} {'x':>12} {'y':>12} {'σx':>9} {'σy':>9} {'a':>9} {'b':>9} {'angle°':>8}")
+    for sid, st in solution.stations.items():
+        e = st.ellipse
+        sx, sy = st.sigma
+        lines.append(f"  {sid:<10} {st.xy[0]:12.3f} {st.xy[1]:12.3f} {sx:9.3f} {sy:9.3f} "
+                     f"{e['semi_major']:9.3f} {e['semi_minor']:9.3f} {e['angle_deg']:8.2f}")
+        cov = st.covariance
+        lines.append(f"  {'':<10} Var(x) {cov[0, 0]:.3f}  Var(y) {cov[1, 1]:.3f}  Cov(x,y) {cov[0, 1]:.3f}  "
+                     f"trace {np.trace(cov):.3f}")
+        if st.covariance_posterior is not None:
+            ep = st.ellipse_posterior
+            lines.append(f"  {'':<10} a posteriori (σ̂0²·Q): σx {np.sqrt(st.covariance_posterior[0, 0]):.3f}  "
+                         f"σy {np.sqrt(st.covariance_posterior[1, 1]):.3f}  a {ep['semi_major']:.3f}  "
+                         f"b {ep['semi_minor']:.3f}")
+    lines.append("")
+    lines.append("Photos")
+    for pid, photo in solution.photos.items():
+        lines.append(f"  {pid} (station {photo['station']}, {photo['camera']} camera)")
+        for name, p in photo["parameters"].items():
+            fixed = " (fixed)" if p["status"] == "fixed" else ""
+            lines.append(f"    {name:<20} {p['value']:14.4f}  ± {_fmt(p['sigma'], '.4f')}{fixed}")
+    lines.append("")
+    lines.append("Observations   (v = adjusted − observed; r_i redundancy number)")
+    lines.append(f"  {'photo':<10} {'landmark(s)':<14} {'observed':>12} {'σ':>8} {'v':>10} {'r_i':>6}")
+    for obs in solution.observations:
+        which = obs.get("landmark") or ",".join(obs["landmarks"])
+        value = obs.get("u", obs.get("value"))
+        lines.append(f"  {obs['photo']:<10} {which:<14} {value:12.5f} {obs['sigma']:8.4g} "
+                     f"{obs['residual']:10.4f} {obs['redundancy_number']:6.3f}")
+    lines.append("")
+    lines.append("Landmarks [m]  (adjusted; v = adjusted − given)")
+    for lid, lm in solution.landmarks.items():
+        v = lm.get("residual")
+        vtext = "" if v is None else f"  v = ({v[0]:.3f}, {v[1]:.3f})"
+        fixed = " (fixed)" if lm["status"] == "fixed" else ""
+        lines.append(f"  {lid:<10} {lm['xy'][0]:12.3f} {lm['xy'][1]:12.3f}{vtext}{fixed}")
+    if solution.closed_form is not None:
+        cf = solution.closed_form
+        lines.append("")
+        labels = ", ".join(f"{k}={v}" for k, v in cf["labels"].items())
+        lines.append(f"Closed form: {labels};  r = {cf['r']:.6f}, s = {cf['s']:.6f};  "
+                     f"h = {cf['h']:.6g}, j = {cf['j']:.6g}, k = {cf['k']:.6g}, det M = {cf['det_M']:.6g}")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,209 @@
+"""The result of locating a photo: one object, named access, ``to_dict()`` = the CLI's JSON.
+
+Covariances are always labelled with their scale: ``covariance`` is
+σ0² · Q_xx (a priori), ``covariance_posterior`` is σ̂0² · Q_xx (a posteriori,
+None when the redundancy is 0).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .ellipse import error_ellipse
+
+__all__ = ["Solution", "StationEstimate"]
+
+
+def _deg(radians):
+    return float((np.degrees(radians) + 180.0) % 360.0 - 180.0)
+
+
+def _list(a):
+    return None if a is None else np.asarray(a, dtype=float).tolist()
+
+
+@dataclass(frozen=True)
+class StationEstimate:
+    """Adjusted position of a station [m] with its covariances [m²]."""
+
+    id: str
+    xy: np.ndarray
+    covariance: np.ndarray
+    covariance_posterior: np.ndarray | None
+
+    @property
+    def ellipse(self):
+        """Standard (1σ) error ellipse of the a-priori covariance."""
+        return error_ellipse(self.covariance)
+
+    @property
+    def ellipse_posterior(self):
+        """Standard error ellipse of the a-posteriori covariance, or None."""
+        return None if self.covariance_posterior is None else error_ellipse(self.covariance_posterior)
+
+    @property
+    def sigma(self):
+        """(σx, σy) a priori [m]."""
+        return np.sqrt(np.diag(self.covariance))
+
+    def to_dict(self):
+        return {"xy": _list(self.xy), "sigma": _list(self.sigma), "cov": _list(self.covariance),
+                "cov_post": _list(self.covariance_posterior), "ellipse": self.ellipse,
+                "ellipse_post": self.ellipse_posterior}
+
+
+class Solution:
+    """Stations, cameras, adjusted landmarks and observations of a solved problem.
+
+    Build it with :meth:`from_adjustment` or :meth:`from_closed_form`; read it by
+    name (``solution.stations["X"].covariance``), print :meth:`summary`, or
+    write :meth:`to_dict` as JSON.
+    """
+
+    def __init__(self, *, problem, method, model, converged, iterations, message, redundancy,
+                 sigma0_prior, sigma0_post, stations, photos, landmarks, observations,
+                 initial=None, closed_form=None, adjustment=None):
+        self.problem = problem
+        self.title = problem.title
+        self.method = method
+        self.model = model
+        self.converged = converged
+        self.iterations = iterations
+        self.message = message
+        self.redundancy = redundancy
+        self.sigma0_prior = sigma0_prior
+        self.sigma0_post = sigma0_post
+        self.stations = stations
+        self.photos = photos
+        self.landmarks = landmarks
+        self.observations = observations
+        self.initial = initial
+        self.closed_form = closed_form
+        #: the engine's :class:`~adjust.statistics.AdjustmentResult` (None for the closed form)
+        self.adjustment = adjustment
+
+    # ---------------------------------------------------------------- builders
+    @classmethod
+    def from_adjustment(cls, problem, result, model, initial):
+        """Collect a solved adjustment of a photo-location problem."""
+        post = result.covariance_posterior is not None
+
+        def sd(cov):
+            return np.sqrt(np.diag(cov))
+
+        stations = {}
+        for sid in initial:
+            name = f"station:{sid}"
+            stations[sid] = StationEstimate(sid, result.value(name).copy(), result.covariance(name),
+                                            result.covariance(name, posterior=True) if post else None)
+        photos = {}
+        for photo in problem.photos:
+            entry = {"station": photo.station, "camera": photo.camera, "parameters": {}}
+            if model == "collinearity":
+                for block, labels, to_unit in (
+                        (f"photo:{photo.id}:orientation", ("kappa_deg",), np.degrees),
+                        (f"photo:{photo.id}:interior", ("principal_distance", "principal_point"), None)):
+                    value = result.value(block)
+                    status = result.adjustment.blocks[block].status
+                    s_prior = sd(result.covariance(block))
+                    s_post = sd(result.covariance(block, posterior=True)) if post else None
+                    for i, label in enumerate(labels):
+                        conv = to_unit or (lambda v: v)
+                        entry["parameters"][label] = {
+                            "value": _deg(value[i]) if to_unit is not None else float(value[i]),
+                            "sigma": float(conv(s_prior[i])),
+                            "sigma_post": None if s_post is None else float(conv(s_post[i])),
+                            "status": status}
+            photos[photo.id] = entry
+        landmarks = {}
+        for lid, landmark in problem.landmarks.items():
+            name = f"landmark:{lid}"
+            status = result.adjustment.blocks[name].status
+            entry = {"xy": _list(result.value(name)), "given": _list(landmark.xy), "status": status,
+                     "cov": _list(result.covariance(name)),
+                     "cov_post": _list(result.covariance(name, posterior=True)) if post else None}
+            if status == "stochastic":
+                group = f"prior:{name}"
+                entry["residual"] = _list(result.residuals(group))
+                entry["redundancy_numbers"] = _list(result.redundancy_numbers(group))
+            landmarks[lid] = entry
+        observations = []
+        for photo in problem.photos:
+            group = f"photo:{photo.id}"
+            values = result.group(group)
+            residuals = result.residuals(group)
+            numbers = result.redundancy_numbers(group)
+            sigmas = np.sqrt(np.diag(values.covariance))
+            for i, label in enumerate(values.labels):
+                if model == "collinearity":
+                    row = {"kind": "image_coordinate", "photo": photo.id, "landmark": label,
+                           "u": float(values.values[i])}
+                else:
+                    row = {"kind": "cross_ratio", "photo": photo.id,
+                           "landmarks": list(photo.landmarks[:3]) + [photo.landmarks[3 + i]],
+                           "value": float(values.values[i])}
+                row.update({"sigma": float(sigmas[i]), "adjusted": float(values.values[i] + residuals[i]),
+                            "residual": float(residuals[i]), "redundancy_number": float(numbers[i])})
+                observations.append(row)
+        return cls(problem=problem, method="adjustment", model=model, converged=result.converged,
+                   iterations=result.iterations, message=result.message, redundancy=result.redundancy,
+                   sigma0_prior=result.sigma0_prior, sigma0_post=result.sigma0_post, stations=stations,
+                   photos=photos, landmarks=landmarks, observations=observations, initial=initial,
+                   adjustment=result)
+
+    @classmethod
+    def from_closed_form(cls, problem, chasles, propagation, camera):
+        """Collect the article's closed form (one projective photo, five landmarks)."""
+        photo = problem.photos[0]
+        kappa, c, u0 = camera
+        station = StationEstimate(photo.station, chasles.station.copy(), propagation["covariance"], None)
+        not_propagated = {"sigma": None, "sigma_post": None, "status": "free"}
+        photos = {photo.id: {"station": photo.station, "camera": photo.camera, "parameters": {
+            "kappa_deg": {"value": _deg(kappa), **not_propagated},
+            "principal_distance": {"value": float(c), **not_propagated},
+            "principal_point": {"value": float(u0), **not_propagated}}}}
+        landmarks = {lid: {"xy": _list(l.xy), "given": _list(l.xy), "status": "fixed" if l.fixed else "stochastic",
+                           "cov": _list(np.zeros((2, 2)) if l.fixed else l.covariance), "cov_post": None}
+                     for lid, l in problem.landmarks.items()}
+        sigmas = np.sqrt(np.diag(photo.covariance))
+        observations = [{"kind": "image_coordinate", "photo": photo.id, "landmark": k, "u": float(u),
+                         "sigma": float(s), "adjusted": float(u), "residual": 0.0, "redundancy_number": 0.0}
+                        for k, u, s in zip(photo.landmarks, photo.u, sigmas)]
+        names = [photo.landmarks[i] for i in chasles.order]
+        closed_form = {
+            "labels": dict(zip("ABCDE", names)), "r": chasles.r, "s": chasles.s,
+            "conics": {"r": _list(chasles.conics[0]), "s": _list(chasles.conics[1]),
+                       "terms": ["x^2", "y^2", "xy", "x", "y", "1"]},
+            "h": propagation["h"], "j": propagation["j"], "k": propagation["k"],
+            "M": _list(propagation["M"]), "det_M": propagation["det_M"]}
+        return cls(problem=problem, method="closed-form", model="chasles", converged=True, iterations=0,
+                   message="closed form (intersection of two Chasles conics)", redundancy=0,
+                   sigma0_prior=problem.sigma0, sigma0_post=None, stations={photo.station: station},
+                   photos=photos, landmarks=landmarks, observations=observations,
+                   initial=None, closed_form=closed_form)
+
+    # ----------------------------------------------------------------- output
+    def to_dict(self):
+        """The JSON document written by ``adjust solve --json``."""
+        out = {"title": self.title, "source": self.problem.source, "method": self.method, "model": self.model,
+               "converged": self.converged, "iterations": self.iterations, "message": self.message,
+               "redundancy": self.redundancy, "sigma0_prior": self.sigma0_prior,
+               "sigma0_post": self.sigma0_post,
+               "stations": {sid: s.to_dict() for sid, s in self.stations.items()},
+               "photos": self.photos, "landmarks": self.landmarks, "observations": self.observations}
+        if self.initial is not None:
+            out["initial"] = {"stations": self.initial}
+        if self.closed_form is not None:
+            out["closed_form"] = self.closed_form
+        return out
+
+    def summary(self):
+        """Readable report (text)."""
+        from .report import render_text
+        return render_text(self)
+
+    def __repr__(self):
+        stations = ", ".join(f"{sid}=({s.xy[0]:.2f}, {s.xy[1]:.2f})" for sid, s in self.stations.items())
+        return f"<Solution {self.method}/{self.model}: {stations}; r={self.redundancy}>"

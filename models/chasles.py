@@ -1,0 +1,242 @@
+"""The article's closed form: two Chasles conics and their error propagation.
+
+González, Homes & Solsona (seed 000).  By Chasles' theorem the points X from
+which the pencil (XA, XB, XC, XD) has the cross-ratio r form a conic through
+A, B, C, D (§1)::
+
+    (XA ∧ XC)(XB ∧ XD) − r (XA ∧ XD)(XB ∧ XC) = 0,
+
+and likewise for s with E instead of D.  The station is the fourth intersection
+of the two conics, the one that is not A, B or C.
+
+Intersection.  Instead of solving the quartic of two general conics (and
+choosing among its roots), we use the three known common points.  On the line
+X = A + t·d through A, each conic has the root t = 0 (the point A) and one
+other root t_K(d) = N_K(d)/D_K(d) with N_K linear and D_K quadratic in d.  The
+two conics meet where t_D(d) = t_E(d), i.e. where the binary cubic
+f(d) = N_D D_E − N_E D_D vanishes; its roots are the directions of B, C and X, so
+f(d) = (AB ∧ d)(AC ∧ d)(g ∧ d) and the direction g of X follows from a linear
+least-squares fit — no root finding, no spurious or complex roots.
+
+Covariance (§5).  Linearising both conics at X gives ::
+
+    dr/r − Σ dP ∧ v_P = dX ∧ v_X,     ds/s − Σ dP ∧ w_P = dX ∧ w_X,
+
+and with h = Var(r)/r² + Σ v_Pᵀ adj(Σ_P) v_P, j (likewise with w), k (the
+cross terms over A, B, C) and M = (v_X w_X) ::
+
+    Var(X) = M adj([[h, k], [k, j]]) Mᵀ / det(M)².
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from itertools import combinations
+
+import numpy as np
+
+from adjust.errors import SingularConfigurationError
+
+from .cross_ratio import image_cross_ratios
+from .geometry import wedge
+
+__all__ = ["chasles_conic", "chasles_station", "closed_form_covariance", "ChaslesSolution"]
+
+
+def _line_factor(p, q):
+    """Coefficients (c, c_x, c_y) of XP ∧ XQ = P∧Q + (P_y − Q_y) x + (Q_x − P_x) y."""
+    return np.array([wedge(p, q), p[1] - q[1], q[0] - p[0]])
+
+
+def _product(f, g):
+    """Coefficients of the product of two linear forms (c + c_x x + c_y y)."""
+    c, cx, cy = f
+    d, dx, dy = g
+    # x², y², xy, x, y, 1 — the order the article prints them in
+    return np.array([cx * dx, cy * dy, cx * dy + cy * dx, c * dx + cx * d, c * dy + cy * d, c * d])
+
+
+def chasles_conic(a, b, c, d, ratio):
+    """Coefficients (x², y², xy, x, y, 1) of the conic (XA∧XC)(XB∧XD) − r (XA∧XD)(XB∧XC) = 0.
+
+    Unnormalised, exactly as the article's ``Expand[f1]`` (annex 1), so that the
+    printed coefficients of its examples can be compared.
+    """
+    a, b, c, d = (np.asarray(p, dtype=float) for p in (a, b, c, d))
+    return (_product(_line_factor(a, c), _line_factor(b, d))
+            - ratio * _product(_line_factor(a, d), _line_factor(b, c)))
+
+
+def _second_root(a, b, c, k, ratio, direction):
+    """N, D with t = N/D the non-zero root on X = A + t·d of the conic through A, B, C, K."""
+    ac, ak = c - a, k - a
+    ab = b - a
+    numerator = wedge(direction, ac) * wedge(ab, ak) - ratio * wedge(direction, ak) * wedge(ab, ac)
+    denominator = (wedge(direction, ac) * wedge(direction, k - b)
+                   - ratio * wedge(direction, ak) * wedge(direction, c - b))
+    return numerator, denominator
+
+
+def _intersect(points, r, s):
+    """Fourth intersection of the conics (A,B,C,D; r) and (A,B,C,E; s)."""
+    a, b, c, d, e = points
+    angles = np.linspace(0.0, np.pi, 24, endpoint=False) + 0.0137
+    dirs = np.column_stack([np.cos(angles), np.sin(angles)])
+    n1, d1 = _second_root(a, b, c, d, r, dirs)
+    n2, d2 = _second_root(a, b, c, e, s, dirs)
+    cubic = n1 * d2 - n2 * d1
+    known = wedge(b - a, dirs) * wedge(c - a, dirs)
+    # cubic = known · (g ∧ dir) = known · (g_x dir_y − g_y dir_x): linear in g
+    system = known[:, None] * np.column_stack([dirs[:, 1], -dirs[:, 0]])
+    g, *_ = np.linalg.lstsq(system, cubic, rcond=None)
+    norm = np.linalg.norm(g)
+    if not np.isfinite(norm) or norm == 0:
+        return None
+    g = g / norm
+    n1, d1 = _second_root(a, b, c, d, r, g)
+    n2, d2 = _second_root(a, b, c, e, s, g)
+    t = n1 / d1 if abs(d1) >= abs(d2) else n2 / d2
+    if not np.isfinite(t):
+        return None
+    return a + t * g
+
+
+def _consistency(points, u, station):
+    """Relative smallest singular value of the 1-D camera fit at ``station`` (0 when exact)."""
+    d = points - station
+    d = d / np.linalg.norm(d, axis=1)[:, None]
+    scale = max(np.ptp(u), 1.0)
+    uu = (u - np.mean(u)) / scale
+    system = np.hstack([uu[:, None] * d, -d])
+    sv = np.linalg.svd(system, compute_uv=False)
+    return sv[-1] / sv[0]
+
+
+@dataclass(frozen=True)
+class ChaslesSolution:
+    """Station from two Chasles conics, with the article's intermediate figures.
+
+    Attributes
+    ----------
+    station : ndarray (2,)
+    order : tuple of int
+        Indices of the input landmarks playing A, B, C, D, E.
+    r, s : float
+        Cross-ratios (A',B',C',D') and (A',B',C',E').
+    conics : ndarray (2, 6)
+        Coefficients (x², y², xy, x, y, 1) of the two conics.
+    consistency : float
+        Relative smallest singular value of the exact 1-D camera fit at the
+        station (≈ 1e-16 for a well-posed intersection).
+    """
+
+    station: np.ndarray
+    order: tuple
+    r: float
+    s: float
+    conics: np.ndarray
+    consistency: float
+
+
+def chasles_station(landmarks, u):
+    """Station X from five landmarks and their image coordinates (seed 000, §1).
+
+    Parameters
+    ----------
+    landmarks : array_like (5, 2)
+        Map coordinates of A, B, C, D, E [m].
+    u : array_like (5,)
+        Their image coordinates.
+
+    Returns
+    -------
+    ChaslesSolution
+        Computed with the landmarks in the given order; if that labelling is
+        degenerate (e.g. X aligned with A and B, which makes both conics contain
+        the line AB), with the best-conditioned of the ten choices of {D, E}.
+
+    Raises
+    ------
+    SingularConfigurationError
+        If no labelling gives a determined intersection.
+    """
+    points = np.asarray(landmarks, dtype=float).reshape(5, 2)
+    u = np.asarray(u, dtype=float).reshape(5)
+    orders = [(0, 1, 2, 3, 4)] + [tuple([i for i in range(5) if i not in de] + list(de))
+                                  for de in combinations(range(5), 2) if de != (3, 4)]
+    best = None
+    for order in orders:
+        p, uu = points[list(order)], u[list(order)]
+        with np.errstate(all="ignore"):
+            r = (uu[2] - uu[0]) * (uu[3] - uu[1]) / ((uu[2] - uu[1]) * (uu[3] - uu[0]))
+            s = (uu[2] - uu[0]) * (uu[4] - uu[1]) / ((uu[2] - uu[1]) * (uu[4] - uu[0]))
+            if not (np.isfinite(r) and np.isfinite(s)):
+                continue
+            x = _intersect(p, r, s)
+        if x is None or np.min(np.linalg.norm(points - x, axis=1)) < 1e-9 * np.ptp(points):
+            continue
+        quality = _consistency(points, u, x)
+        candidate = ChaslesSolution(x, order, float(r), float(s),
+                                    np.vstack([chasles_conic(*p[:4], r),
+                                               chasles_conic(*p[[0, 1, 2, 4]], s)]), float(quality))
+        if order == orders[0] and quality < 1e-8:
+            return candidate
+        if best is None or quality < best.consistency:
+            best = candidate
+    if best is None or best.consistency > 1e-6:
+        raise SingularConfigurationError(
+            "the two Chasles conics do not intersect in a determined fourth point "
+            "(landmarks aligned or coincident, or image coordinates repeated)")
+    return best
+
+
+def _adjugate(m):
+    """adj [[a, b], [b, c]] = [[c, −b], [−b, a]] (the article's Var^adj)."""
+    return np.array([[m[1, 1], -m[0, 1]], [-m[1, 0], m[0, 0]]])
+
+
+def closed_form_covariance(landmarks, u, station, u_covariance, landmark_covariances):
+    """The article's closed-form covariance of the station (seed 000, §4–5).
+
+    Parameters
+    ----------
+    landmarks : array_like (5, 2)
+        A … E in the order that defines r = (A',B',C',D') and s = (A',B',C',E').
+    u : array_like (5,)
+    station : array_like (2,)
+        The point X at which the propagation is evaluated.
+    u_covariance : array_like (5, 5)
+        Σ_u of the image coordinates (the article: σ_u² I).
+    landmark_covariances : array_like (5, 2, 2)
+        Σ_P of each landmark (the article: σ_P² I), landmarks independent.
+
+    Returns
+    -------
+    dict
+        ``covariance`` (2×2) and the article's ``h``, ``j``, ``k``, ``M``,
+        ``det_M``, and the coefficient vectors ``v`` (A…D, X) and ``w`` (A,B,C,E, X).
+    """
+    p = np.asarray(landmarks, dtype=float).reshape(5, 2) - np.asarray(station, dtype=float)
+    cov_p = np.asarray(landmark_covariances, dtype=float).reshape(5, 2, 2)
+    (r, s), cov_rs = image_cross_ratios(u, u_covariance)
+    xa, xb, xc, xd, xe = p
+    w = wedge
+    v = {"A": xc / w(xa, xc) - xd / w(xa, xd), "B": xd / w(xb, xd) - xc / w(xb, xc),
+         "C": -xa / w(xa, xc) + xb / w(xb, xc), "D": -xb / w(xb, xd) + xa / w(xa, xd),
+         "X": (-(xc - xa) / w(xa, xc) + (xd - xa) / w(xa, xd)
+               - (xd - xb) / w(xb, xd) + (xc - xb) / w(xb, xc))}
+    wv = {"A": xc / w(xa, xc) - xe / w(xa, xe), "B": xe / w(xb, xe) - xc / w(xb, xc),
+          "C": v["C"], "E": -xb / w(xb, xe) + xa / w(xa, xe),
+          "X": (-(xc - xa) / w(xa, xc) + (xe - xa) / w(xa, xe)
+                - (xe - xb) / w(xb, xe) + (xc - xb) / w(xb, xc))}
+    adj = {name: _adjugate(cov_p[i]) for i, name in enumerate("ABCDE")}
+    h = cov_rs[0, 0] / r ** 2 + sum(v[P] @ adj[P] @ v[P] for P in "ABCD")
+    j = cov_rs[1, 1] / s ** 2 + sum(wv[P] @ adj[P] @ wv[P] for P in "ABCE")
+    k = cov_rs[0, 1] / (r * s) + sum(v[P] @ adj[P] @ wv[P] for P in "ABC")
+    m = np.column_stack([v["X"], wv["X"]])
+    det = float(np.linalg.det(m))
+    if det == 0 or not np.isfinite(det):
+        raise SingularConfigurationError("det M = v_X ∧ w_X = 0: the station is not determined")
+    cov = m @ np.array([[j, -k], [-k, h]]) @ m.T / det ** 2
+    return {"covariance": cov, "h": float(h), "j": float(j), "k": float(k), "M": m,
+            "det_M": det, "v": v, "w": wv}
