@@ -5,7 +5,9 @@ article's closed form (two Chasles conics) on a well-conditioned five of the
 landmarks of one of its photos; or, for a calibrated photo, from the three-ray
 resection.  For more landmarks than the closed form takes, candidate subsets
 are scored by the reprojection error of *all* the photo's landmarks with the
-camera fitted linearly at the candidate station, and the best is kept.
+camera fitted linearly at the candidate station; the search stops at the first
+candidate whose RMS error is at the noise level of the image coordinates, and
+otherwise keeps the best (so one blunder does not spoil the start).
 """
 
 from __future__ import annotations

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.linalg import cho_factor, cho_solve
+from scipy.linalg.lapack import dpocon
 
 from .errors import SingularConfigurationError
 
@@ -27,6 +28,11 @@ CONDITION_LIMIT = 1e12
 @dataclass
 class NormalEquations:
     """Factorised normal equations of a whitened design matrix.
+
+    The condition number (``condition_number``, 1-norm, estimated by LAPACK
+    ``dpocon`` from the Cholesky factor) is checked against
+    :data:`CONDITION_LIMIT`; only a singular matrix is eigen-decomposed, to
+    name the parameters it leaves undetermined.
 
     Parameters
     ----------
@@ -49,16 +55,26 @@ class NormalEquations:
         self.scale = norms
         scaled = self.design / norms
         normal = scaled.T @ scaled
+        try:
+            self._factor = cho_factor(normal, lower=True)
+            # reciprocal condition number (1-norm) estimated from the factor, O(u²)
+            rcond, info = dpocon(self._factor[0], np.abs(normal).sum(axis=0).max(), uplo="L")
+            singular = info != 0 or rcond * CONDITION_LIMIT <= 1.0
+        except np.linalg.LinAlgError:
+            singular = True
+        if singular:
+            self._diagnose(normal)
+        self.condition_number = 1.0 / rcond
+
+    def _diagnose(self, normal):
+        """Raise with the parameters along the weakest eigenvector of the equilibrated N."""
         eigenvalues, eigenvectors = np.linalg.eigh(normal)
-        self.condition_number = float(eigenvalues[-1] / max(eigenvalues[0], np.finfo(float).tiny))
-        if eigenvalues[0] <= eigenvalues[-1] / CONDITION_LIMIT:
-            weakest = eigenvectors[:, 0]
-            involved = [self.labels[i] for i in np.argsort(-np.abs(weakest))
-                        if abs(weakest[i]) > 0.2][:6]
-            raise SingularConfigurationError(
-                f"the normal matrix is singular (condition number {self.condition_number:.1e}): "
-                f"the observations do not determine {', '.join(involved)}")
-        self._factor = cho_factor(normal, lower=True)
+        condition = eigenvalues[-1] / max(eigenvalues[0], np.finfo(float).tiny)
+        weakest = eigenvectors[:, 0]
+        involved = [self.labels[i] for i in np.argsort(-np.abs(weakest)) if abs(weakest[i]) > 0.2][:6]
+        raise SingularConfigurationError(
+            f"the normal matrix is singular (condition number {condition:.1e}): "
+            f"the observations do not determine {', '.join(involved)}")
 
     def solve(self, misclosure):
         """Least-squares step δ = (ÃᵀÃ)⁻¹ Ãᵀ ẽ."""

@@ -1,0 +1,34 @@
+"""Shared test helpers: synthetic scenes with known truth."""
+
+import numpy as np
+
+from adjust.models import HorizontalPhoto
+
+
+def fan_of_landmarks(n, station=(0.0, 0.0), heading_deg=60.0, spread_deg=120.0, near=400.0, far=3000.0,
+                     seed=1):
+    """n landmarks in front of ``station``, spread over ``spread_deg`` around ``heading_deg``."""
+    rng = np.random.default_rng(seed)
+    angles = np.radians(heading_deg + np.linspace(-spread_deg / 2, spread_deg / 2, n))
+    angles += np.radians(rng.uniform(-2, 2, n))
+    dist = rng.uniform(near, far, n)
+    return np.asarray(station) + np.column_stack([dist * np.cos(angles), dist * np.sin(angles)])
+
+
+def image_coordinates(station, landmarks, kappa, c, u0):
+    """Exact image coordinates u = u0 + c tan(κ − θ)."""
+    model = HorizontalPhoto(len(landmarks))
+    return model.predict(np.asarray(station, float), np.array([kappa]), np.array([c, u0]),
+                         *np.asarray(landmarks, float))
+
+
+def problem_dict(landmarks, photos, sigma_map=3.0, stations=None, sigma0=None):
+    """A problem mapping (as parsed from a file). ``photos``: list of dicts with id, station, u (dict)…"""
+    data = {"landmarks": [{"id": f"L{i}", "xy": [float(x), float(y)], "sigma": sigma_map}
+                          for i, (x, y) in enumerate(landmarks)],
+            "photos": photos}
+    if stations:
+        data["stations"] = stations
+    if sigma0 is not None:
+        data["sigma0"] = sigma0
+    return data

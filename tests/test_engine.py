@@ -1,0 +1,180 @@
+"""The Gauss-Markov engine on problems that are not photos, against independent dense computations."""
+
+import numpy as np
+import pytest
+
+from adjust import Adjustment, ConvergenceError, Model, ObservationGroup, ParameterBlock
+from adjust.errors import ProblemError, SingularConfigurationError
+
+
+class Line(Model):
+    """y_i = a + b·t_i (linear, one block (a, b))."""
+
+    def __init__(self, t):
+        self.t = np.asarray(t, float)
+
+    def predict(self, ab):
+        return ab[0] + ab[1] * self.t
+
+    def jacobian(self, ab):
+        return [np.column_stack([np.ones_like(self.t), self.t])]
+
+
+class Circle(Model):
+    """Distances from a centre (x, y) to points: ρ_i = ‖P_i − C‖ − R (non-linear, two blocks)."""
+
+    def __init__(self, points):
+        self.points = np.asarray(points, float)
+
+    def predict(self, centre, radius):
+        return np.linalg.norm(self.points - centre, axis=1) - radius[0]
+
+    def jacobian(self, centre, radius):
+        d = self.points - centre
+        return [-d / np.linalg.norm(d, axis=1)[:, None], -np.ones((len(d), 1))]
+
+
+def _gls(design, l, cov):
+    """Reference generalised least squares with an explicit dense inverse."""
+    weight = np.linalg.inv(cov)
+    normal_inverse = np.linalg.inv(design.T @ weight @ design)
+    x = normal_inverse @ design.T @ weight @ l
+    v = design @ x - l
+    return x, normal_inverse, v, weight
+
+
+def test_linear_model_with_correlated_observations_equals_dense_gls():
+    rng = np.random.default_rng(0)
+    t = np.linspace(0, 10, 12)
+    root = rng.normal(size=(12, 12))
+    cov = root @ root.T / 12 + 0.5 * np.eye(12)
+    y = 1.0 + 0.3 * t + np.linalg.cholesky(cov) @ rng.normal(size=12)
+    group = ObservationGroup("line", Line(t), ("ab",), y, cov, tuple(map(str, range(12))))
+    result = Adjustment([ParameterBlock("ab", [0.0, 0.0], ("a", "b"))], [group]).solve()
+    design = np.column_stack([np.ones_like(t), t])
+    x, q, v, p = _gls(design, y, cov)
+    assert np.allclose(result.value("ab"), x, rtol=1e-10)
+    assert np.allclose(result.covariance_prior, q, rtol=1e-10)
+    assert np.allclose(result.residuals("line"), v, rtol=1e-9, atol=1e-12)
+    assert result.redundancy == 10
+    assert np.isclose(result.variance_factor, v @ p @ v / 10, rtol=1e-10)
+    assert np.allclose(result.covariance_posterior, result.variance_factor * q, rtol=1e-10)
+    # redundancy numbers r_i = (Q_vv P)_ii from the dense formula; they sum to r
+    qvv = cov - design @ q @ design.T
+    assert np.allclose(result.redundancy_numbers("line"), np.diag(qvv @ p), atol=1e-10)
+    assert np.isclose(result.redundancy_numbers("line").sum(), 10)
+    assert np.allclose(result.residual_cofactor("line"), qvv, atol=1e-10)
+
+
+def test_sigma0_scales_cofactors_not_covariances():
+    t = np.arange(6.0)
+    y = 2 + t + np.array([0.1, -0.2, 0.05, 0.3, -0.1, 0.0])
+    results = []
+    for sigma0 in (1.0, 0.5):
+        group = ObservationGroup("line", Line(t), ("ab",), y, 0.04 * np.eye(6), tuple("abcdef"))
+        results.append(Adjustment([ParameterBlock("ab", [0, 0], ("a", "b"))], [group], sigma0=sigma0).solve())
+    one, half = results
+    assert np.allclose(one.covariance_prior, half.covariance_prior)           # Σ_xx = (AᵀΣ⁻¹A)⁻¹
+    assert np.allclose(half.cofactor, one.cofactor * 4)                       # Q_xx = Σ_xx / σ0²
+    assert np.isclose(half.variance_factor, one.variance_factor * 0.25)       # σ̂0² = σ0²·vᵀΣ⁻¹v/r
+    assert np.allclose(half.covariance_posterior, one.covariance_posterior)
+
+
+def test_stochastic_block_equals_a_pseudo_observation_in_a_dense_computation():
+    rng = np.random.default_rng(1)
+    t = np.linspace(-1, 1, 5)
+    y = 0.5 + 2.0 * t + rng.normal(0, 0.1, 5)
+    prior, prior_cov = np.array([0.4, 2.2]), np.array([[0.01, 0.002], [0.002, 0.04]])
+    group = ObservationGroup("line", Line(t), ("ab",), y, 0.01 * np.eye(5), tuple("abcde"))
+    result = Adjustment([ParameterBlock("ab", prior, ("a", "b"), "stochastic", prior_cov)], [group]).solve()
+    design = np.vstack([np.column_stack([np.ones(5), t]), np.eye(2)])
+    cov = np.block([[0.01 * np.eye(5), np.zeros((5, 2))], [np.zeros((2, 5)), prior_cov]])
+    x, q, v, p = _gls(design, np.concatenate([y, prior]), cov)
+    assert np.allclose(result.value("ab"), x, rtol=1e-10)
+    assert np.allclose(result.covariance_prior, q, rtol=1e-10)
+    assert result.redundancy == 5
+    assert np.allclose(result.residuals("prior:ab"), v[5:], atol=1e-12)
+    assert np.isclose(result.variance_factor, v @ p @ v / 5, rtol=1e-10)
+
+
+def test_fixed_block_is_held():
+    t = np.arange(5.0)
+    group = ObservationGroup("circle", Circle(np.column_stack([np.cos(t), np.sin(t)]) * 2), ("c", "R"),
+                             np.zeros(5), 1e-4 * np.eye(5), tuple("abcde"))
+    result = Adjustment([ParameterBlock("c", [0.1, -0.1], ("x", "y")),
+                         ParameterBlock("R", [2.0], ("R",), "fixed")], [group]).solve()
+    assert result.value("R")[0] == 2.0
+    assert np.allclose(result.value("c"), 0, atol=1e-9)
+    assert np.all(result.covariance("R") == 0)
+    assert result.redundancy == 3
+
+
+def test_non_linear_circle_converges_from_a_poor_start_and_matches_monte_carlo():
+    rng = np.random.default_rng(7)
+    angles = np.linspace(0, 2 * np.pi, 9, endpoint=False)
+    truth_c, truth_r = np.array([3.0, -1.0]), 5.0
+    points = truth_c + truth_r * np.column_stack([np.cos(angles), np.sin(angles)])
+    sigma = 0.05
+
+    def solve(noise):
+        group = ObservationGroup("circle", Circle(points + 0), ("c", "R"), noise, sigma ** 2 * np.eye(9),
+                                 tuple(map(str, range(9))))
+        return Adjustment([ParameterBlock("c", [0.0, 0.0], ("x", "y")),
+                           ParameterBlock("R", [1.0], ("R",))], [group]).solve()
+
+    first = solve(rng.normal(0, sigma, 9))
+    assert first.converged and first.iterations > 2
+    runs = 1000
+    estimates = np.array([np.concatenate([r.value("c"), r.value("R")])
+                          for r in (solve(rng.normal(0, sigma, 9)) for _ in range(runs))])
+    empirical = np.cov(estimates.T)
+    predicted = first.covariance_prior
+    # sampling sd of a variance: σ²·sqrt(2/(N−1)) ≈ 4.5 %; 4 sd (non-linearity is negligible: σ/R = 1 %)
+    assert np.allclose(np.diag(empirical), np.diag(predicted), rtol=4 * np.sqrt(2 / (runs - 1)))
+    assert np.allclose(estimates.mean(axis=0), [*truth_c, truth_r], atol=4 * np.sqrt(np.diag(predicted) / runs))
+
+
+def test_singular_normal_matrix_names_the_undetermined_parameters():
+    class Sum(Model):
+        def predict(self, a, b):
+            return np.full(3, a[0] + b[0])
+
+        def jacobian(self, a, b):
+            return [np.ones((3, 1)), np.ones((3, 1))]
+
+    group = ObservationGroup("sum", Sum(), ("a", "b"), [1.0, 1.1, 0.9], np.eye(3), ("1", "2", "3"))
+    adjustment = Adjustment([ParameterBlock("a", [0.0], ("value",)), ParameterBlock("b", [0.0], ("value",))],
+                            [group])
+    with pytest.raises(SingularConfigurationError, match=r"a\.value.*b\.value|b\.value.*a\.value"):
+        adjustment.solve()
+
+
+def test_parameter_nobody_observes_is_reported():
+    t = np.arange(4.0)
+    group = ObservationGroup("line", Line(t), ("ab",), t, np.eye(4), tuple("abcd"))
+    adjustment = Adjustment([ParameterBlock("ab", [0, 0], ("a", "b")), ParameterBlock("z", [0.0], ("z",))], [group])
+    with pytest.raises(SingularConfigurationError, match="z.z"):
+        adjustment.solve()
+
+
+def test_too_few_iterations_raise_a_convergence_error():
+    angles = np.linspace(0, 2 * np.pi, 6, endpoint=False)
+    group = ObservationGroup("circle", Circle(5 * np.column_stack([np.cos(angles), np.sin(angles)])),
+                             ("c", "R"), np.zeros(6), 1e-4 * np.eye(6), tuple("abcdef"))
+    adjustment = Adjustment([ParameterBlock("c", [1.0, 1.0], ("x", "y")), ParameterBlock("R", [1.0], ("R",))],
+                            [group])
+    with pytest.raises(ConvergenceError, match="no convergence in 2 iterations"):
+        adjustment.solve(max_iterations=2)
+
+
+def test_group_with_a_non_positive_definite_covariance_is_refused():
+    group = ObservationGroup("line", Line([0, 1]), ("ab",), [0, 1], [[1, 2], [2, 1]], ("a", "b"))
+    with pytest.raises(ProblemError, match="line.*not positive definite"):
+        Adjustment([ParameterBlock("ab", [0, 0], ("a", "b"))], [group])
+
+
+def test_caller_blocks_are_not_modified():
+    block = ParameterBlock("ab", [0.0, 0.0], ("a", "b"))
+    group = ObservationGroup("line", Line([0, 1, 2]), ("ab",), [1, 2, 3.1], np.eye(3), tuple("abc"))
+    Adjustment([block], [group]).solve()
+    assert np.all(block.value == 0)

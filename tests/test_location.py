@@ -1,0 +1,188 @@
+"""The photo-location adjustment: minimal case, formulations, permutations, several photos."""
+
+from itertools import permutations
+
+import numpy as np
+import pytest
+
+import adjust
+import reference as ref
+from helpers import fan_of_landmarks, image_coordinates, problem_dict
+
+EXAMPLES = ["examples/barcelona_port.toml", "examples/barcelona_eixample.toml",
+            "examples/barcelona_eixample_4units.toml"]
+
+
+@pytest.fixture(params=EXAMPLES)
+def example(request, repo_root):
+    return adjust.load(repo_root / request.param)
+
+
+def _station(solution):
+    (only,) = solution.stations.values()
+    return only
+
+
+def test_minimal_case_adjustment_equals_closed_form(example):
+    adjusted = adjust.solve(example)
+    closed = adjust.solve(example, method="closed-form")
+    a, c = _station(adjusted), _station(closed)
+    assert adjusted.redundancy == 0 and adjusted.sigma0_post is None and a.covariance_posterior is None
+    assert np.allclose(a.xy, c.xy, rtol=1e-10)
+    assert np.allclose(a.covariance, c.covariance, rtol=1e-8)
+    assert np.allclose([o["residual"] for o in adjusted.observations], 0, atol=1e-9)
+
+
+def test_minimal_case_cross_ratio_formulation_equals_collinearity(example):
+    image = _station(adjust.solve(example, model="collinearity"))
+    ratios = _station(adjust.solve(example, model="cross-ratio"))
+    assert np.allclose(image.xy, ratios.xy, rtol=1e-10)
+    assert np.allclose(image.covariance, ratios.covariance, rtol=1e-8)
+
+
+def test_principal_distance_of_example_1_is_positive(repo_root):
+    solution = adjust.solve(adjust.load(repo_root / EXAMPLES[0]))
+    c = solution.photos["photo1"]["parameters"]["principal_distance"]["value"]
+    assert 1831 < c < 1833  # issue 2: "about 1832 units for example 1"
+
+
+@pytest.mark.parametrize("model", ["collinearity", "cross-ratio"])
+def test_adjustment_does_not_depend_on_the_order_of_the_landmarks(repo_root, model):
+    base = adjust.load(repo_root / EXAMPLES[0])
+    reference_station = _station(adjust.solve(base, model=model))
+    photo = base.photos[0]
+    for order in list(permutations(range(5)))[::7]:
+        keys = [photo.landmarks[i] for i in order]
+        data = {"landmarks": [{"id": k, "xy": base.landmarks[k].xy.tolist(), "sigma": 3.0} for k in keys],
+                "photos": [{"id": "p", "station": "s", "sigma": 2.0,
+                            "u": {k: float(photo.u[photo.landmarks.index(k)]) for k in keys}}]}
+        st = _station(adjust.solve(adjust.from_dict(data), model=model))
+        assert np.allclose(st.xy, reference_station.xy, rtol=1e-10)
+        assert np.allclose(st.covariance, reference_station.covariance, rtol=1e-8)
+
+
+def _synthetic(n, noise, seed=5, sigma_u=1.0, sigma_map=2.0):
+    rng = np.random.default_rng(seed)
+    station = np.array([120.0, -80.0])
+    landmarks = fan_of_landmarks(n, station=station, seed=seed)
+    u = image_coordinates(station, landmarks, np.radians(62), 1700.0, 650.0)
+    noisy_u = u + noise * sigma_u * rng.normal(size=n)
+    noisy_map = landmarks + noise * sigma_map * rng.normal(size=(n, 2))
+    data = problem_dict(noisy_map, [{"id": "p", "station": "s", "sigma": sigma_u,
+                                     "u": {f"L{i}": float(v) for i, v in enumerate(noisy_u)}}],
+                        sigma_map=sigma_map)
+    return adjust.from_dict(data), station
+
+
+def test_formulations_agree_exactly_on_exact_data_with_more_landmarks():
+    problem, truth = _synthetic(9, noise=0.0)
+    image = adjust.solve(problem, model="collinearity")
+    ratios = adjust.solve(problem, model="cross-ratio")
+    assert image.redundancy == ratios.redundancy == 9 - 5
+    assert np.allclose(_station(image).xy, truth, atol=1e-7)
+    assert np.allclose(_station(ratios).xy, truth, atol=1e-7)
+    # eliminating κ, c, u0 through the invariants is exact in the linearised model
+    assert np.allclose(_station(image).covariance, _station(ratios).covariance, rtol=1e-8)
+
+
+def test_formulations_agree_to_first_order_with_noise():
+    # the difference of the two estimates is of second order in the noise: ten times less
+    # noise must give about a hundred times less difference (a first-order difference would give ten)
+    differences = []
+    for noise in (1.0, 0.1):
+        problem, _ = _synthetic(9, noise=noise, seed=11)
+        image = _station(adjust.solve(problem, model="collinearity"))
+        ratios = _station(adjust.solve(problem, model="cross-ratio"))
+        differences.append(np.linalg.norm(image.xy - ratios.xy))
+        assert np.allclose(image.covariance, ratios.covariance, rtol=0.05 * noise)
+    assert 30 < differences[0] / differences[1] < 300
+
+
+def _two_photos(noise_seed=None, sigma_u=1.0):
+    station = np.array([0.0, 0.0])
+    landmarks = fan_of_landmarks(12, station=station, heading_deg=45, spread_deg=150, seed=8)
+    u1 = image_coordinates(station, landmarks[:8], np.radians(18), 1800.0, 600.0)
+    u2 = image_coordinates(station, landmarks[4:], np.radians(72), 2500.0, 1000.0)
+    map_xy = landmarks
+    if noise_seed is not None:
+        rng = np.random.default_rng(noise_seed)
+        u1 = u1 + sigma_u * rng.normal(size=u1.size)
+        u2 = u2 + sigma_u * rng.normal(size=u2.size)
+        map_xy = landmarks + 2.0 * rng.normal(size=landmarks.shape)
+    photos = [{"id": "wide", "station": "roof", "camera": "projective", "sigma": sigma_u,
+               "u": {f"L{i}": float(v) for i, v in enumerate(u1)}},
+              {"id": "tele", "station": "roof", "camera": "calibrated", "focal": 2500.0, "u0": 1000.0,
+               "sigma": sigma_u, "u": {f"L{i + 4}": float(v) for i, v in enumerate(u2)}}]
+    return adjust.from_dict(problem_dict(map_xy, photos, sigma_map=2.0)), station
+
+
+def test_twelve_landmarks_two_photos_one_station():
+    problem, truth = _two_photos(noise_seed=3)
+    solution = adjust.solve(problem)
+    # image coordinates − 2 (station) − 3 (projective) − 1 (calibrated); landmarks cancel out
+    assert solution.redundancy == 8 + 8 - 2 - 3 - 1
+    assert set(solution.stations) == {"roof"}
+    station = solution.stations["roof"]
+    assert station.covariance_posterior is not None and solution.sigma0_post is not None
+    assert np.allclose(station.covariance_posterior, solution.sigma0_post ** 2 * station.covariance)
+    assert np.all(np.abs(station.xy - truth) < 5 * station.sigma)
+    numbers = [o["redundancy_number"] for o in solution.observations]
+    numbers += [n for lm in solution.landmarks.values() for n in lm["redundancy_numbers"]]
+    assert np.isclose(sum(numbers), solution.redundancy)
+    assert all(-1e-12 <= n <= 1 + 1e-12 for n in numbers)
+    tele = solution.photos["tele"]["parameters"]
+    assert tele["principal_distance"]["status"] == "fixed" and tele["principal_distance"]["sigma"] == 0
+
+
+def test_monte_carlo_of_the_two_photo_problem():
+    # the predicted a-priori covariance and E[σ̂0²] = σ0² = 1, against 300 noisy solves
+    _, truth = _two_photos()
+    predicted = adjust.solve(_two_photos()[0]).stations["roof"].covariance
+    runs = 300
+    stations, factors = [], []
+    for seed in range(runs):
+        solution = adjust.solve(_two_photos(noise_seed=1000 + seed)[0])
+        stations.append(solution.stations["roof"].xy)
+        factors.append(solution.sigma0_post ** 2)
+    stations = np.array(stations)
+    empirical = np.cov(stations.T)
+    # sampling sd of a variance σ²·sqrt(2/(N−1)) ≈ 8 %: allow 4 sd
+    assert np.allclose(np.diag(empirical), np.diag(predicted), rtol=4 * np.sqrt(2 / (runs - 1)))
+    # σ̂0² ~ χ²_r / r with r = 10: its mean over N runs has sd sqrt(2/r/N)
+    assert abs(np.mean(factors) - 1) <= 4 * np.sqrt(2 / 10 / runs)
+    assert np.all(np.abs(stations.mean(axis=0) - truth) <= 4 * np.sqrt(np.diag(predicted) / runs))
+
+
+def test_a_second_photo_from_the_same_station_shrinks_the_ellipse():
+    problem, _ = _two_photos()
+    both = adjust.solve(problem).stations["roof"].covariance
+    data = problem_dict([lm.xy for lm in problem.landmarks.values()],
+                        [{"id": "wide", "station": "roof", "sigma": 1.0,
+                          "u": {k: float(v) for k, v in zip(problem.photos[0].landmarks, problem.photos[0].u)}}],
+                        sigma_map=2.0)
+    alone = adjust.solve(adjust.from_dict(data)).stations["roof"].covariance
+    assert np.trace(both) < np.trace(alone)
+
+
+def test_station_initial_value_from_xy0_is_used():
+    problem, truth = _two_photos(noise_seed=4)
+    data = problem_dict([lm.xy for lm in problem.landmarks.values()],
+                        [{"id": p.id, "station": "roof", "camera": p.camera, "sigma": 1.0,
+                          **({"focal": p.focal, "u0": p.principal_point} if p.camera == "calibrated" else {}),
+                          "u": dict(zip(p.landmarks, map(float, p.u)))} for p in problem.photos],
+                        sigma_map=2.0, stations=[{"id": "roof", "xy0": [30.0, -20.0]}])
+    solution = adjust.solve(adjust.from_dict(data))
+    assert solution.initial["roof"]["source"] == "xy0"
+    assert np.allclose(solution.stations["roof"].xy, adjust.solve(problem).stations["roof"].xy, atol=1e-6)
+
+
+def test_calibrated_photo_alone_with_three_landmarks():
+    station = np.array([500.0, 200.0])
+    landmarks = fan_of_landmarks(3, station=station, spread_deg=90, seed=2)
+    u = image_coordinates(station, landmarks, np.radians(60), 2000.0, 800.0)
+    data = problem_dict(landmarks, [{"id": "p", "station": "s", "camera": "calibrated", "focal": 2000.0,
+                                     "u0": 800.0, "sigma": 1.0, "u": {f"L{i}": float(v) for i, v in enumerate(u)}}])
+    solution = adjust.solve(adjust.from_dict(data))
+    assert solution.redundancy == 0
+    assert solution.initial["s"]["source"].startswith("three-ray")
+    assert np.allclose(solution.stations["s"].xy, station, atol=1e-6)

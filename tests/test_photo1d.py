@@ -1,0 +1,56 @@
+"""HorizontalPhoto: the 1-D collinearity model u = u0 + c·tan(κ − θ)."""
+
+import numpy as np
+import pytest
+
+from adjust.model import numerical_jacobian
+from adjust.models import HorizontalPhoto
+from helpers import fan_of_landmarks
+
+# Central differences with h = 1e-6·max(1, |x|): truncation error ~ (h/ρ)²·|J| ≈ 1e-12|J| for
+# ρ ≥ 400 m, rounding ~ ε|u|/h ≈ 1e-7 of a unit of u.  A tolerance of 1e-6 relative to the largest
+# entry of each block is ≥ 10× both.
+FD_RTOL = 1e-6
+
+
+def _blocks(n=7, seed=3):
+    rng = np.random.default_rng(seed)
+    station = rng.normal(0, 50, 2)
+    landmarks = fan_of_landmarks(n, station=station, seed=seed)
+    return [station, np.array([np.radians(60.0) + 0.05]), np.array([1800.0, 600.0]), *landmarks]
+
+
+def test_prediction_matches_the_angle_form():
+    blocks = _blocks()
+    station, (kappa,), (c, u0), *landmarks = blocks
+    theta = np.array([np.arctan2(y - station[1], x - station[0]) for x, y in landmarks])
+    expected = u0 + c * np.tan(kappa - theta)
+    assert np.allclose(HorizontalPhoto(len(landmarks)).predict(*blocks), expected, rtol=1e-13, atol=1e-9)
+
+
+def test_u_grows_to_the_right_of_the_photographer():
+    # looking north (κ = 90°): a landmark to the east (right) has u > u0, one to the west u < u0
+    model = HorizontalPhoto(2)
+    u = model.predict(np.zeros(2), np.array([np.pi / 2]), np.array([1000.0, 0.0]),
+                      np.array([100.0, 1000.0]), np.array([-100.0, 1000.0]))
+    assert u[0] > 0 > u[1]
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_jacobian_matches_finite_differences(seed):
+    blocks = _blocks(seed=seed)
+    model = HorizontalPhoto(len(blocks) - 3)
+    analytic = model.jacobian(*blocks)
+    numeric = numerical_jacobian(model, blocks)
+    assert len(analytic) == len(numeric) == len(blocks)
+    for a, n in zip(analytic, numeric):
+        assert a.shape == n.shape
+        assert np.allclose(a, n, rtol=0, atol=FD_RTOL * max(np.max(np.abs(n)), 1e-12))
+
+
+def test_landmark_jacobian_touches_only_its_own_row():
+    blocks = _blocks(n=5)
+    jac = HorizontalPhoto(5).jacobian(*blocks)
+    for i, block in enumerate(jac[3:]):
+        others = np.delete(block, i, axis=0)
+        assert np.all(others == 0) and np.all(block[i] != 0)
