@@ -43,7 +43,10 @@ def _parser():
 
 def main(argv=None):
     """Entry point of the ``adjust`` command; returns the exit status."""
-    args = _parser().parse_args(argv)
+    try:
+        args = _parser().parse_args(argv)
+    except SystemExit as exc:  # usage errors (status 2), --help and --version (status 0)
+        return exc.code if isinstance(exc.code, int) else 2
     try:
         problem = load(args.file)
         solution = solve(problem, method=args.method, model=args.model)
@@ -52,6 +55,8 @@ def main(argv=None):
                 write_json(args.json, solution.to_dict())
             except OSError as exc:
                 raise ProblemError(f"{args.json}: cannot write output ({exc.strerror})") from None
+        for warning in solution.warnings:
+            print(f"adjust: warning: {warning}", file=sys.stderr)
         if not args.quiet:
             sys.stdout.write(solution.summary())
     except ProblemError as exc:

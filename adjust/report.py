@@ -66,4 +66,7 @@ def render_text(solution):
         labels = ", ".join(f"{k}={v}" for k, v in cf["labels"].items())
         lines.append(f"Closed form: {labels};  r = {cf['r']:.6f}, s = {cf['s']:.6f};  "
                      f"h = {cf['h']:.6g}, j = {cf['j']:.6g}, k = {cf['k']:.6g}, det M = {cf['det_M']:.6g}")
+    if solution.warnings:
+        lines.append("")
+        lines += [f"WARNING: {w}" for w in solution.warnings]
     return "\n".join(lines) + "\n"

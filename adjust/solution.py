@@ -54,6 +54,26 @@ class StationEstimate:
                 "ellipse_post": self.ellipse_posterior}
 
 
+def _camera_warnings(problem, stations, photos):
+    """Mirrored images (c < 0) and landmarks behind the camera, at the solution."""
+    warnings = []
+    for photo in problem.photos:
+        params = photos[photo.id]["parameters"]
+        if "principal_distance" not in params:
+            continue
+        c = params["principal_distance"]["value"]
+        if c < 0:
+            warnings.append(f"photo {photo.id}: the principal distance is negative ({c:.1f}): the image is "
+                            f"mirrored, or the map is (x must point east, y north, u grow to the right)")
+        kappa = np.radians(params["kappa_deg"]["value"])
+        axis = np.array([np.cos(kappa), np.sin(kappa)])
+        xy = stations[photo.station].xy
+        behind = [k for k in photo.landmarks if (problem.landmarks[k].xy - xy) @ axis <= 0]
+        if behind:
+            warnings.append(f"photo {photo.id}: landmark(s) {', '.join(behind)} behind the camera")
+    return warnings
+
+
 class Solution:
     """Stations, cameras, adjusted landmarks and observations of a solved problem.
 
@@ -64,7 +84,7 @@ class Solution:
 
     def __init__(self, *, problem, method, model, converged, iterations, message, redundancy,
                  sigma0_prior, sigma0_post, stations, photos, landmarks, observations,
-                 initial=None, closed_form=None, adjustment=None):
+                 initial=None, closed_form=None, adjustment=None, warnings=()):
         self.problem = problem
         self.title = problem.title
         self.method = method
@@ -83,6 +103,8 @@ class Solution:
         self.closed_form = closed_form
         #: the engine's :class:`~adjust.statistics.AdjustmentResult` (None for the closed form)
         self.adjustment = adjustment
+        #: one line per condition the user should know of (mirrored image, landmark behind camera)
+        self.warnings = list(warnings) + _camera_warnings(problem, stations, photos)
 
     # ---------------------------------------------------------------- builders
     @classmethod
@@ -192,7 +214,8 @@ class Solution:
                "redundancy": self.redundancy, "sigma0_prior": self.sigma0_prior,
                "sigma0_post": self.sigma0_post,
                "stations": {sid: s.to_dict() for sid, s in self.stations.items()},
-               "photos": self.photos, "landmarks": self.landmarks, "observations": self.observations}
+               "photos": self.photos, "landmarks": self.landmarks, "observations": self.observations,
+               "warnings": self.warnings}
         if self.initial is not None:
             out["initial"] = {"stations": self.initial}
         if self.closed_form is not None:

@@ -47,3 +47,53 @@ EXAMPLE2 = {
     "conic_s": [3.18868e6, 5.03238e6, 8.40305e6, 2.501e10, 3.33782e10, 4.89507e13],
     "conic_misprints": {"conic_r": [0], "conic_s": [1]},
 }
+
+
+def qbasic_annex2(u, landmarks, station, ef, ep, dtype=np.float64):
+    """The article's QBasic error program (annex 2), transcribed line by line.
+
+    Two misprints of the annex are corrected, as its own §5 formulas require:
+    ``k`` uses ``va1*wa1`` (printed ``va1+wa1``) and the variances use ``vx1``,
+    ``vx2`` (printed ``v1``, ``v2``, undefined names that QBasic would read as 0).
+    ``dtype=np.float32`` imitates QBasic's default SINGLE precision.
+    Returns (vxx, vyy, cvxy, z1_deg, vxe, vye).
+    """
+    f = dtype
+    a, b, c, d, e = (f(v) for v in u)
+    vf, vp = f(ef) ** 2, f(ep) ** 2
+    ab, ac, ad, ae, bc, bd, be, cd, ce = b - a, c - a, d - a, e - a, c - b, d - b, e - b, d - c, e - c
+    vrr = (cd / (ac * ad)) ** 2 + (cd / (bc * bd)) ** 2 + (ab / (ac * bc)) ** 2 + (ab / (ad * bd)) ** 2
+    vss = (ce / (ac * ae)) ** 2 + (ce / (bc * be)) ** 2 + (ab / (ac * bc)) ** 2 + (ab / (ae * be)) ** 2
+    cvrs = cd * ce / (ac ** 2 * ad * ae) + cd * ce / (bc ** 2 * bd * be) + ab ** 2 / (ac * bc) ** 2
+    vrr, vss, cvrs = vrr * vf, vss * vf, cvrs * vf
+    (a1, a2), (b1, b2), (c1, c2), (d1, d2), (e1, e2) = ((f(p[0]), f(p[1])) for p in landmarks)
+    x1, x2 = f(station[0]), f(station[1])
+    ac1, ac2, ad1, ad2, ae1, ae2 = c1 - a1, c2 - a2, d1 - a1, d2 - a2, e1 - a1, e2 - a2
+    bc1, bc2, bd1, bd2, be1, be2 = c1 - b1, c2 - b2, d1 - b1, d2 - b2, e1 - b1, e2 - b2
+    xa1, xa2, xb1, xb2, xc1, xc2 = a1 - x1, a2 - x2, b1 - x1, b2 - x2, c1 - x1, c2 - x2
+    xd1, xd2, xe1, xe2 = d1 - x1, d2 - x2, e1 - x1, e2 - x2
+    xac, xad, xae = xa1 * xc2 - xc1 * xa2, xa1 * xd2 - xd1 * xa2, xa1 * xe2 - xe1 * xa2
+    xbc, xbd, xbe = xb1 * xc2 - xc1 * xb2, xb1 * xd2 - xd1 * xb2, xb1 * xe2 - xe1 * xb2
+    va1, va2 = xc1 / xac - xd1 / xad, xc2 / xac - xd2 / xad
+    vb1, vb2 = xd1 / xbd - xc1 / xbc, xd2 / xbd - xc2 / xbc
+    vc1, vc2 = -xa1 / xac + xb1 / xbc, -xa2 / xac + xb2 / xbc
+    vd1, vd2 = -xb1 / xbd + xa1 / xad, -xb2 / xbd + xa2 / xad
+    vx1 = -ac1 / xac + ad1 / xad - bd1 / xbd + bc1 / xbc
+    vx2 = -ac2 / xac + ad2 / xad - bd2 / xbd + bc2 / xbc
+    wa1, wa2 = xc1 / xac - xe1 / xae, xc2 / xac - xe2 / xae
+    wb1, wb2 = xe1 / xbe - xc1 / xbc, xe2 / xbe - xc2 / xbc
+    wc1, wc2 = -xa1 / xac + xb1 / xbc, -xa2 / xac + xb2 / xbc
+    we1, we2 = -xb1 / xbe + xa1 / xae, -xb2 / xbe + xa2 / xae
+    wx1 = -ac1 / xac + ae1 / xae - be1 / xbe + bc1 / xbc
+    wx2 = -ac2 / xac + ae2 / xae - be2 / xbe + bc2 / xbc
+    h = vrr + vp * (va1 ** 2 + va2 ** 2 + vb1 ** 2 + vb2 ** 2 + vc1 ** 2 + vc2 ** 2 + vd1 ** 2 + vd2 ** 2)
+    j = vss + vp * (wa1 ** 2 + wa2 ** 2 + wb1 ** 2 + wb2 ** 2 + wc1 ** 2 + wc2 ** 2 + we1 ** 2 + we2 ** 2)
+    k = cvrs + vp * (va1 * wa1 + va2 * wa2 + vb1 * wb1 + vb2 * wb2 + vc1 * wc1 + vc2 * wc2)
+    det = vx1 * wx2 - vx2 * wx1
+    vxx = (h * wx1 ** 2 + j * vx1 ** 2 - 2 * k * vx1 * wx1) / det ** 2
+    vyy = (h * wx2 ** 2 + j * vx2 ** 2 - 2 * k * vx2 * wx2) / det ** 2
+    cvxy = (h * wx1 * wx2 + j * vx1 * vx2 - k * (vx1 * wx2 + vx2 * wx1)) / det ** 2
+    z1 = np.arctan(2 * cvxy / (vxx - vyy)) / 2
+    vxe = vxx * np.cos(z1) ** 2 + 2 * cvxy * np.cos(z1) * np.sin(z1) + vyy * np.sin(z1) ** 2
+    vye = vxx * np.sin(z1) ** 2 - 2 * cvxy * np.sin(z1) * np.cos(z1) + vyy * np.cos(z1) ** 2
+    return tuple(float(v) for v in (vxx, vyy, cvxy, np.degrees(z1), vxe, vye))

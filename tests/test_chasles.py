@@ -195,3 +195,13 @@ def test_chasles_conic_passes_through_its_four_points():
     for x, y in (a, b, c, d):
         terms = np.array([x * x, y * y, x * y, x, y, 1.0])
         assert abs(conic @ terms) <= 1e-12 * (np.abs(conic) @ np.abs(terms))
+
+
+@pytest.mark.parametrize("printed, landmarks, u, sigma_u, sigma_map", EXAMPLES)
+def test_closed_form_covariance_equals_the_transcribed_qbasic_program(printed, landmarks, u, sigma_u, sigma_map):
+    # an independent, line-by-line implementation of the article's annex 2
+    station = chasles_station(landmarks, u).station
+    cov = _article_covariance(landmarks, u, station, sigma_u, sigma_map)["covariance"]
+    vxx, vyy, cvxy, z1, vxe, vye = ref.qbasic_annex2(u, landmarks, station, sigma_u, sigma_map)
+    assert np.allclose([cov[0, 0], cov[1, 1], cov[0, 1]], [vxx, vyy, cvxy], rtol=1e-12)
+    assert np.allclose(sorted(np.linalg.eigvalsh(cov)), sorted([vxe, vye]), rtol=1e-12)

@@ -1,0 +1,125 @@
+"""The command line: reports, JSON, exit statuses and one-line errors."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import reference as ref
+from adjust.cli import main
+from test_problem import GOOD
+
+
+def run(capsys, *argv):
+    status = main(list(map(str, argv)))
+    out, err = capsys.readouterr()
+    return status, out, err
+
+
+def test_solve_example_1_reproduces_the_article(capsys, tmp_path, repo_root):
+    out_json = tmp_path / "out.json"
+    status, out, err = run(capsys, "solve", repo_root / "examples/barcelona_port.toml", "--json", out_json)
+    assert status == 0 and err == ""
+    assert "mirador" in out and "-3932.109" in out
+    doc = json.loads(out_json.read_text())
+    station = doc["stations"]["mirador"]
+    assert doc["converged"] is True and doc["redundancy"] == 0 and doc["sigma0_post"] is None
+    assert station["cov_post"] is None
+    xy, unit = ref.EXAMPLE1["station"]
+    assert np.all(np.abs(np.array(station["xy"]) - xy) <= unit / 2)
+    ellipse = station["ellipse"]
+    assert abs(ellipse["angle_deg"] - ref.EXAMPLE1["angle_max_deg"][0]) <= 0.005
+    assert set(doc["observations"][0]) >= {"photo", "landmark", "u", "residual", "redundancy_number"}
+    assert doc["photos"]["photo1"]["parameters"]["principal_distance"]["value"] > 0
+
+
+def test_closed_form_agrees_with_the_adjustment_to_1e_6(capsys, tmp_path, repo_root):
+    docs = []
+    for method in ("adjustment", "closed-form"):
+        path = tmp_path / f"{method}.json"
+        assert run(capsys, "solve", repo_root / "examples/barcelona_port.toml", "--method", method,
+                   "--json", path)[0] == 0
+        docs.append(json.loads(path.read_text())["stations"]["mirador"])
+    a, c = docs
+    assert np.allclose(a["xy"], c["xy"], rtol=1e-6, atol=0)
+    assert np.allclose(a["cov"], c["cov"], rtol=1e-6, atol=0)
+
+
+def test_to_dict_is_exactly_the_json_document(capsys, tmp_path, repo_root):
+    import adjust
+    path = tmp_path / "out.json"
+    run(capsys, "solve", repo_root / "examples/barcelona_eixample.toml", "--json", path, "--quiet")
+    solution = adjust.solve(adjust.load(repo_root / "examples/barcelona_eixample.toml"))
+    assert json.loads(path.read_text()) == json.loads(json.dumps(solution.to_dict()))
+
+
+@pytest.mark.parametrize("old, new, field", [
+    ("E = 1100.0 }", "E = 1100.0, Z = 5.0 }", "photos[0].u.Z"),
+    ("A = 100.0", 'A = "left"', "photos[0].u.A"),
+    (", E = 1100.0 }", " }", "station 'S'"),
+    ('xy = [300.0, 1100.0]\n', "", "landmarks[1]"),
+])
+def test_bad_input_exits_2_with_one_line(capsys, tmp_path, old, new, field):
+    path = tmp_path / "bad.toml"
+    path.write_text(GOOD.replace(old, new, 1))
+    status, out, err = run(capsys, "solve", path)
+    assert status == 2 and out == ""
+    assert err.count("\n") == 1 and str(path) in err and field in err
+
+
+def test_closed_form_on_six_landmarks_exits_2(capsys, tmp_path):
+    text = GOOD.replace('[[photos]]', '[[landmarks]]\nid = "F"\nxy = [1500.0, -300.0]\nsigma = 3.0\n[[photos]]')
+    text = text.replace("E = 1100.0 }", "E = 1100.0, F = 1300.0 }")
+    path = tmp_path / "six.toml"
+    path.write_text(text)
+    status, _, err = run(capsys, "solve", path, "--method", "closed-form")
+    assert status == 2 and "exactly five landmarks" in err
+
+
+def test_collinear_landmarks_exit_3(capsys, tmp_path):
+    lines = []
+    for i, x in enumerate([0, 500, 1000, 1500, 2000]):
+        lines.append(f'[[landmarks]]\nid = "P{i}"\nxy = [{x}.0, 1000.0]\nsigma = 1.0\n')
+    lines.append('[[photos]]\nid = "p"\nstation = "S"\nsigma = 1.0\n'
+                 'u = { P0 = 10.0, P1 = 250.0, P2 = 400.0, P3 = 505.0, P4 = 580.0 }\n')
+    path = tmp_path / "aligned.toml"
+    path.write_text("".join(lines))
+    for method in ("adjustment", "closed-form"):
+        status, out, err = run(capsys, "solve", path, "--method", method)
+        assert status == 3, err
+        assert err.count("\n") == 1 and "cannot solve" in err
+
+
+def test_failed_solve_leaves_an_existing_output_untouched(capsys, tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text(GOOD.replace("A = 100.0", 'A = "x"'))
+    out_json = tmp_path / "out.json"
+    out_json.write_text("previous result")
+    assert run(capsys, "solve", path, "--json", out_json)[0] == 2
+    assert out_json.read_text() == "previous result"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.toml", "out.json"]
+
+
+def test_unwritable_output_exits_2(capsys, tmp_path, repo_root):
+    status, _, err = run(capsys, "solve", repo_root / "examples/barcelona_port.toml",
+                         "--json", tmp_path / "no" / "such" / "dir" / "out.json")
+    assert status == 2 and "cannot write output" in err
+
+
+def test_usage_errors_exit_2(capsys):
+    status, _, err = run(capsys, "solve")
+    assert status == 2 and err.startswith("adjust: error:")
+    status, _, err = run(capsys, "solve", "x.toml", "--method", "guess")
+    assert status == 2 and "invalid choice" in err
+
+
+def test_installed_command_prints_no_traceback(tmp_path):
+    path = tmp_path / "bad.toml"
+    path.write_text("[[landmarks]]\nid = 3\n")
+    script = Path(sys.executable).parent / "adjust"
+    result = subprocess.run([str(script), "solve", str(path)], capture_output=True, text=True)
+    assert result.returncode == 2
+    assert "Traceback" not in result.stderr and result.stderr.count("\n") == 1

@@ -1,0 +1,64 @@
+"""The article's two examples through the public API, against the printed numbers.
+
+The article evaluated its covariance at the station as printed (rounded to 0.01 m, or
+0.001 m); we evaluate it at the exact station.  The allowed difference for each figure is
+therefore derived, not tuned: half a unit of the printed digit, plus the change from the
+exact to the printed station, plus the largest change over the station's rounding box
+(the article may have typed any value that rounds to what it printed).
+"""
+
+import numpy as np
+import pytest
+
+import adjust
+import reference as ref
+from adjust.models import closed_form_covariance
+
+FIGURES = ["var_x", "var_y", "cov_xy", "sd_x", "sd_y", "angle_max_deg", "var_max", "angle_min_deg", "var_min",
+           "trace"]
+CASES = [
+    # (file, printed values, landmarks, u, σ_u, {our figure: key of the printed value})
+    ("examples/barcelona_port.toml", ref.EXAMPLE1, ref.EXAMPLE1_LANDMARKS, ref.EXAMPLE1_U, 2.0,
+     {k: k for k in FIGURES}),
+    ("examples/barcelona_eixample.toml", ref.EXAMPLE2, ref.EXAMPLE2_LANDMARKS, ref.EXAMPLE2_U, 4.88,
+     {k: k for k in FIGURES}),
+    # the variant with σ_u = 4: the article prints only its trace
+    ("examples/barcelona_eixample_4units.toml", ref.EXAMPLE2, ref.EXAMPLE2_LANDMARKS, ref.EXAMPLE2_U, 4.0,
+     {"trace": "trace_sigma_u_4"}),
+]
+
+
+def _figures(cov):
+    eigenvalues, eigenvectors = np.linalg.eigh(cov)
+    angle = np.degrees(np.arctan2(eigenvectors[1, 1], eigenvectors[0, 1]))
+    angle = (angle + 90) % 180 - 90
+    return {"var_x": cov[0, 0], "var_y": cov[1, 1], "cov_xy": cov[0, 1], "var_max": eigenvalues[1],
+            "var_min": eigenvalues[0], "angle_max_deg": angle, "angle_min_deg": angle + 90,
+            "sd_x": np.sqrt(cov[0, 0]), "sd_y": np.sqrt(cov[1, 1]), "trace": np.trace(cov)}
+
+
+@pytest.mark.parametrize("path, printed, landmarks, u, sigma_u, compared", CASES)
+def test_example_reproduces_the_printed_station_and_covariance(repo_root, path, printed, landmarks, u,
+                                                                 sigma_u, compared):
+    solution = adjust.solve(adjust.load(repo_root / path))
+    (station,) = solution.stations.values()
+    xy, unit = printed["station"]
+    assert np.all(np.abs(station.xy - np.array(xy)) <= np.array(unit) / 2)
+    ours = _figures(station.covariance)
+
+    def figures_at(x):
+        return _figures(closed_form_covariance(landmarks, u, x, sigma_u ** 2 * np.eye(5),
+                                               np.array([9.0 * np.eye(2)] * 5))["covariance"])
+
+    at_printed = figures_at(np.array(xy, dtype=float))
+    # the article may have typed any station within the rounding of the one it printed
+    half = np.broadcast_to(np.array(unit, dtype=float) / 2, (2,))
+    corners = [figures_at(np.array(xy) + half * np.array(s)) for s in ((1, 1), (1, -1), (-1, 1), (-1, -1))]
+    for key, printed_key in compared.items():
+        value, digit = printed[printed_key]
+        spread = max(abs(c[key] - at_printed[key]) for c in corners)
+        tolerance = digit / 2 + abs(ours[key] - at_printed[key]) + spread
+        assert abs(ours[key] - value) <= tolerance, (key, ours[key], value, tolerance)
+    ellipse = station.ellipse
+    assert np.isclose(ellipse["semi_major"] ** 2, ours["var_max"]) and np.isclose(ellipse["angle_deg"],
+                                                                                   ours["angle_max_deg"])

@@ -1,0 +1,76 @@
+"""The result object: named access, to_dict (the JSON), summary, warnings."""
+
+import json
+
+import numpy as np
+import pytest
+
+import adjust
+from helpers import fan_of_landmarks, image_coordinates, problem_dict
+
+REQUIRED = {"converged", "iterations", "redundancy", "sigma0_prior", "sigma0_post", "stations", "photos",
+            "landmarks", "observations"}
+
+
+@pytest.fixture
+def port(repo_root):
+    return adjust.load(repo_root / "examples/barcelona_port.toml")
+
+
+@pytest.mark.parametrize("method", ["adjustment", "closed-form"])
+def test_to_dict_has_the_documented_keys_and_is_json(port, method):
+    doc = adjust.solve(port, method=method).to_dict()
+    assert REQUIRED <= set(doc)
+    station = doc["stations"]["mirador"]
+    assert {"xy", "cov", "cov_post", "ellipse"} <= set(station)
+    assert {"semi_major", "semi_minor", "angle_deg"} == set(station["ellipse"])
+    assert set(doc["landmarks"]) == set("ABCDE") and "xy" in doc["landmarks"]["A"]
+    params = doc["photos"]["photo1"]["parameters"]
+    assert {"kappa_deg", "principal_distance", "principal_point"} == set(params)
+    json.dumps(doc, allow_nan=False)
+
+
+def test_closed_form_document_carries_the_articles_intermediate_figures(port):
+    cf = adjust.solve(port, method="closed-form").to_dict()["closed_form"]
+    assert cf["labels"] == dict(zip("ABCDE", "ABCDE"))
+    assert round(cf["r"], 5) == 1.41773 and round(cf["s"], 5) == 1.53308
+    assert len(cf["conics"]["r"]) == 6 and np.isfinite(cf["det_M"])
+
+
+def test_named_access_and_scales(port):
+    solution = adjust.solve(port)
+    station = solution.stations["mirador"]
+    assert station.covariance.shape == (2, 2) and station.covariance_posterior is None
+    assert np.allclose(station.sigma, np.sqrt(np.diag(station.covariance)))
+    assert solution.adjustment.redundancy == 0
+    assert "mirador" in repr(solution)
+
+
+def test_summary_names_the_scale_and_the_figures(port):
+    text = adjust.solve(port).summary()
+    for needle in ("redundancy    r = 0", "a posteriori — (r = 0)", "mirador", "Var(x) 2688.780",
+                   "principal_distance", "photo1"):
+        assert needle in text, needle
+
+
+def test_cross_ratio_observations_are_labelled(port):
+    doc = adjust.solve(port, model="cross-ratio").to_dict()
+    kinds = {o["kind"] for o in doc["observations"]}
+    assert kinds == {"cross_ratio"}
+    assert doc["observations"][0]["landmarks"] == ["A", "B", "C", "D"]
+    assert doc["photos"]["photo1"]["parameters"] == {}
+
+
+def test_mirrored_image_is_warned_about():
+    station = np.zeros(2)
+    landmarks = fan_of_landmarks(6, station=station, seed=2)
+    u = -image_coordinates(station, landmarks, np.radians(60), 1500.0, 0.0)
+    data = problem_dict(landmarks, [{"id": "p", "station": "s", "sigma": 1.0,
+                                     "u": {f"L{i}": float(v) for i, v in enumerate(u)}}])
+    solution = adjust.solve(adjust.from_dict(data))
+    assert any("mirrored" in w for w in solution.warnings)
+    assert solution.to_dict()["warnings"] == solution.warnings
+
+
+def test_no_warning_for_the_article_examples(port):
+    assert adjust.solve(port).warnings == []
