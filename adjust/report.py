@@ -8,7 +8,11 @@ __all__ = ["render_text"]
 
 
 def _fmt(value, spec):
-    return "—" if value is None else format(value, spec)
+    """Format a number; None as a dash, and no "-0.0000" for a value that rounds to zero."""
+    if value is None:
+        return "—"
+    text = format(value, spec)
+    return format(0.0, spec) if float(text) == 0 else text
 
 
 def render_text(solution):
@@ -52,12 +56,12 @@ def render_text(solution):
         which = obs.get("landmark") or ",".join(obs["landmarks"])
         value = obs.get("u", obs.get("value"))
         lines.append(f"  {obs['photo']:<10} {which:<14} {value:12.5f} {obs['sigma']:8.4g} "
-                     f"{obs['residual']:10.4f} {obs['redundancy_number']:6.3f}")
+                     f"{_fmt(obs['residual'], '10.4f')} {_fmt(obs['redundancy_number'], '6.3f')}")
     lines.append("")
     lines.append("Landmarks [m]  (adjusted; v = adjusted − given)")
     for lid, lm in solution.landmarks.items():
         v = lm.get("residual")
-        vtext = "" if v is None else f"  v = ({v[0]:.3f}, {v[1]:.3f})"
+        vtext = "" if v is None else f"  v = ({_fmt(v[0], '.3f')}, {_fmt(v[1], '.3f')})"
         fixed = " (fixed)" if lm["status"] == "fixed" else ""
         lines.append(f"  {lid:<10} {lm['xy'][0]:12.3f} {lm['xy'][1]:12.3f}{vtext}{fixed}")
     if solution.closed_form is not None:

@@ -123,3 +123,12 @@ def test_installed_command_prints_no_traceback(tmp_path):
     result = subprocess.run([str(script), "solve", str(path)], capture_output=True, text=True)
     assert result.returncode == 2
     assert "Traceback" not in result.stderr and result.stderr.count("\n") == 1
+
+
+def test_output_file_gets_ordinary_permissions(capsys, tmp_path, repo_root):
+    import os
+    out_json = tmp_path / "out.json"
+    run(capsys, "solve", repo_root / "examples/barcelona_port.toml", "--json", out_json, "--quiet")
+    umask = os.umask(0)
+    os.umask(umask)
+    assert out_json.stat().st_mode & 0o777 == 0o666 & ~umask

@@ -62,3 +62,34 @@ def test_example_reproduces_the_printed_station_and_covariance(repo_root, path, 
     ellipse = station.ellipse
     assert np.isclose(ellipse["semi_major"] ** 2, ours["var_max"]) and np.isclose(ellipse["angle_deg"],
                                                                                    ours["angle_max_deg"])
+
+
+def _script(repo_root, name):
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(name, repo_root / "examples" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_two_photo_example_is_what_its_script_writes(repo_root):
+    script = _script(repo_root, "make_two_photos")
+    assert (repo_root / "examples/two_photos_one_station.toml").read_text() == script.render()
+
+
+def test_two_photo_example_solves_with_the_stated_redundancy(repo_root):
+    script = _script(repo_root, "make_two_photos")
+    truth = script.scene()[0]
+    solution = adjust.solve(adjust.load(repo_root / "examples/two_photos_one_station.toml"))
+    assert solution.redundancy == 10 and solution.sigma0_post is not None
+    station = solution.stations["hill"]
+    # the truth lies within the 99.9 % ellipse of the a-priori covariance
+    from scipy.stats import chi2
+    d = station.xy - truth
+    assert d @ np.linalg.solve(station.covariance, d) < chi2.ppf(0.999, 2)
+
+
+def test_reproduce_article_script_runs(repo_root, capsys):
+    _script(repo_root, "reproduce_article").main()
+    out = capsys.readouterr().out
+    assert "Example 1" in out and "2688.792" in out and "295.472" in out
