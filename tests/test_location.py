@@ -186,3 +186,26 @@ def test_calibrated_photo_alone_with_three_landmarks():
     assert solution.redundancy == 0
     assert solution.initial["s"]["source"].startswith("three-ray")
     assert np.allclose(solution.stations["s"].xy, station, atol=1e-6)
+
+
+def test_minimal_case_identity_holds_with_correlated_and_anisotropic_inputs(repo_root):
+    # the generalised closed form (full Σ_u, a 2×2 Σ_P per landmark) against the adjustment
+    base = adjust.load(repo_root / EXAMPLES[0])
+    photo = base.photos[0]
+    rng = np.random.default_rng(3)
+    root = rng.normal(size=(5, 5))
+    cov_u = root @ root.T / 5 + 2 * np.eye(5)
+    landmarks = []
+    for k in photo.landmarks:
+        r = rng.normal(size=(2, 2))
+        landmarks.append({"id": k, "xy": base.landmarks[k].xy.tolist(), "cov": (r @ r.T + 4 * np.eye(2)).tolist()})
+    landmarks[2] = {"id": "C", "xy": base.landmarks["C"].xy.tolist(), "fixed": True}
+    data = {"landmarks": landmarks,
+            "photos": [{"id": "p", "station": "s", "cov": cov_u.tolist(),
+                        "u": dict(zip(photo.landmarks, map(float, photo.u)))}]}
+    problem = adjust.from_dict(data)
+    adjusted, closed = (_station(adjust.solve(problem, method=m)) for m in ("adjustment", "closed-form"))
+    ratios = _station(adjust.solve(problem, model="cross-ratio"))
+    assert np.allclose(adjusted.xy, closed.xy, rtol=1e-10)
+    assert np.allclose(adjusted.covariance, closed.covariance, rtol=1e-8)
+    assert np.allclose(ratios.covariance, closed.covariance, rtol=1e-8)
