@@ -20,13 +20,13 @@ from .engine import Adjustment
 from .errors import (AdjustError, ConvergenceError, ProblemError, SingularConfigurationError,
                      SolveError)
 from .location import build_adjustment, solve
-from .model import Model, ObservationGroup, numerical_jacobian
+from .model import Identity, Model, ObservationGroup, join_groups, numerical_jacobian
 from .parameters import ParameterBlock
 from .problem import Problem, from_dict, load
 from .solution import Solution
 from .statistics import AdjustmentResult
 
 __all__ = ["load", "from_dict", "solve", "build_adjustment", "Problem", "Solution",
-           "Adjustment", "AdjustmentResult", "ParameterBlock", "Model", "ObservationGroup",
+           "Adjustment", "AdjustmentResult", "ParameterBlock", "Model", "ObservationGroup", "Identity", "join_groups",
            "numerical_jacobian", "AdjustError", "ProblemError", "SolveError",
            "SingularConfigurationError", "ConvergenceError", "__version__"]

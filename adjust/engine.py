@@ -26,25 +26,10 @@ import numpy as np
 from scipy.linalg import cholesky, solve_triangular
 
 from .errors import ProblemError
-from .model import ObservationGroup
+from .model import Identity, ObservationGroup
 from .parameters import STOCHASTIC, ParameterBlock
 
 __all__ = ["Adjustment"]
-
-
-class _PriorModel:
-    """Pseudo-observation of a stochastic block: f(x) = x."""
-
-    kind = "prior"
-
-    def __init__(self, size):
-        self._identity = np.eye(size)
-
-    def evaluate(self, block):
-        return block.copy(), [self._identity]
-
-    def residual(self, observed, predicted):
-        return observed - predicted
 
 
 class Adjustment:
@@ -79,7 +64,7 @@ class Adjustment:
                     raise ProblemError(f"group {group.name!r} refers to unknown parameter block {name!r}")
         # stochastic blocks become pseudo-observation groups
         self.prior_groups = [
-            ObservationGroup(name=f"prior:{b.name}", model=_PriorModel(b.size), blocks=(b.name,),
+            ObservationGroup(name=f"prior:{b.name}", model=Identity(b.size), blocks=(b.name,),
                              values=b.value, covariance=b.prior_covariance,
                              labels=tuple(f"{b.name}.{label}" for label in b.labels))
             for b in self.blocks.values() if b.status == STOCHASTIC

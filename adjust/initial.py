@@ -39,15 +39,18 @@ def subsets(n, k, limit=MAX_SUBSETS, seed=0):
     return sorted(chosen)
 
 
-def _reprojection_rms(photo, points, station):
-    kappa, c, u0 = initial_camera(photo, points, station)
-    d = points - station
-    a = np.array([np.cos(kappa), np.sin(kappa)])
-    along = d @ a
-    if np.any(along <= 0):
-        return np.inf
-    predicted = u0 + c * (d[:, 0] * a[1] - d[:, 1] * a[0]) / along
-    return float(np.sqrt(np.mean((photo.u - predicted) ** 2)))
+def _score(photo, points, station):
+    """(landmarks behind the camera, RMS reprojection error) of the camera fitted at ``station``."""
+    with np.errstate(all="ignore"):
+        kappa, c, u0 = initial_camera(photo, points, station)
+        d = points - station
+        a = np.array([np.cos(kappa), np.sin(kappa)])
+        along = d @ a
+        predicted = u0 + c * (d[:, 0] * a[1] - d[:, 1] * a[0]) / along
+        rms = float(np.sqrt(np.mean((photo.u - predicted) ** 2)))
+    if not np.isfinite(rms):
+        return None
+    return int(np.sum(along <= 0)), rms
 
 
 def _candidates(photo, points):
@@ -80,16 +83,21 @@ def initial_station(problem, station_id):
     station = problem.stations[station_id]
     if station.xy0 is not None:
         return station.xy0.copy(), "xy0"
-    best = (np.inf, None, None)
+    best = None
     for photo in sorted(problem.photos_of(station_id), key=lambda p: -len(p.landmarks)):
         points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
+        noise = float(np.sqrt(np.mean(np.diag(photo.covariance))))
         for x, source in _candidates(photo, points):
-            score = _reprojection_rms(photo, points, x)
-            if score < best[0]:
+            score = _score(photo, points, x)
+            if score is None:
+                continue
+            if best is None or score < best[0]:
                 best = (score, x, f"{source} (photo {photo.id})")
-    if best[1] is None:
-        raise SolveError(f"station {station_id!r}: no closed-form initial value (its photos do not give five "
-                         f"landmarks, or three for a calibrated camera, in a usable configuration); "
+            if score[0] == 0 and score[1] <= noise:  # all in front, fits at the noise level: done
+                return best[1], best[2]
+    if best is None:
+        raise SolveError(f"station {station_id!r}: no closed-form initial value (no five landmarks of one "
+                         f"photo, or three of a calibrated photo, in a determined configuration); "
                          f"give [[stations]] xy0")
     return best[1], best[2]
 

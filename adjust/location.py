@@ -28,7 +28,7 @@ from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, cl
 from adjust.models.cross_ratio import image_cross_ratios
 
 from .engine import Adjustment
-from .errors import ProblemError
+from .errors import ProblemError, SingularConfigurationError
 from .initial import initial_camera, initial_station
 from .model import ObservationGroup
 from .parameters import FIXED, FREE, STOCHASTIC, ParameterBlock
@@ -42,6 +42,17 @@ MODELS = ("collinearity", "cross-ratio")
 
 def _points(problem, photo):
     return np.array([problem.landmarks[k].xy for k in photo.landmarks])
+
+
+def _require_distinct_image_coordinates(problem, photo, what):
+    """Cross-ratios are 0, 1 or ∞ when two landmarks lie on one ray (equal u)."""
+    order = np.argsort(photo.u)
+    for i, j in zip(order[:-1], order[1:]):
+        if photo.u[i] == photo.u[j]:
+            raise SingularConfigurationError(
+                f"{problem.source}: photo {photo.id!r}: landmarks {photo.landmarks[i]} and {photo.landmarks[j]} "
+                f"have the same image coordinate ({photo.u[i]:g}), which {what} cannot take "
+                f"(a cross-ratio would be 0, 1 or infinite); the collinearity model can")
 
 
 def build_adjustment(problem, model="collinearity"):
@@ -60,6 +71,7 @@ def build_adjustment(problem, model="collinearity"):
             if photo.camera != "projective" or len(photo.landmarks) < 5:
                 raise ProblemError(f"{problem.source}: photo {photo.id!r}: the cross-ratio model takes "
                                    f"projective photos with at least 5 landmarks")
+            _require_distinct_image_coordinates(problem, photo, "the cross-ratio model")
     blocks, initial = [], {}
     for sid in problem.stations:
         if not problem.photos_of(sid):
@@ -127,6 +139,7 @@ def _closed_form(problem):
         raise ProblemError(f"{problem.source}: the closed form takes exactly one projective photo "
                            f"with exactly five landmarks; use --method adjustment")
     photo = problem.photos[0]
+    _require_distinct_image_coordinates(problem, photo, "the closed-form covariance")
     points = _points(problem, photo)
     chasles = chasles_station(points, photo.u)
     order = list(chasles.order)

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Model", "ObservationGroup", "numerical_jacobian"]
+__all__ = ["Model", "ObservationGroup", "Identity", "JoinedModel", "join_groups", "numerical_jacobian"]
 
 
 class Model:
@@ -108,3 +108,90 @@ class ObservationGroup:
     def size(self) -> int:
         """Number of observations m."""
         return self.values.size
+
+
+class Identity(Model):
+    """f(x) = x for one or several blocks: direct observations of parameters.
+
+    With one block this is the pseudo-observation of a stochastic block; with
+    several it carries a *joint* prior (landmarks from one earlier survey,
+    correlated with each other).
+    """
+
+    kind = "parameter"
+
+    def __init__(self, sizes):
+        self.sizes = [int(k) for k in np.atleast_1d(sizes)]
+        eye = np.eye(sum(self.sizes))
+        bounds = np.cumsum([0] + self.sizes)
+        self._jacobians = [eye[:, a:b] for a, b in zip(bounds[:-1], bounds[1:])]
+
+    def predict(self, *blocks):
+        return np.concatenate(blocks)
+
+    def jacobian(self, *blocks):
+        return self._jacobians
+
+
+class JoinedModel(Model):
+    """Several models evaluated as one, so that their observations can share one covariance.
+
+    ``parts`` is a list of ``(model, indices, size)``: ``indices`` are the
+    positions, in the joined model's blocks, of the blocks that part's model
+    takes, and ``size`` the number of its observations.
+    """
+
+    kind = "joined"
+
+    def __init__(self, parts, n_blocks):
+        self.parts = list(parts)
+        self.n_blocks = n_blocks
+        self._bounds = np.cumsum([0] + [size for _, _, size in self.parts])
+
+    def evaluate(self, *blocks):
+        predictions, rows = [], []
+        for model, indices, _ in self.parts:
+            predicted, jacobians = model.evaluate(*(blocks[i] for i in indices))
+            predictions.append(predicted)
+            row = [np.zeros((predicted.size, blocks[i].size)) for i in range(self.n_blocks)]
+            for i, jac in zip(indices, jacobians):
+                row[i] = row[i] + jac
+            rows.append(row)
+        return (np.concatenate(predictions),
+                [np.vstack([row[i] for row in rows]) for i in range(self.n_blocks)])
+
+    def predict(self, *blocks):
+        return self.evaluate(*blocks)[0]
+
+    def jacobian(self, *blocks):
+        return self.evaluate(*blocks)[1]
+
+    def residual(self, observed, predicted):
+        return np.concatenate([model.residual(observed[a:b], predicted[a:b])
+                               for (model, _, _), a, b in zip(self.parts, self._bounds[:-1], self._bounds[1:])])
+
+
+def join_groups(name, groups, covariance):
+    """One group from several, with a full covariance across all their observations.
+
+    The engine whitens each group with the Cholesky factor of its own
+    covariance; observations of different groups that are correlated (two
+    photos with a common scan rotation, say) are joined into one group whose
+    covariance holds the cross-covariances — up to one group and a dense
+    Σ_ll for the whole problem.
+
+    Parameters
+    ----------
+    name : str
+    groups : sequence of ObservationGroup
+    covariance : array_like (m, m)
+        Covariance of the concatenated observations, in the order of
+        ``groups``; its diagonal blocks replace the groups' own.
+    """
+    blocks = []
+    for group in groups:
+        blocks += [b for b in group.blocks if b not in blocks]
+    parts = [(g.model, [blocks.index(b) for b in g.blocks], g.size) for g in groups]
+    return ObservationGroup(name, JoinedModel(parts, len(blocks)), tuple(blocks),
+                            np.concatenate([g.values for g in groups]), covariance,
+                            tuple(f"{g.name}/{label}" for g in groups for label in g.labels))

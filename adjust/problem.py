@@ -233,6 +233,8 @@ def from_dict(data, source="<problem>"):
                                     rd.covariance(entry, where, 2, allow_fixed=True))
 
     stations = {}
+    if "stations" in data and not isinstance(data["stations"], list):
+        rd.fail("stations", f"expected an array of tables [[stations]], got {_show(data['stations'])}")
     for i, entry in enumerate(data.get("stations", [])):
         where = f"stations[{i}]"
         rd.table(entry, where)
@@ -249,6 +251,11 @@ def from_dict(data, source="<problem>"):
     seen = set()
     for i, entry in enumerate(data["photos"]):
         photos.append(_photo(rd, entry, f"photos[{i}]", landmarks, seen))
+    used = {photo.station for photo in photos}
+    for i, ident in enumerate(stations):
+        if ident not in used:
+            rd.fail(f"stations[{i}].id", f"no photo is taken from station {ident!r} "
+                    f"(the photos name {', '.join(repr(s) for s in sorted(used))})")
     for photo in photos:
         stations.setdefault(photo.station, Station(photo.station))
     problem = Problem(landmarks=landmarks, photos=tuple(photos), stations=stations,
@@ -267,7 +274,7 @@ def _photo(rd, entry, where, landmarks, seen):
     seen.add(ident)
     station = rd.text(entry["station"], f"{where}.station")
     camera = entry.get("camera", "projective")
-    if camera not in CAMERA_UNKNOWNS:
+    if not isinstance(camera, str) or camera not in CAMERA_UNKNOWNS:
         rd.fail(f"{where}.camera", f"expected 'projective' or 'calibrated', got {_show(camera)}")
     u_table = rd.table(entry["u"], f"{where}.u")
     if not u_table:

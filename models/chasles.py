@@ -68,17 +68,25 @@ def chasles_conic(a, b, c, d, ratio):
 
 
 def _second_root(a, b, c, k, ratio, direction):
-    """N, D with t = N/D the non-zero root on X = A + t·d of the conic through A, B, C, K."""
+    """N, D with t = N/D the non-zero root on X = A + t·d of the conic through A, B, C, K.
+
+    ``ratio`` is the cross-ratio as a homogeneous pair (p, q), r = p/q, so that
+    r = 0 or ∞ (a landmark on the same ray as A, B or C) needs no special case:
+    the conic is then q·(XA∧XC)(XB∧XK) − p·(XA∧XK)(XB∧XC) = 0, a line pair.
+    """
+    p, q = ratio
     ac, ak = c - a, k - a
     ab = b - a
-    numerator = wedge(direction, ac) * wedge(ab, ak) - ratio * wedge(direction, ak) * wedge(ab, ac)
-    denominator = (wedge(direction, ac) * wedge(direction, k - b)
-                   - ratio * wedge(direction, ak) * wedge(direction, c - b))
+    numerator = q * wedge(direction, ac) * wedge(ab, ak) - p * wedge(direction, ak) * wedge(ab, ac)
+    denominator = (q * wedge(direction, ac) * wedge(direction, k - b)
+                   - p * wedge(direction, ak) * wedge(direction, c - b))
     return numerator, denominator
 
 
 def _intersect(points, r, s):
-    """Fourth intersection of the conics (A,B,C,D; r) and (A,B,C,E; s)."""
+    """Fourth intersection of the conics (A,B,C,D; r) and (A,B,C,E; s); r, s as (p, q) pairs or floats."""
+    r = r if isinstance(r, tuple) else (r, 1.0)
+    s = s if isinstance(s, tuple) else (s, 1.0)
     a, b, c, d, e = points
     angles = np.linspace(0.0, np.pi, 24, endpoint=False) + 0.0137
     dirs = np.column_stack([np.cos(angles), np.sin(angles)])
@@ -151,7 +159,8 @@ def chasles_station(landmarks, u):
     Returns
     -------
     ChaslesSolution
-        Computed with the landmarks in the given order; if that labelling is
+        Computed with the landmarks in the given order; two landmarks on one
+        ray (equal u) are allowed.  If that labelling is
         degenerate (e.g. X aligned with A and B, which makes both conics contain
         the line AB), with the best-conditioned of the ten choices of {D, E}.
 
@@ -167,18 +176,18 @@ def chasles_station(landmarks, u):
     best = None
     for order in orders:
         p, uu = points[list(order)], u[list(order)]
+        if len({uu[0], uu[1], uu[2]}) < 3 or uu[3] == uu[4]:
+            continue  # both conics would share a line (A, B, C) or coincide (D, E)
+        # cross-ratios as homogeneous pairs: r = (C−A)(D−B) : (C−B)(D−A)
+        r = ((uu[2] - uu[0]) * (uu[3] - uu[1]), (uu[2] - uu[1]) * (uu[3] - uu[0]))
+        s = ((uu[2] - uu[0]) * (uu[4] - uu[1]), (uu[2] - uu[1]) * (uu[4] - uu[0]))
         with np.errstate(all="ignore"):
-            r = (uu[2] - uu[0]) * (uu[3] - uu[1]) / ((uu[2] - uu[1]) * (uu[3] - uu[0]))
-            s = (uu[2] - uu[0]) * (uu[4] - uu[1]) / ((uu[2] - uu[1]) * (uu[4] - uu[0]))
-            if not (np.isfinite(r) and np.isfinite(s)):
-                continue
             x = _intersect(p, r, s)
         if x is None or np.min(np.linalg.norm(points - x, axis=1)) < 1e-9 * np.ptp(points):
             continue
         quality = _consistency(points, u, x)
-        candidate = ChaslesSolution(x, order, float(r), float(s),
-                                    np.vstack([chasles_conic(*p[:4], r),
-                                               chasles_conic(*p[[0, 1, 2, 4]], s)]), float(quality))
+        conics = np.vstack([_conic(*p[:4], r), _conic(*p[[0, 1, 2, 4]], s)])
+        candidate = ChaslesSolution(x, order, _ratio(r), _ratio(s), conics, float(quality))
         if order == orders[0] and quality < 1e-8:
             return candidate
         if best is None or quality < best.consistency:
@@ -188,6 +197,19 @@ def chasles_station(landmarks, u):
             "the two Chasles conics do not intersect in a determined fourth point "
             "(landmarks aligned or coincident, or image coordinates repeated)")
     return best
+
+
+def _ratio(pair):
+    p, q = pair
+    return float(p / q) if q != 0 else float("inf")
+
+
+def _conic(a, b, c, k, pair):
+    """The conic of a homogeneous cross-ratio, normalised as the article's (q = 1) when r is finite."""
+    p, q = pair
+    if q != 0:
+        return chasles_conic(a, b, c, k, p / q)
+    return -_product(_line_factor(a, k), _line_factor(b, c))
 
 
 def _adjugate(m):

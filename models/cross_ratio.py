@@ -25,7 +25,7 @@ from adjust.model import Model
 
 from .geometry import wedge
 
-__all__ = ["cross_ratio", "image_cross_ratios", "PencilCrossRatio"]
+__all__ = ["cross_ratio", "cross_ratio_jacobian", "image_cross_ratios", "PencilCrossRatio"]
 
 
 def cross_ratio(a, b, c, d):
@@ -33,22 +33,15 @@ def cross_ratio(a, b, c, d):
     return (c - a) * (d - b) / ((c - b) * (d - a))
 
 
-def image_cross_ratios(u, covariance):
-    """Cross-ratios (u_0, u_1, u_2, u_k), k = 3 … n−1, and their covariance.
+def cross_ratio_jacobian(u):
+    """Cross-ratios r_k = (u_0, u_1, u_2, u_k), k = 3 … n−1, and G = ∂r/∂u.
 
-    Parameters
-    ----------
-    u : array_like (n,)
-        Image coordinates; the first three play A, B, C.
-    covariance : array_like (n, n)
-        Σ_u of the image coordinates.
+    From ln r = ln(c − a) + ln(k − b) − ln(c − b) − ln(k − a) ::
 
-    Returns
-    -------
-    values : ndarray (n − 3,)
-    covariance : ndarray (n − 3, n − 3)
-        G Σ_u Gᵀ with (seed 000, §4)
-        d r/r = dA·CK/(AC·AK) − dB·CK/(BC·BK) + dC·AB/(AC·BC) − dK·AB/(AK·BK).
+        d r/r = −dA·CK/(AC·AK) + dB·CK/(BC·BK) − dC·AB/(AC·BC) + dK·AB/(AK·BK)
+
+    (the article's §4 prints the same terms with the opposite overall sign, a
+    slip that Var(r), Var(s) and Cov(r, s) do not see).
     """
     u = np.asarray(u, dtype=float)
     a, b, c = u[:3]
@@ -57,11 +50,32 @@ def image_cross_ratios(u, covariance):
     ab, ac, bc = b - a, c - a, c - b
     ak, bk, ck = k - a, k - b, k - c
     gradient = np.zeros((k.size, u.size))
-    gradient[:, 0] = ck / (ac * ak)
-    gradient[:, 1] = -ck / (bc * bk)
-    gradient[:, 2] = ab / (ac * bc)
-    gradient[np.arange(k.size), 3 + np.arange(k.size)] = -ab / (ak * bk)
-    gradient *= values[:, None]
+    gradient[:, 0] = -ck / (ac * ak)
+    gradient[:, 1] = ck / (bc * bk)
+    gradient[:, 2] = -ab / (ac * bc)
+    gradient[np.arange(k.size), 3 + np.arange(k.size)] = ab / (ak * bk)
+    return values, gradient * values[:, None]
+
+
+def image_cross_ratios(u, covariance):
+    """Cross-ratios (u_0, u_1, u_2, u_k), k = 3 … n−1, and their covariance.
+
+    Parameters
+    ----------
+    u : array_like (n,)
+        Image coordinates; the first three play A, B, C.  They must be
+        distinct (two landmarks on one ray make a cross-ratio 0, 1 or ∞).
+    covariance : array_like (n, n)
+        Σ_u of the image coordinates.
+
+    Returns
+    -------
+    values : ndarray (n − 3,)
+    covariance : ndarray (n − 3, n − 3)
+        G Σ_u Gᵀ, G from :func:`cross_ratio_jacobian` (the article's Var(r),
+        Var(s), Cov(r, s) of §4, generalised to n points and a full Σ_u).
+    """
+    values, gradient = cross_ratio_jacobian(u)
     return values, gradient @ np.asarray(covariance, dtype=float) @ gradient.T
 
 

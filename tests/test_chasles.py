@@ -205,3 +205,16 @@ def test_closed_form_covariance_equals_the_transcribed_qbasic_program(printed, l
     vxx, vyy, cvxy, z1, vxe, vye = ref.qbasic_annex2(u, landmarks, station, sigma_u, sigma_map)
     assert np.allclose([cov[0, 0], cov[1, 1], cov[0, 1]], [vxx, vyy, cvxy], rtol=1e-12)
     assert np.allclose(sorted(np.linalg.eigvalsh(cov)), sorted([vxe, vye]), rtol=1e-12)
+
+
+@pytest.mark.parametrize("pair", [(0, 3), (1, 2), (3, 4), (0, 1), (2, 4)])
+def test_station_with_two_landmarks_on_one_ray(pair):
+    # the second landmark of the pair is moved along the first one's ray: their u are equal
+    station = np.array([0.0, 0.0])
+    landmarks = fan_of_landmarks(5, station=station, seed=9)
+    i, j = pair
+    landmarks[j] = station + 1.7 * (landmarks[i] - station)
+    u = image_coordinates(station, landmarks, np.radians(60), 1500.0, 200.0)
+    assert u[i] == pytest.approx(u[j], abs=1e-9)
+    u[j] = u[i]
+    assert np.allclose(chasles_station(landmarks, u).station, station, atol=1e-6)

@@ -132,3 +132,20 @@ def test_output_file_gets_ordinary_permissions(capsys, tmp_path, repo_root):
     umask = os.umask(0)
     os.umask(umask)
     assert out_json.stat().st_mode & 0o777 == 0o666 & ~umask
+
+
+@pytest.mark.parametrize("method, model, status", [("adjustment", "collinearity", 0),
+                                                   ("closed-form", "collinearity", 3),
+                                                   ("adjustment", "cross-ratio", 3)])
+def test_two_landmarks_on_one_ray(capsys, tmp_path, repo_root, method, model, status):
+    # D moved onto A's ray: legal for the collinearity model, not for cross-ratios
+    text = (repo_root / "examples/barcelona_port.toml").read_text().replace("D = 757.0", "D = 66.0")
+    path = tmp_path / "ray.toml"
+    path.write_text(text)
+    code, out, err = run(capsys, "solve", path, "--method", method, "--model", model, "--json", tmp_path / "o.json")
+    assert code == status, err
+    if status:
+        assert "landmarks A and D have the same image coordinate" in err and err.count("\n") == 1
+        assert not (tmp_path / "o.json").exists()
+    else:
+        assert json.loads((tmp_path / "o.json").read_text())["converged"]

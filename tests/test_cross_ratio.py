@@ -6,6 +6,7 @@ import pytest
 import reference as ref
 from adjust.model import numerical_jacobian
 from adjust.models import PencilCrossRatio, cross_ratio, image_cross_ratios
+from adjust.models.cross_ratio import cross_ratio_jacobian
 from helpers import fan_of_landmarks, image_coordinates
 
 FD_RTOL = 1e-6  # as in test_photo1d: ≥ 10× the central-difference error
@@ -33,6 +34,17 @@ def test_propagated_covariance_equals_the_articles_formulas():
     crs = (cd * ce / (ac ** 2 * ad * ae) + cd * ce / (bc ** 2 * bd * be) + ab ** 2 / (ac * bc) ** 2) * vf
     (r, s), cov = image_cross_ratios(ref.EXAMPLE1_U, vf * np.eye(5))
     assert np.allclose(cov, [[vrr * r * r, crs * r * s], [crs * r * s, vss * s * s]], rtol=1e-12)
+
+
+def test_cross_ratio_jacobian_matches_finite_differences():
+    u = np.array([12.0, 250.0, 431.0, 700.0, 1011.0, 1300.0])
+    values, gradient = cross_ratio_jacobian(u)
+    h = 1e-4
+    numeric = np.column_stack([(cross_ratio_jacobian(u + h * e)[0] - cross_ratio_jacobian(u - h * e)[0]) / (2 * h)
+                               for e in np.eye(6)])
+    # central differences: truncation ~ h² times the third derivative, about 1e-8·|r|/AB³ here
+    assert np.allclose(gradient, numeric, rtol=1e-7, atol=1e-12)
+    assert np.all(np.sign(gradient[0, :4]) == np.sign(numeric[0, :4]))
 
 
 def test_propagated_covariance_matches_finite_differences_with_correlations():

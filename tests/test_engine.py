@@ -178,3 +178,48 @@ def test_caller_blocks_are_not_modified():
     group = ObservationGroup("line", Line([0, 1, 2]), ("ab",), [1, 2, 3.1], np.eye(3), tuple("abc"))
     Adjustment([block], [group]).solve()
     assert np.all(block.value == 0)
+
+
+def test_correlations_across_groups_by_joining_them_equal_dense_gls():
+    from adjust import join_groups
+    rng = np.random.default_rng(4)
+    t1, t2 = np.linspace(0, 5, 6), np.linspace(1, 9, 5)
+    root = rng.normal(size=(11, 11))
+    cov = root @ root.T / 11 + 0.3 * np.eye(11)          # cross-covariances between the two groups
+    y = np.concatenate([1 + 0.5 * t1, 1 + 0.5 * t2]) + np.linalg.cholesky(cov) @ rng.normal(size=11)
+    g1 = ObservationGroup("first", Line(t1), ("ab",), y[:6], cov[:6, :6], tuple("abcdef"))
+    g2 = ObservationGroup("second", Line(t2), ("ab",), y[6:], cov[6:, 6:], tuple("vwxyz"))
+    joined = join_groups("both", [g1, g2], cov)
+    result = Adjustment([ParameterBlock("ab", [0, 0], ("a", "b"))], [joined]).solve()
+    design = np.column_stack([np.ones(11), np.concatenate([t1, t2])])
+    x, q, v, p = _gls(design, y, cov)
+    assert np.allclose(result.value("ab"), x, rtol=1e-10)
+    assert np.allclose(result.covariance_prior, q, rtol=1e-10)
+    assert np.allclose(result.redundancy_numbers("both"), np.diag((cov - design @ q @ design.T) @ p), atol=1e-10)
+    # and it differs from treating the groups as independent
+    separate = Adjustment([ParameterBlock("ab", [0, 0], ("a", "b"))], [g1, g2]).solve()
+    assert not np.allclose(separate.covariance_prior, q, rtol=1e-3)
+
+
+def test_joint_prior_on_several_blocks_equals_dense_gls():
+    from adjust import Identity
+    t = np.linspace(0, 1, 4)
+    y = np.array([1.0, 1.4, 1.9, 2.6])
+
+    class TwoLines(Model):
+        def predict(self, a, b):
+            return a[0] + b[0] * t
+
+        def jacobian(self, a, b):
+            return [np.ones((4, 1)), t[:, None]]
+
+    prior = np.array([0.9, 1.5])
+    prior_cov = np.array([[0.04, 0.03], [0.03, 0.09]])
+    groups = [ObservationGroup("line", TwoLines(), ("a", "b"), y, 0.01 * np.eye(4), tuple("abcd")),
+              ObservationGroup("prior", Identity([1, 1]), ("a", "b"), prior, prior_cov, ("a", "b"))]
+    result = Adjustment([ParameterBlock("a", [0.0], ("a",)), ParameterBlock("b", [0.0], ("b",))], groups).solve()
+    design = np.vstack([np.column_stack([np.ones(4), t]), np.eye(2)])
+    cov = np.block([[0.01 * np.eye(4), np.zeros((4, 2))], [np.zeros((2, 4)), prior_cov]])
+    x, q, _, _ = _gls(design, np.concatenate([y, prior]), cov)
+    assert np.allclose(np.concatenate([result.value("a"), result.value("b")]), x, rtol=1e-10)
+    assert np.allclose(result.covariance_prior, q, rtol=1e-10)

@@ -96,6 +96,10 @@ BAD = [
      "photos[0].focal: only a calibrated camera takes focal and u0"),
     ("no photos", "[[photos]]", "[[photoz]]", "problem: missing field 'photos'"),
     ("invalid TOML", "xy = [0.0, 1000.0]", "xy = [0.0, 1000.0", "invalid TOML"),
+    ("camera not a string", 'station = "S"', 'station = "S"\ncamera = ["projective"]', "photos[0].camera: expected"),
+    ("stations not an array", 'title = "t"', 'title = "t"\nstations = 5', "stations: expected an array of tables"),
+    ("station no photo uses", 'title = "t"', 'title = "t"\n[[stations]]\nid = "s"\nxy0 = [0.0, 0.0]',
+     "stations[0].id: no photo is taken from station 's' (the photos name 'S')"),
 ]
 
 
