@@ -47,13 +47,13 @@ def render_text(solution):
     for pid, photo in solution.photos.items():
         lines.append(f"  {pid} (station {photo['station']}, {photo['camera']} camera)")
         for name, p in photo["parameters"].items():
-            fixed = " (fixed)" if p["status"] == "fixed" else ""
+            fixed = {"fixed": " (fixed)", "derived": " (derived from the station; not adjusted)"}.get(p["status"], "")
             lines.append(f"    {name:<20} {p['value']:14.4f}  ± {_fmt(p['sigma'], '.4f')}{fixed}")
     lines.append("")
     lines.append("Observations   (v = adjusted − observed; r_i redundancy number)")
     lines.append(f"  {'photo':<10} {'landmark(s)':<14} {'observed':>12} {'σ':>8} {'v':>10} {'r_i':>6}")
     for obs in solution.observations:
-        which = obs.get("landmark") or ",".join(obs["landmarks"])
+        which = ",".join(obs["landmarks"]) if "landmarks" in obs else obs["landmark"]
         value = obs.get("u", obs.get("value"))
         lines.append(f"  {obs['photo']:<10} {which:<14} {value:12.5f} {obs['sigma']:8.4g} "
                      f"{_fmt(obs['residual'], '10.4f')} {_fmt(obs['redundancy_number'], '6.3f')}")

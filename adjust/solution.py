@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .ellipse import error_ellipse
+from .initial import initial_camera
 
 __all__ = ["Solution", "StationEstimate"]
 
@@ -138,6 +139,14 @@ class Solution:
                             "sigma": float(conv(s_prior[i])),
                             "sigma_post": None if s_post is None else float(conv(s_post[i])),
                             "status": status}
+            if model == "cross-ratio":
+                # the cross-ratios eliminate the camera; report the one the adjusted geometry implies
+                points = np.array([result.value(f"landmark:{k}") for k in photo.landmarks])
+                camera = initial_camera(photo, points, result.value(f"station:{photo.station}"))
+                for label, value in zip(("kappa_deg", "principal_distance", "principal_point"), camera):
+                    entry["parameters"][label] = {
+                        "value": _deg(value) if label == "kappa_deg" else float(value),
+                        "sigma": None, "sigma_post": None, "status": "derived"}
             photos[photo.id] = entry
         landmarks = {}
         for lid, landmark in problem.landmarks.items():
@@ -163,7 +172,7 @@ class Solution:
                     row = {"kind": "image_coordinate", "photo": photo.id, "landmark": label,
                            "u": float(values.values[i])}
                 else:
-                    row = {"kind": "cross_ratio", "photo": photo.id,
+                    row = {"kind": "cross_ratio", "photo": photo.id, "landmark": photo.landmarks[3 + i],
                            "landmarks": list(photo.landmarks[:3]) + [photo.landmarks[3 + i]],
                            "value": float(values.values[i])}
                 row.update({"sigma": float(sigmas[i]), "adjusted": float(values.values[i] + residuals[i]),

@@ -9,7 +9,7 @@ Notation (Niemeier 2008, ch. 4; Förstner & Wrobel 2016, ch. 4):
 ``covariance_posterior`` Σ̂_xx = σ̂0² Q_xx  (a posteriori scale, r > 0)
 ``residuals``           v = f(x̂) − l  (corrections: l + v = f(x̂))
 ``residual_cofactor``   Q_vv = Q_ll − A Q_xx Aᵀ
-``redundancy_numbers``  r_i = (Q_vv P)_ii,  Σ r_i = r
+``redundancy_numbers``  r_i = (Q_vv P)_ii,  Σ r_i = r (P block-diagonal by group)
 ======================  ==============================================
 
 Everything is evaluated at the final estimate, from one linearisation, and is
@@ -145,7 +145,7 @@ class AdjustmentResult:
         return chol @ whitened @ chol.T / self.sigma0_prior ** 2
 
     def redundancy_numbers(self, group):
-        """r_i = (Q_vv P)_ii of one group, each in [0, 1]."""
+        """r_i = (Q_vv P)_ii of one group (in [0, 1] for uncorrelated observations; Σ r_i = r)."""
         chol = self.adjustment._cholesky[group]
         reduced = np.eye(chol.shape[0]) - self._hat_block(group)
         # (Q_vv P)_gg = L (I − H̃_gg) L⁻¹, P block-diagonal like Σ_ll

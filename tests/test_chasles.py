@@ -110,21 +110,32 @@ def test_closed_form_covariance_equals_linear_propagation_through_the_station_fu
     assert np.allclose(closed, jac @ sigma_in @ jac.T, rtol=1e-5)
 
 
+def _sampling_bounds(predicted, runs, sigmas=4.0):
+    """Allowed |empirical − predicted| for a sample covariance of ``runs`` normal 2-vectors.
+
+    Var(s_ij) = (σ_ij² + σ_ii σ_jj)/(N − 1) (Wishart), so that a variance has the relative
+    sd sqrt(2/(N − 1)); ``sigmas`` standard deviations are allowed.
+    """
+    var = (predicted ** 2 + np.outer(np.diag(predicted), np.diag(predicted))) / (runs - 1)
+    return sigmas * np.sqrt(var)
+
+
 def test_monte_carlo_of_the_closed_form_matches_its_covariance():
+    # The closed form is a first-order propagation: it is the covariance in the small-noise limit.
+    # The inputs' σ are scaled by 1/10 so that the second-order (non-linear) effects, relative to
+    # the first-order spread, shrink tenfold and stay well below the sampling error of 4000 runs.
     rng = np.random.default_rng(2024)
     landmarks, u = ref.EXAMPLE2_LANDMARKS, ref.EXAMPLE2_U
+    scale = 0.1
+    sigma_map, sigma_u = 3.0 * scale, 4.88 * scale
     x0 = chasles_station(landmarks, u).station
-    predicted = _article_covariance(landmarks, u, x0, 4.88, 3.0)["covariance"]
+    predicted = _article_covariance(landmarks, u, x0, sigma_u, sigma_map)["covariance"]
     runs = 4000
-    stations = np.array([chasles_station(landmarks + rng.normal(0, 3.0, (5, 2)),
-                                         u + rng.normal(0, 4.88, 5)).station for _ in range(runs)])
+    stations = np.array([chasles_station(landmarks + rng.normal(0, sigma_map, (5, 2)),
+                                         u + rng.normal(0, sigma_u, 5)).station for _ in range(runs)])
     empirical = np.cov(stations.T)
-    # sampling sd of a variance is σ²·sqrt(2/(N−1)) (≈ 2.2 % here); 4 sd plus the second-order
-    # (non-linearity) effect, a few % for this geometry
-    assert np.allclose(np.diag(empirical), np.diag(predicted), rtol=4 * np.sqrt(2 / (runs - 1)) + 0.03)
-    sd = np.sqrt(predicted[0, 0] * predicted[1, 1] + predicted[0, 1] ** 2) / np.sqrt(runs - 1)
-    assert abs(empirical[0, 1] - predicted[0, 1]) <= 4 * sd + 0.03 * abs(predicted[0, 1])
-    assert np.all(np.abs(stations.mean(axis=0) - x0) <= 4 * np.sqrt(np.diag(predicted) / runs) + 0.05 * np.sqrt(np.diag(predicted)))
+    assert np.all(np.abs(empirical - predicted) <= _sampling_bounds(predicted, runs))
+    assert np.all(np.abs(stations.mean(axis=0) - x0) <= 4 * np.sqrt(np.diag(predicted) / runs))
 
 
 def test_station_and_error_do_not_depend_on_which_points_play_a_to_e():

@@ -54,11 +54,15 @@ def test_example_reproduces_the_printed_station_and_covariance(repo_root, path, 
     # the article may have typed any station within the rounding of the one it printed
     half = np.broadcast_to(np.array(unit, dtype=float) / 2, (2,))
     corners = [figures_at(np.array(xy) + half * np.array(s)) for s in ((1, 1), (1, -1), (-1, 1), (-1, -1))]
+    # the allowance uses the closed form at our station, never our own covariance, so that an
+    # error in the adjustment's covariance cannot widen its own tolerance
+    at_ours = figures_at(station.xy)
     for key, printed_key in compared.items():
         value, digit = printed[printed_key]
         spread = max(abs(c[key] - at_printed[key]) for c in corners)
-        tolerance = digit / 2 + abs(ours[key] - at_printed[key]) + spread
+        tolerance = digit / 2 + abs(at_ours[key] - at_printed[key]) + spread
         assert abs(ours[key] - value) <= tolerance, (key, ours[key], value, tolerance)
+        assert np.isclose(ours[key], at_ours[key], rtol=1e-8, atol=1e-9)
     ellipse = station.ellipse
     assert np.isclose(ellipse["semi_major"] ** 2, ours["var_max"]) and np.isclose(ellipse["angle_deg"],
                                                                                    ours["angle_max_deg"])

@@ -146,8 +146,9 @@ def test_monte_carlo_of_the_two_photo_problem():
         factors.append(solution.sigma0_post ** 2)
     stations = np.array(stations)
     empirical = np.cov(stations.T)
-    # sampling sd of a variance σ²·sqrt(2/(N−1)) ≈ 8 %: allow 4 sd
-    assert np.allclose(np.diag(empirical), np.diag(predicted), rtol=4 * np.sqrt(2 / (runs - 1)))
+    # Wishart sampling sd of each entry, sqrt((σ_ij² + σ_ii σ_jj)/(N−1)) (8 % for a variance): 4 sd
+    bounds = 4 * np.sqrt((predicted ** 2 + np.outer(np.diag(predicted), np.diag(predicted))) / (runs - 1))
+    assert np.all(np.abs(empirical - predicted) <= bounds)
     # σ̂0² ~ χ²_r / r with r = 10: its mean over N runs has sd sqrt(2/r/N)
     assert abs(np.mean(factors) - 1) <= 4 * np.sqrt(2 / 10 / runs)
     assert np.all(np.abs(stations.mean(axis=0) - truth) <= 4 * np.sqrt(np.diag(predicted) / runs))
@@ -209,3 +210,20 @@ def test_minimal_case_identity_holds_with_correlated_and_anisotropic_inputs(repo
     assert np.allclose(adjusted.xy, closed.xy, rtol=1e-10)
     assert np.allclose(adjusted.covariance, closed.covariance, rtol=1e-8)
     assert np.allclose(ratios.covariance, closed.covariance, rtol=1e-8)
+
+
+def test_sigma0_changes_the_reference_not_the_propagated_covariance():
+    problem, _ = _two_photos(noise_seed=3)
+    one = adjust.solve(problem)
+    data = problem_dict([lm.xy for lm in problem.landmarks.values()],
+                        [{"id": p.id, "station": "roof", "camera": p.camera, "sigma": 1.0,
+                          **({"focal": p.focal, "u0": p.principal_point} if p.camera == "calibrated" else {}),
+                          "u": dict(zip(p.landmarks, map(float, p.u)))} for p in problem.photos],
+                        sigma_map=2.0, sigma0=2.0)
+    two = adjust.solve(adjust.from_dict(data))
+    a, b = one.stations["roof"], two.stations["roof"]
+    assert np.allclose(a.xy, b.xy, rtol=1e-12)
+    assert np.allclose(a.covariance, b.covariance, rtol=1e-10)            # σ0²·Q = (AᵀΣ⁻¹A)⁻¹
+    assert np.isclose(two.sigma0_post, 2 * one.sigma0_post, rtol=1e-10)    # σ̂0² = σ0²·vᵀΣ⁻¹v/r
+    assert np.allclose(b.covariance_posterior, a.covariance_posterior, rtol=1e-10)  # σ̂0²·Q: σ0 cancels
+    assert np.allclose(two.adjustment.cofactor, one.adjustment.cofactor / 4, rtol=1e-10)

@@ -57,8 +57,12 @@ def test_cross_ratio_observations_are_labelled(port):
     doc = adjust.solve(port, model="cross-ratio").to_dict()
     kinds = {o["kind"] for o in doc["observations"]}
     assert kinds == {"cross_ratio"}
-    assert doc["observations"][0]["landmarks"] == ["A", "B", "C", "D"]
-    assert doc["photos"]["photo1"]["parameters"] == {}
+    assert doc["observations"][0]["landmarks"] == ["A", "B", "C", "D"] and doc["observations"][0]["landmark"] == "D"
+    derived = doc["photos"]["photo1"]["parameters"]
+    collinearity = adjust.solve(port).to_dict()["photos"]["photo1"]["parameters"]
+    assert {p["status"] for p in derived.values()} == {"derived"}
+    for name, p in derived.items():
+        assert np.isclose(p["value"], collinearity[name]["value"], rtol=1e-9)
 
 
 def test_mirrored_image_is_warned_about():
