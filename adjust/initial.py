@@ -4,10 +4,12 @@ A station is started, in order of preference, from its ``xy0``; from the
 article's closed form (two Chasles conics) on a well-conditioned five of the
 landmarks of one of its photos; or, for a calibrated photo, from the three-ray
 resection.  For more landmarks than the closed form takes, candidate subsets
-are scored by the reprojection error of *all* the photo's landmarks with the
-camera fitted linearly at the candidate station; the search stops at the first
-candidate whose RMS error is at the noise level of the image coordinates, and
-otherwise keeps the best (so one blunder does not spoil the start).
+are scored by the median absolute reprojection error of *all* the photo's
+landmarks with the camera fitted linearly at the candidate station (fewer
+landmarks behind the camera first); the search stops at the first candidate
+with every landmark in front and the median error at the noise level of the
+image coordinates, and otherwise keeps the best — so one blunder does not
+spoil the start.
 """
 
 from __future__ import annotations
@@ -40,17 +42,18 @@ def subsets(n, k, limit=MAX_SUBSETS, seed=0):
 
 
 def _score(photo, points, station):
-    """(landmarks behind the camera, RMS reprojection error) of the camera fitted at ``station``."""
+    """(landmarks behind the camera, median absolute reprojection error) of the camera fitted at ``station``."""
     with np.errstate(all="ignore"):
         kappa, c, u0 = initial_camera(photo, points, station)
         d = points - station
         a = np.array([np.cos(kappa), np.sin(kappa)])
         along = d @ a
         predicted = u0 + c * (d[:, 0] * a[1] - d[:, 1] * a[0]) / along
-        rms = float(np.sqrt(np.mean((photo.u - predicted) ** 2)))
-    if not np.isfinite(rms):
+        # the median absolute error: one blunder among the landmarks does not decide the ranking
+        error = float(np.median(np.abs(photo.u - predicted)))
+    if not np.isfinite(error):
         return None
-    return int(np.sum(along <= 0)), rms
+    return int(np.sum(along <= 0)), error
 
 
 def _candidates(photo, points):
@@ -93,7 +96,7 @@ def initial_station(problem, station_id):
                 continue
             if best is None or score < best[0]:
                 best = (score, x, f"{source} (photo {photo.id})")
-            if score[0] == 0 and score[1] <= noise:  # all in front, fits at the noise level: done
+            if score[0] == 0 and score[1] <= noise:  # all in front, median error at the noise level: done
                 return best[1], best[2]
     if best is None:
         raise SolveError(f"station {station_id!r}: no closed-form initial value (no five landmarks of one "

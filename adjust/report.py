@@ -55,8 +55,10 @@ def render_text(solution):
     for obs in solution.observations:
         which = ",".join(obs["landmarks"]) if "landmarks" in obs else obs["landmark"]
         value = obs.get("u", obs.get("value"))
-        lines.append(f"  {obs['photo']:<10} {which:<14} {value:12.5f} {obs['sigma']:8.4g} "
-                     f"{_fmt(obs['residual'], '10.4f')} {_fmt(obs['redundancy_number'], '6.3f')}")
+        ratio = obs["kind"] == "cross_ratio"  # dimensionless, near 1: more digits
+        lines.append(f"  {obs['photo']:<10} {which:<14} {value:12.{7 if ratio else 5}f} {obs['sigma']:8.4g} "
+                     f"{_fmt(obs['residual'], '10.3e' if ratio else '10.4f')} "
+                     f"{_fmt(obs['redundancy_number'], '6.3f')}")
     lines.append("")
     lines.append("Landmarks [m]  (adjusted; v = adjusted − given)")
     for lid, lm in solution.landmarks.items():
