@@ -27,7 +27,7 @@ from scipy.linalg import cholesky, solve_triangular
 
 from .errors import ProblemError
 from .model import Identity, ObservationGroup
-from .parameters import STOCHASTIC, ParameterBlock
+from .parameters import STOCHASTIC
 
 __all__ = ["Adjustment"]
 

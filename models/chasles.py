@@ -30,7 +30,7 @@ cross terms over A, B, C) and M = (v_X w_X) ::
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from itertools import combinations
 
 import numpy as np

@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 
 import adjust
-import reference as ref
 from helpers import fan_of_landmarks, image_coordinates, problem_dict
 
 EXAMPLES = ["examples/barcelona_port.toml", "examples/barcelona_eixample.toml",
