@@ -16,6 +16,7 @@ from .errors import ProblemError, SolveError
 from .io import write_json
 from .location import METHODS, MODELS, solve
 from .problem import load
+from .robust import ESTIMATORS
 
 __all__ = ["main"]
 
@@ -37,6 +38,15 @@ def _parser():
     p.add_argument("--model", choices=MODELS, default="collinearity",
                    help="functional model of the adjustment (default: collinearity)")
     p.add_argument("--json", metavar="OUT", help="write the result as JSON (atomically)")
+    p.add_argument("--alpha", type=float, default=0.05, help="significance level of the global test (0.05)")
+    p.add_argument("--alpha0", type=float, default=0.001,
+                   help="significance level of data snooping, per observation (0.001)")
+    p.add_argument("--beta0", type=float, default=0.80, help="power of data snooping, for the MDB (0.80)")
+    p.add_argument("--confidence", type=float, default=0.95, help="probability of the confidence ellipses (0.95)")
+    p.add_argument("--vce", action="store_true",
+                   help="estimate variance components (each photo's image coordinates, the map coordinates)")
+    p.add_argument("--robust", choices=sorted(ESTIMATORS),
+                   help="robust adjustment by reweighting: huber, or the redescending tukey")
     p.add_argument("--quiet", action="store_true", help="do not print the report")
     return parser
 
@@ -49,7 +59,8 @@ def main(argv=None):
         return exc.code if isinstance(exc.code, int) else 2
     try:
         problem = load(args.file)
-        solution = solve(problem, method=args.method, model=args.model)
+        solution = solve(problem, method=args.method, model=args.model, alpha=args.alpha, alpha0=args.alpha0,
+                         beta0=args.beta0, confidence=args.confidence, vce=args.vce, robust=args.robust)
         if args.json:
             try:
                 write_json(args.json, solution.to_dict())

@@ -22,6 +22,8 @@ ch. 4 (Gauss-Markov model) and 9.2 (stochastic unknowns).
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 from scipy.linalg import cholesky, solve_triangular
 
@@ -150,6 +152,39 @@ class Adjustment:
                                  group.model.residual(group.values, predicted), lower=True)
             total += float(e @ e)
         return total
+
+    def rescaled(self, factors=None, start=None):
+        """A copy with rescaled covariances and/or other initial values.
+
+        Parameters
+        ----------
+        factors : dict, optional
+            ``{group name: f}`` with f a scalar (Σ_g ← f·Σ_g, a variance
+            component) or a vector of one factor per observation
+            (Σ_g ← D Σ_g D, D = diag(√f), a robust reweighting).  Stochastic
+            blocks are rescaled through their pseudo-observation group
+            ``"prior:<block>"``.
+        start : dict, optional
+            ``{block name: value}`` initial values (e.g. a previous solution).
+        """
+        factors = factors or {}
+        start = start or {}
+
+        def scale(cov, f):
+            root = np.sqrt(np.broadcast_to(np.asarray(f, dtype=float), (cov.shape[0],)))
+            return cov * np.outer(root, root)
+
+        blocks = []
+        for block in self.blocks.values():
+            changes = {}
+            if f"prior:{block.name}" in factors:
+                changes["prior_covariance"] = scale(block.prior_covariance, factors[f"prior:{block.name}"])
+            if block.name in start and block.estimated:
+                changes["start"] = start[block.name]
+            blocks.append(replace(block, **changes) if changes else block)
+        groups = [replace(g, covariance=scale(g.covariance, factors[g.name])) if g.name in factors else g
+                  for g in self.groups]
+        return Adjustment(blocks, groups, sigma0=self.sigma0)
 
     def solve(self, backend="gauss-newton", **options):
         """Iterate to the least-squares solution and compute its statistics.

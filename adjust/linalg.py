@@ -66,6 +66,13 @@ class NormalEquations:
             self._diagnose(normal)
         self.condition_number = 1.0 / rcond
 
+    def weakest(self, count=4):
+        """Labels of the parameters along the weakest direction of the equilibrated normal matrix."""
+        scaled = self.design / self.scale
+        _, eigenvectors = np.linalg.eigh(scaled.T @ scaled)
+        weakest = eigenvectors[:, 0]
+        return [self.labels[i] for i in np.argsort(-np.abs(weakest)) if abs(weakest[i]) > 0.2][:count]
+
     def _diagnose(self, normal):
         """Raise with the parameters along the weakest eigenvector of the equilibrated N."""
         eigenvalues, eigenvectors = np.linalg.eigh(normal)

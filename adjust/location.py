@@ -27,14 +27,18 @@ import numpy as np
 from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance
 from adjust.models.cross_ratio import image_cross_ratios
 
+from .configuration import WEAK_CONDITION, check_problem, check_solution, check_station, explain_singularity
+from .diagnostics import Diagnostics
 from .engine import Adjustment
 from .errors import ProblemError, SingularConfigurationError
 from .initial import initial_camera, initial_station
 from .model import ObservationGroup
 from .parameters import FIXED, FREE, STOCHASTIC, ParameterBlock
+from .robust import ESTIMATORS, robust_adjustment
 from .solution import Solution
+from .vce import estimate_variance_components
 
-__all__ = ["solve", "build_adjustment", "METHODS", "MODELS"]
+__all__ = ["solve", "build_adjustment", "variance_component_groups", "METHODS", "MODELS"]
 
 METHODS = ("adjustment", "closed-form")
 MODELS = ("collinearity", "cross-ratio")
@@ -77,6 +81,7 @@ def build_adjustment(problem, model="collinearity"):
         if not problem.photos_of(sid):
             continue
         xy, source = initial_station(problem, sid)
+        check_station(problem, sid, xy)  # a start on a landmark would divide by zero
         initial[sid] = {"xy": [float(v) for v in xy], "source": source}
         blocks.append(ParameterBlock(f"station:{sid}", xy, ("x", "y")))
     for lid, landmark in problem.landmarks.items():
@@ -106,7 +111,17 @@ def build_adjustment(problem, model="collinearity"):
     return Adjustment(blocks, groups, sigma0=problem.sigma0), initial
 
 
-def solve(problem, method="adjustment", model="collinearity", **options):
+def variance_component_groups(problem, model="collinearity"):
+    """The default variance components: each photo's observations, and all map coordinates."""
+    components = {f"photo {p.id}": [f"photo:{p.id}"] for p in problem.photos}
+    stochastic = [f"prior:landmark:{k}" for k, lm in problem.landmarks.items() if not lm.fixed]
+    if stochastic:
+        components["map"] = stochastic
+    return components
+
+
+def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alpha0=0.001, beta0=0.80,
+          confidence=0.95, vce=False, robust=None, **options):
     """Locate the station(s) of a problem.
 
     Parameters
@@ -118,22 +133,73 @@ def solve(problem, method="adjustment", model="collinearity", **options):
         the article's closed form (one projective photo, five landmarks).
     model : {"collinearity", "cross-ratio"}
         Functional model of the adjustment.
+    alpha : float
+        Significance level of the global test (two-sided χ²), default 0.05.
+    alpha0, beta0 : float
+        Significance level and power of data snooping (defaults 0.001, 0.80).
+    confidence : float
+        Probability of the confidence ellipses (default 0.95).
+    vce : bool
+        Estimate variance components (each photo, the map) — Förstner.
+    robust : {None, "huber", "tukey"}
+        Iteratively reweighted least squares with this estimator.
     **options
         Passed to the solver backend (``max_iterations``, ``xtol``, ``ftol``).
 
     Returns
     -------
     Solution
+
+    Raises
+    ------
+    ProblemError
+        Bad options or a problem the method does not take (exit status 2).
+    SolveError
+        A configuration that cannot be solved, with its reason (exit status 3).
     """
-    if method == "adjustment":
-        adjustment, initial = build_adjustment(problem, model)
-        return Solution.from_adjustment(problem, adjustment.solve(**options), model, initial)
+    if not 0 < confidence < 1:
+        raise ProblemError(f"confidence must be between 0 and 1, got {confidence}")
+    for name, value in (("alpha", alpha), ("alpha0", alpha0), ("beta0", beta0)):
+        if not 0 < value < 1:
+            raise ProblemError(f"{name} must be between 0 and 1, got {value}")
+    if method not in METHODS:
+        raise ProblemError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+    if robust is not None and robust not in ESTIMATORS:
+        raise ProblemError(f"unknown robust estimator {robust!r}; choose one of {', '.join(sorted(ESTIMATORS))}")
+    if method == "closed-form" and (vce or robust):
+        raise ProblemError("--vce and --robust need --method adjustment")
+    if vce and robust:
+        raise ProblemError("choose either --vce or --robust, not both")
+    warnings = check_problem(problem)
     if method == "closed-form":
-        return _closed_form(problem)
-    raise ProblemError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+        return _closed_form(problem, confidence, warnings)
+    adjustment, initial = build_adjustment(problem, model)
+    components = robust_info = None
+    try:
+        if vce:
+            result, estimated, _ = estimate_variance_components(
+                adjustment, variance_component_groups(problem, model), **options)
+            components = {c.name: c for c in estimated}
+        elif robust:
+            result, weights, iterations = robust_adjustment(adjustment, robust, **options)
+            robust_info = {"estimator": robust, "iterations": iterations, "weights": weights}
+        else:
+            result = adjustment.solve(**options)
+    except SingularConfigurationError as exc:
+        reasons = explain_singularity(problem)
+        raise SingularConfigurationError(str(exc) + "".join(f"; {r}" for r in reasons)) from None
+    diagnostics = Diagnostics(result, alpha=alpha, alpha0=alpha0, beta0=beta0,
+                              reliability_blocks=[f"station:{sid}" for sid in initial])
+    solution = Solution.from_adjustment(problem, result, model, initial, diagnostics=diagnostics,
+                                        confidence=confidence, variance_components=components,
+                                        robust=robust_info, warnings=warnings)
+    normal = result.normal_equations
+    weakest = normal.weakest() if normal.condition_number > WEAK_CONDITION else []
+    solution.warnings += check_solution(problem, solution.stations, normal.condition_number, weakest)
+    return solution
 
 
-def _closed_form(problem):
+def _closed_form(problem, confidence=0.95, warnings=()):
     if len(problem.photos) != 1 or problem.photos[0].camera != "projective" \
             or len(problem.photos[0].landmarks) != 5:
         raise ProblemError(f"{problem.source}: the closed form takes exactly one projective photo "
@@ -148,4 +214,7 @@ def _closed_form(problem):
     propagation = closed_form_covariance(points[order], photo.u[order], chasles.station,
                                          photo.covariance[np.ix_(order, order)], landmark_cov[order])
     camera = initial_camera(photo, points, chasles.station)
-    return Solution.from_closed_form(problem, chasles, propagation, camera)
+    solution = Solution.from_closed_form(problem, chasles, propagation, camera, confidence=confidence,
+                                         warnings=warnings)
+    solution.warnings += check_solution(problem, solution.stations, 0.0, [])
+    return solution

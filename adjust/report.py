@@ -15,6 +15,15 @@ def _fmt(value, spec):
     return format(0.0, spec) if float(text) == 0 else text
 
 
+def _w(obs):
+    """The normalised residual, 'uncontr.' for an uncontrolled observation, '*' marking the flagged one."""
+    if "w" not in obs:
+        return f"{'':>7}"
+    if obs["uncontrolled"]:
+        return f"{'uncontr':>7}"
+    return f"{obs['w']:6.2f}{'*' if obs['flagged'] else ' '}"
+
+
 def render_text(solution):
     """The report printed by ``adjust solve``."""
     lines = []
@@ -26,6 +35,28 @@ def render_text(solution):
     lines.append(f"redundancy    r = {solution.redundancy}")
     lines.append(f"sigma0        a priori {solution.sigma0_prior:g}, a posteriori "
                  f"{_fmt(solution.sigma0_post, '.4f') if solution.sigma0_post is not None else '— (r = 0)'}")
+    test = solution.global_test
+    if test is not None:
+        verdict = "passed" if test.passed else "REJECTED"
+        lines.append(f"global test   σ̂0²/σ0² = {test.statistic:.4f} in [{test.lower:.4f}, {test.upper:.4f}] "
+                     f"(χ², r = {test.dof}, α = {test.alpha:g}): {verdict}")
+    elif solution.method == "adjustment":
+        lines.append("global test   — (r = 0: nothing to test)")
+    if solution.diagnostics is not None:
+        d = solution.diagnostics
+        flagged = d.flagged
+        lines.append(f"data snooping α0 = {d.alpha0:g}, β0 = {d.beta0:g}: critical |w| {d.critical_value:.2f}, "
+                     f"δ0 = {d.noncentrality:.2f}; " + (
+                         f"FLAGGED {flagged.group.split(':', 1)[-1]} {flagged.label} (w = {flagged.w:.2f}, "
+                         f"estimated error {flagged.estimated_error:.3g})" if flagged else "nothing flagged"))
+    if solution.robust is not None:
+        lines.append(f"robust        {solution.robust['estimator']} reweighting, "
+                     f"{solution.robust['iterations']} iteration(s); weights in the observation table")
+    if solution.variance_components:
+        lines.append("")
+        lines.append("Variance components (Förstner): factor of the a-priori Σ of each group")
+        for name, c in solution.variance_components.items():
+            lines.append(f"  {name:<20} {c.factor:10.4f} ± {c.sigma:.4f}   (r_k = {c.redundancy:.2f})")
     lines.append("")
     lines.append("Stations [m]   (σ, ellipse: 1σ, a priori σ0²·Q; major-axis angle ccw from +x)")
     lines.append(f"  {'id':<10} {'x':>12} {'y':>12} {'σx':>9} {'σy':>9} {'a':>9} {'b':>9} {'angle°':>8}")
@@ -37,6 +68,8 @@ def render_text(solution):
         cov = st.covariance
         lines.append(f"  {'':<10} Var(x) {cov[0, 0]:.3f}  Var(y) {cov[1, 1]:.3f}  Cov(x,y) {cov[0, 1]:.3f}  "
                      f"trace {np.trace(cov):.3f}")
+        ec = st.ellipse_confidence
+        lines.append(f"  {'':<10} {st.confidence:.0%} ellipse (χ²₂): a {ec['semi_major']:.3f}  b {ec['semi_minor']:.3f}")
         if st.covariance_posterior is not None:
             ep = st.ellipse_posterior
             lines.append(f"  {'':<10} a posteriori (σ̂0²·Q): σx {np.sqrt(st.covariance_posterior[0, 0]):.3f}  "
@@ -50,15 +83,19 @@ def render_text(solution):
             fixed = {"fixed": " (fixed)", "derived": " (derived from the station; not adjusted)"}.get(p["status"], "")
             lines.append(f"    {name:<20} {p['value']:14.4f}  ± {_fmt(p['sigma'], '.4f')}{fixed}")
     lines.append("")
-    lines.append("Observations   (v = adjusted − observed; r_i redundancy number)")
-    lines.append(f"  {'photo':<10} {'landmark(s)':<14} {'observed':>12} {'σ':>8} {'v':>10} {'r_i':>6}")
+    lines.append("Observations   (v = adjusted − observed; r_i redundancy number; w normalised residual;"
+                 " MDB minimal detectable bias)")
+    weights = solution.robust is not None
+    lines.append(f"  {'photo':<10} {'landmark(s)':<14} {'observed':>12} {'σ':>8} {'v':>10} {'r_i':>6} {'w':>7} "
+                 f"{'MDB':>9}" + (f" {'weight':>7}" if weights else ""))
     for obs in solution.observations:
         which = ",".join(obs["landmarks"]) if "landmarks" in obs else obs["landmark"]
         value = obs.get("u", obs.get("value"))
         ratio = obs["kind"] == "cross_ratio"  # dimensionless, near 1: more digits
         lines.append(f"  {obs['photo']:<10} {which:<14} {value:12.{7 if ratio else 5}f} {obs['sigma']:8.4g} "
                      f"{_fmt(obs['residual'], '10.3e' if ratio else '10.4f')} "
-                     f"{_fmt(obs['redundancy_number'], '6.3f')}")
+                     f"{_fmt(obs['redundancy_number'], '6.3f')} {_w(obs)} {_fmt(obs.get('mdb'), '9.4g')}"
+                     + (f" {obs['weight']:7.3f}" if weights else ""))
     lines.append("")
     lines.append("Landmarks [m]  (adjusted; v = adjusted − given)")
     for lid, lm in solution.landmarks.items():

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .ellipse import error_ellipse
+from .ellipse import error_ellipse, pedal_curve, sigma_in_direction
 from .initial import initial_camera
 
 __all__ = ["Solution", "StationEstimate"]
@@ -33,6 +33,10 @@ class StationEstimate:
     xy: np.ndarray
     covariance: np.ndarray
     covariance_posterior: np.ndarray | None
+    #: probability of the confidence ellipses ``ellipse_conf`` and ``ellipse_conf_post``
+    confidence: float = 0.95
+    #: degrees of freedom of the a-posteriori covariance (the redundancy r)
+    dof: int | None = None
 
     @property
     def ellipse(self):
@@ -45,14 +49,36 @@ class StationEstimate:
         return None if self.covariance_posterior is None else error_ellipse(self.covariance_posterior)
 
     @property
+    def ellipse_confidence(self):
+        """Confidence ellipse of the a-priori covariance: scaled by √χ²₂(p)."""
+        return error_ellipse(self.covariance, self.confidence)
+
+    @property
+    def ellipse_confidence_posterior(self):
+        """Confidence ellipse of the a-posteriori covariance: scaled by √(2 F₂,ᵣ(p)); None when r = 0."""
+        if self.covariance_posterior is None:
+            return None
+        return error_ellipse(self.covariance_posterior, self.confidence, self.dof)
+
+    @property
     def sigma(self):
         """(σx, σy) a priori [m]."""
         return np.sqrt(np.diag(self.covariance))
 
+    def sigma_in_direction(self, angle_deg, posterior=False):
+        """Standard deviation [m] along the direction ``angle_deg`` (ccw from +x): √(nᵀ Σ n)."""
+        cov = self.covariance_posterior if posterior else self.covariance
+        return sigma_in_direction(cov, np.radians(angle_deg))
+
+    def pedal_curve(self, points=361, posterior=False):
+        """The article's "glòbul": σ(θ)·(cos θ, sin θ) around the station, shape (points, 2) [m]."""
+        return self.xy + pedal_curve(self.covariance_posterior if posterior else self.covariance, points)
+
     def to_dict(self):
         return {"xy": _list(self.xy), "sigma": _list(self.sigma), "cov": _list(self.covariance),
                 "cov_post": _list(self.covariance_posterior), "ellipse": self.ellipse,
-                "ellipse_post": self.ellipse_posterior}
+                "ellipse_post": self.ellipse_posterior, "ellipse_conf": self.ellipse_confidence,
+                "ellipse_conf_post": self.ellipse_confidence_posterior}
 
 
 def _camera_warnings(problem, stations, photos):
@@ -85,7 +111,8 @@ class Solution:
 
     def __init__(self, *, problem, method, model, converged, iterations, message, redundancy,
                  sigma0_prior, sigma0_post, stations, photos, landmarks, observations,
-                 initial=None, closed_form=None, adjustment=None, warnings=()):
+                 initial=None, closed_form=None, adjustment=None, warnings=(), diagnostics=None,
+                 variance_components=None, robust=None):
         self.problem = problem
         self.title = problem.title
         self.method = method
@@ -104,14 +131,39 @@ class Solution:
         self.closed_form = closed_form
         #: the engine's :class:`~adjust.statistics.AdjustmentResult` (None for the closed form)
         self.adjustment = adjustment
-        #: one line per condition the user should know of (mirrored image, landmark behind camera)
+        #: the tests (:class:`~adjust.diagnostics.Diagnostics`; None for the closed form)
+        self.diagnostics = diagnostics
+        #: ``{name: VarianceComponent}`` when estimated
+        self.variance_components = variance_components
+        #: ``{"estimator": …, "iterations": …}`` of a robust adjustment (weights are in the observations)
+        self.robust = robust
+        #: one line per condition the user should know of (weak geometry, mirrored image, …)
         self.warnings = list(warnings) + _camera_warnings(problem, stations, photos)
+
+    @property
+    def global_test(self):
+        """The global test of the variance factor, or None (r = 0, closed form)."""
+        return None if self.diagnostics is None else self.diagnostics.global_test
 
     # ---------------------------------------------------------------- builders
     @classmethod
-    def from_adjustment(cls, problem, result, model, initial):
-        """Collect a solved adjustment of a photo-location problem."""
+    def from_adjustment(cls, problem, result, model, initial, *, diagnostics=None, confidence=0.95,
+                        variance_components=None, robust=None, warnings=()):
+        """Collect a solved adjustment of a photo-location problem (and its tests)."""
         post = result.covariance_posterior is not None
+        tests = {} if diagnostics is None else {(t.group, t.index): t for t in diagnostics.observations}
+        station_blocks = [f"station:{sid}" for sid in initial]
+
+        def test_fields(group, i):
+            test = tests.get((group, i))
+            if test is None:
+                return {}
+            fields = test.to_dict(station_blocks)
+            if fields["mdb_shift"] is not None:
+                fields["mdb_shift"] = {name.split(":", 1)[1]: shift for name, shift in fields["mdb_shift"].items()}
+            if robust is not None:
+                fields["weight"] = float(robust["weights"][group][i])
+            return fields
 
         def sd(cov):
             return np.sqrt(np.diag(cov))
@@ -120,7 +172,8 @@ class Solution:
         for sid in initial:
             name = f"station:{sid}"
             stations[sid] = StationEstimate(sid, result.value(name).copy(), result.covariance(name),
-                                            result.covariance(name, posterior=True) if post else None)
+                                            result.covariance(name, posterior=True) if post else None,
+                                            confidence, result.redundancy if post else None)
         photos = {}
         for photo in problem.photos:
             entry = {"station": photo.station, "camera": photo.camera, "parameters": {}}
@@ -159,6 +212,8 @@ class Solution:
                 group = f"prior:{name}"
                 entry["residual"] = _list(result.residuals(group))
                 entry["redundancy_numbers"] = _list(result.redundancy_numbers(group))
+                if tests:
+                    entry["tests"] = {axis: test_fields(group, i) for i, axis in enumerate(("x", "y"))}
             landmarks[lid] = entry
         observations = []
         for photo in problem.photos:
@@ -177,19 +232,22 @@ class Solution:
                            "value": float(values.values[i])}
                 row.update({"sigma": float(sigmas[i]), "adjusted": float(values.values[i] + residuals[i]),
                             "residual": float(residuals[i]), "redundancy_number": float(numbers[i])})
+                row.update(test_fields(group, i))
                 observations.append(row)
         return cls(problem=problem, method="adjustment", model=model, converged=result.converged,
                    iterations=result.iterations, message=result.message, redundancy=result.redundancy,
                    sigma0_prior=result.sigma0_prior, sigma0_post=result.sigma0_post, stations=stations,
                    photos=photos, landmarks=landmarks, observations=observations, initial=initial,
-                   adjustment=result)
+                   adjustment=result, warnings=warnings, diagnostics=diagnostics,
+                   variance_components=variance_components, robust=robust)
 
     @classmethod
-    def from_closed_form(cls, problem, chasles, propagation, camera):
+    def from_closed_form(cls, problem, chasles, propagation, camera, *, confidence=0.95, warnings=()):
         """Collect the article's closed form (one projective photo, five landmarks)."""
         photo = problem.photos[0]
         kappa, c, u0 = camera
-        station = StationEstimate(photo.station, chasles.station.copy(), propagation["covariance"], None)
+        station = StationEstimate(photo.station, chasles.station.copy(), propagation["covariance"], None,
+                                  confidence)
         not_propagated = {"sigma": None, "sigma_post": None, "status": "free"}
         photos = {photo.id: {"station": photo.station, "camera": photo.camera, "parameters": {
             "kappa_deg": {"value": _deg(kappa), **not_propagated},
@@ -213,7 +271,7 @@ class Solution:
                    message="closed form (intersection of two Chasles conics)", redundancy=0,
                    sigma0_prior=problem.sigma0, sigma0_post=None, stations={photo.station: station},
                    photos=photos, landmarks=landmarks, observations=observations,
-                   initial=None, closed_form=closed_form)
+                   initial=None, closed_form=closed_form, warnings=warnings)
 
     # ----------------------------------------------------------------- output
     def to_dict(self):
@@ -229,6 +287,14 @@ class Solution:
             out["initial"] = {"stations": self.initial}
         if self.closed_form is not None:
             out["closed_form"] = self.closed_form
+        if self.diagnostics is not None:
+            test = self.diagnostics.global_test
+            out["global_test"] = None if test is None else test.to_dict()
+            out["testing"] = self.diagnostics.to_dict()
+        if self.variance_components is not None:
+            out["variance_components"] = {name: c.to_dict() for name, c in self.variance_components.items()}
+        if self.robust is not None:
+            out["robust"] = {"estimator": self.robust["estimator"], "iterations": self.robust["iterations"]}
         return out
 
     def summary(self):
