@@ -20,7 +20,11 @@ observations, the general forms) M = Σ⁻¹ Σ_vv Σ⁻¹:
 
 Data snooping flags at most one observation: the one with the largest |w|
 beyond the critical value z(1 − α₀/2); it is removed or down-weighted and the
-adjustment repeated by the user (one at a time, never several at once).
+adjustment repeated by the user (one at a time, never several at once).  The
+observations whose test statistics are perfectly correlated with the flagged
+one (|ρ| ≥ 0.99: hypotheses the data cannot separate, such as the image
+coordinate and the map position of a landmark seen in one photo only) are
+reported with it.
 Observations with r_i < :data:`UNCONTROLLED` are reported as uncontrolled and
 not tested: their errors do not show in their residuals.
 
@@ -196,11 +200,53 @@ class Diagnostics:
         return tests
 
     def _snoop(self, tests):
-        candidates = [(abs(tst.w), i) for i, tst in enumerate(tests) if tst.w is not None]
-        if not candidates:
+        """Index of the largest |w| beyond the critical value, or None.
+
+        Equal |w| (to 1e-9) means hypotheses that the data cannot tell apart (see
+        :meth:`alternatives`); the first in order wins — observations before the
+        pseudo-observations of stochastic blocks, so a measurement is suspected
+        before the prior information.
+        """
+        scores = [abs(tst.w) if tst.w is not None else -1.0 for tst in tests]
+        largest = max(scores, default=-1.0)
+        if largest <= self.critical_value:
             return None
-        largest, index = max(candidates)
-        return index if largest > self.critical_value else None
+        return next(i for i, score in enumerate(scores) if score >= largest * (1 - 1e-9))
+
+    def correlations(self, test):
+        """Correlation of every observation's w with the w of ``test``: ρ_ij = M_ij / √(M_ii M_jj).
+
+        M = Σ⁻¹ Σ_vv Σ⁻¹ over the whole problem (its off-diagonal blocks −Σ⁻¹ A Σ_xx Aᵀ Σ⁻¹
+        included); |ρ| ≈ 1 means two alternative hypotheses that no test can separate
+        (Baarda's separability) — e.g. a wrong image coordinate and a wrong map position of a
+        landmark that only one photo sees.
+        """
+        result = self.result
+        adjustment = result.adjustment
+        rows = adjustment.rows[test.group]
+        chol_i = adjustment._cholesky[test.group]
+        z = np.zeros(adjustment.n_observations)
+        z[rows] = solve_triangular(chol_i, np.eye(chol_i.shape[0])[:, test.index], lower=True)
+        reduced = z - result._design @ (result.covariance_prior @ (result._design.T @ z))
+        column, diagonal = {}, {}
+        for tst in self.observations:
+            if tst.w is None:
+                continue
+            g = adjustment.rows[tst.group]
+            chol = adjustment._cholesky[tst.group]
+            column.setdefault(tst.group, solve_triangular(chol.T, reduced[g], lower=False))
+            diagonal[(tst.group, tst.index)] = (self.noncentrality / tst.mdb) ** 2  # M_jj, as mdb = δ0/√M_jj
+        m_ii = diagonal[(test.group, test.index)]
+        return {(tst.group, tst.index): float(column[tst.group][tst.index] / np.sqrt(m_ii * diagonal[(tst.group,
+                                                                                                     tst.index)]))
+                for tst in self.observations if tst.w is not None}
+
+    def alternatives(self, test, threshold=0.99):
+        """Other observations whose test is correlated with ``test``'s by |ρ| ≥ ``threshold``."""
+        rho = self.correlations(test)
+        return [tst for tst in self.observations
+                if (tst.group, tst.index) != (test.group, test.index) and abs(rho.get((tst.group, tst.index), 0))
+                >= threshold]
 
     @property
     def flagged(self):
@@ -214,8 +260,12 @@ class Diagnostics:
     def to_dict(self):
         """Summary figures of the testing (the per-observation figures go with each observation)."""
         flagged = self.flagged
+        summary = None
+        if flagged is not None:
+            summary = {"group": flagged.group, "label": flagged.label, "w": flagged.w,
+                       "estimated_error": flagged.estimated_error,
+                       "indistinguishable_from": [{"group": t.group, "label": t.label}
+                                                  for t in self.alternatives(flagged)]}
         return {"alpha0": self.alpha0, "beta0": self.beta0, "critical_value": self.critical_value,
                 "tau_critical_value": self.tau_critical_value, "noncentrality": self.noncentrality,
-                "flagged": None if flagged is None else {"group": flagged.group, "label": flagged.label,
-                                                         "w": flagged.w,
-                                                         "estimated_error": flagged.estimated_error}}
+                "flagged": summary}

@@ -49,6 +49,11 @@ def render_text(solution):
                      f"δ0 = {d.noncentrality:.2f}; " + (
                          f"FLAGGED {flagged.group.split(':', 1)[-1]} {flagged.label} (w = {flagged.w:.2f}, "
                          f"estimated error {flagged.estimated_error:.3g})" if flagged else "nothing flagged"))
+        if flagged:
+            others = d.alternatives(flagged)
+            if others:
+                lines.append("              the data cannot tell it from: " + ", ".join(
+                    f"{t.group.split(':', 1)[-1]} {t.label}" for t in others))
     if solution.robust is not None:
         lines.append(f"robust        {solution.robust['estimator']} reweighting, "
                      f"{solution.robust['iterations']} iteration(s); weights in the observation table")
