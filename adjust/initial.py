@@ -50,7 +50,11 @@ def _score(photo, points, station):
         along = d @ a
         predicted = u0 + c * (d[:, 0] * a[1] - d[:, 1] * a[0]) / along
         # the median absolute error: one blunder among the landmarks does not decide the ranking
-        error = float(np.median(np.abs(photo.u - predicted)))
+        # (and a landmark at the candidate itself, whose direction is undefined, is left out)
+        errors = np.abs(photo.u - predicted)
+        if not np.any(np.isfinite(errors)):
+            return None
+        error = float(np.median(errors[np.isfinite(errors)]))
     if not np.isfinite(error):
         return None
     return int(np.sum(along <= 0)), error

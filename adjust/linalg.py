@@ -51,7 +51,8 @@ class NormalEquations:
         if np.any(norms == 0):
             missing = [self.labels[i] for i in np.flatnonzero(norms == 0)]
             raise SingularConfigurationError(
-                f"no observation depends on {', '.join(missing)}")
+                f"the normal matrix is singular (condition number inf): the observations do not determine "
+                f"{', '.join(missing)} (its column of the design matrix is zero)")
         self.scale = norms
         scaled = self.design / norms
         normal = scaled.T @ scaled

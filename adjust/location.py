@@ -41,6 +41,9 @@ from .vce import estimate_variance_components
 __all__ = ["solve", "build_adjustment", "variance_component_groups", "METHODS", "MODELS"]
 
 METHODS = ("adjustment", "closed-form")
+#: A variance component with a smaller share of the redundancy is reported as poorly determined
+#: (its relative standard deviation √(2/r_k) exceeds 45 %).
+WEAK_COMPONENT = 10.0
 MODELS = ("collinearity", "cross-ratio")
 
 
@@ -196,6 +199,18 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
     normal = result.normal_equations
     weakest = normal.weakest() if normal.condition_number > WEAK_CONDITION else []
     solution.warnings += check_solution(problem, solution.stations, normal.condition_number, weakest)
+    for c in (components or {}).values():
+        if c.at_boundary:
+            solution.warnings.append(f"variance component {c.name!r} runs to zero and is held at {c.factor:g}: "
+                                     f"its stated σ are far too pessimistic, or its errors cannot be told "
+                                     f"apart from the others'")
+        elif c.estimated and c.redundancy < WEAK_COMPONENT:
+            solution.warnings.append(f"variance component {c.name!r} rests on a redundancy of only "
+                                     f"{c.redundancy:.1f}: its factor {c.factor:.3g} ± {c.sigma:.2g} is poorly "
+                                     f"determined")
+        elif not c.estimated:
+            solution.warnings.append(f"variance component {c.name!r} is not estimable (redundancy "
+                                     f"{c.redundancy:.2f}) and was held at 1")
     return solution
 
 

@@ -61,7 +61,10 @@ def render_text(solution):
         lines.append("")
         lines.append("Variance components (Förstner): factor of the a-priori Σ of each group")
         for name, c in solution.variance_components.items():
-            lines.append(f"  {name:<20} {c.factor:10.4f} ± {c.sigma:.4f}   (r_k = {c.redundancy:.2f})")
+            if c.estimated:
+                lines.append(f"  {name:<20} {c.factor:10.4f} ± {c.sigma:.4f}   (r_k = {c.redundancy:.2f})")
+            else:
+                lines.append(f"  {name:<20} {'1 (held)':>10}            (r_k = {c.redundancy:.2f}: not estimable)")
     lines.append("")
     lines.append("Stations [m]   (σ, ellipse: 1σ, a priori σ0²·Q; major-axis angle ccw from +x)")
     lines.append(f"  {'id':<10} {'x':>12} {'y':>12} {'σx':>9} {'σy':>9} {'a':>9} {'b':>9} {'angle°':>8}")

@@ -1,12 +1,14 @@
 """Robust adjustment by iteratively reweighted least squares.
 
-An observation whose standardised residual u_i is large gets the weight
-ω_i = ψ(u_i)/u_i < 1, i.e. its variance is inflated to σ_i²/ω_i, and the
-adjustment is repeated until the weights no longer change.  The standardised
-residual uses the a-priori σ_i and the redundancy number r_i of the plain
-least-squares solution, u_i = v_i / (σ_i √r_i) (Koch 1999, §3.8; Niemeier
-2008, ch. 13.5); observations with r_i below
-:data:`adjust.diagnostics.UNCONTROLLED` keep ω = 1 (their residuals say nothing).
+The M-estimate minimises Σ ρ(u_i), u_i = v_i / σ_i with the a-priori σ_i
+(Huber 1981; Koch 1999, §3.8).  Each iteration gives the observations whose
+residual is large the weight ω_i = ψ(u_i)/u_i < 1 — their variance is inflated
+to σ_i²/ω_i — and repeats the adjustment: iteratively reweighted least squares,
+a descent method for Σ ρ, which therefore converges.  (Scaling by the
+normalised residual v_i/(σ_i √r_i) instead, as some geodetic variants do,
+unmasks low-redundancy outliers better but is no longer the descent method of
+any objective, and can wander.)  Observations with r_i below
+:data:`adjust.diagnostics.UNCONTROLLED` keep ω = 1: their residuals say nothing.
 
 Estimators:
 
@@ -37,15 +39,36 @@ def _huber(u, k=1.5):
     return np.where(a <= k, 1.0, k / np.maximum(a, 1e-300))
 
 
+def _huber_loss(u, k=1.5):
+    a = np.abs(u)
+    return np.where(a <= k, a * a / 2, k * a - k * k / 2)
+
+
 def _tukey(u, c=4.685):
     return np.where(np.abs(u) < c, (1 - (u / c) ** 2) ** 2, 0.0)
 
 
+def _tukey_loss(u, c=4.685):
+    return np.where(np.abs(u) < c, c * c / 6 * (1 - (1 - (u / c) ** 2) ** 3), c * c / 6)
+
+
+#: weight functions ω(u) = ψ(u)/u
 ESTIMATORS = {"huber": _huber, "tukey": _tukey}
+#: the objective ρ(u) each minimises
+LOSSES = {"huber": _huber_loss, "tukey": _tukey_loss}
 
 
-def robust_adjustment(adjustment, estimator="huber", *, tol=1e-6, max_iterations=100, **options):
+def robust_adjustment(adjustment, estimator="huber", *, tol=1e-3, max_iterations=200, **options):
     """Iteratively reweighted least squares.
+
+    Stops when no weight changes by more than ``tol`` (weights are not precise
+    quantities: 10⁻³ is far below anything that matters), or when the objective
+    Σ ρ(u_i) changes by less than 10⁻⁷ of itself.  Observations that the data
+    cannot tell apart — an image coordinate and the map position of a landmark
+    seen in one photo only — share their down-weighting; when both lie in the
+    linear part of Huber's ρ, how the misfit is split between them does not
+    change the objective (a flat valley, as in L1), the weights drift along it
+    without changing the solution, and the second criterion stops the drift.
 
     Returns
     -------
@@ -65,22 +88,24 @@ def robust_adjustment(adjustment, estimator="huber", *, tol=1e-6, max_iterations
     weights = {g: np.ones(len(sigma[g])) for g in groups}
     result, total = plain, 0
     for stage in stages:
-        function = ESTIMATORS[stage]
+        function, loss = ESTIMATORS[stage], LOSSES[stage]
+        objective = None
         for _ in range(max_iterations):
             total += 1
-            new = {}
+            new, rho = {}, 0.0
             for g in groups:
                 controlled = numbers[g] >= UNCONTROLLED
-                u = np.zeros_like(sigma[g])
-                u[controlled] = result.residuals(g)[controlled] / (sigma[g][controlled] *
-                                                                   np.sqrt(numbers[g][controlled]))
+                u = np.where(controlled, result.residuals(g) / sigma[g], 0.0)
                 new[g] = np.where(controlled, np.maximum(function(u), MIN_WEIGHT), 1.0)
+                rho += float(np.sum(loss(u[controlled])))
             change = max(float(np.max(np.abs(new[g] - weights[g]))) for g in groups)
+            flat = objective is not None and abs(objective - rho) <= 1e-7 * max(rho, 1e-300)
+            objective = rho
+            if change < tol or flat:
+                break
             weights = new
             result = adjustment.rescaled({g: 1.0 / weights[g] for g in groups},
                                          start=result.values).solve(**options)
-            if change < tol:
-                break
         else:
             raise ConvergenceError(f"the robust ({stage}) reweighting did not converge in {max_iterations} "
                                    f"iterations")

@@ -153,7 +153,7 @@ def test_parameter_nobody_observes_is_reported():
     t = np.arange(4.0)
     group = ObservationGroup("line", Line(t), ("ab",), t, np.eye(4), tuple("abcd"))
     adjustment = Adjustment([ParameterBlock("ab", [0, 0], ("a", "b")), ParameterBlock("z", [0.0], ("z",))], [group])
-    with pytest.raises(SingularConfigurationError, match="z.z"):
+    with pytest.raises(SingularConfigurationError, match="do not determine z.z"):
         adjustment.solve()
 
 
