@@ -149,3 +149,35 @@ def test_two_landmarks_on_one_ray(capsys, tmp_path, repo_root, method, model, st
         assert not (tmp_path / "o.json").exists()
     else:
         assert json.loads((tmp_path / "o.json").read_text())["converged"]
+
+
+def test_statistics_options_reach_the_json(capsys, tmp_path, repo_root):
+    path = tmp_path / "out.json"
+    status, _, err = run(capsys, "solve", repo_root / "examples/two_photos_one_station.toml", "--json", path,
+                         "--alpha", "0.1", "--alpha0", "0.01", "--beta0", "0.9", "--confidence", "0.99", "--quiet")
+    assert status == 0, err
+    doc = json.loads(path.read_text())
+    assert doc["global_test"]["alpha"] == 0.1 and doc["global_test"]["dof"] == 10
+    assert doc["testing"]["alpha0"] == 0.01 and doc["testing"]["beta0"] == 0.9
+    assert doc["stations"]["hill"]["ellipse_conf"]["confidence"] == 0.99
+    assert doc["stations"]["hill"]["ellipse_conf_post"]["scale"] > doc["stations"]["hill"]["ellipse_conf"]["scale"]
+    obs = doc["observations"][0]
+    assert {"w", "studentized", "mdb", "flagged", "estimated_error", "sigma_residual", "mdb_shift"} <= set(obs)
+    assert "warnings" in doc
+
+
+@pytest.mark.parametrize("flag", [["--vce"], ["--robust", "huber"], ["--robust", "tukey"]])
+def test_vce_and_robust_from_the_command_line(capsys, tmp_path, repo_root, flag):
+    path = tmp_path / "out.json"
+    status, out, err = run(capsys, "solve", repo_root / "examples/two_photos_one_station.toml", "--json", path, *flag)
+    assert status == 0, err
+    doc = json.loads(path.read_text())
+    if flag[0] == "--vce":
+        assert "variance_components" in doc and "Variance components" in out
+    else:
+        assert doc["robust"]["estimator"] == flag[1] and "weight" in doc["observations"][0]
+
+
+def test_bad_probability_exits_2(capsys, repo_root):
+    status, _, err = run(capsys, "solve", repo_root / "examples/barcelona_port.toml", "--confidence", "95")
+    assert status == 2 and "confidence must be between 0 and 1" in err

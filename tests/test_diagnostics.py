@@ -156,7 +156,7 @@ def test_monte_carlo_of_station_covariance_variance_factor_and_global_test():
     """
     runs = 1000
     predicted = adjust.solve(_problem(start=True)).stations["s"].covariance
-    stations, factors, rejected, covered, w6 = [], [], 0, 0, []
+    stations, factors, rejected, covered, covered_post, w6 = [], [], 0, 0, 0, []
     k95 = np.sqrt(chi2.ppf(0.95, 2))
     for seed in range(runs):
         solution = adjust.solve(_problem(seed=seed, start=True))
@@ -166,6 +166,8 @@ def test_monte_carlo_of_station_covariance_variance_factor_and_global_test():
         rejected += not solution.global_test.passed
         d = station.xy - TRUTH
         covered += d @ np.linalg.solve(station.covariance, d) <= k95 ** 2
+        conf = station.ellipse_confidence_posterior          # scaled by √(2 F₂,ᵣ(0.95))
+        covered_post += d @ np.linalg.solve(station.covariance_posterior, d) <= conf["scale"] ** 2
         w6.append(solution.observations[6]["w"])
     stations = np.array(stations)
     empirical = np.cov(stations.T)
@@ -174,6 +176,8 @@ def test_monte_carlo_of_station_covariance_variance_factor_and_global_test():
     assert abs(np.mean(factors) - 1) <= 4 * np.sqrt(2 / (7 * runs))
     assert abs(rejected / runs - 0.05) <= 4 * np.sqrt(0.05 * 0.95 / runs)
     assert abs(covered / runs - 0.95) <= 4 * np.sqrt(0.95 * 0.05 / runs)
+    # the a-posteriori ellipse with the F quantile (σ0 estimated on r = 7) covers 95 % as well
+    assert abs(covered_post / runs - 0.95) <= 4 * np.sqrt(0.95 * 0.05 / runs)
     # Baarda's w of one observation is N(0, 1) under H0: mean sd 1/√N, sd of the sd 1/√(2N), and the
     # share beyond z(0.975) = 1.96 is 5 % (binomial sd)
     w6 = np.array(w6)

@@ -30,3 +30,50 @@ def test_agrees_with_the_articles_tan_2theta():
 def test_circle_has_equal_axes():
     e = error_ellipse(9 * np.eye(2))
     assert e["semi_major"] == e["semi_minor"] == 3.0
+
+
+def test_confidence_scale_from_chi2_and_f_quantiles():
+    from scipy.stats import chi2, f
+
+    from adjust.ellipse import confidence_scale
+    assert np.isclose(confidence_scale(0.95), np.sqrt(chi2.ppf(0.95, 2)))          # 2.4477
+    assert np.isclose(confidence_scale(0.3934693402873666), 1.0)                    # 1 − e^(−1/2): the 1σ ellipse
+    assert np.isclose(confidence_scale(0.95, dof=7), np.sqrt(2 * f.ppf(0.95, 2, 7)))
+    assert confidence_scale(0.95, dof=7) > confidence_scale(0.95)                   # σ0 estimated: wider
+    assert np.isclose(confidence_scale(0.95, dof=10 ** 7), confidence_scale(0.95), rtol=1e-5)
+    e = error_ellipse(np.diag([25.0, 4.0]), confidence=0.95)
+    assert np.isclose(e["semi_major"], 5 * np.sqrt(chi2.ppf(0.95, 2))) and e["confidence"] == 0.95
+
+
+def test_sigma_in_direction_is_the_articles_var_x_prime():
+    # seed 000 §5: Var(x') = cos²θ Var(x) + 2 sinθ cosθ Cov + sin²θ Var(y)
+    from adjust.ellipse import pedal_curve, sigma_in_direction
+    cov = np.array([[2688.792, -101.467], [-101.467, 30.287]])
+    theta = np.radians(np.arange(0, 360, 7.5))
+    expected = np.cos(theta) ** 2 * cov[0, 0] + 2 * np.sin(theta) * np.cos(theta) * cov[0, 1] \
+        + np.sin(theta) ** 2 * cov[1, 1]
+    assert np.allclose(sigma_in_direction(cov, theta) ** 2, expected)
+    e = error_ellipse(cov)
+    # its extremes are the principal axes, at the principal directions
+    assert np.isclose(sigma_in_direction(cov, np.radians(e["angle_deg"])), e["semi_major"])
+    assert np.isclose(sigma_in_direction(cov, np.radians(e["angle_deg"] + 90)), e["semi_minor"])
+    curve = pedal_curve(cov, 721)
+    radius = np.linalg.norm(curve, axis=1)
+    assert np.isclose(radius.max(), e["semi_major"], rtol=1e-4) and np.isclose(radius.min(), e["semi_minor"],
+                                                                                 rtol=1e-3)
+    # the pedal curve of the ellipse touches it at the axes and lies outside elsewhere (the "glòbul")
+    t = np.radians(e["angle_deg"])
+    rot = np.array([[np.cos(t), -np.sin(t)], [np.sin(t), np.cos(t)]])
+    local = curve @ rot
+    inside = (local[:, 0] / e["semi_major"]) ** 2 + (local[:, 1] / e["semi_minor"]) ** 2
+    assert np.all(inside >= 1 - 1e-9)
+
+
+def test_station_estimate_offers_the_curve_and_directional_sigma(repo_root):
+    import adjust
+    station = adjust.solve(adjust.load(repo_root / "examples/barcelona_port.toml")).stations["mirador"]
+    assert np.isclose(station.sigma_in_direction(0.0), station.sigma[0])
+    assert np.isclose(station.sigma_in_direction(90.0), station.sigma[1])
+    assert station.pedal_curve(points=9).shape == (9, 2)
+    doc = station.to_dict()
+    assert doc["ellipse_conf"]["confidence"] == 0.95 and doc["ellipse_conf_post"] is None
