@@ -97,3 +97,9 @@ def test_reproduce_article_script_runs(repo_root, capsys):
     _script(repo_root, "reproduce_article").main()
     out = capsys.readouterr().out
     assert "Example 1" in out and "2688.792" in out and "295.472" in out
+
+
+def test_direction_rule_script_runs(repo_root, capsys):
+    _script(repo_root, "direction_rule").main()
+    out = capsys.readouterr().out
+    assert "AB ∥ CD (article's rule)" in out and out.count("generic") >= 6
