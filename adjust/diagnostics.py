@@ -25,8 +25,11 @@ observations whose test statistics are perfectly correlated with the flagged
 one (|ρ| ≥ 0.99: hypotheses the data cannot separate, such as the image
 coordinate and the map position of a landmark seen in one photo only) are
 reported with it.
-Observations with r_i < :data:`UNCONTROLLED` are reported as uncontrolled and
-not tested: their errors do not show in their residuals.
+Observations whose controllability c_i = M_ii/(Σ⁻¹)_ii is below
+:data:`UNCONTROLLED` are reported as uncontrolled and not tested: their errors
+do not show in the residuals.  (c_i equals r_i for uncorrelated observations;
+with correlations r_i may be negative or exceed 1 and says nothing about
+control, while c_i stays in [0, 1], as Σ_vv ≤ Σ.)
 
 References: W. Baarda, *A testing procedure for use in geodetic networks*,
 Netherlands Geodetic Commission, 1968; A. J. Pope, *The statistics of residuals
@@ -45,8 +48,8 @@ from scipy.stats import chi2, norm, t
 
 __all__ = ["Diagnostics", "GlobalTest", "ObservationTest", "UNCONTROLLED", "tau_critical"]
 
-#: Redundancy number below which an observation counts as uncontrolled (its MDB exceeds
-#: δ₀/√0.01 = 10 δ₀ ≈ 41 σ at the default α₀, β₀).
+#: Controllability M_ii/(Σ⁻¹)_ii (the redundancy number for uncorrelated observations) below which
+#: an observation counts as uncontrolled (its MDB exceeds δ₀/√0.01 = 10 δ₀ ≈ 41 σ at the defaults).
 UNCONTROLLED = 0.01
 
 
@@ -120,14 +123,20 @@ class Diagnostics:
         Significance level and power of the local tests (defaults 0.001, 0.80).
     reliability_blocks : sequence of str, optional
         Blocks whose shift under an MDB is reported (default: all estimated).
+    excluded : int
+        Observations a robust adjustment has removed (weight 0); the global
+        test uses r − excluded degrees of freedom.
     """
 
-    def __init__(self, result, alpha=0.05, alpha0=0.001, beta0=0.80, reliability_blocks=None):
+    def __init__(self, result, alpha=0.05, alpha0=0.001, beta0=0.80, reliability_blocks=None, excluded=0):
         for name, value in (("alpha", alpha), ("alpha0", alpha0), ("beta0", beta0)):
             if not 0 < value < 1:
                 raise ValueError(f"{name} must be in (0, 1), got {value}")
         self.result = result
         self.alpha, self.alpha0, self.beta0 = float(alpha), float(alpha0), float(beta0)
+        #: observations effectively removed (robust weight 0): they carry no weight in vᵀPv and
+        #: leave the global test's degrees of freedom
+        self.excluded = int(excluded)
         adjustment = result.adjustment
         self.reliability_blocks = [b for b in (reliability_blocks or adjustment.columns) if b in adjustment.columns]
 
@@ -149,10 +158,10 @@ class Diagnostics:
     @cached_property
     def global_test(self):
         """The global test, or None when r = 0."""
-        r = self.result.redundancy
+        r = self.result.redundancy - self.excluded
         if r <= 0:
             return None
-        statistic = self.result.variance_factor / self.result.sigma0_prior ** 2
+        statistic = self.result.weighted_sum_of_squares / r / self.result.sigma0_prior ** 2
         return GlobalTest(float(statistic), float(chi2.ppf(self.alpha / 2, r) / r),
                           float(chi2.ppf(1 - self.alpha / 2, r) / r), self.alpha, r)
 
@@ -177,8 +186,9 @@ class Diagnostics:
             weighted_v = inv_chol.T @ (inv_chol @ v)          # Σ⁻¹ v
             m = inv_chol.T @ reduced @ inv_chol               # Σ⁻¹ Σ_vv Σ⁻¹
             numbers = np.diag(chol @ reduced @ inv_chol)      # (Σ_vv Σ⁻¹)_ii
+            control = np.diag(m) / np.einsum("ki,ki->i", inv_chol, inv_chol)  # M_ii/(Σ⁻¹)_ii, = r_i if uncorrelated
             for i, label in enumerate(group.labels):
-                uncontrolled = bool(numbers[i] < UNCONTROLLED or m[i, i] <= 0)
+                uncontrolled = bool(control[i] < UNCONTROLLED or m[i, i] <= 0)
                 if uncontrolled:
                     w = tau = error = mdb = None
                     shift = None

@@ -44,6 +44,8 @@ METHODS = ("adjustment", "closed-form")
 #: A variance component with a smaller share of the redundancy is reported as poorly determined
 #: (its relative standard deviation √(2/r_k) exceeds 45 %).
 WEAK_COMPONENT = 10.0
+#: A robust weight at or below this counts as a rejected observation (it no longer counts in r).
+REJECTED_WEIGHT = 1e-6
 MODELS = ("collinearity", "cross-ratio")
 
 
@@ -184,15 +186,18 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
                 adjustment, variance_component_groups(problem, model), **options)
             components = {c.name: c for c in estimated}
         elif robust:
-            result, weights, iterations = robust_adjustment(adjustment, robust, **options)
-            robust_info = {"estimator": robust, "iterations": iterations, "weights": weights}
+            result, weights, iterations, scale = robust_adjustment(adjustment, robust, **options)
+            rejected = sum(int(np.sum(w <= REJECTED_WEIGHT)) for w in weights.values())
+            robust_info = {"estimator": robust, "iterations": iterations, "weights": weights, "scale": scale,
+                           "rejected": rejected}
         else:
             result = adjustment.solve(**options)
     except SingularConfigurationError as exc:
         reasons = explain_singularity(problem)
         raise SingularConfigurationError(str(exc) + "".join(f"; {r}" for r in reasons)) from None
     diagnostics = Diagnostics(result, alpha=alpha, alpha0=alpha0, beta0=beta0,
-                              reliability_blocks=[f"station:{sid}" for sid in initial])
+                              reliability_blocks=[f"station:{sid}" for sid in initial],
+                              excluded=robust_info["rejected"] if robust_info else 0)
     solution = Solution.from_adjustment(problem, result, model, initial, diagnostics=diagnostics,
                                         confidence=confidence, variance_components=components,
                                         robust=robust_info, warnings=warnings)

@@ -56,7 +56,8 @@ def render_text(solution):
                     f"{t.group.split(':', 1)[-1]} {t.label}" for t in others))
     if solution.robust is not None:
         lines.append(f"robust        {solution.robust['estimator']} reweighting, "
-                     f"{solution.robust['iterations']} iteration(s); weights in the observation table")
+                     f"{solution.robust['iterations']} iteration(s), robust scale {solution.robust['scale']:.3f}, "
+                     f"{solution.robust['rejected']} observation(s) rejected; weights in the observation table")
     if solution.variance_components:
         lines.append("")
         lines.append("Variance components (Förstner): factor of the a-priori Σ of each group")
@@ -79,10 +80,11 @@ def render_text(solution):
         ec = st.ellipse_confidence
         lines.append(f"  {'':<10} {st.confidence:.0%} ellipse (χ²₂): a {ec['semi_major']:.3f}  b {ec['semi_minor']:.3f}")
         if st.covariance_posterior is not None:
-            ep = st.ellipse_posterior
+            ep, ecp = st.ellipse_posterior, st.ellipse_confidence_posterior
             lines.append(f"  {'':<10} a posteriori (σ̂0²·Q): σx {np.sqrt(st.covariance_posterior[0, 0]):.3f}  "
                          f"σy {np.sqrt(st.covariance_posterior[1, 1]):.3f}  a {ep['semi_major']:.3f}  "
-                         f"b {ep['semi_minor']:.3f}")
+                         f"b {ep['semi_minor']:.3f};  {st.confidence:.0%} (F₂,{st.dof}): "
+                         f"a {ecp['semi_major']:.3f}  b {ecp['semi_minor']:.3f}")
     lines.append("")
     lines.append("Photos")
     for pid, photo in solution.photos.items():

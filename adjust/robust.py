@@ -1,14 +1,21 @@
 """Robust adjustment by iteratively reweighted least squares.
 
-The M-estimate minimises Σ ρ(u_i), u_i = v_i / σ_i with the a-priori σ_i
-(Huber 1981; Koch 1999, §3.8).  Each iteration gives the observations whose
+The M-estimate minimises Σ ρ(u_i), u_i = v_i / (s σ_i) with the a-priori σ_i
+and a robust scale s = 1.4826·median|v_i/(σ_i √c_i)|, c_i the controllability
+of the least-squares solution (the redundancy number for uncorrelated
+observations, :meth:`~adjust.statistics.AdjustmentResult.controllability`),
+re-estimated at every iteration from the current residuals (Huber 1981,
+"proposal 2"-like; Koch 1999, §3.8).  s ≈ 1 when the stated σ are right;
+without it, σ that are too optimistic would make good observations look like
+blunders, and a fixed scale from the least-squares residuals would be inflated
+by the very blunders it should expose.  Each iteration gives the observations whose
 residual is large the weight ω_i = ψ(u_i)/u_i < 1 — their variance is inflated
 to σ_i²/ω_i — and repeats the adjustment: iteratively reweighted least squares,
 a descent method for Σ ρ, which therefore converges.  (Scaling by the
 normalised residual v_i/(σ_i √r_i) instead, as some geodetic variants do,
 unmasks low-redundancy outliers better but is no longer the descent method of
-any objective, and can wander.)  Observations with r_i below
-:data:`adjust.diagnostics.UNCONTROLLED` keep ω = 1: their residuals say nothing.
+any objective, and can wander.)  Uncontrolled observations (controllability below
+:data:`adjust.diagnostics.UNCONTROLLED`) keep ω = 1: their residuals say nothing.
 
 Estimators:
 
@@ -77,13 +84,26 @@ def robust_adjustment(adjustment, estimator="huber", *, tol=1e-3, max_iterations
     weights : dict
         ``{group name: array of final weights ω_i}``.
     iterations : int
+    scale : float
+        The robust scale s used for u_i = v_i/(s σ_i).
     """
     if estimator not in ESTIMATORS:
         raise ValueError(f"unknown robust estimator {estimator!r}; choose one of {sorted(ESTIMATORS)}")
     plain = adjustment.solve(**options)
     groups = [g.name for g in adjustment.all_groups]
+    controllability = {g: plain.controllability(g) for g in groups}
+    control = {g: controllability[g] >= UNCONTROLLED for g in groups}
     sigma = {g: np.sqrt(np.diag(plain.group(g).covariance)) for g in groups}
-    numbers = {g: plain.redundancy_numbers(g) for g in groups}
+
+    def robust_scale(current):
+        """1.4826 × median |v_i / (σ_i √c_i)| over the controlled observations (1 when the σ are right).
+
+        For uncorrelated observations v_i/(σ_i √c_i) is Baarda's w_i at the current weights' residual.
+        """
+        z = np.concatenate([np.abs(current.residuals(g)[control[g]]) /
+                            (sigma[g][control[g]] * np.sqrt(controllability[g][control[g]])) for g in groups])
+        value = float(1.4826 * np.median(z)) if z.size else 1.0
+        return value if value > 0 else 1.0
     stages = ["huber"] if estimator == "huber" else ["huber", estimator]
     weights = {g: np.ones(len(sigma[g])) for g in groups}
     result, total = plain, 0
@@ -93,9 +113,10 @@ def robust_adjustment(adjustment, estimator="huber", *, tol=1e-3, max_iterations
         for _ in range(max_iterations):
             total += 1
             new, rho = {}, 0.0
+            scale = robust_scale(result)
             for g in groups:
-                controlled = numbers[g] >= UNCONTROLLED
-                u = np.where(controlled, result.residuals(g) / sigma[g], 0.0)
+                controlled = control[g]
+                u = np.where(controlled, result.residuals(g) / (scale * sigma[g]), 0.0)
                 new[g] = np.where(controlled, np.maximum(function(u), MIN_WEIGHT), 1.0)
                 rho += float(np.sum(loss(u[controlled])))
             change = max(float(np.max(np.abs(new[g] - weights[g]))) for g in groups)
@@ -109,4 +130,4 @@ def robust_adjustment(adjustment, estimator="huber", *, tol=1e-3, max_iterations
         else:
             raise ConvergenceError(f"the robust ({stage}) reweighting did not converge in {max_iterations} "
                                    f"iterations")
-    return result, weights, total
+    return result, weights, total, scale

@@ -72,6 +72,8 @@ class StationEstimate:
 
     def pedal_curve(self, points=361, posterior=False):
         """The article's "glòbul": σ(θ)·(cos θ, sin θ) around the station, shape (points, 2) [m]."""
+        if posterior and self.covariance_posterior is None:
+            raise ValueError(f"station {self.id}: no a-posteriori covariance (redundancy 0)")
         return self.xy + pedal_curve(self.covariance_posterior if posterior else self.covariance, points)
 
     def to_dict(self):
@@ -222,6 +224,8 @@ class Solution:
             residuals = result.residuals(group)
             numbers = result.redundancy_numbers(group)
             sigmas = np.sqrt(np.diag(values.covariance))
+            if robust is not None:  # report the stated σ, not the reweighted one
+                sigmas = sigmas * np.sqrt(robust["weights"][group])
             for i, label in enumerate(values.labels):
                 if model == "collinearity":
                     row = {"kind": "image_coordinate", "photo": photo.id, "landmark": label,
@@ -294,7 +298,7 @@ class Solution:
         if self.variance_components is not None:
             out["variance_components"] = {name: c.to_dict() for name, c in self.variance_components.items()}
         if self.robust is not None:
-            out["robust"] = {"estimator": self.robust["estimator"], "iterations": self.robust["iterations"]}
+            out["robust"] = {key: self.robust[key] for key in ("estimator", "iterations", "scale", "rejected")}
         return out
 
     def summary(self):

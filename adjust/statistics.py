@@ -152,6 +152,24 @@ class AdjustmentResult:
         product = chol @ solve_triangular(chol.T, reduced.T, lower=False).T
         return np.diag(product).copy()
 
+    def test_weights(self, group):
+        """M_ii, the diagonal of M = Σ⁻¹ Σ_vv Σ⁻¹ of one group (a-priori scale): the denominator of Baarda's w."""
+        chol = self.adjustment._cholesky[group]
+        inverse = solve_triangular(chol, np.eye(chol.shape[0]), lower=True)
+        reduced = np.eye(chol.shape[0]) - self._hat_block(group)
+        return np.einsum("ki,kl,li->i", inverse, reduced, inverse)
+
+    def controllability(self, group):
+        """c_i = M_ii / (Σ⁻¹)_ii ∈ [0, 1]: the share of an error of observation i its residuals reveal.
+
+        Equal to the redundancy number r_i for uncorrelated observations; with
+        correlations r_i can be negative or exceed 1, while c_i stays in [0, 1]
+        (Σ_vv ≤ Σ, so M ≤ Σ⁻¹).
+        """
+        chol = self.adjustment._cholesky[group]
+        inverse = solve_triangular(chol, np.eye(chol.shape[0]), lower=True)
+        return self.test_weights(group) / np.einsum("ki,ki->i", inverse, inverse)
+
     @property
     def group_names(self):
         """Names of all observation groups, pseudo-observations last."""

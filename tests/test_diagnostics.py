@@ -39,10 +39,12 @@ def _flagged(solution):
 
 
 def test_a_20_sigma_blunder_is_flagged_alone_and_the_global_test_rejects():
-    # without the blunder nothing is flagged (exact data; with noise, the false-alarm behaviour of w
-    # is checked by the Monte Carlo test below)
-    clean = adjust.solve(_problem())
-    assert _flagged(clean) == []
+    # without the blunder nothing is flagged: on exact data never, and with noise only as often as the
+    # test's level allows — 36 tests at α0 = 0.001 give a false alarm in ≈ 3.5 % of the problems, so
+    # among 10 noisy problems 3 or more false alarms would have probability 0.5 %
+    assert _flagged(adjust.solve(_problem())) == []
+    false_alarms = sum(bool(_flagged(adjust.solve(_problem(seed=seed)))) for seed in range(10))
+    assert false_alarms <= 2
     for seed in range(5):
         bad = adjust.solve(_problem(seed=seed, blunder=(4, 20 * SIGMA_U)))
         flagged = _flagged(bad)
@@ -106,8 +108,74 @@ def test_global_test_bounds_are_chi_square_quantiles():
     test = solution.global_test
     assert test.dof == 7 and test.alpha == 0.1
     assert np.isclose(test.lower, chi2.ppf(0.05, 7) / 7) and np.isclose(test.upper, chi2.ppf(0.95, 7) / 7)
-    assert np.isclose(test.statistic, solution.sigma0_post ** 2)
+    # the statistic is vᵀΣ⁻¹v / r, summed here from the reported residuals and σ (uncorrelated)
+    omega = sum((o["residual"] / o["sigma"]) ** 2 for o in solution.observations)
+    omega += sum(((np.array(lm["residual"]) / SIGMA_MAP) ** 2).sum() for lm in solution.landmarks.values())
+    assert np.isclose(test.statistic, omega / 7)
     assert solution.to_dict()["global_test"]["passed"] == test.passed
+
+
+def test_against_a_dense_computation_with_correlated_observations():
+    # a linear model: a correlated group, an uncorrelated group, a stochastic block, σ0 = 0.7; every
+    # figure from explicit inverses of the whole Σ_ll (after the reviewer's script)
+    from adjust import Adjustment, Model, ObservationGroup, ParameterBlock
+    from adjust.parameters import STOCHASTIC
+
+    class Lin(Model):
+        def __init__(self, a):
+            self.a = a
+
+        def predict(self, x, z):
+            return self.a[:, :2] @ x + self.a[:, 2:] @ z
+
+        def jacobian(self, x, z):
+            return [self.a[:, :2], self.a[:, 2:]]
+
+    rng = np.random.default_rng(1)
+    a1, a2 = rng.normal(size=(9, 4)), rng.normal(size=(6, 4))
+    root = rng.normal(size=(9, 9))
+    s1 = root @ root.T / 9 + 0.3 * np.eye(9)
+    s2 = np.diag(rng.uniform(0.5, 2, 6))
+    sz, z0 = np.array([[0.5, 0.1], [0.1, 0.3]]), np.array([1.0, -1.0])
+    truth = np.array([2.0, 3.0, *(z0 + np.linalg.cholesky(sz) @ rng.normal(size=2))])
+    l1 = a1 @ truth + np.linalg.cholesky(s1) @ rng.normal(size=9)
+    l1[3] += 8.0
+    l2 = a2 @ truth + np.sqrt(np.diag(s2)) * rng.normal(size=6)
+    sigma0 = 0.7
+    adjustment = Adjustment([ParameterBlock("x", [0, 0], ("a", "b")),
+                             ParameterBlock("z", z0, ("p", "q"), STOCHASTIC, sz)],
+                            [ObservationGroup("g1", Lin(a1), ("x", "z"), l1, s1, tuple(map(str, range(9)))),
+                             ObservationGroup("g2", Lin(a2), ("x", "z"), l2, s2, tuple(map(str, range(6))))],
+                            sigma0=sigma0)
+    d = Diagnostics(adjustment.solve())
+    a = np.vstack([a1, a2, np.c_[np.zeros((2, 2)), np.eye(2)]])
+    cov = np.zeros((17, 17))
+    cov[:9, :9], cov[9:15, 9:15], cov[15:, 15:] = s1, s2, sz
+    weight = np.linalg.inv(cov)
+    cov_x = np.linalg.inv(a.T @ weight @ a)
+    v = a @ (cov_x @ a.T @ weight @ np.r_[l1, l2, z0]) - np.r_[l1, l2, z0]
+    cov_v = cov - a @ cov_x @ a.T
+    m = weight @ cov_v @ weight
+    w = (weight @ v) / np.sqrt(np.diag(m))
+    s02 = sigma0 ** 2 * v @ weight @ v / 13
+    mdb = d.noncentrality / np.sqrt(np.diag(m))
+    tests = d.observations
+    assert np.allclose([t.w for t in tests], w, atol=1e-10)
+    assert np.allclose([t.studentized for t in tests], w * sigma0 / np.sqrt(s02), atol=1e-10)
+    assert np.allclose([t.estimated_error for t in tests], -(weight @ v) / np.diag(m), atol=1e-9)
+    assert np.allclose([t.mdb for t in tests], mdb, rtol=1e-10)
+    assert np.allclose([t.redundancy_number for t in tests], np.diag(cov_v @ weight), atol=1e-10)
+    shift = np.array([np.r_[t.external_reliability["x"], t.external_reliability["z"]] for t in tests])
+    assert np.allclose(shift, [cov_x @ a.T @ weight[:, i] * mdb[i] for i in range(17)], atol=1e-9)
+    # with correlations r_i leaves [0, 1]; the controllability M_ii/(Σ⁻¹)_ii does not, and decides
+    # "uncontrolled"
+    control = np.diag(m) / np.diag(weight)
+    assert np.all((control >= 0) & (control <= 1 + 1e-12))
+    assert [t.uncontrolled for t in tests] == list(control < 0.01)
+    assert d.flagged.group == "g1" and d.flagged.index == int(np.argmax(np.abs(w)))
+    rho = d.correlations(d.flagged)
+    dense_rho = m / np.sqrt(np.outer(np.diag(m), np.diag(m)))
+    assert max(abs(rho[(t.group, t.index)] - dense_rho[d.flagged.index, k]) for k, t in enumerate(tests)) < 1e-10
 
 
 def test_a_wrong_map_position_seen_by_one_photo_cannot_be_told_from_its_image_coordinate():

@@ -84,3 +84,20 @@ def test_default_stays_plain_least_squares():
 def test_vce_and_robust_together_are_refused():
     with pytest.raises(adjust.ProblemError, match="either --vce or --robust"):
         adjust.solve(_problem(), vce=True, robust="huber")
+
+
+def test_optimistic_sigmas_do_not_turn_good_observations_into_blunders():
+    # the stated σ are three times too small and there is no blunder: the robust scale absorbs it
+    rng = np.random.default_rng(11)
+    landmarks = fan_of_landmarks(30, station=TRUTH, seed=11)
+    u = image_coordinates(TRUTH, landmarks, np.radians(60), 1500.0, 500.0) + 3.0 * rng.normal(size=30)
+    photo = {"id": "p", "station": "s", "sigma": 1.0, "u": {f"L{i}": float(v) for i, v in enumerate(u)}}
+    data = problem_dict(landmarks + 0.2 * rng.normal(size=landmarks.shape), [photo], sigma_map=0.2)
+    plain = adjust.solve(adjust.from_dict(data))
+    robust = adjust.solve(adjust.from_dict(data), robust="tukey")
+    assert not plain.global_test.passed
+    # 1.4826·MAD of ~30 values has a relative sd of about 1.67/√N ≈ 0.3
+    assert abs(robust.robust["scale"] - 3) <= 4 * 0.3 * 3
+    assert robust.robust["rejected"] == 0
+    assert min(o["weight"] for o in robust.observations) > 0.1
+    assert np.allclose([o["sigma"] for o in robust.observations], 1.0)  # the stated σ is reported
