@@ -16,8 +16,10 @@ Before the adjustment (:func:`check_problem`):
 * four collinear landmarks in a five-landmark projective photo: their
   cross-ratio is fixed by the map, so the photo gives one condition less
   (the article's v_X = 0 case; exit 3 when the photo alone fixes the station);
-* the article's rule for five landmarks: the direction AB close to that of a
-  pair among C, D, E (warning; a rule of thumb, see docs/statistics.md).
+* (the article's rule for five landmarks — the direction AB close to that of a
+  pair among C, D, E — is a rule of thumb, not a singularity: it is named as a
+  possible reason inside the weak-ellipse warning, for every labelling; see
+  docs/statistics.md).
 
 After it (:func:`check_solution`):
 
@@ -118,21 +120,24 @@ def check_problem(problem):
                         f"{problem.source}: photo {photo.id!r}: landmarks {_names(ids[i] for i in four)} are "
                         f"collinear, so their cross-ratio is fixed by the map and five landmarks no longer "
                         f"fix the station")
-            warnings += _article_direction_rule(photo, ids, points)
     return warnings
 
 
-def _article_direction_rule(photo, ids, points):
-    """Seed 000 §5: 'cal evitar que la direcció AB sigui la mateixa que la d'alguna parella de C, D, E'."""
-    out = []
-    ab = points[1] - points[0]
-    for i, j in combinations(range(2, 5), 2):
-        other = points[j] - points[i]
-        sine = abs(ab[0] * other[1] - ab[1] * other[0]) / (np.linalg.norm(ab) * np.linalg.norm(other))
+def _parallel_pairs(ids, points):
+    """Disjoint pairs of landmarks whose directions are within NEAR_PARALLEL_DEG (seed 000 §5's rule).
+
+    The article: 'cal evitar que la direcció AB sigui la mateixa que la d'alguna parella de C, D, E'.
+    Which landmarks play A and B is a labelling, so every disjoint pair of pairs is examined.
+    """
+    found = []
+    for (i, j), (k, m) in combinations(combinations(range(len(ids)), 2), 2):
+        if len({i, j, k, m}) < 4:
+            continue
+        a, b = points[j] - points[i], points[m] - points[k]
+        sine = abs(a[0] * b[1] - a[1] * b[0]) / (np.linalg.norm(a) * np.linalg.norm(b))
         if np.degrees(np.arcsin(min(sine, 1.0))) < NEAR_PARALLEL_DEG:
-            out.append(f"photo {photo.id}: the direction {ids[0]}{ids[1]} is nearly that of {ids[i]}{ids[j]} "
-                       f"(within {NEAR_PARALLEL_DEG:g}°), which the article (§5) warns makes the error large")
-    return out
+            found.append(f"{ids[i]}{ids[j]} ∥ {ids[k]}{ids[m]}")
+    return found
 
 
 def _danger_conic(points, station):
@@ -187,11 +192,20 @@ def check_solution(problem, solution_stations, condition_number, weakest):
         semi_major = station.ellipse["semi_major"]
         typical = float(np.median(distances))
         if semi_major > WEAK_ELLIPSE * typical:
-            reasons = [f"; it is close to the conic through landmarks {_names(p.landmarks)} of photo {p.id} "
-                       f"(the danger conic: every point on it sees them with the same cross-ratios)"
-                       for p in photos if p.camera == "projective" and len(p.landmarks) >= 5
-                       and _danger_conic(np.array([problem.landmarks[k].xy for k in p.landmarks]),
-                                         station.xy) < DANGER_CONIC]
+            reasons = []
+            for p in photos:
+                if p.camera != "projective" or len(p.landmarks) < 5:
+                    continue
+                pts = np.array([problem.landmarks[k].xy for k in p.landmarks])
+                if _danger_conic(pts, station.xy) < DANGER_CONIC:
+                    reasons.append(f"; it is close to the conic through landmarks {_names(p.landmarks)} of photo "
+                                   f"{p.id} (the danger conic: every point on it sees them with the same "
+                                   f"cross-ratios)")
+                if len(p.landmarks) == 5:
+                    parallel = _parallel_pairs(list(p.landmarks), pts)
+                    if parallel:
+                        reasons.append(f"; in photo {p.id} the directions {', '.join(parallel)} are nearly "
+                                       f"parallel, which the article (§5) warns against")
             warnings.append(f"station {sid} is poorly determined: its 1σ error ellipse is {semi_major:.3g} m "
                             f"long, {semi_major / typical:.0%} of the typical distance to its landmarks "
                             f"({typical:.0f} m)" + "".join(reasons))
@@ -201,11 +215,36 @@ def check_solution(problem, solution_stations, condition_number, weakest):
     return warnings
 
 
-def explain_singularity(problem):
-    """Geometric reasons that may lie behind a singular normal matrix (for its error message)."""
+def _danger_circle(points, station):
+    """Relative smallest singular value of the circle fit through the landmarks and the station.
+
+    0 when they are concyclic: the danger circle of resection from directions, on
+    which every point sees the landmarks under the same angles.
+    """
+    allp = np.vstack([points, station])
+    x, y = ((allp - allp.mean(axis=0)) / _extent(allp)).T
+    sv = np.linalg.svd(np.column_stack([x * x + y * y, x, y, np.ones_like(x)]), compute_uv=False)
+    return float(sv[-1] / sv[0])
+
+
+def explain_singularity(problem, stations=None):
+    """Geometric reasons that may lie behind a singular normal matrix (for its error message).
+
+    ``stations``: ``{station id: xy}`` where the adjustment was (its start), to test
+    the danger conic (projective photos) and the danger circle (calibrated photos).
+    """
     reasons = []
     for photo in problem.photos:
         points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
         if photo.camera == "projective" and _thickness(points) < NEAR_COLLINEAR:
             reasons.append(f"the landmarks of photo {photo.id} are (nearly) aligned")
+        xy = (stations or {}).get(photo.station)
+        if xy is None:
+            continue
+        if photo.camera == "projective" and len(points) >= 5 and _danger_conic(points, xy) < DANGER_CONIC:
+            reasons.append(f"station {photo.station} lies on the conic through the landmarks of photo {photo.id} "
+                           f"(the danger conic: every point of it sees them with the same cross-ratios)")
+        if photo.camera == "calibrated" and len(points) >= 3 and _danger_circle(points, xy) < DANGER_CONIC:
+            reasons.append(f"station {photo.station} lies on the circle through the landmarks of photo {photo.id} "
+                           f"(the danger circle: every point of it sees them under the same angles)")
     return reasons

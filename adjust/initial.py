@@ -103,8 +103,11 @@ def initial_station(problem, station_id):
             if score[0] == 0 and score[1] <= noise:  # all in front, median error at the noise level: done
                 return best[1], best[2]
     if best is None:
+        calibrated = any(p.camera == "calibrated" for p in problem.photos_of(station_id))
+        hint = (" — for a calibrated photo the station may lie on the circle through its landmarks (the danger "
+                "circle, where resection is undetermined)" if calibrated else "")
         raise SolveError(f"station {station_id!r}: no closed-form initial value (no five landmarks of one "
-                         f"photo, or three of a calibrated photo, in a determined configuration); "
+                         f"photo, or three of a calibrated photo, in a determined configuration{hint}); "
                          f"give [[stations]] xy0")
     return best[1], best[2]
 

@@ -80,8 +80,9 @@ class NormalEquations:
         condition = eigenvalues[-1] / max(eigenvalues[0], np.finfo(float).tiny)
         weakest = eigenvectors[:, 0]
         involved = [self.labels[i] for i in np.argsort(-np.abs(weakest)) if abs(weakest[i]) > 0.2][:6]
+        shown = "inf" if not np.isfinite(condition) or condition > 1e300 else f"{condition:.1e}"
         raise SingularConfigurationError(
-            f"the normal matrix is singular (condition number {condition:.1e}): "
+            f"the normal matrix is singular (condition number {shown}): "
             f"the observations do not determine {', '.join(involved)}")
 
     def solve(self, misclosure):

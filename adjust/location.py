@@ -36,7 +36,7 @@ from .model import ObservationGroup
 from .parameters import FIXED, FREE, STOCHASTIC, ParameterBlock
 from .robust import ESTIMATORS, robust_adjustment
 from .solution import Solution
-from .vce import estimate_variance_components
+from .vce import NotEstimableError, estimate_variance_components
 
 __all__ = ["solve", "build_adjustment", "variance_component_groups", "METHODS", "MODELS"]
 
@@ -192,8 +192,12 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
                            "rejected": rejected}
         else:
             result = adjustment.solve(**options)
+    except NotEstimableError as exc:   # --vce on a problem without the redundancy for it
+        result = adjustment.solve(**options)
+        warnings = list(warnings) + [f"--vce ignored: {exc}"]
     except SingularConfigurationError as exc:
-        reasons = explain_singularity(problem)
+        start = {sid: np.array(info["xy"]) for sid, info in initial.items()}
+        reasons = explain_singularity(problem, start)
         raise SingularConfigurationError(str(exc) + "".join(f"; {r}" for r in reasons)) from None
     diagnostics = Diagnostics(result, alpha=alpha, alpha0=alpha0, beta0=beta0,
                               reliability_blocks=[f"station:{sid}" for sid in initial],

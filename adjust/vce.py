@@ -29,7 +29,11 @@ import numpy as np
 
 from .errors import ConvergenceError, SolveError
 
-__all__ = ["VarianceComponent", "estimate_variance_components", "BOUNDARY"]
+__all__ = ["VarianceComponent", "estimate_variance_components", "NotEstimableError", "BOUNDARY"]
+
+
+class NotEstimableError(SolveError):
+    """No variance component has the redundancy to be estimated."""
 
 #: Smallest factor a component may take; an estimate that runs below it is held there (non-negative VCE).
 BOUNDARY = 1e-6
@@ -85,8 +89,8 @@ def estimate_variance_components(adjustment, components, *, tol=1e-4, max_iterat
               for name, groups in components.items()}
     estimable = {name for name, share in shares.items() if share >= min_redundancy}
     if not estimable:
-        raise SolveError("no variance component can be estimated: every group has a redundancy below "
-                         f"{min_redundancy:g} ({', '.join(f'{k}: {v:.2f}' for k, v in shares.items())})")
+        raise NotEstimableError("no variance component can be estimated: every group has a redundancy below "
+                                f"{min_redundancy:g} ({', '.join(f'{k}: {max(v, 0.0):.2f}' for k, v in shares.items())})")
     for iteration in range(1, max_iterations + 1):
         estimates = {}
         for name in sorted(estimable):
@@ -111,8 +115,8 @@ def estimate_variance_components(adjustment, components, *, tol=1e-4, max_iterat
                 factors[name] = BOUNDARY
                 at_boundary.add(name)
         if not estimable:
-            raise SolveError("no variance component can be estimated: the groups' redundancy shares fell "
-                             f"below {min_redundancy:g}")
+            raise NotEstimableError("no variance component can be estimated: the groups' redundancy shares "
+                                    f"fell below {min_redundancy:g}")
         scaled = {g: factors[name] for name, groups in components.items() for g in groups}
         result = adjustment.rescaled(scaled, start=result.values).solve(**options)
         if all(abs(e - 1) < tol for name, e in estimates.items() if name not in at_boundary):

@@ -53,11 +53,46 @@ def test_four_collinear_landmarks_of_five_exit_3(tmp_path, capsys):
     assert status == 3 and "landmarks L0, L1, L2, L3 are collinear" in err
 
 
-def test_the_articles_direction_rule_warns(tmp_path, capsys):
-    # AB parallel to CD (seed 000 §5): solvable, with a warning naming the pairs
+def test_the_articles_direction_rule_is_named_when_the_station_is_weak(tmp_path, capsys):
+    # AB parallel to CD (seed 000 §5): solvable, the ellipse is large, and the parallel pairs are named
     landmarks = np.array([[-800.0, 1500.0], [-200.0, 1400.0], [300.0, 2000.0], [1020.0, 1880.0], [100.0, 3000.0]])
     status, err = _run(capsys, _write(tmp_path, landmarks, [_photo(landmarks, kappa_deg=80)]))
-    assert status == 0 and "the direction L0L1 is nearly that of L2L3" in err
+    assert status == 0 and "station s is poorly determined" in err
+    assert "the directions L0L1 ∥ L2L3 are nearly parallel" in err
+
+
+def test_warnings_do_not_depend_on_the_order_of_the_landmarks(repo_root):
+    from itertools import permutations
+    base = adjust.load(repo_root / "examples/barcelona_eixample.toml")
+    photo = base.photos[0]
+    for order in list(permutations(range(5)))[::6]:
+        keys = [photo.landmarks[i] for i in order]
+        data = {"landmarks": [{"id": k, "xy": base.landmarks[k].xy.tolist(), "sigma": 3.0} for k in keys],
+                "photos": [{"id": "p", "station": "s", "sigma": 4.88,
+                            "u": {k: float(photo.u[photo.landmarks.index(k)]) for k in keys}}]}
+        assert adjust.solve(adjust.from_dict(data)).warnings == [], keys
+
+
+def test_calibrated_photo_on_its_danger_circle_exit_3(tmp_path, capsys):
+    # three landmarks and the station on one circle: every point of the circle sees them alike
+    angles = np.radians([20.0, 75.0, 140.0, 250.0])
+    circle = 1500.0 * np.column_stack([np.cos(angles), np.sin(angles)])
+    station, landmarks = circle[3], circle[:3]
+    d = landmarks - station
+    kappa = np.arctan2(*d.mean(axis=0)[::-1])
+    u = 300.0 + 1500.0 * np.tan(kappa - np.arctan2(d[:, 1], d[:, 0]))
+    data = problem_dict(landmarks, [{"id": "p", "station": "s", "camera": "calibrated", "focal": 1500.0, "u0": 300.0,
+                                     "sigma": 1.0, "u": {f"L{i}": float(v) for i, v in enumerate(u)}}],
+                        stations=[{"id": "s", "xy0": (station + [5.0, -3.0]).tolist()}])
+    path = tmp_path / "circle.json"
+    path.write_text(json.dumps(data))
+    status, err = _run(capsys, path)
+    assert status == 3 and "danger circle" in err and err.count("\n") == 1
+
+
+def test_vce_without_redundancy_solves_and_says_so(repo_root, capsys):
+    status, err = _run(capsys, repo_root / "examples/barcelona_port.toml", "--vce")
+    assert status == 0 and "--vce ignored: no variance component can be estimated" in err and "-0.00" not in err
 
 
 def test_station_on_a_landmark_exit_3(tmp_path, capsys):
@@ -83,6 +118,7 @@ def test_aneto_like_example_solves_with_warnings(repo_root, capsys):
     assert status == 0
     assert "landmarks P1, P2, P3, P4, P5 are nearly aligned" in err
     assert "station picada is poorly determined" in err
+    assert "the normal matrix is ill-conditioned (condition number" in err
     solution = adjust.solve(adjust.load(repo_root / "examples/aneto_aligned.toml"))
     assert solution.stations["picada"].ellipse["semi_major"] > 1000
     assert len(solution.warnings) >= 2
