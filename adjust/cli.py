@@ -17,6 +17,7 @@ from .io import write_json
 from .location import METHODS, MODELS, solve
 from .problem import load
 from .robust import ESTIMATORS
+from adjust.models.stereo import STRATEGIES, precision_table
 
 __all__ = ["main"]
 
@@ -48,7 +49,61 @@ def _parser():
     p.add_argument("--robust", choices=sorted(ESTIMATORS),
                    help="robust adjustment by reweighting: huber, or the redescending tukey")
     p.add_argument("--quiet", action="store_true", help="do not print the report")
+    q = commands.add_parser("stereo-precision", help="expected precision of a normal-case stereo model",
+                            description="σx, σy, σz of a normal-case stereo pair for each photo scale "
+                                        "(Casella 2013, Esempi 1–3).")
+    q.add_argument("--focal-mm", type=float, required=True, help="principal distance c [mm]")
+    q.add_argument("--overlap", type=float, default=0.6, help="forward overlap R_f (0.6)")
+    q.add_argument("--frame-mm", type=float, default=230.0, help="frame side l [mm] (230)")
+    q.add_argument("--sigma-mm", type=float, default=0.01, help="σ of the image coordinates [mm] (0.01)")
+    q.add_argument("--photo-scales", required=True, help="comma-separated scale numbers, e.g. 5000,8000,13000")
+    q.add_argument("--map-scales", help="comma-separated map scale numbers, printed alongside")
+    q.add_argument("--strategy", choices=STRATEGIES, default="printed",
+                   help="how x1, y1 are placed (default: printed, which reproduces the source's tables)")
+    q.add_argument("--json", metavar="OUT", help="write the table as JSON (atomically)")
     return parser
+
+
+def _numbers(text, option):
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise ProblemError(f"{option}: expected comma-separated numbers, got {text!r}") from None
+    if not values or any(v <= 0 for v in values):
+        raise ProblemError(f"{option}: expected positive numbers, got {text!r}")
+    return values
+
+
+def _stereo_precision(args):
+    scales = _numbers(args.photo_scales, "--photo-scales")
+    maps = _numbers(args.map_scales, "--map-scales") if args.map_scales else None
+    if maps is not None and len(maps) != len(scales):
+        raise ProblemError("--map-scales: give one map scale per photo scale")
+    for name, value in (("--focal-mm", args.focal_mm), ("--frame-mm", args.frame_mm), ("--sigma-mm", args.sigma_mm)):
+        if not value > 0:
+            raise ProblemError(f"{name}: must be positive, got {value:g}")
+    if not 0 <= args.overlap < 1:
+        raise ProblemError(f"--overlap: must be in [0, 1), got {args.overlap:g}")
+    rows = precision_table(args.focal_mm, args.overlap, args.frame_mm, args.sigma_mm, scales, args.strategy)
+    if maps is not None:
+        for row, m in zip(rows, maps):
+            row["map_scale"] = m
+    header = (f"normal case: c = {args.focal_mm:g} mm, R_f = {args.overlap:g}, l = {args.frame_mm:g} mm, "
+              f"B/H = {(1 - args.overlap) * args.frame_mm / args.focal_mm:.2f}, σ = {args.sigma_mm:g} mm; "
+              f"strategy {args.strategy}")
+    lines = [header, f"{'map scale':>10} {'photo scale':>12} {'height [m]':>11} {'σx [m]':>8} {'σy [m]':>8} "
+                     f"{'σz [m]':>8}"]
+    for row in rows:
+        lines.append(f"{row.get('map_scale', float('nan')):10.0f} {row['photo_scale']:12.0f} "
+                     f"{row['flying_height_m']:11.0f} {row['sigma_x_m']:8.2f} {row['sigma_y_m']:8.2f} "
+                     f"{row['sigma_z_m']:8.2f}".replace("       nan", "         —"))
+    if args.json:
+        try:
+            write_json(args.json, {"focal_mm": args.focal_mm, "overlap": args.overlap, "frame_mm": args.frame_mm,
+                                   "sigma_mm": args.sigma_mm, "strategy": args.strategy, "rows": rows})
+        except OSError as exc:
+            raise ProblemError(f"{args.json}: cannot write output ({exc.strerror})") from None
+    sys.stdout.write("\n".join(lines) + "\n")
 
 
 def main(argv=None):
@@ -57,6 +112,13 @@ def main(argv=None):
         args = _parser().parse_args(argv)
     except SystemExit as exc:  # usage errors (status 2), --help and --version (status 0)
         return exc.code if isinstance(exc.code, int) else 2
+    if args.command == "stereo-precision":
+        try:
+            _stereo_precision(args)
+        except ProblemError as exc:
+            print(f"adjust: error: {exc}", file=sys.stderr)
+            return 2
+        return 0
     try:
         problem = load(args.file)
         solution = solve(problem, method=args.method, model=args.model, alpha=args.alpha, alpha0=args.alpha0,

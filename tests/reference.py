@@ -97,3 +97,24 @@ def qbasic_annex2(u, landmarks, station, ef, ep, dtype=np.float64):
     vxe = vxx * np.cos(z1) ** 2 + 2 * cvxy * np.cos(z1) * np.sin(z1) + vyy * np.sin(z1) ** 2
     vye = vxx * np.sin(z1) ** 2 - 2 * cvxy * np.sin(z1) * np.cos(z1) + vyy * np.cos(z1) ** 2
     return tuple(float(v) for v in (vxx, vyy, cvxy, np.degrees(z1), vxe, vye))
+
+
+# ------------------------------------------------------------------------------------------------
+# Seed 001: V. Casella, "Teoria degli errori della presa normale", Università di Pavia, 2013
+# (CC BY-SA 3.0), ../shared/seeds/001_567c270ca91a2e6d.txt: the three tables "Precisioni teoriche".
+# Columns: map scale, photo scale, flying height [m], σx, σy, σz [m] (two decimals, as printed).
+STEREO_TABLES = {
+    "Esempio 1": {"focal_mm": 150.0, "overlap": 0.6, "rows": [
+        (1000, 5000, 750, 0.12, 0.09, 0.12), (2000, 8000, 1200, 0.19, 0.15, 0.18),
+        (5000, 13000, 1950, 0.31, 0.24, 0.30), (10000, 18000, 2700, 0.42, 0.33, 0.42),
+        (25000, 30000, 4500, 0.71, 0.55, 0.69), (50000, 40000, 6000, 0.94, 0.73, 0.92)]},
+    "Esempio 2": {"focal_mm": 300.0, "overlap": 0.6, "rows": [
+        (1000, 5000, 1500, 0.12, 0.09, 0.23), (2000, 8000, 2400, 0.19, 0.15, 0.37),
+        (5000, 13000, 3900, 0.31, 0.24, 0.60), (10000, 18000, 5400, 0.42, 0.33, 0.83),
+        (25000, 30000, 9000, 0.71, 0.55, 1.38), (50000, 40000, 12000, 0.94, 0.73, 1.84)]},
+    "Esempio 3": {"focal_mm": 150.0, "overlap": 0.8, "rows": [
+        (1000, 5000, 750, 0.19, 0.16, 0.23), (2000, 8000, 1200, 0.31, 0.26, 0.37),
+        (5000, 13000, 1950, 0.50, 0.42, 0.60), (10000, 18000, 2700, 0.69, 0.58, 0.83),
+        (25000, 30000, 4500, 1.15, 0.97, 1.38), (50000, 40000, 6000, 1.54, 1.29, 1.84)]},
+}
+STEREO_FRAME_MM, STEREO_SIGMA_MM = 230.0, 0.01   # the frame of a 23 cm camera, σ = 0.01 mm (both examples)
