@@ -103,3 +103,9 @@ def test_direction_rule_script_runs(repo_root, capsys):
     _script(repo_root, "direction_rule").main()
     out = capsys.readouterr().out
     assert "AB ∥ CD (article's rule)" in out and out.count("generic") >= 6
+
+
+def test_stereo_formulas_vs_adjustment_script_runs(repo_root, capsys):
+    _script(repo_root, "stereo_formulas_vs_adjustment").main()
+    out = capsys.readouterr().out
+    assert "0.0545 0.0917 0.1153" in out and "0.0770 0.1066 0.1434" in out
