@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Model", "ObservationGroup", "Identity", "JoinedModel", "join_groups", "numerical_jacobian"]
+__all__ = ["Model", "ObservationGroup", "Identity", "Selection", "JoinedModel", "join_groups", "numerical_jacobian"]
 
 
 class Model:
@@ -131,6 +131,24 @@ class Identity(Model):
 
     def jacobian(self, *blocks):
         return self._jacobians
+
+
+class Selection(Model):
+    """Some of another model's observations (e.g. x₂ of a photo without its y₂)."""
+
+    def __init__(self, model, rows):
+        self.model, self.rows = model, list(rows)
+        self.kind = getattr(model, "kind", "model")
+
+    def evaluate(self, *blocks):
+        predicted, jacobians = self.model.evaluate(*blocks)
+        return predicted[self.rows], [j[self.rows] for j in jacobians]
+
+    def predict(self, *blocks):
+        return self.evaluate(*blocks)[0]
+
+    def jacobian(self, *blocks):
+        return self.evaluate(*blocks)[1]
 
 
 class JoinedModel(Model):

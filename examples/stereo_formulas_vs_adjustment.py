@@ -10,29 +10,13 @@ image coordinates; then with an uncertain principal distance and base.
 
 import numpy as np
 
-from adjust import Adjustment, Model, ObservationGroup, ParameterBlock
+from adjust import Adjustment, ObservationGroup, ParameterBlock
+from adjust.model import Selection
 from adjust.models.collinearity import FramePhoto
 from adjust.models.stereo import normal_case, rigorous_errors, usual_errors
 
 C, SCALE, OVERLAP, FRAME, SIGMA = 150.0, 5000, 0.6, 230.0, 0.01        # mm
 H, B = C * SCALE, (1 - OVERLAP) * FRAME * SCALE
-
-
-class Rows(Model):
-    """Some rows of another model's observations (x₂ without y₂)."""
-
-    def __init__(self, model, rows):
-        self.model, self.rows = model, list(rows)
-
-    def evaluate(self, *blocks):
-        predicted, jacobians = self.model.evaluate(*blocks)
-        return predicted[self.rows], [j[self.rows] for j in jacobians]
-
-    def predict(self, *blocks):
-        return self.evaluate(*blocks)[0]
-
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]
 
 
 def intersection(x1, y1, observe_y2, sigma_c=None, sigma_base=None):
@@ -47,7 +31,7 @@ def intersection(x1, y1, observe_y2, sigma_c=None, sigma_base=None):
               ParameterBlock("photo2", e2, ("X0", "Y0", "Z0", "w", "p", "k"), *second_centre),
               ParameterBlock("interior", [C], ("c",), *interior),
               ParameterBlock("point", point, ("X", "Y", "Z"))]
-    second = model if observe_y2 else Rows(model, [0])
+    second = model if observe_y2 else Selection(model, [0])
     groups = [ObservationGroup("photo1", model, ("photo1", "interior", "point"),
                                model.predict(e1, np.array([C]), point), SIGMA ** 2 * np.eye(2), ("x1", "y1")),
               ObservationGroup("photo2", second, ("photo2", "interior", "point"),

@@ -7,7 +7,6 @@ import numpy as np
 import pytest
 
 import reference as ref
-from adjust import Adjustment, Model, ObservationGroup, ParameterBlock
 from adjust.cli import main
 from adjust.models.collinearity import FramePhoto
 from adjust.models.stereo import (normal_case, normal_restitution, precision_table, restitution, rigorous_errors,
@@ -58,50 +57,22 @@ def test_general_restitution_on_tilted_photos():
     assert np.allclose([X, Y1, Y2, Z], [point[0], point[1], point[1], point[2]], atol=1e-6)
 
 
-class Rows(Model):
-    """A model observing only some rows of another (here: x₂ of photo 2 without y₂)."""
-
-    def __init__(self, model, rows):
-        self.model, self.rows = model, list(rows)
-
-    def evaluate(self, *blocks):
-        predicted, jacobians = self.model.evaluate(*blocks)
-        return predicted[self.rows], [j[self.rows] for j in jacobians]
-
-    def predict(self, *blocks):
-        return self.evaluate(*blocks)[0]
-
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]
-
-
 def _intersection(x1, y1, observe_y2, stochastic_c=None, stochastic_base=None):
-    """Covariance of a point of the normal case from its image coordinates, by the adjustment."""
-    dz = -H
-    point = np.array([-x1 * dz / C, -y1 * dz / C, dz])
-    e1, e2 = normal_case(B)
-    model = FramePhoto(1)
-    interior_status = ("stochastic", np.array([[stochastic_c ** 2]])) if stochastic_c else ("fixed", None)
-    photo2_status = ("stochastic", np.diag([stochastic_base ** 2, 1e-12, 1e-12, 1e-18, 1e-18, 1e-18])) \
-        if stochastic_base else ("fixed", None)
-    blocks = [ParameterBlock("photo1", e1, ("X0", "Y0", "Z0", "w", "p", "k"), "fixed"),
-              ParameterBlock("photo2", e2, ("X0", "Y0", "Z0", "w", "p", "k"), *photo2_status),
-              ParameterBlock("interior", [C], ("c",), *interior_status),
-              ParameterBlock("point", point, ("X", "Y", "Z"))]
-    second = model if observe_y2 else Rows(model, [0])
-    groups = [ObservationGroup("photo1", model, ("photo1", "interior", "point"),
-                               model.predict(e1, np.array([C]), point), SIGMA ** 2 * np.eye(2), ("x1", "y1")),
-              ObservationGroup("photo2", second, ("photo2", "interior", "point"),
-                               second.predict(e2, np.array([C]), point),
-                               SIGMA ** 2 * np.eye(2 if observe_y2 else 1), ("x2", "y2")[:2 if observe_y2 else 1])]
-    result = Adjustment(blocks, groups).solve()
-    return result, np.sqrt(np.diag(result.covariance("point")))
+    """σ of a normal-case point by the adjustment (the example script's function, used by the docs)."""
+    import importlib.util
+    from pathlib import Path
+    path = Path(__file__).resolve().parent.parent / "examples" / "stereo_formulas_vs_adjustment.py"
+    spec = importlib.util.spec_from_file_location("stereo_example", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    redundancy, sigma = module.intersection(x1, y1, observe_y2, stochastic_c, stochastic_base)
+    return redundancy, sigma
 
 
 @pytest.mark.parametrize("x1, y1", [(0.0, 0.0), (60.0, -90.0), (-20.0, 110.0), (115.0, 115.0)])
 def test_adjustment_of_x1_x2_y1_reproduces_the_rigorous_formulas_exactly(x1, y1):
-    result, sigma = _intersection(x1, y1, observe_y2=False)
-    assert result.redundancy == 0
+    redundancy, sigma = _intersection(x1, y1, observe_y2=False)
+    assert redundancy == 0
     assert np.allclose(sigma, rigorous_errors(x1, y1, -H, B, C, SIGMA), rtol=1e-9)
 
 
@@ -118,9 +89,9 @@ def test_the_usual_formulas_drop_the_correlation_term():
 def test_the_full_four_observation_adjustment():
     # y₂ adds the redundancy 1 (the y-parallax): σ_Y shrinks, σ_X and σ_Z do not change
     x1, y1 = 60.0, -90.0
-    result, full = _intersection(x1, y1, observe_y2=True)
+    redundancy, full = _intersection(x1, y1, observe_y2=True)
     _, three = _intersection(x1, y1, observe_y2=False)
-    assert result.redundancy == 1
+    assert redundancy == 1
     assert full[1] < three[1] and np.allclose(full[[0, 2]], three[[0, 2]], rtol=1e-9)
     # independent check: the adjustment takes Y from the mean of y₁ and y₂, so the first term of σ_Y²
     # halves and the parallax term stays: σ_Y² = (Hσ/c)²/2 + 2 (y₁/p)² (Hσ/c)²
