@@ -61,6 +61,8 @@ def _parser():
     q.add_argument("--strategy", choices=STRATEGIES, default="printed",
                    help="how x1, y1 are placed (default: printed, which reproduces the source's tables)")
     q.add_argument("--json", metavar="OUT", help="write the table as JSON (atomically)")
+    q.add_argument("--plot", metavar="OUT", help="draw σx, σy, σz over the model area (.png, .svg, .pdf)")
+    q.add_argument("--plot-scale", type=float, help="photo scale of the map (default: the first of --photo-scales)")
     return parser
 
 
@@ -103,7 +105,38 @@ def _stereo_precision(args):
                                    "sigma_mm": args.sigma_mm, "strategy": args.strategy, "rows": rows})
         except OSError as exc:
             raise ProblemError(f"{args.json}: cannot write output ({exc.strerror})") from None
+    if args.plot:
+        _plot_atomic(args, scales)
     sys.stdout.write("\n".join(lines) + "\n")
+
+
+def _plot_atomic(args, scales):
+    import os
+    import tempfile
+    from pathlib import Path
+
+    from .stereo_plot import precision_map
+    target = Path(args.plot)
+    if target.suffix.lower() not in (".png", ".svg", ".pdf"):
+        raise ProblemError(f"{args.plot}: the plot must be .png, .svg or .pdf")
+    method = "adjustment" if args.strategy == "adjustment" else "rigorous"
+    fig = precision_map(args.focal_mm, args.overlap, args.frame_mm, args.sigma_mm, args.plot_scale or scales[0],
+                        method=method)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix, dir=target.parent or ".")
+        os.close(fd)
+        fig.savefig(tmp, dpi=120)
+        os.chmod(tmp, 0o666 & ~_umask())
+        os.replace(tmp, target)
+    except OSError as exc:
+        raise ProblemError(f"{args.plot}: cannot write the plot ({exc.strerror})") from None
+
+
+def _umask():
+    import os
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
 
 
 def main(argv=None):

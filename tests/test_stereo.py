@@ -140,3 +140,24 @@ def test_stereo_precision_command(capsys, tmp_path):
     assert doc["strategy"] == "printed" and len(doc["rows"]) == 6
     assert main(["stereo-precision", "--focal-mm", "150", "--photo-scales", "5000,abc"]) == 2
     assert "--photo-scales" in capsys.readouterr().err
+
+
+def test_precision_map_draws_the_three_fields_and_the_model(tmp_path, capsys):
+    from matplotlib.patches import Rectangle
+
+    from adjust.stereo_plot import precision_map
+    fig = precision_map(150.0, 0.6, 230.0, 0.01, 13000, grid=11)
+    axes = [ax for ax in fig.axes if ax.get_title().startswith("σ")]
+    assert [ax.get_title().split()[0] for ax in axes] == ["σX", "σY", "σZ"]
+    for ax in axes:
+        model = [p for p in ax.patches if isinstance(p, Rectangle) and p.get_linewidth() == 2.0]
+        assert len(model) == 1
+        # the stereo model spans x₁ ∈ [−0.1 l, 0.5 l] on the ground: −299 m … 1495 m at 1:13000
+        assert np.isclose(model[0].get_x(), -0.1 * 230 * 13) and np.isclose(model[0].get_width(), 0.6 * 230 * 13)
+    assert any("everywhere" in t.get_text() for t in axes[2].texts)           # σZ is constant
+    assert len(axes[0].collections) >= 2 and len(axes[1].collections) >= 2   # filled and line contours
+    out = tmp_path / "map.png"
+    assert main(["stereo-precision", "--focal-mm", "150", "--photo-scales", "13000", "--plot", str(out)]) == 0
+    assert out.stat().st_size > 10000
+    assert main(["stereo-precision", "--focal-mm", "150", "--photo-scales", "13000", "--plot", str(tmp_path / "m.gif")]) == 2
+    capsys.readouterr()
