@@ -109,3 +109,24 @@ def test_stereo_formulas_vs_adjustment_script_runs(repo_root, capsys):
     _script(repo_root, "stereo_formulas_vs_adjustment").main()
     out = capsys.readouterr().out
     assert "0.0545 0.0917 0.1153" in out and "0.0770 0.1066 0.1434" in out
+
+
+def test_space_resection_example_recovers_the_orientation(repo_root, capsys):
+    module = _script(repo_root, "space_resection")
+    result = module.solve()
+    assert result.redundancy == 6 and result.converged
+    sigma = np.sqrt(np.diag(result.covariance("exterior")))
+    assert np.all(np.abs(result.value("exterior") - module.TRUTH) <= 4 * sigma)
+    module.main()
+    assert "space resection: redundancy 6" in capsys.readouterr().out
+
+
+def test_stereo_pair_example_matches_the_formula_for_sigma_z(repo_root, capsys):
+    module = _script(repo_root, "stereo_pair")
+    from adjust.models.stereo import rigorous_errors
+    _, cov, redundancy = module.intersect(np.array([300.0, 200.0, -module.H]), np.random.default_rng(0))
+    assert redundancy == 1
+    assert np.isclose(np.sqrt(cov[2, 2]), rigorous_errors(0, 0, -module.H, module.B, module.C, module.SIGMA)[2],
+                      rtol=1e-6)
+    module.main()
+    assert capsys.readouterr().out.count("\n") == 10
