@@ -126,7 +126,8 @@ def test_stereo_pair_example_matches_the_formula_for_sigma_z(repo_root, capsys):
     from adjust.models.stereo import rigorous_errors
     _, cov, redundancy = module.intersect(np.array([300.0, 200.0, -module.H]), np.random.default_rng(0))
     assert redundancy == 1
-    assert np.isclose(np.sqrt(cov[2, 2]), rigorous_errors(0, 0, -module.H, module.B, module.C, module.SIGMA)[2],
-                      rtol=1e-6)
+    # σZ ∝ Z²: evaluated at the adjusted (noisy) point it differs by 2·δZ/H, δZ within 4 σZ
+    formula = rigorous_errors(0, 0, -module.H, module.B, module.C, module.SIGMA)[2]
+    assert np.isclose(np.sqrt(cov[2, 2]), formula, rtol=2 * 4 * formula / module.H)
     module.main()
     assert capsys.readouterr().out.count("\n") == 10
