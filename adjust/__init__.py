@@ -17,7 +17,7 @@ covariances; the photo models live in :mod:`adjust.models`.
 __version__ = "0.1.0"
 
 from .engine import Adjustment
-from .errors import (AdjustError, ConvergenceError, ProblemError, SingularConfigurationError,
+from .errors import (AdjustError, ConvergenceError, JacobianError, ProblemError, SingularConfigurationError,
                      SolveError)
 from .location import build_adjustment, solve
 from .model import Identity, Model, ObservationGroup, join_groups, numerical_jacobian
@@ -29,4 +29,4 @@ from .statistics import AdjustmentResult
 __all__ = ["load", "from_dict", "solve", "build_adjustment", "Problem", "Solution",
            "Adjustment", "AdjustmentResult", "ParameterBlock", "Model", "ObservationGroup", "Identity", "join_groups",
            "numerical_jacobian", "AdjustError", "ProblemError", "SolveError",
-           "SingularConfigurationError", "ConvergenceError", "__version__"]
+           "SingularConfigurationError", "ConvergenceError", "JacobianError", "__version__"]

@@ -27,8 +27,8 @@ from dataclasses import replace
 import numpy as np
 from scipy.linalg import cholesky, solve_triangular
 
-from .errors import ProblemError
-from .model import Identity, ObservationGroup
+from .errors import JacobianError, ProblemError
+from .model import Identity, ObservationGroup, numerical_jacobian
 from .parameters import STOCHASTIC
 
 __all__ = ["Adjustment"]
@@ -186,13 +186,49 @@ class Adjustment:
                   for g in self.groups]
         return Adjustment(blocks, groups, sigma0=self.sigma0)
 
-    def solve(self, backend="gauss-newton", **options):
+    def check_jacobians(self, rtol=1e-5, step=1e-6):
+        """Compare every model's analytic Jacobian with central differences at the start values.
+
+        The step for a component x is ``step·max(1, |x|)``, so the truncation
+        error is O(step²) relative; ``rtol`` is relative to the largest entry of
+        each block's Jacobian.
+
+        Raises
+        ------
+        JacobianError
+            Naming the group, the block, the worst entry and both values.
+        """
+        values = self.block_values(self.start_vector())
+        for group in self.groups:
+            blocks = [values[b] for b in group.blocks]
+            _, analytic = group.model.evaluate(*blocks)
+            numeric = numerical_jacobian(group.model, blocks, step)
+            for name, a, n in zip(group.blocks, analytic, numeric):
+                a = np.asarray(a, dtype=float)
+                if a.shape != n.shape:
+                    raise JacobianError(f"group {group.name}: the Jacobian with respect to {name} has shape "
+                                        f"{a.shape}, expected {n.shape}")
+                if not n.size:
+                    continue
+                scale = max(float(np.max(np.abs(n))), np.finfo(float).tiny)
+                worst = np.unravel_index(np.argmax(np.abs(a - n)), n.shape)
+                error = float(abs(a[worst] - n[worst])) / scale
+                if not error <= rtol:
+                    raise JacobianError(
+                        f"group {group.name}: ∂f/∂{name}[{worst[0]}, {worst[1]}] is {a[worst]:.6g} analytically "
+                        f"but {n[worst]:.6g} by central differences (error {error:.1e} of the largest entry)")
+
+    def solve(self, backend="gauss-newton", check_jacobian=False, **options):
         """Iterate to the least-squares solution and compute its statistics.
 
         Parameters
         ----------
         backend : str
             Name of the solver backend (see :mod:`adjust.backends`).
+        check_jacobian : bool
+            First compare every model's Jacobian with finite differences
+            (:meth:`check_jacobians`) and raise :class:`~adjust.errors.JacobianError`
+            on a mismatch.
         **options
             Passed to the backend (``max_iterations``, ``xtol``, ``ftol``).
 
@@ -210,5 +246,7 @@ class Adjustment:
         from .backends import get_backend
         from .statistics import AdjustmentResult
 
+        if check_jacobian:
+            self.check_jacobians()
         solution = get_backend(backend)(self, **options)
         return AdjustmentResult(self, solution)

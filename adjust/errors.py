@@ -7,7 +7,7 @@ status 2 (bad input) and :class:`SolveError` and its subclasses to exit status 3
 """
 
 __all__ = ["AdjustError", "ProblemError", "SolveError",
-           "SingularConfigurationError", "ConvergenceError"]
+           "SingularConfigurationError", "ConvergenceError", "JacobianError"]
 
 
 class AdjustError(Exception):
@@ -29,3 +29,7 @@ class SingularConfigurationError(SolveError):
 
 class ConvergenceError(SolveError):
     """The iterated linearisation did not converge."""
+
+
+class JacobianError(AdjustError):
+    """A model's analytic Jacobian disagrees with finite differences (``check_jacobian=True``)."""

@@ -223,3 +223,39 @@ def test_joint_prior_on_several_blocks_equals_dense_gls():
     x, q, _, _ = _gls(design, np.concatenate([y, prior]), cov)
     assert np.allclose(np.concatenate([result.value("a"), result.value("b")]), x, rtol=1e-10)
     assert np.allclose(result.covariance_prior, q, rtol=1e-10)
+
+
+def _docs_block(repo_root, marker):
+    text = (repo_root / "docs/models.md").read_text()
+    start = text.index(marker)
+    block = text[text.index("```python", start) + len("```python"):]
+    return block[:block.index("```")]
+
+
+def test_the_user_defined_model_of_the_docs_runs_as_written(repo_root, capsys):
+    code = _docs_block(repo_root, "### A model of your own")
+    namespace = {}
+    exec(compile(code, "docs/models.md", "exec"), namespace)
+    result = namespace["result"]
+    assert result.redundancy == 5 and result.converged
+    assert np.allclose(result.value("centre"), [3, -1], atol=0.05) and abs(result.value("radius")[0] - 5) < 0.05
+    assert "[" in capsys.readouterr().out
+
+
+def test_check_jacobian_names_a_wrong_derivative():
+    class WrongLine(Line):
+        def jacobian(self, ab):
+            return [np.column_stack([np.ones_like(self.t), 2 * self.t])]   # ∂/∂b off by a factor 2
+
+    group = ObservationGroup("line", WrongLine(np.arange(5.0)), ("ab",), np.arange(5.0), np.eye(5), tuple("abcde"))
+    adjustment = Adjustment([ParameterBlock("ab", [1.0, 1.0], ("a", "b"))], [group])
+    from adjust import JacobianError
+    with pytest.raises(JacobianError, match=r"group line: ∂f/∂ab\[4, 1\] is 8 analytically but 4"):
+        adjustment.solve(check_jacobian=True)
+
+
+def test_check_jacobian_passes_for_the_built_in_photo_models(repo_root):
+    import adjust
+    for model in ("collinearity", "cross-ratio"):
+        adjustment, _ = adjust.build_adjustment(adjust.load(repo_root / "examples/barcelona_port.toml"), model)
+        adjustment.check_jacobians()
