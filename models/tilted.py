@@ -1,0 +1,115 @@
+"""A tilted terrestrial photo in three dimensions: both image coordinates, heights, distortion.
+
+The one-dimensional model (:mod:`.photo1d`) assumes a vertical image plane and
+ignores heights (the article's factor a).  Here the camera at S = (x, y, z)
+looks along
+
+    f = (cos τ cos κ, cos τ sin κ, sin τ)
+
+with heading κ (counter-clockwise from +x, as the 1-D κ) and pitch τ (up
+positive); its image axes are r₀ = (sin κ, −cos κ, 0) (to the right) and
+w₀ = r₀ × f (up), turned by the roll ρ about f:
+r = cos ρ r₀ + sin ρ w₀, w = −sin ρ r₀ + cos ρ w₀.  With Δ = L − S,
+
+    s = (r·Δ)/(f·Δ),  t = (w·Δ)/(f·Δ),  g = 1 + k₁ (s² + t²),
+    u = u₀ + c s g,   v = v₀ + c t g,
+
+u to the right and v **up**, c the principal distance and k₁ the radial
+distortion (dimensionless: radius measured in units of c).  For τ = ρ = k₁ = 0
+the u equation is exactly the 1-D model u = u₀ + c tan(κ − θ).  The heading /
+pitch / roll parametrisation has no gimbal lock for near-horizontal views, where
+the ω-φ-κ of aerial photogrammetry (:mod:`.collinearity`) has one.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from adjust.model import Model
+
+__all__ = ["TiltedPhoto", "camera_axes"]
+
+
+def camera_axes(heading, pitch, roll):
+    """Unit vectors f (forward), r (right), w (up) and their derivatives w.r.t. (κ, τ, ρ).
+
+    Returns ``(f, r, w)`` and ``(df, dr, dw)``, each d* a (3, 3) array whose rows are
+    ∂/∂κ, ∂/∂τ, ∂/∂ρ.
+    """
+    ck, sk, ct, st, cr, sr = (np.cos(heading), np.sin(heading), np.cos(pitch), np.sin(pitch),
+                              np.cos(roll), np.sin(roll))
+    f = np.array([ct * ck, ct * sk, st])
+    df = np.array([[-ct * sk, ct * ck, 0.0], [-st * ck, -st * sk, ct], [0.0, 0.0, 0.0]])
+    r0 = np.array([sk, -ck, 0.0])
+    dr0 = np.array([[ck, sk, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
+    w0 = np.cross(r0, f)
+    dw0 = np.array([np.cross(dr0[i], f) + np.cross(r0, df[i]) for i in range(3)])
+    r = cr * r0 + sr * w0
+    w = -sr * r0 + cr * w0
+    dr = cr * dr0 + sr * dw0
+    dw = -sr * dr0 + cr * dw0
+    dr[2], dw[2] = w, -r                    # ∂/∂ρ
+    return (f, r, w), (df, dr, dw)
+
+
+class TiltedPhoto(Model):
+    """Image coordinates (u₁, v₁, u₂, v₂, …) of n landmarks in one tilted photo.
+
+    Parameter blocks, in order: ``station`` (x, y), ``station height`` (z),
+    ``attitude`` (κ, τ, ρ) [rad], ``interior`` (c, u₀, v₀), ``distortion`` (k₁),
+    then for each landmark its (x, y) and its (z) block.  Heights are separate
+    blocks so that the same station and landmarks can also be seen by
+    one-dimensional photos, which know nothing of heights.
+    """
+
+    kind = "image point"
+
+    def __init__(self, n_landmarks):
+        self.n_landmarks = int(n_landmarks)
+
+    def predict(self, *blocks):
+        return self.evaluate(*blocks)[0]
+
+    def evaluate(self, station, height, attitude, interior, distortion, *landmarks):
+        n = self.n_landmarks
+        xy, z = landmarks[0::2], landmarks[1::2]
+        delta = np.column_stack([np.vstack(xy), np.concatenate(z)]) - np.r_[station, height]
+        (f, r, w), (df, dr, dw) = camera_axes(*attitude)
+        c, u0, v0 = interior
+        k1 = distortion[0]
+        a, b, e = delta @ f, delta @ r, delta @ w
+        s, t = b / a, e / a
+        g = 1 + k1 * (s * s + t * t)
+        u, v = u0 + c * s * g, v0 + c * t * g
+        # chain: (u, v) ← (s, t) ← (a, b, e) ← Δ and the axes
+        du_ds, du_dt = c * (g + 2 * k1 * s * s), c * 2 * k1 * s * t
+        dv_ds, dv_dt = du_dt, c * (g + 2 * k1 * t * t)
+        ds_dd = (r[None, :] * a[:, None] - b[:, None] * f[None, :]) / (a * a)[:, None]      # (n, 3)
+        dt_dd = (w[None, :] * a[:, None] - e[:, None] * f[None, :]) / (a * a)[:, None]
+        du_dd = du_ds[:, None] * ds_dd + du_dt[:, None] * dt_dd
+        dv_dd = dv_ds[:, None] * ds_dd + dv_dt[:, None] * dt_dd
+        da, db, de = delta @ df.T, delta @ dr.T, delta @ dw.T                                # (n, 3) per angle
+        ds_dang = (db * a[:, None] - b[:, None] * da) / (a * a)[:, None]
+        dt_dang = (de * a[:, None] - e[:, None] * da) / (a * a)[:, None]
+        du_dang = du_ds[:, None] * ds_dang + du_dt[:, None] * dt_dang
+        dv_dang = dv_ds[:, None] * ds_dang + dv_dt[:, None] * dt_dang
+
+        def rows(du, dv):
+            out = np.empty((2 * n,) + du.shape[1:])
+            out[0::2], out[1::2] = du, dv
+            return out
+
+        d_point = rows(du_dd, dv_dd)                                                         # (2n, 3)
+        ones, zeros = np.ones(n), np.zeros(n)
+        jacobians = [-d_point[:, :2], -d_point[:, 2:],
+                     rows(du_dang, dv_dang),
+                     rows(np.column_stack([s * g, ones, zeros]), np.column_stack([t * g, zeros, ones])),
+                     rows((c * s * (s * s + t * t))[:, None], (c * t * (s * s + t * t))[:, None])]
+        for i in range(n):
+            block = np.zeros((2 * n, 3))
+            block[2 * i:2 * i + 2] = d_point[2 * i:2 * i + 2]
+            jacobians += [block[:, :2], block[:, 2:]]
+        return rows(u, v), jacobians
+
+    def jacobian(self, *blocks):
+        return self.evaluate(*blocks)[1]

@@ -1,0 +1,50 @@
+"""The tilted 3-D photo model: Jacobians, reduction to the 1-D model, axes."""
+
+import numpy as np
+import pytest
+
+from adjust.model import numerical_jacobian
+from adjust.models import HorizontalPhoto
+from adjust.models.tilted import TiltedPhoto, camera_axes
+from helpers import fan_of_landmarks
+
+FD_RTOL = 1e-6  # central differences with h = 1e-6·max(1, |x|): error ≪ 1e-6 of the largest entry
+
+
+def _blocks(n=6, seed=0, k1=-0.05):
+    rng = np.random.default_rng(seed)
+    station = rng.normal(0, 30, 2)
+    landmarks = fan_of_landmarks(n, station=station, seed=seed)
+    heights = rng.uniform(0, 300, n)
+    blocks = [station, np.array([120.0]), np.array([np.radians(60) + 0.05, np.radians(8.0), np.radians(-3.0)]),
+              np.array([1800.0, 600.0, 400.0]), np.array([k1])]
+    for xy, z in zip(landmarks, heights):
+        blocks += [xy, np.array([z])]
+    return blocks
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_jacobian_matches_finite_differences(seed):
+    blocks = _blocks(seed=seed)
+    model = TiltedPhoto(6)
+    for a, n in zip(model.jacobian(*blocks), numerical_jacobian(model, blocks)):
+        assert a.shape == n.shape
+        assert np.allclose(a, n, rtol=0, atol=FD_RTOL * max(np.max(np.abs(n)), 1e-12))
+
+
+def test_level_undistorted_photo_reduces_to_the_one_dimensional_model():
+    blocks = _blocks(k1=0.0)
+    blocks[2] = np.array([blocks[2][0], 0.0, 0.0])             # no pitch, no roll
+    u = TiltedPhoto(6).predict(*blocks)[0::2]
+    station, (kappa, _, _), (c, u0, _) = blocks[0], blocks[2], blocks[3]
+    expected = HorizontalPhoto(6).predict(station, np.array([kappa]), np.array([c, u0]), *blocks[5::2])
+    assert np.allclose(u, expected, rtol=1e-13)
+
+
+def test_camera_axes_are_orthonormal_and_right_handed():
+    (f, r, w), _ = camera_axes(0.7, 0.2, -0.1)
+    m = np.array([r, w, f])
+    assert np.allclose(m @ m.T, np.eye(3), atol=1e-15)
+    assert np.allclose(np.cross(r, f), w)                      # w = r × f: up
+    (f, r, w), _ = camera_axes(0.0, 0.0, 0.0)
+    assert np.allclose([f, r, w], [[1, 0, 0], [0, -1, 0], [0, 0, 1]])
