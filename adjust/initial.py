@@ -69,7 +69,7 @@ def _candidates(photo, points):
                 yield chasles_station(points[idx], photo.u[idx]).station, "chasles"
             except SingularConfigurationError:
                 continue
-    if photo.camera == "calibrated" and n >= 3:
+    if photo.focal is not None and n >= 3:           # calibrated, or a calibrated frame photo
         rays = -camera_bearings(photo.u, photo.focal, photo.principal_point)
         for subset in subsets(n, 3):
             idx = list(subset)
@@ -114,7 +114,7 @@ def initial_station(problem, station_id):
 
 def initial_camera(photo, points, station):
     """(κ, c, u0) of a photo at a known station (c, u0 as given for a calibrated camera)."""
-    if photo.camera == "calibrated":
+    if photo.focal is not None:
         kappa = fit_orientation(station, points, photo.u, photo.focal, photo.principal_point)
         return kappa, photo.focal, photo.principal_point
     return fit_camera(station, points, photo.u)

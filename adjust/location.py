@@ -24,12 +24,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance
+from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance, fit_camera
 from adjust.models.cross_ratio import image_cross_ratios
 
 from .configuration import WEAK_CONDITION, check_problem, check_solution, check_station, explain_singularity
 from .diagnostics import Diagnostics
 from .engine import Adjustment
+from .frame_photos import frame_photo, height_blocks, initial_height_and_level
 from .errors import ProblemError, SingularConfigurationError
 from .initial import initial_camera, initial_station
 from .model import ObservationGroup
@@ -77,6 +78,9 @@ def build_adjustment(problem, model="collinearity"):
         raise ProblemError(f"unknown model {model!r}; choose one of {', '.join(MODELS)}")
     if model == "cross-ratio":
         for photo in problem.photos:
+            if photo.camera == "frame":
+                raise ProblemError(f"{problem.source}: photo {photo.id!r}: the cross-ratio model takes no frame "
+                                   f"photos (it is one-dimensional); use the collinearity model")
             if photo.camera != "projective" or len(photo.landmarks) < 5:
                 raise ProblemError(f"{problem.source}: photo {photo.id!r}: the cross-ratio model takes "
                                    f"projective photos with at least 5 landmarks")
@@ -92,12 +96,20 @@ def build_adjustment(problem, model="collinearity"):
     for lid, landmark in problem.landmarks.items():
         blocks.append(ParameterBlock(f"landmark:{lid}", landmark.xy, ("x", "y"),
                                      FIXED if landmark.fixed else STOCHASTIC, landmark.covariance))
+    heights = _station_heights(problem, initial)
+    if heights or any(lm.z is not None for lm in problem.landmarks.values()):
+        blocks += height_blocks(problem, heights)
     groups = []
     for photo in problem.photos:
         points = _points(problem, photo)
         station = f"station:{photo.station}"
         landmark_blocks = tuple(f"landmark:{k}" for k in photo.landmarks)
-        if model == "collinearity":
+        if photo.camera == "frame":
+            frame_blocks, group = frame_photo(problem, photo, np.array(initial[photo.station]["xy"]),
+                                              heights[photo.station][0])
+            blocks += frame_blocks
+            groups.append(group)
+        elif model == "collinearity":
             kappa, c, u0 = initial_camera(photo, points, np.array(initial[photo.station]["xy"]))
             blocks.append(ParameterBlock(f"photo:{photo.id}:orientation", [kappa], ("kappa",)))
             blocks.append(ParameterBlock(f"photo:{photo.id}:interior", [c, u0],
@@ -116,10 +128,34 @@ def build_adjustment(problem, model="collinearity"):
     return Adjustment(blocks, groups, sigma0=problem.sigma0), initial
 
 
+def _station_heights(problem, initial):
+    """``{station: (z, fixed)}`` for the stations of frame photos: the given z, a z0, or an estimate."""
+    heights = {}
+    for sid, station in problem.stations.items():
+        frames = [p for p in problem.photos_of(sid) if p.camera == "frame"]
+        if not frames:
+            continue
+        if station.z is not None:
+            heights[sid] = (station.z, True)
+        elif station.z0 is not None:
+            heights[sid] = (station.z0, False)
+        else:
+            photo = frames[0]
+            points = _points(problem, photo)
+            z = np.array([problem.landmarks[k].z for k in photo.landmarks])
+            xy = np.array(initial[sid]["xy"])
+            c = photo.focal if photo.focal is not None else fit_camera(xy, points, photo.u)[1]
+            heights[sid] = (initial_height_and_level(photo, points, z, xy, c)[0], False)
+        initial[sid]["z"] = heights[sid][0]
+    return heights
+
+
 def variance_component_groups(problem, model="collinearity"):
     """The default variance components: each photo's observations, and all map coordinates."""
     components = {f"photo {p.id}": [f"photo:{p.id}"] for p in problem.photos}
     stochastic = [f"prior:landmark:{k}" for k, lm in problem.landmarks.items() if not lm.fixed]
+    stochastic += [f"prior:landmark:{k}:z" for k, lm in problem.landmarks.items()
+                   if lm.z is not None and lm.z_variance is not None]
     if stochastic:
         components["map"] = stochastic
     return components

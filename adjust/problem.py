@@ -38,10 +38,18 @@ try:
 except ModuleNotFoundError:  # pragma: no cover - Python < 3.11
     import tomli as tomllib
 
-__all__ = ["Landmark", "Photo", "Station", "Problem", "load", "from_dict", "CAMERA_UNKNOWNS"]
+__all__ = ["Landmark", "Photo", "Station", "Problem", "load", "from_dict", "CAMERAS", "camera_unknowns"]
 
-#: Camera parameters a photo adds to the adjustment, by camera type.
-CAMERA_UNKNOWNS = {"projective": 3, "calibrated": 1}
+#: Camera types: one-dimensional (u only) projective or calibrated, and the tilted 3-D "frame" (u, v).
+CAMERAS = ("projective", "calibrated", "frame")
+
+
+def camera_unknowns(photo):
+    """Camera parameters the photo adds: 3 (projective), 1 (calibrated), 3–7 (frame: attitude,
+    interior unless calibrated, k₁ if ``distortion``)."""
+    if photo.camera == "frame":
+        return 3 + (0 if photo.focal is not None else 3) + (1 if photo.distortion else 0)
+    return {"projective": 3, "calibrated": 1}[photo.camera]
 
 
 @dataclass(frozen=True)
@@ -51,6 +59,9 @@ class Landmark:
     id: str
     xy: np.ndarray
     covariance: np.ndarray | None
+    #: height [m] (needed by frame photos) and its a-priori variance (None: the height is fixed)
+    z: float | None = None
+    z_variance: float | None = None
 
     @property
     def fixed(self) -> bool:
@@ -74,14 +85,25 @@ class Photo:
     covariance: np.ndarray
     focal: float | None = None
     principal_point: float | None = None
+    #: frame photos: the vertical image coordinates (up), v0, and whether k₁ is estimated;
+    #: ``covariance`` is then 2n × 2n in the order u₁, v₁, u₂, v₂, …
+    v: np.ndarray | None = None
+    principal_point_v: float | None = None
+    distortion: bool = False
+
+    @property
+    def n_observations(self) -> int:
+        return len(self.landmarks) * (2 if self.camera == "frame" else 1)
 
 
 @dataclass(frozen=True)
 class Station:
-    """A camera station; ``xy0`` is an optional initial value [m]."""
+    """A camera station; ``xy0`` an optional initial value [m]; ``z`` a known height or ``z0`` a start."""
 
     id: str
     xy0: np.ndarray | None = None
+    z: float | None = None
+    z0: float | None = None
 
 
 @dataclass(frozen=True)
@@ -225,12 +247,22 @@ def from_dict(data, source="<problem>"):
     for i, entry in enumerate(data["landmarks"]):
         where = f"landmarks[{i}]"
         rd.table(entry, where)
-        rd.keys(entry, where, required=("id", "xy"), optional=("sigma", "cov", "fixed", "name"))
+        rd.keys(entry, where, required=("id", "xy"), optional=("sigma", "cov", "fixed", "name", "z", "sigma_z"))
         ident = rd.text(entry["id"], f"{where}.id")
         if ident in landmarks:
             rd.fail(f"{where}.id", f"duplicate landmark id {ident!r}")
-        landmarks[ident] = Landmark(ident, rd.vector(entry["xy"], f"{where}.xy", 2),
-                                    rd.covariance(entry, where, 2, allow_fixed=True))
+        covariance = rd.covariance(entry, where, 2, allow_fixed=True)
+        z = rd.number(entry["z"], f"{where}.z") if "z" in entry else None
+        z_variance = None
+        if "sigma_z" in entry:
+            if z is None:
+                rd.fail(f"{where}.sigma_z", "given without z")
+            z_variance = rd.number(entry["sigma_z"], f"{where}.sigma_z", positive=True) ** 2
+        elif z is not None and covariance is not None:
+            if "sigma" not in entry:
+                rd.fail(where, "missing field 'sigma_z' (the σ of the height, needed with 'cov')")
+            z_variance = covariance[0, 0]
+        landmarks[ident] = Landmark(ident, rd.vector(entry["xy"], f"{where}.xy", 2), covariance, z, z_variance)
 
     stations = {}
     if "stations" in data and not isinstance(data["stations"], list):
@@ -238,12 +270,16 @@ def from_dict(data, source="<problem>"):
     for i, entry in enumerate(data.get("stations", [])):
         where = f"stations[{i}]"
         rd.table(entry, where)
-        rd.keys(entry, where, required=("id",), optional=("xy0", "name"))
+        rd.keys(entry, where, required=("id",), optional=("xy0", "name", "z", "z0"))
         ident = rd.text(entry["id"], f"{where}.id")
         if ident in stations:
             rd.fail(f"{where}.id", f"duplicate station id {ident!r}")
         xy0 = rd.vector(entry["xy0"], f"{where}.xy0", 2) if "xy0" in entry else None
-        stations[ident] = Station(ident, xy0)
+        if "z" in entry and "z0" in entry:
+            rd.fail(where, "give z (a known height) or z0 (a start), not both")
+        z = rd.number(entry["z"], f"{where}.z") if "z" in entry else None
+        z0 = rd.number(entry["z0"], f"{where}.z0") if "z0" in entry else None
+        stations[ident] = Station(ident, xy0, z, z0)
 
     photos = []
     if not isinstance(data["photos"], list) or not data["photos"]:
@@ -267,15 +303,20 @@ def from_dict(data, source="<problem>"):
 def _photo(rd, entry, where, landmarks, seen):
     rd.table(entry, where)
     rd.keys(entry, where, required=("id", "station", "u"),
-            optional=("camera", "sigma", "cov", "focal", "u0", "name"))
+            optional=("camera", "sigma", "cov", "focal", "u0", "name", "v", "v0", "distortion"))
     ident = rd.text(entry["id"], f"{where}.id")
     if ident in seen:
         rd.fail(f"{where}.id", f"duplicate photo id {ident!r}")
     seen.add(ident)
     station = rd.text(entry["station"], f"{where}.station")
     camera = entry.get("camera", "projective")
-    if not isinstance(camera, str) or camera not in CAMERA_UNKNOWNS:
-        rd.fail(f"{where}.camera", f"expected 'projective' or 'calibrated', got {_show(camera)}")
+    if not isinstance(camera, str) or camera not in CAMERAS:
+        rd.fail(f"{where}.camera", f"expected 'projective', 'calibrated' or 'frame', got {_show(camera)}")
+    if camera == "frame":
+        return _frame_photo(rd, entry, where, landmarks, ident, station)
+    for key in ("v", "v0", "distortion"):
+        if key in entry:
+            rd.fail(f"{where}.{key}", "only a frame camera takes v, v0 and distortion")
     u_table = rd.table(entry["u"], f"{where}.u")
     if not u_table:
         rd.fail(f"{where}.u", "no image coordinates")
@@ -298,20 +339,55 @@ def _photo(rd, entry, where, landmarks, seen):
     return Photo(ident, station, camera, tuple(u_table), u, covariance, focal, principal_point)
 
 
+def _frame_photo(rd, entry, where, landmarks, ident, station):
+    """A tilted 3-D photo: u and v of landmarks that have heights."""
+    u_table = rd.table(entry["u"], f"{where}.u")
+    if "v" not in entry:
+        rd.fail(where, "missing field 'v' (a frame camera needs both image coordinates)")
+    v_table = rd.table(entry["v"], f"{where}.v")
+    if not u_table:
+        rd.fail(f"{where}.u", "no image coordinates")
+    for key in u_table:
+        if key not in landmarks:
+            rd.fail(f"{where}.u.{key}", f"unknown landmark {key!r} (not in [[landmarks]])")
+        if key not in v_table:
+            rd.fail(f"{where}.v", f"no v for landmark {key!r} (v needs the same landmarks as u)")
+        if landmarks[key].z is None:
+            rd.fail(f"{where}.u.{key}", f"landmark {key!r} has no height z, which a frame photo needs")
+    for key in v_table:
+        if key not in u_table:
+            rd.fail(f"{where}.v.{key}", f"no u for landmark {key!r}")
+    keys = tuple(u_table)
+    u = np.array([rd.number(u_table[k], f"{where}.u.{k}") for k in keys])
+    v = np.array([rd.number(v_table[k], f"{where}.v.{k}") for k in keys])
+    covariance = rd.covariance(entry, where, 2 * len(keys), allow_fixed=False)
+    given = [k for k in ("focal", "u0", "v0") if k in entry]
+    if given and len(given) < 3:
+        rd.fail(where, "a calibrated frame camera needs all of focal, u0 and v0 (give none to estimate them)")
+    focal = rd.number(entry["focal"], f"{where}.focal", positive=True) if given else None
+    u0 = rd.number(entry["u0"], f"{where}.u0") if given else None
+    v0 = rd.number(entry["v0"], f"{where}.v0") if given else None
+    distortion = entry.get("distortion", False)
+    if not isinstance(distortion, bool):
+        rd.fail(f"{where}.distortion", f"expected true or false, got {_show(distortion)}")
+    return Photo(ident, station, "frame", keys, u, covariance, focal, u0, v, v0, distortion)
+
+
 def _check_counts(rd, problem):
     """Each photo must over-determine its camera; each station needs ≥ 2 conditions."""
     for i, photo in enumerate(problem.photos):
-        need = CAMERA_UNKNOWNS[photo.camera] + 1
-        if len(photo.landmarks) < need:
+        need = camera_unknowns(photo) + 1
+        if photo.n_observations < need:
             rd.fail(f"photos[{i}].u", f"{len(photo.landmarks)} landmarks: a {photo.camera} camera needs at "
-                    f"least {need} (and {CAMERA_UNKNOWNS[photo.camera] + 2} to locate a station alone)")
+                    f"least {need} image coordinates (and {camera_unknowns(photo) + 2} to locate a station alone)")
     for station in problem.stations.values():
         photos = problem.photos_of(station.id)
         if not photos:
             continue
-        conditions = sum(len(p.landmarks) - CAMERA_UNKNOWNS[p.camera] for p in photos)
-        if conditions < 2:
+        unknowns = 2 + (1 if station.z is None and any(p.camera == "frame" for p in photos) else 0)
+        conditions = sum(p.n_observations - camera_unknowns(p) for p in photos)
+        if conditions < unknowns:
             names = ", ".join(p.id for p in photos)
             rd.fail(f"photos ({names})",
                     f"station {station.id!r} is not determined: its photos give {conditions} condition(s) "
-                    f"for its 2 coordinates (a projective photo needs 5 landmarks, a calibrated one 3)")
+                    f"for its {unknowns} coordinates (a projective photo needs 5 landmarks, a calibrated one 3)")

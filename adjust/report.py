@@ -77,6 +77,8 @@ def render_text(solution):
         cov = st.covariance
         lines.append(f"  {'':<10} Var(x) {cov[0, 0]:.3f}  Var(y) {cov[1, 1]:.3f}  Cov(x,y) {cov[0, 1]:.3f}  "
                      f"trace {np.trace(cov):.3f}")
+        if st.z is not None:
+            lines.append(f"  {'':<10} height z {st.z:.3f} ± {st.sigma_z:.3f}" + (" (fixed)" if st.sigma_z == 0 else ""))
         ec = st.ellipse_confidence
         lines.append(f"  {'':<10} {st.confidence:.0%} ellipse (χ²₂): a {ec['semi_major']:.3f}  b {ec['semi_minor']:.3f}")
         if st.covariance_posterior is not None:
@@ -100,7 +102,9 @@ def render_text(solution):
                  f"{'MDB':>9}" + (f" {'weight':>7}" if weights else ""))
     for obs in solution.observations:
         which = ",".join(obs["landmarks"]) if "landmarks" in obs else obs["landmark"]
-        value = obs.get("u", obs.get("value"))
+        if obs.get("axis") == "v":
+            which += " (v)"
+        value = obs["value"] if "value" in obs else obs[obs.get("axis", "u")]
         ratio = obs["kind"] == "cross_ratio"  # dimensionless, near 1: more digits
         lines.append(f"  {obs['photo']:<10} {which:<14} {value:12.{7 if ratio else 5}f} {obs['sigma']:8.4g} "
                      f"{_fmt(obs['residual'], '10.3e' if ratio else '10.4f')} "

@@ -37,6 +37,9 @@ class StationEstimate:
     confidence: float = 0.95
     #: degrees of freedom of the a-posteriori covariance (the redundancy r)
     dof: int | None = None
+    #: height [m] and its a-priori σ, for stations of frame photos (None otherwise)
+    z: float | None = None
+    sigma_z: float | None = None
 
     @property
     def ellipse(self):
@@ -77,10 +80,13 @@ class StationEstimate:
         return self.xy + pedal_curve(self.covariance_posterior if posterior else self.covariance, points)
 
     def to_dict(self):
-        return {"xy": _list(self.xy), "sigma": _list(self.sigma), "cov": _list(self.covariance),
-                "cov_post": _list(self.covariance_posterior), "ellipse": self.ellipse,
-                "ellipse_post": self.ellipse_posterior, "ellipse_conf": self.ellipse_confidence,
-                "ellipse_conf_post": self.ellipse_confidence_posterior}
+        out = {"xy": _list(self.xy), "sigma": _list(self.sigma), "cov": _list(self.covariance),
+               "cov_post": _list(self.covariance_posterior), "ellipse": self.ellipse,
+               "ellipse_post": self.ellipse_posterior, "ellipse_conf": self.ellipse_confidence,
+               "ellipse_conf_post": self.ellipse_confidence_posterior}
+        if self.z is not None:
+            out.update({"z": self.z, "sigma_z": self.sigma_z})
+        return out
 
 
 def _camera_warnings(problem, stations, photos):
@@ -91,10 +97,11 @@ def _camera_warnings(problem, stations, photos):
         if "principal_distance" not in params:
             continue
         c = params["principal_distance"]["value"]
+        heading = params.get("kappa_deg", params.get("heading_deg"))
         if c < 0:
             warnings.append(f"photo {photo.id}: the principal distance is negative ({c:.1f}): the image is "
                             f"mirrored, or the map is (x must point east, y north, u grow to the right)")
-        kappa = np.radians(params["kappa_deg"]["value"])
+        kappa = np.radians(heading["value"])
         axis = np.array([np.cos(kappa), np.sin(kappa)])
         xy = stations[photo.station].xy
         behind = [k for k in photo.landmarks if (problem.landmarks[k].xy - xy) @ axis <= 0]
@@ -173,16 +180,26 @@ class Solution:
         stations = {}
         for sid in initial:
             name = f"station:{sid}"
+            z = sigma_z = None
+            if f"{name}:z" in result.adjustment.blocks:
+                z = float(result.value(f"{name}:z")[0])
+                sigma_z = float(np.sqrt(result.covariance(f"{name}:z")[0, 0]))
             stations[sid] = StationEstimate(sid, result.value(name).copy(), result.covariance(name),
                                             result.covariance(name, posterior=True) if post else None,
-                                            confidence, result.redundancy if post else None)
+                                            confidence, result.redundancy if post else None, z, sigma_z)
         photos = {}
         for photo in problem.photos:
             entry = {"station": photo.station, "camera": photo.camera, "parameters": {}}
-            if model == "collinearity":
-                for block, labels, to_unit in (
-                        (f"photo:{photo.id}:orientation", ("kappa_deg",), np.degrees),
-                        (f"photo:{photo.id}:interior", ("principal_distance", "principal_point"), None)):
+            if photo.camera == "frame":
+                layout = ((f"photo:{photo.id}:attitude", ("heading_deg", "pitch_deg", "roll_deg"), np.degrees),
+                          (f"photo:{photo.id}:interior",
+                           ("principal_distance", "principal_point_u", "principal_point_v"), None),
+                          (f"photo:{photo.id}:distortion", ("k1",), None))
+            else:
+                layout = ((f"photo:{photo.id}:orientation", ("kappa_deg",), np.degrees),
+                          (f"photo:{photo.id}:interior", ("principal_distance", "principal_point"), None))
+            if model == "collinearity" or photo.camera == "frame":
+                for block, labels, to_unit in layout:
                     value = result.value(block)
                     status = result.adjustment.blocks[block].status
                     s_prior = sd(result.covariance(block))
@@ -194,7 +211,7 @@ class Solution:
                             "sigma": float(conv(s_prior[i])),
                             "sigma_post": None if s_post is None else float(conv(s_post[i])),
                             "status": status}
-            if model == "cross-ratio":
+            if model == "cross-ratio" and photo.camera != "frame":
                 # the cross-ratios eliminate the camera; report the one the adjusted geometry implies
                 points = np.array([result.value(f"landmark:{k}") for k in photo.landmarks])
                 camera = initial_camera(photo, points, result.value(f"station:{photo.station}"))
@@ -210,6 +227,9 @@ class Solution:
             entry = {"xy": _list(result.value(name)), "given": _list(landmark.xy), "status": status,
                      "cov": _list(result.covariance(name)),
                      "cov_post": _list(result.covariance(name, posterior=True)) if post else None}
+            if f"{name}:z" in result.adjustment.blocks:
+                entry["z"] = float(result.value(f"{name}:z")[0])
+                entry["given_z"] = landmark.z
             if status == "stochastic":
                 group = f"prior:{name}"
                 entry["residual"] = _list(result.residuals(group))
@@ -227,8 +247,12 @@ class Solution:
             if robust is not None:  # report the stated σ, not the reweighted one
                 sigmas = sigmas * np.sqrt(robust["weights"][group])
             for i, label in enumerate(values.labels):
-                if model == "collinearity":
-                    row = {"kind": "image_coordinate", "photo": photo.id, "landmark": label,
+                if photo.camera == "frame":
+                    landmark, axis = label.rsplit(".", 1)
+                    row = {"kind": "image_coordinate", "photo": photo.id, "landmark": landmark, "axis": axis,
+                           axis: float(values.values[i])}
+                elif model == "collinearity":
+                    row = {"kind": "image_coordinate", "photo": photo.id, "landmark": label, "axis": "u",
                            "u": float(values.values[i])}
                 else:
                     row = {"kind": "cross_ratio", "photo": photo.id, "landmark": photo.landmarks[3 + i],

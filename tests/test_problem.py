@@ -89,7 +89,7 @@ BAD = [
     ("unknown field", 'title = "t"', 'title = "t"\nsigam0 = 2', "problem.sigam0: unknown field"),
     ("two stochastic models", "sigma = 3.0\n[[landmarks]]\nid = \"B\"", "sigma = 3.0\nfixed = true\n[[landmarks]]\nid = \"B\"",
      "landmarks[0]: give only one of sigma / fixed"),
-    ("bad camera", 'station = "S"', 'station = "S"\ncamera = "pinhole"', "photos[0].camera: expected 'projective' or 'calibrated'"),
+    ("bad camera", 'station = "S"', 'station = "S"\ncamera = "pinhole"', "photos[0].camera: expected 'projective', 'calibrated' or 'frame'"),
     ("calibrated without focal", 'station = "S"', 'station = "S"\ncamera = "calibrated"\nu0 = 500.0',
      "photos[0]: missing field 'focal'"),
     ("focal on a projective camera", 'station = "S"', 'station = "S"\nfocal = 1000.0',
