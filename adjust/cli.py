@@ -11,6 +11,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+import numpy as np
+
 from . import __version__
 from .errors import ProblemError, SolveError
 from .io import write_json
@@ -71,8 +73,8 @@ def _numbers(text, option):
         values = [float(v) for v in text.split(",") if v.strip()]
     except ValueError:
         raise ProblemError(f"{option}: expected comma-separated numbers, got {text!r}") from None
-    if not values or any(v <= 0 for v in values):
-        raise ProblemError(f"{option}: expected positive numbers, got {text!r}")
+    if not values or not all(np.isfinite(v) and v > 0 for v in values):
+        raise ProblemError(f"{option}: expected finite positive numbers, got {text!r}")
     return values
 
 
@@ -81,11 +83,12 @@ def _stereo_precision(args):
     maps = _numbers(args.map_scales, "--map-scales") if args.map_scales else None
     if maps is not None and len(maps) != len(scales):
         raise ProblemError("--map-scales: give one map scale per photo scale")
-    for name, value in (("--focal-mm", args.focal_mm), ("--frame-mm", args.frame_mm), ("--sigma-mm", args.sigma_mm)):
-        if not value > 0:
-            raise ProblemError(f"{name}: must be positive, got {value:g}")
-    if not 0 <= args.overlap < 1:
-        raise ProblemError(f"--overlap: must be in [0, 1), got {args.overlap:g}")
+    for name, value in (("--focal-mm", args.focal_mm), ("--frame-mm", args.frame_mm), ("--sigma-mm", args.sigma_mm),
+                        ("--plot-scale", args.plot_scale)):
+        if value is not None and not (np.isfinite(value) and value > 0):
+            raise ProblemError(f"{name}: must be a finite positive number, got {value:g}")
+    if not 0.5 < args.overlap < 1:
+        raise ProblemError(f"--overlap: must be in (0.5, 1) for a stereo model, got {args.overlap:g}")
     rows = precision_table(args.focal_mm, args.overlap, args.frame_mm, args.sigma_mm, scales, args.strategy)
     if maps is not None:
         for row, m in zip(rows, maps):
@@ -120,8 +123,8 @@ def _plot_atomic(args, scales):
     if target.suffix.lower() not in (".png", ".svg", ".pdf"):
         raise ProblemError(f"{args.plot}: the plot must be .png, .svg or .pdf")
     method = "adjustment" if args.strategy == "adjustment" else "rigorous"
-    fig = precision_map(args.focal_mm, args.overlap, args.frame_mm, args.sigma_mm, args.plot_scale or scales[0],
-                        method=method)
+    scale = scales[0] if args.plot_scale is None else args.plot_scale
+    fig = precision_map(args.focal_mm, args.overlap, args.frame_mm, args.sigma_mm, scale, method=method)
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix, dir=target.parent or ".")
         os.close(fd)

@@ -378,8 +378,10 @@ def _check_counts(rd, problem):
     for i, photo in enumerate(problem.photos):
         need = camera_unknowns(photo) + 1
         if photo.n_observations < need:
-            rd.fail(f"photos[{i}].u", f"{len(photo.landmarks)} landmarks: a {photo.camera} camera needs at "
-                    f"least {need} image coordinates (and {camera_unknowns(photo) + 2} to locate a station alone)")
+            alone = camera_unknowns(photo) + 2 + (1 if photo.camera == "frame" else 0)
+            rd.fail(f"photos[{i}].u", f"{len(photo.landmarks)} landmarks give {photo.n_observations} image "
+                    f"coordinates: a {photo.camera} camera needs at least {need} (and more than {alone} to locate "
+                    f"a station alone with redundancy)")
     for station in problem.stations.values():
         photos = problem.photos_of(station.id)
         if not photos:
@@ -388,6 +390,11 @@ def _check_counts(rd, problem):
         conditions = sum(p.n_observations - camera_unknowns(p) for p in photos)
         if conditions < unknowns:
             names = ", ".join(p.id for p in photos)
+            hint = ("a frame photo needs at least (camera unknowns + 3)/2 landmarks" if unknowns == 3 else
+                    "a projective photo needs 5 landmarks, a calibrated one 3")
             rd.fail(f"photos ({names})",
                     f"station {station.id!r} is not determined: its photos give {conditions} condition(s) "
-                    f"for its {unknowns} coordinates (a projective photo needs 5 landmarks, a calibrated one 3)")
+                    f"for its {unknowns} coordinates ({hint})")
+        if (station.z is not None or station.z0 is not None) and not any(p.camera == "frame" for p in photos):
+            rd.fail(f"stations ({station.id})", "z or z0 given, but no frame photo is taken from this station: "
+                    "only frame photos use heights")

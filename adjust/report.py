@@ -15,6 +15,13 @@ def _fmt(value, spec):
     return format(0.0, spec) if float(text) == 0 else text
 
 
+def _where(test):
+    """'photo p L4' for an observation, 'landmark:L4.x' for a map coordinate (its label says it all)."""
+    if test.group.startswith("prior:"):
+        return test.label
+    return f"{test.group.split(':', 1)[-1]} {test.label}"
+
+
 def _w(obs):
     """The normalised residual, 'uncontr.' for an uncontrolled observation, '*' marking the flagged one."""
     if "w" not in obs:
@@ -47,13 +54,12 @@ def render_text(solution):
         flagged = d.flagged
         lines.append(f"data snooping α0 = {d.alpha0:g}, β0 = {d.beta0:g}: critical |w| {d.critical_value:.2f}, "
                      f"δ0 = {d.noncentrality:.2f}; " + (
-                         f"FLAGGED {flagged.group.split(':', 1)[-1]} {flagged.label} (w = {flagged.w:.2f}, "
+                         f"FLAGGED {_where(flagged)} (w = {flagged.w:.2f}, "
                          f"estimated error {flagged.estimated_error:.3g})" if flagged else "nothing flagged"))
         if flagged:
             others = d.alternatives(flagged)
             if others:
-                lines.append("              the data cannot tell it from: " + ", ".join(
-                    f"{t.group.split(':', 1)[-1]} {t.label}" for t in others))
+                lines.append("              the data cannot tell it from: " + ", ".join(_where(t) for t in others))
     if solution.robust is not None:
         lines.append(f"robust        {solution.robust['estimator']} reweighting, "
                      f"{solution.robust['iterations']} iteration(s), robust scale {solution.robust['scale']:.3f}, "
@@ -116,7 +122,8 @@ def render_text(solution):
         v = lm.get("residual")
         vtext = "" if v is None else f"  v = ({_fmt(v[0], '.3f')}, {_fmt(v[1], '.3f')})"
         fixed = " (fixed)" if lm["status"] == "fixed" else ""
-        lines.append(f"  {lid:<10} {lm['xy'][0]:12.3f} {lm['xy'][1]:12.3f}{vtext}{fixed}")
+        ztext = "" if "z" not in lm else f"  z {lm['z']:.3f} (v {_fmt(lm['z'] - lm['given_z'], '.3f')})"
+        lines.append(f"  {lid:<10} {lm['xy'][0]:12.3f} {lm['xy'][1]:12.3f}{vtext}{ztext}{fixed}")
     if solution.closed_form is not None:
         cf = solution.closed_form
         lines.append("")

@@ -40,6 +40,7 @@ class StationEstimate:
     #: height [m] and its a-priori σ, for stations of frame photos (None otherwise)
     z: float | None = None
     sigma_z: float | None = None
+    sigma_z_post: float | None = None
 
     @property
     def ellipse(self):
@@ -85,7 +86,7 @@ class StationEstimate:
                "ellipse_post": self.ellipse_posterior, "ellipse_conf": self.ellipse_confidence,
                "ellipse_conf_post": self.ellipse_confidence_posterior}
         if self.z is not None:
-            out.update({"z": self.z, "sigma_z": self.sigma_z})
+            out.update({"z": self.z, "sigma_z": self.sigma_z, "sigma_z_post": self.sigma_z_post})
         return out
 
 
@@ -180,13 +181,16 @@ class Solution:
         stations = {}
         for sid in initial:
             name = f"station:{sid}"
-            z = sigma_z = None
+            z = sigma_z = sigma_z_post = None
             if f"{name}:z" in result.adjustment.blocks:
                 z = float(result.value(f"{name}:z")[0])
                 sigma_z = float(np.sqrt(result.covariance(f"{name}:z")[0, 0]))
+                sigma_z_post = (float(np.sqrt(result.covariance(f"{name}:z", posterior=True)[0, 0]))
+                                if post else None)
             stations[sid] = StationEstimate(sid, result.value(name).copy(), result.covariance(name),
                                             result.covariance(name, posterior=True) if post else None,
-                                            confidence, result.redundancy if post else None, z, sigma_z)
+                                            confidence, result.redundancy if post else None, z, sigma_z,
+                                            sigma_z_post)
         photos = {}
         for photo in problem.photos:
             entry = {"station": photo.station, "camera": photo.camera, "parameters": {}}
@@ -230,6 +234,10 @@ class Solution:
             if f"{name}:z" in result.adjustment.blocks:
                 entry["z"] = float(result.value(f"{name}:z")[0])
                 entry["given_z"] = landmark.z
+                entry["z_residual"] = entry["z"] - landmark.z
+                entry["sigma_z"] = float(np.sqrt(result.covariance(f"{name}:z")[0, 0]))
+                entry["sigma_z_post"] = (float(np.sqrt(result.covariance(f"{name}:z", posterior=True)[0, 0]))
+                                         if post else None)
             if status == "stochastic":
                 group = f"prior:{name}"
                 entry["residual"] = _list(result.residuals(group))

@@ -1,8 +1,10 @@
 """The precision map of a normal-case stereo model (seed 001, "Dipendenza dal posto").
 
 σX and σY depend on where the point is imaged (x₁, y₁); σZ does not in the
-normal case.  The map draws the three over the ground footprint of the first
-photo, with both footprints and the stereo model (their overlap) outlined.
+normal case.  The map draws the three over the stereo model (the overlap of the
+two footprints, both outlined), by the rigorous formulas (2) with the signed
+ΔZ = Z − Z₀ — so its σX is *not* the printed tables' column, which (2) gives with
+ΔZ = +H (see docs/stereo.md) — or by the full adjustment.
 """
 
 from __future__ import annotations

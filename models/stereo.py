@@ -85,7 +85,10 @@ def weighted_mean_errors(dz, base, c, sigma, overlap, frame):
     """The source's weighted means (4)–(5) of the usual σ_X(x₁), σ_Y(y₁) over the model, weight x₁.
 
     σ_X = (Zσ/c) √(1 + (√2/((B/Z) c))² (b² + a²)/2), x₁ ∈ [a, b] = overlap_limits;
-    σ_Y likewise over y₁ ∈ [−l/2, l/2]; σ_Z is constant.
+    σ_Y is the same final expression with y₁ ∈ [−l/2, l/2], as the source writes
+    it.  Note: with the weight y₁ over a symmetric range the source's mean is
+    0/0; its final expression equals σ_Y at the frame edge y₁ = ±l/2, the
+    maximum.  (For σ_X the weight x₁ is negative on [a, 0].)  σ_Z is constant.
     """
     k = abs(dz) / c
     g = np.sqrt(2) / (abs(base / dz) * c)
@@ -97,7 +100,7 @@ def weighted_mean_errors(dz, base, c, sigma, overlap, frame):
 
 
 #: Strategies of :func:`precision_table` (see docs/stereo.md).
-STRATEGIES = ("printed", "maximum", "weighted-mean", "adjustment")
+STRATEGIES = ("printed", "100mm", "maximum", "weighted-mean", "adjustment")
 
 
 def _adjusted_errors(x1, y1, dz, base, c, sigma):
@@ -137,8 +140,13 @@ def precision_table(focal, overlap, frame, sigma, photo_scales, strategy="printe
         says "weighted mean"; see docs/stereo.md); with the sign of ΔZ = Z − Z₀
         = −H that (2) requires, this is the error at x₁ = −100 mm, on the far side
         of the first photo, outside the stereo model.
-        ``maximum``: (2) with ΔZ = −H at x₁ = y₁ = 100 mm (the source's strategy 1).
-        ``weighted-mean``: the source's (4)–(5) over the model area.
+        ``100mm``: (2) with ΔZ = −H at x₁ = y₁ = 100 mm (the source's strategy 1,
+        "errore massimo ... io uso spesso 100 mm" — which, for σX, lies near the
+        *minimum* of (2), at x₁ = p/2).
+        ``maximum``: the largest values of (2) over the model area
+        (x₁ ∈ [(0.5 − R_f) l, l/2], y₁ ∈ [−l/2, l/2]).
+        ``weighted-mean``: the source's (4)–(5) (σY: its final expression, which
+        is σY at the frame edge; see :func:`weighted_mean_errors`).
         ``adjustment``: the full adjustment of (x₁, y₁, x₂, y₂), root mean square
         of σ over a ``grid`` × ``grid`` grid of the model area.
 
@@ -154,8 +162,14 @@ def precision_table(focal, overlap, frame, sigma, photo_scales, strategy="printe
         height, base = focal * scale, (1 - overlap) * frame * scale          # mm
         if strategy == "printed":
             errors = rigorous_errors(100.0, 100.0, +height, base, focal, sigma)
-        elif strategy == "maximum":
+        elif strategy == "100mm":
             errors = rigorous_errors(100.0, 100.0, -height, base, focal, sigma)
+        elif strategy == "maximum":
+            a, b = overlap_limits(overlap, frame)
+            x1 = np.linspace(a, b, 201)
+            errors = (np.max(rigorous_errors(x1, 0.0, -height, base, focal, sigma)[0]),
+                      rigorous_errors(0.0, frame / 2, -height, base, focal, sigma)[1],
+                      rigorous_errors(0.0, 0.0, -height, base, focal, sigma)[2])
         elif strategy == "weighted-mean":
             errors = weighted_mean_errors(-height, base, focal, sigma, overlap, frame)
         else:

@@ -68,4 +68,4 @@ def test_space_resection_recovers_a_known_orientation_from_exact_data():
     group = ObservationGroup("photo", model, ("exterior", "interior", *(f"p{i}" for i in range(len(points)))),
                              observed, (5e-6) ** 2 * np.eye(observed.size), tuple(map(str, range(observed.size))))
     result = Adjustment(blocks, [group]).solve()
-    assert np.allclose(result.value("exterior"), exterior, rtol=1e-9, atol=1e-9)
+    assert np.allclose(result.value("exterior"), exterior, rtol=0, atol=1e-9)

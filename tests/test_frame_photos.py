@@ -74,7 +74,7 @@ def test_calibrated_frame_with_a_known_station_height(script):
     photo.update({"focal": 2000.0, "u0": 1500.0, "v0": 1000.0, "distortion": False})
     data["stations"] = [{"id": "col", "z": 1500.0}]
     solution = adjust.solve(adjust.from_dict(data))
-    # 20 − 2 (station xy) − 3 (attitude); the distortion is not modelled, so σ̂0 shows it
+    # 20 − 2 (station xy) − 3 (attitude); the distortion (k1 = −0.03) is not modelled here
     assert solution.redundancy == 15
     assert solution.stations["col"].z == 1500.0 and solution.stations["col"].sigma_z == 0
     assert solution.photos["summits"]["parameters"]["principal_distance"]["status"] == "fixed"

@@ -79,7 +79,7 @@ BAD = [
     ("non-numeric coordinate", "xy = [0.0, 1000.0]", 'xy = [0.0, "north"]', "landmarks[0].xy[1]: expected a number"),
     ("wrong length", "xy = [0.0, 1000.0]", "xy = [0.0]", "landmarks[0].xy: expected a list of 2 numbers"),
     ("too few landmarks (4 for a projective photo)", ", E = 1100.0 }", " }", "station 'S' is not determined"),
-    ("far too few landmarks", ", D = 800.0, E = 1100.0 }", " }", "photos[0].u: 3 landmarks: a projective camera needs at least 4"),
+    ("far too few landmarks", ", D = 800.0, E = 1100.0 }", " }", "photos[0].u: 3 landmarks give 3 image coordinates: a projective camera needs at least 4"),
     ("negative sigma", "sigma = 2.0\nu", "sigma = -2.0\nu", "photos[0].sigma: must be positive"),
     ("not positive definite", "cov = [[4.0, 1.0], [1.0, 9.0]]", "cov = [[4.0, 7.0], [7.0, 9.0]]",
      "landmarks[1].cov: covariance matrix is not positive definite"),

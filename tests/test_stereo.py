@@ -161,3 +161,29 @@ def test_precision_map_draws_the_three_fields_and_the_model(tmp_path, capsys):
     assert out.stat().st_size > 10000
     assert main(["stereo-precision", "--focal-mm", "150", "--photo-scales", "13000", "--plot", str(tmp_path / "m.gif")]) == 2
     capsys.readouterr()
+
+
+def test_strategies_100mm_maximum_and_the_weighted_mean_sigma_y():
+    row = {s: precision_table(150.0, 0.6, 230.0, 0.01, [5000], strategy=s)[0]
+           for s in ("100mm", "maximum", "weighted-mean")}
+    # σX of (2) is smallest at x₁ = p/2 = 46 mm: 100 mm is near the minimum, the edges give the maximum
+    assert row["maximum"]["sigma_x_m"] > row["100mm"]["sigma_x_m"]
+    a, b = -23.0, 115.0
+    edge = max(rigorous_errors(x, 0.0, -H, B, C, SIGMA)[0] for x in (a, b)) / 1000
+    assert np.isclose(row["maximum"]["sigma_x_m"], edge, rtol=1e-9)
+    # the source's weighted-mean σY is σY at the frame edge y₁ = l/2
+    assert np.isclose(row["weighted-mean"]["sigma_y_m"], usual_errors(0.0, 115.0, -H, B, C, SIGMA)[1] / 1000)
+
+
+def test_precision_map_by_the_adjustment():
+    from adjust.stereo_plot import precision_map
+    fig = precision_map(150.0, 0.6, 230.0, 0.01, 13000, method="adjustment", grid=4)
+    assert "adjustment of x1, y1, x2, y2" in fig.get_suptitle()
+
+
+@pytest.mark.parametrize("args", [["--plot-scale", "nan"], ["--plot-scale", "0"], ["--overlap", "0"],
+                                  ["--sigma-mm", "inf"]])
+def test_stereo_precision_rejects_impossible_numbers(args, capsys, tmp_path):
+    argv = ["stereo-precision", "--focal-mm", "150", "--photo-scales", "5000", "--plot", str(tmp_path / "m.png"), *args]
+    assert main(argv) == 2
+    assert capsys.readouterr().err.count("\n") == 1

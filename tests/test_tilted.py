@@ -11,21 +11,26 @@ from helpers import fan_of_landmarks
 FD_RTOL = 1e-6  # central differences with h = 1e-6·max(1, |x|): error ≪ 1e-6 of the largest entry
 
 
-def _blocks(n=6, seed=0, k1=-0.05):
+def _blocks(n=6, seed=0, k1=-0.05, attitude=None):
     rng = np.random.default_rng(seed)
     station = rng.normal(0, 30, 2)
     landmarks = fan_of_landmarks(n, station=station, seed=seed)
     heights = rng.uniform(0, 300, n)
-    blocks = [station, np.array([120.0]), np.array([np.radians(60) + 0.05, np.radians(8.0), np.radians(-3.0)]),
+    if attitude is None:
+        attitude = np.array([np.radians(60) + 0.05, np.radians(8.0), np.radians(-3.0)])
+    blocks = [station, np.array([120.0]), attitude,
               np.array([1800.0, 600.0, 400.0]), np.array([k1])]
     for xy, z in zip(landmarks, heights):
         blocks += [xy, np.array([z])]
     return blocks
 
 
-@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("seed", range(6))
 def test_jacobian_matches_finite_differences(seed):
-    blocks = _blocks(seed=seed)
+    rng = np.random.default_rng(100 + seed)
+    # heading near the landmarks' direction (60°), pitch and roll up to ±0.5 rad
+    attitude = np.array([np.radians(60) + rng.uniform(-0.3, 0.3), *rng.uniform(-0.5, 0.5, 2)])
+    blocks = _blocks(seed=seed, attitude=attitude)
     model = TiltedPhoto(6)
     for a, n in zip(model.jacobian(*blocks), numerical_jacobian(model, blocks)):
         assert a.shape == n.shape
@@ -41,7 +46,7 @@ def test_level_undistorted_photo_reduces_to_the_one_dimensional_model():
     assert np.allclose(u, expected, rtol=1e-13)
 
 
-def test_camera_axes_are_orthonormal_and_right_handed():
+def test_camera_axes_are_orthonormal_with_w_equal_r_cross_f():
     (f, r, w), _ = camera_axes(0.7, 0.2, -0.1)
     m = np.array([r, w, f])
     assert np.allclose(m @ m.T, np.eye(3), atol=1e-15)
