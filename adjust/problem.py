@@ -317,12 +317,7 @@ def _photo(rd, entry, where, landmarks, seen):
     for key in ("v", "v0", "distortion"):
         if key in entry:
             rd.fail(f"{where}.{key}", "only a frame camera takes v, v0 and distortion")
-    u_table = rd.table(entry["u"], f"{where}.u")
-    if not u_table:
-        rd.fail(f"{where}.u", "no image coordinates")
-    for key in u_table:
-        if key not in landmarks:
-            rd.fail(f"{where}.u.{key}", f"unknown landmark {key!r} (not in [[landmarks]])")
+    u_table = _u_table(rd, entry, where, landmarks)
     u = np.array([rd.number(v, f"{where}.u.{k}") for k, v in u_table.items()])
     covariance = rd.covariance(entry, where, u.size, allow_fixed=False)
     focal = principal_point = None
@@ -339,17 +334,24 @@ def _photo(rd, entry, where, landmarks, seen):
     return Photo(ident, station, camera, tuple(u_table), u, covariance, focal, principal_point)
 
 
-def _frame_photo(rd, entry, where, landmarks, ident, station):
-    """A tilted 3-D photo: u and v of landmarks that have heights."""
+def _u_table(rd, entry, where, landmarks):
+    """The photo's ``u`` table: non-empty, of known landmarks."""
     u_table = rd.table(entry["u"], f"{where}.u")
-    if "v" not in entry:
-        rd.fail(where, "missing field 'v' (a frame camera needs both image coordinates)")
-    v_table = rd.table(entry["v"], f"{where}.v")
     if not u_table:
         rd.fail(f"{where}.u", "no image coordinates")
     for key in u_table:
         if key not in landmarks:
             rd.fail(f"{where}.u.{key}", f"unknown landmark {key!r} (not in [[landmarks]])")
+    return u_table
+
+
+def _frame_photo(rd, entry, where, landmarks, ident, station):
+    """A tilted 3-D photo: u and v of landmarks that have heights."""
+    u_table = _u_table(rd, entry, where, landmarks)
+    if "v" not in entry:
+        rd.fail(where, "missing field 'v' (a frame camera needs both image coordinates)")
+    v_table = rd.table(entry["v"], f"{where}.v")
+    for key in u_table:
         if key not in v_table:
             rd.fail(f"{where}.v", f"no v for landmark {key!r} (v needs the same landmarks as u)")
         if landmarks[key].z is None:
