@@ -1,0 +1,89 @@
+"""Survey observation models: Jacobians, conventions, and adjustments against dense references."""
+
+import numpy as np
+import pytest
+
+from adjust import Adjustment, Identity, ObservationGroup, ParameterBlock
+from adjust.model import numerical_jacobian
+from adjust.models.survey import Angles, Azimuths, CoordinateDifferences, Directions, Distances, bearing, wrap
+
+POINTS = [np.array([0.0, 0.0]), np.array([1200.0, 300.0]), np.array([-400.0, 900.0]), np.array([300.0, -700.0])]
+FD_RTOL = 1e-6  # central differences, h = 1e-6·max(1, |x|): error ≪ 1e-6 of the largest entry
+
+
+def _check(model, blocks):
+    for a, n in zip(model.jacobian(*blocks), numerical_jacobian(model, blocks)):
+        assert a.shape == n.shape
+        assert np.allclose(a, n, rtol=0, atol=FD_RTOL * max(np.max(np.abs(n)), 1e-12))
+
+
+def test_bearing_is_clockwise_from_north():
+    t, _ = bearing(np.array([[0.0, 1.0], [1.0, 0.0], [0.0, -1.0], [-1.0, 0.0]]))
+    assert np.allclose(t, [0, np.pi / 2, np.pi, -np.pi / 2])
+    assert np.isclose(wrap(3 * np.pi), np.pi) and np.isclose(wrap(-np.pi), np.pi)
+
+
+@pytest.mark.parametrize("model, extra", [
+    (Directions([(0, 1), (0, 2), (0, 3)], 4), [np.array([0.3])]),
+    (Azimuths([(0, 1), (2, 3), (1, 2)], 4), []),
+    (Angles([(0, 1, 2), (0, 2, 3), (1, 3, 0)], 4), []),
+    (Distances([(0, 1), (1, 2), (2, 3), (0, 3)], 4), [np.array([1.0002, 0.015])]),
+    (CoordinateDifferences([(0, 1), (1, 2)], 4), []),
+])
+def test_jacobians_match_finite_differences(model, extra):
+    _check(model, extra + POINTS)
+
+
+def test_angle_is_the_difference_of_directions_clockwise():
+    a = Angles([(0, 1, 2)], 4).predict(*POINTS)[0]
+    t1, t2 = bearing(POINTS[1])[0][0], bearing(POINTS[2])[0][0]
+    assert np.isclose(a, np.mod(t2 - t1, 2 * np.pi))
+
+
+def test_resection_from_directions_equals_a_dense_computation():
+    # a free station seeing three fixed points, one direction set with an unknown orientation
+    rng = np.random.default_rng(2)
+    station, targets = np.array([150.0, 80.0]), POINTS[1:]
+    model = Directions([(0, 1), (0, 2), (0, 3)], 4)
+    truth_o = 0.7
+    observed = model.predict(np.array([truth_o]), station, *targets) + 1e-4 * rng.normal(size=3)
+    sigma = 3e-4  # rad
+    blocks = [ParameterBlock("o", [0.6], ("o",)), ParameterBlock("S", [100.0, 100.0], ("x", "y"))]
+    blocks += [ParameterBlock(f"T{i}", p, ("x", "y"), "fixed") for i, p in enumerate(targets)]
+    group = ObservationGroup("set1", model, ("o", "S", "T0", "T1", "T2"), observed, sigma ** 2 * np.eye(3),
+                             ("T0", "T1", "T2"))
+    result = Adjustment(blocks, [group]).solve()
+    assert result.redundancy == 0
+    jac = model.jacobian(result.value("o"), result.value("S"), *targets)
+    design = np.column_stack([jac[0], jac[1]])
+    assert np.allclose(np.linalg.inv(design.T @ design / sigma ** 2),
+                       result.covariance_prior, rtol=1e-9)
+    assert np.allclose(result.value("S"), station, atol=1.0)
+
+
+def test_photo_directions_and_a_gnss_fix_in_one_adjustment():
+    # a one-dimensional photo, a theodolite set and a GNSS fix of the same station: one solve
+    from adjust.models import HorizontalPhoto
+    from helpers import fan_of_landmarks, image_coordinates
+    rng = np.random.default_rng(5)
+    station = np.array([20.0, -10.0])
+    landmarks = fan_of_landmarks(6, station=station, seed=5)
+    u = image_coordinates(station, landmarks, np.radians(60), 1500.0, 400.0) + rng.normal(size=6)
+    directions = Directions([(0, 1), (0, 2), (0, 3)], 4)
+    r = directions.predict(np.array([0.2]), station, *landmarks[:3]) + 2e-4 * rng.normal(size=3)
+    fix = station + 5.0 * rng.normal(size=2)
+    blocks = [ParameterBlock("station", station + [30, -20], ("x", "y")),
+              ParameterBlock("kappa", [np.radians(55)], ("kappa",)), ParameterBlock("interior", [1450, 380], ("c", "u0")),
+              ParameterBlock("o", [0.25], ("o",))]
+    blocks += [ParameterBlock(f"L{i}", p, ("x", "y"), "stochastic", 4.0 * np.eye(2)) for i, p in enumerate(landmarks)]
+    groups = [ObservationGroup("photo", HorizontalPhoto(6), ("station", "kappa", "interior", *(f"L{i}" for i in range(6))),
+                               u, np.eye(6), tuple(f"L{i}" for i in range(6))),
+              ObservationGroup("set", directions, ("o", "station", "L0", "L1", "L2"), r, (2e-4) ** 2 * np.eye(3),
+                               ("L0", "L1", "L2")),
+              ObservationGroup("gnss", Identity(2), ("station",), fix, 25.0 * np.eye(2), ("x", "y"))]
+    result = Adjustment(blocks, groups).solve(check_jacobian=True)
+    # 6 u + 3 directions + 2 GNSS − 2 station − 3 camera − 1 orientation (landmarks cancel)
+    assert result.redundancy == 5
+    assert np.isclose(sum(result.redundancy_numbers(g).sum() for g in result.group_names), 5)
+    from adjust.diagnostics import Diagnostics
+    assert Diagnostics(result).global_test is not None
