@@ -158,6 +158,8 @@ def _danger_conic(points, station):
 def check_station(problem, sid, xy):
     """A station on a landmark it sees (exit 3) or next to one (warning)."""
     ids = sorted({k for p in problem.photos_of(sid) for k in p.landmarks})
+    if not ids:          # a station of survey observations only
+        return []
     points = np.array([problem.landmarks[k].xy for k in ids])
     distances = np.linalg.norm(points - np.asarray(xy), axis=1)
     nearest = int(np.argmin(distances))
@@ -188,6 +190,8 @@ def check_solution(problem, solution_stations, condition_number, weakest):
         photos = problem.photos_of(sid)
         warnings += check_station(problem, sid, station.xy)
         ids = sorted({k for p in photos for k in p.landmarks})
+        if not ids:
+            continue
         distances = np.linalg.norm(np.array([problem.landmarks[k].xy for k in ids]) - station.xy, axis=1)
         semi_major = station.ellipse["semi_major"]
         typical = float(np.median(distances))

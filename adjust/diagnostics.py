@@ -172,8 +172,8 @@ class Diagnostics:
         adjustment = result.adjustment
         cov_x = result.covariance_prior
         delta0 = self.noncentrality
-        ratio = None if result.variance_factor is None else \
-            result.sigma0_prior / np.sqrt(result.variance_factor)
+        # τ needs σ̂0 > 0 (exact data give σ̂0 = 0, and τ is then undefined)
+        ratio = None if not result.variance_factor else result.sigma0_prior / np.sqrt(result.variance_factor)
         tests = []
         for group in adjustment.all_groups:
             rows = adjustment.rows[group.name]

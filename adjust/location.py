@@ -31,12 +31,13 @@ from .configuration import WEAK_CONDITION, check_problem, check_solution, check_
 from .diagnostics import Diagnostics
 from .engine import Adjustment
 from .frame_photos import frame_photo, height_blocks, initial_height_and_level
-from .errors import ProblemError, SingularConfigurationError
+from .errors import ProblemError, SingularConfigurationError, SolveError
 from .initial import initial_camera, initial_station
 from .model import ObservationGroup
 from .parameters import FIXED, FREE, STOCHASTIC, ParameterBlock
 from .robust import ESTIMATORS, robust_adjustment
 from .solution import Solution
+from .survey_problem import survey_groups
 from .vce import NotEstimableError, estimate_variance_components
 
 __all__ = ["solve", "build_adjustment", "variance_component_groups", "METHODS", "MODELS"]
@@ -86,10 +87,14 @@ def build_adjustment(problem, model="collinearity"):
                                    f"projective photos with at least 5 landmarks")
             _require_distinct_image_coordinates(problem, photo, "the cross-ratio model")
     blocks, initial = [], {}
+    surveyed = {p for s in problem.survey for pts in s.points for p in pts}
     for sid in problem.stations:
-        if not problem.photos_of(sid):
+        if not problem.photos_of(sid) and sid not in surveyed:
             continue
-        xy, source = initial_station(problem, sid)
+        if problem.photos_of(sid):
+            xy, source = initial_station(problem, sid)
+        else:
+            xy, source = _survey_start(problem, sid)
         check_station(problem, sid, xy)  # a start on a landmark would divide by zero
         initial[sid] = {"xy": [float(v) for v in xy], "source": source}
         blocks.append(ParameterBlock(f"station:{sid}", xy, ("x", "y")))
@@ -125,7 +130,23 @@ def build_adjustment(problem, model="collinearity"):
             groups.append(ObservationGroup(
                 f"photo:{photo.id}", PencilCrossRatio(len(points)), (station,) + landmark_blocks,
                 values, covariance, tuple(f"({a},{b},{c},{k})" for k in photo.landmarks[3:])))
+    if problem.survey:
+        start = {b.name: b.start for b in blocks}
+        extra_blocks, extra_groups = survey_groups(problem, start)
+        blocks += extra_blocks
+        groups += extra_groups
     return Adjustment(blocks, groups, sigma0=problem.sigma0), initial
+
+
+def _survey_start(problem, sid):
+    """Start of a station seen by no photo: its xy0, or the mean of its observed positions."""
+    station = problem.stations[sid]
+    if station.xy0 is not None:
+        return station.xy0.copy(), "xy0"
+    fixes = [s.values for s in problem.survey if s.kind == "position" and s.points[0][0] == sid]
+    if fixes:
+        return np.mean(fixes, axis=0), "position"
+    raise SolveError(f"station {sid!r}: no initial value (no photo, no [[positions]] fix); give [[stations]] xy0")
 
 
 def _station_heights(problem, initial):

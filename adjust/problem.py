@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from .errors import ProblemError
+from .survey_problem import SECTIONS, parse_survey
 
 try:
     import tomllib
@@ -116,6 +117,8 @@ class Problem:
     sigma0: float = 1.0
     title: str = ""
     source: str = "<problem>"
+    #: survey observations (:mod:`adjust.survey_problem`)
+    survey: tuple = ()
 
     def photos_of(self, station):
         """Photos taken from ``station``."""
@@ -237,7 +240,9 @@ def from_dict(data, source="<problem>"):
     """Validate a problem given as a mapping (the parsed file); see the module docstring."""
     rd = _Reader(source)
     rd.table(data, "problem")
-    rd.keys(data, "problem", required=("landmarks", "photos"), optional=("title", "sigma0", "stations"))
+    rd.keys(data, "problem", required=("landmarks",), optional=("title", "sigma0", "stations", "photos") + SECTIONS)
+    if "photos" not in data and not any(k in data for k in SECTIONS):
+        rd.fail("problem", "missing field 'photos' (or survey observations: " + ", ".join(SECTIONS) + ")")
     title = rd.text(data["title"], "title") if "title" in data else ""
     sigma0 = rd.number(data["sigma0"], "sigma0", positive=True) if "sigma0" in data else 1.0
 
@@ -282,20 +287,26 @@ def from_dict(data, source="<problem>"):
         stations[ident] = Station(ident, xy0, z, z0)
 
     photos = []
-    if not isinstance(data["photos"], list) or not data["photos"]:
+    if "photos" in data and (not isinstance(data["photos"], list) or not data["photos"]):
         rd.fail("photos", "expected a non-empty array of tables [[photos]]")
+    for section in SECTIONS:
+        if section in data and not isinstance(data[section], list):
+            rd.fail(section, f"expected an array of tables [[{section}]]")
     seen = set()
-    for i, entry in enumerate(data["photos"]):
+    for i, entry in enumerate(data.get("photos", [])):
         photos.append(_photo(rd, entry, f"photos[{i}]", landmarks, seen))
-    used = {photo.station for photo in photos}
-    for i, ident in enumerate(stations):
-        if ident not in used:
-            rd.fail(f"stations[{i}].id", f"no photo is taken from station {ident!r} "
-                    f"(the photos name {', '.join(repr(s) for s in sorted(used))})")
     for photo in photos:
         stations.setdefault(photo.station, Station(photo.station))
+    clash = sorted(set(stations) & set(landmarks))
+    if clash:
+        rd.fail("stations", f"{clash[0]!r} is both a station and a landmark")
+    survey = parse_survey(rd, data, set(stations) | set(landmarks))
+    used = {photo.station for photo in photos} | {p for s in survey for pts in s.points for p in pts}
+    for i, ident in enumerate(stations):
+        if ident not in used:
+            rd.fail(f"stations[{i}].id", f"no photo and no observation uses station {ident!r}")
     problem = Problem(landmarks=landmarks, photos=tuple(photos), stations=stations,
-                      sigma0=sigma0, title=title, source=source)
+                      sigma0=sigma0, title=title, source=source, survey=survey)
     _check_counts(rd, problem)
     return problem
 

@@ -107,12 +107,18 @@ def render_text(solution):
     lines.append(f"  {'photo':<10} {'landmark(s)':<14} {'observed':>12} {'σ':>8} {'v':>10} {'r_i':>6} {'w':>7} "
                  f"{'MDB':>9}" + (f" {'weight':>7}" if weights else ""))
     for obs in solution.observations:
-        which = ",".join(obs["landmarks"]) if "landmarks" in obs else obs["landmark"]
-        if obs.get("axis") == "v":
-            which += " (v)"
+        if "points" in obs:      # survey observations: kind, the points, the unit
+            source = obs["kind"]
+            which = "→".join(obs["points"]) + (f" {obs['axis']}" if "axis" in obs else "") + \
+                ("" if obs["unit"] == "m" else f" [{obs['unit']}]")
+        else:
+            source = obs["photo"]
+            which = ",".join(obs["landmarks"]) if "landmarks" in obs else obs["landmark"]
+            if obs.get("axis") == "v":
+                which += " (v)"
         value = obs["value"] if "value" in obs else obs[obs.get("axis", "u")]
         ratio = obs["kind"] == "cross_ratio"  # dimensionless, near 1: more digits
-        lines.append(f"  {obs['photo']:<10} {which:<14} {value:12.{7 if ratio else 5}f} {obs['sigma']:8.4g} "
+        lines.append(f"  {source:<10} {which:<14} {value:12.{7 if ratio else 5}f} {obs['sigma']:8.4g} "
                      f"{_fmt(obs['residual'], '10.3e' if ratio else '10.4f')} "
                      f"{_fmt(obs['redundancy_number'], '6.3f')} {_w(obs)} {_fmt(obs.get('mdb'), '9.4g')}"
                      + (f" {obs['weight']:7.3f}" if weights else ""))

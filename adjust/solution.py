@@ -13,6 +13,7 @@ import numpy as np
 
 from .ellipse import error_ellipse, pedal_curve, sigma_in_direction
 from .initial import initial_camera
+from .survey_problem import survey_rows
 
 __all__ = ["Solution", "StationEstimate"]
 
@@ -270,6 +271,8 @@ class Solution:
                             "residual": float(residuals[i]), "redundancy_number": float(numbers[i])})
                 row.update(test_fields(group, i))
                 observations.append(row)
+        if problem.survey:
+            observations += survey_rows(problem, result, test_fields)
         return cls(problem=problem, method="adjustment", model=model, converged=result.converged,
                    iterations=result.iterations, message=result.message, redundancy=result.redundancy,
                    sigma0_prior=result.sigma0_prior, sigma0_post=result.sigma0_post, stations=stations,

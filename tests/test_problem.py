@@ -94,12 +94,12 @@ BAD = [
      "photos[0]: missing field 'focal'"),
     ("focal on a projective camera", 'station = "S"', 'station = "S"\nfocal = 1000.0',
      "photos[0].focal: only a calibrated camera takes focal and u0"),
-    ("no photos", "[[photos]]", "[[photoz]]", "problem: missing field 'photos'"),
+    ("misspelt photos", "[[photos]]", "[[photoz]]", "problem.photoz: unknown field"),
     ("invalid TOML", "xy = [0.0, 1000.0]", "xy = [0.0, 1000.0", "invalid TOML"),
     ("camera not a string", 'station = "S"', 'station = "S"\ncamera = ["projective"]', "photos[0].camera: expected"),
     ("stations not an array", 'title = "t"', 'title = "t"\nstations = 5', "stations: expected an array of tables"),
     ("station no photo uses", 'title = "t"', 'title = "t"\n[[stations]]\nid = "s"\nxy0 = [0.0, 0.0]',
-     "stations[0].id: no photo is taken from station 's' (the photos name 'S')"),
+     "stations[0].id: no photo and no observation uses station 's'"),
 ]
 
 
