@@ -304,7 +304,9 @@ def from_dict(data, source="<problem>"):
     used = {photo.station for photo in photos} | {p for s in survey for pts in s.points for p in pts}
     for i, ident in enumerate(stations):
         if ident not in used:
-            rd.fail(f"stations[{i}].id", f"no photo and no observation uses station {ident!r}")
+            named = sorted({photo.station for photo in photos})
+            hint = f" (the photos name {', '.join(repr(n) for n in named)})" if named else ""
+            rd.fail(f"stations[{i}].id", f"no photo and no observation uses station {ident!r}{hint}")
     problem = Problem(landmarks=landmarks, photos=tuple(photos), stations=stations,
                       sigma0=sigma0, title=title, source=source, survey=survey)
     _check_counts(rd, problem)

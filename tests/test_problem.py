@@ -99,7 +99,7 @@ BAD = [
     ("camera not a string", 'station = "S"', 'station = "S"\ncamera = ["projective"]', "photos[0].camera: expected"),
     ("stations not an array", 'title = "t"', 'title = "t"\nstations = 5', "stations: expected an array of tables"),
     ("station no photo uses", 'title = "t"', 'title = "t"\n[[stations]]\nid = "s"\nxy0 = [0.0, 0.0]',
-     "stations[0].id: no photo and no observation uses station 's'"),
+     "stations[0].id: no photo and no observation uses station 's' (the photos name 'S')"),
 ]
 
 
