@@ -22,9 +22,10 @@ __all__ = ["Model", "ObservationGroup", "Identity", "Selection", "JoinedModel", 
 class Model:
     """Base class of functional models ``l + v = f(x)``.
 
-    Subclasses implement :meth:`predict` and :meth:`jacobian`; both take the
-    values of the blocks the model touches, in the order of the group's
-    ``blocks``, each a 1-D array.  Vectorised over the model's observations.
+    Subclasses implement :meth:`predict` and :meth:`jacobian`, or :meth:`evaluate`
+    returning both (then the other two follow from it); all take the values of
+    the blocks the model touches, in the order of the group's ``blocks``, each a
+    1-D array.  Vectorised over the model's observations.
     """
 
     #: short description used in reports
@@ -32,14 +33,18 @@ class Model:
 
     def predict(self, *blocks):
         """Predicted observations f(x), shape (m,)."""
-        raise NotImplementedError
+        if type(self).evaluate is Model.evaluate:
+            raise NotImplementedError(f"{type(self).__name__}: implement predict and jacobian, or evaluate")
+        return self.evaluate(*blocks)[0]
 
     def jacobian(self, *blocks):
         """List of ∂f/∂x_b, one array of shape (m, k_b) per block."""
-        raise NotImplementedError
+        if type(self).evaluate is Model.evaluate:
+            raise NotImplementedError(f"{type(self).__name__}: implement predict and jacobian, or evaluate")
+        return self.evaluate(*blocks)[1]
 
     def evaluate(self, *blocks):
-        """Prediction and Jacobian together (override to share work)."""
+        """Prediction and Jacobian together; implement this instead of both to share work."""
         return self.predict(*blocks), self.jacobian(*blocks)
 
     def residual(self, observed, predicted):
@@ -144,12 +149,6 @@ class Selection(Model):
         predicted, jacobians = self.model.evaluate(*blocks)
         return predicted[self.rows], [j[self.rows] for j in jacobians]
 
-    def predict(self, *blocks):
-        return self.evaluate(*blocks)[0]
-
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]
-
 
 class JoinedModel(Model):
     """Several models evaluated as one, so that their observations can share one covariance.
@@ -177,12 +176,6 @@ class JoinedModel(Model):
             rows.append(row)
         return (np.concatenate(predictions),
                 [np.vstack([row[i] for row in rows]) for i in range(self.n_blocks)])
-
-    def predict(self, *blocks):
-        return self.evaluate(*blocks)[0]
-
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]
 
     def residual(self, observed, predicted):
         return np.concatenate([model.residual(observed[a:b], predicted[a:b])

@@ -81,8 +81,6 @@ class FramePhoto(Model):
     def __init__(self, n_points):
         self.n_points = int(n_points)
 
-    def predict(self, exterior, interior, *points):
-        return self.evaluate(exterior, interior, *points)[0]
 
     def evaluate(self, exterior, interior, *points):
         centre, angles = exterior[:3], exterior[3:]
@@ -111,5 +109,3 @@ class FramePhoto(Model):
             jacobians.append(block)
         return np.column_stack([x, y]).reshape(-1), jacobians
 
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]

@@ -93,8 +93,6 @@ class PencilCrossRatio(Model):
             raise ValueError("a cross-ratio needs four landmarks")
         self.n_landmarks = int(n_landmarks)
 
-    def predict(self, station, *landmarks):
-        return self.evaluate(station, *landmarks)[0]
 
     def evaluate(self, station, *landmarks):
         p = np.vstack(landmarks) - station        # XP for every landmark
@@ -118,5 +116,3 @@ class PencilCrossRatio(Model):
         jacobians = [-grads.sum(axis=1)] + [grads[:, i, :] for i in range(n)]
         return values, jacobians
 
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]

@@ -74,5 +74,3 @@ class HorizontalPhoto(Model):
             jacobians.append(block)
         return u0 + c * tangent, jacobians
 
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]

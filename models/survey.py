@@ -81,12 +81,6 @@ class Directions(_PointModel):
         t, grad = bearing(self._vectors(points))
         return wrap(t - orientation[0]), [-np.ones((len(t), 1))] + self._scatter(grad)
 
-    def predict(self, *blocks):
-        return self.evaluate(*blocks)[0]
-
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]
-
     def residual(self, observed, predicted):
         return wrap(observed - predicted)
 
@@ -99,12 +93,6 @@ class Azimuths(_PointModel):
     def evaluate(self, *points):
         t, grad = bearing(self._vectors(points))
         return wrap(t), self._scatter(grad)
-
-    def predict(self, *blocks):
-        return self.evaluate(*blocks)[0]
-
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]
 
     def residual(self, observed, predicted):
         return wrap(observed - predicted)
@@ -134,12 +122,6 @@ class Angles(Model):
             blocks[s[row]][row] += ga[row] - gb[row]
         return np.mod(tb - ta, 2 * np.pi), blocks
 
-    def predict(self, *blocks):
-        return self.evaluate(*blocks)[0]
-
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]
-
     def residual(self, observed, predicted):
         return wrap(observed - predicted)
 
@@ -161,12 +143,6 @@ class Distances(_PointModel):
         return scale * length + constant, [np.column_stack([length, np.ones_like(length)])] + \
             self._scatter(scale * unit)
 
-    def predict(self, *blocks):
-        return self.evaluate(*blocks)[0]
-
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]
-
 
 class CoordinateDifferences(_PointModel):
     """Coordinate differences (Δx, Δy) = B − A, interleaved per pair."""
@@ -181,9 +157,3 @@ class CoordinateDifferences(_PointModel):
             blocks[b][2 * row:2 * row + 2] += np.eye(2)
             blocks[a][2 * row:2 * row + 2] -= np.eye(2)
         return d.ravel(), blocks
-
-    def predict(self, *blocks):
-        return self.evaluate(*blocks)[0]
-
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]

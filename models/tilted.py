@@ -67,8 +67,6 @@ class TiltedPhoto(Model):
     def __init__(self, n_landmarks):
         self.n_landmarks = int(n_landmarks)
 
-    def predict(self, *blocks):
-        return self.evaluate(*blocks)[0]
 
     def evaluate(self, station, height, attitude, interior, distortion, *landmarks):
         n = self.n_landmarks
@@ -111,5 +109,3 @@ class TiltedPhoto(Model):
             jacobians += [block[:, :2], block[:, 2:]]
         return rows(u, v), jacobians
 
-    def jacobian(self, *blocks):
-        return self.evaluate(*blocks)[1]

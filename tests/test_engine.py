@@ -259,3 +259,17 @@ def test_check_jacobian_passes_for_the_built_in_photo_models(repo_root):
     for model in ("collinearity", "cross-ratio"):
         adjustment, _ = adjust.build_adjustment(adjust.load(repo_root / "examples/barcelona_port.toml"), model)
         adjustment.check_jacobians()
+
+
+def test_a_model_needs_predict_and_jacobian_or_evaluate():
+    class Nothing(Model):
+        pass
+
+    with pytest.raises(NotImplementedError, match="Nothing: implement predict and jacobian, or evaluate"):
+        Nothing().predict(np.zeros(1))
+
+    class OnlyEvaluate(Model):
+        def evaluate(self, x):
+            return 2 * x, [2 * np.eye(x.size)]
+
+    assert np.allclose(OnlyEvaluate().predict(np.ones(2)), 2) and OnlyEvaluate().jacobian(np.ones(2))[0].shape == (2, 2)
