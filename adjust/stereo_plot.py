@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from adjust.models.stereo import _adjusted_errors, overlap_limits, rigorous_errors
+from adjust.models.stereo import adjusted_errors, overlap_limits, rigorous_errors
 
 __all__ = ["precision_map"]
 
@@ -46,7 +46,7 @@ def precision_map(focal, overlap, frame, sigma, photo_scale, method="rigorous", 
         sx, sy, sz = rigorous_errors(gx, gy, -height, base, focal, sigma)
         sz = np.broadcast_to(sz, gx.shape)
     elif method == "adjustment":
-        values = np.array([_adjusted_errors(u, v, -height, base, focal, sigma) for u, v in zip(gx.ravel(), gy.ravel())])
+        values = np.array([adjusted_errors(u, v, -height, base, focal, sigma) for u, v in zip(gx.ravel(), gy.ravel())])
         sx, sy, sz = (values[:, k].reshape(gx.shape) for k in range(3))
     else:
         raise ValueError(f"unknown method {method!r}")

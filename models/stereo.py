@@ -26,7 +26,7 @@ import numpy as np
 from .collinearity import rotation
 
 __all__ = ["normal_case", "restitution", "normal_restitution", "rigorous_errors", "usual_errors",
-           "weighted_mean_errors", "overlap_limits", "precision_table", "STRATEGIES"]
+           "weighted_mean_errors", "overlap_limits", "precision_table", "adjusted_errors", "STRATEGIES"]
 
 
 def normal_case(base):
@@ -103,7 +103,7 @@ def weighted_mean_errors(dz, base, c, sigma, overlap, frame):
 STRATEGIES = ("printed", "100mm", "maximum", "weighted-mean", "adjustment")
 
 
-def _adjusted_errors(x1, y1, dz, base, c, sigma):
+def adjusted_errors(x1, y1, dz, base, c, sigma):
     """σ_X, σ_Y, σ_Z of the point imaged at (x₁, y₁) by the full adjustment of (x₁, y₁, x₂, y₂)."""
     from adjust import Adjustment, ObservationGroup, ParameterBlock
 
@@ -174,7 +174,7 @@ def precision_table(focal, overlap, frame, sigma, photo_scales, strategy="printe
             errors = weighted_mean_errors(-height, base, focal, sigma, overlap, frame)
         else:
             a, b = overlap_limits(overlap, frame)
-            grid_errors = np.array([_adjusted_errors(x1, y1, -height, base, focal, sigma)
+            grid_errors = np.array([adjusted_errors(x1, y1, -height, base, focal, sigma)
                                     for x1 in np.linspace(a, b, grid)
                                     for y1 in np.linspace(-frame / 2, frame / 2, grid)])
             errors = tuple(np.sqrt(np.mean(grid_errors ** 2, axis=0)))
