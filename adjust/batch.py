@@ -27,8 +27,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .batched_gauss_newton import MESSAGES, PhotoStack, solve_stack
-from .batched_initial import closed_form_stations, expected_error, fit_cameras
+from . import batched_gauss_newton, batched_initial
+from .batched_gauss_newton import MESSAGES, PhotoStack
+from .batched_initial import fit_cameras
 from .errors import ProblemError, SolveError
 from .initial import initial_station
 from .location import solve
@@ -37,6 +38,9 @@ from .solution import StationEstimate, _deg, _list
 
 __all__ = ["solve_many", "prepare_stack", "noisy_copies", "BatchResult"]
 
+
+#: The implementations of the stacked solver: machine code (numba), or numpy vectorised over the problems.
+ENGINES = ("compiled", "numpy")
 
 #: Problems per stack: the arrays of a few thousand problems stay in the processor's cache (measured best
 #: between 2000 and 5000 on the reference machine: ~10 % faster per problem than 20000 at once).
@@ -55,7 +59,17 @@ def _shape(problem):
     return len(photo.landmarks), photo.camera
 
 
-def solve_many(problems, *, confidence=0.95, errors="raise", **options):
+def _engine(name):
+    """(initial_values, solve_stack) of the engine ``name``."""
+    if name not in ENGINES:
+        raise ProblemError(f"engine must be one of {', '.join(ENGINES)}, got {name!r}")
+    if name == "compiled":
+        from . import batched_compiled   # imports numba; compiles, or loads the cached kernels, on first use
+        return batched_compiled.initial_values, batched_compiled.solve_stack
+    return batched_initial.initial_values, batched_gauss_newton.solve_stack
+
+
+def solve_many(problems, *, confidence=0.95, errors="raise", engine="compiled", **options):
     """Solve many problems; the list of :class:`BatchResult`, in the order given.
 
     Parameters
@@ -83,6 +97,7 @@ def solve_many(problems, *, confidence=0.95, errors="raise", **options):
     unknown = sorted(set(options) - {"max_iterations", "xtol", "ftol"})
     if unknown:
         raise ProblemError(f"solve_many takes max_iterations, xtol and ftol, not {', '.join(unknown)}")
+    _, solve_stack = _engine(engine)
     problems = list(problems)
     results = [None] * len(problems)
     groups = {}
@@ -93,7 +108,7 @@ def solve_many(problems, *, confidence=0.95, errors="raise", **options):
     for (_, camera), members in groups.items():
         for start in range(0, len(members), CHUNK):
             chunk = members[start:start + CHUNK]
-            stack, starts = _stack([problems[i] for i in chunk], camera)
+            stack, starts = _stack([problems[i] for i in chunk], camera, engine)
             solved = solve_stack(stack, **options)
             store = _Store(stack, solved, starts)
             for row, i in enumerate(chunk):
@@ -143,7 +158,7 @@ def noisy_copies(problem, count, seed=0):
     return copies
 
 
-def _stack(problems, camera):
+def _stack(problems, camera, engine="compiled"):
     """The :class:`PhotoStack` of problems of one shape, and the sources of their starts."""
     photos = [p.photos[0] for p in problems]
     zero = np.zeros((2, 2))
@@ -156,7 +171,7 @@ def _stack(problems, camera):
                                        for k in ph.landmarks] for p, ph in zip(problems, photos)]),
         xy0=np.array([x if x is not None else (np.nan, np.nan) for x in xy0], dtype=float).reshape(-1, 2),
         focal=np.array([ph.focal for ph in photos]) if calibrated else None,
-        principal_point=np.array([ph.principal_point for ph in photos]) if calibrated else None)
+        principal_point=np.array([ph.principal_point for ph in photos]) if calibrated else None, engine=engine)
     sources = ["xy0" if x is not None else f"chasles (photo {ph.id})" for x, ph in zip(xy0, photos)]
     rejected = np.flatnonzero(~accepted)
     for row in rejected:   # the single path's search over subsets (or the three-ray resection), in Python
@@ -173,7 +188,8 @@ def _stack(problems, camera):
     return stack, sources
 
 
-def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, focal=None, principal_point=None):
+def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, focal=None, principal_point=None,
+                  engine="compiled"):
     """A :class:`PhotoStack` with the single path's initial values, from arrays.
 
     Parameters
@@ -184,6 +200,8 @@ def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, foc
         Initial stations; NaN rows (or None: all) start from the closed form on the first five landmarks.
     focal, principal_point : (B,), optional
         c and u0 of calibrated photos (None: projective, c and u0 estimated).
+    engine : {"compiled", "numpy"}
+        As for :func:`solve_many`.
 
     Returns
     -------
@@ -194,17 +212,11 @@ def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, foc
         always accepted.  Solve the
         rejected rows from another start (:func:`solve_many` uses the single path's subset search).
     """
-    count, n = u.shape
-    station = np.full((count, 2), np.nan) if xy0 is None else np.array(xy0, dtype=float)
-    given = np.all(np.isfinite(station), axis=1)
-    todo = np.flatnonzero(~given)
-    if n >= 5 and todo.size:
-        station[todo] = closed_form_stations(landmarks[todo, :5], u[todo, :5])
-    kappa, c, u0, in_front, error = fit_cameras(landmarks, u, station, focal, principal_point)
-    noise = expected_error(landmarks, station, kappa, c, u_covariance, landmark_covariance)
-    accepted = given | (in_front & (error <= noise))
+    initial_values, _ = _engine(engine)
+    station, kappa, interior, accepted = initial_values(u, u_covariance, landmarks, landmark_covariance, xy0,
+                                                        focal, principal_point)
     stack = PhotoStack(u=u, u_covariance=u_covariance, landmarks=landmarks, landmark_covariance=landmark_covariance,
-                       station=station, kappa=kappa, interior=np.column_stack([c, u0]), interior_free=focal is None)
+                       station=station, kappa=kappa, interior=interior, interior_free=focal is None)
     return stack, accepted
 
 

@@ -43,6 +43,7 @@ Reference: Förstner & Wrobel, *Photogrammetric Computer Vision*, Springer
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -78,15 +79,25 @@ class PhotoStack:
     interior: np.ndarray               # (B, 2)
     interior_free: bool
 
-    def __post_init__(self):
-        self.stochastic = np.any(self.landmark_covariance != 0, axis=(2, 3))            # (B, n)
-        self.u_weight = spd_inverse(self.u_covariance)
+    @cached_property
+    def stochastic(self):
+        """(B, n) whether each landmark is stochastic (Σ_i ≠ 0)."""
+        return np.any(self.landmark_covariance != 0, axis=(2, 3))
+
+    @cached_property
+    def u_weight(self):
+        """(B, n, n) Σ_u⁻¹."""
+        return spd_inverse(self.u_covariance)
+
+    @cached_property
+    def landmark_weight(self):
+        """(B, n, 2, 2) Σ_i⁻¹ = adj(Σ_i)/det Σ_i; zero for a fixed landmark (Σ_i = 0)."""
         cov = self.landmark_covariance
         det = cov[..., 0, 0] * cov[..., 1, 1] - cov[..., 0, 1] * cov[..., 1, 0]
-        with np.errstate(all="ignore"):          # adj(Σ)/det Σ; a fixed landmark (Σ = 0) has weight 0
+        with np.errstate(all="ignore"):
             adjugate = np.stack([np.stack([cov[..., 1, 1], -cov[..., 0, 1]], -1),
                                  np.stack([-cov[..., 1, 0], cov[..., 0, 0]], -1)], -2)
-            self.landmark_weight = np.where(self.stochastic[..., None, None], adjugate / det[..., None, None], 0.0)
+            return np.where(self.stochastic[..., None, None], adjugate / det[..., None, None], 0.0)
 
     @property
     def n_core(self):

@@ -21,7 +21,7 @@ from adjust.models.geometry import wedge
 
 from .batched_gauss_newton import spd_inverse
 
-__all__ = ["closed_form_stations", "fit_cameras"]
+__all__ = ["closed_form_stations", "fit_cameras", "expected_error", "initial_values"]
 
 #: The directions on which the binary cubic is sampled (those of ``models/chasles.py``).
 _ANGLES = np.linspace(0.0, np.pi, 24, endpoint=False) + 0.0137
@@ -150,3 +150,21 @@ def expected_error(landmarks, station, kappa, c, u_covariance, landmark_covarian
         g = (-c[:, None] * (1 + tangent ** 2) / rho2)[..., None] * np.stack([-d[..., 1], d[..., 0]], axis=-1)
         variance = np.einsum("bii->bi", u_covariance) + np.einsum("bni,bnij,bnj->bn", g, landmark_covariance, g)
         return np.sqrt(np.median(variance, axis=1))
+
+
+def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, focal=None, principal_point=None):
+    """(station, κ, interior (c, u0), accepted) of :func:`adjust.batch.prepare_stack`, vectorised with numpy.
+
+    Stations: ``xy0`` where finite, else the closed form on the first five landmarks; the camera from
+    :func:`fit_cameras`; accepted: given, or all landmarks in front with a median reprojection error
+    within :func:`expected_error`.
+    """
+    count, n = u.shape
+    station = np.full((count, 2), np.nan) if xy0 is None else np.array(xy0, dtype=float)
+    given = np.all(np.isfinite(station), axis=1)
+    todo = np.flatnonzero(~given)
+    if n >= 5 and todo.size:
+        station[todo] = closed_form_stations(landmarks[todo, :5], u[todo, :5])
+    kappa, c, u0, in_front, error = fit_cameras(landmarks, u, station, focal, principal_point)
+    noise = expected_error(landmarks, station, kappa, c, u_covariance, landmark_covariance)
+    return station, kappa, np.column_stack([c, u0]), given | (in_front & (error <= noise))

@@ -34,8 +34,7 @@ import numpy as np  # noqa: E402
 from scipy.optimize import least_squares  # noqa: E402
 
 import adjust  # noqa: E402
-from adjust.batch import CHUNK, _stack, noisy_copies, prepare_stack  # noqa: E402
-from adjust.batched_gauss_newton import solve_stack  # noqa: E402
+from adjust.batch import CHUNK, _engine, _stack, noisy_copies, prepare_stack  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -150,10 +149,12 @@ def best_of(repeat, function, *args):
     return min(walls), min(cpus), result
 
 
-def arrays_path(stack, chunk=CHUNK):
-    """prepare_stack + solve_stack on the packed arrays, in chunks as solve_many does."""
+def arrays_path(stack, engine="compiled", chunk=CHUNK):
+    """prepare_stack + solve_stack of ``engine`` on the packed arrays, in chunks as solve_many does."""
     arrays = (stack.u, stack.u_covariance, stack.landmarks, stack.landmark_covariance)
-    return [solve_stack(prepare_stack(*(a[i:i + chunk] for a in arrays))[0]) for i in range(0, len(stack.u), chunk)]
+    solve_stack = _engine(engine)[1]
+    return [solve_stack(prepare_stack(*(a[i:i + chunk] for a in arrays), engine=engine)[0])
+            for i in range(0, len(stack.u), chunk)]
 
 
 def main(argv=None):
@@ -174,16 +175,21 @@ def main(argv=None):
     starts = [start_vector(loop_stack, i) for i in range(len(loop_problems))]
 
     rows = []
+    stack = _stack(batch_problems, "projective")[0]
+    first = best_of(1, arrays_path, stack)          # the kernels' compilation, or their load from the disk cache
+    t_arrays = best_of(args.repeat, arrays_path, stack)
+    rows.append(("arrays, compiled: initial values + Gauss-Newton + covariance + statistics", args.count)
+                + t_arrays[:2])
+    solved = t_arrays[2][0]
+    t_numpy = best_of(args.repeat, arrays_path, stack, "numpy")
+    rows.append(("arrays, numpy (engine='numpy'): the same, vectorised over the problems", args.count)
+                + t_numpy[:2])
     t_many = best_of(args.repeat, adjust.solve_many, batch_problems)
     results = t_many[2]
     rows.append(("solve_many (Problem objects → BatchResult)", args.count) + t_many[:2])
     t_pack = best_of(args.repeat, lambda: [_stack(batch_problems[i:i + CHUNK], "projective")
                                            for i in range(0, args.count, CHUNK)])
     rows.append(("  of which packing + initial values", args.count) + t_pack[:2])
-    stack = _stack(batch_problems, "projective")[0]
-    t_arrays = best_of(args.repeat, arrays_path, stack)
-    rows.append(("arrays: initial values + Gauss-Newton + covariance + statistics", args.count) + t_arrays[:2])
-    solved = t_arrays[2][0]
     t_scipy = best_of(args.repeat, scipy_loop, models, starts)
     scipy_results = t_scipy[2]
     rows.append(("loop: scipy least_squares (lm, analytic J) + (JᵀJ)⁻¹", args.loop_count) + t_scipy[:2])
@@ -204,11 +210,12 @@ def main(argv=None):
               f"max relative Δcov {np.max(np.abs(cov - ref_cov) / np.abs(ref_cov).max(axis=(1, 2))[:, None, None]):.2e}")
     print(f"solve_many: {sum(r.solved_by == 'batch' for r in results)} of {len(results)} in the batch, "
           f"iterations {np.bincount(solved.iterations).tolist()} (count per number, first chunk)")
-    arrays = rows[2]
-    print(f"\n{'method':64s} {'problems':>8s} {'wall µs':>9s} {'CPU µs':>8s} {'÷ arrays (wall, CPU)':>21s}")
+    arrays = rows[0]
+    print(f"first call of the compiled kernels (compilation or cache load included): {first[0]:.2f} s")
+    print(f"\n{'method':76s} {'problems':>8s} {'wall µs':>9s} {'CPU µs':>8s} {'÷ compiled (wall, CPU)':>23s}")
     for name, n, wall, cpu in rows:
-        print(f"{name:64s} {n:8d} {wall / n * 1e6:9.1f} {cpu / n * 1e6:8.1f} "
-              f"{wall / n / (arrays[2] / arrays[1]):10.1f} {cpu / n / (arrays[3] / arrays[1]):10.1f}")
+        print(f"{name:76s} {n:8d} {wall / n * 1e6:9.2f} {cpu / n * 1e6:8.2f} "
+              f"{wall / n / (arrays[2] / arrays[1]):11.1f} {cpu / n / (arrays[3] / arrays[1]):11.1f}")
 
     candidates = adjust.load(ROOT / "examples" / "design_candidates.toml")
     t_design = best_of(args.repeat, adjust.rank_subsets, candidates, 5)

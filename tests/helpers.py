@@ -79,3 +79,34 @@ def write_port_copies(folder, count, seed=3, digits=4):
         path.write_text(json.dumps(data))
         paths.append(str(path))
     return paths
+
+
+def one_photo_problem(n, seed, camera="projective", fixed=(), correlated=False, xy0=None, sigma0=None,
+                      reverse=False):
+    """A synthetic one-photo problem with noise: n landmarks 400–3000 m away, σ_u 1.5, σ_map 4 m."""
+    import adjust
+
+    rng = np.random.default_rng(seed)
+    station = np.array([120.0, -340.0])
+    landmarks = fan_of_landmarks(n, station=station, heading_deg=35.0, spread_deg=100.0, seed=seed)
+    u = image_coordinates(station, landmarks, np.radians(35.0), 1800.0, 12.0) + rng.normal(0, 1.5, n)
+    entries = []
+    for i, (x, y) in enumerate(landmarks + rng.normal(0, 4.0, landmarks.shape)):
+        entry = {"id": f"L{i}", "xy": [float(x), float(y)]}
+        entry.update({"fixed": True} if i in fixed else {"cov": [[16.0, 3.0], [3.0, 9.0]]} if i % 3 == 1
+                     else {"sigma": 4.0})
+        entries.append(entry)
+    order = range(n - 1, -1, -1) if reverse else range(n)   # the photo's order need not be the file's
+    photo = {"id": "p", "station": "S", "camera": camera, "u": {f"L{i}": float(u[i]) for i in order}}
+    if correlated:   # Σ_u with a common scan error: 1.5² I + 0.8² 11ᵀ
+        photo["cov"] = (2.25 * np.eye(n) + 0.64 * np.ones((n, n))).tolist()
+    else:
+        photo["sigma"] = 1.5
+    if camera == "calibrated":
+        photo.update({"focal": 1800.0, "u0": 12.0})
+    data = {"landmarks": entries, "photos": [photo]}
+    if xy0 is not None:
+        data["stations"] = [{"id": "S", "xy0": list(xy0)}]
+    if sigma0 is not None:
+        data["sigma0"] = sigma0
+    return adjust.from_dict(data, source=f"scene{seed}")

@@ -15,8 +15,8 @@ import pytest
 
 import adjust
 from adjust.batch import noisy_copies, prepare_stack
-from adjust.batched_gauss_newton import solve_stack
-from helpers import fan_of_landmarks, image_coordinates
+from adjust.batched_gauss_newton import MESSAGES, solve_stack
+from helpers import one_photo_problem
 
 STATION_RTOL = 1e-9
 COVARIANCE_RTOL = 1e-7
@@ -27,32 +27,7 @@ def _perturbed_port(repo_root, count, seed=1):
     return noisy_copies(adjust.load(repo_root / "examples" / "barcelona_port.toml"), count, seed)
 
 
-def _scene(n, seed, camera="projective", fixed=(), correlated=False, xy0=None, sigma0=None, reverse=False):
-    """A synthetic one-photo problem with noise: n landmarks 400–3000 m away, σ_u 1.5, σ_map 4 m."""
-    rng = np.random.default_rng(seed)
-    station = np.array([120.0, -340.0])
-    landmarks = fan_of_landmarks(n, station=station, heading_deg=35.0, spread_deg=100.0, seed=seed)
-    u = image_coordinates(station, landmarks, np.radians(35.0), 1800.0, 12.0) + rng.normal(0, 1.5, n)
-    entries = []
-    for i, (x, y) in enumerate(landmarks + rng.normal(0, 4.0, landmarks.shape)):
-        entry = {"id": f"L{i}", "xy": [float(x), float(y)]}
-        entry.update({"fixed": True} if i in fixed else {"cov": [[16.0, 3.0], [3.0, 9.0]]} if i % 3 == 1
-                     else {"sigma": 4.0})
-        entries.append(entry)
-    order = range(n - 1, -1, -1) if reverse else range(n)   # the photo's order need not be the file's
-    photo = {"id": "p", "station": "S", "camera": camera, "u": {f"L{i}": float(u[i]) for i in order}}
-    if correlated:   # Σ_u with a common scan error: 1.5² I + 0.8² 11ᵀ
-        photo["cov"] = (2.25 * np.eye(n) + 0.64 * np.ones((n, n))).tolist()
-    else:
-        photo["sigma"] = 1.5
-    if camera == "calibrated":
-        photo.update({"focal": 1800.0, "u0": 12.0})
-    data = {"landmarks": entries, "photos": [photo]}
-    if xy0 is not None:
-        data["stations"] = [{"id": "S", "xy0": list(xy0)}]
-    if sigma0 is not None:
-        data["sigma0"] = sigma0
-    return adjust.from_dict(data, source=f"scene{seed}")
+_scene = one_photo_problem
 
 
 #: Quantities that can be zero up to rounding (r = 0) are compared on their natural scale: redundancy
@@ -91,15 +66,18 @@ def _check_equal(result, solution):
         assert result.sigma0_post == pytest.approx(solution.sigma0_post, rel=COVARIANCE_RTOL)
     assert result.redundancy == solution.redundancy
     assert result.converged and solution.converged
-    # the cost-change rule (|Δcost| ≤ 1e-14·cost) compares a change at the rounding level of the cost
-    # (~1e-14 relative for a sum of 10–30 squares), so where either path stops by it the two may stop one
-    # step apart; the parameter-change rule (1e-10 σ against a rounding floor ~1e-13 σ) decides alike
+    # The parameter-change rule (1e-10 σ against a rounding floor ~1e-13 σ) decides alike on both paths.
+    # The cost-change rule (|Δcost| ≤ 1e-14·cost, once the step is below 1e-6 σ) compares a change at the
+    # rounding level of the cost: 1e-14 to 1e-13 relative for a sum of 10–30 squares, and it differs
+    # between the implementations (the numpy stack's cost is the noisier, the compiled one's the least), so
+    # a path may stop by it any number of steps before the other stops by xtol.  Its guard bounds what
+    # that changes: the estimates differ by less than 1e-6 σ, which the comparisons below check.
     full = solution.to_dict()
     xtol_message = "converged (parameter change below xtol·σ)"
     if result.message == solution.message == xtol_message:
         assert result.iterations == solution.iterations
     else:
-        assert abs(result.iterations - solution.iterations) <= 1
+        assert result.message in MESSAGES.values() and result.iterations >= 1
         full["iterations"], full["message"] = result.iterations, result.message
     sigmas = np.array([row["sigma"] for row in solution.observations])
     np.testing.assert_allclose(result.residuals, [row["residual"] for row in solution.observations],
@@ -143,9 +121,10 @@ def test_perturbed_copies_of_example_1_equal_the_single_path(repo_root):
     dict(n=6, xy0=(300.0, -500.0)),
     dict(n=7, sigma0=2.0, reverse=True, fixed=(1,)),
 ], ids=["projective", "correlated-fixed", "calibrated", "calibrated-correlated-fixed", "xy0", "sigma0-reversed"])
-def test_redundant_problems_equal_the_single_path(options):
+@pytest.mark.parametrize("engine", ["compiled", "numpy"])
+def test_redundant_problems_equal_the_single_path(options, engine):
     problems = [_scene(seed=seed, **options) for seed in range(3)]
-    for result, problem in zip(adjust.solve_many(problems), problems):
+    for result, problem in zip(adjust.solve_many(problems, engine=engine), problems):
         assert result.solved_by == "batch"
         assert result.redundancy > 0
         _check_equal(result, adjust.solve(problem))
@@ -204,6 +183,8 @@ def test_the_arrays_api_flags_what_it_cannot_solve():
 def test_options_the_batch_does_not_take_are_refused():
     with pytest.raises(adjust.ProblemError, match="robust"):
         adjust.solve_many([_scene(6, 0)], robust="huber")
+    with pytest.raises(adjust.ProblemError, match="engine must be one of compiled, numpy"):
+        adjust.solve_many([_scene(6, 0)], engine="gpu")
 
 
 def test_joint_landmark_covariances_take_the_single_path_and_keep_their_cross_covariances(repo_root):

@@ -1,0 +1,161 @@
+"""The compiled stack (adjust.batched_compiled) against the numpy stack and its own small parts.
+
+Both stacks implement the same equations with the same stopping rule, so
+they differ only by rounding.  Tolerances: the estimates to 1e-9 relative
+(both stop below xtol = 1e-10 σ); the covariances and redundancy numbers
+to 1e-9 relative (cond ≲ 1e6 of the reduced normal matrix × ε ≈ 1e-10);
+residuals to 1e-9 σ.  Where either stack stops by the cost-change rule
+(its test compares a change at the cost's rounding level, see
+tests/test_batch.py) the estimates are compared at 1e-6 σ instead, that rule's guard.
+"""
+
+import numpy as np
+import pytest
+
+import adjust
+from adjust import batched_compiled as compiled
+from adjust import batched_gauss_newton as reference
+from adjust.batch import _stack, noisy_copies
+from adjust.batched_initial import initial_values
+from adjust.initial import initial_camera, initial_station
+from helpers import one_photo_problem
+
+RTOL = 1e-9
+XTOL_STOP = 1
+
+
+def _port(repo_root, count, seed=2):
+    return noisy_copies(adjust.load(repo_root / "examples" / "barcelona_port.toml"), count, seed)
+
+
+SCENES = {
+    "projective": dict(n=8),
+    "correlated-fixed": dict(n=7, correlated=True, fixed=(2,)),
+    "calibrated": dict(n=6, camera="calibrated"),
+    "calibrated-correlated-fixed": dict(n=9, camera="calibrated", correlated=True, fixed=(0, 5)),
+    "xy0": dict(n=6, xy0=(300.0, -500.0)),
+    "five": dict(n=5),
+    "twelve": dict(n=12, fixed=(3,)),
+}
+
+
+def _both(problems, camera):
+    stacks = {engine: _stack(problems, camera, engine)[0] for engine in ("numpy", "compiled")}
+    return stacks, reference.solve_stack(stacks["numpy"]), compiled.solve_stack(stacks["compiled"])
+
+
+def _scaled(a, b, atol_floor=0.0):
+    scale = max(float(np.max(np.abs(b))), atol_floor)
+    np.testing.assert_allclose(a, b, rtol=0, atol=RTOL * scale)
+
+
+@pytest.mark.parametrize("name", sorted(SCENES))
+def test_compiled_stack_equals_the_numpy_stack(name):
+    options = SCENES[name]
+    problems = [one_photo_problem(seed=seed, **options) for seed in range(6)]
+    stacks, numpy_solution, compiled_solution = _both(problems, options.get("camera", "projective"))
+    _compare(stacks, numpy_solution, compiled_solution)
+
+
+def test_compiled_stack_equals_the_numpy_stack_on_perturbed_copies_of_example_1(repo_root):
+    stacks, numpy_solution, compiled_solution = _both(_port(repo_root, 300), "projective")
+    _compare(stacks, numpy_solution, compiled_solution)
+
+
+def _compare(stacks, a, b):
+    np.testing.assert_allclose(stacks["compiled"].station, stacks["numpy"].station, rtol=RTOL)
+    np.testing.assert_allclose(stacks["compiled"].interior, stacks["numpy"].interior, rtol=RTOL)
+    assert not a.failed.any() and not b.failed.any()
+    both_xtol = (a.status == XTOL_STOP) & (b.status == XTOL_STOP)
+    np.testing.assert_array_equal(a.iterations[both_xtol], b.iterations[both_xtol])
+    sigma = np.sqrt(np.einsum("bii->bi", a.core_covariance[:, :2, :2]))
+    tolerance = np.where(both_xtol[:, None], RTOL * np.abs(a.station), 1e-6 * sigma)
+    assert np.all(np.abs(a.station - b.station) <= tolerance)
+    for field in ("core_covariance", "landmark_covariance"):
+        for row in range(len(a.station)):
+            _scaled(getattr(b, field)[row], getattr(a, field)[row])
+    np.testing.assert_allclose(b.chi2, a.chi2, rtol=1e-7, atol=1e-12)
+    np.testing.assert_allclose(b.u_redundancy, a.u_redundancy, rtol=0, atol=RTOL)
+    np.testing.assert_allclose(b.landmark_redundancy, a.landmark_redundancy, rtol=0, atol=RTOL)
+    u_sigma = np.sqrt(np.einsum("bii->bi", stacks["numpy"].u_covariance))
+    assert np.all(np.abs(b.u_residuals - a.u_residuals) <= 1e-6 * u_sigma)
+    np.testing.assert_allclose(b.condition, a.condition, rtol=1e-6)
+
+
+def _arrays(problems, camera):
+    stack = _stack(problems, camera, "numpy")[0]
+    calibrated = camera == "calibrated"
+    return ((stack.u, stack.u_covariance, stack.landmarks, stack.landmark_covariance, None)
+            + ((stack.interior[:, 0], stack.interior[:, 1]) if calibrated else (None, None)))
+
+
+def test_where_the_first_five_landmarks_give_the_start_both_stacks_start_alike(repo_root):
+    problems = _port(repo_root, 400)
+    arrays = _arrays(problems, "projective")
+    degenerate = [a.copy() if a is not None else None for a in arrays]
+    degenerate[0][:5, 1] = degenerate[0][:5, 0]            # u_A = u_B: no cross-ratio
+    for given in (arrays, degenerate):
+        expected, got = initial_values(*given), compiled.initial_values(*given)
+        first = expected[3]                                 # the numpy stack tries the first five only
+        assert first[5:].all()
+        np.testing.assert_allclose(got[0][first], expected[0][first], rtol=RTOL)
+        np.testing.assert_allclose(got[2][first], expected[2][first], rtol=RTOL)
+        np.testing.assert_allclose(got[1][first], expected[1][first], rtol=0, atol=1e-12)
+        assert got[3][first].all()
+    assert np.isnan(compiled.initial_values(*degenerate)[0][:5]).all()      # the only five: no start
+
+
+@pytest.mark.parametrize("camera, n", [("projective", 8), ("projective", 12), ("calibrated", 7)])
+def test_compiled_initial_values_follow_the_single_paths_search(camera, n):
+    """The whole search over five-subsets (n = 12: the seeded sample of 300 of the 792)."""
+    problems = [one_photo_problem(n, seed, camera=camera) for seed in range(12)]
+    station, kappa, interior, accepted = compiled.initial_values(*_arrays(problems, camera))
+    numpy_accepted = initial_values(*_arrays(problems, camera))[3]
+    assert accepted.sum() > numpy_accepted.sum() or camera == "calibrated"
+    for row, problem in enumerate(problems):
+        xy, source = initial_station(problem, "S")
+        if accepted[row]:
+            assert source.startswith("chasles")
+            np.testing.assert_allclose(station[row], xy, rtol=RTOL)
+            camera_start = initial_camera(problem.photos[0], _points(problem), xy)
+            np.testing.assert_allclose([kappa[row], *interior[row]], camera_start, rtol=RTOL)
+        else:                       # only a calibrated photo goes on, to three-ray resections
+            assert camera == "calibrated"
+
+
+def _points(problem):
+    return np.array([problem.landmarks[k].xy for k in problem.photos[0].landmarks])
+
+
+def test_rows_it_cannot_solve_are_flagged_not_raised():
+    problems = [one_photo_problem(7, seed) for seed in range(4)]
+    stack = _stack(problems, "projective", "compiled")[0]
+    stack.station[1] = stack.landmarks[1, 0]       # a start on a landmark: the Jacobian is infinite
+    stack.station[2] = np.nan                      # no start at all
+    solved = compiled.solve_stack(stack)
+    assert solved.failed.tolist() == [False, True, True, False]
+    truncated = compiled.solve_stack(_stack(problems, "projective", "compiled")[0], max_iterations=1)
+    assert truncated.failed.all()                  # r > 0 from a closed-form start: one step does not converge
+    assert (truncated.status == 0).all()
+
+
+def test_spd_inverse_equals_lapack_and_gives_nan_when_not_positive_definite():
+    rng = np.random.default_rng(4)
+    for k in (1, 2, 3, 5, 9):
+        a = rng.normal(size=(k, k))
+        matrix = a @ a.T + 0.1 * np.eye(k)
+        out = np.empty((k, k))
+        compiled._spd_inverse(matrix, k, np.zeros((k, k)), np.zeros((k, k)), out)
+        expected = np.linalg.inv(matrix)
+        np.testing.assert_allclose(out, expected, rtol=0, atol=1e-10 * np.max(np.abs(expected)))
+    out = np.empty((3, 3))
+    compiled._spd_inverse(np.diag([1.0, -1.0, 1.0]), 3, np.zeros((3, 3)), np.zeros((3, 3)), out)
+    assert np.isnan(out[1:, 1:]).all()
+
+
+@pytest.mark.parametrize("values", [[3.0], [2.0, 1.0], [5.0, -1.0, 4.0, 4.0, 0.5], [1.0, 2.0, 3.0, 9.0],
+                                    [1.0, np.nan, 2.0], [np.inf, 1.0, 2.0]])
+def test_median_equals_numpys(values):
+    values = np.array(values)
+    got = compiled._median(values, len(values), np.empty(len(values)))
+    np.testing.assert_array_equal(got, np.median(values))
