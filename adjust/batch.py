@@ -3,17 +3,22 @@
 Problems of the common shape — one horizontal photo (projective or calibrated)
 of n landmarks, every landmark of the problem seen in it, each stochastic or
 fixed, no survey observations, no heights — are grouped by (n, camera) and
-solved together by :func:`adjust.batched_gauss_newton.solve_stack`; every
-other problem, and every problem the stack flags as failed (singular, not
-converging), goes through the single-problem path :func:`adjust.solve`.
+solved together by :func:`adjust.batched_compiled.solve_stack` (machine code,
+one problem at a time; ``engine="numpy"``: :func:`adjust.batched_gauss_newton.solve_stack`,
+numpy vectorised over the problems); every other problem, and every problem
+the stack flags as failed (singular, not converging), goes through the
+single-problem path :func:`adjust.solve`.
 
-Initial values are those of the single path, vectorised: the station's
-``xy0``, or the article's closed form on the first five landmarks (the first
-subset :func:`adjust.initial.initial_station` tries), accepted under the same
-rule (all landmarks in front, median reprojection error at the noise level);
-a problem whose first candidate fails that rule gets
-:func:`~adjust.initial.initial_station` itself.  The cameras start from the
-linear fit at that station, as in :func:`adjust.initial.initial_camera`.
+Initial values are those of the single path: the station's ``xy0``, or
+:func:`adjust.initial.initial_station`'s search — the article's closed form
+on each five-subset in turn, stopping at the first with every landmark in
+front and the median reprojection error at its expected size, else the best.
+The compiled engine runs that whole search; the numpy engine tries the first
+five landmarks and hands a problem whose first candidate fails the rule to
+:func:`~adjust.initial.initial_station` itself, as does the compiled engine a
+calibrated photo whose five-subsets all fail (the single path goes on to
+three-ray resections).  The cameras start from the linear fit at that station,
+as in :func:`adjust.initial.initial_camera`.
 
 Results are :class:`BatchResult` objects: light per-problem views of the
 stacked arrays, built without copying, whose :meth:`BatchResult.to_dict`
@@ -158,17 +163,23 @@ def noisy_copies(problem, count, seed=0):
     return copies
 
 
+def _packed(arrays, shape):
+    """One array of the given shape from a flat list of small arrays (concatenated: faster than nested np.array)."""
+    return np.concatenate(arrays).reshape(shape)
+
+
 def _stack(problems, camera, engine="compiled"):
     """The :class:`PhotoStack` of problems of one shape, and the sources of their starts."""
     photos = [p.photos[0] for p in problems]
-    zero = np.zeros((2, 2))
+    count, zero = len(problems), np.zeros((2, 2))
     calibrated = camera == "calibrated"
     xy0 = [p.stations[ph.station].xy0 for p, ph in zip(problems, photos)]
     stack, accepted = prepare_stack(
         u=np.array([ph.u for ph in photos]), u_covariance=np.array([ph.covariance for ph in photos]),
-        landmarks=np.array([[p.landmarks[k].xy for k in ph.landmarks] for p, ph in zip(problems, photos)]),
-        landmark_covariance=np.array([[zero if p.landmarks[k].fixed else p.landmarks[k].covariance
-                                       for k in ph.landmarks] for p, ph in zip(problems, photos)]),
+        landmarks=_packed([p.landmarks[k].xy for p, ph in zip(problems, photos) for k in ph.landmarks],
+                          (count, -1, 2)),
+        landmark_covariance=_packed([zero if p.landmarks[k].fixed else p.landmarks[k].covariance
+                                     for p, ph in zip(problems, photos) for k in ph.landmarks], (count, -1, 2, 2)),
         xy0=np.array([x if x is not None else (np.nan, np.nan) for x in xy0], dtype=float).reshape(-1, 2),
         focal=np.array([ph.focal for ph in photos]) if calibrated else None,
         principal_point=np.array([ph.principal_point for ph in photos]) if calibrated else None, engine=engine)
