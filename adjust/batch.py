@@ -30,6 +30,8 @@ problem with :func:`adjust.solve`).
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
 from . import batched_gauss_newton, batched_initial
@@ -64,17 +66,22 @@ def _shape(problem):
     return len(photo.landmarks), photo.camera
 
 
-def _engine(name):
-    """(initial_values, solve_stack) of the engine ``name``."""
+def _engine(name, threads=1):
+    """(initial_values, solve_stack) of the engine ``name``, as functions of the arrays and the options."""
     if name not in ENGINES:
         raise ProblemError(f"engine must be one of {', '.join(ENGINES)}, got {name!r}")
+    if not (isinstance(threads, int) and threads >= 1):
+        raise ProblemError(f"threads must be a positive integer, got {threads!r}")
     if name == "compiled":
         from . import batched_compiled   # imports numba; compiles, or loads the cached kernels, on first use
-        return batched_compiled.initial_values, batched_compiled.solve_stack
+        return (partial(batched_compiled.initial_values, threads=threads),
+                partial(batched_compiled.solve_stack, threads=threads))
+    if threads != 1:
+        raise ProblemError("threads apply to the compiled engine; the numpy engine runs in one thread")
     return batched_initial.initial_values, batched_gauss_newton.solve_stack
 
 
-def solve_many(problems, *, confidence=0.95, errors="raise", engine="compiled", **options):
+def solve_many(problems, *, confidence=0.95, errors="raise", engine="compiled", threads=1, **options):
     """Solve many problems; the list of :class:`BatchResult`, in the order given.
 
     Parameters
@@ -102,7 +109,7 @@ def solve_many(problems, *, confidence=0.95, errors="raise", engine="compiled", 
     unknown = sorted(set(options) - {"max_iterations", "xtol", "ftol"})
     if unknown:
         raise ProblemError(f"solve_many takes max_iterations, xtol and ftol, not {', '.join(unknown)}")
-    _, solve_stack = _engine(engine)
+    _, solve_stack = _engine(engine, threads)
     problems = list(problems)
     results = [None] * len(problems)
     groups = {}
@@ -113,7 +120,7 @@ def solve_many(problems, *, confidence=0.95, errors="raise", engine="compiled", 
     for (_, camera), members in groups.items():
         for start in range(0, len(members), CHUNK):
             chunk = members[start:start + CHUNK]
-            stack, starts = _stack([problems[i] for i in chunk], camera, engine)
+            stack, starts = _stack([problems[i] for i in chunk], camera, engine, threads)
             solved = solve_stack(stack, **options)
             store = _Store(stack, solved, starts)
             for row, i in enumerate(chunk):
@@ -168,7 +175,7 @@ def _packed(arrays, shape):
     return np.concatenate(arrays).reshape(shape)
 
 
-def _stack(problems, camera, engine="compiled"):
+def _stack(problems, camera, engine="compiled", threads=1):
     """The :class:`PhotoStack` of problems of one shape, and the sources of their starts."""
     photos = [p.photos[0] for p in problems]
     count, zero = len(problems), np.zeros((2, 2))
@@ -182,7 +189,8 @@ def _stack(problems, camera, engine="compiled"):
                                      for p, ph in zip(problems, photos) for k in ph.landmarks], (count, -1, 2, 2)),
         xy0=np.array([x if x is not None else (np.nan, np.nan) for x in xy0], dtype=float).reshape(-1, 2),
         focal=np.array([ph.focal for ph in photos]) if calibrated else None,
-        principal_point=np.array([ph.principal_point for ph in photos]) if calibrated else None, engine=engine)
+        principal_point=np.array([ph.principal_point for ph in photos]) if calibrated else None, engine=engine,
+        threads=threads)
     sources = ["xy0" if x is not None else f"chasles (photo {ph.id})" for x, ph in zip(xy0, photos)]
     rejected = np.flatnonzero(~accepted)
     for row in rejected:   # the single path's search over subsets (or the three-ray resection), in Python
@@ -200,7 +208,7 @@ def _stack(problems, camera, engine="compiled"):
 
 
 def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, focal=None, principal_point=None,
-                  engine="compiled"):
+                  engine="compiled", threads=1):
     """A :class:`PhotoStack` with the single path's initial values, from arrays.
 
     Parameters
@@ -212,6 +220,7 @@ def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, foc
     focal, principal_point : (B,), optional
         c and u0 of calibrated photos (None: projective, c and u0 estimated).
     engine : {"compiled", "numpy"}
+    threads : int
         As for :func:`solve_many`.
 
     Returns
@@ -223,7 +232,7 @@ def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, foc
         always accepted.  Solve the
         rejected rows from another start (:func:`solve_many` uses the single path's subset search).
     """
-    initial_values, _ = _engine(engine)
+    initial_values, _ = _engine(engine, threads)
     station, kappa, interior, accepted = initial_values(u, u_covariance, landmarks, landmark_covariance, xy0,
                                                         focal, principal_point)
     stack = PhotoStack(u=u, u_covariance=u_covariance, landmarks=landmarks, landmark_covariance=landmark_covariance,

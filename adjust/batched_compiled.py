@@ -25,6 +25,7 @@ the checks turn into a failed row, as in the numpy modules.
 from __future__ import annotations
 
 from collections import namedtuple
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 from numba import njit
@@ -285,8 +286,8 @@ def _expected_error(landmarks, x, y, kappa, c, u_covariance, landmark_covariance
 
 
 @_jit
-def _initial_kernel(u, u_covariance, landmarks, landmark_covariance, xy0, focal, principal_point, calibrated,
-                    directions, subsets, station, kappa, interior, accepted):
+def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks, landmark_covariance, xy0, focal,
+                    principal_point, station, kappa, interior, accepted):
     """The single path's start (:func:`adjust.initial.initial_station`) for each problem.
 
     ``xy0`` where finite; else the closed form on each five-subset in turn, scored by (landmarks behind,
@@ -334,24 +335,48 @@ def _initial_kernel(u, u_covariance, landmarks, landmark_covariance, xy0, focal,
         accepted[b] = stop or (found and not calibrated)
 
 
-def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, focal=None, principal_point=None):
+def _run(kernel, shared, rows, threads=1):
+    """kernel(*shared, *rows) with the rows (arrays of one row per problem) cut into ``threads`` parts.
+
+    The parts run in as many threads at once (the kernels release the GIL); every problem's result
+    is the same whatever the number of threads.
+    """
+    count = len(rows[0])
+    threads = max(1, min(int(threads), count))
+    if threads == 1:
+        kernel(*shared, *rows)
+        return
+    bounds = np.linspace(0, count, threads + 1).astype(int)
+    with ThreadPoolExecutor(threads) as pool:
+        for future in [pool.submit(kernel, *shared, *(a[lo:hi] for a in rows))
+                       for lo, hi in zip(bounds[:-1], bounds[1:])]:
+            future.result()
+
+
+def _floats(*arrays):
+    return [np.ascontiguousarray(a, dtype=float) for a in arrays]
+
+
+def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, focal=None, principal_point=None,
+                   threads=1):
     """(station, κ, interior (c, u0), accepted) of :func:`adjust.batch.prepare_stack`, compiled.
 
     Unlike :func:`adjust.batched_initial.initial_values`, which tries the first five landmarks only,
     this runs the single path's whole search over five-subsets (:func:`adjust.initial.subsets`, the
-    same list and order), so a redundant noisy problem needs no Python fallback.
+    same list and order), so a redundant noisy problem needs no Python fallback.  ``threads``: see
+    :func:`solve_stack`.
     """
     count, n = u.shape
     candidates = np.array(subsets(n, 5) if n >= 5 else np.empty((0, 5)), dtype=np.int64).reshape(-1, 5)
     calibrated = focal is not None
     station, kappa = np.empty((count, 2)), np.empty(count)
     interior, accepted = np.empty((count, 2)), np.empty(count, dtype=np.bool_)
-    xy0 = np.full((count, 2), np.nan) if xy0 is None else np.ascontiguousarray(xy0, dtype=float)
-    focal = np.ascontiguousarray(focal if calibrated else np.zeros(count), dtype=float)
-    principal_point = np.ascontiguousarray(principal_point if calibrated else np.zeros(count), dtype=float)
-    _initial_kernel(*(np.ascontiguousarray(a, dtype=float) for a in (u, u_covariance, landmarks, landmark_covariance)),
-                    xy0, focal, principal_point, calibrated, _DIRECTIONS, candidates, station, kappa, interior,
-                    accepted)
+    xy0 = np.full((count, 2), np.nan) if xy0 is None else xy0
+    if not calibrated:
+        focal = principal_point = np.zeros(count)
+    rows = _floats(u, u_covariance, landmarks, landmark_covariance, xy0, focal, principal_point)
+    _run(_initial_kernel, (calibrated, _DIRECTIONS, candidates), rows + [station, kappa, interior, accepted],
+         threads)
     return station, kappa, interior, accepted
 
 
@@ -526,9 +551,9 @@ def _ratio(w, landmark_covariance, stochastic, k, n):
 
 
 @_jit
-def _solve_kernel(u, u_covariance, prior, landmark_covariance, station, kappa, interior, k, max_iterations,
-                  xtol, ftol, limit, landmarks, core_covariance, landmark_cov_out, chi2, u_residuals,
-                  landmark_residuals, u_redundancy, landmark_redundancy, iterations, status, failed, condition):
+def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, landmark_covariance, station, kappa,
+                  interior, landmarks, core_covariance, landmark_cov_out, chi2, u_residuals, landmark_residuals,
+                  u_redundancy, landmark_redundancy, iterations, status, failed, condition):
     count, n = u.shape
     w = _workspace(n, k)
     d_landmarks, e_l, e_u, g, gradient, k_design = w.d_landmarks, w.e_l, w.e_u, w.g, w.gradient, w.k_design
@@ -652,19 +677,21 @@ def _solve_kernel(u, u_covariance, prior, landmark_covariance, station, kappa, i
                     landmark_cov_out[b, i, m, q] = lb[i, m, q] - z_diag[i] * sigma_g[i, m] * sigma_g[i, q]
 
 
-def solve_stack(s: PhotoStack, *, max_iterations=50, xtol=1e-10, ftol=1e-14) -> StackSolution:
-    """:func:`adjust.batched_gauss_newton.solve_stack`, compiled: the same iteration, estimates and statistics."""
+def solve_stack(s: PhotoStack, *, max_iterations=50, xtol=1e-10, ftol=1e-14, threads=1) -> StackSolution:
+    """:func:`adjust.batched_gauss_newton.solve_stack`, compiled: the same iteration, estimates and statistics.
+
+    ``threads`` > 1 solves that many parts of the stack at once, each in its own thread.
+    """
     count, n = s.u.shape
     k = s.n_core
-    station = np.array(s.station, dtype=float)
-    kappa, interior = np.array(s.kappa, dtype=float), np.array(s.interior, dtype=float)
+    station, kappa, interior = (np.array(a, dtype=float) for a in (s.station, s.kappa, s.interior))
     out = dict(landmarks=np.empty((count, n, 2)), core_covariance=np.empty((count, k, k)),
                landmark_covariance=np.empty((count, n, 2, 2)), chi2=np.empty(count),
                u_residuals=np.empty((count, n)), landmark_residuals=np.empty((count, n, 2)),
                u_redundancy=np.empty((count, n)), landmark_redundancy=np.empty((count, n, 2)),
                iterations=np.zeros(count, dtype=np.int64), status=np.zeros(count, dtype=np.int64),
                failed=np.zeros(count, dtype=np.bool_), condition=np.empty(count))
-    arrays = (np.ascontiguousarray(a, dtype=float) for a in (s.u, s.u_covariance, s.landmarks, s.landmark_covariance))
-    _solve_kernel(*arrays, station, kappa, interior, k, int(max_iterations), float(xtol), float(ftol),
-                  BATCH_CONDITION_LIMIT, *out.values())
+    shared = (k, int(max_iterations), float(xtol), float(ftol), BATCH_CONDITION_LIMIT)
+    rows = _floats(s.u, s.u_covariance, s.landmarks, s.landmark_covariance) + [station, kappa, interior]
+    _run(_solve_kernel, shared, rows + list(out.values()), threads)
     return StackSolution(station=station, kappa=kappa, interior=interior, **out)

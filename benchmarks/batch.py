@@ -149,11 +149,11 @@ def best_of(repeat, function, *args):
     return min(walls), min(cpus), result
 
 
-def arrays_path(stack, engine="compiled", chunk=CHUNK):
+def arrays_path(stack, engine="compiled", threads=1, chunk=CHUNK):
     """prepare_stack + solve_stack of ``engine`` on the packed arrays, in chunks as solve_many does."""
     arrays = (stack.u, stack.u_covariance, stack.landmarks, stack.landmark_covariance)
-    solve_stack = _engine(engine)[1]
-    return [solve_stack(prepare_stack(*(a[i:i + chunk] for a in arrays), engine=engine)[0])
+    solve_stack = _engine(engine, threads)[1]
+    return [solve_stack(prepare_stack(*(a[i:i + chunk] for a in arrays), engine=engine, threads=threads)[0])
             for i in range(0, len(stack.u), chunk)]
 
 
@@ -181,6 +181,8 @@ def main(argv=None):
     rows.append(("arrays, compiled: initial values + Gauss-Newton + covariance + statistics", args.count)
                 + t_arrays[:2])
     solved = t_arrays[2][0]
+    t_threads = best_of(args.repeat, arrays_path, stack, "compiled", 2)
+    rows.append(("arrays, compiled, threads=2 (both cores; wall is what counts)", args.count) + t_threads[:2])
     t_numpy = best_of(args.repeat, arrays_path, stack, "numpy")
     rows.append(("arrays, numpy (engine='numpy'): the same, vectorised over the problems", args.count)
                 + t_numpy[:2])

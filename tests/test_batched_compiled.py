@@ -159,3 +159,14 @@ def test_median_equals_numpys(values):
     values = np.array(values)
     got = compiled._median(values, len(values), np.empty(len(values)))
     np.testing.assert_array_equal(got, np.median(values))
+
+
+def test_threads_give_the_same_results_bit_for_bit(repo_root):
+    problems = _port(repo_root, 50) + [one_photo_problem(8, seed) for seed in range(7)]
+    one, two = adjust.solve_many(problems), adjust.solve_many(problems, threads=3)
+    for a, b in zip(one, two):
+        assert a.to_dict() == b.to_dict()
+    with pytest.raises(adjust.ProblemError, match="threads apply to the compiled engine"):
+        adjust.solve_many(problems, engine="numpy", threads=2)
+    with pytest.raises(adjust.ProblemError, match="threads must be a positive integer"):
+        adjust.solve_many(problems, threads=0)
