@@ -57,6 +57,12 @@ def test_compiled_stack_equals_the_numpy_stack(name):
     _compare(stacks, numpy_solution, compiled_solution)
 
 
+def test_a_stack_mixing_diagonal_and_full_image_covariances_equals_the_numpy_stack():
+    """The kernel reuses its scratch arrays from problem to problem: a full Σ_u after a diagonal one and back."""
+    problems = [one_photo_problem(7, seed, correlated=seed % 2 == 1, fixed=(seed % 7,)) for seed in range(8)]
+    _compare(*_both(problems, "projective"))
+
+
 def test_compiled_stack_equals_the_numpy_stack_on_perturbed_copies_of_example_1(repo_root):
     stacks, numpy_solution, compiled_solution = _both(_port(repo_root, 300), "projective")
     _compare(stacks, numpy_solution, compiled_solution)
