@@ -7,6 +7,7 @@ weigh on the next), with its output printed as it comes:
 
 1. ``batch.py``: the five-point batch (20,000 problems) against loops over
    scipy.optimize.least_squares and pyceres, and the design search;
+   ``kernel_parts.py``: the compiled batch's parts timed alone;
 2. ``batch.py --problem examples/design_candidates.toml --first 8``: the same
    with redundancy (r = 3, several iterations, the start's subset search);
 3. ``batch_files.py``: 2,000 problem files through ``adjust batch`` on Dask,
@@ -32,6 +33,7 @@ ROOT = HERE.parent
 
 FULL = [
     ("five-point batch, loops, design", ["batch.py"]),
+    ("where the compiled batch's time goes", ["kernel_parts.py"]),
     ("redundant batch (8 landmarks)", ["batch.py", "--problem", "examples/design_candidates.toml", "--first", "8",
                                        "--count", "4000", "--loop-count", "100", "--repeat", "2"]),
     ("adjust batch on Dask", ["batch_files.py", "--count", "2000", "--workers", "2", "--kill-at", "800"]),
@@ -39,6 +41,7 @@ FULL = [
 ]
 QUICK = [
     ("five-point batch, loops, design", ["batch.py", "--count", "2000", "--loop-count", "30", "--repeat", "1"]),
+    ("where the compiled batch's time goes", ["kernel_parts.py", "--count", "512", "--repeat", "1"]),
     ("redundant batch (8 landmarks)", ["batch.py", "--problem", "examples/design_candidates.toml", "--first", "8",
                                        "--count", "400", "--loop-count", "10", "--repeat", "1"]),
     ("adjust batch on Dask", ["batch_files.py", "--count", "200", "--workers", "2", "--kill-at", "80"]),
