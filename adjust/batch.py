@@ -347,6 +347,14 @@ class BatchResult:
         return MESSAGES[int(self._store.solved.status[self._row])]
 
     @property
+    def start(self):
+        """(initial station, its source): the ``to_dict()["initial"]`` entry, e.g. ``"chasles (photo p)"``."""
+        if self._solution is not None:
+            entry = self._solution.initial[self.station_id]
+            return np.asarray(entry["xy"], dtype=float), entry["source"]
+        return self._store.stack.station[self._row].copy(), self._store.starts[self._row]
+
+    @property
     def solved_by(self):
         """"batch" (the stacked kernel) or "single" (:func:`adjust.solve`)."""
         return "single" if self._solution is not None else "batch"

@@ -96,15 +96,14 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto"):
     # with several stations, each closed-form start (a minimal five, noisy) is first adjusted from its
     # own photos alone: the joint adjustment then starts from locally consistent stations
     refine = sum(1 for sid in problem.stations if problem.photos_of(sid)) > 1
+    refined = _own_resections(problem) if refine else {}
     for sid in problem.stations:
         if not problem.photos_of(sid) and sid not in surveyed:
             continue
-        if problem.photos_of(sid):
+        if sid in refined:
+            xy, source = refined[sid]
+        elif problem.photos_of(sid):
             xy, source = initial_station(problem, sid)
-            if refine:
-                own = _own_resection(problem, sid, xy)
-                if own is not None:
-                    xy, source = own, f"{source}, then adjusted from its own photos"
         else:
             xy, source = _survey_start(problem, sid)
         check_station(problem, sid, xy)  # a start on a landmark would divide by zero
@@ -154,9 +153,9 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto"):
                       eliminate=landmark_blocks, joint_priors=joint), initial
 
 
-def _own_resection(problem, sid, xy):
-    """The station adjusted from its own (one-dimensional) photos alone, landmarks as given; None if that
-    fails — the start then stays the closed form's."""
+def _own_problem(problem, sid):
+    """The sub-problem of station ``sid``: its (one-dimensional) photos and their landmarks as given; None
+    for a station with a frame photo."""
     from dataclasses import replace
     photos = problem.photos_of(sid)
     if any(p.camera == "frame" for p in photos):
@@ -164,15 +163,33 @@ def _own_resection(problem, sid, xy):
     used = {k for p in photos for k in p.landmarks}
     joint = tuple(c for c in problem.landmark_covariances if used & set(c.ids))
     used |= {k for c in joint for k in c.ids}
-    sub = replace(problem, photos=tuple(photos), survey=(), landmark_covariances=joint,
-                  landmarks={k: v for k, v in problem.landmarks.items() if k in used},
-                  stations={sid: replace(problem.stations[sid], xy0=np.asarray(xy, dtype=float))})
-    try:
-        adjustment, _ = build_adjustment(sub, linear_solver="dense")
-        result = adjustment.solve()
-    except SolveError:
-        return None
-    return result.value(f"station:{sid}").copy()
+    return replace(problem, photos=tuple(photos), survey=(), landmark_covariances=joint,
+                   landmarks={k: v for k, v in problem.landmarks.items() if k in used},
+                   stations={sid: problem.stations[sid]}, source=f"{problem.source}: station {sid}")
+
+
+def _own_resections(problem):
+    """{station: (xy, source)}: each station with photos adjusted from its own photos alone.
+
+    The stations' sub-problems are solved together by :func:`adjust.batch.solve_many`, which starts each
+    from the single path's start (:func:`~adjust.initial.initial_station`) and takes one-photo stations
+    in its compiled stack.  A station whose own adjustment fails keeps that closed-form start (or is
+    left out: a frame photo's station, which has its own start).
+    """
+    from .batch import solve_many
+
+    ids = [sid for sid in problem.stations if problem.photos_of(sid)]
+    subs = {sid: _own_problem(problem, sid) for sid in ids}
+    ids = [sid for sid in ids if subs[sid] is not None]
+    out = {}
+    for sid, result in zip(ids, solve_many([subs[sid] for sid in ids], errors="return")):
+        if isinstance(result, SolveError):
+            xy, source = initial_station(problem, sid)   # the closed form; raises if there is none
+            out[sid] = (xy, source)
+        else:
+            _, source = result.start
+            out[sid] = (result.xy.copy(), f"{source}, then adjusted from its own photos")
+    return out
 
 
 def landmark_covariance_matrix(problem, ids):

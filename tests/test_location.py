@@ -388,11 +388,15 @@ def test_stations_of_a_multi_station_problem_start_from_their_own_adjustment(rep
     from adjust.location import build_adjustment
     problem = adjust.load(repo_root / "examples/city_archive/city_archive.toml")
     _, initial = build_adjustment(problem)
-    for sid in ("S0001", "S0007"):
+    counts = {len(problem.photos_of(sid)) for sid in problem.stations}
+    assert 1 in counts and max(counts) > 1      # one-photo stations go through the compiled batch, the rest singly
+    for sid in problem.stations:
         assert initial[sid]["source"].endswith("then adjusted from its own photos")
         photos = tuple(problem.photos_of(sid))
         used = {k for p in photos for k in p.landmarks}
         alone = replace(problem, photos=photos, stations={sid: problem.stations[sid]},
                         landmarks={k: v for k, v in problem.landmarks.items() if k in used})
-        own = adjust.solve(alone).stations[sid].xy
-        assert np.allclose(initial[sid]["xy"], own, rtol=0, atol=1e-6)
+        solution = adjust.solve(alone)
+        assert initial[sid]["source"] == f"{solution.initial[sid]['source']}, then adjusted from its own photos"
+        # both stop below 1e-10 σ (σ ≤ 100 m, coordinates ~10³ m): 1e-9 relative, as in tests/test_batch.py
+        np.testing.assert_allclose(initial[sid]["xy"], solution.stations[sid].xy, rtol=1e-9)
