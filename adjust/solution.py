@@ -163,7 +163,7 @@ class Solution:
     def from_adjustment(cls, problem, result, model, initial, *, diagnostics=None, confidence=0.95,
                         variance_components=None, robust=None, warnings=()):
         """Collect a solved adjustment of a photo-location problem (and its tests)."""
-        post = result.covariance_posterior is not None
+        post = result.variance_factor is not None      # r > 0 (not covariance_posterior: the u × u matrix)
         tests = {} if diagnostics is None else {(t.group, t.index): t for t in diagnostics.observations}
         station_blocks = [f"station:{sid}" for sid in initial]
 

@@ -144,9 +144,13 @@ class AdjustmentResult:
         return columns, (design.toarray() if hasattr(design, "toarray") else design)
 
     def hat_block(self, group):
-        """H̃_gg = Ã_g Σ_xx Ã_gᵀ, the group's diagonal block of the whitened hat matrix."""
-        columns, design = self.group_design(group)
-        return design @ self.normal_equations.selected(columns, columns) @ design.T
+        """H̃_gg = Ã_g Σ_xx Ã_gᵀ, the group's diagonal block of the whitened hat matrix (computed once per group)."""
+        cache = self.__dict__.setdefault("_hat_blocks", {})
+        if group not in cache:
+            columns, design = self.group_design(group)
+            cache[group] = design @ self.normal_equations.selected(columns, columns) @ design.T
+            cache[group].flags.writeable = False          # shared by the statistics that use it
+        return cache[group]
 
     def residual_cofactor(self, group):
         """Q_vv of one group (its diagonal block): Q_ll − A Q_xx Aᵀ."""

@@ -273,7 +273,7 @@ def survey_rows(problem, result, test_fields):
 
 def instrument_estimates(problem, result):
     """``{instrument: {parameter: {value, sigma, sigma_post, status}}}`` for the JSON and the report."""
-    post = result.covariance_posterior is not None
+    post = result.variance_factor is not None      # r > 0 (not covariance_posterior: the u × u matrix)
     out = {}
     for instrument in problem.instruments.values():
         entry = {}

@@ -78,3 +78,18 @@ def test_mirrored_image_is_warned_about():
 
 def test_no_warning_for_the_article_examples(port):
     assert adjust.solve(port).warnings == []
+
+
+def test_a_large_problem_is_reported_without_the_full_inverse(repo_root, monkeypatch):
+    """On the sparse path the Solution uses covariance blocks only: the u × u inverse (1.6 GB for the
+    2,000-photo archive) is never formed."""
+    from adjust.schur import SchurNormalEquations
+
+    def refuse(self):
+        raise AssertionError("the full inverse was formed")
+
+    monkeypatch.setattr(SchurNormalEquations, "inverse", refuse)
+    problem = adjust.load(repo_root / "examples/city_archive/city_archive.toml")
+    solution = adjust.solve(problem, linear_solver="schur")
+    assert solution.redundancy > 0 and all(s.covariance_posterior is not None for s in solution.stations.values())
+    json.dumps(solution.to_dict())
