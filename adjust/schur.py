@@ -23,6 +23,12 @@ sparse rows times S⁻¹.  S⁻¹ (|C|² numbers) is formed once, on demand — 
 covariance of all stations and cameras, which the statistics need anyway; the
 u × u inverse of N never is.
 
+S is dense in practice (every camera sees landmarks that other cameras see):
+its lower triangle is accumulated in place, eliminated row by eliminated row,
+by :mod:`adjust.schur_compiled`, and factorised in the same memory.  The
+choice of E depends only on the sparsity pattern of Ã, which Gauss-Newton
+iterations share: it is computed once per pattern (:func:`_ordering`).
+
 References: B. Triggs, P. McLauchlan, R. Hartley, A. Fitzgibbon, "Bundle
 adjustment — a modern synthesis", LNCS 1883, 2000, §6.1 and §9 (covariance);
 S. Agarwal, K. Mierle et al., Ceres Solver, "Solving Non-linear Least Squares:
@@ -31,7 +37,8 @@ DENSE_SCHUR" (the independent-set ordering, ``ComputeSchurOrdering``).
 
 from __future__ import annotations
 
-from functools import cached_property
+from collections import namedtuple
+from functools import cached_property, lru_cache
 
 import numpy as np
 import scipy.sparse as sp
@@ -75,6 +82,97 @@ def independent_blocks(pairs, sizes, candidates):
     return chosen
 
 
+class _Pattern:
+    """The sparsity pattern of a design matrix and its parameter blocks: a cache key, compared exactly.
+
+    The eliminated set depends on nothing else, and the pattern does not change
+    between Gauss-Newton iterations (unless a Jacobian entry becomes exactly zero).
+    """
+
+    def __init__(self, design, blocks, eliminate):
+        self.shape = design.shape
+        self.indptr, self.indices = design.indptr.copy(), design.indices.copy()
+        self.indptr.flags.writeable = self.indices.flags.writeable = False     # a key must not change
+        self.blocks = tuple((name, cols.start, cols.stop) for name, cols in blocks)
+        self.eliminate = None if eliminate is None else tuple(eliminate)
+        self._hash = hash((self.shape, self.blocks, self.eliminate, self.indptr.tobytes(), self.indices.tobytes()))
+
+    def __hash__(self):
+        return self._hash
+
+    def __eq__(self, other):
+        return (self._hash == other._hash and self.shape == other.shape and self.blocks == other.blocks
+                and self.eliminate == other.eliminate and np.array_equal(self.indptr, other.indptr)
+                and np.array_equal(self.indices, other.indices))
+
+
+#: The eliminated blocks of one size k: their positions among the eliminated blocks (``slot_blocks``) and
+#: the slot of every eliminated block in the stack of k × k matrices (``slot``, −1 for the other sizes).
+_SizeGroup = namedtuple("_SizeGroup", "size slot_blocks slot")
+
+#: The split of the columns into E and C, and where the entries of N_EE⁻¹ go (read-only arrays).
+_Ordering = namedtuple("_Ordering", "eliminated_blocks e_cols c_cols in_e position owner offset size_groups "
+                                    "inverse_rows inverse_cols")
+
+
+@lru_cache(maxsize=4)
+def _ordering(pattern):
+    """The eliminated set E and the column split of a :class:`_Pattern` (computed once per pattern).
+
+    Two blocks are coupled when a row of Ã has non-zeros in both, i.e. when
+    their block of N = ÃᵀÃ is structurally non-zero.
+    """
+    u = pattern.shape[1]
+    names = [name for name, _, _ in pattern.blocks]
+    sizes = [stop - start for _, start, stop in pattern.blocks]
+    block_of = np.empty(u, dtype=np.intp)
+    for b, (_, start, stop) in enumerate(pattern.blocks):
+        block_of[start:stop] = b
+    # the block graph: blocks sharing a row of Ã (positive counts, so no cancellation)
+    incidence = sp.csr_matrix((np.ones(pattern.indices.size), block_of[pattern.indices], pattern.indptr),
+                              shape=(pattern.shape[0], len(names)), copy=True)
+    incidence.sum_duplicates()
+    graph = (incidence.T @ incidence).tocoo()
+    off = graph.row != graph.col
+    pairs = np.stack([graph.row[off], graph.col[off]], axis=1)
+    index = {name: b for b, name in enumerate(names)}
+    order = range(len(names)) if pattern.eliminate is None else [index[n] for n in pattern.eliminate if n in index]
+    chosen = independent_blocks(pairs, sizes, order)
+
+    eliminated = np.zeros(len(names), dtype=bool)
+    eliminated[chosen] = True
+    e_cols = (np.concatenate([np.arange(*pattern.blocks[b][1:]) for b in chosen]) if chosen
+              else np.empty(0, dtype=np.intp))
+    c_cols = np.flatnonzero(~eliminated[block_of])
+    in_e = np.zeros(u, dtype=bool)
+    in_e[e_cols] = True
+    position = np.empty(u, dtype=np.intp)           # of every column in E or in C
+    position[e_cols] = np.arange(e_cols.size)
+    position[c_cols] = np.arange(c_cols.size)
+
+    chosen_sizes = np.array([sizes[b] for b in chosen], dtype=np.intp)
+    starts = np.concatenate([[0], np.cumsum(chosen_sizes)]).astype(np.intp)
+    owner = np.repeat(np.arange(len(chosen)), chosen_sizes)          # eliminated block of each E position
+    offset = np.arange(e_cols.size) - starts[owner]                  # column within its block
+    groups, rows, cols = [], [], []
+    for k in np.unique(chosen_sizes):
+        which = np.flatnonzero(chosen_sizes == k)
+        slot = np.full(len(chosen), -1)
+        slot[which] = np.arange(which.size)
+        groups.append(_SizeGroup(int(k), which, slot))
+        positions = starts[which][:, None] + np.arange(k)               # the k × k block of N_EE⁻¹, row-major
+        rows.append(np.repeat(positions, k, axis=1).ravel())
+        cols.append(np.tile(positions, (1, k)).ravel())
+    inverse_rows, inverse_cols = ((np.concatenate(rows), np.concatenate(cols)) if rows
+                                  else (np.empty(0, dtype=np.intp), np.empty(0, dtype=np.intp)))
+    for array in (e_cols, c_cols, in_e, position, owner, offset, inverse_rows, inverse_cols,
+                  *(array for group in groups for array in (group.slot_blocks, group.slot))):
+        array.flags.writeable = False                                   # shared by every iteration
+    ordering = _Ordering(tuple(names[b] for b in chosen), e_cols, c_cols, in_e, position, owner, offset,
+                         tuple(groups), inverse_rows, inverse_cols)
+    return ordering
+
+
 class SchurNormalEquations:
     """Factorised normal equations of a sparse whitened design matrix (Schur complement on E).
 
@@ -102,57 +200,31 @@ class SchurNormalEquations:
     """
 
     def __init__(self, design, labels, blocks, eliminate=None):
+        from . import schur_compiled   # imports numba; compiles, or loads the cached kernels, on first use
+
         design = sp.csr_matrix(design)
         self.labels = list(labels)
         self.design = design
         norms = column_norms(design.multiply(design).sum(axis=0), self.labels)
         self.scale = norms
-        scaled = design @ sp.diags(1.0 / norms)
+        scaled = sp.csr_matrix((design.data / norms[design.indices], design.indices, design.indptr),
+                               shape=design.shape)                       # Ã D⁻¹, on Ã's pattern
         normal = (scaled.T @ scaled).tocsr()
         self._normal = normal
-        u = normal.shape[0]
-
-        # block graph of N and the eliminated set
-        block_of = np.empty(u, dtype=int)
-        for b, (_, cols) in enumerate(blocks):
-            block_of[cols] = b
-        coo = normal.tocoo()
-        bi, bj = block_of[coo.row], block_of[coo.col]
-        off = bi != bj
-        pairs = np.unique(np.stack([bi[off], bj[off]], axis=1), axis=0) if np.any(off) else np.empty((0, 2), int)
-        names = [name for name, _ in blocks]
-        sizes = [cols.stop - cols.start for _, cols in blocks]
-        order = range(len(blocks)) if eliminate is None else [names.index(n) for n in eliminate if n in names]
-        chosen = independent_blocks(pairs, sizes, order)
-        eliminated = np.zeros(len(blocks), dtype=bool)
-        eliminated[chosen] = True
-        self.eliminated_blocks = [names[b] for b in chosen]
-        e_cols = (np.concatenate([np.arange(blocks[b][1].start, blocks[b][1].stop) for b in chosen]) if chosen
-                  else np.empty(0, dtype=int))
-        c_cols = np.flatnonzero(~eliminated[block_of])
+        ordering = _ordering(_Pattern(design, blocks, eliminate))
+        self.eliminated_blocks = list(ordering.eliminated_blocks)
+        e_cols, c_cols = ordering.e_cols, ordering.c_cols
         self._e_cols, self._c_cols = e_cols, c_cols
-        # position of every column in E or C
-        self._in_e = np.zeros(u, dtype=bool)
-        self._in_e[e_cols] = True
-        self._position = np.empty(u, dtype=int)
-        self._position[e_cols] = np.arange(e_cols.size)
-        self._position[c_cols] = np.arange(c_cols.size)
+        self._in_e, self._position = ordering.in_e, ordering.position
 
         # N_EE⁻¹, block by block (batched over the blocks of each size)
         n_ee = normal[e_cols][:, e_cols].tocoo()
-        chosen_sizes = np.array([sizes[b] for b in chosen], dtype=int)
-        starts = np.concatenate([[0], np.cumsum(chosen_sizes)])
-        owner = np.repeat(np.arange(len(chosen)), chosen_sizes)          # chosen block of each E position
-        offset = np.arange(e_cols.size) - starts[owner]
-        rows, cols, vals = [], [], []
-        worst = 1.0
-        for k in np.unique(chosen_sizes):
-            which = np.flatnonzero(chosen_sizes == k)
-            slot = np.full(len(chosen), -1)
-            slot[which] = np.arange(which.size)
-            stack = np.zeros((which.size, k, k))
-            entries = slot[owner[n_ee.row]] >= 0
-            stack[slot[owner[n_ee.row[entries]]], offset[n_ee.row[entries]], offset[n_ee.col[entries]]] = \
+        owner, offset = ordering.owner[n_ee.row], ordering.offset[n_ee.row]
+        inverses, worst = [], 1.0
+        for group in ordering.size_groups:
+            entries = group.slot[owner] >= 0
+            stack = np.zeros((group.slot_blocks.size, group.size, group.size))
+            stack[group.slot[owner[entries]], offset[entries], ordering.offset[n_ee.col[entries]]] = \
                 n_ee.data[entries]
             eigenvalues = np.linalg.eigvalsh(stack)
             condition = eigenvalues[:, -1] / np.maximum(eigenvalues[:, 0], np.finfo(float).tiny)
@@ -161,28 +233,16 @@ class SchurNormalEquations:
                 shown = "inf" if eigenvalues[bad[0], 0] <= 0 else f"{condition[bad[0]]:.1e}"
                 raise SingularConfigurationError(
                     f"the normal matrix is singular (condition number {shown}): the observations do not "
-                    f"determine {names[chosen[which[bad[0]]]]}")
+                    f"determine {ordering.eliminated_blocks[group.slot_blocks[bad[0]]]}")
             worst = max(worst, float(condition.max()))
-            index = starts[which][:, None] + np.arange(k)
-            rows.append(np.repeat(index, k, axis=1).ravel())
-            cols.append(np.tile(index, (1, k)).ravel())
-            vals.append(np.linalg.inv(stack).ravel())
-        ne = e_cols.size
-        empty = np.empty(0, dtype=int)
+            inverses.append(np.linalg.inv(stack).ravel())
         self._inverse_ee = sp.csr_matrix(
-            (np.concatenate(vals) if vals else np.empty(0),
-             (np.concatenate(rows) if rows else empty, np.concatenate(cols) if cols else empty)), shape=(ne, ne))
-        n_ec = normal[e_cols][:, c_cols].tocsr()
-        self._w = (self._inverse_ee @ n_ec).tocsr()                   # W = N_EE⁻¹ N_EC
+            (np.concatenate(inverses) if inverses else np.empty(0), (ordering.inverse_rows, ordering.inverse_cols)),
+            shape=(e_cols.size, e_cols.size))
+        self._w = (self._inverse_ee @ normal[e_cols][:, c_cols].tocsr()).tocsr()   # W = N_EE⁻¹ N_EC
 
-        def reduced():
-            schur = normal[c_cols][:, c_cols].toarray() - (n_ec.T @ self._w).toarray()
-            schur += schur.T
-            schur *= 0.5
-            return schur
-
-        schur = reduced()
-        norm = float(np.abs(schur).sum(axis=0).max()) if c_cols.size else 1.0
+        schur = self._reduced_camera_system()
+        norm = schur_compiled.symmetric_one_norm(schur) if c_cols.size else 1.0
         try:   # factorised in place (S is |C|² numbers); rebuilt only to diagnose a singular one
             self._factor = cho_factor(schur, lower=True, overwrite_a=True, check_finite=False)
             rcond, info = dpocon(self._factor[0], norm, uplo="L") if c_cols.size else (1.0, 0)
@@ -190,8 +250,16 @@ class SchurNormalEquations:
         except np.linalg.LinAlgError:
             singular, rcond = True, 0.0
         if singular:
-            self._diagnose(reduced())
+            self._diagnose(self._reduced_camera_system())
         self.condition_number = max(1.0 / rcond, worst)
+
+    def _reduced_camera_system(self):
+        """The lower triangle of S = N_CC − N_CE W (dense, Fortran order), by :mod:`adjust.schur_compiled`."""
+        from . import schur_compiled
+
+        e_cols, c_cols = self._e_cols, self._c_cols
+        return schur_compiled.reduced_camera_system(self._normal[c_cols][:, c_cols].tocsr(),
+                                                    self._normal[e_cols][:, c_cols].tocsr(), self._w)
 
     @cached_property
     def _g(self):

@@ -105,15 +105,19 @@ def test_diagnostics_equal_on_both_paths(archive):
     assert all(rho_s[key] == pytest.approx(value, abs=1e-7) for key, value in rho_d.items())
 
 
-def test_correlated_image_coordinates_couple_landmarks(archive):
-    # a full Σ_u (common rotation of the scan: correlation 0.5) couples the landmarks of a photo in N
+def _correlated(archive):
+    """The archive with a full Σ_u per photo (common rotation of the scan: correlation 0.5)."""
     photos = []
     for photo in archive.photos:
         n = len(photo.landmarks)
         cov = photo.covariance[0, 0] * (0.5 * np.eye(n) + 0.5)
         photos.append(type(photo)(**{**photo.__dict__, "covariance": cov}))
-    problem = type(archive)(**{**archive.__dict__, "photos": tuple(photos)})
-    dense, sparse = _both(problem)
+    return type(archive)(**{**archive.__dict__, "photos": tuple(photos)})
+
+
+def test_correlated_image_coordinates_couple_landmarks(archive):
+    # a full Σ_u couples the landmarks of a photo in N
+    dense, sparse = _both(_correlated(archive))
     eliminated = sparse.normal_equations.eliminated_blocks
     landmarks = [n for n, b in sparse.adjustment.blocks.items() if n.startswith("landmark:") and b.estimated]
     assert 0 < len(eliminated) < len(landmarks)
@@ -121,6 +125,37 @@ def test_correlated_image_coordinates_couple_landmarks(archive):
     assert np.max(np.abs(dense.x - sparse.x) / sigma) < 1e-6
     for name in dense.adjustment.columns:
         assert np.allclose(sparse.covariance(name), dense.covariance(name), rtol=1e-8, atol=1e-12)
+
+
+@pytest.mark.parametrize("correlated, eliminate", [(True, "landmarks"), (True, "any block"), (False, "landmarks")])
+def test_reduced_camera_system_equals_scipy_products(archive, correlated, eliminate):
+    # correlated Σ_u: some landmarks coupled (in C), others eliminated; fixed, free and stochastic blocks;
+    # with eliminate=None blocks of 1 and 2 columns (cameras, stations, landmarks) are eliminated
+    adjustment, _ = build_adjustment(_correlated(archive) if correlated else archive, linear_solver="schur")
+    misclosure, design = adjustment.linearize(adjustment.start_vector())
+    normal = SchurNormalEquations(design, adjustment.parameter_labels, list(adjustment.columns.items()),
+                                  adjustment.eliminate if eliminate == "landmarks" else None)
+    assert len(normal.eliminated_blocks) > 0 and normal._c_cols.size > 0
+    lower = normal._reduced_camera_system()
+    assert not np.any(np.triu(lower, 1))
+    # the reference: S as the module formed it with scipy sparse products before schur_compiled
+    e, c = normal._e_cols, normal._c_cols
+    n_cc, n_ec, w = normal._normal[c][:, c], normal._normal[e][:, c], normal._w
+    x = n_cc.toarray() - (n_ec.T @ w).toarray()
+    reference = (x + x.T) * 0.5
+    # Both compute X_ij = N_CC[i, j] − Σ_r N_EC[r, i] W[r, j] from the same N and W, in different orders: a
+    # sum of t + 1 terms (t ≤ the most E rows coupled to one C column) is within γ_{t+1} Σ|terms| of the exact
+    # one (Higham, Accuracy and Stability of Numerical Algorithms, 2002, §3.1), so the two X differ by at most
+    # 2γ_{t+1} B, B = |N_CC| + |N_EC|ᵀ|W|.  The reference then averages X_ij with X_ji (their difference is
+    # X's own rounding asymmetry, ½|X − Xᵀ|) and rounds once more (ε·½(|X| + |Xᵀ|)).
+    t = int(np.diff(n_ec.tocsc().indptr).max())
+    eps = np.finfo(float).eps
+    gamma = (t + 1) * eps / (1 - (t + 1) * eps)
+    bound = abs(n_cc).toarray() + (abs(n_ec).T @ abs(w)).toarray()
+    tolerance = 2 * gamma * bound + 0.5 * np.abs(x - x.T) + eps * 0.5 * (np.abs(x) + np.abs(x.T))
+    below = np.tril_indices_from(lower)
+    assert np.all(np.abs(lower - reference)[below] <= tolerance[below])
+    assert np.max(tolerance) < 1e-12 * np.max(np.abs(reference))     # a bound at rounding level, not a loose one
 
 
 def test_step_ratio_bounds_the_largest_step_in_sigma(archive):
