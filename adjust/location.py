@@ -171,24 +171,34 @@ def _own_problem(problem, sid):
 def _own_resections(problem):
     """{station: (xy, source)}: each station with photos adjusted from its own photos alone.
 
-    The stations' sub-problems are solved together by :func:`adjust.batch.solve_many`, which starts each
-    from the single path's start (:func:`~adjust.initial.initial_station`) and takes one-photo stations
-    in its compiled stack.  A station whose own adjustment fails keeps that closed-form start (or is
-    left out: a frame photo's station, which has its own start).
+    Stations of one horizontal photo (the shape :func:`adjust.batch.solve_many` stacks) are solved
+    together in its compiled stack, from the single path's start; the others one by one, from
+    :func:`~adjust.initial.initial_station`, without the statistics.  A station whose own adjustment
+    fails keeps its closed-form start; a frame photo's station is left out (it has its own start).
     """
-    from .batch import solve_many
+    from dataclasses import replace
+
+    from .batch import _shape, solve_many
 
     ids = [sid for sid in problem.stations if problem.photos_of(sid)]
     subs = {sid: _own_problem(problem, sid) for sid in ids}
-    ids = [sid for sid in ids if subs[sid] is not None]
+    stacked = [sid for sid in ids if subs[sid] is not None and _shape(subs[sid]) is not None]
     out = {}
-    for sid, result in zip(ids, solve_many([subs[sid] for sid in ids], errors="return")):
-        if isinstance(result, SolveError):
-            xy, source = initial_station(problem, sid)   # the closed form; raises if there is none
-            out[sid] = (xy, source)
-        else:
-            _, source = result.start
-            out[sid] = (result.xy.copy(), f"{source}, then adjusted from its own photos")
+    for sid, result in zip(stacked, solve_many([subs[sid] for sid in stacked], errors="return")):
+        if not isinstance(result, SolveError):
+            out[sid] = (result.xy.copy(), f"{result.start[1]}, then adjusted from its own photos")
+    for sid in ids:
+        if sid in out or subs[sid] is None:
+            continue
+        xy, source = initial_station(problem, sid)      # raises if there is no closed-form start
+        out[sid] = (xy, source)
+        start = replace(subs[sid], stations={sid: replace(problem.stations[sid], xy0=np.asarray(xy, dtype=float))})
+        try:
+            adjustment, _ = build_adjustment(start, linear_solver="dense")
+            out[sid] = (adjustment.solve().value(f"station:{sid}").copy(),
+                        f"{source}, then adjusted from its own photos")
+        except SolveError:
+            pass
     return out
 
 

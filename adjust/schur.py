@@ -82,6 +82,32 @@ def independent_blocks(pairs, sizes, candidates):
     return chosen
 
 
+def _compact_rows(matrix, rows):
+    """(K, M): the sorted columns K where the CSR ``matrix``'s ``rows`` have entries, and those rows on K.
+
+    Read from indptr/indices/data directly: scipy's fancy indexing costs ~0.3 ms a call, the
+    statistics of a large problem make ten thousand such calls.  ``matrix`` must be canonical.
+    """
+    starts, lengths = matrix.indptr[rows], matrix.indptr[rows + 1] - matrix.indptr[rows]
+    owner = np.repeat(np.arange(rows.size), lengths)
+    take = np.repeat(starts - np.concatenate([[0], np.cumsum(lengths)[:-1]]), lengths) + np.arange(owner.size)
+    support, where = np.unique(matrix.indices[take], return_inverse=True)
+    out = np.zeros((rows.size, support.size))
+    out[owner, where] = matrix.data[take]
+    return support, out
+
+
+def _submatrix(matrix, rows, cols):
+    """matrix[rows][:, cols] as a dense array, for a canonical CSR ``matrix`` (see :func:`_compact_rows`)."""
+    support, values = _compact_rows(matrix, rows)
+    out = np.zeros((rows.size, cols.size))
+    if support.size:
+        at = np.minimum(np.searchsorted(support, cols), support.size - 1)
+        present = support[at] == cols
+        out[:, present] = values[:, at[present]]
+    return out
+
+
 class _Pattern:
     """The sparsity pattern of a design matrix and its parameter blocks: a cache key, compared exactly.
 
@@ -239,6 +265,7 @@ class SchurNormalEquations:
         self._inverse_ee = sp.csr_matrix(
             (np.concatenate(inverses) if inverses else np.empty(0), (ordering.inverse_rows, ordering.inverse_cols)),
             shape=(e_cols.size, e_cols.size))
+        self._inverse_ee.sum_duplicates()          # canonical, for _submatrix
         self._w = (self._inverse_ee @ normal[e_cols][:, c_cols].tocsr()).tocsr()   # W = N_EE⁻¹ N_EC
 
         schur = self._reduced_camera_system()
@@ -268,7 +295,9 @@ class SchurNormalEquations:
         permutation = np.concatenate([self._e_cols, self._c_cols])
         inverse_perm = np.empty(permutation.size, dtype=int)
         inverse_perm[permutation] = np.arange(permutation.size)
-        return stacked[inverse_perm]
+        g = stacked[inverse_perm]
+        g.sum_duplicates()          # canonical CSR: each (row, column) once, columns sorted
+        return g
 
     def _diagnose(self, schur):
         """Raise with the parameters along the weakest eigenvector of S."""
@@ -317,15 +346,22 @@ class SchurNormalEquations:
         return lower + np.tril(lower, -1).T
 
     def selected(self, rows, cols):
-        """The sub-matrix ((ÃᵀÃ)⁻¹)[rows, cols]: G_I S⁻¹ G_Jᵀ + (N_EE⁻¹)[I, J], unscaled."""
-        rows, cols = np.asarray(rows, dtype=int), np.asarray(cols, dtype=int)
-        g_rows, g_cols = self._g[rows], self._g[cols]
-        block = np.asarray((g_rows @ self._schur_inverse) @ g_cols.T.toarray()) if self._c_cols.size \
-            else np.zeros((rows.size, cols.size))
+        """The sub-matrix ((ÃᵀÃ)⁻¹)[rows, cols]: G_I S⁻¹ G_Jᵀ + (N_EE⁻¹)[I, J], unscaled.
+
+        G_I has non-zeros in a few columns K of C only (a landmark's row of W: the cameras that see
+        it), so G_I S⁻¹ G_Jᵀ = G_I[:, K] S⁻¹[K, K'] G_J[:, K']ᵀ, a product of small dense matrices.
+        """
+        rows, cols = np.asarray(rows, dtype=np.intp), np.asarray(cols, dtype=np.intp)
+        if self._c_cols.size:
+            row_support, g_rows = _compact_rows(self._g, rows)
+            col_support, g_cols = _compact_rows(self._g, cols)
+            block = g_rows @ self._schur_inverse[np.ix_(row_support, col_support)] @ g_cols.T
+        else:
+            block = np.zeros((rows.size, cols.size))
         e_rows, e_cols = self._in_e[rows], self._in_e[cols]
         if np.any(e_rows) and np.any(e_cols):
-            sub = self._inverse_ee[self._position[rows[e_rows]]][:, self._position[cols[e_cols]]].toarray()
-            block[np.ix_(e_rows, e_cols)] += sub
+            block[np.ix_(e_rows, e_cols)] += _submatrix(self._inverse_ee, self._position[rows[e_rows]],
+                                                        self._position[cols[e_cols]])
         return block / np.outer(self.scale[rows], self.scale[cols])
 
     def inverse(self):
