@@ -4,6 +4,7 @@ import importlib.util
 
 import numpy as np
 import pytest
+import scipy.sparse as sp
 
 import adjust
 from adjust.diagnostics import Diagnostics
@@ -197,3 +198,19 @@ def test_zero_column_is_named():
 def test_weakest_direction_agrees_with_dense(archive):
     dense, sparse = _both(archive)
     assert sparse.normal_equations.weakest() == dense.normal_equations.weakest()
+
+
+def test_rows_and_submatrices_read_from_the_csr_arrays_equal_scipys_indexing():
+    from adjust.schur import _compact_rows, _submatrix
+    rng = np.random.default_rng(5)
+    matrix = sp.random(40, 30, density=0.08, format="csr", random_state=6)
+    matrix.sum_duplicates()
+    dense = matrix.toarray()
+    for rows in (np.array([3, 0, 17, 3]), np.array([], dtype=np.intp), np.flatnonzero(dense.sum(axis=1) == 0)[:2]):
+        support, values = _compact_rows(matrix, rows)
+        assert np.all(np.diff(support) > 0)
+        expected = dense[rows]
+        np.testing.assert_array_equal(values, expected[:, support])
+        assert not np.any(np.delete(expected, support, axis=1))        # nothing outside the support
+        cols = rng.integers(0, 30, size=7)
+        np.testing.assert_array_equal(_submatrix(matrix, rows, cols), dense[np.ix_(rows, cols)])
