@@ -70,7 +70,7 @@ def _engine(name, threads=1):
     """(initial_values, solve_stack) of the engine ``name``, as functions of the arrays and the options."""
     if name not in ENGINES:
         raise ProblemError(f"engine must be one of {', '.join(ENGINES)}, got {name!r}")
-    if not (isinstance(threads, int) and threads >= 1):
+    if isinstance(threads, bool) or not (isinstance(threads, (int, np.integer)) and threads >= 1):
         raise ProblemError(f"threads must be a positive integer, got {threads!r}")
     if name == "compiled":
         from . import batched_compiled   # imports numba; compiles, or loads the cached kernels, on first use
@@ -216,7 +216,8 @@ def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, foc
     u : (B, n) image coordinates;  u_covariance : (B, n, n) Σ_u
     landmarks : (B, n, 2) map positions;  landmark_covariance : (B, n, 2, 2) Σ_i, zero for fixed landmarks
     xy0 : (B, 2), optional
-        Initial stations; NaN rows (or None: all) start from the closed form on the first five landmarks.
+        Initial stations; NaN rows (or None: all) start from the closed form: the single path's search
+        over five-subsets (compiled engine), or the first five landmarks only (numpy engine).
     focal, principal_point : (B,), optional
         c and u0 of calibrated photos (None: projective, c and u0 estimated).
     engine : {"compiled", "numpy"}
@@ -227,10 +228,11 @@ def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, foc
     -------
     stack : PhotoStack
     accepted : (B,) bool
-        Whether each start passes :func:`adjust.initial.initial_station`'s rule (all landmarks in front,
-        median reprojection error at most its expected size, image and map noise); a given ``xy0`` is
-        always accepted.  Solve the
-        rejected rows from another start (:func:`solve_many` uses the single path's subset search).
+        Whether the start is the single path's: a given ``xy0``; or a candidate passing
+        :func:`adjust.initial.initial_station`'s rule (all landmarks in front, median reprojection error
+        at most its expected size, image and map noise), or with the compiled engine the best five-subset
+        of a projective photo.  Solve the rejected rows from another start (:func:`solve_many` uses the
+        single path's search in Python).
     """
     initial_values, _ = _engine(engine, threads)
     station, kappa, interior, accepted = initial_values(u, u_covariance, landmarks, landmark_covariance, xy0,

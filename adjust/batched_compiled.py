@@ -30,6 +30,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 from numba import njit
 
+from .backends.gauss_newton import COST_RESOLUTION, FLAT_STEP
 from .batched_gauss_newton import BATCH_CONDITION_LIMIT, PhotoStack, StackSolution
 from .batched_initial import _DIRECTIONS
 from .initial import subsets
@@ -293,8 +294,10 @@ def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks,
     ``xy0`` where finite; else the closed form on each five-subset in turn, scored by (landmarks behind,
     median |error|) with the camera fitted at it, stopping at the first with none behind and the median
     at its expected size, keeping the best otherwise.  Accepted: a given xy0, that stop, or — for a
-    projective photo, whose search has no other candidates — the best five-subset.  A calibrated photo
-    without that stop is not accepted: the single path goes on to three-ray resections.
+    projective photo, whose search has no other candidates — the best five-subset.  Not accepted (the
+    Python search takes the row): a calibrated photo without that stop, for which the single path goes
+    on to three-ray resections, and a subset whose first labelling is degenerate (two landmarks on one
+    ray: equal u), for which :func:`adjust.models.chasles_station` tries the other labellings.
     """
     count, n = u.shape
     scratch, vectors = np.empty((5, n)), np.zeros((5, 4))
@@ -312,14 +315,15 @@ def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks,
             accepted[b] = True
             continue
         best = (np.nan, np.nan, np.nan, f if calibrated else np.nan, p if calibrated else np.nan)
-        best_behind, best_error, found, stop = n + 1, np.inf, False, False
+        best_behind, best_error, found, stop, deferred = n + 1, np.inf, False, False, False
         for candidate in range(subsets.shape[0]):
             for j in range(5):
                 five[j, 0], five[j, 1] = lb[subsets[candidate, j], 0], lb[subsets[candidate, j], 1]
                 five_u[j] = ub[subsets[candidate, j]]
             x, y = _closed_form(five, five_u, directions)
-            if np.isnan(x):
-                continue
+            if np.isnan(x):        # a degenerate first labelling: the single path tries the other nine
+                deferred = True    # (chasles_station); the Python search takes the row
+                break
             k, c, u0, behind, error = _fit_camera(lb, ub, x, y, calibrated, f, p, scratch, vectors, m3, m4,
                                                   chol, inv, out)
             if np.isnan(error):
@@ -332,7 +336,7 @@ def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks,
                 stop = True
                 break
         station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1] = best
-        accepted[b] = stop or (found and not calibrated)
+        accepted[b] = not deferred and (stop or (found and not calibrated))
 
 
 def _run(kernel, shared, rows, threads=1):
@@ -551,6 +555,23 @@ def _ratio(w, landmark_covariance, stochastic, k, n):
 
 
 @_jit
+def _resolution(w, landmark_covariance, stochastic, k, n, x, y, kappa, c, u0, landmarks):
+    """max 4ε|x_i|/σ_i: the float spacing of the parameters, in σ (the single path's floor under xtol)."""
+    q_core, sigma_g, z_diag = w.q_core, w.sigma_g, w.z_diag
+    spacing = 4 * np.finfo(np.float64).eps
+    out = 0.0
+    for p, value in enumerate((x, y, kappa, c, u0)):
+        if p < k:
+            out = max(out, spacing * abs(value) / np.sqrt(q_core[p, p]))
+    for i in range(n):
+        if stochastic[i]:
+            for m in range(2):
+                sd = np.sqrt(landmark_covariance[i, m, m] - z_diag[i] * sigma_g[i, m] ** 2)
+                out = max(out, spacing * abs(landmarks[i, m]) / sd)
+    return out
+
+
+@_jit
 def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, landmark_covariance, station, kappa,
                   interior, landmarks, core_covariance, landmark_cov_out, chi2, u_residuals, landmark_residuals,
                   u_redundancy, landmark_redundancy, iterations, status, failed, condition):
@@ -558,7 +579,7 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
     w = _workspace(n, k)
     d_landmarks, e_l, e_u, g, gradient, k_design = w.d_landmarks, w.e_l, w.e_u, w.g, w.gradient, w.k_design
     k_reduced, misfit, q_core, sigma_g, step = w.k_reduced, w.misfit, w.q_core, w.sigma_g, w.step
-    trial_landmarks, z, z_diag = w.trial_landmarks, w.z, w.z_diag
+    trial_landmarks, z, z_diag, reduced, design = w.trial_landmarks, w.z, w.z_diag, w.reduced, w.design
     u_weight, chol, inv = np.empty((n, n)), np.zeros((n, n)), np.zeros((n, n))
     landmark_weight = np.zeros((n, 2, 2))
     stochastic = np.zeros(n, dtype=np.bool_)
@@ -595,12 +616,16 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
                 for q in range(k):
                     s += q_core[p, q] * gradient[q]
                 step[p] = s
+            linear_cost = 0.0          # the linear model's cost after the step, (y − A δp)ᵀ K (y − A δp)
             for i in range(n):
-                s = k_reduced[i]
+                s, r = k_reduced[i], reduced[i]
                 for p in range(k):
                     s -= k_design[i, p] * step[p]
+                    r -= design[i, p] * step[p]
+                linear_cost += r * s
                 for m in range(2):
                     d_landmarks[i, m] = e_l[i, m] + sigma_g[i, m] * s
+            predicted = cost - linear_cost                 # ‖Ã δ‖², the decrease the linear model predicts
             ratio = _ratio(w, lb, stochastic, k, n)
             bad = not np.isfinite(ratio) or not (cond / limit < 1)
             accepted, factor, new_cost = False, 1.0, np.nan
@@ -613,11 +638,12 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
                     trial = _cost(ub, u_weight, pb, landmark_weight, x + f * step[0], y + f * step[1],
                                   kap + f * step[2], c + f * step[3] if k == 5 else c,
                                   u0 + f * step[4] if k == 5 else u0, trial_landmarks, misfit, diagonal)
-                    if np.isfinite(trial) and trial <= cost * (1 + 1e-12) + 1e-300:
+                    if np.isfinite(trial) and (trial <= cost * (1 + 1e-12) + 1e-300
+                                               or (halving == 0 and predicted <= COST_RESOLUTION * cost)):
                         accepted, factor, new_cost = True, f, trial
                         break
             if not accepted:
-                if not bad and ratio < 1e-6:           # already at the numerical floor
+                if not bad and ratio < FLAT_STEP:      # already at the numerical floor
                     state = 3
                 else:
                     failed[b] = True
@@ -630,10 +656,10 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
                 for m in range(2):
                     lm[i, m] += factor * d_landmarks[i, m]
             previous, cost = cost, new_cost
-            if ratio < xtol:
+            if ratio < max(xtol, _resolution(w, lb, stochastic, k, n, x, y, kap, c, u0, lm)):
                 state, broke = 1, True
                 break
-            if abs(previous - cost) <= ftol * cost and ratio < 1e-6:
+            if abs(previous - cost) <= ftol * cost and ratio < FLAT_STEP:
                 state, broke = 2, True
                 break
             cond = _linearize(ub, sb, pb, lb, x, y, kap, c, u0, lm, k, w, diagonal)
@@ -641,10 +667,10 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
             failed[b] = True                           # no convergence in max_iterations
         status[b] = state
         station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1] = x, y, kap, c, u0
-        # Statistics at the final estimates.  After a last step below xtol·σ the linearisation before it
-        # serves: the Jacobian moved by a relative O(10⁻¹⁰), far below the 1e-7 the covariances are
-        # compared to; χ² and e_u are those of the accepted trial at the final point.
-        if state == 1:
+        # Statistics at the final estimates.  After a last step below FLAT_STEP·σ the linearisation before
+        # it serves: the Jacobian moved by a relative 1e-8·σ/ρ (σ ≪ ρ, the distances), far below the 1e-7
+        # the covariances are compared to; χ² and e_u are those of the accepted trial at the final point.
+        if state == 1 and ratio < FLAT_STEP:
             chi2[b] = cost
             for i in range(n):
                 e_u[i] = misfit[i]

@@ -25,9 +25,11 @@ normal matrix is solved column-equilibrated (D = √diag N), as
     r_ℓi = Z_ii (Σ_i g_i) ⊙ g_i    (those of the landmark pseudo-observations),
 
 and Σ r = tr(C Z) = n − k.  The iteration is that of
-:mod:`adjust.backends.gauss_newton` — the largest step x + 2⁻ʰ δ (h ≤ 30) that
-does not increase the cost, stop when max |δ|/σ < xtol or the cost change is
-below ftol with a step below 10⁻⁶ σ — per problem; converged problems leave the
+:mod:`adjust.backends.gauss_newton`, with its constants — the largest step
+x + 2⁻ʰ δ (h ≤ 30) that does not increase the cost (the full step untested when
+the predicted decrease ‖Ã δ‖² is below ``COST_RESOLUTION``·cost), stop when
+max |δ|/σ < max(xtol, 4ε|x|/σ) or the cost change is below ftol with a step
+below ``FLAT_STEP`` σ — per problem; converged problems leave the
 active set.  A problem that fails (no decreasing step, no convergence, a
 condition number of the equilibrated reduced normal matrix above
 ``CONDITION_LIMIT``, a non-finite value) is flagged, not raised: the caller
@@ -47,6 +49,7 @@ from functools import cached_property
 
 import numpy as np
 
+from .backends.gauss_newton import COST_RESOLUTION, FLAT_STEP
 from .linalg import CONDITION_LIMIT
 
 __all__ = ["PhotoStack", "StackSolution", "solve_stack", "spd_inverse", "MESSAGES"]
@@ -209,7 +212,7 @@ def _linearize(s, idx, station, kappa, interior, landmarks, full=False):
     k_design_q = k_design @ q_core
     z_diag = np.einsum("bii->bi", k_matrix) - (k_design_q * k_design).sum(axis=2)
     z_matrix = k_matrix - k_design_q @ np.swapaxes(k_design, 1, 2) if full else None
-    return {"design": design, "e_u": e_u, "e_l": e_l, "g": np.stack([gx, gy], -1),
+    return {"design": design, "reduced": reduced, "e_u": e_u, "e_l": e_l, "g": np.stack([gx, gy], -1),
             "sigma_g": np.stack([sgx, sgy], -1), "k_design": k_design, "z_diag": z_diag,
             "k_reduced": k_reduced, "q_core": q_core, "z": z_matrix, "condition": condition,
             "gradient": (np.swapaxes(design, 1, 2) @ k_reduced[..., None])[..., 0]}
@@ -233,7 +236,7 @@ def _step(s, lin):
     misfit = lin["k_reduced"] - np.einsum("bnk,bk->bn", lin["k_design"], step)        # K (y − A δp)
     d_landmarks = lin["e_l"] + lin["sigma_g"] * misfit[..., None]
     sigma_core = np.sqrt(np.einsum("bii->bi", lin["q_core"]))
-    return step, d_landmarks, sigma_core, lin["z_diag"]
+    return step, d_landmarks, sigma_core, lin["z_diag"], misfit
 
 
 def solve_stack(s, *, max_iterations=50, xtol=1e-10, ftol=1e-14):
@@ -253,13 +256,16 @@ def solve_stack(s, *, max_iterations=50, xtol=1e-10, ftol=1e-14):
             if not active.size:
                 break
             iterations[active] = iteration
-            step, d_landmarks, sigma_core, z_diag = _step(s, lin)
+            step, d_landmarks, sigma_core, z_diag, misfit = _step(s, lin)
+            # ‖Ã δ‖², the decrease the linear model predicts: cost − (y − A δp)ᵀ K (y − A δp)
+            predicted = cost[active] - ((lin["reduced"] - np.einsum("bnk,bk->bn", lin["design"], step))
+                                        * misfit).sum(axis=1)
             landmark_sd = np.sqrt(np.einsum("bnii->bni", s.landmark_covariance[active])
                                   - z_diag[..., None] * lin["sigma_g"] ** 2)
             ratio = np.max(np.abs(step) / sigma_core, axis=1)
             landmark_ratio = np.where(s.stochastic[active][..., None], np.abs(d_landmarks) / landmark_sd, 0.0)
             ratio = np.maximum(ratio, landmark_ratio.reshape(len(active), -1).max(axis=1, initial=0.0))
-            bad = ~np.isfinite(ratio) | ~(lin["condition"] * BATCH_CONDITION_LIMIT ** -1 < 1)
+            bad = ~np.isfinite(ratio) | ~(lin["condition"] / BATCH_CONDITION_LIMIT < 1)
             # line search: the largest 2⁻ʰ step that does not increase the cost, problem by problem
             accepted = np.zeros(len(active), dtype=bool)
             new_cost = np.full(len(active), np.nan)
@@ -273,11 +279,12 @@ def solve_stack(s, *, max_iterations=50, xtol=1e-10, ftol=1e-14):
                 trial = _cost(s, t, station[t] + f * step[todo, :2], kappa[t] + f * step[todo, 2],
                               interior[t] + f * step[todo, 3:5] if k == 5 else interior[t],
                               landmarks[t] + f * d_landmarks[todo])
-                ok = np.isfinite(trial) & (trial <= cost[t] * (1 + 1e-12) + 1e-300)
+                ok = np.isfinite(trial) & ((trial <= cost[t] * (1 + 1e-12) + 1e-300)
+                                           | ((halving == 0) & (predicted[todo] <= COST_RESOLUTION * cost[t])))
                 accepted[todo[ok]] = True
                 new_cost[todo[ok]] = trial[ok]
                 factor[todo[ok]] = f
-            floor = ~accepted & ~bad & (ratio < 1e-6)          # already at the numerical floor
+            floor = ~accepted & ~bad & (ratio < FLAT_STEP)     # already at the numerical floor
             status[active[floor]] = 3
             failed[active[~accepted & ~floor]] = True
             move = np.flatnonzero(accepted)
@@ -288,8 +295,15 @@ def solve_stack(s, *, max_iterations=50, xtol=1e-10, ftol=1e-14):
                 interior[m] += f * step[move, 3:5]
             landmarks[m] += f[:, :, None] * d_landmarks[move]
             previous, cost[m] = cost[m], new_cost[move]
-            done = np.where(ratio[move] < xtol, 1,
-                            np.where((np.abs(previous - cost[m]) <= ftol * cost[m]) & (ratio[move] < 1e-6), 2, 0))
+            # the float spacing 4ε|x| of the parameters, in σ: a step below it is rounding
+            core = np.column_stack([station[m], kappa[m], interior[m]])[:, :k]
+            spacing = 4 * np.finfo(float).eps
+            resolution = np.maximum(
+                (spacing * np.abs(core) / sigma_core[move]).max(axis=1),
+                np.where(s.stochastic[m][..., None], spacing * np.abs(landmarks[m]) / landmark_sd[move], 0.0)
+                .reshape(len(m), -1).max(axis=1, initial=0.0))
+            flat = (np.abs(previous - cost[m]) <= ftol * cost[m]) & (ratio[move] < FLAT_STEP)
+            done = np.where(ratio[move] < np.maximum(xtol, resolution), 1, np.where(flat, 2, 0))
             status[m[done > 0]] = done[done > 0]
             active = m[done == 0]
             if active.size:

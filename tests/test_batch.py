@@ -15,7 +15,7 @@ import pytest
 
 import adjust
 from adjust.batch import noisy_copies, prepare_stack
-from adjust.batched_gauss_newton import MESSAGES, solve_stack
+from adjust.batched_gauss_newton import solve_stack
 from helpers import one_photo_problem
 
 STATION_RTOL = 1e-9
@@ -66,18 +66,16 @@ def _check_equal(result, solution):
         assert result.sigma0_post == pytest.approx(solution.sigma0_post, rel=COVARIANCE_RTOL)
     assert result.redundancy == solution.redundancy
     assert result.converged and solution.converged
-    # The parameter-change rule (1e-10 σ against a rounding floor ~1e-13 σ) decides alike on both paths.
-    # The cost-change rule (|Δcost| ≤ 1e-14·cost, once the step is below 1e-6 σ) compares a change at the
-    # rounding level of the cost: 1e-14 to 1e-13 relative for a sum of 10–30 squares, and it differs
-    # between the implementations (the numpy stack's cost is the noisier, the compiled one's the least), so
-    # a path may stop by it any number of steps before the other stops by xtol.  Its guard bounds what
-    # that changes: the estimates differ by less than 1e-6 σ, which the comparisons below check.
+    # the cost-change rule (|Δcost| ≤ 1e-14·cost, once the step is below FLAT_STEP = 1e-8 σ) compares a
+    # change at the rounding level of the cost (~1e-14 relative for a sum of 10–30 squares), which differs
+    # between the implementations, so where either path stops by it the two may stop one step apart; the
+    # parameter-change rule (1e-10 σ against a rounding floor ~1e-13 σ) decides alike
     full = solution.to_dict()
     xtol_message = "converged (parameter change below xtol·σ)"
     if result.message == solution.message == xtol_message:
         assert result.iterations == solution.iterations
     else:
-        assert result.message in MESSAGES.values() and result.iterations >= 1
+        assert abs(result.iterations - solution.iterations) <= 1
         full["iterations"], full["message"] = result.iterations, result.message
     sigmas = np.array([row["sigma"] for row in solution.observations])
     np.testing.assert_allclose(result.residuals, [row["residual"] for row in solution.observations],
@@ -197,3 +195,20 @@ def test_joint_landmark_covariances_take_the_single_path_and_keep_their_cross_co
     result = adjust.solve_many([problem])[0]
     assert result.solved_by == "single"
     assert np.allclose(result.covariance, adjust.solve(problem).stations["mirador"].covariance, rtol=1e-12)
+
+
+@pytest.mark.parametrize("engine", ["compiled", "numpy"])
+def test_coordinates_of_millions_of_metres_with_millimetre_maps_stay_in_the_batch(engine):
+    """UTM-sized coordinates (4.6e6 m) and landmarks to 0.4 mm: 4ε|x|/σ ≈ 1e-5 σ, above xtol. The stacks stop
+    by the single path's float-spacing floor, as it does, instead of running out of iterations."""
+    from dataclasses import replace
+
+    def shifted(problem):
+        landmarks = {k: replace(v, xy=v.xy + 4.6e6, covariance=None if v.fixed else v.covariance * 1e-8)
+                     for k, v in problem.landmarks.items()}
+        return replace(problem, landmarks=landmarks)
+
+    problems = [shifted(_scene(8, seed, fixed=(3,))) for seed in range(6)]
+    for result, problem in zip(adjust.solve_many(problems, engine=engine), problems):
+        assert result.solved_by == "batch"
+        _check_equal(result, adjust.solve(problem))

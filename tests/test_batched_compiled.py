@@ -3,10 +3,13 @@
 Both stacks implement the same equations with the same stopping rule, so
 they differ only by rounding.  Tolerances: the estimates to 1e-9 relative
 (both stop below xtol = 1e-10 σ); the covariances and redundancy numbers
-to 1e-9 relative (cond ≲ 1e6 of the reduced normal matrix × ε ≈ 1e-10);
-residuals to 1e-9 σ.  Where either stack stops by the cost-change rule
-(its test compares a change at the cost's rounding level, see
-tests/test_batch.py) the estimates are compared at 1e-6 σ instead, that rule's guard.
+to 1e-9 relative (cond ≲ 1e6 of the reduced normal matrix × ε ≈ 1e-10).
+Where either stack stops by the cost-change rule (its test compares a change
+at the cost's rounding level, see tests/test_batch.py) the estimates are
+compared at 1e-6 σ instead: that rule's guard is FLAT_STEP = 1e-8 σ per
+step, and the two stacks may stop a few such steps apart.  Residuals, χ² and
+the condition number follow from the estimates; their tolerances are given
+where they are checked.
 """
 
 import numpy as np
@@ -39,9 +42,9 @@ SCENES = {
 }
 
 
-def _both(problems, camera):
+def _both(problems, camera, **options):
     stacks = {engine: _stack(problems, camera, engine)[0] for engine in ("numpy", "compiled")}
-    return stacks, reference.solve_stack(stacks["numpy"]), compiled.solve_stack(stacks["compiled"])
+    return stacks, reference.solve_stack(stacks["numpy"], **options), compiled.solve_stack(stacks["compiled"], **options)
 
 
 def _scaled(a, b, atol_floor=0.0):
@@ -63,6 +66,14 @@ def test_a_stack_mixing_diagonal_and_full_image_covariances_equals_the_numpy_sta
     _compare(*_both(problems, "projective"))
 
 
+@pytest.mark.parametrize("xtol", [1e-6, 1e-3])
+def test_a_coarse_xtol_gives_the_covariances_at_the_final_estimates(xtol):
+    """The statistics reuse the last linearisation only after a step below FLAT_STEP σ; a coarser stop
+    linearises again at the final estimates, as the numpy stack (and the single path) do."""
+    problems = [one_photo_problem(8, seed) for seed in range(10)]
+    _compare(*_both(problems, "projective", xtol=xtol))
+
+
 def test_compiled_stack_equals_the_numpy_stack_on_perturbed_copies_of_example_1(repo_root):
     stacks, numpy_solution, compiled_solution = _both(_port(repo_root, 300), "projective")
     _compare(stacks, numpy_solution, compiled_solution)
@@ -80,12 +91,16 @@ def _compare(stacks, a, b):
     for field in ("core_covariance", "landmark_covariance"):
         for row in range(len(a.station)):
             _scaled(getattr(b, field)[row], getattr(a, field)[row])
-    np.testing.assert_allclose(b.chi2, a.chi2, rtol=1e-7, atol=1e-12)
+    # χ² is stationary at the minimum: estimates 1e-6 σ apart change it by ~1e-12 of r; plus the cost's
+    # rounding, ~1e-13 relative
+    np.testing.assert_allclose(b.chi2, a.chi2, rtol=1e-10, atol=1e-12)
     np.testing.assert_allclose(b.u_redundancy, a.u_redundancy, rtol=0, atol=RTOL)
     np.testing.assert_allclose(b.landmark_redundancy, a.landmark_redundancy, rtol=0, atol=RTOL)
     u_sigma = np.sqrt(np.einsum("bii->bi", stacks["numpy"].u_covariance))
+    # v = f(x̂) − u moves by (the estimates' difference, ≤ 1e-6 σ) × (∂f/∂x in σ_u per σ, ≲ 1)
     assert np.all(np.abs(b.u_residuals - a.u_residuals) <= 1e-6 * u_sigma)
-    np.testing.assert_allclose(b.condition, a.condition, rtol=1e-6)
+    # κ₁ of the same matrix at estimates ≤ 1e-6 σ apart (relative change of N ≲ 1e-6 σ/ρ ≪ 1e-9), rounded
+    np.testing.assert_allclose(b.condition, a.condition, rtol=1e-9)
 
 
 def _arrays(problems, camera):
@@ -103,12 +118,12 @@ def test_where_the_first_five_landmarks_give_the_start_both_stacks_start_alike(r
     for given in (arrays, degenerate):
         expected, got = initial_values(*given), compiled.initial_values(*given)
         first = expected[3]                                 # the numpy stack tries the first five only
-        assert first[5:].all()
+        assert first[5:].all()          # r = 0: the closed form is exact, its reprojection error 0 ≤ noise
         np.testing.assert_allclose(got[0][first], expected[0][first], rtol=RTOL)
         np.testing.assert_allclose(got[2][first], expected[2][first], rtol=RTOL)
         np.testing.assert_allclose(got[1][first], expected[1][first], rtol=0, atol=1e-12)
         assert got[3][first].all()
-    assert np.isnan(compiled.initial_values(*degenerate)[0][:5]).all()      # the only five: no start
+    assert not compiled.initial_values(*degenerate)[3][:5].any()   # not accepted: the Python search takes them
 
 
 @pytest.mark.parametrize("camera, n", [("projective", 8), ("projective", 12), ("calibrated", 7)])
@@ -127,6 +142,29 @@ def test_compiled_initial_values_follow_the_single_paths_search(camera, n):
             np.testing.assert_allclose([kappa[row], *interior[row]], camera_start, rtol=RTOL)
         else:                       # only a calibrated photo goes on, to three-ray resections
             assert camera == "calibrated"
+
+
+def test_two_landmarks_on_one_ray_leave_the_start_to_the_single_paths_search():
+    """Equal u: the first labelling of a five-subset with both is degenerate, and chasles_station tries the
+    others; the compiled search hands the row to Python rather than skip the subset."""
+    from dataclasses import replace
+    problem = one_photo_problem(6, 5)
+    photo = problem.photos[0]
+    station = np.array([120.0, -340.0])
+    first, second = photo.landmarks[0], photo.landmarks[1]
+    landmarks = dict(problem.landmarks)
+    landmarks[second] = replace(landmarks[second], xy=station + 1.7 * (landmarks[first].xy - station))
+    u = photo.u.copy()
+    u[1] = u[0]                                        # L1 behind L0, on its ray
+    problem = replace(problem, landmarks=landmarks, photos=(replace(photo, u=u),))
+    accepted = compiled.initial_values(*_arrays([problem], "projective"))[3]
+    assert not accepted[0]
+    result = adjust.solve_many([problem])[0]
+    single = adjust.solve(problem)
+    xy, source = result.start
+    np.testing.assert_allclose(xy, single.initial["S"]["xy"], rtol=RTOL)
+    assert source == single.initial["S"]["source"]
+    np.testing.assert_allclose(result.xy, single.stations["S"].xy, rtol=RTOL)
 
 
 def _points(problem):
@@ -174,5 +212,7 @@ def test_threads_give_the_same_results_bit_for_bit(repo_root):
         assert a.to_dict() == b.to_dict()
     with pytest.raises(adjust.ProblemError, match="threads apply to the compiled engine"):
         adjust.solve_many(problems, engine="numpy", threads=2)
-    with pytest.raises(adjust.ProblemError, match="threads must be a positive integer"):
-        adjust.solve_many(problems, threads=0)
+    for bad in (0, True, 1.5):
+        with pytest.raises(adjust.ProblemError, match="threads must be a positive integer"):
+            adjust.solve_many(problems, threads=bad)
+    assert adjust.solve_many(problems[:3], threads=np.int64(2))[0].to_dict() == one[0].to_dict()
