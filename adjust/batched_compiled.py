@@ -16,7 +16,7 @@ line search, the stopping rule), so the two agree to rounding;
 single path.  The kernels release the GIL (``nogil=True``).
 
 The kernels are compiled on first use and cached on disk (``cache=True``:
-a few seconds once per installation).  Scratch arrays are allocated once per
+~20 s once per installation on the reference machine, then ~0.1 s to load).  Scratch arrays are allocated once per
 call, not per problem: an allocation costs about as much as a problem's
 arithmetic.  Division by zero gives inf/NaN (``error_model="numpy"``), which
 the checks turn into a failed row, as in the numpy modules.
