@@ -315,6 +315,9 @@ def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks,
             accepted[b] = True
             continue
         best = (np.nan, np.nan, np.nan, f if calibrated else np.nan, p if calibrated else np.nan)
+        image_floor = np.inf
+        for i in range(n):
+            image_floor = min(image_floor, np.sqrt(u_covariance[b, i, i]))
         best_behind, best_error, found, stop, deferred = n + 1, np.inf, False, False, False
         for candidate in range(subsets.shape[0]):
             for j in range(5):
@@ -328,11 +331,13 @@ def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks,
                                                   chol, inv, out)
             if np.isnan(error):
                 continue
-            noise = _expected_error(lb, x, y, k, c, u_covariance[b], landmark_covariance[b], scratch[0],
-                                    scratch[4])
             if not found or behind < best_behind or (behind == best_behind and error < best_error):
                 best, best_behind, best_error, found = (x, y, k, c, u0), behind, error, True
-            if behind == 0 and error <= noise:
+            # the expected size is √median(Σ_u,ii + g_iᵀ Σ_i g_i) ≥ √min Σ_u,ii over the landmarks with a finite
+            # error (those have a finite g_i): below that bound the rule holds without computing it
+            if behind == 0 and (error <= image_floor
+                                or error <= _expected_error(lb, x, y, k, c, u_covariance[b], landmark_covariance[b],
+                                                            scratch[0], scratch[4])):
                 stop = True
                 break
         station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1] = best
