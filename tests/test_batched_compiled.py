@@ -218,12 +218,13 @@ def test_threads_give_the_same_results_bit_for_bit(repo_root):
     assert adjust.solve_many(problems[:3], threads=np.int64(2))[0].to_dict() == one[0].to_dict()
 
 
-def test_importing_adjust_and_a_single_solve_do_not_load_numba(repo_root):
+def test_importing_adjust_and_a_single_solve_do_not_load_numba(repo_root, tmp_path):
     """numba (≈0.3 s to import, more to load the kernels) is loaded by the batch and the Schur path only."""
     import subprocess
     import sys
     code = ("import sys, adjust; adjust.solve(adjust.load(sys.argv[1])); "
             "print('numba' in sys.modules)")
+    # run outside the checkout, so that the installed package is imported (not the source tree's adjust/)
     out = subprocess.run([sys.executable, "-c", code, str(repo_root / "examples" / "barcelona_port.toml")],
-                         capture_output=True, text=True, check=True)
+                         capture_output=True, text=True, check=True, cwd=tmp_path)
     assert out.stdout.strip() == "False"
