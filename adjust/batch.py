@@ -412,14 +412,14 @@ class BatchResult:
                          "redundancy_number": float(r)}
                         for k, u, s, v, r in zip(photo.landmarks, photo.u, sigmas, residuals,
                                                  solved.u_redundancy[row])]
+        start, start_source = self.start
         return {"title": problem.title, "source": problem.source, "method": "adjustment", "model": "collinearity",
                 "converged": True, "iterations": self.iterations, "message": self.message,
                 "redundancy": self.redundancy, "sigma0_prior": problem.sigma0, "sigma0_post": self.sigma0_post,
                 "stations": {self.station_id: self.station().to_dict()},
                 "photos": {photo.id: {"station": photo.station, "camera": photo.camera, "parameters": parameters}},
                 "landmarks": landmarks, "observations": observations,
-                "initial": {"stations": {self.station_id: {"xy": _list(self._store.stack.station[row]),
-                                                           "source": self._store.starts[row]}}}}
+                "initial": {"stations": {self.station_id: {"xy": _list(start), "source": start_source}}}}
 
     def __repr__(self):
         x, y = self.xy

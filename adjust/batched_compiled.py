@@ -143,11 +143,10 @@ def _closed_form(landmarks, u, directions):
     t = n1 / d1 if abs(d1) >= abs(d2) else n2 / d2
     x, y = a[0] + t * gx, a[1] + t * gy
     lo, hi, nearest = np.inf, -np.inf, np.inf
-    for i in range(landmarks.shape[0]):
+    for i in range(5):
         for m in range(2):
             lo, hi = min(lo, landmarks[i, m]), max(hi, landmarks[i, m])
-        if i < 5:
-            nearest = min(nearest, np.hypot(landmarks[i, 0] - x, landmarks[i, 1] - y))
+        nearest = min(nearest, np.hypot(landmarks[i, 0] - x, landmarks[i, 1] - y))
     if (ua == ub or ub == uc or ua == uc or ud == ue or not (np.isfinite(x) and np.isfinite(y))
             or nearest < 1e-9 * (hi - lo)):
         return np.nan, np.nan
@@ -523,8 +522,8 @@ def _z_matrix(w, n, k):
 #: The scratch arrays of one problem (a namedtuple: numba compiles a field's access to a load).
 Workspace = namedtuple("Workspace", [
     "design", "g", "sigma_g", "e_l", "c_matrix", "chol_n", "inv_n", "k_matrix", "k_design", "normal", "chol_k",
-    "inv_k", "q_core", "k_design_q", "z", "d_landmarks", "trial_landmarks",
-    "e_u", "reduced", "k_reduced", "gradient", "scale", "z_diag", "step", "misfit"])
+    "inv_k", "q_core", "k_design_q", "z", "d_landmarks", "trial_landmarks", "landmark_sd",
+    "e_u", "reduced", "k_reduced", "gradient", "scale", "z_diag", "step", "misfit", "core_sd", "core_values"])
 
 
 @_jit
@@ -533,46 +532,39 @@ def _workspace(n, k):
     return Workspace(np.zeros((n, k)), np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2)),
                      np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, k)),
                      np.zeros((k, k)), np.zeros((k, k)), np.zeros((k, k)), np.zeros((k, k)), np.zeros((n, k)),
-                     np.zeros((n, n)), np.zeros((n, 2)), np.zeros((n, 2)),
+                     np.zeros((n, n)), np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2)),
                      np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(k), np.zeros(k), np.zeros(n), np.zeros(k),
-                     np.zeros(n))
+                     np.zeros(n), np.zeros(k), np.zeros(k))
 
 
 @_jit
-def _ratio(w, landmark_covariance, stochastic, k, n):
-    """max |δ|/σ over the core unknowns and the stochastic landmarks (NaN propagates)."""
-    d_landmarks, q_core, sigma_g, step, z_diag = w.d_landmarks, w.q_core, w.sigma_g, w.step, w.z_diag
-    ratio = 0.0
+def _standard_deviations(w, landmark_covariance, stochastic, k, n):
+    """σ of the core unknowns, √diag Q, and of the stochastic landmarks' coordinates, √diag Q_ℓℓ, into the workspace."""
     for p in range(k):
-        r = abs(step[p]) / np.sqrt(q_core[p, p])
-        if r > ratio or np.isnan(r):
-            ratio = r
+        w.core_sd[p] = np.sqrt(w.q_core[p, p])
     for i in range(n):
         if stochastic[i]:
             for m in range(2):
-                sd = np.sqrt(landmark_covariance[i, m, m] - z_diag[i] * sigma_g[i, m] ** 2)
-                r = abs(d_landmarks[i, m]) / sd
-                if r > ratio or np.isnan(r):
-                    ratio = r
-        if np.isnan(ratio):
-            break
-    return ratio
+                w.landmark_sd[i, m] = np.sqrt(landmark_covariance[i, m, m] - w.z_diag[i] * w.sigma_g[i, m] ** 2)
 
 
 @_jit
-def _resolution(w, landmark_covariance, stochastic, k, n, x, y, kappa, c, u0, landmarks):
-    """max 4ε|x_i|/σ_i: the float spacing of the parameters, in σ (the single path's floor under xtol)."""
-    q_core, sigma_g, z_diag = w.q_core, w.sigma_g, w.z_diag
-    spacing = 4 * np.finfo(np.float64).eps
+def _in_sigma(core, landmarks, w, stochastic, k, n):
+    """max |v_i|/σ_i over the core unknowns and the stochastic landmarks' coordinates (NaN propagates)."""
+    core_sd, landmark_sd = w.core_sd, w.landmark_sd
     out = 0.0
-    for p, value in enumerate((x, y, kappa, c, u0)):
-        if p < k:
-            out = max(out, spacing * abs(value) / np.sqrt(q_core[p, p]))
+    for p in range(k):
+        r = abs(core[p]) / core_sd[p]
+        if r > out or np.isnan(r):
+            out = r
     for i in range(n):
         if stochastic[i]:
             for m in range(2):
-                sd = np.sqrt(landmark_covariance[i, m, m] - z_diag[i] * sigma_g[i, m] ** 2)
-                out = max(out, spacing * abs(landmarks[i, m]) / sd)
+                r = abs(landmarks[i, m]) / landmark_sd[i, m]
+                if r > out or np.isnan(r):
+                    out = r
+        if np.isnan(out):
+            break
     return out
 
 
@@ -585,6 +577,7 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
     d_landmarks, e_l, e_u, g, gradient, k_design = w.d_landmarks, w.e_l, w.e_u, w.g, w.gradient, w.k_design
     k_reduced, misfit, q_core, sigma_g, step = w.k_reduced, w.misfit, w.q_core, w.sigma_g, w.step
     trial_landmarks, z, z_diag, reduced, design = w.trial_landmarks, w.z, w.z_diag, w.reduced, w.design
+    core_values = w.core_values
     u_weight, chol, inv = np.empty((n, n)), np.zeros((n, n)), np.zeros((n, n))
     landmark_weight = np.zeros((n, 2, 2))
     stochastic = np.zeros(n, dtype=np.bool_)
@@ -631,7 +624,8 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
                 for m in range(2):
                     d_landmarks[i, m] = e_l[i, m] + sigma_g[i, m] * s
             predicted = cost - linear_cost                 # ‖Ã δ‖², the decrease the linear model predicts
-            ratio = _ratio(w, lb, stochastic, k, n)
+            _standard_deviations(w, lb, stochastic, k, n)
+            ratio = _in_sigma(step, d_landmarks, w, stochastic, k, n)       # max |δ|/σ
             bad = not np.isfinite(ratio) or not (cond / limit < 1)
             accepted, factor, new_cost = False, 1.0, np.nan
             if not bad:
@@ -661,7 +655,12 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
                 for m in range(2):
                     lm[i, m] += factor * d_landmarks[i, m]
             previous, cost = cost, new_cost
-            if ratio < max(xtol, _resolution(w, lb, stochastic, k, n, x, y, kap, c, u0, lm)):
+            # the float spacing 4ε|x| of the parameters, in σ: a step below it is rounding
+            core_values[0], core_values[1], core_values[2] = x, y, kap
+            if k == 5:
+                core_values[3], core_values[4] = c, u0
+            resolution = 4 * np.finfo(np.float64).eps * _in_sigma(core_values, lm, w, stochastic, k, n)
+            if ratio < max(xtol, resolution):
                 state, broke = 1, True
                 break
             if abs(previous - cost) <= ftol * cost and ratio < FLAT_STEP:

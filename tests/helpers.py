@@ -110,3 +110,10 @@ def one_photo_problem(n, seed, camera="projective", fixed=(), correlated=False, 
     if sigma0 is not None:
         data["sigma0"] = sigma0
     return adjust.from_dict(data, source=f"scene{seed}")
+
+
+def port_copies(repo_root, count, seed):
+    """Copies of example 1 with the map (σ 3 m) and the image (σ 2 units) drawn anew (adjust.batch.noisy_copies)."""
+    import adjust
+    from adjust.batch import noisy_copies
+    return noisy_copies(adjust.load(repo_root / "examples" / "barcelona_port.toml"), count, seed)

@@ -16,15 +16,10 @@ import pytest
 import adjust
 from adjust.batch import noisy_copies, prepare_stack
 from adjust.batched_gauss_newton import solve_stack
-from helpers import one_photo_problem
+from helpers import one_photo_problem, port_copies
 
 STATION_RTOL = 1e-9
 COVARIANCE_RTOL = 1e-7
-
-
-def _perturbed_port(repo_root, count, seed=1):
-    """Copies of example 1 with the map (σ 3 m) and the image (σ 2 units) drawn anew."""
-    return noisy_copies(adjust.load(repo_root / "examples" / "barcelona_port.toml"), count, seed)
 
 
 _scene = one_photo_problem
@@ -104,7 +99,7 @@ def test_noisy_copies_scatter_as_the_stated_covariances(repo_root):
 
 
 def test_perturbed_copies_of_example_1_equal_the_single_path(repo_root):
-    problems = _perturbed_port(repo_root, 8)
+    problems = port_copies(repo_root, 8, seed=1)
     results = adjust.solve_many(problems)
     assert [r.solved_by for r in results] == ["batch"] * 8
     for result, problem in zip(results, problems):

@@ -18,17 +18,13 @@ import pytest
 import adjust
 from adjust import batched_compiled as compiled
 from adjust import batched_gauss_newton as reference
-from adjust.batch import _stack, noisy_copies
+from adjust.batch import _stack
 from adjust.batched_initial import initial_values
 from adjust.initial import initial_camera, initial_station
-from helpers import one_photo_problem
+from helpers import one_photo_problem, port_copies
 
 RTOL = 1e-9
 XTOL_STOP = 1
-
-
-def _port(repo_root, count, seed=2):
-    return noisy_copies(adjust.load(repo_root / "examples" / "barcelona_port.toml"), count, seed)
 
 
 SCENES = {
@@ -75,7 +71,7 @@ def test_a_coarse_xtol_gives_the_covariances_at_the_final_estimates(xtol):
 
 
 def test_compiled_stack_equals_the_numpy_stack_on_perturbed_copies_of_example_1(repo_root):
-    stacks, numpy_solution, compiled_solution = _both(_port(repo_root, 300), "projective")
+    stacks, numpy_solution, compiled_solution = _both(port_copies(repo_root, 300, seed=2), "projective")
     _compare(stacks, numpy_solution, compiled_solution)
 
 
@@ -111,7 +107,7 @@ def _arrays(problems, camera):
 
 
 def test_where_the_first_five_landmarks_give_the_start_both_stacks_start_alike(repo_root):
-    problems = _port(repo_root, 400)
+    problems = port_copies(repo_root, 400, seed=2)
     arrays = _arrays(problems, "projective")
     degenerate = [a.copy() if a is not None else None for a in arrays]
     degenerate[0][:5, 1] = degenerate[0][:5, 0]            # u_A = u_B: no cross-ratio
@@ -206,7 +202,7 @@ def test_median_equals_numpys(values):
 
 
 def test_threads_give_the_same_results_bit_for_bit(repo_root):
-    problems = _port(repo_root, 50) + [one_photo_problem(8, seed) for seed in range(7)]
+    problems = port_copies(repo_root, 50, seed=2) + [one_photo_problem(8, seed) for seed in range(7)]
     one, two = adjust.solve_many(problems), adjust.solve_many(problems, threads=3)
     for a, b in zip(one, two):
         assert a.to_dict() == b.to_dict()
