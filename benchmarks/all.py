@@ -14,6 +14,9 @@ weigh on the next), with its output printed as it comes:
    killed midway and rerun;
 4. ``large.py``: the 2,000-photo archive, adjust against Ceres and scipy.
 
+Not included (run on their own, see docs/benchmarks.md): ``solve_large.py``,
+``build_large.py``, ``sparse_schur.py``.
+
 ``--quick`` runs each on a tenth of its size (a smoke test of the scripts,
 not a measurement).  ``--out`` also writes everything printed to FILE.
 BLAS threads are set to 1 for all of them (see docs/benchmarks.md).
