@@ -27,6 +27,7 @@ nav:
       - Problem files, command line, Python: usage.md
       - Command-line reference: cli.md
       - Conventions: conventions.md
+      - Architecture: architecture.md
   - Theory:
       - Models: models.md
       - Statistics: statistics.md

@@ -16,17 +16,17 @@ covariances; the photo models live in :mod:`adjust.models`.
 
 __version__ = "0.1.0"
 
-from .batch import BatchResult, solve_many
-from .design import SubsetRanking, rank_subsets
-from .engine import Adjustment
-from .errors import (AdjustError, ConvergenceError, JacobianError, ProblemError, SingularConfigurationError,
+from adjust.batch.many import BatchResult, solve_many
+from adjust.batch.design import SubsetRanking, rank_subsets
+from adjust.engine.adjustment import Adjustment
+from adjust.errors import (AdjustError, ConvergenceError, JacobianError, ProblemError, SingularConfigurationError,
                      SolveError)
-from .location import build_adjustment, solve
-from .model import Identity, Model, ObservationGroup, join_groups, numerical_jacobian
-from .parameters import ParameterBlock
-from .problem import Problem, from_dict, load
-from .solution import Solution
-from .statistics import AdjustmentResult
+from adjust.location.solver import build_adjustment, solve
+from adjust.engine.model import Identity, Model, ObservationGroup, join_groups, numerical_jacobian
+from adjust.engine.parameters import ParameterBlock
+from adjust.problem.file import Problem, from_dict, load
+from adjust.location.solution import Solution
+from adjust.engine.result import AdjustmentResult
 
 __all__ = ["load", "from_dict", "solve", "solve_many", "BatchResult", "rank_subsets", "SubsetRanking", "build_adjustment", "Problem", "Solution",
            "Adjustment", "AdjustmentResult", "ParameterBlock", "Model", "ObservationGroup", "Identity", "join_groups",

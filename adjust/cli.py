@@ -16,15 +16,15 @@ from contextlib import contextmanager
 
 import numpy as np
 
-from . import __version__
-from .backends import BACKENDS
-from .engine import LINEAR_SOLVERS, SPARSE_THRESHOLD
-from .design import OBJECTIVES, rank_subsets
-from .errors import ProblemError, SolveError
-from .io import json_text, write_json
-from .location import METHODS, MODELS, solve
-from .problem import load
-from .robust import ESTIMATORS
+from adjust import __version__
+from adjust.engine.backends import BACKENDS
+from adjust.engine.adjustment import LINEAR_SOLVERS, SPARSE_THRESHOLD
+from adjust.batch.design import OBJECTIVES, rank_subsets
+from adjust.errors import ProblemError, SolveError
+from adjust.output.files import json_text, write_json
+from adjust.location.solver import METHODS, MODELS, solve
+from adjust.problem.file import load
+from adjust.stats.robust import ESTIMATORS
 from adjust.models.stereo import STRATEGIES, precision_table
 
 __all__ = ["main"]
@@ -134,17 +134,17 @@ def _mapper(scheduler):
     if scheduler is None:
         yield None
         return
-    from .distributed import cluster, cluster_map
+    from adjust.batch.distributed import cluster, cluster_map
     with cluster(scheduler=scheduler) as client:
         yield cluster_map(client)
 
 
 def _simulate(args):
-    from .simulate import simulate
+    from adjust.batch.simulate import simulate
     problem = load(args.file)
     progress = None
     if sys.stderr.isatty():
-        from .distributed import ProgressBar
+        from adjust.batch.distributed import ProgressBar
         progress = ProgressBar(unit="runs")
     with _mapper(args.scheduler) as mapper:
         result = simulate(problem, args.runs, seed=args.seed, alpha=args.alpha, mapper=mapper, progress=progress)
@@ -157,7 +157,7 @@ def _simulate(args):
 
 
 def _batch(args):
-    from .distributed import ProgressBar, batch_files, cluster
+    from adjust.batch.distributed import ProgressBar, batch_files, cluster
     if args.workers is not None and args.workers < 0:
         raise ProblemError(f"--workers: must be 0 (this process) or positive, got {args.workers}")
     progress = None if args.no_progress or not sys.stderr.isatty() else ProgressBar()
@@ -169,7 +169,7 @@ def _batch(args):
 
 
 def _pick(args):
-    from . import pick
+    from adjust.output import pick
     ids = None if args.ids is None else [i.strip() for i in args.ids.split(",") if i.strip()]
     if ids is not None and (not ids or len(set(ids)) != len(ids)):
         raise ProblemError(f"--ids: expected distinct comma-separated ids, got {args.ids!r}")
@@ -248,7 +248,7 @@ def _plot_atomic(args, scales):
     import tempfile
     from pathlib import Path
 
-    from .stereo_plot import precision_map
+    from adjust.output.stereo_plot import precision_map
     target = Path(args.plot)
     if target.suffix.lower() not in (".png", ".svg", ".pdf"):
         raise ProblemError(f"{args.plot}: the plot must be .png, .svg or .pdf")
@@ -274,9 +274,9 @@ def _umask():
 
 def _solution_outputs(args, solution):
     """--plot, --plot-residuals, --geojson, --kml: each written atomically."""
-    from .geojson import write_geojson
-    from .kml import write_kml
-    from .plot import plot_residuals, save_figure
+    from adjust.output.geojson import write_geojson
+    from adjust.output.kml import write_kml
+    from adjust.output.plot import plot_residuals, save_figure
     for option, path, write in (("--geojson", args.geojson, write_geojson), ("--kml", args.kml, write_kml),
                                 ("--plot", args.plot, lambda out, s: save_figure(s.plot().figure, out, close=True)),
                                 ("--plot-residuals", args.plot_residuals,
@@ -317,7 +317,7 @@ def main(argv=None):
         problem = load(args.file)
         for option in ("geojson", "kml"):
             if getattr(args, option):   # before solving: no output is written for a problem that cannot be exported
-                from .geojson import require_georeference
+                from adjust.output.geojson import require_georeference
                 require_georeference(problem, f"--{option}")
         solution = solve(problem, method=args.method, model=args.model, alpha=args.alpha, alpha0=args.alpha0,
                          beta0=args.beta0, confidence=args.confidence, vce=args.vce, robust=args.robust,

@@ -34,7 +34,8 @@ import numpy as np  # noqa: E402
 from scipy.optimize import least_squares  # noqa: E402
 
 import adjust  # noqa: E402
-from adjust.batch import CHUNK, _engine, _stack, noisy_copies, prepare_stack  # noqa: E402
+from adjust.batch.many import noisy_copies  # noqa: E402
+from adjust.location.stack import CHUNK, kernel_engine, pack_stack, prepare_stack  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -152,7 +153,7 @@ def best_of(repeat, function, *args):
 def arrays_path(stack, engine="compiled", threads=1, chunk=CHUNK):
     """prepare_stack + solve_stack of ``engine`` on the packed arrays, in chunks as solve_many does."""
     arrays = (stack.u, stack.u_covariance, stack.landmarks, stack.landmark_covariance)
-    solve_stack = _engine(engine, threads)[1]
+    solve_stack = kernel_engine(engine, threads)[1]
     return [solve_stack(prepare_stack(*(a[i:i + chunk] for a in arrays), engine=engine, threads=threads)[0])
             for i in range(0, len(stack.u), chunk)]
 
@@ -171,11 +172,11 @@ def main(argv=None):
           f"{len(batch_problems[0].photos[0].landmarks)} landmarks")
     loop_problems = batch_problems[:args.loop_count]
     models = [whitened(p) for p in loop_problems]
-    loop_stack, _ = _stack(loop_problems, "projective")
+    loop_stack, _ = pack_stack(loop_problems, "projective")
     starts = [start_vector(loop_stack, i) for i in range(len(loop_problems))]
 
     rows = []
-    stack = _stack(batch_problems, "projective")[0]
+    stack = pack_stack(batch_problems, "projective")[0]
     first = best_of(1, arrays_path, stack)          # the kernels' compilation, or their load from the disk cache
     t_arrays = best_of(args.repeat, arrays_path, stack)
     rows.append(("arrays, compiled: initial values + Gauss-Newton + covariance + statistics", args.count)
@@ -189,7 +190,7 @@ def main(argv=None):
     t_many = best_of(args.repeat, adjust.solve_many, batch_problems)
     results = t_many[2]
     rows.append(("solve_many (Problem objects → BatchResult)", args.count) + t_many[:2])
-    t_pack = best_of(args.repeat, lambda: [_stack(batch_problems[i:i + CHUNK], "projective")
+    t_pack = best_of(args.repeat, lambda: [pack_stack(batch_problems[i:i + CHUNK], "projective")
                                            for i in range(0, args.count, CHUNK)])
     rows.append(("  of which packing + initial values", args.count) + t_pack[:2])
     t_scipy = best_of(args.repeat, scipy_loop, models, starts)

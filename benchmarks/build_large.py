@@ -3,7 +3,7 @@
 Run:  python benchmarks/build_large.py [PHOTOS [STATIONS]]      (default 600 600: one photo per viewpoint)
 
 The scene is ``examples/city_archive/make_city_archive.py``'s ``scene(PHOTOS, STATIONS, 2.5·PHOTOS, seed=1)``.
-Printed: the seconds of :func:`adjust.location.build_adjustment` on the Schur path (each station's closed-form
+Printed: the seconds of :func:`adjust.location.solver.build_adjustment` on the Schur path (each station's closed-form
 start, then its adjustment from its own photos), and how many starts came from each source.
 """
 
@@ -17,7 +17,7 @@ from pathlib import Path
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 import adjust  # noqa: E402
-from adjust.location import build_adjustment  # noqa: E402
+from adjust.location.solver import build_adjustment  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 

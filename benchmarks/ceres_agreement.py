@@ -15,9 +15,9 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import numpy as np  # noqa: E402
 
 import adjust  # noqa: E402
-from adjust.backends.ceres import ceres_covariance  # noqa: E402
+from adjust.engine.backends.ceres import ceres_covariance  # noqa: E402
 from adjust.errors import ProblemError  # noqa: E402
-from adjust.location import MODELS  # noqa: E402
+from adjust.location.solver import MODELS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 

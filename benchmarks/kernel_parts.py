@@ -1,4 +1,4 @@
-"""Where the compiled batch's time goes: each part of adjust/batched_compiled.py timed alone.
+"""Where the compiled batch's time goes: each part of adjust/kernels/compiled.py timed alone.
 
 Run:  python benchmarks/kernel_parts.py [--count 4096] [--repeat 5] [--problem examples/barcelona_port.toml]
 
@@ -27,9 +27,10 @@ import numpy as np  # noqa: E402
 from numba import njit  # noqa: E402
 
 import adjust  # noqa: E402
-from adjust import batched_compiled as bc  # noqa: E402
-from adjust.batch import _stack, noisy_copies  # noqa: E402
-from adjust.batched_initial import _DIRECTIONS  # noqa: E402
+from adjust.kernels import compiled as bc  # noqa: E402
+from adjust.batch.many import noisy_copies  # noqa: E402
+from adjust.location.stack import pack_stack  # noqa: E402
+from adjust.models.chasles import CUBIC_DIRECTIONS as _DIRECTIONS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 REPS = 10
@@ -113,7 +114,7 @@ def main(argv=None):
     parser.add_argument("--problem", default=str(ROOT / "examples" / "barcelona_port.toml"))
     args = parser.parse_args(argv)
     problems = noisy_copies(adjust.load(args.problem), args.count, seed=1)
-    s = _stack(problems, "projective")[0]
+    s = pack_stack(problems, "projective")[0]
     if not np.all(s.u_covariance[:, ~np.eye(s.u.shape[1], dtype=bool)] == 0):
         raise SystemExit("kernel_parts.py times the diagonal-Σ_u path: give a problem with independent u")
     arrays = (s.u, s.u_covariance, s.landmarks, s.landmark_covariance)

@@ -49,7 +49,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def build(photos, stations, landmarks, seed):
     """The :class:`adjust.Adjustment` of the scaled city archive and the set-up seconds."""
     import adjust
-    from adjust.location import build_adjustment
+    from adjust.location.solver import build_adjustment
 
     spec = importlib.util.spec_from_file_location("make_city_archive",
                                                   ROOT / "examples/city_archive/make_city_archive.py")
@@ -71,7 +71,7 @@ def run_adjust(adjustment):
 
 
 def run_ceres(adjustment):
-    from adjust.backends.ceres import ceres
+    from adjust.engine.backends.ceres import ceres
     solution = ceres(adjustment)
     return solution.x, solution.iterations, None
 

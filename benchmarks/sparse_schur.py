@@ -3,7 +3,7 @@
 Run:  python benchmarks/sparse_schur.py [PHOTOS]         (default 600: 300 viewpoints, 1500 landmarks)
 
 On the archive of ``benchmarks/large.py`` (``scene(P, P/2, 2.5·P, seed=1)``), S of the first Gauss-Newton
-iteration (from :mod:`adjust.schur`, the lower triangle mirrored) is factorised densely (LAPACK ``dpotrf``
+iteration (from :mod:`adjust.engine.schur`, the lower triangle mirrored) is factorised densely (LAPACK ``dpotrf``
 through ``scipy.linalg.cho_factor``, as the engine does) and as a sparse matrix by ``scipy.sparse.linalg.splu``
 with two fill-reducing orderings (symmetric mode, no pivoting); printed: the size, the density, the fill and
 the seconds of each, and one solve's relative residual.

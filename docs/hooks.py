@@ -4,7 +4,7 @@
   so one link works in both places; Python-Markdown's default slug would collapse
   the dashes.
 * Links from a page to a source file of the repository outside ``docs/``
-  (``[adjust.datum](../adjust/datum.py)``) work on GitHub but not on the site,
+  (``[adjust.engine.datum](../adjust/datum.py)``) work on GitHub but not on the site,
   which holds ``docs/`` only: there they become the path in code type.
 
 ``tests/test_docs.py`` checks the links with the same :func:`github_slug`.

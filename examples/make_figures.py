@@ -14,8 +14,8 @@ import sys
 from pathlib import Path
 
 import adjust
-from adjust.plot import plot_residuals, save_figure
-from adjust.stereo_plot import precision_map
+from adjust.output.plot import plot_residuals, save_figure
+from adjust.output.stereo_plot import precision_map
 
 HERE = Path(__file__).resolve().parent
 FIGURES = HERE.parent / "docs" / "figures"

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 import adjust
-from adjust.ellipse import error_ellipse
+from adjust.stats.ellipse import error_ellipse
 from adjust.models import closed_form_covariance
 
 HERE = Path(__file__).resolve().parent

@@ -11,7 +11,7 @@ the points stochastic; start from the photo's nominal position, level.
 import numpy as np
 
 from adjust import Adjustment, ObservationGroup, ParameterBlock
-from adjust.diagnostics import Diagnostics
+from adjust.stats.diagnostics import Diagnostics
 from adjust.models.collinearity import FramePhoto
 
 SEED = 20261213

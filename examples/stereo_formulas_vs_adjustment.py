@@ -11,7 +11,7 @@ image coordinates; then with an uncertain principal distance and base.
 import numpy as np
 
 from adjust import Adjustment, ObservationGroup, ParameterBlock
-from adjust.model import Selection
+from adjust.engine.model import Selection
 from adjust.models.collinearity import FramePhoto
 from adjust.models.stereo import normal_case, rigorous_errors, usual_errors
 

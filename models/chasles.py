@@ -67,6 +67,12 @@ def chasles_conic(a, b, c, d, ratio):
             - ratio * _product(_line_factor(a, d), _line_factor(b, c)))
 
 
+#: The 24 unit directions d on which the binary cubic (AB∧d)(AC∧d)(g∧d) is sampled to fit g (seed 000, §1):
+#: half a turn in equal steps, offset by 0.0137 rad so that no direction lies along the map's axes.
+CUBIC_DIRECTIONS = np.column_stack([np.cos(np.linspace(0.0, np.pi, 24, endpoint=False) + 0.0137),
+                                    np.sin(np.linspace(0.0, np.pi, 24, endpoint=False) + 0.0137)])
+
+
 def _second_root(a, b, c, k, ratio, direction):
     """N, D with t = N/D the non-zero root on X = A + t·d of the conic through A, B, C, K.
 
@@ -88,8 +94,7 @@ def _intersect(points, r, s):
     r = r if isinstance(r, tuple) else (r, 1.0)
     s = s if isinstance(s, tuple) else (s, 1.0)
     a, b, c, d, e = points
-    angles = np.linspace(0.0, np.pi, 24, endpoint=False) + 0.0137
-    dirs = np.column_stack([np.cos(angles), np.sin(angles)])
+    dirs = CUBIC_DIRECTIONS
     n1, d1 = _second_root(a, b, c, d, r, dirs)
     n2, d2 = _second_root(a, b, c, e, s, dirs)
     cubic = n1 * d2 - n2 * d1

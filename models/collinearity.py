@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from adjust.model import Model
+from adjust.engine.model import Model
 
 __all__ = ["rotation", "rotation_derivatives", "FramePhoto"]
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from adjust.model import Model
+from adjust.engine.model import Model
 
 from .geometry import wedge
 

@@ -105,7 +105,9 @@ STRATEGIES = ("printed", "100mm", "maximum", "weighted-mean", "adjustment")
 
 def adjusted_errors(x1, y1, dz, base, c, sigma):
     """σ_X, σ_Y, σ_Z of the point imaged at (x₁, y₁) by the full adjustment of (x₁, y₁, x₂, y₂)."""
-    from adjust import Adjustment, ObservationGroup, ParameterBlock
+    from adjust.engine.adjustment import Adjustment
+    from adjust.engine.model import ObservationGroup
+    from adjust.engine.parameters import ParameterBlock
 
     from .collinearity import FramePhoto
 

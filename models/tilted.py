@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from adjust.model import Model
+from adjust.engine.model import Model
 
 __all__ = ["TiltedPhoto", "camera_axes"]
 

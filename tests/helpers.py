@@ -58,16 +58,16 @@ def gama_covariance(example):
 
 
 def write_port_copies(folder, count, seed=3, digits=4):
-    """``count`` noisy copies of examples/barcelona_port.toml (:func:`adjust.batch.noisy_copies`) written as
+    """``count`` noisy copies of examples/barcelona_port.toml (:func:`adjust.batch.many.noisy_copies`) written as
     JSON problem files ``folder``/pNNNN.json; their paths, as strings."""
     import json
     from pathlib import Path
 
     import adjust
-    from adjust.batch import noisy_copies
+    from adjust.batch.many import noisy_copies
 
     example = Path(__file__).resolve().parent.parent / "examples" / "barcelona_port.toml"
-    data = adjust.problem.tomllib.loads(example.read_text())
+    data = adjust.problem.file.tomllib.loads(example.read_text())
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     paths = []
@@ -113,7 +113,7 @@ def one_photo_problem(n, seed, camera="projective", fixed=(), correlated=False, 
 
 
 def port_copies(repo_root, count, seed):
-    """Copies of example 1 with the map (σ 3 m) and the image (σ 2 units) drawn anew (adjust.batch.noisy_copies)."""
+    """Copies of example 1 with the map (σ 3 m) and the image (σ 2 units) drawn anew (adjust.batch.many.noisy_copies)."""
     import adjust
-    from adjust.batch import noisy_copies
+    from adjust.batch.many import noisy_copies
     return noisy_copies(adjust.load(repo_root / "examples" / "barcelona_port.toml"), count, seed)

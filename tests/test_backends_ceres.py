@@ -1,4 +1,4 @@
-"""The Ceres backend (adjust/backends/ceres.py) against the Gauss-Newton backend, on every example.
+"""The Ceres backend (adjust/engine/backends/ceres.py) against the Gauss-Newton backend, on every example.
 
 Tolerances (issue 5: station to 1e-8 relative, covariance to 1e-6 relative):
 
@@ -34,11 +34,11 @@ pyceres = pytest.importorskip("pyceres")
 
 import adjust  # noqa: E402
 from adjust import Adjustment, Identity, ObservationGroup, ParameterBlock  # noqa: E402
-from adjust.backends import BACKENDS  # noqa: E402
-from adjust.backends.ceres import GroupCost, ceres_covariance, ceres_problem  # noqa: E402
+from adjust.engine.backends import BACKENDS  # noqa: E402
+from adjust.engine.backends.ceres import GroupCost, ceres_covariance, ceres_problem  # noqa: E402
 from adjust.cli import main  # noqa: E402
 from adjust.errors import ConvergenceError, ProblemError, SingularConfigurationError  # noqa: E402
-from adjust.location import MODELS  # noqa: E402
+from adjust.location.solver import MODELS  # noqa: E402
 from adjust.models.survey import Directions, bearing  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -326,7 +326,7 @@ def test_robust_and_vce_paths_take_the_backend():
 def test_without_pyceres_the_backend_says_what_to_install(monkeypatch, capsys):
     import sys
     monkeypatch.setitem(sys.modules, "pyceres", None)          # import pyceres raises ImportError
-    monkeypatch.delitem(sys.modules, "adjust.backends.ceres")
+    monkeypatch.delitem(sys.modules, "adjust.engine.backends.ceres")
     adjustment, *_ = _blundered_distances()
     with pytest.raises(ProblemError, match="pip install pyceres"):
         BACKENDS["ceres"](adjustment)

@@ -14,8 +14,9 @@ import numpy as np
 import pytest
 
 import adjust
-from adjust.batch import noisy_copies, prepare_stack
-from adjust.batched_gauss_newton import solve_stack
+from adjust.batch.many import noisy_copies
+from adjust.location.stack import prepare_stack
+from adjust.kernels.gauss_newton import solve_stack
 from helpers import one_photo_problem, port_copies
 
 STATION_RTOL = 1e-9
@@ -78,7 +79,7 @@ def _check_equal(result, solution):
     np.testing.assert_allclose(result.redundancy_numbers, [row["redundancy_number"] for row in solution.observations],
                                rtol=0, atol=COVARIANCE_RTOL)
     mine = result.to_dict()
-    for row in full["observations"]:          # the tests of adjust.diagnostics are not carried
+    for row in full["observations"]:          # the tests of adjust.stats.diagnostics are not carried
         for key in [k for k in row if k not in mine["observations"][0]]:
             del row[key]
     for entry in full["landmarks"].values():
@@ -182,7 +183,7 @@ def test_options_the_batch_does_not_take_are_refused():
 
 def test_joint_landmark_covariances_take_the_single_path_and_keep_their_cross_covariances(repo_root):
     """The stack holds one 2 × 2 covariance per landmark: a [[landmark_covariance]] problem is solved singly."""
-    data = adjust.problem.tomllib.loads((repo_root / "examples/barcelona_port.toml").read_text())
+    data = adjust.problem.file.tomllib.loads((repo_root / "examples/barcelona_port.toml").read_text())
     ids = [entry.pop("sigma") and entry["id"] for entry in data["landmarks"]]
     cov = 4.0 * np.kron(np.ones((5, 5)), np.eye(2)) + np.eye(10)     # a common shift σ 2 m + own σ 1 m
     data["landmark_covariance"] = [{"ids": ids, "cov": cov.tolist()}]

@@ -1,4 +1,4 @@
-"""The compiled stack (adjust.batched_compiled) against the numpy stack and its own small parts.
+"""The compiled stack (adjust.kernels.compiled) against the numpy stack and its own small parts.
 
 Both stacks implement the same equations with the same stopping rule, so
 they differ only by rounding.  Tolerances: the estimates to 1e-9 relative
@@ -16,11 +16,11 @@ import numpy as np
 import pytest
 
 import adjust
-from adjust import batched_compiled as compiled
-from adjust import batched_gauss_newton as reference
-from adjust.batch import _stack
-from adjust.batched_initial import initial_values
-from adjust.initial import initial_camera, initial_station
+from adjust.kernels import compiled
+from adjust.kernels import gauss_newton as reference
+from adjust.location.stack import pack_stack
+from adjust.kernels.initial import initial_values
+from adjust.location.initial import initial_camera, initial_station
 from helpers import one_photo_problem, port_copies
 
 RTOL = 1e-9
@@ -39,7 +39,7 @@ SCENES = {
 
 
 def _both(problems, camera, **options):
-    stacks = {engine: _stack(problems, camera, engine)[0] for engine in ("numpy", "compiled")}
+    stacks = {engine: pack_stack(problems, camera, engine)[0] for engine in ("numpy", "compiled")}
     return stacks, reference.solve_stack(stacks["numpy"], **options), compiled.solve_stack(stacks["compiled"], **options)
 
 
@@ -100,7 +100,7 @@ def _compare(stacks, a, b):
 
 
 def _arrays(problems, camera):
-    stack = _stack(problems, camera, "numpy")[0]
+    stack = pack_stack(problems, camera, "numpy")[0]
     calibrated = camera == "calibrated"
     return ((stack.u, stack.u_covariance, stack.landmarks, stack.landmark_covariance, None)
             + ((stack.interior[:, 0], stack.interior[:, 1]) if calibrated else (None, None)))
@@ -169,12 +169,12 @@ def _points(problem):
 
 def test_rows_it_cannot_solve_are_flagged_not_raised():
     problems = [one_photo_problem(7, seed) for seed in range(4)]
-    stack = _stack(problems, "projective", "compiled")[0]
+    stack = pack_stack(problems, "projective", "compiled")[0]
     stack.station[1] = stack.landmarks[1, 0]       # a start on a landmark: the Jacobian is infinite
     stack.station[2] = np.nan                      # no start at all
     solved = compiled.solve_stack(stack)
     assert solved.failed.tolist() == [False, True, True, False]
-    truncated = compiled.solve_stack(_stack(problems, "projective", "compiled")[0], max_iterations=1)
+    truncated = compiled.solve_stack(pack_stack(problems, "projective", "compiled")[0], max_iterations=1)
     assert truncated.failed.all()                  # r > 0 from a closed-form start: one step does not converge
     assert (truncated.status == 0).all()
 

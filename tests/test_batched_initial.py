@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from adjust.batched_initial import closed_form_stations, fit_cameras
+from adjust.kernels.initial import closed_form_stations, fit_cameras
 from adjust.models import chasles_station, fit_camera, fit_orientation
 from helpers import fan_of_landmarks, image_coordinates
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from adjust import Adjustment, ObservationGroup, ParameterBlock
-from adjust.model import numerical_jacobian
+from adjust.engine.model import numerical_jacobian
 from adjust.models.collinearity import FramePhoto, rotation, rotation_derivatives
 
 FD_RTOL = 1e-6  # central differences, h = 1e-6·max(1, |x|): error ≪ 1e-6 of the largest entry

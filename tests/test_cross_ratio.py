@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import reference as ref
-from adjust.model import numerical_jacobian
+from adjust.engine.model import numerical_jacobian
 from adjust.models import PencilCrossRatio, cross_ratio, image_cross_ratios
 from adjust.models.cross_ratio import cross_ratio_jacobian
 from helpers import fan_of_landmarks, image_coordinates

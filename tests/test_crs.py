@@ -11,9 +11,9 @@ except ModuleNotFoundError:  # pragma: no cover
     import tomli as tomllib
 
 import adjust
-from adjust.crs import WGS84, station_shift_bound
+from adjust.problem.crs import WGS84, station_shift_bound
 from adjust.errors import ProblemError
-from adjust.problem import from_dict
+from adjust.problem.file import from_dict
 
 pyproj = pytest.importorskip("pyproj")
 #: PROJ's get_factors gives the derivatives of the projection of the unit ellipsoid (a = 1)

@@ -18,8 +18,8 @@ import pytest
 
 import adjust
 from adjust.cli import main
-from adjust.design import OBJECTIVES, alignment_widths, rank_subsets
-from adjust.linalg import NormalEquations
+from adjust.batch.design import OBJECTIVES, alignment_widths, rank_subsets
+from adjust.engine.linalg import NormalEquations
 from adjust.models import HorizontalPhoto
 from helpers import fan_of_landmarks, image_coordinates
 

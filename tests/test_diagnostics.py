@@ -5,7 +5,7 @@ import pytest
 from scipy.stats import chi2, norm, t
 
 import adjust
-from adjust.diagnostics import Diagnostics, tau_critical
+from adjust.stats.diagnostics import Diagnostics, tau_critical
 from helpers import fan_of_landmarks, image_coordinates, problem_dict
 
 SIGMA_U, SIGMA_MAP = 1.0, 0.5
@@ -119,7 +119,7 @@ def test_against_a_dense_computation_with_correlated_observations():
     # a linear model: a correlated group, an uncorrelated group, a stochastic block, σ0 = 0.7; every
     # figure from explicit inverses of the whole Σ_ll (after the reviewer's script)
     from adjust import Adjustment, Model, ObservationGroup, ParameterBlock
-    from adjust.parameters import STOCHASTIC
+    from adjust.engine.parameters import STOCHASTIC
 
     class Lin(Model):
         def __init__(self, a):
@@ -279,8 +279,8 @@ def test_concerned_scope_reports_the_shift_of_the_stations_an_observation_concer
     """With reliability_scope="concerned" an observation reports the shift of its own station(s) — the same
     numbers as the full table — and a landmark's pseudo-observation those of the stations that see it."""
     import adjust
-    from adjust.diagnostics import Diagnostics
-    from adjust.location import build_adjustment
+    from adjust.stats.diagnostics import Diagnostics
+    from adjust.location.solver import build_adjustment
     problem = adjust.load(repo_root / "examples/city_archive/city_archive.toml")
     adjustment, initial = build_adjustment(problem)
     result = adjustment.solve()

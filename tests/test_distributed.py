@@ -14,10 +14,10 @@ import time
 import pytest
 
 import adjust
-from adjust.batch import solve_many
+from adjust.batch.many import solve_many
 from adjust.cli import main
-from adjust.distributed import ProgressBar, batch_files, cluster, output_names
-from adjust.io import write_json
+from adjust.batch.distributed import ProgressBar, batch_files, cluster, output_names
+from adjust.output.files import write_json
 from helpers import write_port_copies
 
 dask = pytest.importorskip("dask")

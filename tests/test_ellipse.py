@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from adjust.ellipse import error_ellipse
+from adjust.stats.ellipse import error_ellipse
 
 
 @pytest.mark.parametrize("angle", [-89.0, -45.0, -2.18, 0.0, 30.0, 89.9, 90.0])
@@ -35,7 +35,7 @@ def test_circle_has_equal_axes():
 def test_confidence_scale_from_chi2_and_f_quantiles():
     from scipy.stats import chi2, f
 
-    from adjust.ellipse import confidence_scale
+    from adjust.stats.ellipse import confidence_scale
     assert np.isclose(confidence_scale(0.95), np.sqrt(chi2.ppf(0.95, 2)))          # 2.4477
     assert np.isclose(confidence_scale(0.3934693402873666), 1.0)                    # 1 − e^(−1/2): the 1σ ellipse
     assert np.isclose(confidence_scale(0.95, dof=7), np.sqrt(2 * f.ppf(0.95, 2, 7)))
@@ -47,7 +47,7 @@ def test_confidence_scale_from_chi2_and_f_quantiles():
 
 def test_sigma_in_direction_is_the_articles_var_x_prime():
     # seed 000 §5: Var(x') = cos²θ Var(x) + 2 sinθ cosθ Cov + sin²θ Var(y)
-    from adjust.ellipse import pedal_curve, sigma_in_direction
+    from adjust.stats.ellipse import pedal_curve, sigma_in_direction
     cov = np.array([[2688.792, -101.467], [-101.467, 30.287]])
     theta = np.radians(np.arange(0, 360, 7.5))
     expected = np.cos(theta) ** 2 * cov[0, 0] + 2 * np.sin(theta) * np.cos(theta) * cov[0, 1] \

@@ -276,10 +276,10 @@ def test_a_model_needs_predict_and_jacobian_or_evaluate():
 
 
 def test_joint_prior_must_cover_stochastic_blocks_once():
-    from adjust.engine import Adjustment
+    from adjust.engine.adjustment import Adjustment
     from adjust.errors import ProblemError
-    from adjust.model import Identity, ObservationGroup
-    from adjust.parameters import STOCHASTIC, JointPrior, ParameterBlock
+    from adjust.engine.model import Identity, ObservationGroup
+    from adjust.engine.parameters import STOCHASTIC, JointPrior, ParameterBlock
     a = ParameterBlock("a", [0.0, 0.0], ("x", "y"), STOCHASTIC, np.eye(2))
     b = ParameterBlock("b", [1.0, 0.0], ("x", "y"))
     group = ObservationGroup("g", Identity([2, 2]), ("a", "b"), [0.0, 0.0, 1.0, 0.0], np.eye(4), tuple("pqrs"))

@@ -8,7 +8,7 @@ import pytest
 
 import adjust
 from adjust.errors import ProblemError
-from adjust.geojson import DECIMALS, RING_VERTICES, ellipse_ring, to_geojson
+from adjust.output.geojson import DECIMALS, RING_VERTICES, ellipse_ring, to_geojson
 
 pytest.importorskip("pyproj")
 

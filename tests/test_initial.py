@@ -5,7 +5,7 @@ import pytest
 
 import adjust
 from adjust.errors import SolveError
-from adjust.initial import initial_station, subsets
+from adjust.location.initial import initial_station, subsets
 from helpers import fan_of_landmarks, image_coordinates, problem_dict
 
 

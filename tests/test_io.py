@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from adjust.io import write_atomic, write_json
+from adjust.output.files import write_atomic, write_json
 
 
 def test_write_replaces_the_file_whole(tmp_path):

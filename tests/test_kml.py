@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import adjust
-from adjust.geojson import to_geojson
-from adjust.kml import to_kml
+from adjust.output.geojson import to_geojson
+from adjust.output.kml import to_kml
 
 pytest.importorskip("pyproj")
 NS = {"k": "http://www.opengis.net/kml/2.2"}

@@ -232,7 +232,7 @@ def test_sigma0_changes_the_reference_not_the_propagated_covariance():
 def _correlated_map(repo_root, shift=2.0, own=1.0):
     """Example 1 with its landmarks from one earlier survey: a common shift σ (all five moved alike)
     plus an own σ for each — Σ_P = shift² (1 1ᵀ ⊗ I₂) + own² I₁₀."""
-    data = adjust.problem.tomllib.loads((repo_root / "examples/barcelona_port.toml").read_text())
+    data = adjust.problem.file.tomllib.loads((repo_root / "examples/barcelona_port.toml").read_text())
     ids = [entry["id"] for entry in data["landmarks"]]
     for entry in data["landmarks"]:
         del entry["sigma"]
@@ -347,7 +347,7 @@ def test_correlated_landmarks_report_their_rows_of_the_joint_prior():
     total = sum(result.redundancy_numbers(g).sum() for g in result.group_names)
     assert total == pytest.approx(result.redundancy, abs=1e-9)
     # variance components: the map is one component made of the joint prior group
-    from adjust.location import variance_component_groups
+    from adjust.location.solver import variance_component_groups
     assert variance_component_groups(problem)["map"] == ["prior:landmark_covariance[0]"]
 
 
@@ -385,7 +385,7 @@ def test_stations_of_a_multi_station_problem_start_from_their_own_adjustment(rep
     """Each closed-form start (a noisy minimal five) is first adjusted from the station's own photos:
     the start equals the solution of the problem written with those photos only."""
     from dataclasses import replace
-    from adjust.location import build_adjustment
+    from adjust.location.solver import build_adjustment
     problem = adjust.load(repo_root / "examples/city_archive/city_archive.toml")
     _, initial = build_adjustment(problem)
     counts = {len(problem.photos_of(sid)) for sid in problem.stations}

@@ -11,7 +11,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.backend_bases import KeyEvent, MouseEvent  # noqa: E402
 
-from adjust import pick  # noqa: E402
+from adjust.output import pick  # noqa: E402
 from adjust.cli import main  # noqa: E402
 
 WIDTH, HEIGHT = 400, 300

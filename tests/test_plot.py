@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 import adjust
-from adjust import plot as plot_module
-from adjust.ellipse import sigma_in_direction
+from adjust.output import plot as plot_module
+from adjust.stats.ellipse import sigma_in_direction
 
 matplotlib = pytest.importorskip("matplotlib")
 matplotlib.use("Agg")

@@ -1,4 +1,4 @@
-"""The report (adjust.report): its sections, the text and Markdown layouts, the notebook HTML."""
+"""The report (adjust.output.report): its sections, the text and Markdown layouts, the notebook HTML."""
 
 import json
 import xml.etree.ElementTree as ElementTree
@@ -97,7 +97,7 @@ def test_bad_format_is_refused(grossmann):
 
 
 def test_html_summary_escapes_and_parses(repo_root):
-    data = adjust.problem.tomllib.loads((repo_root / "examples/barcelona_port.toml").read_text())
+    data = adjust.problem.file.tomllib.loads((repo_root / "examples/barcelona_port.toml").read_text())
     data["title"] = "<script>alert(1)</script> & port"
     solution = adjust.solve(adjust.from_dict(data, source="port"))
     page = solution._repr_html_()

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import adjust
-from adjust.robust import ESTIMATORS, LOSSES
+from adjust.stats.robust import ESTIMATORS, LOSSES
 from helpers import fan_of_landmarks, image_coordinates, problem_dict
 
 TRUTH = np.array([100.0, 50.0])

@@ -7,11 +7,11 @@ import pytest
 import scipy.sparse as sp
 
 import adjust
-from adjust.diagnostics import Diagnostics
-from adjust.engine import Adjustment
+from adjust.stats.diagnostics import Diagnostics
+from adjust.engine.adjustment import Adjustment
 from adjust.errors import SingularConfigurationError
-from adjust.location import build_adjustment
-from adjust.schur import SchurNormalEquations, independent_blocks
+from adjust.location.solver import build_adjustment
+from adjust.engine.schur import SchurNormalEquations, independent_blocks
 
 
 def _archive_module(repo_root):
@@ -201,7 +201,7 @@ def test_weakest_direction_agrees_with_dense(archive):
 
 
 def test_rows_and_submatrices_read_from_the_csr_arrays_equal_scipys_indexing():
-    from adjust.schur import _compact_rows, _submatrix
+    from adjust.engine.schur import _compact_rows, _submatrix
     rng = np.random.default_rng(5)
     matrix = sp.random(40, 30, density=0.08, format="csr", random_state=6)
     matrix.sum_duplicates()

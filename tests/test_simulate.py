@@ -1,4 +1,4 @@
-"""Monte Carlo (adjust.simulate): a correct prediction passes, a wrong one fails, with fixed seeds.
+"""Monte Carlo (adjust.batch.simulate): a correct prediction passes, a wrong one fails, with fixed seeds.
 
 The tests' bands come from the sample size through the tests themselves (α = 0.01 family-wise); a
 seeded pass has probability ≥ 0.99 by construction, and the wrong predictions (σ doubled: covariance ×4,
@@ -13,7 +13,7 @@ import pytest
 
 import adjust
 from adjust.cli import main
-from adjust.simulate import (MonteCarlo, covariance_tests, perturbed_copies, simulate, solve_runs,
+from adjust.batch.simulate import (MonteCarlo, covariance_tests, perturbed_copies, simulate, solve_runs,
                              variance_factor_tests)
 from helpers import fan_of_landmarks, image_coordinates, problem_dict
 
@@ -31,7 +31,7 @@ def _redundant(n=8, seed=4):
 
 def _correlated(repo_root):
     """Example 1 with its landmarks from one survey: Σ_P = 2² (1 1ᵀ ⊗ I₂) + I₁₀ (one joint block)."""
-    data = adjust.problem.tomllib.loads((repo_root / "examples/barcelona_port.toml").read_text())
+    data = adjust.problem.file.tomllib.loads((repo_root / "examples/barcelona_port.toml").read_text())
     ids = [entry.pop("sigma") and entry["id"] for entry in data["landmarks"]]
     cov = 4.0 * np.kron(np.ones((5, 5)), np.eye(2)) + np.eye(10)
     data["landmark_covariance"] = [{"ids": ids, "cov": cov.tolist()}]
@@ -124,10 +124,10 @@ def test_the_same_seed_gives_the_same_runs():
 
 
 def test_progress_is_reported_per_chunk_and_the_chunking_changes_nothing(monkeypatch):
-    import adjust.simulate
+    import adjust.batch.simulate
     problem = adjust.from_dict(_redundant(6), source="redundant")
     whole = simulate(problem, 50, seed=9)
-    monkeypatch.setattr(adjust.simulate, "RUNS_PER_TASK", 20)
+    monkeypatch.setattr(adjust.batch.simulate, "RUNS_PER_TASK", 20)
     calls = []
     chunked = simulate(problem, 50, seed=9, progress=lambda done, total: calls.append((done, total)))
     assert calls == [(20, 50), (40, 50), (50, 50)]

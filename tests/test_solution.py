@@ -83,7 +83,7 @@ def test_no_warning_for_the_article_examples(port):
 def test_a_large_problem_is_reported_without_the_full_inverse(repo_root, monkeypatch):
     """On the sparse path the Solution uses covariance blocks only: the u × u inverse (1.6 GB for the
     2,000-photo archive) is never formed."""
-    from adjust.schur import SchurNormalEquations
+    from adjust.engine.schur import SchurNormalEquations
 
     def refuse(self):
         raise AssertionError("the full inverse was formed")

@@ -145,7 +145,7 @@ def test_stereo_precision_command(capsys, tmp_path):
 def test_precision_map_draws_the_three_fields_and_the_model(tmp_path, capsys):
     from matplotlib.patches import Rectangle
 
-    from adjust.stereo_plot import precision_map
+    from adjust.output.stereo_plot import precision_map
     fig = precision_map(150.0, 0.6, 230.0, 0.01, 13000, grid=11)
     axes = [ax for ax in fig.axes if ax.get_title().startswith("σ")]
     assert [ax.get_title().split()[0] for ax in axes] == ["σX", "σY", "σZ"]
@@ -176,7 +176,7 @@ def test_strategies_100mm_maximum_and_the_weighted_mean_sigma_y():
 
 
 def test_precision_map_by_the_adjustment():
-    from adjust.stereo_plot import precision_map
+    from adjust.output.stereo_plot import precision_map
     fig = precision_map(150.0, 0.6, 230.0, 0.01, 13000, method="adjustment", grid=4)
     assert "adjustment of x1, y1, x2, y2" in fig.get_suptitle()
 

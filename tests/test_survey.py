@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from adjust import Adjustment, Identity, ObservationGroup, ParameterBlock
-from adjust.model import numerical_jacobian
+from adjust.engine.model import numerical_jacobian
 from adjust.models.survey import Angles, Azimuths, CoordinateDifferences, Directions, Distances, bearing, wrap
 
 POINTS = [np.array([0.0, 0.0]), np.array([1200.0, 300.0]), np.array([-400.0, 900.0]), np.array([300.0, -700.0])]
@@ -85,5 +85,5 @@ def test_photo_directions_and_a_gnss_fix_in_one_adjustment():
     # 6 u + 3 directions + 2 GNSS − 2 station − 3 camera − 1 orientation (landmarks cancel)
     assert result.redundancy == 5
     assert np.isclose(sum(result.redundancy_numbers(g).sum() for g in result.group_names), 5)
-    from adjust.diagnostics import Diagnostics
+    from adjust.stats.diagnostics import Diagnostics
     assert Diagnostics(result).global_test is not None

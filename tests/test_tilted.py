@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from adjust.model import numerical_jacobian
+from adjust.engine.model import numerical_jacobian
 from adjust.models import HorizontalPhoto
 from adjust.models.tilted import TiltedPhoto, camera_axes
 from helpers import fan_of_landmarks

@@ -3,7 +3,7 @@
 import numpy as np
 
 import adjust
-from adjust.vce import estimate_variance_components
+from adjust.stats.vce import estimate_variance_components
 from helpers import fan_of_landmarks, image_coordinates, problem_dict
 
 TRUTH = np.array([0.0, 0.0])

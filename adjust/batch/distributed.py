@@ -1,0 +1,229 @@
+"""Many problem files on a Dask cluster: :func:`batch_files`, and :func:`cluster_map` for chunked work.
+
+``adjust batch FILES… --out DIR`` cuts the files into chunks (:data:`FILES_PER_TASK`); each task loads
+its files, solves them together with :func:`adjust.batch.many.solve_many` and writes one JSON per input,
+atomically (:func:`adjust.output.files.write_json`: a temporary file in DIR, fsync, ``os.replace``), so a crash
+leaves either the whole result or none.  A rerun skips every input whose result exists.
+
+Outputs (DIR/NAME with NAME from :func:`output_names`):
+
+* ``NAME.json`` — :meth:`adjust.batch.many.BatchResult.to_dict` (station, camera, landmarks, observations,
+  redundancy, σ̂0; not the tests, warnings or report of ``adjust solve --json``);
+* ``NAME.error.json`` — instead, for an input that cannot be read (``"status": 2``, a
+  :class:`~adjust.errors.ProblemError`) or solved (``"status": 3``, a :class:`~adjust.errors.SolveError`):
+  ``{"source", "status", "error", "message"}``.  Error records are redone by a rerun (the input may
+  have been fixed) and removed when the input then solves.
+
+Each result is a function of its file alone (the stacked solver works row by row, with an active set),
+so the JSON is the same byte for byte whatever the chunking, the number of workers or the cluster.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import sys
+import time
+from contextlib import contextmanager
+from pathlib import Path
+
+from adjust.batch.many import solve_many
+from adjust.errors import ProblemError, SolveError
+from adjust.output.files import write_json
+from adjust.problem.file import load
+
+__all__ = ["batch_files", "solve_files", "output_names", "cluster", "cluster_map", "BatchSummary",
+           "FILES_PER_TASK"]
+
+#: Files per task: enough for the stacked solver to pay (its overhead is per stack), few enough that
+#: two workers share the work evenly and a killed run loses little.
+FILES_PER_TASK = 100
+
+
+@contextmanager
+def cluster(workers=None, scheduler=None):
+    """A :class:`distributed.Client`: of the cluster at ``scheduler``, or of a new ``LocalCluster``.
+
+    The local cluster has ``workers`` processes (default: the processor count) of one thread each, no
+    dashboard; both are closed on exit.  Worker processes inherit ``OPENBLAS_NUM_THREADS=1`` (set here
+    unless given): the solver's matrices are tiny and a second BLAS thread only waits for a busy core.
+    """
+    import logging
+
+    from distributed import Client, LocalCluster
+
+    if scheduler is not None:
+        try:
+            client = Client(scheduler)
+        except (OSError, TimeoutError, ValueError) as exc:
+            raise ProblemError(f"--scheduler {scheduler}: cannot reach the Dask scheduler ({exc})") from None
+        try:
+            yield client
+        finally:
+            client.close()
+        return
+    for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(name, "1")
+    local = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                         dashboard_address=None, silence_logs=logging.ERROR)
+    try:
+        with Client(local) as client:
+            yield client
+    finally:
+        local.close()
+
+
+def cluster_map(client):
+    """``mapper(function, chunks)`` → the results in the chunks' order, each chunk one task on ``client``.
+
+    The ``mapper`` argument of :func:`adjust.batch.simulate.simulate` and :func:`adjust.batch.design.rank_subsets`.
+    """
+    def mapper(function, chunks):
+        futures = [client.submit(function, chunk, pure=False) for chunk in chunks]
+        return client.gather(futures)
+    return mapper
+
+
+def output_names(files):
+    """The output name of each input: its stem, or ``stem-<8 hex of the resolved path>`` when two inputs
+    share a stem (``a/x.toml`` and ``b/x.json``)."""
+    stems = [Path(f).stem for f in files]
+    counts = {}
+    for stem in stems:
+        counts[stem] = counts.get(stem, 0) + 1
+    return [stem if counts[stem] == 1 else
+            f"{stem}-{hashlib.sha1(str(Path(f).resolve()).encode()).hexdigest()[:8]}"
+            for f, stem in zip(files, stems)]
+
+
+def _error(out, name, source, status, exc):
+    write_json(out / f"{name}.error.json", {"source": source, "status": status, "error": type(exc).__name__,
+                                              "message": str(exc)})
+
+
+def solve_files(jobs, out):
+    """Solve ``jobs`` [(file, name), …] together and write ``out``/name.json (or .error.json) each.
+
+    A task of :func:`batch_files`; returns [(name, status), …] with status 0 (solved), 2 (cannot read)
+    or 3 (cannot solve).
+    """
+    out = Path(out)
+    loaded, statuses = [], {}
+    for path, name in jobs:
+        try:
+            loaded.append((load(path), name))
+        except ProblemError as exc:
+            _error(out, name, str(path), 2, exc)
+            statuses[name] = 2
+    results = solve_many([p for p, _ in loaded], errors="return")
+    for (problem, name), result in zip(loaded, results):
+        if isinstance(result, SolveError):
+            _error(out, name, problem.source, 3, result)
+            statuses[name] = 3
+            continue
+        write_json(out / f"{name}.json", result.to_dict())
+        try:
+            os.unlink(out / f"{name}.error.json")     # an input fixed since the last run
+        except FileNotFoundError:
+            pass
+        statuses[name] = 0
+    return [(name, statuses[name]) for _, name in jobs]
+
+
+class BatchSummary:
+    """Counts of a :func:`batch_files` run: ``solved``, ``skipped`` (finished before), ``unreadable``
+    (status 2), ``unsolvable`` (status 3); :attr:`status` the exit status of ``adjust batch``."""
+
+    def __init__(self, total, skipped, statuses):
+        self.total, self.skipped = total, skipped
+        self.solved = sum(1 for s in statuses if s == 0)
+        self.unreadable = sum(1 for s in statuses if s == 2)
+        self.unsolvable = sum(1 for s in statuses if s == 3)
+
+    @property
+    def status(self):
+        """0 when every input has a result, 2 when some could not be read, else 3 when some not solved."""
+        return 2 if self.unreadable else 3 if self.unsolvable else 0
+
+    def __str__(self):
+        return (f"{self.total} files: {self.solved} solved, {self.skipped} done before, "
+                f"{self.unreadable} unreadable, {self.unsolvable} not solvable")
+
+
+def _clean_temporaries(out):
+    """Remove the temporary files a killed run left (``.NAME.json.*.tmp`` of :func:`adjust.output.files.write_atomic`)."""
+    for tmp in out.glob(".*.json.*.tmp"):
+        try:
+            tmp.unlink()
+        except FileNotFoundError:
+            pass
+
+
+def batch_files(files, out, *, client=None, connect=None, files_per_task=FILES_PER_TASK, progress=None):
+    """Solve problem files into ``out`` (see the module docstring); the :class:`BatchSummary`.
+
+    Parameters
+    ----------
+    files : sequence of path
+    out : path
+        The output folder (created if missing).  One run at a time per folder.
+    client : distributed.Client, optional
+        Where the tasks run; None: one after the other in this process.
+    connect : callable, optional
+        Instead of ``client``: ``connect()`` → a context manager of a client (e.g. ``lambda:
+        cluster(workers=2)``), entered only when some file is still to solve.
+    files_per_task : int
+    progress : callable, optional
+        ``progress(done, total)`` after each task, counting files.
+    """
+    if files_per_task < 1:
+        raise ProblemError(f"--files-per-task: must be positive, got {files_per_task}")
+    out = Path(out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise ProblemError(f"{out}: cannot create the output folder ({exc.strerror})") from None
+    _clean_temporaries(out)
+    files = [str(f) for f in files]
+    names = output_names(files)
+    if len(set(names)) != len(names):
+        raise ProblemError("the same input file is given twice")
+    todo = [(f, n) for f, n in zip(files, names) if not (out / f"{n}.json").exists()]
+    skipped = len(files) - len(todo)
+    chunks = [todo[i:i + files_per_task] for i in range(0, len(todo), files_per_task)]
+    if connect is not None and chunks:
+        with connect() as connected:
+            return batch_files(files, out, client=connected, files_per_task=files_per_task, progress=progress)
+    statuses, done = [], skipped
+    if progress:
+        progress(done, len(files))
+    if client is None:
+        finished = (solve_files(chunk, str(out)) for chunk in chunks)
+    else:
+        from distributed import as_completed
+        finished = (future.result() for future in
+                    as_completed([client.submit(solve_files, chunk, str(out), pure=False) for chunk in chunks]))
+    for part in finished:
+        statuses += [s for _, s in part]
+        done += len(part)
+        if progress:
+            progress(done, len(files))
+    return BatchSummary(len(files), skipped, statuses)
+
+
+class ProgressBar:
+    """``[#####.....] done/total files`` on a terminal's stderr, redrawn at most 10 times a second."""
+
+    def __init__(self, stream=sys.stderr, width=40, unit="files"):
+        self.stream, self.width, self.unit, self._last = stream, width, unit, 0.0
+
+    def __call__(self, done, total):
+        now = time.monotonic()
+        if done < total and now - self._last < 0.1:
+            return
+        self._last = now
+        filled = self.width * done // max(total, 1)
+        self.stream.write(f"\r[{'#' * filled}{'.' * (self.width - filled)}] {done}/{total} {self.unit}")
+        if done == total:
+            self.stream.write("\n")
+        self.stream.flush()

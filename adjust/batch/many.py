@@ -1,0 +1,313 @@
+"""Many photo-location problems at once: :func:`solve_many`.
+
+Problems of the common shape — one horizontal photo (projective or calibrated)
+of n landmarks, every landmark of the problem seen in it, each stochastic or
+fixed, no survey observations, no heights — are grouped by (n, camera) and
+solved together by :func:`adjust.kernels.compiled.solve_stack` (machine code,
+one problem at a time; ``engine="numpy"``: :func:`adjust.kernels.gauss_newton.solve_stack`,
+numpy vectorised over the problems); every other problem, and every problem
+the stack flags as failed (singular, not converging), goes through the
+single-problem path :func:`adjust.solve`.
+
+Initial values are those of the single path: the station's ``xy0``, or
+:func:`adjust.location.initial.initial_station`'s search — the article's closed form
+on each five-subset in turn, stopping at the first with every landmark in
+front and the median reprojection error at its expected size, else the best.
+The compiled engine runs that whole search; the numpy engine tries the first
+five landmarks and hands a problem whose first candidate fails the rule to
+:func:`~adjust.location.initial.initial_station` itself, as does the compiled engine a
+calibrated photo whose five-subsets all fail (the single path goes on to
+three-ray resections).  The cameras start from the linear fit at that station,
+as in :func:`adjust.location.initial.initial_camera`.
+
+Results are :class:`BatchResult` objects: light per-problem views of the
+stacked arrays, built without copying, whose :meth:`BatchResult.to_dict`
+carries the single path's keys for the fields it holds (station, camera,
+landmarks, observations, redundancy, σ̂0; not the tests of
+:mod:`adjust.stats.diagnostics`, the warnings or the report — for those, solve the
+problem with :func:`adjust.solve`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from adjust.engine.parameters import FIXED, FREE, STOCHASTIC
+from adjust.errors import ProblemError, SolveError
+from adjust.kernels.gauss_newton import MESSAGES
+from adjust.location.solution import StationEstimate
+from adjust.location.solver import solve
+from adjust.location.stack import ENGINES, kernel_engine, prepare_stack, solve_stacked, stack_shape
+from adjust.output.files import json_list, wrapped_degrees
+
+__all__ = ["solve_many", "prepare_stack", "noisy_copies", "BatchResult", "ENGINES"]
+
+
+def solve_many(problems, *, confidence=0.95, errors="raise", engine="compiled", threads=1, **options):
+    """Solve many problems; the list of :class:`BatchResult`, in the order given.
+
+    Parameters
+    ----------
+    problems : sequence of Problem
+    confidence : float
+        Probability of the confidence ellipses (default 0.95).
+    errors : {"raise", "return"}
+        On a problem that cannot be solved, raise its :class:`~adjust.errors.SolveError`
+        (naming the problem's index and source), or put the exception in its place in the list.
+    **options
+        ``max_iterations``, ``xtol``, ``ftol``, as for :func:`adjust.solve`.
+
+    Notes
+    -----
+    The results equal those of ``adjust.solve(problem)`` (the same Gauss-Markov
+    model, start and stopping rule) to the rounding of the reduced normal
+    equations; ``tests/test_batch.py`` checks the station to 1e-9 and the
+    covariances to 1e-7, relative.
+    """
+    if errors not in ("raise", "return"):
+        raise ProblemError(f"errors must be 'raise' or 'return', got {errors!r}")
+    if not 0 < confidence < 1:
+        raise ProblemError(f"confidence must be between 0 and 1, got {confidence}")
+    unknown = sorted(set(options) - {"max_iterations", "xtol", "ftol"})
+    if unknown:
+        raise ProblemError(f"solve_many takes max_iterations, xtol and ftol, not {', '.join(unknown)}")
+    kernel_engine(engine, threads)     # validates both before any work
+    problems = list(problems)
+    results = [None] * len(problems)
+    single = [i for i, problem in enumerate(problems) if stack_shape(problem) is None]
+    for chunk, stack, solved, starts in solve_stacked(problems, engine, threads, **options):
+        store = _Store(stack, solved, starts)
+        for row, i in enumerate(chunk):
+            if solved.failed[row]:
+                single.append(i)
+            else:
+                results[i] = BatchResult(problems[i], store, row, confidence)
+    for i in sorted(single):
+        try:
+            results[i] = BatchResult.from_solution(solve(problems[i], confidence=confidence, **options))
+        except SolveError as exc:
+            if errors == "raise":
+                raise type(exc)(f"problem {i} ({problems[i].source}): {exc}") from None
+            results[i] = exc
+    return results
+
+
+def noisy_copies(problem, count, seed=0):
+    """``count`` copies of ``problem`` with every observation drawn anew from its stated covariance.
+
+    u ~ N(u, Σ_u) for each photo, ℓ ~ N(ℓ, Σ_ℓ) for each stochastic landmark (2 × 2), and jointly
+    ℓ_block ~ N(ℓ_block, Σ_block) for the landmarks of each ``[[landmark_covariance]]`` block; fixed
+    landmarks are kept.  Draws are x + L z with Σ = L Lᵀ (Cholesky) and z standard normal, from
+    ``numpy.random.default_rng(seed)``: a Monte Carlo sample for :func:`solve_many`, whose spread the
+    a-priori covariance predicts.
+    """
+    from dataclasses import replace
+
+    rng = np.random.default_rng(seed)
+    u = [photo.u + rng.standard_normal((count, len(photo.u))) @ np.linalg.cholesky(photo.covariance).T
+         for photo in problem.photos]
+    drawn = {}
+    joint = {ident for block in problem.landmark_covariances for ident in block.ids}
+    for block in problem.landmark_covariances:
+        mean = np.concatenate([problem.landmarks[k].xy for k in block.ids])
+        values = mean + rng.standard_normal((count, mean.size)) @ np.linalg.cholesky(block.covariance).T
+        for i, ident in enumerate(block.ids):
+            drawn[ident] = values[:, 2 * i:2 * i + 2]
+    for ident, landmark in problem.landmarks.items():
+        if not landmark.fixed and ident not in joint:
+            drawn[ident] = landmark.xy + rng.standard_normal((count, 2)) @ np.linalg.cholesky(landmark.covariance).T
+    copies = []
+    for run in range(count):
+        landmarks = {k: replace(lm, xy=drawn[k][run]) if k in drawn else lm for k, lm in problem.landmarks.items()}
+        photos = tuple(replace(photo, u=values[run]) for photo, values in zip(problem.photos, u))
+        copies.append(replace(problem, landmarks=landmarks, photos=photos))
+    return copies
+
+
+class _Store:
+    """The arrays of one solved stack, shared by its :class:`BatchResult` views."""
+
+    def __init__(self, stack, solved, starts):
+        self.stack, self.solved, self.starts = stack, solved, starts
+        self.redundancy = stack.u.shape[1] - stack.n_core
+        self.projective = stack.interior_free
+
+
+class BatchResult:
+    """One problem's result in :func:`solve_many`: a view of the stacked arrays.
+
+    Attributes and properties carry the single path's names: ``station_id``,
+    ``xy``, ``covariance`` (a priori, σ0²Q_xx), ``covariance_posterior``
+    (σ̂0²Q_xx, None when r = 0), ``redundancy``, ``variance_factor``,
+    ``sigma0_post``, ``residuals`` (image coordinates, v = f(x̂) − u),
+    ``redundancy_numbers``, ``converged``, ``iterations``, ``message``;
+    :meth:`to_dict` the single path's JSON keys for these fields.
+    """
+
+    def __init__(self, problem, store, row, confidence=0.95):
+        self.problem, self._store, self._row, self.confidence = problem, store, row, confidence
+
+    @classmethod
+    def from_solution(cls, solution):
+        """Wrap a :class:`~adjust.location.solution.Solution` of the single path (an odd-shaped problem)."""
+        result = cls(solution.problem, None, 0)
+        result._solution = solution
+        return result
+
+    _solution = None
+
+    @property
+    def station_id(self):
+        return self.problem.photos[0].station if self.problem.photos else next(iter(self._solution.stations))
+
+    @property
+    def xy(self):
+        """Adjusted station [m]."""
+        if self._solution is not None:
+            return self._solution.stations[self.station_id].xy
+        return self._store.solved.station[self._row]
+
+    @property
+    def covariance(self):
+        """Σ_xx of the station, a priori [m²]."""
+        if self._solution is not None:
+            return self._solution.stations[self.station_id].covariance
+        return self._store.solved.core_covariance[self._row, :2, :2]
+
+    @property
+    def redundancy(self):
+        """r = n − u."""
+        return self._solution.redundancy if self._solution is not None else self._store.redundancy
+
+    @property
+    def variance_factor(self):
+        """σ̂0² = vᵀPv / r, None when r = 0."""
+        if self._solution is not None:
+            return None if self._solution.sigma0_post is None else self._solution.sigma0_post ** 2
+        if self.redundancy <= 0:
+            return None
+        return float(self.problem.sigma0 ** 2 * self._store.solved.chi2[self._row] / self.redundancy)
+
+    @property
+    def sigma0_post(self):
+        """σ̂0, None when r = 0."""
+        factor = self.variance_factor
+        return None if factor is None else float(np.sqrt(factor))
+
+    @property
+    def covariance_posterior(self):
+        """Σ̂_xx = σ̂0² Q_xx of the station, None when r = 0."""
+        if self._solution is not None:
+            return self._solution.stations[self.station_id].covariance_posterior
+        factor = self.variance_factor
+        return None if factor is None else factor / self.problem.sigma0 ** 2 * self.covariance
+
+    @property
+    def residuals(self):
+        """v = f(x̂) − u of the image coordinates, in the photo's order."""
+        if self._solution is not None:
+            return np.array([row["residual"] for row in self._solution.observations])
+        return self._store.solved.u_residuals[self._row]
+
+    @property
+    def redundancy_numbers(self):
+        """r_i of the image coordinates, in the photo's order."""
+        if self._solution is not None:
+            return np.array([row["redundancy_number"] for row in self._solution.observations])
+        return self._store.solved.u_redundancy[self._row]
+
+    @property
+    def converged(self):
+        return True if self._solution is None else self._solution.converged
+
+    @property
+    def iterations(self):
+        return self._solution.iterations if self._solution is not None else int(self._store.solved.iterations[self._row])
+
+    @property
+    def message(self):
+        if self._solution is not None:
+            return self._solution.message
+        return MESSAGES[int(self._store.solved.status[self._row])]
+
+    @property
+    def start(self):
+        """(initial station, its source): the ``to_dict()["initial"]`` entry, e.g. ``"chasles (photo p)"``."""
+        if self._solution is not None:
+            entry = self._solution.initial[self.station_id]
+            return np.asarray(entry["xy"], dtype=float), entry["source"]
+        return self._store.stack.station[self._row].copy(), self._store.starts[self._row]
+
+    @property
+    def solved_by(self):
+        """"batch" (the stacked kernel) or "single" (:func:`adjust.solve`)."""
+        return "single" if self._solution is not None else "batch"
+
+    def station(self):
+        """The :class:`~adjust.location.solution.StationEstimate` (ellipses, pedal curve)."""
+        if self._solution is not None:
+            return self._solution.stations[self.station_id]
+        post = self.covariance_posterior
+        return StationEstimate(self.station_id, self.xy.copy(), self.covariance.copy(),
+                               None if post is None else post.copy(), self.confidence,
+                               self.redundancy if post is not None else None)
+
+    def to_dict(self):
+        """The single path's JSON keys for the fields held (no tests, warnings, report)."""
+        if self._solution is not None:
+            full = self._solution.to_dict()
+            return {key: full[key] for key in _KEYS if key in full}
+        problem, solved, row = self.problem, self._store.solved, self._row
+        photo = problem.photos[0]
+        scale = None if self.variance_factor is None else self.variance_factor / problem.sigma0 ** 2
+        core = solved.core_covariance[row]
+        sd = np.sqrt(np.diag(core))
+        sd_post = None if scale is None else sd * np.sqrt(scale)
+        values = [solved.kappa[row], solved.interior[row, 0], solved.interior[row, 1]]
+        parameters = {}
+        for i, label in enumerate(("kappa_deg", "principal_distance", "principal_point")):
+            estimated = i == 0 or self._store.projective
+            sigma = sd[i + 2] if estimated else 0.0
+            sigma_post = None if sd_post is None else (sd_post[i + 2] if estimated else 0.0)
+            convert = np.degrees if i == 0 else float
+            parameters[label] = {"value": wrapped_degrees(values[i]) if i == 0 else float(values[i]),
+                                 "sigma": float(convert(sigma)),
+                                 "sigma_post": None if sigma_post is None else float(convert(sigma_post)),
+                                 "status": FREE if estimated else FIXED}
+        index = {k: i for i, k in enumerate(photo.landmarks)}
+        landmarks = {}
+        for lid, landmark in problem.landmarks.items():
+            i = index[lid]
+            stochastic = not landmark.fixed
+            cov = solved.landmark_covariance[row, i] if stochastic else np.zeros((2, 2))
+            entry = {"xy": json_list(solved.landmarks[row, i]), "given": json_list(landmark.xy),
+                     "status": STOCHASTIC if stochastic else FIXED, "cov": json_list(cov),
+                     "cov_post": None if scale is None else json_list(scale * cov)}
+            if stochastic:
+                entry["residual"] = json_list(solved.landmark_residuals[row, i])
+                entry["redundancy_numbers"] = json_list(solved.landmark_redundancy[row, i])
+            landmarks[lid] = entry
+        sigmas = np.sqrt(np.diag(photo.covariance))
+        residuals = solved.u_residuals[row]
+        observations = [{"kind": "image_coordinate", "photo": photo.id, "landmark": k, "axis": "u", "u": float(u),
+                         "sigma": float(s), "adjusted": float(u + v), "residual": float(v),
+                         "redundancy_number": float(r)}
+                        for k, u, s, v, r in zip(photo.landmarks, photo.u, sigmas, residuals,
+                                                 solved.u_redundancy[row])]
+        start, start_source = self.start
+        return {"title": problem.title, "source": problem.source, "method": "adjustment", "model": "collinearity",
+                "converged": True, "iterations": self.iterations, "message": self.message,
+                "redundancy": self.redundancy, "sigma0_prior": problem.sigma0, "sigma0_post": self.sigma0_post,
+                "stations": {self.station_id: self.station().to_dict()},
+                "photos": {photo.id: {"station": photo.station, "camera": photo.camera, "parameters": parameters}},
+                "landmarks": landmarks, "observations": observations,
+                "initial": {"stations": {self.station_id: {"xy": json_list(start), "source": start_source}}}}
+
+    def __repr__(self):
+        x, y = self.xy
+        return f"<BatchResult {self.station_id}=({x:.2f}, {y:.2f}); r={self.redundancy}; {self.solved_by}>"
+
+
+#: The keys of the single path's JSON a :class:`BatchResult` carries.
+_KEYS = ("title", "source", "method", "model", "converged", "iterations", "message", "redundancy", "sigma0_prior",
+         "sigma0_post", "stations", "photos", "landmarks", "observations", "initial")

@@ -1,0 +1,343 @@
+"""The Gauss-Markov adjustment: assembly, whitening and the solve.
+
+Model (Gauss-Markov, non-linear, iterated)::
+
+    l + v = f(x),      Σ_ll = σ0² Q_ll,      P = Q_ll⁻¹
+
+with the stochastic parameter blocks entering as pseudo-observations
+``x_prior + v_x = x``.  Each observation group is whitened with the Cholesky
+factor L of its own covariance block (Σ_g = L Lᵀ), never with a dense inverse
+of the whole Σ_ll.  The linearised system in whitened form is
+
+    ẽ = L⁻¹ (l − f(x)),   Ã = L⁻¹ ∂f/∂x,   minimise ‖ẽ − Ã δ‖²,
+
+whose normal matrix Ãᵀ Ã = Aᵀ Σ_ll⁻¹ A = N / σ0².  The iteration itself is the
+job of a backend (:mod:`adjust.engine.backends`); the statistics at the solution are
+computed once, by :class:`adjust.engine.result.AdjustmentResult`, whatever the
+backend.
+
+Reference: W. Niemeier, *Ausgleichungsrechnung*, 2nd ed., de Gruyter 2008,
+ch. 4 (Gauss-Markov model) and 9.2 (stochastic unknowns).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+import scipy.sparse as sp
+from scipy.linalg import cholesky, solve_triangular
+
+from adjust.errors import JacobianError, ProblemError
+from adjust.engine.model import Identity, ObservationGroup, numerical_jacobian
+from adjust.engine.linalg import NormalEquations
+from adjust.engine.parameters import STOCHASTIC
+from adjust.engine.schur import SchurNormalEquations
+
+__all__ = ["Adjustment", "LINEAR_SOLVERS", "SPARSE_THRESHOLD"]
+
+LINEAR_SOLVERS = ("auto", "dense", "schur")
+#: Number of parameters above which ``linear_solver="auto"`` takes the sparse Schur path.  Below it a
+#: dense Cholesky of the u × u normal matrix (u³/3 flops, 8u² bytes) is cheaper than the sparse bookkeeping.
+SPARSE_THRESHOLD = 300
+
+
+class Adjustment:
+    """A least-squares adjustment problem, ready to solve.
+
+    Parameters
+    ----------
+    blocks : sequence of ParameterBlock
+    groups : sequence of ObservationGroup
+    sigma0 : float
+        A-priori standard deviation of unit weight σ0 (default 1).  The
+        covariances of the groups and of the stochastic blocks are a-priori
+        covariances Σ; the cofactors are Q = Σ / σ0².
+    linear_solver : {"auto", "dense", "schur"}
+        How the normal equations are formed and factorised: dense Cholesky
+        (:class:`~adjust.engine.linalg.NormalEquations`), or a sparse design matrix
+        reduced by the Schur complement on uncoupled blocks
+        (:class:`~adjust.engine.schur.SchurNormalEquations`).  ``"auto"`` takes the
+        sparse path above :data:`SPARSE_THRESHOLD` parameters.
+    eliminate : sequence of str, optional
+        Blocks to prefer for elimination on the sparse path (e.g. the
+        landmarks); by default every block is a candidate.
+    joint_priors : sequence of JointPrior, optional
+        Joint a-priori covariances of several stochastic blocks (one
+        pseudo-observation group ``"prior:<name>"`` each, instead of one group
+        per block).
+
+    Notes
+    -----
+    The caller's blocks and groups are not modified; :meth:`solve` returns a new
+    :class:`~adjust.engine.result.AdjustmentResult`.
+    """
+
+    def __init__(self, blocks, groups, sigma0=1.0, linear_solver="auto", eliminate=None, joint_priors=()):
+        self.blocks = {}
+        for block in blocks:
+            if block.name in self.blocks:
+                raise ProblemError(f"parameter block {block.name!r} defined twice")
+            self.blocks[block.name] = block
+        self.sigma0 = float(sigma0)
+        if linear_solver not in LINEAR_SOLVERS:
+            raise ProblemError(f"unknown linear solver {linear_solver!r}; choose one of {', '.join(LINEAR_SOLVERS)}")
+        self.linear_solver = linear_solver
+        self.eliminate = None if eliminate is None else list(eliminate)
+        self.groups = list(groups)
+        for group in self.groups:
+            for name in group.blocks:
+                if name not in self.blocks:
+                    raise ProblemError(f"group {group.name!r} refers to unknown parameter block {name!r}")
+        # stochastic blocks become pseudo-observation groups, one per block or per joint prior
+        self.joint_priors = list(joint_priors)
+        covered = {}
+        for prior in self.joint_priors:
+            for name in prior.blocks:
+                if name not in self.blocks or self.blocks[name].status != STOCHASTIC:
+                    raise ProblemError(f"joint prior {prior.name!r}: block {name!r} is not a stochastic block")
+                if name in covered:
+                    raise ProblemError(f"block {name!r} is in two joint priors ({covered[name]!r}, {prior.name!r})")
+                covered[name] = prior.name
+        self.prior_groups = []
+        #: {stochastic block: (its pseudo-observation group, its rows in that group)}
+        self.prior_rows = {}
+        for prior in self.joint_priors:
+            members = [self.blocks[b] for b in prior.blocks]
+            self.prior_groups.append(ObservationGroup(
+                name=f"prior:{prior.name}", model=Identity([b.size for b in members]), blocks=prior.blocks,
+                values=np.concatenate([b.value for b in members]), covariance=prior.covariance,
+                labels=tuple(f"{b.name}.{label}" for b in members for label in b.labels)))
+            offset = 0
+            for b in members:
+                self.prior_rows[b.name] = (f"prior:{prior.name}", slice(offset, offset + b.size))
+                offset += b.size
+        for b in self.blocks.values():
+            if b.status == STOCHASTIC and b.name not in covered:
+                self.prior_groups.append(ObservationGroup(
+                    name=f"prior:{b.name}", model=Identity(b.size), blocks=(b.name,), values=b.value,
+                    covariance=b.prior_covariance, labels=tuple(f"{b.name}.{label}" for label in b.labels)))
+                self.prior_rows[b.name] = (f"prior:{b.name}", slice(0, b.size))
+        # columns of the design matrix: one per component of every estimated block
+        self.columns = {}
+        offset = 0
+        for block in self.blocks.values():
+            if block.estimated:
+                self.columns[block.name] = slice(offset, offset + block.size)
+                offset += block.size
+        self.n_parameters = offset
+        self.all_groups = self.groups + self.prior_groups
+        self.group_by_name = {g.name: g for g in self.all_groups}
+        if len(self.group_by_name) != len(self.all_groups):
+            names = [g.name for g in self.all_groups]
+            raise ProblemError(f"observation group {next(n for n in names if names.count(n) > 1)!r} defined twice")
+        self.rows = {}
+        offset = 0
+        for group in self.all_groups:
+            self.rows[group.name] = slice(offset, offset + group.size)
+            offset += group.size
+        self.n_observations = offset
+        self._cholesky = {g.name: self._factor(g) for g in self.all_groups}
+        # a diagonal Σ_g (the common case) whitens by a division, without a BLAS call per group
+        self._diagonal = {name: np.diag(chol).copy() for name, chol in self._cholesky.items()
+                          if np.count_nonzero(chol - np.diag(np.diag(chol))) == 0}
+        self.sparse = linear_solver == "schur" or (linear_solver == "auto" and self.n_parameters > SPARSE_THRESHOLD)
+
+    def whiten(self, group, values):
+        """L_g⁻¹ values for a group's Cholesky factor L_g (a vector or a matrix of its rows)."""
+        diagonal = self._diagonal.get(group)
+        if diagonal is not None:
+            return values / (diagonal if values.ndim == 1 else diagonal[:, None])
+        return solve_triangular(self._cholesky[group], values, lower=True)
+
+    def normal_equations(self, design):
+        """Factorised normal equations of a whitened design matrix from :meth:`linearize`."""
+        if self.sparse:
+            return SchurNormalEquations(design, self.parameter_labels, list(self.columns.items()), self.eliminate)
+        return NormalEquations(design, self.parameter_labels)
+
+    def group_columns(self, group):
+        """Indices of the design-matrix columns a group touches (its estimated blocks, in order)."""
+        return np.concatenate([np.arange(self.columns[b].start, self.columns[b].stop)
+                               for b in dict.fromkeys(group.blocks) if b in self.columns]
+                              or [np.empty(0, dtype=int)])
+
+    @staticmethod
+    def _factor(group):
+        try:
+            return cholesky(group.covariance, lower=True)
+        except np.linalg.LinAlgError:
+            raise ProblemError(f"covariance of {group.name} is not positive definite") from None
+
+    @property
+    def redundancy(self) -> int:
+        """Redundancy r = n − u (observations incl. pseudo-observations minus unknowns)."""
+        return self.n_observations - self.n_parameters
+
+    @property
+    def parameter_labels(self):
+        """Label ``block.component`` of every column of the design matrix."""
+        return [f"{name}.{label}" for name in self.columns for label in self.blocks[name].labels]
+
+    def start_vector(self):
+        """Initial values of the estimated parameters, as one vector."""
+        x = np.empty(self.n_parameters)
+        for name, cols in self.columns.items():
+            x[cols] = self.blocks[name].start
+        return x
+
+    def block_values(self, x):
+        """Map a parameter vector back to ``{block name: value}`` (fixed blocks included)."""
+        return {name: (x[self.columns[name]] if name in self.columns else block.value)
+                for name, block in self.blocks.items()}
+
+    def linearize(self, x):
+        """Whitened misclosures ẽ and design matrix Ã at x.
+
+        Returns
+        -------
+        misclosure : ndarray (n,)
+            ẽ = L⁻¹ (l − f(x)).
+        design : ndarray (n, u), or scipy.sparse.csr_matrix on the sparse path
+            Ã = L⁻¹ ∂f/∂x.
+        """
+        values = self.block_values(x)
+        misclosure = np.empty(self.n_observations)
+        parts = []
+        for group in self.all_groups:
+            rows = self.rows[group.name]
+            misclosure[rows], columns, block = self._whitened_rows(group, values)
+            parts.append((np.arange(rows.start, rows.stop), columns, block))
+        if self.sparse:   # exact zeros dropped: they decide which blocks the Schur path may eliminate
+            triplets = [(rows[r], columns[c], block[r, c]) for rows, columns, block in parts
+                        for r, c in [np.nonzero(block)]]
+            rows, cols, data = (np.concatenate(t) for t in zip(*triplets))
+            return misclosure, sp.csr_matrix((data, (rows, cols)), shape=(self.n_observations, self.n_parameters))
+        design = np.zeros((self.n_observations, self.n_parameters))
+        for rows, columns, block in parts:
+            design[np.ix_(rows, columns)] = block
+        return misclosure, design
+
+    def _whitened_rows(self, group, values):
+        """(ẽ_g, the group's columns, Ã_g on those columns) at the block ``values``."""
+        predicted, jacobians = group.model.evaluate(*(values[b] for b in group.blocks))
+        columns = self.group_columns(group)
+        local = [b for b in dict.fromkeys(group.blocks) if b in self.columns]
+        starts = dict(zip(local, np.cumsum([0] + [self.blocks[b].size for b in local])))
+        block = np.zeros((group.size, columns.size))
+        for name, jac in zip(group.blocks, jacobians):
+            if name in starts:   # a block the model takes twice gets the sum of its Jacobians
+                block[:, starts[name]:starts[name] + self.blocks[name].size] += jac
+        return (self.whiten(group.name, group.model.residual(group.values, predicted)), columns,
+                self.whiten(group.name, block))
+
+    def cost(self, x):
+        """Weighted sum of squares ẽᵀẽ = (l − f)ᵀ Σ⁻¹ (l − f) (no Jacobian)."""
+        values = self.block_values(x)
+        total = 0.0
+        for group in self.all_groups:
+            predicted = group.model.evaluate(*(values[b] for b in group.blocks))[0]
+            e = self.whiten(group.name, group.model.residual(group.values, predicted))
+            total += float(e @ e)
+        return total
+
+    def rescaled(self, factors=None, start=None):
+        """A copy with rescaled covariances and/or other initial values.
+
+        Parameters
+        ----------
+        factors : dict, optional
+            ``{group name: f}`` with f a scalar (Σ_g ← f·Σ_g, a variance
+            component) or a vector of one factor per observation
+            (Σ_g ← D Σ_g D, D = diag(√f), a robust reweighting).  Stochastic
+            blocks are rescaled through their pseudo-observation group
+            ``"prior:<block>"``.
+        start : dict, optional
+            ``{block name: value}`` initial values (e.g. a previous solution).
+        """
+        factors = factors or {}
+        start = start or {}
+
+        def scale(cov, f):
+            root = np.sqrt(np.broadcast_to(np.asarray(f, dtype=float), (cov.shape[0],)))
+            return cov * np.outer(root, root)
+
+        blocks = []
+        for block in self.blocks.values():
+            changes = {}
+            if f"prior:{block.name}" in factors:
+                changes["prior_covariance"] = scale(block.prior_covariance, factors[f"prior:{block.name}"])
+            if block.name in start and block.estimated:
+                changes["start"] = start[block.name]
+            blocks.append(replace(block, **changes) if changes else block)
+        groups = [replace(g, covariance=scale(g.covariance, factors[g.name])) if g.name in factors else g
+                  for g in self.groups]
+        joint = [replace(p, covariance=scale(p.covariance, factors[f"prior:{p.name}"]))
+                 if f"prior:{p.name}" in factors else p for p in self.joint_priors]
+        return Adjustment(blocks, groups, sigma0=self.sigma0, linear_solver=self.linear_solver,
+                          eliminate=self.eliminate, joint_priors=joint)
+
+    def check_jacobians(self, rtol=1e-5, step=1e-6):
+        """Compare every model's analytic Jacobian with central differences at the start values.
+
+        The step for a component x is ``step·max(1, |x|)``, so the truncation
+        error is O(step²) relative; ``rtol`` is relative to the largest entry of
+        each block's Jacobian.
+
+        Raises
+        ------
+        JacobianError
+            Naming the group, the block, the worst entry and both values.
+        """
+        values = self.block_values(self.start_vector())
+        for group in self.groups:
+            blocks = [values[b] for b in group.blocks]
+            _, analytic = group.model.evaluate(*blocks)
+            numeric = numerical_jacobian(group.model, blocks, step)
+            for name, a, n in zip(group.blocks, analytic, numeric):
+                a = np.asarray(a, dtype=float)
+                if a.shape != n.shape:
+                    raise JacobianError(f"group {group.name}: the Jacobian with respect to {name} has shape "
+                                        f"{a.shape}, expected {n.shape}")
+                if not n.size:
+                    continue
+                scale = max(float(np.max(np.abs(n))), np.finfo(float).tiny)
+                worst = np.unravel_index(np.argmax(np.abs(a - n)), n.shape)
+                error = float(abs(a[worst] - n[worst])) / scale
+                if not error <= rtol:
+                    raise JacobianError(
+                        f"group {group.name}: ∂f/∂{name}[{worst[0]}, {worst[1]}] is {a[worst]:.6g} analytically "
+                        f"but {n[worst]:.6g} by central differences (error {error:.1e} of the largest entry)")
+
+    def solve(self, backend="gauss-newton", check_jacobian=False, **options):
+        """Iterate to the least-squares solution and compute its statistics.
+
+        Parameters
+        ----------
+        backend : str
+            Name of the solver backend (see :mod:`adjust.engine.backends`).
+        check_jacobian : bool
+            First compare every model's Jacobian with finite differences
+            (:meth:`check_jacobians`) and raise :class:`~adjust.errors.JacobianError`
+            on a mismatch.
+        **options
+            Passed to the backend (``max_iterations``, ``xtol``, ``ftol``).
+
+        Returns
+        -------
+        AdjustmentResult
+
+        Raises
+        ------
+        SingularConfigurationError
+            If the normal matrix is numerically singular.
+        ConvergenceError
+            If the iteration does not converge.
+        """
+        from adjust.engine.backends import get_backend
+        from adjust.engine.result import AdjustmentResult
+
+        if check_jacobian:
+            self.check_jacobians()
+        solution = get_backend(backend)(self, **options)
+        return AdjustmentResult(self, solution)

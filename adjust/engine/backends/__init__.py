@@ -1,0 +1,42 @@
+"""Solver backends.
+
+A backend takes an :class:`~adjust.engine.adjustment.Adjustment` and returns a
+:class:`~adjust.engine.backends.run.SolverRun` (the estimate and how it was reached).  Statistics are not
+the backend's job: they are computed from the final linearisation by
+:class:`adjust.engine.result.AdjustmentResult`, so every backend reports the same
+figures.
+
+``gauss-newton``  :func:`adjust.engine.backends.gauss_newton.gauss_newton` (the default);
+``ceres``         :func:`adjust.engine.backends.ceres.ceres`, Ceres Solver through pyceres,
+                  imported on first use so that `adjust` imports without pyceres.
+"""
+
+from __future__ import annotations
+
+from adjust.engine.backends.gauss_newton import gauss_newton
+from adjust.engine.backends.run import SolverRun
+from adjust.errors import ProblemError
+
+__all__ = ["SolverRun", "get_backend", "BACKENDS"]
+
+
+def get_backend(name):
+    """Return the backend function registered under ``name``."""
+    if name not in BACKENDS:
+        raise ProblemError(f"backend must be one of {', '.join(sorted(BACKENDS))}, got {name!r}")
+    return BACKENDS[name]
+
+
+def _ceres(adjustment, **options):
+    """The Ceres backend (:func:`adjust.engine.backends.ceres.ceres`), importing pyceres on first use."""
+    try:
+        from adjust.engine.backends.ceres import ceres
+    except ImportError as exc:
+        if exc.name != "pyceres":
+            raise
+        raise ProblemError("the ceres backend needs pyceres, which is not installed "
+                           "(pip install pyceres)") from None
+    return ceres(adjustment, **options)
+
+
+BACKENDS = {"gauss-newton": gauss_newton, "ceres": _ceres}

@@ -1,0 +1,122 @@
+"""Normal equations: factorisation, solution, inverse, and a singularity diagnosis.
+
+The whitened design matrix Ã is column-equilibrated (D = diag of its column
+norms) before the normal matrix is formed, so that parameters of very different
+units — a principal distance of ~2000 units and an angle in radians — do not
+spoil the condition number: N_s = D⁻¹ Ãᵀ Ã D⁻¹ has unit diagonal and its
+condition number measures the geometry, not the units.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+from scipy.linalg import cho_factor, cho_solve
+from scipy.linalg.lapack import dpocon
+
+from adjust.errors import SingularConfigurationError
+
+__all__ = ["NormalEquations", "CONDITION_LIMIT", "column_norms"]
+
+#: Largest condition number of the equilibrated normal matrix that we accept.
+#: At κ ≈ 1e12 a solution in double precision keeps only ~4 significant digits
+#: (ε·κ ≈ 1e-4); beyond that the configuration is treated as singular.
+CONDITION_LIMIT = 1e12
+
+
+def column_norms(squares, labels):
+    """√ of the column sums of squares of Ã, raising for a zero column (a parameter nothing observes)."""
+    norms = np.sqrt(np.asarray(squares, dtype=float).ravel())
+    if np.any(norms == 0):
+        missing = [labels[i] for i in np.flatnonzero(norms == 0)]
+        raise SingularConfigurationError(
+            f"the normal matrix is singular (condition number inf): the observations do not determine "
+            f"{', '.join(missing)} (its column of the design matrix is zero)")
+    return norms
+
+
+@dataclass
+class NormalEquations:
+    """Factorised normal equations of a whitened design matrix.
+
+    The condition number (``condition_number``, 1-norm, estimated by LAPACK
+    ``dpocon`` from the Cholesky factor) is checked against
+    :data:`CONDITION_LIMIT`; only a singular matrix is eigen-decomposed, to
+    name the parameters it leaves undetermined.
+
+    Parameters
+    ----------
+    design : ndarray (n, u)
+        Whitened design matrix Ã.
+    labels : list of str
+        Parameter labels, used to name the parameters a singular matrix leaves
+        undetermined.
+    """
+
+    design: np.ndarray
+    labels: list
+
+    def __post_init__(self):
+        norms = column_norms(np.einsum("ij,ij->j", self.design, self.design), self.labels)
+        self.scale = norms
+        scaled = self.design / norms
+        normal = scaled.T @ scaled
+        try:
+            self._factor = cho_factor(normal, lower=True)
+            # reciprocal condition number (1-norm) estimated from the factor, O(u²)
+            rcond, info = dpocon(self._factor[0], np.abs(normal).sum(axis=0).max(), uplo="L")
+            singular = info != 0 or rcond * CONDITION_LIMIT <= 1.0
+        except np.linalg.LinAlgError:
+            singular = True
+        if singular:
+            self._diagnose(normal)
+        self.condition_number = 1.0 / rcond
+
+    def weakest(self, count=4):
+        """Labels of the parameters along the weakest direction of the equilibrated normal matrix."""
+        scaled = self.design / self.scale
+        _, eigenvectors = np.linalg.eigh(scaled.T @ scaled)
+        weakest = eigenvectors[:, 0]
+        return [self.labels[i] for i in np.argsort(-np.abs(weakest)) if abs(weakest[i]) > 0.2][:count]
+
+    def _diagnose(self, normal):
+        """Raise with the parameters along the weakest eigenvector of the equilibrated N."""
+        eigenvalues, eigenvectors = np.linalg.eigh(normal)
+        condition = eigenvalues[-1] / max(eigenvalues[0], np.finfo(float).tiny)
+        weakest = eigenvectors[:, 0]
+        involved = [self.labels[i] for i in np.argsort(-np.abs(weakest)) if abs(weakest[i]) > 0.2][:6]
+        shown = "inf" if not np.isfinite(condition) or condition > 1e300 else f"{condition:.1e}"
+        raise SingularConfigurationError(
+            f"the normal matrix is singular (condition number {shown}): "
+            f"the observations do not determine {', '.join(involved)}")
+
+    def solve(self, misclosure):
+        """Least-squares step δ = (ÃᵀÃ)⁻¹ Ãᵀ ẽ."""
+        return self.apply_inverse(self.design.T @ misclosure)
+
+    def apply_inverse(self, rhs):
+        """(ÃᵀÃ)⁻¹ b for a vector or matrix b (u × k), through the factor."""
+        rhs = np.asarray(rhs, dtype=float)
+        scale = self.scale if rhs.ndim == 1 else self.scale[:, None]
+        return cho_solve(self._factor, rhs / scale) / scale
+
+    @cached_property
+    def _inverse(self):
+        inv_scaled = cho_solve(self._factor, np.eye(self.scale.size))
+        return inv_scaled / np.outer(self.scale, self.scale)
+
+    def inverse(self):
+        """(ÃᵀÃ)⁻¹ = (Aᵀ Σ_ll⁻¹ A)⁻¹, the a-priori covariance of the estimates (a copy)."""
+        return self._inverse.copy()
+
+    def selected(self, rows, cols):
+        """The sub-matrix ((ÃᵀÃ)⁻¹)[rows, cols] for index arrays ``rows``, ``cols``."""
+        return self._inverse[np.ix_(rows, cols)]
+
+    def step_ratio(self, step):
+        """max_i |δ_i| / σ_i: the size of a step against the precision of each parameter."""
+        if not step.size:
+            return 0.0
+        return float(np.max(np.abs(step) / np.sqrt(np.diag(self._inverse))))

@@ -1,0 +1,190 @@
+"""Results of an adjustment: estimates, residuals and their statistics.
+
+Notation (Niemeier 2008, ch. 4; Förstner & Wrobel 2016, ch. 4):
+
+======================  ==============================================
+``variance_factor``     σ̂0² = vᵀ P v / r,  r = n − u  (a posteriori)
+``cofactor``            Q_xx = N⁻¹,  N = Aᵀ P A,  P = Q_ll⁻¹ = σ0² Σ_ll⁻¹
+``covariance_prior``    Σ_xx = σ0² Q_xx   (a priori scale)
+``covariance_posterior`` Σ̂_xx = σ̂0² Q_xx  (a posteriori scale, r > 0)
+``residuals``           v = f(x̂) − l  (corrections: l + v = f(x̂))
+``residual_cofactor``   Q_vv = Q_ll − A Q_xx Aᵀ
+``redundancy_numbers``  r_i = (Q_vv P)_ii,  Σ r_i = r (P block-diagonal by group)
+======================  ==============================================
+
+Everything is evaluated at the final estimate, from one linearisation, and is
+shared by all backends.  Only the diagonal blocks of Q_vv (one per observation
+group) are formed, and only the blocks of Q_xx they need (the columns each group
+touches, :meth:`~adjust.engine.linalg.NormalEquations.selected`), so that the sparse
+path never forms the u × u inverse.
+"""
+
+from __future__ import annotations
+
+from functools import cached_property
+
+import numpy as np
+from scipy.linalg import solve_triangular
+
+
+__all__ = ["AdjustmentResult"]
+
+
+class AdjustmentResult:
+    """Estimates and statistics of a solved :class:`~adjust.engine.adjustment.Adjustment`.
+
+    Attributes
+    ----------
+    converged : bool
+    iterations : int
+    message : str
+        How the iteration ended.
+    redundancy : int
+        r = n − u.
+    sigma0_prior : float
+        σ0, the a-priori standard deviation of unit weight.
+    """
+
+    def __init__(self, adjustment, solution):
+        self.adjustment = adjustment
+        self.x = np.array(solution.x)
+        self.converged = solution.converged
+        self.iterations = solution.iterations
+        self.message = solution.message
+        self.cost_history = solution.cost_history
+        self.redundancy = adjustment.redundancy
+        self.sigma0_prior = adjustment.sigma0
+        self._misclosure, self._design = adjustment.linearize(self.x)
+        self.normal_equations = adjustment.normal_equations(self._design)
+
+    # ----------------------------------------------------------- parameters
+    @cached_property
+    def values(self):
+        """Estimated value of every block (fixed blocks at their value), by name."""
+        return self.adjustment.block_values(self.x)
+
+    def value(self, block):
+        """Estimate of one block."""
+        return self.values[block]
+
+    @cached_property
+    def covariance_prior(self):
+        """Σ_xx = σ0² Q_xx = (Aᵀ Σ_ll⁻¹ A)⁻¹, all estimated parameters (u × u, dense: small problems)."""
+        return self.normal_equations.inverse()
+
+    @cached_property
+    def cofactor(self):
+        """Q_xx = N⁻¹ = Σ_xx / σ0²."""
+        return self.covariance_prior / self.sigma0_prior ** 2
+
+    @cached_property
+    def weighted_sum_of_squares(self):
+        """Ω = vᵀ P v = σ0² · vᵀ Σ_ll⁻¹ v."""
+        return self.sigma0_prior ** 2 * float(self._misclosure @ self._misclosure)
+
+    @cached_property
+    def variance_factor(self):
+        """σ̂0² = vᵀ P v / r, or None when r = 0."""
+        if self.redundancy <= 0:
+            return None
+        return self.weighted_sum_of_squares / self.redundancy
+
+    @property
+    def sigma0_post(self):
+        """σ̂0, or None when r = 0."""
+        return None if self.variance_factor is None else float(np.sqrt(self.variance_factor))
+
+    @cached_property
+    def covariance_posterior(self):
+        """Σ̂_xx = σ̂0² Q_xx, or None when r = 0."""
+        if self.variance_factor is None:
+            return None
+        return self.variance_factor * self.cofactor
+
+    def covariance(self, block, other=None, posterior=False):
+        """Covariance sub-matrix of one block (or the cross-covariance of two).
+
+        Returns a zero matrix for fixed blocks, None for ``posterior=True``
+        when r = 0.
+        """
+        other = block if other is None else other
+        if posterior and self.variance_factor is None:
+            return None
+        blocks, columns = self.adjustment.blocks, self.adjustment.columns
+        if block not in columns or other not in columns:
+            return np.zeros((blocks[block].size, blocks[other].size))
+        rows, cols = (np.arange(columns[b].start, columns[b].stop) for b in (block, other))
+        covariance = self.prior_block(rows, cols)
+        return self.variance_factor * covariance / self.sigma0_prior ** 2 if posterior else covariance
+
+    def prior_block(self, rows, cols):
+        """Σ_xx[rows, cols] (a priori) for column indices, without the u × u matrix on the sparse path."""
+        return self.normal_equations.selected(rows, cols)
+
+    # ------------------------------------------------------------ residuals
+    def group(self, name):
+        """The observation group (or pseudo-observation group) called ``name``."""
+        return self.adjustment.group_by_name[name]
+
+    def residuals(self, group):
+        """Corrections v = f(x̂) − l of one group (pseudo-observations: ``"prior:<block>"``)."""
+        rows = self.adjustment.rows[group]
+        chol = self.adjustment._cholesky[group]
+        return -(chol @ self._misclosure[rows])
+
+    def adjusted_observations(self, group):
+        """l̂ = l + v."""
+        return self.group(group).values + self.residuals(group)
+
+    def group_design(self, group):
+        """(columns, Ã_g): the columns a group touches and its whitened design rows on them (dense)."""
+        adjustment = self.adjustment
+        columns = adjustment.group_columns(self.group(group))
+        design = self._design[adjustment.rows[group]][:, columns]
+        return columns, (design.toarray() if hasattr(design, "toarray") else design)
+
+    def hat_block(self, group):
+        """H̃_gg = Ã_g Σ_xx Ã_gᵀ, the group's diagonal block of the whitened hat matrix (computed once per group)."""
+        cache = self.__dict__.setdefault("_hat_blocks", {})
+        if group not in cache:
+            columns, design = self.group_design(group)
+            cache[group] = design @ self.normal_equations.selected(columns, columns) @ design.T
+            cache[group].flags.writeable = False          # shared by the statistics that use it
+        return cache[group]
+
+    def residual_cofactor(self, group):
+        """Q_vv of one group (its diagonal block): Q_ll − A Q_xx Aᵀ."""
+        chol = self.adjustment._cholesky[group]
+        whitened = np.eye(chol.shape[0]) - self.hat_block(group)
+        return chol @ whitened @ chol.T / self.sigma0_prior ** 2
+
+    def redundancy_numbers(self, group):
+        """r_i = (Q_vv P)_ii of one group (in [0, 1] for uncorrelated observations; Σ r_i = r)."""
+        chol = self.adjustment._cholesky[group]
+        reduced = np.eye(chol.shape[0]) - self.hat_block(group)
+        # (Q_vv P)_gg = L (I − H̃_gg) L⁻¹, P block-diagonal like Σ_ll
+        product = chol @ solve_triangular(chol.T, reduced.T, lower=False).T
+        return np.diag(product).copy()
+
+    def test_weights(self, group):
+        """M_ii, the diagonal of M = Σ⁻¹ Σ_vv Σ⁻¹ of one group (a-priori scale): the denominator of Baarda's w."""
+        chol = self.adjustment._cholesky[group]
+        inverse = solve_triangular(chol, np.eye(chol.shape[0]), lower=True)
+        reduced = np.eye(chol.shape[0]) - self.hat_block(group)
+        return np.einsum("ki,kl,li->i", inverse, reduced, inverse)
+
+    def controllability(self, group):
+        """c_i = M_ii / (Σ⁻¹)_ii ∈ [0, 1]: the share of an error of observation i its residuals reveal.
+
+        Equal to the redundancy number r_i for uncorrelated observations; with
+        correlations r_i can be negative or exceed 1, while c_i stays in [0, 1]
+        (Σ_vv ≤ Σ, so M ≤ Σ⁻¹).
+        """
+        chol = self.adjustment._cholesky[group]
+        inverse = solve_triangular(chol, np.eye(chol.shape[0]), lower=True)
+        return self.test_weights(group) / np.einsum("ki,ki->i", inverse, inverse)
+
+    @property
+    def group_names(self):
+        """Names of all observation groups, pseudo-observations last."""
+        return [g.name for g in self.adjustment.all_groups]

@@ -1,0 +1,727 @@
+"""The stacked one-photo problems in compiled code: one problem at a time, in machine code (numba).
+
+The arithmetic of :mod:`adjust.kernels.initial` (closed-form station, camera
+fit, the start's acceptance) and :mod:`adjust.kernels.gauss_newton` (the
+reduced normal equations, the line-searched Gauss-Newton iteration, the
+covariances and redundancy numbers), written out for one problem and looped
+over the stack.  One difference: the start runs the single path's whole
+search over five-subsets (:func:`adjust.location.initial.initial_station`), where the
+numpy stack tries the first five landmarks and leaves the rest to Python.  The numpy modules vectorise over the problems, so each of
+their ~300 operations per iteration walks arrays of a few thousand problems:
+about 10 µs per five-landmark problem, bound by memory traffic.  Here a
+problem's ~5,000 floating-point operations run in registers and L1 cache.
+Same formulas, same order of operations where it matters (the Cholesky, the
+line search, the stopping rule), so the two agree to rounding;
+``tests/test_batched_compiled.py`` checks them against each other and the
+single path.  The kernels release the GIL (``nogil=True``).
+
+The kernels are compiled on first use and cached on disk (``cache=True``:
+~20 s once per installation on the reference machine, then ~0.1 s to load).  Scratch arrays are allocated once per
+call, not per problem: an allocation costs about as much as a problem's
+arithmetic.  Division by zero gives inf/NaN (``error_model="numpy"``), which
+the checks turn into a failed row, as in the numpy modules.
+"""
+
+from __future__ import annotations
+
+from collections import namedtuple
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+from numba import njit
+
+from adjust.engine.backends.gauss_newton import COST_RESOLUTION, FLAT_STEP
+from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT, PhotoStack, StackSolution
+from adjust.models.chasles import CUBIC_DIRECTIONS as _DIRECTIONS
+from adjust.kernels.search import subsets
+
+__all__ = ["initial_values", "solve_stack"]
+
+_jit = njit(cache=True, error_model="numpy", nogil=True)
+
+
+# --------------------------------------------------------------------------- small dense linear algebra
+
+@_jit
+def _spd_inverse(a, k, chol, inv, out):
+    """out[:k, :k] = a[:k, :k]⁻¹ by Cholesky, as :func:`adjust.kernels.gauss_newton.spd_inverse` (NaN if not PD)."""
+    for j in range(k):
+        pivot = a[j, j]
+        for m in range(j):
+            pivot -= chol[j, m] * chol[j, m]
+        chol[j, j] = np.sqrt(pivot)
+        for i in range(j + 1, k):
+            s = a[i, j]
+            for m in range(j):
+                s -= chol[i, m] * chol[j, m]
+            chol[i, j] = s / chol[j, j]
+    for i in range(k):
+        inv[i, i] = 1.0 / chol[i, i]
+        for j in range(i - 1, -1, -1):
+            s = 0.0
+            for m in range(j, i):
+                s += chol[i, m] * inv[m, j]
+            inv[i, j] = -s * inv[i, i]
+    for i in range(k):
+        for j in range(i + 1):
+            s = 0.0
+            for m in range(i, k):
+                s += inv[m, i] * inv[m, j]
+            out[i, j] = s
+            out[j, i] = s
+
+
+@_jit
+def _median(values, n, work):
+    """Median of values[:n] (NaN if any is NaN, as numpy's), by insertion sort into ``work``."""
+    for i in range(n):
+        v = values[i]
+        if np.isnan(v):
+            return np.nan
+        j = i
+        while j > 0 and work[j - 1] > v:
+            work[j] = work[j - 1]
+            j -= 1
+        work[j] = v
+    return work[n // 2] if n % 2 else 0.5 * (work[n // 2 - 1] + work[n // 2])
+
+
+@_jit
+def _finite_median(values, n, work):
+    """Median of the finite values among values[:n] (NaN if there are none), as the single path's scores take it."""
+    m = 0
+    for i in range(n):
+        if np.isfinite(values[i]):
+            work[m] = values[i]
+            m += 1
+    return _median(work, m, values) if m else np.nan
+
+
+# --------------------------------------------------------------------------- initial values
+
+@_jit
+def _second_root(a, b, c, k, p, q, dx, dy):
+    """N, D of the conic through A, B, C, K with cross-ratio p/q on the direction d (batched_initial)."""
+    acx, acy = c[0] - a[0], c[1] - a[1]
+    akx, aky = k[0] - a[0], k[1] - a[1]
+    abx, aby = b[0] - a[0], b[1] - a[1]
+    bkx, bky = k[0] - b[0], k[1] - b[1]
+    bcx, bcy = c[0] - b[0], c[1] - b[1]
+    w_ac = dx * acy - dy * acx
+    w_ak = dx * aky - dy * akx
+    numerator = q * w_ac * (abx * aky - aby * akx) - p * w_ak * (abx * acy - aby * acx)
+    denominator = q * w_ac * (dx * bky - dy * bkx) - p * w_ak * (dx * bcy - dy * bcx)
+    return numerator, denominator
+
+
+@_jit
+def _closed_form(landmarks, u, directions):
+    """Station from the first five landmarks, as :func:`adjust.kernels.initial.closed_form_stations`; NaN if degenerate."""
+    a, b, c, d, e = landmarks[0], landmarks[1], landmarks[2], landmarks[3], landmarks[4]
+    ua, ub, uc, ud, ue = u[0], u[1], u[2], u[3], u[4]
+    r_p, r_q = (uc - ua) * (ud - ub), (uc - ub) * (ud - ua)
+    s_p, s_q = (uc - ua) * (ue - ub), (uc - ub) * (ue - ua)
+    n00 = n01 = n11 = h0 = h1 = 0.0
+    for j in range(directions.shape[0]):
+        ex, ey = directions[j, 0], directions[j, 1]
+        n1, d1 = _second_root(a, b, c, d, r_p, r_q, ex, ey)
+        n2, d2 = _second_root(a, b, c, e, s_p, s_q, ex, ey)
+        cubic = n1 * d2 - n2 * d1
+        known = ((b[0] - a[0]) * ey - (b[1] - a[1]) * ex) * ((c[0] - a[0]) * ey - (c[1] - a[1]) * ex)
+        s0, s1 = known * ey, -known * ex
+        n00 += s0 * s0
+        n01 += s0 * s1
+        n11 += s1 * s1
+        h0 += s0 * cubic
+        h1 += s1 * cubic
+    det = n00 * n11 - n01 * n01
+    gx, gy = (n11 * h0 - n01 * h1) / det, (n00 * h1 - n01 * h0) / det
+    norm = np.sqrt(gx * gx + gy * gy)
+    gx, gy = gx / norm, gy / norm
+    n1, d1 = _second_root(a, b, c, d, r_p, r_q, gx, gy)
+    n2, d2 = _second_root(a, b, c, e, s_p, s_q, gx, gy)
+    t = n1 / d1 if abs(d1) >= abs(d2) else n2 / d2
+    x, y = a[0] + t * gx, a[1] + t * gy
+    lo, hi, nearest = np.inf, -np.inf, np.inf
+    for i in range(5):
+        for m in range(2):
+            lo, hi = min(lo, landmarks[i, m]), max(hi, landmarks[i, m])
+        nearest = min(nearest, np.hypot(landmarks[i, 0] - x, landmarks[i, 1] - y))
+    if (ua == ub or ub == uc or ua == uc or ud == ue or not (np.isfinite(x) and np.isfinite(y))
+            or nearest < 1e-9 * (hi - lo)):
+        return np.nan, np.nan
+    return x, y
+
+
+@_jit
+def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch, vectors, m3, m4, chol, inv,
+                out):
+    """κ, c, u0 at (x, y), the landmarks behind the camera, and the median |error| of the finite errors.
+
+    The fit of :func:`adjust.kernels.initial.fit_cameras`; the score of :func:`adjust.location.initial._score`.
+    """
+    n = u.shape[0]
+    rx, ry, uu = scratch[0], scratch[1], scratch[2]
+    for i in range(n):
+        dx, dy = landmarks[i, 0] - x, landmarks[i, 1] - y
+        rho = np.sqrt(dx * dx + dy * dy)
+        rx[i], ry[i] = dx / rho, dy / rho
+    if calibrated:
+        c, u0 = focal, principal_point
+        sin_sum = cos_sum = 0.0
+        for i in range(n):
+            theta = np.arctan2(landmarks[i, 1] - y, landmarks[i, 0] - x) + np.arctan((u[i] - u0) / c)
+            sin_sum += np.sin(theta)
+            cos_sum += np.cos(theta)
+        kappa = np.arctan2(sin_sum / n, cos_sum / n)
+    else:
+        shift = 0.0
+        lo, hi = np.inf, -np.inf
+        for i in range(n):
+            shift += u[i]
+            lo, hi = min(lo, u[i]), max(hi, u[i])
+        shift /= n
+        scale = max(hi - lo, 1.0)
+        m0 = m1 = 0.0
+        for i in range(n):
+            uu[i] = (u[i] - shift) / scale
+            m0 += rx[i]
+            m1 += ry[i]
+        m0, m1 = m0 / n, m1 / n
+        norm = np.sqrt(m0 * m0 + m1 * m1)
+        m0, m1 = m0 / norm, m1 / norm
+        # the linear fit with q = a0 + μ a0⊥, then two inverse iterations with the 4 × 4 Gram matrix
+        m3[:, :] = 0.0
+        g4, shifted = m4[0], m4[1]
+        g4[:, :] = 0.0
+        rhs, solution, null, previous, nxt = vectors[0, :3], vectors[1, :3], vectors[2], vectors[3], vectors[4]
+        rhs[:] = 0.0
+        for i in range(n):
+            on_axis = rx[i] * m0 + ry[i] * m1
+            off_axis = ry[i] * m0 - rx[i] * m1
+            row = (uu[i] * off_axis, -rx[i], -ry[i])
+            target = -uu[i] * on_axis
+            for p in range(3):
+                rhs[p] += row[p] * target
+                for q in range(3):
+                    m3[p, q] += row[p] * row[q]
+            row4 = (uu[i] * rx[i], uu[i] * ry[i], -rx[i], -ry[i])
+            for p in range(4):
+                for q in range(4):
+                    g4[p, q] += row4[p] * row4[q]
+        _spd_inverse(m3, 3, chol, inv, out)
+        solution[:] = 0.0
+        for p in range(3):
+            for q in range(3):
+                solution[p] += out[p, q] * rhs[q]
+        null[0], null[1] = m0 - solution[0] * m1, m1 + solution[0] * m0
+        null[2], null[3] = solution[1], solution[2]
+        trace = g4[0, 0] + g4[1, 1] + g4[2, 2] + g4[3, 3]
+        shifted[:, :] = g4                       # G + δI, δ a tiny shift (exactly consistent data: λ₁ = 0)
+        for p in range(4):
+            shifted[p, p] += 1e-14 * trace
+        _spd_inverse(shifted, 4, chol, inv, out)
+        for _ in range(2):
+            norm = dot = 0.0
+            for p in range(4):
+                previous[p] = null[p]
+                s = 0.0
+                for q in range(4):
+                    s += out[p, q] * null[q]
+                nxt[p] = s
+                norm += s * s
+                dot += s * null[p]
+            norm = np.sqrt(norm)
+            sign = np.sign(dot / norm)
+            for p in range(4):
+                null[p] = nxt[p] / norm * sign
+        finite_gram, moved = True, 0.0
+        for p in range(4):
+            moved += (null[p] - previous[p]) ** 2
+            for q in range(4):
+                finite_gram = finite_gram and np.isfinite(g4[p, q])
+        if not (np.sqrt(moved) < 1e-12):     # not settled (λ₁/λ₂ not small): LAPACK's eigh
+            null[:] = np.linalg.eigh(g4 if finite_gram else np.where(np.isfinite(g4), g4, 0.0))[1][:, 0]
+        finite = finite_gram
+        for p in range(4):
+            finite = finite and np.isfinite(null[p])
+        front = 0
+        for i in range(n):
+            front += rx[i] * null[0] + ry[i] * null[1] > 0
+        if front < n / 2:
+            for p in range(4):
+                null[p] = -null[p]
+        lam = np.sqrt(null[0] * null[0] + null[1] * null[1])
+        ax, ay = null[0] / lam, null[1] / lam
+        kappa = np.arctan2(ay, ax)
+        c = (null[2] * ay - null[3] * ax) / lam * scale
+        u0 = (null[2] * ax + null[3] * ay) / lam * scale + shift
+        if not finite:
+            kappa = c = u0 = np.nan
+    cos, sin = np.cos(kappa), np.sin(kappa)
+    behind = 0
+    error = scratch[3, :n]
+    for i in range(n):
+        dx, dy = landmarks[i, 0] - x, landmarks[i, 1] - y
+        along = dx * cos + dy * sin
+        behind += not (along > 0)
+        error[i] = abs(u[i] - (u0 + c * (dx * sin - dy * cos) / along))
+    return kappa, c, u0, behind, _finite_median(error, n, scratch[0])
+
+
+@_jit
+def _expected_error(landmarks, x, y, kappa, c, u_covariance, landmark_covariance, variance, work):
+    """Median σ of a correct start's reprojection errors, as :func:`adjust.kernels.initial.expected_error`."""
+    n = landmarks.shape[0]
+    cos, sin = np.cos(kappa), np.sin(kappa)
+    for i in range(n):
+        dx, dy = landmarks[i, 0] - x, landmarks[i, 1] - y
+        tangent = (dx * sin - dy * cos) / (dx * cos + dy * sin)
+        factor = -c * (1 + tangent * tangent) / (dx * dx + dy * dy)
+        gx, gy = -factor * dy, factor * dx
+        s = landmark_covariance[i]
+        variance[i] = u_covariance[i, i] + gx * (s[0, 0] * gx + s[0, 1] * gy) + gy * (s[1, 0] * gx + s[1, 1] * gy)
+    median = _finite_median(variance, n, work)
+    return np.sqrt(median) if np.isfinite(median) else 0.0
+
+
+@_jit
+def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks, landmark_covariance, xy0, focal,
+                    principal_point, station, kappa, interior, accepted):
+    """The single path's start (:func:`adjust.location.initial.initial_station`) for each problem.
+
+    ``xy0`` where finite; else the closed form on each five-subset in turn, scored by (landmarks behind,
+    median |error|) with the camera fitted at it, stopping at the first with none behind and the median
+    at its expected size, keeping the best otherwise.  Accepted: a given xy0, that stop, or — for a
+    projective photo, whose search has no other candidates — the best five-subset.  Not accepted (the
+    Python search takes the row): a calibrated photo without that stop, for which the single path goes
+    on to three-ray resections, and a subset whose first labelling is degenerate (two landmarks on one
+    ray: equal u), for which :func:`adjust.models.chasles_station` tries the other labellings.
+    """
+    count, n = u.shape
+    scratch, vectors = np.empty((5, n)), np.zeros((5, 4))
+    m3, m4 = np.empty((3, 3)), np.empty((2, 4, 4))
+    chol, inv, out = np.zeros((4, 4)), np.zeros((4, 4)), np.zeros((4, 4))
+    five, five_u = np.empty((5, 2)), np.empty(5)
+    for b in range(count):
+        f = focal[b] if calibrated else 0.0
+        p = principal_point[b] if calibrated else 0.0
+        lb, ub = landmarks[b], u[b]
+        if np.isfinite(xy0[b, 0]) and np.isfinite(xy0[b, 1]):
+            x, y = xy0[b, 0], xy0[b, 1]
+            k, c, u0, _, _ = _fit_camera(lb, ub, x, y, calibrated, f, p, scratch, vectors, m3, m4, chol, inv, out)
+            station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1] = x, y, k, c, u0
+            accepted[b] = True
+            continue
+        best = (np.nan, np.nan, np.nan, f if calibrated else np.nan, p if calibrated else np.nan)
+        image_floor = np.inf
+        for i in range(n):
+            image_floor = min(image_floor, np.sqrt(u_covariance[b, i, i]))
+        best_behind, best_error, found, stop, deferred = n + 1, np.inf, False, False, False
+        for candidate in range(subsets.shape[0]):
+            for j in range(5):
+                five[j, 0], five[j, 1] = lb[subsets[candidate, j], 0], lb[subsets[candidate, j], 1]
+                five_u[j] = ub[subsets[candidate, j]]
+            x, y = _closed_form(five, five_u, directions)
+            if np.isnan(x):        # a degenerate first labelling: the single path tries the other nine
+                deferred = True    # (chasles_station); the Python search takes the row
+                break
+            k, c, u0, behind, error = _fit_camera(lb, ub, x, y, calibrated, f, p, scratch, vectors, m3, m4,
+                                                  chol, inv, out)
+            if np.isnan(error):
+                continue
+            if not found or behind < best_behind or (behind == best_behind and error < best_error):
+                best, best_behind, best_error, found = (x, y, k, c, u0), behind, error, True
+            # the expected size is √median(Σ_u,ii + g_iᵀ Σ_i g_i) ≥ √min Σ_u,ii over the landmarks with a finite
+            # error (those have a finite g_i): below that bound the rule holds without computing it
+            if behind == 0 and (error <= image_floor
+                                or error <= _expected_error(lb, x, y, k, c, u_covariance[b], landmark_covariance[b],
+                                                            scratch[0], scratch[4])):
+                stop = True
+                break
+        station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1] = best
+        accepted[b] = not deferred and (stop or (found and not calibrated))
+
+
+def _run(kernel, shared, rows, threads=1):
+    """kernel(*shared, *rows) with the rows (arrays of one row per problem) cut into ``threads`` parts.
+
+    The parts run in as many threads at once (the kernels release the GIL); every problem's result
+    is the same whatever the number of threads.
+    """
+    count = len(rows[0])
+    threads = max(1, min(int(threads), count))
+    if threads == 1:
+        kernel(*shared, *rows)
+        return
+    bounds = np.linspace(0, count, threads + 1).astype(int)
+    with ThreadPoolExecutor(threads) as pool:
+        for future in [pool.submit(kernel, *shared, *(a[lo:hi] for a in rows))
+                       for lo, hi in zip(bounds[:-1], bounds[1:])]:
+            future.result()
+
+
+def _floats(*arrays):
+    return [np.ascontiguousarray(a, dtype=float) for a in arrays]
+
+
+def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, focal=None, principal_point=None,
+                   threads=1):
+    """(station, κ, interior (c, u0), accepted) of :func:`adjust.batch.many.prepare_stack`, compiled.
+
+    Unlike :func:`adjust.kernels.initial.initial_values`, which tries the first five landmarks only,
+    this runs the single path's whole search over five-subsets (:func:`adjust.kernels.search.subsets`, the
+    same list and order), so a redundant noisy problem needs no Python fallback.  ``threads``: see
+    :func:`solve_stack`.
+    """
+    count, n = u.shape
+    candidates = np.array(subsets(n, 5) if n >= 5 else np.empty((0, 5)), dtype=np.int64).reshape(-1, 5)
+    calibrated = focal is not None
+    station, kappa = np.empty((count, 2)), np.empty(count)
+    interior, accepted = np.empty((count, 2)), np.empty(count, dtype=np.bool_)
+    xy0 = np.full((count, 2), np.nan) if xy0 is None else xy0
+    if not calibrated:
+        focal = principal_point = np.zeros(count)
+    rows = _floats(u, u_covariance, landmarks, landmark_covariance, xy0, focal, principal_point)
+    _run(_initial_kernel, (calibrated, _DIRECTIONS, candidates), rows + [station, kappa, interior, accepted],
+         threads)
+    return station, kappa, interior, accepted
+
+
+# --------------------------------------------------------------------------- Gauss-Newton
+
+@_jit
+def _cost(u, u_weight, prior, landmark_weight, x, y, kappa, c, u0, landmarks, e_u, diagonal):
+    """χ² = e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i (``e_u`` is scratch)."""
+    n = u.shape[0]
+    cos, sin = np.cos(kappa), np.sin(kappa)
+    total = 0.0
+    for i in range(n):
+        dx, dy = landmarks[i, 0] - x, landmarks[i, 1] - y
+        e_u[i] = u[i] - (u0 + c * (dx * sin - dy * cos) / (dx * cos + dy * sin))
+        ex, ey = prior[i, 0] - landmarks[i, 0], prior[i, 1] - landmarks[i, 1]
+        w = landmark_weight[i]
+        total += w[0, 0] * ex * ex + (w[0, 1] + w[1, 0]) * ex * ey + w[1, 1] * ey * ey
+    quadratic = 0.0
+    for i in range(n):
+        if diagonal:
+            quadratic += u_weight[i, i] * e_u[i] * e_u[i]
+            continue
+        s = 0.0
+        for j in range(n):
+            s += u_weight[i, j] * e_u[j]
+        quadratic += s * e_u[i]
+    return quadratic + total
+
+
+@_jit
+def _linearize(u, u_covariance, prior, landmark_covariance, x, y, kappa, c, u0, landmarks, k, w, diagonal):
+    """Reduced normal equations at (x, y, κ, c, u0, ℓ) into the workspace ``w``; returns the condition.
+
+    As :func:`adjust.kernels.gauss_newton._linearize`: A = ∂u/∂p, C = Σ_u + diag(g_iᵀ Σ_i g_i), K = C⁻¹,
+    N = Aᵀ K A solved equilibrated, Q = N⁻¹, and diag Z, Z = K − K A Q Aᵀ K (Z itself: :func:`_z_matrix`).
+    """
+    n = u.shape[0]
+    design, g, sigma_g, e_u, e_l = w.design, w.g, w.sigma_g, w.e_u, w.e_l
+    reduced, c_matrix, k_reduced, gradient, scale = w.reduced, w.c_matrix, w.k_reduced, w.gradient, w.scale
+    q_core, chol_k, inv_k, chol_n, inv_n = w.q_core, w.chol_k, w.inv_k, w.chol_n, w.inv_n
+    z_diag, k_design_q = w.z_diag, w.k_design_q
+    cos, sin = np.cos(kappa), np.sin(kappa)
+    for i in range(n):
+        dx, dy = landmarks[i, 0] - x, landmarks[i, 1] - y
+        tangent = (dx * sin - dy * cos) / (dx * cos + dy * sin)
+        c_secant2 = c * (1.0 + tangent * tangent)
+        factor = c_secant2 / (dx * dx + dy * dy)
+        gx, gy = factor * dy, -factor * dx
+        design[i, 0], design[i, 1], design[i, 2] = -gx, -gy, c_secant2
+        if k == 5:
+            design[i, 3], design[i, 4] = tangent, 1.0
+        e_u[i] = u[i] - (u0 + c * tangent)
+        e_l[i, 0], e_l[i, 1] = prior[i, 0] - landmarks[i, 0], prior[i, 1] - landmarks[i, 1]
+        s = landmark_covariance[i]
+        sgx, sgy = s[0, 0] * gx + s[0, 1] * gy, s[1, 0] * gx + s[1, 1] * gy
+        g[i, 0], g[i, 1], sigma_g[i, 0], sigma_g[i, 1] = gx, gy, sgx, sgy
+        reduced[i] = e_u[i] - (gx * e_l[i, 0] + gy * e_l[i, 1])
+        if diagonal:
+            c_matrix[i, i] = u_covariance[i, i] + gx * sgx + gy * sgy
+        else:
+            for j in range(n):
+                c_matrix[i, j] = u_covariance[i, j]
+            c_matrix[i, i] += gx * sgx + gy * sgy
+    km, kd, normal = w.k_matrix, w.k_design, w.normal
+    if diagonal:            # Σ_u diagonal, so is C: K = diag(1/C_ii), and every product is O(n k²)
+        for i in range(n):
+            km[i, i] = 1.0 / c_matrix[i, i]
+            k_reduced[i] = reduced[i] * km[i, i]
+            for p in range(k):
+                kd[i, p] = design[i, p] * km[i, i]
+    else:
+        _spd_inverse(c_matrix, n, chol_n, inv_n, km)
+        for i in range(n):
+            s = 0.0
+            for j in range(n):
+                s += km[i, j] * reduced[j]
+            k_reduced[i] = s
+            for p in range(k):
+                s = 0.0
+                for j in range(n):
+                    s += km[i, j] * design[j, p]
+                kd[i, p] = s
+    for p in range(k):
+        s = 0.0
+        for i in range(n):
+            s += design[i, p] * k_reduced[i]
+        gradient[p] = s
+        for q in range(p + 1):
+            s = 0.0
+            for i in range(n):
+                s += design[i, p] * kd[i, q]
+            normal[p, q] = normal[q, p] = s
+    for p in range(k):
+        scale[p] = 1.0 / np.sqrt(normal[p, p])          # D⁻¹
+    for p in range(k):
+        for q in range(k):
+            normal[p, q] *= scale[p] * scale[q]
+    _spd_inverse(normal, k, chol_k, inv_k, q_core)
+    norm_n = norm_i = 0.0
+    for q in range(k):
+        col_n = col_i = 0.0
+        for p in range(k):
+            col_n += abs(normal[p, q])
+            col_i += abs(q_core[p, q])
+        norm_n, norm_i = max(norm_n, col_n), max(norm_i, col_i)
+    for p in range(k):
+        for q in range(k):
+            q_core[p, q] *= scale[p] * scale[q]
+    kdq = k_design_q
+    for i in range(n):
+        for q in range(k):
+            s = 0.0
+            for p in range(k):
+                s += kd[i, p] * q_core[p, q]
+            kdq[i, q] = s
+        s = 0.0
+        for q in range(k):
+            s += kdq[i, q] * kd[i, q]
+        z_diag[i] = km[i, i] - s
+    return norm_n * norm_i
+
+
+@_jit
+def _z_matrix(w, n, k):
+    """Z = K − K A Q Aᵀ K (symmetric) from the last linearisation, into ``w.z``."""
+    k_design, k_design_q, k_matrix, z = w.k_design, w.k_design_q, w.k_matrix, w.z
+    for i in range(n):
+        for j in range(i + 1):
+            s = 0.0
+            for q in range(k):
+                s += k_design_q[i, q] * k_design[j, q]
+            z[i, j] = z[j, i] = k_matrix[i, j] - s
+
+
+#: The scratch arrays of one problem (a namedtuple: numba compiles a field's access to a load).
+Workspace = namedtuple("Workspace", [
+    "design", "g", "sigma_g", "e_l", "c_matrix", "chol_n", "inv_n", "k_matrix", "k_design", "normal", "chol_k",
+    "inv_k", "q_core", "k_design_q", "z", "d_landmarks", "trial_landmarks", "landmark_sd",
+    "e_u", "reduced", "k_reduced", "gradient", "scale", "z_diag", "step", "misfit", "core_sd", "core_values"])
+
+
+@_jit
+def _workspace(n, k):
+    """A :data:`Workspace` for n landmarks and k core unknowns (the fields' shapes in their order)."""
+    return Workspace(np.zeros((n, k)), np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2)),
+                     np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, k)),
+                     np.zeros((k, k)), np.zeros((k, k)), np.zeros((k, k)), np.zeros((k, k)), np.zeros((n, k)),
+                     np.zeros((n, n)), np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2)),
+                     np.zeros(n), np.zeros(n), np.zeros(n), np.zeros(k), np.zeros(k), np.zeros(n), np.zeros(k),
+                     np.zeros(n), np.zeros(k), np.zeros(k))
+
+
+@_jit
+def _standard_deviations(w, landmark_covariance, stochastic, k, n):
+    """σ of the core unknowns, √diag Q, and of the stochastic landmarks' coordinates, √diag Q_ℓℓ, into the workspace."""
+    for p in range(k):
+        w.core_sd[p] = np.sqrt(w.q_core[p, p])
+    for i in range(n):
+        if stochastic[i]:
+            for m in range(2):
+                w.landmark_sd[i, m] = np.sqrt(landmark_covariance[i, m, m] - w.z_diag[i] * w.sigma_g[i, m] ** 2)
+
+
+@_jit
+def _in_sigma(core, landmarks, w, stochastic, k, n):
+    """max |v_i|/σ_i over the core unknowns and the stochastic landmarks' coordinates (NaN propagates)."""
+    core_sd, landmark_sd = w.core_sd, w.landmark_sd
+    out = 0.0
+    for p in range(k):
+        r = abs(core[p]) / core_sd[p]
+        if r > out or np.isnan(r):
+            out = r
+    for i in range(n):
+        if stochastic[i]:
+            for m in range(2):
+                r = abs(landmarks[i, m]) / landmark_sd[i, m]
+                if r > out or np.isnan(r):
+                    out = r
+        if np.isnan(out):
+            break
+    return out
+
+
+@_jit
+def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, landmark_covariance, station, kappa,
+                  interior, landmarks, core_covariance, landmark_cov_out, chi2, u_residuals, landmark_residuals,
+                  u_redundancy, landmark_redundancy, iterations, status, failed, condition):
+    count, n = u.shape
+    w = _workspace(n, k)
+    d_landmarks, e_l, e_u, g, gradient, k_design = w.d_landmarks, w.e_l, w.e_u, w.g, w.gradient, w.k_design
+    k_reduced, misfit, q_core, sigma_g, step = w.k_reduced, w.misfit, w.q_core, w.sigma_g, w.step
+    trial_landmarks, z, z_diag, reduced, design = w.trial_landmarks, w.z, w.z_diag, w.reduced, w.design
+    core_values = w.core_values
+    u_weight, chol, inv = np.empty((n, n)), np.zeros((n, n)), np.zeros((n, n))
+    landmark_weight = np.zeros((n, 2, 2))
+    stochastic = np.zeros(n, dtype=np.bool_)
+    for b in range(count):
+        diagonal = True
+        for i in range(n):
+            for j in range(n):
+                diagonal = diagonal and (i == j or u_covariance[b, i, j] == 0)
+        if diagonal:
+            for i in range(n):
+                u_weight[i, i] = 1.0 / u_covariance[b, i, i]
+        else:
+            _spd_inverse(u_covariance[b], n, chol, inv, u_weight)
+        for i in range(n):
+            s = landmark_covariance[b, i]
+            stochastic[i] = s[0, 0] != 0 or s[0, 1] != 0 or s[1, 0] != 0 or s[1, 1] != 0
+            det = s[0, 0] * s[1, 1] - s[0, 1] * s[1, 0]
+            if stochastic[i]:
+                landmark_weight[i, 0, 0], landmark_weight[i, 1, 1] = s[1, 1] / det, s[0, 0] / det
+                landmark_weight[i, 0, 1], landmark_weight[i, 1, 0] = -s[0, 1] / det, -s[1, 0] / det
+            else:
+                landmark_weight[i] = 0.0
+        ub, sb, pb, lb = u[b], u_covariance[b], prior[b], landmark_covariance[b]
+        x, y, kap, c, u0 = station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1]
+        lm = landmarks[b]
+        lm[:, :] = pb
+        cost = _cost(ub, u_weight, pb, landmark_weight, x, y, kap, c, u0, lm, misfit, diagonal)
+        cond = _linearize(ub, sb, pb, lb, x, y, kap, c, u0, lm, k, w, diagonal)
+        state, broke = 0, False
+        for iteration in range(1, max_iterations + 1):
+            iterations[b] = iteration
+            for p in range(k):
+                s = 0.0
+                for q in range(k):
+                    s += q_core[p, q] * gradient[q]
+                step[p] = s
+            linear_cost = 0.0          # the linear model's cost after the step, (y − A δp)ᵀ K (y − A δp)
+            for i in range(n):
+                s, r = k_reduced[i], reduced[i]
+                for p in range(k):
+                    s -= k_design[i, p] * step[p]
+                    r -= design[i, p] * step[p]
+                linear_cost += r * s
+                for m in range(2):
+                    d_landmarks[i, m] = e_l[i, m] + sigma_g[i, m] * s
+            predicted = cost - linear_cost                 # ‖Ã δ‖², the decrease the linear model predicts
+            _standard_deviations(w, lb, stochastic, k, n)
+            ratio = _in_sigma(step, d_landmarks, w, stochastic, k, n)       # max |δ|/σ
+            bad = not np.isfinite(ratio) or not (cond / limit < 1)
+            accepted, factor, new_cost = False, 1.0, np.nan
+            if not bad:
+                for halving in range(31):
+                    f = 0.5 ** halving
+                    for i in range(n):
+                        for m in range(2):
+                            trial_landmarks[i, m] = lm[i, m] + f * d_landmarks[i, m]
+                    trial = _cost(ub, u_weight, pb, landmark_weight, x + f * step[0], y + f * step[1],
+                                  kap + f * step[2], c + f * step[3] if k == 5 else c,
+                                  u0 + f * step[4] if k == 5 else u0, trial_landmarks, misfit, diagonal)
+                    if np.isfinite(trial) and (trial <= cost * (1 + 1e-12) + 1e-300
+                                               or (halving == 0 and predicted <= COST_RESOLUTION * cost)):
+                        accepted, factor, new_cost = True, f, trial
+                        break
+            if not accepted:
+                if not bad and ratio < FLAT_STEP:      # already at the numerical floor
+                    state = 3
+                else:
+                    failed[b] = True
+                broke = True
+                break
+            x, y, kap = x + factor * step[0], y + factor * step[1], kap + factor * step[2]
+            if k == 5:
+                c, u0 = c + factor * step[3], u0 + factor * step[4]
+            for i in range(n):
+                for m in range(2):
+                    lm[i, m] += factor * d_landmarks[i, m]
+            previous, cost = cost, new_cost
+            # the float spacing 4ε|x| of the parameters, in σ: a step below it is rounding
+            core_values[0], core_values[1], core_values[2] = x, y, kap
+            if k == 5:
+                core_values[3], core_values[4] = c, u0
+            resolution = 4 * np.finfo(np.float64).eps * _in_sigma(core_values, lm, w, stochastic, k, n)
+            if ratio < max(xtol, resolution):
+                state, broke = 1, True
+                break
+            if abs(previous - cost) <= ftol * cost and ratio < FLAT_STEP:
+                state, broke = 2, True
+                break
+            cond = _linearize(ub, sb, pb, lb, x, y, kap, c, u0, lm, k, w, diagonal)
+        if not broke:
+            failed[b] = True                           # no convergence in max_iterations
+        status[b] = state
+        station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1] = x, y, kap, c, u0
+        # Statistics at the final estimates.  After a last step below FLAT_STEP·σ the linearisation before
+        # it serves: the Jacobian moved by a relative 1e-8·σ/ρ (σ ≪ ρ, the distances), far below the 1e-7
+        # the covariances are compared to; χ² and e_u are those of the accepted trial at the final point.
+        if state == 1 and ratio < FLAT_STEP:
+            chi2[b] = cost
+            for i in range(n):
+                e_u[i] = misfit[i]
+                e_l[i, 0], e_l[i, 1] = pb[i, 0] - lm[i, 0], pb[i, 1] - lm[i, 1]
+        else:
+            cond = _linearize(ub, sb, pb, lb, x, y, kap, c, u0, lm, k, w, diagonal)
+            chi2[b] = _cost(ub, u_weight, pb, landmark_weight, x, y, kap, c, u0, lm, misfit, diagonal)
+        condition[b] = cond
+        finite = np.isfinite(chi2[b]) and cond < limit
+        for p in range(k):
+            for q in range(k):
+                core_covariance[b, p, q] = q_core[p, q]
+                finite = finite and np.isfinite(q_core[p, q])
+        failed[b] = failed[b] or not finite
+        if not diagonal:
+            _z_matrix(w, n, k)
+        for i in range(n):
+            u_residuals[b, i] = -e_u[i]
+            if diagonal:                                # r_u = diag(Σ_u Z)
+                u_redundancy[b, i] = sb[i, i] * z_diag[i]
+            else:
+                s = 0.0
+                for j in range(n):
+                    s += sb[i, j] * z[j, i]
+                u_redundancy[b, i] = s
+            for m in range(2):
+                landmark_residuals[b, i, m] = -e_l[i, m]
+                landmark_redundancy[b, i, m] = z_diag[i] * sigma_g[i, m] * g[i, m]
+                for q in range(2):
+                    landmark_cov_out[b, i, m, q] = lb[i, m, q] - z_diag[i] * sigma_g[i, m] * sigma_g[i, q]
+
+
+def solve_stack(s: PhotoStack, *, max_iterations=50, xtol=1e-10, ftol=1e-14, threads=1) -> StackSolution:
+    """:func:`adjust.kernels.gauss_newton.solve_stack`, compiled: the same iteration, estimates and statistics.
+
+    ``threads`` > 1 solves that many parts of the stack at once, each in its own thread.
+    """
+    count, n = s.u.shape
+    k = s.n_core
+    station, kappa, interior = (np.array(a, dtype=float) for a in (s.station, s.kappa, s.interior))
+    out = dict(landmarks=np.empty((count, n, 2)), core_covariance=np.empty((count, k, k)),
+               landmark_covariance=np.empty((count, n, 2, 2)), chi2=np.empty(count),
+               u_residuals=np.empty((count, n)), landmark_residuals=np.empty((count, n, 2)),
+               u_redundancy=np.empty((count, n)), landmark_redundancy=np.empty((count, n, 2)),
+               iterations=np.zeros(count, dtype=np.int64), status=np.zeros(count, dtype=np.int64),
+               failed=np.zeros(count, dtype=np.bool_), condition=np.empty(count))
+    shared = (k, int(max_iterations), float(xtol), float(ftol), BATCH_CONDITION_LIMIT)
+    rows = _floats(s.u, s.u_covariance, s.landmarks, s.landmark_covariance) + [station, kappa, interior]
+    _run(_solve_kernel, shared, rows + list(out.values()), threads)
+    return StackSolution(station=station, kappa=kappa, interior=interior, **out)

@@ -1,0 +1,118 @@
+"""Initial values of stations and cameras from closed forms.
+
+A station is started, in order of preference, from its ``xy0``; from the
+article's closed form (two Chasles conics) on a well-conditioned five of the
+landmarks of one of its photos; or, for a calibrated photo, from the three-ray
+resection.  For more landmarks than the closed form takes, candidate subsets
+are scored by the median absolute reprojection error of *all* the photo's
+landmarks with the camera fitted linearly at the candidate station (fewer
+landmarks behind the camera first); the search stops at the first candidate
+with every landmark in front and the median error at its expected size (the
+image noise and the map noise carried into the image), and otherwise keeps the best — so one blunder does not
+spoil the start.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from adjust.models import (chasles_station, fit_camera, fit_orientation, three_ray_resection)
+from adjust.models.resection import camera_bearings
+
+from adjust.errors import SingularConfigurationError, SolveError
+from adjust.kernels.search import subsets
+
+__all__ = ["initial_station", "initial_camera", "subsets"]
+
+def _score(photo, points, station, map_covariances=None):
+    """(landmarks behind the camera, median absolute reprojection error, its expected size) of the
+    camera fitted at ``station``.
+
+    The expected size is the median σ of u_i − û_i from the image noise and, if given, the map
+    noise carried into the image: σ_i² = Σ_u,ii + g_iᵀ Σ_P,i g_i with g_i = ∂u_i/∂P_i (a landmark
+    3 m off at 500 m moves ~9 units in a photo of c = 1500).
+    """
+    with np.errstate(all="ignore"):
+        kappa, c, u0 = initial_camera(photo, points, station)
+        d = points - station
+        a = np.array([np.cos(kappa), np.sin(kappa)])
+        along = d @ a
+        tangent = (d[:, 0] * a[1] - d[:, 1] * a[0]) / along
+        predicted = u0 + c * tangent
+        # the median absolute error: one blunder among the landmarks does not decide the ranking
+        # (and a landmark at the candidate itself, whose direction is undefined, is left out)
+        errors = np.abs(photo.u - predicted)
+        if not np.any(np.isfinite(errors)):
+            return None
+        error = float(np.median(errors[np.isfinite(errors)]))
+        variance = np.diag(photo.covariance)[::2 if photo.camera == "frame" else 1].copy()   # frame: u₁, v₁, …
+        if map_covariances is not None:
+            rho2 = np.einsum("ij,ij->i", d, d)
+            g = (-c * (1 + tangent ** 2) / rho2)[:, None] * np.column_stack([-d[:, 1], d[:, 0]])
+            variance = variance + np.einsum("ij,ijk,ik->i", g, map_covariances, g)
+        expected = float(np.sqrt(np.median(variance[np.isfinite(variance)]))) if np.any(np.isfinite(variance)) \
+            else 0.0
+    if not np.isfinite(error):
+        return None
+    return int(np.sum(along <= 0)), error, expected
+
+
+def _candidates(photo, points):
+    n = len(photo.landmarks)
+    if n >= 5:
+        for subset in subsets(n, 5):
+            idx = list(subset)
+            try:
+                yield chasles_station(points[idx], photo.u[idx]).station, "chasles"
+            except SingularConfigurationError:
+                continue
+    if photo.focal is not None and n >= 3:           # calibrated, or a calibrated frame photo
+        rays = -camera_bearings(photo.u, photo.focal, photo.principal_point)
+        for subset in subsets(n, 3):
+            idx = list(subset)
+            x = three_ray_resection(points[idx], rays[idx])
+            if x is not None:
+                yield x, "three-ray resection"
+
+
+def initial_station(problem, station_id):
+    """Initial position and its source for one station.
+
+    Raises
+    ------
+    SolveError
+        If no photo of the station yields a closed-form position (then the
+        file should give ``xy0``).
+    """
+    station = problem.stations[station_id]
+    if station.xy0 is not None:
+        return station.xy0.copy(), "xy0"
+    best = None
+    for photo in sorted(problem.photos_of(station_id), key=lambda p: -len(p.landmarks)):
+        points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
+        map_covariances = np.array([np.zeros((2, 2)) if problem.landmarks[k].fixed
+                                    else problem.landmarks[k].covariance for k in photo.landmarks])
+        for x, source in _candidates(photo, points):
+            score = _score(photo, points, x, map_covariances)
+            if score is None:
+                continue
+            if best is None or score[:2] < best[0]:
+                best = (score[:2], x, f"{source} (photo {photo.id})")
+            if score[0] == 0 and score[1] <= score[2]:  # all in front, median error at the noise level: done
+                return best[1], best[2]
+    if best is None:
+        calibrated = any(p.camera == "calibrated" for p in problem.photos_of(station_id))
+        hint = (" — for a calibrated photo the station may lie on the circle through its landmarks (the danger "
+                "circle, where resection is undetermined)" if calibrated else "")
+        raise SolveError(f"station {station_id!r}: no closed-form initial value (no five landmarks of one "
+                         f"photo, or three of a calibrated photo, in a determined configuration{hint}); "
+                         f"give [[stations]] xy0")
+    return best[1], best[2]
+
+
+def initial_camera(photo, points, station):
+    """(κ, c, u0) of a photo at a known station (c, u0 as given for a calibrated camera)."""
+    if photo.focal is not None:
+        kappa = fit_orientation(station, points, photo.u, photo.focal, photo.principal_point)
+        return kappa, photo.focal, photo.principal_point
+    return fit_camera(station, points, photo.u)

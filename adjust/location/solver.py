@@ -1,0 +1,404 @@
+"""The photo-location problem as a Gauss-Markov adjustment, and its closed form.
+
+Blocks (see docs/models.md):
+
+==============================  ========  ====================================
+``station:<id>``                (x, y)    free
+``photo:<id>:orientation``      (κ)       free
+``photo:<id>:interior``         (c, u0)   free (projective) / fixed (calibrated)
+``landmark:<id>``               (x, y)    stochastic (``sigma``/``cov``) or fixed
+==============================  ========  ====================================
+
+Two functional models of the same photos:
+
+``collinearity`` (default)
+    each image coordinate is an observation of
+    :class:`~adjust.models.HorizontalPhoto`;
+``cross-ratio``
+    each projective photo's n − 3 cross-ratios, with their covariance
+    propagated from Σ_u, observe :class:`~adjust.models.PencilCrossRatio`
+    (the article's formulation); the camera parameters are eliminated.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance, fit_camera
+from adjust.models.cross_ratio import image_cross_ratios
+
+from adjust.location.configuration import WEAK_CONDITION, check_problem, check_solution, check_station, explain_singularity
+from adjust.engine.datum import solve_inner_constraints
+from adjust.stats.diagnostics import Diagnostics
+from adjust.engine.adjustment import Adjustment
+from adjust.location.frame_photos import frame_photo, height_blocks, initial_height_and_level
+from adjust.errors import ProblemError, SingularConfigurationError, SolveError
+from adjust.location.initial import initial_camera, initial_station
+from adjust.engine.model import ObservationGroup
+from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, JointPrior, ParameterBlock
+from adjust.stats.robust import ESTIMATORS, robust_adjustment
+from adjust.location.solution import Solution
+from adjust.location.stack import solve_stacked, stack_shape
+from adjust.location.survey import datum_reason, network_blocks, survey_groups
+from adjust.stats.vce import NotEstimableError, estimate_variance_components
+
+__all__ = ["solve", "build_adjustment", "variance_component_groups", "landmark_covariance_matrix", "METHODS",
+           "MODELS"]
+
+METHODS = ("adjustment", "closed-form")
+#: A variance component with a smaller share of the redundancy is reported as poorly determined
+#: (its relative standard deviation √(2/r_k) exceeds 45 %).
+WEAK_COMPONENT = 10.0
+#: A robust weight at or below this counts as a rejected observation (it no longer counts in r).
+REJECTED_WEIGHT = 1e-6
+MODELS = ("collinearity", "cross-ratio")
+
+
+def _points(problem, photo):
+    return np.array([problem.landmarks[k].xy for k in photo.landmarks])
+
+
+def _require_distinct_image_coordinates(problem, photo, what):
+    """Cross-ratios are 0, 1 or ∞ when two landmarks lie on one ray (equal u)."""
+    order = np.argsort(photo.u)
+    for i, j in zip(order[:-1], order[1:]):
+        if photo.u[i] == photo.u[j]:
+            raise SingularConfigurationError(
+                f"{problem.source}: photo {photo.id!r}: landmarks {photo.landmarks[i]} and {photo.landmarks[j]} "
+                f"have the same image coordinate ({photo.u[i]:g}), which {what} cannot take "
+                f"(a cross-ratio would be 0, 1 or infinite); the collinearity model can")
+
+
+def build_adjustment(problem, model="collinearity", linear_solver="auto"):
+    """The :class:`~adjust.engine.adjustment.Adjustment` of a problem, with initial values.
+
+    On the sparse path (``linear_solver``, see :class:`~adjust.engine.adjustment.Adjustment`)
+    the landmarks are the blocks eliminated by the Schur complement.
+
+    Returns
+    -------
+    adjustment : Adjustment
+    initial : dict
+        ``{station id: {"xy": [...], "source": "..."}}``.
+    """
+    if model not in MODELS:
+        raise ProblemError(f"unknown model {model!r}; choose one of {', '.join(MODELS)}")
+    if model == "cross-ratio":
+        for photo in problem.photos:
+            if photo.camera == "frame":
+                raise ProblemError(f"{problem.source}: photo {photo.id!r}: the cross-ratio model takes no frame "
+                                   f"photos (it is one-dimensional); use the collinearity model")
+            if photo.camera != "projective" or len(photo.landmarks) < 5:
+                raise ProblemError(f"{problem.source}: photo {photo.id!r}: the cross-ratio model takes "
+                                   f"projective photos with at least 5 landmarks")
+            _require_distinct_image_coordinates(problem, photo, "the cross-ratio model")
+    blocks, initial = [], {}
+    surveyed = {p for s in problem.survey for pts in s.points for p in pts}
+    # with several stations, each closed-form start (a minimal five, noisy) is first adjusted from its
+    # own photos alone: the joint adjustment then starts from locally consistent stations
+    refine = sum(1 for sid in problem.stations if problem.photos_of(sid)) > 1
+    refined = _own_resections(problem) if refine else {}
+    for sid in problem.stations:
+        if not problem.photos_of(sid) and sid not in surveyed:
+            continue
+        if sid in refined:
+            xy, source = refined[sid]
+        elif problem.photos_of(sid):
+            xy, source = initial_station(problem, sid)
+        else:
+            xy, source = _survey_start(problem, sid)
+        check_station(problem, sid, xy)  # a start on a landmark would divide by zero
+        initial[sid] = {"xy": [float(v) for v in xy], "source": source}
+        blocks.append(ParameterBlock(f"station:{sid}", xy, ("x", "y")))
+    for lid, landmark in problem.landmarks.items():
+        blocks.append(ParameterBlock(f"landmark:{lid}", landmark.xy, ("x", "y"),
+                                     FIXED if landmark.fixed else STOCHASTIC, landmark.covariance))
+    heights = _station_heights(problem, initial)
+    if heights or any(lm.z is not None for lm in problem.landmarks.values()):
+        blocks += height_blocks(problem, heights)
+    groups = []
+    for photo in problem.photos:
+        points = _points(problem, photo)
+        station = f"station:{photo.station}"
+        landmark_blocks = tuple(f"landmark:{k}" for k in photo.landmarks)
+        if photo.camera == "frame":
+            frame_blocks, group = frame_photo(problem, photo, np.array(initial[photo.station]["xy"]),
+                                              heights[photo.station][0])
+            blocks += frame_blocks
+            groups.append(group)
+        elif model == "collinearity":
+            kappa, c, u0 = initial_camera(photo, points, np.array(initial[photo.station]["xy"]))
+            blocks.append(ParameterBlock(f"photo:{photo.id}:orientation", [kappa], ("kappa",)))
+            blocks.append(ParameterBlock(f"photo:{photo.id}:interior", [c, u0],
+                                         ("principal_distance", "principal_point"),
+                                         FREE if photo.camera == "projective" else FIXED))
+            groups.append(ObservationGroup(
+                f"photo:{photo.id}", HorizontalPhoto(len(points)),
+                (station, f"photo:{photo.id}:orientation", f"photo:{photo.id}:interior") + landmark_blocks,
+                photo.u, photo.covariance, tuple(photo.landmarks)))
+        else:
+            values, covariance = image_cross_ratios(photo.u, photo.covariance)
+            a, b, c = photo.landmarks[:3]
+            groups.append(ObservationGroup(
+                f"photo:{photo.id}", PencilCrossRatio(len(points)), (station,) + landmark_blocks,
+                values, covariance, tuple(f"({a},{b},{c},{k})" for k in photo.landmarks[3:])))
+    if problem.survey:
+        start = {b.name: b.start for b in blocks}
+        extra_blocks, extra_groups = survey_groups(problem, start)
+        blocks += extra_blocks
+        groups += extra_groups
+    landmark_blocks = [b.name for b in blocks if b.name.startswith("landmark:")]
+    joint = [JointPrior(c.name, tuple(f"landmark:{k}" for k in c.ids), c.covariance)
+             for c in problem.landmark_covariances]
+    return Adjustment(blocks, groups, sigma0=problem.sigma0, linear_solver=linear_solver,
+                      eliminate=landmark_blocks, joint_priors=joint), initial
+
+
+def _own_problem(problem, sid):
+    """The sub-problem of station ``sid``: its (one-dimensional) photos and their landmarks as given; None
+    for a station with a frame photo."""
+    from dataclasses import replace
+    photos = problem.photos_of(sid)
+    if any(p.camera == "frame" for p in photos):
+        return None
+    used = {k for p in photos for k in p.landmarks}
+    joint = tuple(c for c in problem.landmark_covariances if used & set(c.ids))
+    used |= {k for c in joint for k in c.ids}
+    return replace(problem, photos=tuple(photos), survey=(), landmark_covariances=joint,
+                   landmarks={k: v for k, v in problem.landmarks.items() if k in used},
+                   stations={sid: problem.stations[sid]}, source=f"{problem.source}: station {sid}")
+
+
+def _own_resections(problem):
+    """{station: (xy, source)}: each station with photos adjusted from its own photos alone.
+
+    Stations of one horizontal photo (the shape :func:`adjust.location.stack.stack_shape` accepts) are solved
+    together in its compiled stack, from the single path's start; the others one by one, from
+    :func:`~adjust.location.initial.initial_station`, without the statistics.  A station whose own adjustment
+    fails keeps its closed-form start; a frame photo's station is left out (it has its own start).
+    """
+    from dataclasses import replace
+
+    ids = [sid for sid in problem.stations if problem.photos_of(sid)]
+    subs = {sid: _own_problem(problem, sid) for sid in ids}
+    stacked = [sid for sid in ids if subs[sid] is not None and stack_shape(subs[sid]) is not None]
+    out = {}
+    for chunk, _, solved, starts in solve_stacked([subs[sid] for sid in stacked]):
+        for row, i in enumerate(chunk):
+            if not solved.failed[row]:
+                out[stacked[i]] = (solved.station[row].copy(), f"{starts[row]}, then adjusted from its own photos")
+    for sid in ids:
+        if sid in out or subs[sid] is None:
+            continue
+        xy, source = initial_station(problem, sid)      # raises if there is no closed-form start
+        out[sid] = (xy, source)
+        start = replace(subs[sid], stations={sid: replace(problem.stations[sid], xy0=np.asarray(xy, dtype=float))})
+        try:
+            adjustment, _ = build_adjustment(start, linear_solver="dense")
+            out[sid] = (adjustment.solve().value(f"station:{sid}").copy(),
+                        f"{source}, then adjusted from its own photos")
+        except SolveError:
+            pass
+    return out
+
+
+def landmark_covariance_matrix(problem, ids):
+    """The joint a-priori covariance (2n × 2n, order x₁, y₁, …) of landmarks ``ids``: their own 2×2
+    blocks, the cross-covariances of a ``[[landmark_covariance]]``, zero for fixed landmarks."""
+    position = {k: i for i, k in enumerate(ids)}
+    cov = np.zeros((2 * len(ids), 2 * len(ids)))
+    for i, k in enumerate(ids):
+        if not problem.landmarks[k].fixed:
+            cov[2 * i:2 * i + 2, 2 * i:2 * i + 2] = problem.landmarks[k].covariance
+    for block in problem.landmark_covariances:
+        for a, ka in enumerate(block.ids):
+            for b, kb in enumerate(block.ids):
+                if ka in position and kb in position:
+                    i, j = position[ka], position[kb]
+                    cov[2 * i:2 * i + 2, 2 * j:2 * j + 2] = block.covariance[2 * a:2 * a + 2, 2 * b:2 * b + 2]
+    return cov
+
+
+def _survey_start(problem, sid):
+    """Start of a station seen by no photo: its xy0, the mean of its observed positions, or of the
+    landmarks plus the coordinate differences (baselines) that join it to them."""
+    station = problem.stations[sid]
+    if station.xy0 is not None:
+        return station.xy0.copy(), "xy0"
+    fixes = [s.values for s in problem.survey if s.kind == "position" and s.points[0][0] == sid]
+    if fixes:
+        return np.mean(fixes, axis=0), "position"
+    ends = [(s.points[0], s.values) for s in problem.survey if s.kind == "coordinate difference"]
+    baselines = [problem.landmarks[a].xy + d for (a, b), d in ends if b == sid and a in problem.landmarks]
+    baselines += [problem.landmarks[b].xy - d for (a, b), d in ends if a == sid and b in problem.landmarks]
+    if baselines:
+        return np.mean(baselines, axis=0), "coordinate difference"
+    raise SolveError(f"station {sid!r}: no initial value (no photo, no [[positions]] fix, no baseline from a "
+                     f"landmark); give [[stations]] xy0")
+
+
+def _station_heights(problem, initial):
+    """``{station: (z, fixed)}`` for the stations of frame photos: the given z, a z0, or an estimate."""
+    heights = {}
+    for sid, station in problem.stations.items():
+        frames = [p for p in problem.photos_of(sid) if p.camera == "frame"]
+        if not frames:
+            continue
+        if station.z is not None:
+            heights[sid] = (station.z, True)
+        elif station.z0 is not None:
+            heights[sid] = (station.z0, False)
+        else:
+            photo = frames[0]
+            points = _points(problem, photo)
+            z = np.array([problem.landmarks[k].z for k in photo.landmarks])
+            xy = np.array(initial[sid]["xy"])
+            c = photo.focal if photo.focal is not None else fit_camera(xy, points, photo.u)[1]
+            heights[sid] = (initial_height_and_level(photo, points, z, xy, c)[0], False)
+        initial[sid]["z"] = heights[sid][0]
+    return heights
+
+
+def variance_component_groups(problem, model="collinearity"):
+    """The default variance components: each photo's observations, and all map coordinates."""
+    components = {f"photo {p.id}": [f"photo:{p.id}"] for p in problem.photos}
+    joint = {k: c.name for c in problem.landmark_covariances for k in c.ids}
+    stochastic = list(dict.fromkeys(f"prior:{joint.get(k, f'landmark:{k}')}"
+                                    for k, lm in problem.landmarks.items() if not lm.fixed))
+    stochastic += [f"prior:landmark:{k}:z" for k, lm in problem.landmarks.items()
+                   if lm.z is not None and lm.z_variance is not None]
+    if stochastic:
+        components["map"] = stochastic
+    return components
+
+
+def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alpha0=0.001, beta0=0.80,
+          confidence=0.95, vce=False, robust=None, linear_solver="auto", **options):
+    """Locate the station(s) of a problem.
+
+    Parameters
+    ----------
+    problem : Problem
+        From :func:`adjust.load`.
+    method : {"adjustment", "closed-form"}
+        The Gauss-Markov adjustment (any number of photos and landmarks), or
+        the article's closed form (one projective photo, five landmarks).
+    model : {"collinearity", "cross-ratio"}
+        Functional model of the adjustment.
+    alpha : float
+        Significance level of the global test (two-sided χ²), default 0.05.
+    alpha0, beta0 : float
+        Significance level and power of data snooping (defaults 0.001, 0.80).
+    confidence : float
+        Probability of the confidence ellipses (default 0.95).
+    vce : bool
+        Estimate variance components (each photo, the map) — Förstner.
+    robust : {None, "huber", "tukey"}
+        Iteratively reweighted least squares with this estimator.
+    linear_solver : {"auto", "dense", "schur"}
+        Dense normal equations, or the sparse Schur-complement path (``"auto"``:
+        sparse above :data:`adjust.engine.adjustment.SPARSE_THRESHOLD` parameters).
+    **options
+        Passed to the solver backend (``max_iterations``, ``xtol``, ``ftol``).
+
+    Returns
+    -------
+    Solution
+
+    Raises
+    ------
+    ProblemError
+        Bad options or a problem the method does not take (exit status 2).
+    SolveError
+        A configuration that cannot be solved, with its reason (exit status 3).
+    """
+    if not 0 < confidence < 1:
+        raise ProblemError(f"confidence must be between 0 and 1, got {confidence}")
+    for name, value in (("alpha", alpha), ("alpha0", alpha0), ("beta0", beta0)):
+        if not 0 < value < 1:
+            raise ProblemError(f"{name} must be between 0 and 1, got {value}")
+    if method not in METHODS:
+        raise ProblemError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+    if robust is not None and robust not in ESTIMATORS:
+        raise ProblemError(f"unknown robust estimator {robust!r}; choose one of {', '.join(sorted(ESTIMATORS))}")
+    if method == "closed-form" and (vce or robust):
+        raise ProblemError("--vce and --robust need --method adjustment")
+    if vce and robust:
+        raise ProblemError("choose either --vce or --robust, not both")
+    if problem.datum == "inner" and (vce or robust or method != "adjustment"):
+        raise ProblemError(f"{problem.source}: datum = 'inner' takes the plain adjustment (no --vce, --robust "
+                           f"or closed form)")
+    warnings = check_problem(problem)
+    if method == "closed-form":
+        return _closed_form(problem, confidence, warnings)
+    adjustment, initial = build_adjustment(problem, model, linear_solver)
+    components = robust_info = None
+    try:
+        if vce:
+            result, estimated, _ = estimate_variance_components(
+                adjustment, variance_component_groups(problem, model), **options)
+            components = {c.name: c for c in estimated}
+        elif robust:
+            result, weights, iterations, scale = robust_adjustment(adjustment, robust, **options)
+            rejected = sum(int(np.sum(w <= REJECTED_WEIGHT)) for w in weights.values())
+            robust_info = {"estimator": robust, "iterations": iterations, "weights": weights, "scale": scale,
+                           "rejected": rejected}
+        elif problem.datum == "inner":
+            result = solve_inner_constraints(adjustment, network_blocks(adjustment), **options)
+        else:
+            result = adjustment.solve(**options)
+    except NotEstimableError as exc:   # --vce on a problem without the redundancy for it
+        result = adjustment.solve(**options)
+        warnings = list(warnings) + [f"--vce ignored: {exc}"]
+    except SingularConfigurationError as exc:
+        start = {sid: np.array(info["xy"]) for sid, info in initial.items()}
+        reasons = explain_singularity(problem, start)
+        datum = datum_reason(adjustment) if problem.survey else None
+        reasons = ([datum] if datum else []) + reasons
+        raise SingularConfigurationError(str(exc) + "".join(f"; {r}" for r in reasons)) from None
+    diagnostics = Diagnostics(result, alpha=alpha, alpha0=alpha0, beta0=beta0,
+                              reliability_blocks=[f"station:{sid}" for sid in initial], reliability_scope="concerned",
+                              excluded=robust_info["rejected"] if robust_info else 0)
+    solution = Solution.from_adjustment(problem, result, model, initial, diagnostics=diagnostics,
+                                        confidence=confidence, variance_components=components,
+                                        robust=robust_info, warnings=warnings)
+    if problem.datum == "inner":
+        solution.warnings.append("datum = 'inner': the coordinates and their covariances refer to the centroid, "
+                                 "mean orientation (and scale) of the start values xy0 (a free network: only "
+                                 "distances, angles and residuals are independent of that choice)")
+    normal = result.normal_equations
+    weakest = normal.weakest() if normal.condition_number > WEAK_CONDITION else []
+    solution.warnings += check_solution(problem, solution.stations, normal.condition_number, weakest)
+    for c in (components or {}).values():
+        if c.at_boundary:
+            solution.warnings.append(f"variance component {c.name!r} runs to zero and is held at {c.factor:g}: "
+                                     f"its stated σ are far too pessimistic, or its errors cannot be told "
+                                     f"apart from the others'")
+        elif c.estimated and c.redundancy < WEAK_COMPONENT:
+            solution.warnings.append(f"variance component {c.name!r} rests on a redundancy of only "
+                                     f"{c.redundancy:.1f}: its factor {c.factor:.3g} ± {c.sigma:.2g} is poorly "
+                                     f"determined")
+        elif not c.estimated:
+            solution.warnings.append(f"variance component {c.name!r} is not estimable (redundancy "
+                                     f"{c.redundancy:.2f}) and was held at 1")
+    return solution
+
+
+def _closed_form(problem, confidence=0.95, warnings=()):
+    if len(problem.photos) != 1 or problem.photos[0].camera != "projective" \
+            or len(problem.photos[0].landmarks) != 5:
+        raise ProblemError(f"{problem.source}: the closed form takes exactly one projective photo "
+                           f"with exactly five landmarks; use --method adjustment")
+    photo = problem.photos[0]
+    _require_distinct_image_coordinates(problem, photo, "the closed-form covariance")
+    points = _points(problem, photo)
+    chasles = chasles_station(points, photo.u)
+    order = list(chasles.order)
+    landmark_cov = landmark_covariance_matrix(problem, [photo.landmarks[i] for i in order])
+    propagation = closed_form_covariance(points[order], photo.u[order], chasles.station,
+                                         photo.covariance[np.ix_(order, order)], landmark_cov)
+    camera = initial_camera(photo, points, chasles.station)
+    solution = Solution.from_closed_form(problem, chasles, propagation, camera, confidence=confidence,
+                                         warnings=warnings)
+    solution.warnings += check_solution(problem, solution.stations, 0.0, [])
+    return solution

@@ -1,0 +1,153 @@
+"""Problems of the common shape as arrays for the stacked kernels (:mod:`adjust.kernels`).
+
+The common shape: one horizontal photo (projective or calibrated) of n landmarks, every landmark of the
+problem seen in it, each stochastic or fixed, no survey observations, no heights.  :func:`stack_shape`
+says whether a problem has it, :func:`pack_stack` packs problems of one shape into a
+:class:`~adjust.kernels.gauss_newton.PhotoStack` with the single path's initial values, and
+:func:`solve_stacked` solves a list of problems chunk by chunk, reporting the rows the kernels could not
+solve.  :func:`adjust.batch.many.solve_many` and the multi-station starts of
+:func:`adjust.location.solver.build_adjustment` both go through it.
+"""
+
+from __future__ import annotations
+
+from functools import partial
+
+import numpy as np
+
+from adjust.errors import ProblemError, SolveError
+from adjust.kernels import gauss_newton as stack_numpy
+from adjust.kernels import initial as stack_initial
+from adjust.kernels.gauss_newton import PhotoStack
+from adjust.kernels.initial import fit_cameras
+from adjust.location.initial import initial_station
+
+__all__ = ["stack_shape", "pack_stack", "prepare_stack", "solve_stacked", "kernel_engine", "ENGINES", "CHUNK"]
+
+
+#: The implementations of the stacked solver: machine code (numba), or numpy vectorised over the problems.
+ENGINES = ("compiled", "numpy")
+
+#: Problems per stack: the arrays of a few thousand problems stay in the processor's cache (measured best
+#: between 2000 and 5000 on the reference machine: ~10 % faster per problem than 20000 at once).
+CHUNK = 4096
+
+
+def stack_shape(problem):
+    """(n, camera) of a problem the stack takes, or None."""
+    if len(problem.photos) != 1 or problem.survey or problem.landmark_covariances:
+        return None     # the stack holds one 2 × 2 covariance per landmark, no cross-covariances
+    photo = problem.photos[0]
+    if photo.camera not in ("projective", "calibrated") or set(photo.landmarks) != set(problem.landmarks):
+        return None
+    if any(lm.z is not None for lm in problem.landmarks.values()):
+        return None
+    return len(photo.landmarks), photo.camera
+
+
+def kernel_engine(name, threads=1):
+    """(initial_values, solve_stack) of the engine ``name``, as functions of the arrays and the options."""
+    if name not in ENGINES:
+        raise ProblemError(f"engine must be one of {', '.join(ENGINES)}, got {name!r}")
+    if isinstance(threads, bool) or not (isinstance(threads, (int, np.integer)) and threads >= 1):
+        raise ProblemError(f"threads must be a positive integer, got {threads!r}")
+    if name == "compiled":
+        from adjust.kernels import compiled   # imports numba; compiles, or loads the cached kernels, on first use
+        return (partial(compiled.initial_values, threads=threads),
+                partial(compiled.solve_stack, threads=threads))
+    if threads != 1:
+        raise ProblemError("threads apply to the compiled engine; the numpy engine runs in one thread")
+    return stack_initial.initial_values, stack_numpy.solve_stack
+
+
+def _packed(arrays, shape):
+    """One array of the given shape from a flat list of small arrays (concatenated: faster than nested np.array)."""
+    return np.concatenate(arrays).reshape(shape)
+
+
+def pack_stack(problems, camera, engine="compiled", threads=1):
+    """The :class:`PhotoStack` of problems of one shape, and the sources of their starts."""
+    photos = [p.photos[0] for p in problems]
+    count, zero = len(problems), np.zeros((2, 2))
+    calibrated = camera == "calibrated"
+    xy0 = [p.stations[ph.station].xy0 for p, ph in zip(problems, photos)]
+    stack, accepted = prepare_stack(
+        u=np.array([ph.u for ph in photos]), u_covariance=np.array([ph.covariance for ph in photos]),
+        landmarks=_packed([p.landmarks[k].xy for p, ph in zip(problems, photos) for k in ph.landmarks],
+                          (count, -1, 2)),
+        landmark_covariance=_packed([zero if p.landmarks[k].fixed else p.landmarks[k].covariance
+                                     for p, ph in zip(problems, photos) for k in ph.landmarks], (count, -1, 2, 2)),
+        xy0=np.array([x if x is not None else (np.nan, np.nan) for x in xy0], dtype=float).reshape(-1, 2),
+        focal=np.array([ph.focal for ph in photos]) if calibrated else None,
+        principal_point=np.array([ph.principal_point for ph in photos]) if calibrated else None, engine=engine,
+        threads=threads)
+    sources = ["xy0" if x is not None else f"chasles (photo {ph.id})" for x, ph in zip(xy0, photos)]
+    rejected = np.flatnonzero(~accepted)
+    for row in rejected:   # the single path's search over subsets (or the three-ray resection), in Python
+        try:
+            stack.station[row], sources[row] = initial_station(problems[row], photos[row].station)
+        except SolveError:
+            stack.station[row] = np.nan     # the stack flags it; the single path raises the error
+    if rejected.size:
+        s, rows = stack, rejected
+        kappa, c, u0, *_ = fit_cameras(s.landmarks[rows], s.u[rows], s.station[rows],
+                                       s.interior[rows, 0] if calibrated else None,
+                                       s.interior[rows, 1] if calibrated else None)
+        s.kappa[rows], s.interior[rows] = kappa, np.column_stack([c, u0])
+    return stack, sources
+
+
+def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, focal=None, principal_point=None,
+                  engine="compiled", threads=1):
+    """A :class:`PhotoStack` with the single path's initial values, from arrays.
+
+    Parameters
+    ----------
+    u : (B, n) image coordinates;  u_covariance : (B, n, n) Σ_u
+    landmarks : (B, n, 2) map positions;  landmark_covariance : (B, n, 2, 2) Σ_i, zero for fixed landmarks
+    xy0 : (B, 2), optional
+        Initial stations; NaN rows (or None: all) start from the closed form: the single path's search
+        over five-subsets (compiled engine), or the first five landmarks only (numpy engine).
+    focal, principal_point : (B,), optional
+        c and u0 of calibrated photos (None: projective, c and u0 estimated).
+    engine : {"compiled", "numpy"}
+    threads : int
+        As for :func:`solve_many`.
+
+    Returns
+    -------
+    stack : PhotoStack
+    accepted : (B,) bool
+        Whether the start is the single path's: a given ``xy0``; or a candidate passing
+        :func:`adjust.location.initial.initial_station`'s rule (all landmarks in front, median reprojection error
+        at most its expected size, image and map noise), or with the compiled engine the best five-subset
+        of a projective photo.  Solve the rejected rows from another start (:func:`solve_many` uses the
+        single path's search in Python).
+    """
+    initial_values, _ = kernel_engine(engine, threads)
+    station, kappa, interior, accepted = initial_values(u, u_covariance, landmarks, landmark_covariance, xy0,
+                                                        focal, principal_point)
+    stack = PhotoStack(u=u, u_covariance=u_covariance, landmarks=landmarks, landmark_covariance=landmark_covariance,
+                       station=station, kappa=kappa, interior=interior, interior_free=focal is None)
+    return stack, accepted
+
+
+def solve_stacked(problems, engine="compiled", threads=1, **options):
+    """Solve the problems of the common shape in stacks; yields (indices, stack, solved, starts) per chunk.
+
+    ``indices`` are positions in ``problems`` (a list); problems of another shape are left out (see
+    :func:`stack_shape`).  ``solved.failed[row]`` marks rows the kernel could not solve (singular, not
+    converging, no start), for the caller to solve another way.  ``options``: ``max_iterations``, ``xtol``,
+    ``ftol``.
+    """
+    _, solve_stack = kernel_engine(engine, threads)
+    groups = {}
+    for i, problem in enumerate(problems):
+        shape = stack_shape(problem)
+        if shape is not None:
+            groups.setdefault(shape, []).append(i)
+    for (_, camera), members in groups.items():
+        for start in range(0, len(members), CHUNK):
+            chunk = members[start:start + CHUNK]
+            stack, starts = pack_stack([problems[i] for i in chunk], camera, engine, threads)
+            yield chunk, stack, solve_stack(stack, **options), starts

@@ -1,0 +1,131 @@
+"""Survey observations in an adjustment: their blocks and groups, their rows in the JSON, the datum check.
+
+The sections of a problem file are read by :mod:`adjust.problem.survey`; this module turns them into
+parameter blocks (set orientations, instrument constants) and observation groups of the survey models
+(:mod:`adjust.models.survey`), names the motions a network without datum leaves free, and hands the
+inner-constraint datum (:mod:`adjust.engine.datum`) the blocks that are points, orientations and scales.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from adjust.engine.datum import NetworkBlocks, plane_motions
+from adjust.engine.model import Identity, ObservationGroup
+from adjust.engine.parameters import FIXED, ParameterBlock
+from adjust.models.survey import Angles, Azimuths, CoordinateDifferences, Directions, Distances, bearing
+from adjust.problem.survey import INSTRUMENT_PARAMETERS, UNITS
+
+__all__ = ["survey_groups", "survey_rows", "instrument_estimates", "network_blocks", "datum_reason"]
+
+
+def _block(problem, point):
+    return f"landmark:{point}" if point in problem.landmarks else f"station:{point}"
+
+
+def survey_groups(problem, start):
+    """Blocks (set orientations, the instrument of distances) and groups of the survey observations.
+
+    ``start``: ``{block name: initial value}`` of the points, for the orientation starts.
+    """
+    blocks, groups = [], []
+    if any(s.kind == "distance" and s.instrument is None for s in problem.survey):
+        blocks += [ParameterBlock(f"instrument:none:{p}", [v], (p,), FIXED) for p, v in INSTRUMENT_PARAMETERS.items()]
+    for instrument in problem.instruments.values():
+        for p in INSTRUMENT_PARAMETERS:
+            sigma = instrument.sigmas.get(p)
+            blocks.append(ParameterBlock(f"instrument:{instrument.id}:{p}", [instrument.values[p]], (p,),
+                                         instrument.status(p), None if sigma is None else np.array([[sigma ** 2]])))
+    for obs in problem.survey:
+        names = list(dict.fromkeys(_block(problem, p) for pts in obs.points for p in pts))
+        index = {n: i for i, n in enumerate(names)}
+        pairs = [[index[_block(problem, p)] for p in pts] for pts in obs.points]
+        labels = tuple("→".join(pts) for pts in obs.points)
+        if obs.kind == "direction":
+            p = np.array([start[n] for n in names])
+            t, _ = bearing(p[[b for _, b in pairs]] - p[[a for a, _ in pairs]])
+            orientation = float(np.angle(np.mean(np.exp(1j * (t - obs.values)))))
+            blocks.append(ParameterBlock(f"orientation:{obs.name}", [orientation], ("o",)))
+            model, block_names = Directions(pairs, len(names)), (f"orientation:{obs.name}", *names)
+        elif obs.kind == "angle":
+            model, block_names = Angles(pairs, len(names)), tuple(names)
+        elif obs.kind == "azimuth":
+            model, block_names = Azimuths(pairs, len(names)), tuple(names)
+        elif obs.kind == "distance":
+            instrument = obs.instrument or "none"
+            model = Distances(pairs, len(names))
+            block_names = (f"instrument:{instrument}:scale", f"instrument:{instrument}:constant", *names)
+        elif obs.kind == "coordinate difference":
+            model, block_names, labels = CoordinateDifferences(pairs, len(names)), tuple(names), ("Δx", "Δy")
+        else:
+            model, block_names, labels = Identity(2), tuple(names), ("x", "y")
+        groups.append(ObservationGroup(obs.name, model, block_names, obs.values, obs.covariance, labels))
+    return blocks, groups
+
+
+def survey_rows(problem, result, test_fields):
+    """Observation rows of the JSON for the survey groups, in their declared units."""
+    rows = []
+    for obs in problem.survey:
+        factor = UNITS.get(obs.unit, 1.0)
+        residuals = result.residuals(obs.name)
+        numbers = result.redundancy_numbers(obs.name)
+        sigmas = np.sqrt(np.diag(result.group(obs.name).covariance))
+        paired = obs.kind in ("position", "coordinate difference")      # two rows, x and y, per entry
+        for i, pts in enumerate([obs.points[0]] * 2 if paired else obs.points):
+            row = {"kind": obs.kind, "points": list(pts), "unit": obs.unit,
+                   "value": float(obs.values[i] / factor), "sigma": float(sigmas[i] / factor),
+                   "adjusted": float((obs.values[i] + residuals[i]) / factor),
+                   "residual": float(residuals[i] / factor), "redundancy_number": float(numbers[i])}
+            if paired:
+                row["axis"] = "xy"[i]
+            if obs.instrument is not None:
+                row["instrument"] = obs.instrument
+            fields = test_fields(obs.name, i)
+            for key in ("sigma_residual", "estimated_error", "mdb"):
+                if fields.get(key) is not None:
+                    fields[key] = fields[key] / factor
+            row.update(fields)
+            rows.append(row)
+    return rows
+
+
+def instrument_estimates(problem, result):
+    """``{instrument: {parameter: {value, sigma, sigma_post, status}}}`` for the JSON and the report."""
+    post = result.variance_factor is not None      # r > 0 (not covariance_posterior: the u × u matrix)
+    out = {}
+    for instrument in problem.instruments.values():
+        entry = {}
+        for p in INSTRUMENT_PARAMETERS:
+            block = f"instrument:{instrument.id}:{p}"
+            entry[p] = {"value": float(result.value(block)[0]),
+                        "sigma": float(np.sqrt(result.covariance(block)[0, 0])),
+                        "sigma_post": float(np.sqrt(result.covariance(block, posterior=True)[0, 0])) if post else None,
+                        "status": result.adjustment.blocks[block].status}
+        out[instrument.id] = entry
+    return out
+
+
+def network_blocks(adjustment):
+    """The :class:`~adjust.engine.datum.NetworkBlocks` of a location adjustment, from its block names.
+
+    Points are the 2-D ``station:`` and ``landmark:`` blocks, orientations the ``orientation:`` blocks of the
+    direction sets, scales the ``instrument:…:scale`` blocks (the names :func:`survey_groups` and
+    :func:`adjust.location.solver.build_adjustment` give them).
+    """
+    names = list(adjustment.columns)
+    return NetworkBlocks(
+        points=tuple(n for n in names if n.startswith(("station:", "landmark:")) and adjustment.blocks[n].size == 2),
+        orientations=tuple(n for n in names if n.startswith("orientation:")),
+        scales=tuple(n for n in names if n.startswith("instrument:") and n.endswith(":scale")))
+
+
+def datum_reason(adjustment):
+    """The sentence for a singular network without a datum (None if it has one): what is free, and the remedies."""
+    _, defect = plane_motions(adjustment, adjustment.start_vector(), network_blocks(adjustment))
+    if not defect:
+        return None
+    scale = "; a distance fixes the scale" if "scale" in defect else ""
+    return (f"the network has no datum: nothing fixes its {', '.join(defect)}; hold points "
+            f"([[landmarks]] with fixed = true: two points, or one and an azimuth to another) or give some of "
+            f"them a position with a σ ([[positions]], or [[landmarks]] with sigma / cov){scale}")

@@ -1,0 +1,382 @@
+"""Report of a :class:`~adjust.location.solution.Solution`, laid out like survey-adjustment listings.
+
+One layout, three renderings: :func:`render_text` (``adjust solve``, fixed-width
+columns), :func:`render_markdown` (GitHub tables, ``--format markdown``) and
+:func:`render_html` (the notebook summary, ``Solution._repr_html_``).  The
+layout is a list of sections: a header of key/value lines (the problem, the
+model, the size, convergence, σ0, the global test and data snooping), then the
+parameters (stations with σ and ellipse, cameras, instruments), the
+observations (residual, redundancy number, w, flag), the landmarks and the
+warnings.  Empty sections are left out.
+
+Angles of survey observations are listed in their declared unit, but their σ,
+residual v and MDB in the unit's small unit: cc (10⁻⁴ gon), arc-seconds
+(1/3600°) or µrad, 0.1 of it printed — the 4 decimals of the declared unit
+would show a 0.0025 gon σ as two digits.  The JSON keeps the declared unit.
+"""
+
+from __future__ import annotations
+
+import html
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = ["render_text", "render_markdown", "render_html", "sections"]
+
+#: small unit of each angle unit, and its size in that small unit
+SMALL_UNITS = {"gon": ("cc", 1e4), "deg": ("″", 3600.0), "rad": ("µrad", 1e6)}
+KEY_WIDTH = 14
+
+
+@dataclass
+class Table:
+    """Columns (name, right-aligned?) and rows of already-formatted cells."""
+
+    columns: list
+    rows: list = field(default_factory=list)
+
+
+@dataclass
+class Section:
+    """A titled part of the report: a caption, optionally key/value pairs or a table, then notes."""
+
+    title: str
+    caption: str = ""
+    pairs: list = field(default_factory=list)
+    table: Table | None = None
+    notes: list = field(default_factory=list)
+
+
+def _fmt(value, spec):
+    """Format a number; None as a dash, and no "-0.0000" for a value that rounds to zero."""
+    if value is None:
+        return "—"
+    text = format(value, spec)
+    return format(0.0, spec) if float(text) == 0 else text
+
+
+def _where(test):
+    """'photo p L4' for an observation, 'landmark:L4.x' for a map coordinate (its label says it all)."""
+    if test.group.startswith("prior:"):
+        return test.label
+    return f"{test.group.split(':', 1)[-1]} {test.label}"
+
+
+def _plural(n, word):
+    return f"{n} {word}{'' if n == 1 else 's'}"
+
+
+def model_description(solution):
+    """What model the observations use: 'photos: collinearity; survey: direction, distance'."""
+    if solution.method == "closed-form":
+        return "Chasles conics (closed form, one projective photo)"
+    parts = []
+    if solution.problem.photos:
+        parts.append(f"photos: {solution.model}")
+    kinds = list(dict.fromkeys(obs.kind for obs in solution.problem.survey))
+    if kinds:
+        parts.append(f"survey observations: {', '.join(kinds)} (models.survey)")
+    return "; ".join(parts) or solution.model
+
+
+# ------------------------------------------------------------------ sections
+def _header(solution):
+    problem = solution.problem
+    stochastic = sum(1 for lm in problem.landmarks.values() if not lm.fixed)
+    contents = [_plural(len(problem.photos), "photo")] if problem.photos else []
+    contents.append(f"{_plural(len(problem.landmarks), 'landmark')} ({stochastic} with a σ)")
+    if problem.survey:
+        contents.append(_plural(sum(len(o.values) for o in problem.survey), "survey observation"))
+    pairs = [("problem", f"{problem.source}: {', '.join(contents)}"),
+             ("method", "Gauss-Markov adjustment" if solution.method == "adjustment"
+              else "closed form (intersection of two Chasles conics)"),
+             ("model", model_description(solution))]
+    if solution.adjustment is not None:
+        engine = solution.adjustment.adjustment
+        pairs.append(("size", f"n = {engine.n_observations} observations (map coordinates with a σ included), "
+                              f"u = {engine.n_parameters} unknowns"))
+    pairs.append(("converged", f"{'yes' if solution.converged else 'NO'} after {solution.iterations} "
+                               f"iteration(s): {solution.message}"))
+    pairs.append(("redundancy", f"r = {solution.redundancy}"))
+    pairs.append(("sigma0", f"a priori {solution.sigma0_prior:g}, a posteriori "
+                            f"{_fmt(solution.sigma0_post, '.4f') if solution.sigma0_post is not None else '— (r = 0)'}"))
+    if solution.adjustment is not None:
+        omega = solution.adjustment.weighted_sum_of_squares
+        pairs.append(("vᵀPv", f"{omega:.6g}" if solution.redundancy > 0 else f"0 (r = 0; {omega:.1g} from rounding)"))
+    test = solution.global_test
+    if test is not None:
+        verdict = "passed" if test.passed else "REJECTED"
+        pairs.append(("global test", f"σ̂0²/σ0² = {test.statistic:.4f} in [{test.lower:.4f}, {test.upper:.4f}] "
+                                     f"(χ², r = {test.dof}, α = {test.alpha:g}): {verdict}"))
+    elif solution.method == "adjustment":
+        pairs.append(("global test", "— (r = 0: nothing to test)"))
+    if solution.diagnostics is not None:
+        d = solution.diagnostics
+        flagged = d.flagged
+        pairs.append(("data snooping", f"α0 = {d.alpha0:g}, β0 = {d.beta0:g}: critical |w| {d.critical_value:.2f}, "
+                                       f"δ0 = {d.noncentrality:.2f}; " + (
+                                           f"FLAGGED {_where(flagged)} (w = {flagged.w:.2f}, "
+                                           f"estimated error {flagged.estimated_error:.3g})" if flagged
+                                           else "nothing flagged")))
+        others = d.alternatives(flagged) if flagged else []
+        if others:
+            pairs.append(("", "the data cannot tell it from: " + ", ".join(_where(t) for t in others)))
+    if solution.robust is not None:
+        r = solution.robust
+        pairs.append(("robust", f"{r['estimator']} reweighting, {r['iterations']} iteration(s), robust scale "
+                                f"{r['scale']:.3f}, {r['rejected']} observation(s) rejected; weights in the "
+                                f"observation table"))
+    return Section("", pairs=pairs)
+
+
+def _variance_components(solution):
+    table = Table([("group", False), ("factor", True), ("σ", True), ("r_k", True), ("", False)])
+    for name, c in (solution.variance_components or {}).items():
+        if c.estimated:
+            table.rows.append([name, f"{c.factor:.4f}", f"{c.sigma:.4f}", f"{c.redundancy:.2f}", ""])
+        else:
+            table.rows.append([name, "1 (held)", "—", f"{c.redundancy:.2f}", "not estimable"])
+    return Section("Variance components", "Förstner: factor of the a-priori Σ of each group", table=table)
+
+
+def _cov_text(cov):
+    """Var(x), Var(y), Cov(x,y), trace; exponent notation when every entry is below 0.01 m²."""
+    spec = ".3e" if np.max(np.abs(cov)) < 0.01 else ".3f"
+    return (f"Var(x) {_fmt(cov[0, 0], spec)}  Var(y) {_fmt(cov[1, 1], spec)}  Cov(x,y) {_fmt(cov[0, 1], spec)}  "
+            f"trace {_fmt(np.trace(cov), spec)}")
+
+
+def _stations(solution):
+    table = Table([("id", False), ("x", True), ("y", True), ("σx", True), ("σy", True), ("a", True), ("b", True),
+                   ("angle°", True)])
+    notes = []
+    for sid, st in solution.stations.items():
+        e = st.ellipse
+        sx, sy = st.sigma
+        table.rows.append([sid, f"{st.xy[0]:.3f}", f"{st.xy[1]:.3f}", f"{sx:.3f}", f"{sy:.3f}",
+                           f"{e['semi_major']:.3f}", f"{e['semi_minor']:.3f}", f"{e['angle_deg']:.2f}"])
+        notes.append(f"{sid:<10} {_cov_text(st.covariance)}")
+        if st.z is not None:
+            notes.append(f"{'':<10} height z {st.z:.3f} ± {st.sigma_z:.3f}" + (" (fixed)" if st.sigma_z == 0 else ""))
+        ec = st.ellipse_confidence
+        notes.append(f"{'':<10} {st.confidence:.0%} ellipse (χ²₂): a {ec['semi_major']:.3f}  b {ec['semi_minor']:.3f}")
+        if st.covariance_posterior is not None:
+            ep, ecp = st.ellipse_posterior, st.ellipse_confidence_posterior
+            notes.append(f"{'':<10} a posteriori (σ̂0²·Q): σx {np.sqrt(st.covariance_posterior[0, 0]):.3f}  "
+                         f"σy {np.sqrt(st.covariance_posterior[1, 1]):.3f}  a {ep['semi_major']:.3f}  "
+                         f"b {ep['semi_minor']:.3f};  {st.confidence:.0%} (F₂,{st.dof}): "
+                         f"a {ecp['semi_major']:.3f}  b {ecp['semi_minor']:.3f}")
+    return Section("Stations [m]", "σ, ellipse: 1σ, a priori σ0²·Q; major-axis angle ccw from +x",
+                   table=table, notes=notes)
+
+
+def _georeference(solution):
+    """Where the plane is on the Earth, and each station in the input CRS (adjust.problem.crs)."""
+    if solution.problem.georeference is None:
+        return Section("Georeference")
+    g = solution.problem.georeference.station_report(solution)
+    notes = [f"{g['projection']} ({g['ellipsoid']})",
+             f"scale error |k − 1| ≤ {g['scale_error']:.2g} at the landmarks; σ are metres on the ground"]
+    geographic = g["crs"] == "EPSG:4326"
+    for sid, st in g["stations"].items():
+        x, y = st["xy_crs"]
+        where = f"lon {x:.8f}° lat {y:.8f}°" if geographic else f"{x:.3f} {y:.3f}"
+        bound = st["projection_shift_bound_m"]
+        notes.append(f"{sid:<10} {where} (in {g['crs']}); lon/lat WGS 84 {st['lonlat'][0]:.8f}, "
+                     f"{st['lonlat'][1]:.8f}")
+        notes.append(f"{'':<10} k = {st['scale_factor']:.9f}, convergence {st['convergence_deg']:+.5f}°; "
+                     f"rays bent by ≤ {st['ray_distortion_rad']:.2g} rad (arc-to-chord), station moved by the "
+                     f"plane ≤ {'—' if bound is None else format(bound, '.2g')} m")
+    return Section("Georeference", f"input CRS {g['crs']}; solved in the local conformal plane", notes=notes)
+
+
+def _photos(solution):
+    table = Table([("photo", False), ("station", False), ("camera", False), ("parameter", False), ("value", True),
+                   ("σ", True), ("status", False)])
+    for pid, photo in solution.photos.items():
+        for name, p in photo["parameters"].items():
+            status = {"fixed": "fixed", "derived": "derived from the station; not adjusted"}.get(p["status"], "")
+            table.rows.append([pid, photo["station"], photo["camera"], name, f"{p['value']:.4f}",
+                               _fmt(p["sigma"], ".4f"), status])
+    return Section("Photos", "cameras; σ a priori", table=table)
+
+
+def _instruments(solution):
+    table = Table([("instrument", False), ("parameter", False), ("value", True), ("σ", True), ("status", False)])
+    for iid, parameters in solution.instruments.items():
+        for name, p in parameters.items():
+            table.rows.append([iid, name, f"{p['value']:.8g}", _fmt(p["sigma"], ".3g"),
+                               "fixed" if p["status"] == "fixed" else ""])
+    return Section("Distance instruments", "d = scale·|B − A| + constant; σ a priori", table=table)
+
+
+def _observation_cells(obs):
+    """(source, which, observed, unit, σ, v, MDB) of one observation row, each in its unit."""
+    mdb = obs.get("mdb")
+    if "points" in obs:      # survey observations: kind, the points, the declared unit
+        which = "→".join(obs["points"]) + (f" {obs['axis']}" if "axis" in obs else "")
+        unit = obs["unit"]
+        if unit in SMALL_UNITS:
+            small, scale = SMALL_UNITS[unit]
+            return (obs["kind"], which, f"{obs['value']:.{7 if unit == 'rad' else 5}f}", f"{unit} ({small})",
+                    f"{obs['sigma'] * scale:.1f}", _fmt(obs["residual"] * scale, ".1f"),
+                    _fmt(None if mdb is None else mdb * scale, ".1f"))
+        return (obs["kind"], which, f"{obs['value']:.4f}", unit, f"{obs['sigma']:.4g}", _fmt(obs["residual"], ".4f"),
+                _fmt(mdb, ".4g"))
+    which = ",".join(obs["landmarks"]) if "landmarks" in obs else obs["landmark"]
+    if obs["kind"] == "cross_ratio":    # dimensionless, near 1: more digits
+        return (obs["photo"], which, f"{obs['value']:.7f}", "1", f"{obs['sigma']:.4g}",
+                _fmt(obs["residual"], ".3e"), _fmt(mdb, ".4g"))
+    axis = obs.get("axis", "u")
+    return (obs["photo"], which + (" (v)" if axis == "v" else ""), f"{obs[axis]:.4f}", "image",
+            f"{obs['sigma']:.4g}", _fmt(obs["residual"], ".4f"), _fmt(mdb, ".4g"))
+
+
+def _flag(obs):
+    if obs.get("flagged"):
+        return "FLAGGED"
+    if obs.get("uncontrolled"):
+        return "uncontrolled"
+    if obs.get("weight") == 0:
+        return "rejected"
+    return ""
+
+
+def _observations(solution):
+    weights = solution.robust is not None
+    table = Table([("from", False), ("observation", False), ("observed", True), ("unit", False), ("σ", True),
+                   ("v", True), ("r_i", True), ("w", True), ("MDB", True)]
+                  + ([("weight", True)] if weights else []) + [("flag", False)])
+    for obs in solution.observations:
+        source, which, observed, unit, sigma, v, mdb = _observation_cells(obs)
+        w = "—" if "w" not in obs or obs.get("uncontrolled") else f"{obs['w']:.2f}"
+        table.rows.append([source, which, observed, unit, sigma, v, _fmt(obs["redundancy_number"], ".3f"), w, mdb]
+                          + ([f"{obs['weight']:.3f}"] if weights else []) + [_flag(obs)])
+    notes = ["v = adjusted − observed; r_i redundancy number; w normalised residual; MDB minimal detectable bias",
+             "flag: FLAGGED by data snooping; uncontrolled (r_i ≈ 0: no test); rejected (robust weight 0)"]
+    if any(obs.get("unit") in SMALL_UNITS for obs in solution.observations):
+        notes.append("angles: the observed value in the declared unit, σ, v and MDB in its small unit (in "
+                     "brackets): cc = 1e-4 gon, ″ = 1/3600°, µrad = 1e-6 rad")
+    return Section("Observations", table=table, notes=notes)
+
+
+def _landmarks(solution):
+    heights = any("z" in lm for lm in solution.landmarks.values())
+    table = Table([("id", False), ("x", True), ("y", True), ("vx", True), ("vy", True)]
+                  + ([("z", True), ("vz", True)] if heights else []) + [("status", False)])
+    for lid, lm in solution.landmarks.items():
+        v = lm.get("residual") or (None, None)
+        row = [lid, f"{lm['xy'][0]:.3f}", f"{lm['xy'][1]:.3f}", _fmt(v[0], ".3f"), _fmt(v[1], ".3f")]
+        if heights:
+            row += ([f"{lm['z']:.3f}", _fmt(lm["z"] - lm["given_z"], ".3f")] if "z" in lm else ["—", "—"])
+        table.rows.append(row + [lm["status"]])
+    return Section("Landmarks [m]", "adjusted; v = adjusted − given", table=table)
+
+
+def _closed_form(solution):
+    cf = solution.closed_form
+    if cf is None:
+        return Section("Closed form")
+    labels = ", ".join(f"{k}={v}" for k, v in cf["labels"].items())
+    return Section("Closed form", notes=[f"{labels};  r = {cf['r']:.6f}, s = {cf['s']:.6f};  h = {cf['h']:.6g}, "
+                                         f"j = {cf['j']:.6g}, k = {cf['k']:.6g}, det M = {cf['det_M']:.6g}"])
+
+
+def sections(solution):
+    """The report's non-empty sections, in order: header, parameters, observations, landmarks, warnings."""
+    parts = [_header(solution), _variance_components(solution), _stations(solution), _georeference(solution),
+             _photos(solution), _instruments(solution), _observations(solution), _landmarks(solution),
+             _closed_form(solution), Section("Warnings", notes=[f"WARNING: {w}" for w in solution.warnings])]
+    return [s for s in parts if s.pairs or s.notes or (s.table is not None and s.table.rows)]
+
+
+def _title(solution):
+    return f"adjust — {solution.title or solution.problem.source}"
+
+
+# ---------------------------------------------------------------- renderings
+def _text_table(table):
+    cells = [[name for name, _ in table.columns]] + table.rows
+    widths = [max(len(row[j]) for row in cells) for j in range(len(table.columns))]
+    lines = []
+    for row in cells:
+        text = "  ".join(cell.rjust(w) if right else cell.ljust(w)
+                        for cell, w, (_, right) in zip(row, widths, table.columns))
+        lines.append("  " + text.rstrip())
+    return lines
+
+
+def render_text(solution):
+    """The report printed by ``adjust solve`` (fixed-width columns)."""
+    title = _title(solution)
+    lines = [title, "=" * min(78, len(title))]
+    for section in sections(solution):
+        lines.append("")
+        if section.title:
+            lines.append(section.title + (f"   ({section.caption})" if section.caption else ""))
+        lines += [f"{key:<{KEY_WIDTH}}{value}" for key, value in section.pairs]
+        if section.table is not None:
+            lines += _text_table(section.table)
+        indent = "" if section.title == "Warnings" else "  "
+        lines += [indent + note for note in section.notes]
+    return "\n".join(lines) + "\n"
+
+
+def _md_cell(text):
+    return text.replace("|", "\\|")
+
+
+def _md_table(columns, rows):
+    lines = ["| " + " | ".join(_md_cell(name) for name, _ in columns) + " |",
+             "|" + "|".join("---:" if right else ":---" for _, right in columns) + "|"]
+    lines += ["| " + " | ".join(_md_cell(cell) for cell in row) + " |" for row in rows]
+    return lines
+
+
+def render_markdown(solution):
+    """The report as Markdown: headings and GitHub tables (``adjust solve --format markdown``)."""
+    lines = [f"# {_title(solution)}"]
+    for section in sections(solution):
+        lines.append("")
+        if section.title:
+            lines += [f"## {section.title}", ""]
+        if section.caption:
+            lines += [section.caption, ""]
+        if section.pairs:
+            lines += _md_table([("", False), ("", False)], [[f"**{k}**" if k else "", v] for k, v in section.pairs])
+        if section.table is not None:
+            lines += _md_table(section.table.columns, section.table.rows)
+        if section.notes:
+            if section.pairs or section.table is not None:
+                lines.append("")
+            # a note that starts with a blank continues the one before (a station's further lines)
+            lines += [f"{'  ' if note.startswith(' ') else ''}- {_md_cell(note.strip())}" for note in section.notes]
+    return "\n".join(lines) + "\n"
+
+
+def _html_table(columns, rows):
+    head = "".join(f"<th style='text-align:{'right' if right else 'left'}'>{html.escape(name)}</th>"
+                   for name, right in columns)
+    body = "".join("<tr>" + "".join(f"<td style='text-align:{'right' if right else 'left'}'>{html.escape(cell)}</td>"
+                                    for cell, (_, right) in zip(row, columns)) + "</tr>" for row in rows)
+    head = f"<thead><tr>{head}</tr></thead>" if any(name for name, _ in columns) else ""
+    return f"<table>{head}<tbody>{body}</tbody></table>"
+
+
+def render_html(solution):
+    """A short HTML summary for notebooks: the header, the stations and the warnings (text escaped)."""
+    parts = [f"<div><strong>{html.escape(_title(solution))}</strong>"]
+    for section in sections(solution):
+        if section.pairs:
+            parts.append(_html_table([("", False), ("", False)], section.pairs))
+        elif section.title in ("Stations [m]", "Warnings"):
+            parts.append(f"<p><em>{html.escape(section.title)}</em>"
+                         + (f" ({html.escape(section.caption)})" if section.caption else "") + "</p>")
+            if section.table is not None:
+                parts.append(_html_table(section.table.columns, section.table.rows))
+            if section.title == "Warnings":
+                parts.append("<ul>" + "".join(f"<li>{html.escape(n)}</li>" for n in section.notes) + "</ul>")
+    parts.append(f"<p>{len(solution.observations)} observations: <code>solution.summary()</code> for the full "
+                 f"report</p></div>")
+    return "".join(parts)

@@ -1,0 +1,508 @@
+"""The photo-location problem: its data, read and validated once, at the boundary.
+
+A problem file (TOML, or JSON of the same structure) holds::
+
+    title = "…"                       # optional
+    sigma0 = 1.0                      # optional a-priori σ0
+    datum = "inner"                   # optional: a free survey network in the inner-constraint datum
+    [[landmarks]]                     # map points, metres, x east, y north (a survey network may have none)
+    id = "A"
+    xy = [-2691.0, -1631.0]
+    sigma = 3.0                       # or cov = [[…], […]] or fixed = true
+    [[photos]]
+    id = "photo1"
+    station = "X"                     # photos naming one station share it
+    camera = "projective"             # or "calibrated" (needs focal, u0)
+    sigma = 2.0                       # or cov = n×n in the order of u's keys
+    u = { A = 66.0, B = 216.0, … }    # image coordinates, growing to the right
+    [[stations]]                      # optional
+    id = "X"
+    xy0 = [-3900.0, -1850.0]          # initial value
+    [[landmark_covariance]]           # optional: landmarks correlated with each other
+    ids = ["A", "B"]                  # these landmarks give no sigma/cov of their own
+    cov = [[…4×4…]]                   # order x_A, y_A, x_B, y_B (m²)
+
+Geographic problems (:mod:`adjust.problem.crs`): ``crs = "EPSG:25831"`` at the top makes
+every ``xy`` / ``xy0`` a coordinate of that CRS; a landmark may give
+``lonlat = [lon, lat]`` (WGS 84) instead of ``xy``, a station ``lonlat0``.  The
+problem is then solved in a local transverse Mercator (``Problem.georeference``).
+
+Every check names the file and the field (``landmarks[2].xy``); after loading,
+the rest of the program trusts the data.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from adjust.errors import ProblemError
+from adjust.problem.survey import SECTIONS, parse_instruments, parse_survey
+
+try:
+    import tomllib
+except ModuleNotFoundError:  # pragma: no cover - Python < 3.11
+    import tomli as tomllib
+
+__all__ = ["Landmark", "LandmarkCovariance", "Photo", "Station", "Problem", "load", "from_dict", "CAMERAS",
+           "camera_unknowns"]
+
+#: Camera types: one-dimensional (u only) projective or calibrated, and the tilted 3-D "frame" (u, v).
+CAMERAS = ("projective", "calibrated", "frame")
+
+
+def camera_unknowns(photo):
+    """Camera parameters the photo adds: 3 (projective), 1 (calibrated), 3–7 (frame: attitude,
+    interior unless calibrated, k₁ if ``distortion``)."""
+    if photo.camera == "frame":
+        return 3 + (0 if photo.focal is not None else 3) + (1 if photo.distortion else 0)
+    return {"projective": 3, "calibrated": 1}[photo.camera]
+
+
+@dataclass(frozen=True)
+class Landmark:
+    """A map point: ``xy`` [m] with a-priori covariance ``covariance`` (None if fixed)."""
+
+    id: str
+    xy: np.ndarray
+    covariance: np.ndarray | None
+    #: height [m] (needed by frame photos) and its a-priori variance (None: the height is fixed)
+    z: float | None = None
+    z_variance: float | None = None
+
+    @property
+    def fixed(self) -> bool:
+        return self.covariance is None
+
+
+@dataclass(frozen=True)
+class LandmarkCovariance:
+    """A joint a-priori covariance of several landmarks (2n × 2n, order x₁, y₁, x₂, y₂, …) [m²]."""
+
+    name: str              # "landmark_covariance[k]", as in the file
+    ids: tuple
+    covariance: np.ndarray
+
+
+@dataclass(frozen=True)
+class Photo:
+    """One photograph: image coordinates ``u`` of named landmarks.
+
+    ``landmarks`` and ``u`` are in the file's order; ``covariance`` is Σ_u.
+    ``focal`` (principal distance c) and ``principal_point`` (u0) are set for a
+    calibrated camera only.
+    """
+
+    id: str
+    station: str
+    camera: str
+    landmarks: tuple
+    u: np.ndarray
+    covariance: np.ndarray
+    focal: float | None = None
+    principal_point: float | None = None
+    #: frame photos: the vertical image coordinates (up), v0, and whether k₁ is estimated;
+    #: ``covariance`` is then 2n × 2n in the order u₁, v₁, u₂, v₂, …
+    v: np.ndarray | None = None
+    principal_point_v: float | None = None
+    distortion: bool = False
+
+    @property
+    def n_observations(self) -> int:
+        return len(self.landmarks) * (2 if self.camera == "frame" else 1)
+
+
+@dataclass(frozen=True)
+class Station:
+    """A camera station; ``xy0`` an optional initial value [m]; ``z`` a known height or ``z0`` a start."""
+
+    id: str
+    xy0: np.ndarray | None = None
+    z: float | None = None
+    z0: float | None = None
+
+
+@dataclass(frozen=True)
+class Problem:
+    """A validated photo-location problem."""
+
+    landmarks: dict
+    photos: tuple
+    stations: dict
+    sigma0: float = 1.0
+    title: str = ""
+    source: str = "<problem>"
+    #: survey observations (:mod:`adjust.problem.survey`)
+    survey: tuple = ()
+    #: joint covariances of correlated landmarks (their ``Landmark.covariance`` is the marginal 2×2 block)
+    landmark_covariances: tuple = ()
+    #: :class:`~adjust.problem.crs.Georeference` of a problem given with ``crs`` or ``lonlat`` (None: a plane)
+    georeference: object = None
+    #: distance instruments ``{id: Instrument}`` (:mod:`adjust.problem.survey`)
+    instruments: dict = field(default_factory=dict)
+    #: "inner": a survey network without datum solved in the inner-constraint datum (:mod:`adjust.engine.datum`)
+    datum: str | None = None
+
+    def photos_of(self, station):
+        """Photos taken from ``station``."""
+        return [p for p in self.photos if p.station == station]
+
+
+def load(path):
+    """Read and validate a problem file (``.toml`` or ``.json``).
+
+    Raises
+    ------
+    ProblemError
+        With a one-line message naming the file and the field.
+    """
+    path = Path(path)
+    name = str(path)
+    try:
+        text = path.read_bytes()
+    except FileNotFoundError:
+        raise ProblemError(f"{name}: no such file") from None
+    except OSError as exc:
+        raise ProblemError(f"{name}: cannot read ({exc.strerror})") from None
+    try:
+        if path.suffix.lower() == ".json":
+            data = json.loads(text.decode("utf-8"))
+        else:
+            data = tomllib.loads(text.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise ProblemError(f"{name}: not a text file (UTF-8 expected)") from None
+    except json.JSONDecodeError as exc:
+        raise ProblemError(f"{name}: invalid JSON: {exc.msg} at line {exc.lineno}") from None
+    except tomllib.TOMLDecodeError as exc:
+        raise ProblemError(f"{name}: invalid TOML: {exc}") from None
+    return from_dict(data, source=name)
+
+
+class _Reader:
+    """Typed access to a nested mapping, with errors that name the field."""
+
+    def __init__(self, source):
+        self.source = source
+
+    def fail(self, where, message):
+        raise ProblemError(f"{self.source}: {where}: {message}")
+
+    def table(self, value, where):
+        if not isinstance(value, dict):
+            self.fail(where, f"expected a table, got {_show(value)}")
+        return value
+
+    def keys(self, table, where, required, optional):
+        missing = [k for k in required if k not in table]
+        if missing:
+            self.fail(where, f"missing field {missing[0]!r}")
+        unknown = [k for k in table if k not in required and k not in optional]
+        if unknown:
+            allowed = ", ".join(sorted(set(required) | set(optional)))
+            self.fail(f"{where}.{unknown[0]}", f"unknown field (allowed: {allowed})")
+
+    def number(self, value, where, positive=False):
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            self.fail(where, f"expected a number, got {_show(value)}")
+        value = float(value)
+        if not math.isfinite(value):
+            self.fail(where, f"expected a finite number, got {value}")
+        if positive and value <= 0:
+            self.fail(where, f"must be positive, got {value:g}")
+        return value
+
+    def text(self, value, where):
+        if not isinstance(value, str) or not value:
+            self.fail(where, f"expected a non-empty string, got {_show(value)}")
+        return value
+
+    def vector(self, value, where, size):
+        if not isinstance(value, list) or len(value) != size:
+            self.fail(where, f"expected a list of {size} numbers, got {_show(value)}")
+        return np.array([self.number(v, f"{where}[{i}]") for i, v in enumerate(value)])
+
+    def matrix(self, value, where, size):
+        if not isinstance(value, list) or len(value) != size:
+            self.fail(where, f"expected a {size}×{size} matrix (list of {size} rows), got {_show(value)}")
+        m = np.array([self.vector(row, f"{where}[{i}]", size) for i, row in enumerate(value)])
+        if not np.allclose(m, m.T, rtol=1e-12, atol=0):
+            self.fail(where, "covariance matrix is not symmetric")
+        if np.any(np.linalg.eigvalsh(m) <= 0):
+            self.fail(where, "covariance matrix is not positive definite")
+        return m
+
+    def covariance(self, table, where, size, allow_fixed):
+        """Σ from ``sigma`` (isotropic), ``cov`` (full) or ``fixed = true`` (None)."""
+        given = [k for k in ("sigma", "cov", "fixed") if k in table]
+        if "fixed" in table:
+            if not allow_fixed:
+                self.fail(f"{where}.fixed", "not allowed here")
+            if not isinstance(table["fixed"], bool):
+                self.fail(f"{where}.fixed", f"expected true or false, got {_show(table['fixed'])}")
+            if not table["fixed"]:
+                given.remove("fixed")
+        if len(given) > 1:
+            self.fail(where, f"give only one of {' / '.join(given)}")
+        if not given:
+            options = "'sigma', 'cov' or 'fixed = true'" if allow_fixed else "'sigma' or 'cov'"
+            self.fail(where, f"missing field: give {options}")
+        if given[0] == "sigma":
+            sigma = self.number(table["sigma"], f"{where}.sigma", positive=True)
+            return sigma ** 2 * np.eye(size)
+        if given[0] == "cov":
+            return self.matrix(table["cov"], f"{where}.cov", size)
+        return None
+
+
+def _show(value):
+    text = repr(value)
+    return text if len(text) <= 40 else text[:37] + "..."
+
+
+def from_dict(data, source="<problem>"):
+    """Validate a problem given as a mapping (the parsed file); see the module docstring."""
+    rd = _Reader(source)
+    rd.table(data, "problem")
+    georeference = None
+    if "crs" in data or any(isinstance(e, dict) and "lonlat" in e for e in _list_or_empty(data.get("landmarks"))):
+        from adjust.problem.crs import georeference_problem
+        data, georeference = georeference_problem(rd, data)   # xy in the local conformal plane from here on
+    surveyed = any(k in data for k in SECTIONS)
+    # a survey network may consist of stations only (a free network, or one held by [[positions]])
+    rd.keys(data, "problem", required=() if surveyed else ("landmarks",),
+            optional=("landmarks", "title", "sigma0", "stations", "photos", "instruments", "datum",
+                      "landmark_covariance") + SECTIONS)
+    if "photos" not in data and not any(k in data for k in SECTIONS):
+        rd.fail("problem", "missing field 'photos' (or survey observations: " + ", ".join(SECTIONS) + ")")
+    title = rd.text(data["title"], "title") if "title" in data else ""
+    sigma0 = rd.number(data["sigma0"], "sigma0", positive=True) if "sigma0" in data else 1.0
+
+    landmarks = {}
+    if "landmarks" in data and (not isinstance(data["landmarks"], list) or not data["landmarks"]):
+        rd.fail("landmarks", "expected a non-empty array of tables [[landmarks]]")
+    joint = _joint_ids(rd, data)
+    for i, entry in enumerate(data.get("landmarks", [])):
+        where = f"landmarks[{i}]"
+        rd.table(entry, where)
+        rd.keys(entry, where, required=("id", "xy"), optional=("sigma", "cov", "fixed", "name", "z", "sigma_z"))
+        ident = rd.text(entry["id"], f"{where}.id")
+        if ident in landmarks:
+            rd.fail(f"{where}.id", f"duplicate landmark id {ident!r}")
+        if ident in joint:
+            given = [k for k in ("sigma", "cov", "fixed") if k in entry]
+            if given:
+                rd.fail(f"{where}.{given[0]}", f"landmark {ident!r} has its covariance in {joint[ident]}; "
+                        f"give no {given[0]} here")
+            covariance = np.full((2, 2), np.nan)   # the marginal block of the joint covariance, below
+        else:
+            covariance = rd.covariance(entry, where, 2, allow_fixed=True)
+        z = rd.number(entry["z"], f"{where}.z") if "z" in entry else None
+        z_variance = None
+        if "sigma_z" in entry:
+            if z is None:
+                rd.fail(f"{where}.sigma_z", "given without z")
+            z_variance = rd.number(entry["sigma_z"], f"{where}.sigma_z", positive=True) ** 2
+        elif z is not None and covariance is not None:
+            if "sigma" not in entry:
+                rd.fail(where, "missing field 'sigma_z' (the σ of the height, needed with 'cov')")
+            z_variance = covariance[0, 0]
+        landmarks[ident] = Landmark(ident, rd.vector(entry["xy"], f"{where}.xy", 2), covariance, z, z_variance)
+    landmark_covariances = _landmark_covariances(rd, data, landmarks)
+    for block in landmark_covariances:
+        for k, ident in enumerate(block.ids):
+            marginal = block.covariance[2 * k:2 * k + 2, 2 * k:2 * k + 2].copy()
+            old = landmarks[ident]
+            landmarks[ident] = Landmark(ident, old.xy, marginal, old.z, old.z_variance)
+
+    stations = {}
+    if "stations" in data and not isinstance(data["stations"], list):
+        rd.fail("stations", f"expected an array of tables [[stations]], got {_show(data['stations'])}")
+    for i, entry in enumerate(data.get("stations", [])):
+        where = f"stations[{i}]"
+        rd.table(entry, where)
+        rd.keys(entry, where, required=("id",), optional=("xy0", "name", "z", "z0"))
+        ident = rd.text(entry["id"], f"{where}.id")
+        if ident in stations:
+            rd.fail(f"{where}.id", f"duplicate station id {ident!r}")
+        xy0 = rd.vector(entry["xy0"], f"{where}.xy0", 2) if "xy0" in entry else None
+        if "z" in entry and "z0" in entry:
+            rd.fail(where, "give z (a known height) or z0 (a start), not both")
+        z = rd.number(entry["z"], f"{where}.z") if "z" in entry else None
+        z0 = rd.number(entry["z0"], f"{where}.z0") if "z0" in entry else None
+        stations[ident] = Station(ident, xy0, z, z0)
+
+    photos = []
+    if "photos" in data and (not isinstance(data["photos"], list) or not data["photos"]):
+        rd.fail("photos", "expected a non-empty array of tables [[photos]]")
+    for section in SECTIONS:
+        if section in data and not isinstance(data[section], list):
+            rd.fail(section, f"expected an array of tables [[{section}]]")
+    seen = set()
+    for i, entry in enumerate(data.get("photos", [])):
+        photos.append(_photo(rd, entry, f"photos[{i}]", landmarks, seen))
+    for photo in photos:
+        stations.setdefault(photo.station, Station(photo.station))
+    clash = sorted(set(stations) & set(landmarks))
+    if clash:
+        rd.fail("stations", f"{clash[0]!r} is both a station and a landmark")
+    datum = data.get("datum")
+    if datum is not None and datum != "inner":
+        rd.fail("datum", f"expected 'inner' (inner constraints: a free network), got {_show(datum)}")
+    instruments = parse_instruments(rd, data)
+    survey = parse_survey(rd, data, set(stations) | set(landmarks), instruments)
+    used = {photo.station for photo in photos} | {p for s in survey for pts in s.points for p in pts}
+    for i, ident in enumerate(stations):
+        if ident not in used:
+            named = sorted({photo.station for photo in photos})
+            hint = f" (the photos name {', '.join(repr(n) for n in named)})" if named else ""
+            rd.fail(f"stations[{i}].id", f"no photo and no observation uses station {ident!r}{hint}")
+    problem = Problem(landmarks=landmarks, photos=tuple(photos), stations=stations,
+                      sigma0=sigma0, title=title, source=source, survey=survey,
+                      landmark_covariances=landmark_covariances, georeference=georeference,
+                      instruments=instruments, datum=datum)
+    _check_counts(rd, problem)
+    return problem
+
+
+def _list_or_empty(value):
+    return value if isinstance(value, list) else []
+
+
+def _joint_ids(rd, data):
+    """``{landmark id: "landmark_covariance[k]"}`` of the landmarks with a joint covariance."""
+    section = data.get("landmark_covariance", [])
+    if not isinstance(section, list):
+        rd.fail("landmark_covariance", "expected an array of tables [[landmark_covariance]]")
+    owner = {}
+    for k, entry in enumerate(section):
+        where = f"landmark_covariance[{k}]"
+        rd.table(entry, where)
+        rd.keys(entry, where, required=("ids", "cov"), optional=("name",))
+        ids = entry["ids"]
+        if not isinstance(ids, list) or not ids:
+            rd.fail(f"{where}.ids", f"expected a non-empty list of landmark ids, got {_show(ids)}")
+        for i, ident in enumerate(ids):
+            rd.text(ident, f"{where}.ids[{i}]")
+            if ident in owner:
+                rd.fail(f"{where}.ids[{i}]", f"landmark {ident!r} is already in {owner[ident]}")
+            owner[ident] = where
+    return owner
+
+
+def _landmark_covariances(rd, data, landmarks):
+    """The validated ``[[landmark_covariance]]`` blocks (symmetric positive definite, 2n × 2n)."""
+    blocks = []
+    for k, entry in enumerate(data.get("landmark_covariance", [])):
+        where = f"landmark_covariance[{k}]"
+        ids = tuple(entry["ids"])
+        for i, ident in enumerate(ids):
+            if ident not in landmarks:
+                rd.fail(f"{where}.ids[{i}]", f"unknown landmark {ident!r} (not in [[landmarks]])")
+        blocks.append(LandmarkCovariance(where, ids, rd.matrix(entry["cov"], f"{where}.cov", 2 * len(ids))))
+    return tuple(blocks)
+
+
+def _photo(rd, entry, where, landmarks, seen):
+    rd.table(entry, where)
+    rd.keys(entry, where, required=("id", "station", "u"),
+            optional=("camera", "sigma", "cov", "focal", "u0", "name", "v", "v0", "distortion"))
+    ident = rd.text(entry["id"], f"{where}.id")
+    if ident in seen:
+        rd.fail(f"{where}.id", f"duplicate photo id {ident!r}")
+    seen.add(ident)
+    station = rd.text(entry["station"], f"{where}.station")
+    camera = entry.get("camera", "projective")
+    if not isinstance(camera, str) or camera not in CAMERAS:
+        rd.fail(f"{where}.camera", f"expected 'projective', 'calibrated' or 'frame', got {_show(camera)}")
+    if camera == "frame":
+        return _frame_photo(rd, entry, where, landmarks, ident, station)
+    for key in ("v", "v0", "distortion"):
+        if key in entry:
+            rd.fail(f"{where}.{key}", "only a frame camera takes v, v0 and distortion")
+    u_table = _u_table(rd, entry, where, landmarks)
+    u = np.array([rd.number(v, f"{where}.u.{k}") for k, v in u_table.items()])
+    covariance = rd.covariance(entry, where, u.size, allow_fixed=False)
+    focal = principal_point = None
+    if camera == "calibrated":
+        for key in ("focal", "u0"):
+            if key not in entry:
+                rd.fail(where, f"missing field {key!r} (a calibrated camera needs focal and u0)")
+        focal = rd.number(entry["focal"], f"{where}.focal", positive=True)
+        principal_point = rd.number(entry["u0"], f"{where}.u0")
+    else:
+        for key in ("focal", "u0"):
+            if key in entry:
+                rd.fail(f"{where}.{key}", "only a calibrated camera takes focal and u0")
+    return Photo(ident, station, camera, tuple(u_table), u, covariance, focal, principal_point)
+
+
+def _u_table(rd, entry, where, landmarks):
+    """The photo's ``u`` table: non-empty, of known landmarks."""
+    u_table = rd.table(entry["u"], f"{where}.u")
+    if not u_table:
+        rd.fail(f"{where}.u", "no image coordinates")
+    for key in u_table:
+        if key not in landmarks:
+            rd.fail(f"{where}.u.{key}", f"unknown landmark {key!r} (not in [[landmarks]])")
+    return u_table
+
+
+def _frame_photo(rd, entry, where, landmarks, ident, station):
+    """A tilted 3-D photo: u and v of landmarks that have heights."""
+    u_table = _u_table(rd, entry, where, landmarks)
+    if "v" not in entry:
+        rd.fail(where, "missing field 'v' (a frame camera needs both image coordinates)")
+    v_table = rd.table(entry["v"], f"{where}.v")
+    for key in u_table:
+        if key not in v_table:
+            rd.fail(f"{where}.v", f"no v for landmark {key!r} (v needs the same landmarks as u)")
+        if landmarks[key].z is None:
+            rd.fail(f"{where}.u.{key}", f"landmark {key!r} has no height z, which a frame photo needs")
+    for key in v_table:
+        if key not in u_table:
+            rd.fail(f"{where}.v.{key}", f"no u for landmark {key!r}")
+    keys = tuple(u_table)
+    u = np.array([rd.number(u_table[k], f"{where}.u.{k}") for k in keys])
+    v = np.array([rd.number(v_table[k], f"{where}.v.{k}") for k in keys])
+    covariance = rd.covariance(entry, where, 2 * len(keys), allow_fixed=False)
+    given = [k for k in ("focal", "u0", "v0") if k in entry]
+    if given and len(given) < 3:
+        rd.fail(where, "a calibrated frame camera needs all of focal, u0 and v0 (give none to estimate them)")
+    focal = rd.number(entry["focal"], f"{where}.focal", positive=True) if given else None
+    u0 = rd.number(entry["u0"], f"{where}.u0") if given else None
+    v0 = rd.number(entry["v0"], f"{where}.v0") if given else None
+    distortion = entry.get("distortion", False)
+    if not isinstance(distortion, bool):
+        rd.fail(f"{where}.distortion", f"expected true or false, got {_show(distortion)}")
+    return Photo(ident, station, "frame", keys, u, covariance, focal, u0, v, v0, distortion)
+
+
+def _check_counts(rd, problem):
+    """Each photo must over-determine its camera; each station needs ≥ 2 conditions."""
+    for i, photo in enumerate(problem.photos):
+        need = camera_unknowns(photo) + 1
+        if photo.n_observations < need:
+            alone = camera_unknowns(photo) + 2 + (1 if photo.camera == "frame" else 0)
+            rd.fail(f"photos[{i}].u", f"{len(photo.landmarks)} landmarks give {photo.n_observations} image "
+                    f"coordinates: a {photo.camera} camera needs at least {need} (and more than {alone} to locate "
+                    f"a station alone with redundancy)")
+    for station in problem.stations.values():
+        photos = problem.photos_of(station.id)
+        if not photos:
+            continue
+        unknowns = 2 + (1 if station.z is None and any(p.camera == "frame" for p in photos) else 0)
+        conditions = sum(p.n_observations - camera_unknowns(p) for p in photos)
+        if conditions < unknowns:
+            names = ", ".join(p.id for p in photos)
+            hint = ("a frame photo needs at least (camera unknowns + 3)/2 landmarks" if unknowns == 3 else
+                    "a projective photo needs 5 landmarks, a calibrated one 3")
+            rd.fail(f"photos ({names})",
+                    f"station {station.id!r} is not determined: its photos give {conditions} condition(s) "
+                    f"for its {unknowns} coordinates ({hint})")
+        if (station.z is not None or station.z0 is not None) and not any(p.camera == "frame" for p in photos):
+            rd.fail(f"stations ({station.id})", "z or z0 given, but no frame photo is taken from this station: "
+                    "only frame photos use heights")

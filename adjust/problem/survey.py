@@ -1,0 +1,197 @@
+"""Survey observations in problem files: their sections and validation.
+
+Sections (all optional; points are stations or landmarks, by id)::
+
+    [[directions]]            # one set of horizontal directions at a station
+    station = "S1"
+    set = "a"                 # optional name; each set has its own orientation unknown
+    unit = "gon"              # "gon", "deg" (default) or "rad"
+    sigma = 0.0003            # in unit
+    values = { A = 12.3456, B = 98.7654 }
+
+    [[angles]]     at = "S1", from = "A", to = "B", value, sigma, unit      (clockwise A → B)
+    [[azimuths]]   from = "S1", to = "A", value, sigma, unit                (clockwise from north)
+    [[distances]]  from = "S1", to = "A", value, sigma, instrument = "EDM1"  (metres, horizontal;
+                                                                              instrument optional)
+    [[positions]]  point = "S1", xy = [x, y], sigma or cov                  (a GNSS fix)
+    [[coordinate_differences]]  from = "A", to = "S1", dxy = [Δx, Δy], sigma or cov
+                                                                (B − A, e.g. a GNSS baseline in the plane)
+
+    [[instruments]]           # an EDM whose distances share a scale m and an additive constant k
+    id = "EDM1"
+    estimate = ["scale", "constant"]   # the unknowns among the two (default: none, m and k held)
+    scale = 1.0               # value held, or the start / prior value of an estimated one (default 1)
+    constant = 0.0            # [m] (default 0)
+    sigma_scale = 5e-6        # optional: an estimated component with a σ is stochastic (a prior
+    sigma_constant = 0.002    # from a calibration), without one it is free
+
+A distance observes d = m·|B − A| + k (:class:`~adjust.models.survey.Distances`);
+distances naming no instrument have m = 1, k = 0.  Directions, angles and azimuths
+are clockwise from north (grid +y), as surveyors measure them; the units are
+converted explicitly to radians for the engine and back for the report.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from adjust.engine.parameters import FIXED, FREE, STOCHASTIC
+
+__all__ = ["SurveyObservations", "Instrument", "parse_survey", "parse_instruments", "SECTIONS", "UNITS",
+           "INSTRUMENT_PARAMETERS"]
+
+SECTIONS = ("directions", "angles", "azimuths", "distances", "positions", "coordinate_differences")
+#: the parameters of a distance instrument, with their default values
+INSTRUMENT_PARAMETERS = {"scale": 1.0, "constant": 0.0}
+#: radians per unit
+UNITS = {"rad": 1.0, "deg": np.pi / 180, "gon": np.pi / 200}
+
+
+@dataclass(frozen=True)
+class SurveyObservations:
+    """One group of survey observations, validated: ``kind``, the points, values [rad or m], Σ, unit."""
+
+    kind: str
+    name: str
+    points: tuple          # (station, target, …) per observation, by id
+    values: np.ndarray
+    covariance: np.ndarray
+    unit: str = "m"
+    station: str | None = None
+    #: distances: the id of their instrument (None: m = 1, k = 0)
+    instrument: str | None = None
+
+
+@dataclass(frozen=True)
+class Instrument:
+    """A distance meter: ``values`` of scale and constant, the ``estimated`` ones, their a-priori ``sigmas``."""
+
+    id: str
+    values: dict
+    estimated: tuple = ()
+    #: {parameter: σ} of the stochastic ones; an estimated parameter without a σ is free
+    sigmas: dict = field(default_factory=dict)
+
+    def status(self, parameter):
+        """"fixed" (not estimated), "stochastic" (estimated with a σ) or "free"."""
+        if parameter not in self.estimated:
+            return FIXED
+        return STOCHASTIC if parameter in self.sigmas else FREE
+
+
+def parse_instruments(rd, data):
+    """The ``[[instruments]]`` section: ``{id: Instrument}``."""
+    if "instruments" in data and not isinstance(data["instruments"], list):
+        rd.fail("instruments", "expected an array of tables [[instruments]]")
+    instruments = {}
+    for i, entry in enumerate(data.get("instruments", [])):
+        where = f"instruments[{i}]"
+        rd.table(entry, where)
+        rd.keys(entry, where, required=("id",),
+                optional=("estimate", "name") + tuple(INSTRUMENT_PARAMETERS) +
+                tuple(f"sigma_{p}" for p in INSTRUMENT_PARAMETERS))
+        ident = rd.text(entry["id"], f"{where}.id")
+        if ident in instruments:
+            rd.fail(f"{where}.id", f"duplicate instrument id {ident!r}")
+        if ident == "none":     # the held scale and constant of distances that name no instrument
+            rd.fail(f"{where}.id", "'none' is reserved (distances without an instrument); choose another id")
+        estimate = entry.get("estimate", [])
+        if not isinstance(estimate, list) or any(not isinstance(e, str) or e not in INSTRUMENT_PARAMETERS
+                                                 for e in estimate) \
+                or len(set(estimate)) < len(estimate):
+            rd.fail(f"{where}.estimate", f"expected a list of distinct names among 'scale', 'constant', "
+                                         f"got {estimate!r}")
+        values = {p: rd.number(entry[p], f"{where}.{p}", positive=p == "scale") if p in entry else default
+                  for p, default in INSTRUMENT_PARAMETERS.items()}
+        sigmas = {}
+        for p in INSTRUMENT_PARAMETERS:
+            if f"sigma_{p}" in entry:
+                if p not in estimate:
+                    rd.fail(f"{where}.sigma_{p}", f"given, but {p!r} is not in 'estimate' (a held value has no σ)")
+                sigmas[p] = rd.number(entry[f"sigma_{p}"], f"{where}.sigma_{p}", positive=True)
+        instruments[ident] = Instrument(ident, values, tuple(estimate), sigmas)
+    return instruments
+
+
+def _unit(rd, entry, where):
+    unit = entry.get("unit", "deg")
+    if unit not in UNITS:
+        rd.fail(f"{where}.unit", f"expected 'gon', 'deg' or 'rad', got {unit!r}")
+    return unit
+
+
+def _point(rd, value, where, known):
+    name = rd.text(value, where)
+    if name not in known:
+        rd.fail(where, f"unknown point {name!r} (not a station or a landmark)")
+    return name
+
+
+def parse_survey(rd, data, known, instruments=None):
+    """The survey sections of a problem mapping; ``known`` is the set of point ids, ``instruments``
+    those of :func:`parse_instruments` (each must be used by a distance)."""
+    instruments = instruments or {}
+    out = []
+    for i, entry in enumerate(data.get("directions", [])):
+        where = f"directions[{i}]"
+        rd.table(entry, where)
+        rd.keys(entry, where, required=("station", "values"), optional=("set", "unit", "sigma", "cov"))
+        station = _point(rd, entry["station"], f"{where}.station", known)
+        unit = _unit(rd, entry, where)
+        table = rd.table(entry["values"], f"{where}.values")
+        if len(table) < 2:
+            rd.fail(f"{where}.values", "a set needs at least two directions (one fixes only its orientation)")
+        targets = [_point(rd, k, f"{where}.values.{k}", known) for k in table]
+        values = np.array([rd.number(v, f"{where}.values.{k}") for k, v in table.items()]) * UNITS[unit]
+        cov = rd.covariance(entry, where, len(values), allow_fixed=False) * UNITS[unit] ** 2
+        name = f"directions:{station}:{entry.get('set', i)}"
+        out.append(SurveyObservations("direction", name, tuple((station, t) for t in targets), values, cov, unit,
+                                      station))
+    for kind, section, fields in (("angle", "angles", ("at", "from", "to")), ("azimuth", "azimuths", ("from", "to")),
+                                  ("distance", "distances", ("from", "to"))):
+        for i, entry in enumerate(data.get(section, [])):
+            where = f"{section}[{i}]"
+            rd.table(entry, where)
+            rd.keys(entry, where, required=fields + ("value",),
+                    optional=("sigma", "unit") + (("instrument",) if kind == "distance" else ()))
+            points = tuple(_point(rd, entry[f], f"{where}.{f}", known) for f in fields)
+            if len(set(points)) < len(points):
+                rd.fail(where, f"the points of a {kind} must differ, got {', '.join(points)}")
+            unit = _unit(rd, entry, where) if kind != "distance" else "m"
+            if kind == "distance" and "unit" in entry:
+                rd.fail(f"{where}.unit", "distances are in metres")
+            if "sigma" not in entry:
+                rd.fail(where, "missing field 'sigma'")
+            value = rd.number(entry["value"], f"{where}.value", positive=kind == "distance") * UNITS.get(unit, 1.0)
+            sigma = rd.number(entry["sigma"], f"{where}.sigma", positive=True) * UNITS.get(unit, 1.0)
+            instrument = None
+            if "instrument" in entry:
+                instrument = rd.text(entry["instrument"], f"{where}.instrument")
+                if instrument not in instruments:
+                    rd.fail(f"{where}.instrument", f"unknown instrument {instrument!r} (declare it in [[instruments]])")
+            out.append(SurveyObservations(kind, f"{section}:{i}", (points,), np.array([value]),
+                                          np.array([[sigma ** 2]]), unit, instrument=instrument))
+    for i, entry in enumerate(data.get("positions", [])):
+        where = f"positions[{i}]"
+        rd.table(entry, where)
+        rd.keys(entry, where, required=("point", "xy"), optional=("sigma", "cov"))
+        point = _point(rd, entry["point"], f"{where}.point", known)
+        out.append(SurveyObservations("position", f"positions:{i}", ((point,),), rd.vector(entry["xy"], f"{where}.xy", 2),
+                                      rd.covariance(entry, where, 2, allow_fixed=False)))
+    for i, entry in enumerate(data.get("coordinate_differences", [])):
+        where = f"coordinate_differences[{i}]"
+        rd.table(entry, where)
+        rd.keys(entry, where, required=("from", "to", "dxy"), optional=("sigma", "cov"))
+        points = tuple(_point(rd, entry[f], f"{where}.{f}", known) for f in ("from", "to"))
+        if points[0] == points[1]:
+            rd.fail(where, f"the points of a coordinate difference must differ, got {points[0]} twice")
+        out.append(SurveyObservations("coordinate difference", f"coordinate_differences:{i}", (points,),
+                                      rd.vector(entry["dxy"], f"{where}.dxy", 2),
+                                      rd.covariance(entry, where, 2, allow_fixed=False)))
+    used = {s.instrument for s in out}
+    for i, ident in enumerate(instruments):
+        if ident not in used:
+            rd.fail(f"instruments[{i}].id", f"no distance uses instrument {ident!r}")
+    return tuple(out)

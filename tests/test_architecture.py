@@ -1,0 +1,181 @@
+"""The layers of the package (docs/architecture.md): every import runs downward or stays in its layer,
+no module imports another module's private name, and the modules form no import cycle.
+
+The rules are checked on the source tree by reading each file's imports (module level and inside
+functions alike: a lazy import that runs upward is still an upward dependency).  The same checker is run
+on a small made-up package that breaks each rule, so the test shows that it can fail.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: The layers, lowest first: a module may import its own layer and the layers before it.
+LAYERS = (
+    ("adjust.errors",),
+    ("adjust.engine",),
+    ("adjust.models",),
+    ("adjust.stats",),
+    ("adjust.problem",),
+    ("adjust.kernels",),
+    ("adjust.output",),
+    ("adjust.location",),
+    ("adjust.batch",),
+    ("adjust.cli", "adjust"),
+)
+
+
+def layer_of(module):
+    """The index of the layer of a dotted module name (the longest matching prefix), None outside adjust."""
+    best, depth = None, -1
+    for index, prefixes in enumerate(LAYERS):
+        for prefix in prefixes:
+            if (module == prefix or module.startswith(prefix + ".")) and prefix.count(".") > depth:
+                best, depth = index, prefix.count(".")
+    return best
+
+
+def package_sources():
+    """{dotted module name: source text} of the installed layout: adjust/ and models/ as adjust.models."""
+    sources = {}
+    for path in sorted((ROOT / "adjust").rglob("*.py")):
+        parts = path.relative_to(ROOT).with_suffix("").parts
+        sources[".".join(parts[:-1] if parts[-1] == "__init__" else parts)] = path.read_text(encoding="utf-8")
+    for path in sorted((ROOT / "models").glob("*.py")):
+        name = "adjust.models" if path.stem == "__init__" else f"adjust.models.{path.stem}"
+        sources[name] = path.read_text(encoding="utf-8")
+    return sources
+
+
+def _imports(module, source, is_package):
+    """(line, imported module, imported names) for each import of ``adjust`` modules in ``source``."""
+    out = []
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = module.split(".") if is_package else module.split(".")[:-1]
+                base = base[:len(base) - node.level + 1]
+                target = ".".join(base + ([node.module] if node.module else []))
+            else:
+                target = node.module or ""
+            if target == "adjust" or target.startswith("adjust."):
+                out.append((node.lineno, target, [a.name for a in node.names]))
+        elif isinstance(node, ast.Import):
+            for alias in node.names:
+                if alias.name == "adjust" or alias.name.startswith("adjust."):
+                    out.append((node.lineno, alias.name, []))
+    return out
+
+
+def violations(sources, packages=()):
+    """The broken rules in ``sources`` ({module: text}), one line each.
+
+    ``packages``: the modules that are packages (``__init__``), for resolving relative imports.
+    """
+    found, graph = [], {m: set() for m in sources}
+    for module, source in sources.items():
+        own = layer_of(module)
+        for line, target, names in _imports(module, source, module in packages):
+            submodules = [f"{target}.{n}" for n in names if f"{target}.{n}" in sources]
+            targets = submodules or [target]
+            for name in targets:
+                if name in sources and name != module:
+                    graph[module].add(name)
+                there = layer_of(name)
+                if own is not None and there is not None and there > own:
+                    found.append(f"{module}:{line} imports {name}, a layer above it")
+            if not submodules:
+                for n in names:
+                    if n.startswith("_") and not n.startswith("__"):
+                        found.append(f"{module}:{line} imports the private name {n} of {target}")
+        for node in ast.walk(ast.parse(source)):   # module._name on an imported module
+            if (isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__")
+                    and isinstance(node.value, ast.Name) and node.value.id not in ("self", "cls")
+                    and _is_module_alias(source, node.value.id)):
+                found.append(f"{module}:{node.lineno} reads the private name {node.value.id}.{node.attr}")
+    found += [f"import cycle: {' → '.join(cycle)}" for cycle in _cycles(graph)]
+    return found
+
+
+def _is_module_alias(source, name):
+    """Whether ``name`` is bound in ``source`` by an import of an adjust module."""
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Import):
+            if any((a.asname or a.name.split(".")[0]) == name and a.name.startswith("adjust") for a in node.names):
+                return True
+        elif isinstance(node, ast.ImportFrom) and (node.level or (node.module or "").startswith("adjust")):
+            if any((a.asname or a.name) == name for a in node.names):
+                return True
+    return False
+
+
+def _cycles(graph):
+    """The import cycles of a module graph (one per strongly connected component of two or more)."""
+    index, low, stack, on_stack, out, counter = {}, {}, [], set(), [], [0]
+
+    def visit(v):
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on_stack.add(v)
+        for w in sorted(graph[v]):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                component.append(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                out.append(sorted(component))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def _packages():
+    return {m for m in package_sources() if (ROOT / m.replace(".", "/") / "__init__.py").exists()
+            or m == "adjust.models"}
+
+
+def test_the_package_keeps_its_layers():
+    sources = package_sources()
+    assert {"adjust.engine.adjustment", "adjust.location.solver", "adjust.models.photo1d"} <= set(sources)
+    assert violations(sources, _packages()) == []
+
+
+def test_every_module_has_a_layer():
+    assert [m for m in package_sources() if layer_of(m) is None] == []
+
+
+@pytest.mark.parametrize("source, expected", [
+    ("from adjust.location.solver import solve\n", "imports adjust.location.solver, a layer above it"),
+    ("def f():\n    from adjust.output import plot\n", "imports adjust.output.plot, a layer above it"),
+    ("from adjust.engine.linalg import _private\n", "imports the private name _private"),
+    ("from adjust.engine import linalg\nx = linalg._hidden\n", "reads the private name linalg._hidden"),
+    ("from ..location.solver import solve\n", "imports adjust.location.solver, a layer above it"),
+])
+def test_the_checker_finds_a_forbidden_import(source, expected):
+    """A module of the engine that imports upward or privately is caught (the rules can fail)."""
+    sources = package_sources()
+    sources["adjust.engine.bad"] = source
+    found = violations(sources, _packages())
+    assert any(expected in line and line.startswith("adjust.engine.bad:") for line in found), found
+
+
+def test_the_checker_finds_a_cycle():
+    sources = {"adjust.engine.a": "from adjust.engine.b import f\n", "adjust.engine.b": "from adjust.engine import a\n"}
+    assert violations(sources) == ["import cycle: adjust.engine.a → adjust.engine.b"]
