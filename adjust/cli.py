@@ -21,7 +21,7 @@ from adjust.engine.backends import BACKENDS
 from adjust.engine.adjustment import LINEAR_SOLVERS, SPARSE_THRESHOLD
 from adjust.batch.design import OBJECTIVES, rank_subsets
 from adjust.errors import ProblemError, SolveError
-from adjust.output.files import json_text, write_json
+from adjust.output.files import FIGURE_SUFFIXES, check_output, check_outputs, json_text, staged, write_json
 from adjust.location.solver import METHODS, MODELS, solve
 from adjust.problem.file import load
 from adjust.stats.robust import ESTIMATORS
@@ -141,6 +141,7 @@ def _mapper(scheduler):
 
 def _simulate(args):
     from adjust.batch.simulate import simulate
+    check_outputs([("--json", args.json, None)], inputs=[args.file])
     problem = load(args.file)
     progress = None
     if sys.stderr.isatty():
@@ -170,6 +171,7 @@ def _batch(args):
 
 def _pick(args):
     from adjust.output import pick
+    check_output(args.out, "--out", inputs=[args.photo])
     ids = None if args.ids is None else [i.strip() for i in args.ids.split(",") if i.strip()]
     if ids is not None and (not ids or len(set(ids)) != len(ids)):
         raise ProblemError(f"--ids: expected distinct comma-separated ids, got {args.ids!r}")
@@ -187,6 +189,7 @@ def _pick(args):
 def _design(args):
     if args.top < 0:
         raise ProblemError(f"--top: must be 0 (all) or positive, got {args.top}")
+    check_outputs([("--json", args.json, None)], inputs=[args.file])
     with _mapper(args.scheduler) as mapper:
         ranking = rank_subsets(load(args.file), args.choose, args.objective, mapper=mapper)
     top = None if args.top == 0 else args.top
@@ -219,7 +222,15 @@ def _stereo_precision(args):
             raise ProblemError(f"{name}: must be a finite positive number, got {value:g}")
     if not 0.5 < args.overlap < 1:
         raise ProblemError(f"--overlap: must be in (0.5, 1) for a stereo model, got {args.overlap:g}")
-    rows = precision_table(args.focal_mm, args.overlap, args.frame_mm, args.sigma_mm, scales, args.strategy)
+    check_outputs([("--json", args.json, None), ("--plot", args.plot, FIGURE_SUFFIXES)])
+    try:
+        with np.errstate(all="ignore"):
+            rows = precision_table(args.focal_mm, args.overlap, args.frame_mm, args.sigma_mm, scales, args.strategy)
+    except ArithmeticError:
+        rows = [{"overflow": float("inf")}]
+    if not all(np.isfinite(v) for row in rows for v in row.values() if isinstance(v, float)):
+        raise ProblemError("--focal-mm, --frame-mm, --sigma-mm, --photo-scales: the precisions overflow "
+                           "(a σ or height beyond the floating-point range); give values of a real camera")
     if maps is not None:
         for row, m in zip(rows, maps):
             row["map_scale"] = m
@@ -232,44 +243,31 @@ def _stereo_precision(args):
         lines.append(f"{row.get('map_scale', float('nan')):10.0f} {row['photo_scale']:12.0f} "
                      f"{row['flying_height_m']:11.0f} {row['sigma_x_m']:8.2f} {row['sigma_y_m']:8.2f} "
                      f"{row['sigma_z_m']:8.2f}".replace("       nan", "         —"))
-    if args.json:
-        try:
-            write_json(args.json, {"focal_mm": args.focal_mm, "overlap": args.overlap, "frame_mm": args.frame_mm,
-                                   "sigma_mm": args.sigma_mm, "strategy": args.strategy, "rows": rows})
-        except OSError as exc:
-            raise ProblemError(f"{args.json}: cannot write output ({exc.strerror})") from None
-    if args.plot:
-        _plot_atomic(args, scales)
+    try:
+        with staged():
+            if args.json:
+                write_json(args.json, {"focal_mm": args.focal_mm, "overlap": args.overlap,
+                                       "frame_mm": args.frame_mm, "sigma_mm": args.sigma_mm,
+                                       "strategy": args.strategy, "rows": rows})
+            if args.plot:
+                _stereo_plot(args, scales)
+    except OSError as exc:
+        raise ProblemError(f"{exc.filename or args.json or args.plot}: cannot write output ({exc.strerror})") from None
     sys.stdout.write("\n".join(lines) + "\n")
 
 
-def _plot_atomic(args, scales):
-    import os
-    import tempfile
-    from pathlib import Path
-
+def _stereo_plot(args, scales):
+    from adjust.output.plot import save_figure
     from adjust.output.stereo_plot import precision_map
-    target = Path(args.plot)
-    if target.suffix.lower() not in (".png", ".svg", ".pdf"):
-        raise ProblemError(f"{args.plot}: the plot must be .png, .svg or .pdf")
     method = "adjustment" if args.strategy == "adjustment" else "rigorous"
     scale = scales[0] if args.plot_scale is None else args.plot_scale
-    fig = precision_map(args.focal_mm, args.overlap, args.frame_mm, args.sigma_mm, scale, method=method)
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix, dir=target.parent or ".")
-        os.close(fd)
-        fig.savefig(tmp, dpi=120)
-        os.chmod(tmp, 0o666 & ~_umask())
-        os.replace(tmp, target)
-    except OSError as exc:
-        raise ProblemError(f"{args.plot}: cannot write the plot ({exc.strerror})") from None
-
-
-def _umask():
-    import os
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+        with np.errstate(all="ignore"):
+            fig = precision_map(args.focal_mm, args.overlap, args.frame_mm, args.sigma_mm, scale, method=method)
+    except (ArithmeticError, ValueError):     # levels of a map whose σ overflow
+        raise ProblemError(f"--plot-scale {scale:g}: the precisions of the map overflow (a σ or height beyond "
+                           f"the floating-point range); give the scale of a real photo") from None
+    save_figure(fig, args.plot, dpi=120, close=True)
 
 
 def _solution_outputs(args, solution):
@@ -295,14 +293,10 @@ def main(argv=None):
         args = _parser().parse_args(argv)
     except SystemExit as exc:  # usage errors (status 2), --help and --version (status 0)
         return exc.code if isinstance(exc.code, int) else 2
-    if args.command == "stereo-precision":
-        try:
-            _stereo_precision(args)
-        except ProblemError as exc:
-            print(f"adjust: error: {exc}", file=sys.stderr)
-            return 2
-        return 0
     try:
+        if args.command == "stereo-precision":
+            _stereo_precision(args)
+            return 0
         if args.command == "design":
             _design(args)
             return 0
@@ -314,6 +308,9 @@ def main(argv=None):
         if args.command == "pick":
             _pick(args)
             return 0
+        check_outputs([("--json", args.json, None), ("--plot", args.plot, FIGURE_SUFFIXES),
+                       ("--plot-residuals", args.plot_residuals, FIGURE_SUFFIXES), ("--geojson", args.geojson, None),
+                       ("--kml", args.kml, None)], inputs=[args.file])
         problem = load(args.file)
         for option in ("geojson", "kml"):
             if getattr(args, option):   # before solving: no output is written for a problem that cannot be exported
@@ -322,12 +319,13 @@ def main(argv=None):
         solution = solve(problem, method=args.method, model=args.model, alpha=args.alpha, alpha0=args.alpha0,
                          beta0=args.beta0, confidence=args.confidence, vce=args.vce, robust=args.robust,
                          backend=args.backend, linear_solver=args.linear_solver)
-        if args.json:
-            try:
-                write_json(args.json, solution.to_dict())
-            except OSError as exc:
-                raise ProblemError(f"{args.json}: cannot write output ({exc.strerror})") from None
-        _solution_outputs(args, solution)
+        with staged():                 # every output or none: a failure half-way replaces nothing
+            if args.json:
+                try:
+                    write_json(args.json, solution.to_dict())
+                except OSError as exc:
+                    raise ProblemError(f"{args.json}: cannot write output ({exc.strerror})") from None
+            _solution_outputs(args, solution)
         for warning in solution.warnings:
             print(f"adjust: warning: {warning}", file=sys.stderr)
         if not args.quiet:
@@ -341,6 +339,9 @@ def main(argv=None):
     except SolveError as exc:
         print(f"adjust: cannot solve {getattr(args, 'file', 'the batch')}: {exc}", file=sys.stderr)
         return 3
+    except OSError as exc:     # an output that could not be put in place (disk full, permissions)
+        print(f"adjust: error: {exc.filename or 'output'}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("adjust: interrupted", file=sys.stderr)
         return 130

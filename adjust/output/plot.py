@@ -268,25 +268,18 @@ def plot_residuals(solution, fig=None):
 
 def save_figure(figure, path, dpi=150, close=False):
     """Save a figure atomically as .png, .svg or .pdf (the suffix chooses); ``close`` frees it after."""
-    import os
-    import tempfile
     from pathlib import Path
 
     from adjust.errors import ProblemError
-    from adjust.output.files import file_mode
+    from adjust.output.files import FIGURE_SUFFIXES, write_file
     target = Path(path)
-    if target.suffix.lower() not in (".png", ".svg", ".pdf"):
-        raise ProblemError(f"{path}: the plot must be .png, .svg or .pdf")
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix, dir=target.parent or ".")
-    os.close(fd)
+    kind = target.suffix.lower()
     try:
-        figure.savefig(tmp, dpi=dpi, bbox_inches="tight")   # the equal-aspect map leaves margins
-        os.chmod(tmp, file_mode())
-        os.replace(tmp, target)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+        if kind not in FIGURE_SUFFIXES:
+            raise ProblemError(f"{path}: the plot must be .png, .svg or .pdf")
+        # the equal-aspect map leaves margins: bbox "tight"
+        write_file(path, lambda tmp: figure.savefig(tmp, dpi=dpi, bbox_inches="tight", format=kind[1:]),
+                   suffix=kind)
     finally:
         if close:
             import matplotlib.pyplot as plt
