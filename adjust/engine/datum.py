@@ -180,11 +180,11 @@ def _conditions(adjustment, x, network):
     return motions, conditions, group
 
 
-def solve_inner_constraints(adjustment, network, **options):
+def solve_inner_constraints(adjustment, network, backend="gauss-newton", **options):
     """Solve a network without datum in the inner-constraint datum at its start values.
 
     ``network`` (:class:`NetworkBlocks`) names the points, orientations and scales the datum motions move;
-    ``options`` go to the Gauss-Newton backend.
+    ``backend`` and ``options`` are those of :meth:`~adjust.engine.adjustment.Adjustment.solve`.
 
     Returns
     -------
@@ -197,7 +197,7 @@ def solve_inner_constraints(adjustment, network, **options):
     x0 = adjustment.start_vector()
     _, _, group = _conditions(adjustment, x0, network)
     first = Adjustment(list(adjustment.blocks.values()), adjustment.groups + [group],
-                       sigma0=adjustment.sigma0).solve(**options)
+                       sigma0=adjustment.sigma0).solve(backend, **options)
     # again from the solution, the conditions linearised there (they hold: the estimate does not move)
     start = {name: first.value(name) for name in first.adjustment.columns}
     at_solution = adjustment.rescaled(start=start)
@@ -205,4 +205,4 @@ def solve_inner_constraints(adjustment, network, **options):
     motions, conditions, group = _conditions(at_solution, x1, network)
     final = Adjustment(list(at_solution.blocks.values()), at_solution.groups + [group], sigma0=adjustment.sigma0)
     from adjust.engine.backends import get_backend
-    return InnerConstraintResult(final, get_backend("gauss-newton")(final, **options), motions, conditions)
+    return InnerConstraintResult(final, get_backend(backend)(final, **options), motions, conditions)

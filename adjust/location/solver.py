@@ -272,6 +272,20 @@ def variance_component_groups(problem, model="collinearity"):
     return components
 
 
+def _closed_form_takes(problem, linear_solver, options):
+    """Refuse what the closed form would silently drop: survey observations, a backend, solver options."""
+    if problem.survey:
+        kinds = ", ".join(sorted({s.kind for s in problem.survey}))
+        raise ProblemError(f"{problem.source}: method 'closed-form' uses one photo only, but the problem has "
+                           f"survey observations ({kinds}); solve it with method 'adjustment'")
+    given = sorted(k for k, v in options.items() if not (k == "backend" and v == "gauss-newton"))
+    if linear_solver != "auto":
+        given = ["linear_solver"] + given
+    if given:
+        raise ProblemError(f"method 'closed-form' is not iterated: {', '.join(given)} "
+                           f"{'applies' if len(given) == 1 else 'apply'} to method 'adjustment' only")
+
+
 def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alpha0=0.001, beta0=0.80,
           confidence=0.95, vce=False, robust=None, linear_solver="auto", **options):
     """Locate the station(s) of a problem.
@@ -328,6 +342,8 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
     if problem.datum == "inner" and (vce or robust or method != "adjustment"):
         raise ProblemError(f"{problem.source}: datum = 'inner' takes the plain adjustment (no --vce, --robust "
                            f"or closed form)")
+    if method == "closed-form":
+        _closed_form_takes(problem, linear_solver, options)
     warnings = check_problem(problem)
     if method == "closed-form":
         return _closed_form(problem, confidence, warnings)

@@ -135,6 +135,10 @@ def _scale_bar(ax, span, corner):
     return length
 
 
+#: Up to this many photos the legend names each photo's rays; above it, one entry stands for all of them.
+LEGEND_PHOTOS = 8
+
+
 def plot_solution(solution, ax=None, *, conics=True, inset=None):
     """Draw the map of a solution; returns the matplotlib Axes.
 
@@ -150,8 +154,8 @@ def plot_solution(solution, ax=None, *, conics=True, inset=None):
         1σ semi-major axis is under :data:`INSET_BELOW` of the map's extent.
     """
     plt = _pyplot(ax)
-    landmarks = np.array([entry["xy"] for entry in solution.landmarks.values()])
-    stations = np.array([s.xy for s in solution.stations.values()])
+    landmarks = np.array([entry["xy"] for entry in solution.landmarks.values()]).reshape(-1, 2)
+    stations = np.array([s.xy for s in solution.stations.values()]).reshape(-1, 2)
     reach = max(s.ellipse_confidence["semi_major"] for s in solution.stations.values())
     points = np.vstack([landmarks, stations + reach, stations - reach])
     low, high = points.min(axis=0), points.max(axis=0)
@@ -202,7 +206,15 @@ def plot_solution(solution, ax=None, *, conics=True, inset=None):
     corner = min(corners, key=lambda name: hidden[name])
     _scale_bar(ax, float(high[0] - low[0]), "lower left" if corner == "lower right" else "lower right")
     _north_arrow(ax, solution)
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize=7, frameon=False)
+    handles, labels = ax.get_legend_handles_labels()
+    kinds = dict(zip(labels, handles))           # one entry per kind of mark, however many stations or photos
+    rays = [label for label in kinds if label.startswith("rays of ")]
+    if len(rays) > LEGEND_PHOTOS:                # many photos: one entry for all their rays
+        first = kinds[rays[0]]
+        kinds = {f"rays ({len(rays)} photos, a colour and dash each)": first,
+                 **{k: v for k, v in kinds.items() if k not in rays}}
+    ax.legend(kinds.values(), kinds.keys(), loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize=7,
+              frameon=False)
     semi_major = max(s.ellipse["semi_major"] for s in solution.stations.values())
     if inset or (inset is None and semi_major < INSET_BELOW * span):
         _inset(ax, solution, corners[corner] + [0.33, 0.33])
@@ -230,40 +242,59 @@ def _inset(ax, solution, bounds):
 
 
 def plot_residuals(solution, fig=None):
-    """One panel per photo: the image residuals v = adjusted − observed of each landmark, with ±σ.
+    """One panel per photo: the image residuals v = adjusted − observed of each landmark, with ±σ; then one
+    panel per kind of survey observation: v/σ of each.
 
     Returns the figure.  Normalised residuals |w| (when the redundancy allows
-    them) label the bars; frame photos show u and v side by side.
+    them) label the bars; frame photos show u and v side by side.  Survey observations of different units
+    share a panel in units of their σ.
     """
     plt = _pyplot(fig)
     photos = solution.problem.photos
+    survey = [r for r in solution.observations if r.get("kind") not in (None, "image_coordinate")]
+    kinds = list(dict.fromkeys(r["kind"] for r in survey))
+    panels = len(photos) + len(kinds)
+    if panels == 0:
+        raise ValueError("the solution has no observations with residuals to draw")
     if fig is None:
-        fig = plt.figure(figsize=(7, 2.6 * max(len(photos), 1)), constrained_layout=True)
-    axes = fig.subplots(len(photos), 1, squeeze=False)[:, 0]
+        fig = plt.figure(figsize=(7, 2.6 * panels), constrained_layout=True)
+    axes = fig.subplots(panels, 1, squeeze=False)[:, 0]
     for ax, photo in zip(axes, photos):
         rows = [r for r in solution.observations if r.get("photo") == photo.id]
-        axis_names = sorted({r.get("axis", "value") for r in rows})
-        width = 0.8 / len(axis_names)
-        for k, name in enumerate(axis_names):
-            own = [r for r in rows if r.get("axis", "value") == name]
-            position = np.arange(len(own)) + (k - (len(axis_names) - 1) / 2) * width
-            bars = ax.bar(position, [r["residual"] for r in own], width, color=("0.35", "0.75")[k % 2],
-                          edgecolor="black", hatch=("", "//")[k % 2], label=f"{name} residual",
-                          gid=f"residuals:{photo.id}:{name}")
-            sigma = [r["sigma"] for r in own]
-            ax.plot(position, sigma, "k_", markersize=12, gid=f"sigma:{photo.id}:{name}")
-            ax.plot(position, np.negative(sigma), "k_", markersize=12)
-            for bar, row in zip(bars, own):
-                if row.get("w") is not None:
-                    ax.annotate(f"w={row['w']:.1f}", (bar.get_x() + bar.get_width() / 2, bar.get_height()),
-                                xytext=(0, 2), textcoords="offset points", ha="center", fontsize=6)
-        labels = [r["landmark"] for r in rows if r.get("axis", "value") == axis_names[0]]
-        ax.set_xticks(np.arange(len(labels)), labels)
-        ax.axhline(0.0, color="black", linewidth=0.8)
+        _residual_bars(ax, rows, photo.id, lambda r: r["landmark"], scaled=False)
         ax.set_ylabel("residual [image units]")
         ax.set_title(f"photo {photo.id} ({photo.camera}); bars: v, ticks: ±σ", fontsize=9)
-        ax.legend(fontsize=7)
+    for ax, kind in zip(axes[len(photos):], kinds):
+        rows = [r for r in survey if r["kind"] == kind]
+        _residual_bars(ax, rows, kind, lambda r: "→".join(r["points"]), scaled=True)
+        ax.set_ylabel("v / σ")
+        ax.set_title(f"{kind} observations ({len(rows)}); bars: v/σ, ticks: ±1", fontsize=9)
     return fig
+
+
+def _residual_bars(ax, rows, name, label, scaled):
+    """Bars of the residuals of ``rows`` (v, or v/σ if ``scaled``), ±σ ticks, |w| annotations, one group per axis."""
+    axis_names = sorted({r.get("axis", "value") for r in rows})
+    width = 0.8 / len(axis_names)
+    for k, axis in enumerate(axis_names):
+        own = [r for r in rows if r.get("axis", "value") == axis]
+        position = np.arange(len(own)) + (k - (len(axis_names) - 1) / 2) * width
+        sigma = np.array([r["sigma"] for r in own], dtype=float)
+        values = np.array([r["residual"] for r in own], dtype=float) / (sigma if scaled else 1.0)
+        bars = ax.bar(position, values, width, color=("0.35", "0.75")[k % 2], edgecolor="black",
+                      hatch=("", "//")[k % 2], label=f"{axis} residual", gid=f"residuals:{name}:{axis}")
+        ticks = np.ones_like(sigma) if scaled else sigma
+        ax.plot(position, ticks, "k_", markersize=12, gid=f"sigma:{name}:{axis}")
+        ax.plot(position, -ticks, "k_", markersize=12)
+        for bar, row in zip(bars, own):
+            if row.get("w") is not None:
+                ax.annotate(f"w={row['w']:.1f}", (bar.get_x() + bar.get_width() / 2, bar.get_height()),
+                            xytext=(0, 2), textcoords="offset points", ha="center", fontsize=6)
+    labels = [label(r) for r in rows if r.get("axis", "value") == axis_names[0]]
+    ax.set_xticks(np.arange(len(labels)), labels, fontsize=7 if len(labels) > 12 else None,
+                  rotation=90 if len(labels) > 12 else 0)
+    ax.axhline(0.0, color="black", linewidth=0.8)
+    ax.legend(fontsize=7)
 
 
 def save_figure(figure, path, dpi=150, close=False):

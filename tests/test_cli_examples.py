@@ -1,0 +1,81 @@
+"""Every example file through every output option of `adjust solve` it supports: exit 0, valid JSON, the
+files written; and the free-network (datum = "inner") examples from the command line equal adjust.solve."""
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import adjust
+from adjust.cli import main
+
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLES = sorted(ROOT.glob("examples/*.toml")) + sorted(ROOT.glob("examples/city_archive/*.toml"))
+
+
+def _geographic(path):
+    problem = adjust.load(path)
+    return problem.georeference is not None
+
+
+def _finite(value):
+    if isinstance(value, float):
+        return math.isfinite(value)
+    if isinstance(value, dict):
+        return all(_finite(v) for v in value.values())
+    if isinstance(value, list):
+        return all(_finite(v) for v in value)
+    return True
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
+def test_every_output_option_of_an_example(capsys, tmp_path, path):
+    """Was: --plot-residuals of the four survey examples raised ValueError (no photo to draw)."""
+    out = {name: tmp_path / name for name in ("out.json", "map.png", "residuals.svg", "g.geojson", "g.kml")}
+    argv = ["solve", str(path), "--format", "markdown", "--json", str(out["out.json"]), "--plot", str(out["map.png"]),
+            "--plot-residuals", str(out["residuals.svg"])]
+    if _geographic(path):
+        argv += ["--geojson", str(out["g.geojson"]), "--kml", str(out["g.kml"])]
+    status = main(argv)
+    captured = capsys.readouterr()
+    assert status == 0, captured.err
+    assert "Traceback" not in captured.err and "internal error" not in captured.err
+    document = json.loads(out["out.json"].read_text())
+    assert _finite(document) and document["converged"] is True
+    for name in ("map.png", "residuals.svg") + (("g.geojson", "g.kml") if _geographic(path) else ()):
+        assert out[name].stat().st_size > 0, name
+    if _geographic(path):
+        assert json.loads(out["g.geojson"].read_text())["type"] == "FeatureCollection"
+    assert captured.out.startswith("#") or captured.out.startswith("**")   # the Markdown report
+
+
+@pytest.mark.parametrize("path", [p for p in EXAMPLES if adjust.load(p).datum == "inner"], ids=lambda p: p.name)
+def test_free_networks_solve_from_the_command_line_as_from_python(capsys, tmp_path, path):
+    """Was: every datum = "inner" file failed from the CLI (gauss_newton() got an unexpected keyword 'backend')."""
+    out = tmp_path / "out.json"
+    assert main(["solve", str(path), "--quiet", "--json", str(out)]) == 0, capsys.readouterr().err
+    document = json.loads(out.read_text())
+    solution = adjust.solve(adjust.load(path))
+    assert document == json.loads(json.dumps(solution.to_dict()))
+    for sid, station in solution.stations.items():
+        assert np.array_equal(document["stations"][sid]["xy"], station.xy)
+
+
+def test_there_is_a_free_network_example():
+    assert any(adjust.load(p).datum == "inner" for p in EXAMPLES)
+
+
+@pytest.mark.parametrize("argv, words", [
+    (["examples/barcelona_port_gnss.toml", "--method", "closed-form"], ["survey observations", "'adjustment'"]),
+    (["examples/barcelona_port.toml", "--method", "closed-form", "--backend", "ceres"], ["backend"]),
+    (["examples/barcelona_port.toml", "--method", "closed-form", "--linear-solver", "schur"], ["linear_solver"]),
+])
+def test_the_closed_form_refuses_what_it_would_drop(capsys, argv, words):
+    """Was: the GNSS fix and --backend were silently ignored by the closed form (exit 0)."""
+    status = main(["solve", str(ROOT / argv[0]), *argv[1:], "--quiet"])
+    err = capsys.readouterr().err
+    assert status == 2 and err.count("\n") == 1
+    for word in words:
+        assert word in err
