@@ -39,8 +39,10 @@ from adjust.errors import SingularConfigurationError
 
 from .cross_ratio import image_cross_ratios
 from .geometry import wedge
+from .resection import camera_system
 
-__all__ = ["chasles_conic", "chasles_station", "closed_form_covariance", "ChaslesSolution"]
+__all__ = ["chasles_conic", "chasles_station", "closed_form_covariance", "ChaslesSolution", "CUBIC_DIRECTIONS",
+           "conic_intersection", "closed_form_stations"]
 
 
 def _line_factor(p, q):
@@ -73,55 +75,85 @@ CUBIC_DIRECTIONS = np.column_stack([np.cos(np.linspace(0.0, np.pi, 24, endpoint=
                                     np.sin(np.linspace(0.0, np.pi, 24, endpoint=False) + 0.0137)])
 
 
-def _second_root(a, b, c, k, ratio, direction):
-    """N, D with t = N/D the non-zero root on X = A + t·d of the conic through A, B, C, K.
+def _second_roots(a, b, c, k, p, q, direction):
+    """N, D (B, m) with t = N/D the non-zero root on X = A + t·d of the conic through A, B, C, K.
 
-    ``ratio`` is the cross-ratio as a homogeneous pair (p, q), r = p/q, so that
-    r = 0 or ∞ (a landmark on the same ray as A, B or C) needs no special case:
-    the conic is then q·(XA∧XC)(XB∧XK) − p·(XA∧XK)(XB∧XC) = 0, a line pair.
+    A, B, C, K (B, 2); the cross-ratio as a homogeneous pair p, q (B,), r = p/q, so that r = 0 or ∞ (a
+    landmark on the same ray as A, B or C) needs no special case: the conic is then
+    q·(XA∧XC)(XB∧XK) − p·(XA∧XK)(XB∧XC) = 0, a line pair; ``direction`` d (m, 2) or (B, m, 2).
     """
-    p, q = ratio
-    ac, ak = c - a, k - a
-    ab = b - a
-    numerator = q * wedge(direction, ac) * wedge(ab, ak) - p * wedge(direction, ak) * wedge(ab, ac)
-    denominator = (q * wedge(direction, ac) * wedge(direction, k - b)
-                   - p * wedge(direction, ak) * wedge(direction, c - b))
+    ac, ak, ab, bk, bc = c - a, k - a, b - a, k - b, c - b
+    w_ac = wedge(direction, ac[:, None, :])
+    w_ak = wedge(direction, ak[:, None, :])
+    numerator = q[:, None] * w_ac * wedge(ab, ak)[:, None] - p[:, None] * w_ak * wedge(ab, ac)[:, None]
+    denominator = (q[:, None] * w_ac * wedge(direction, bk[:, None, :])
+                   - p[:, None] * w_ak * wedge(direction, bc[:, None, :]))
     return numerator, denominator
 
 
-def _intersect(points, r, s):
-    """Fourth intersection of the conics (A,B,C,D; r) and (A,B,C,E; s); r, s as (p, q) pairs or floats."""
-    r = r if isinstance(r, tuple) else (r, 1.0)
-    s = s if isinstance(s, tuple) else (s, 1.0)
-    a, b, c, d, e = points
+def conic_intersection(points, r, s):
+    """Fourth intersection X of the conics (A,B,C,D; r) and (A,B,C,E; s), for one or a stack of five points.
+
+    ``points`` (…, 5, 2) are A … E; ``r``, ``s`` cross-ratios (…) or homogeneous pairs (p, q) of them.
+    Returns X (…, 2), NaN where the intersection is not determined.  On the line X = A + t·d the second
+    roots agree where the cubic N_D D_E − N_E D_D = (AB∧d)(AC∧d)(g∧d) vanishes, so the direction g of X
+    is the linear least-squares fit over :data:`CUBIC_DIRECTIONS` (its 2 × 2 normal equations by
+    Cramer's rule, cond ~ 1) and X = A + t(g)·g (seed 000, §1).
+    """
+    points = np.asarray(points, dtype=float)
+    lead = points.shape[:-2]
+    points = points.reshape(-1, 5, 2)
+    count = len(points)
+    r_p, r_q, s_p, s_q = (np.broadcast_to(np.asarray(v, dtype=float), lead).reshape(count)
+                          for v in (*(r if isinstance(r, tuple) else (r, 1.0)),
+                                    *(s if isinstance(s, tuple) else (s, 1.0))))
+    a, b, c, d, e = (points[:, i] for i in range(5))
     dirs = CUBIC_DIRECTIONS
-    n1, d1 = _second_root(a, b, c, d, r, dirs)
-    n2, d2 = _second_root(a, b, c, e, s, dirs)
-    cubic = n1 * d2 - n2 * d1
-    known = wedge(b - a, dirs) * wedge(c - a, dirs)
-    # cubic = known · (g ∧ dir) = known · (g_x dir_y − g_y dir_x): linear in g
-    system = known[:, None] * np.column_stack([dirs[:, 1], -dirs[:, 0]])
-    g, *_ = np.linalg.lstsq(system, cubic, rcond=None)
-    norm = np.linalg.norm(g)
-    if not np.isfinite(norm) or norm == 0:
-        return None
-    g = g / norm
-    n1, d1 = _second_root(a, b, c, d, r, g)
-    n2, d2 = _second_root(a, b, c, e, s, g)
-    t = n1 / d1 if abs(d1) >= abs(d2) else n2 / d2
-    if not np.isfinite(t):
-        return None
-    return a + t * g
+    with np.errstate(all="ignore"):
+        n1, d1 = _second_roots(a, b, c, d, r_p, r_q, dirs)
+        n2, d2 = _second_roots(a, b, c, e, s_p, s_q, dirs)
+        cubic = n1 * d2 - n2 * d1                                                          # (B, 24)
+        known = wedge((b - a)[:, None, :], dirs) * wedge((c - a)[:, None, :], dirs)
+        # cubic = known · (g ∧ d) = known · (g_x d_y − g_y d_x): linear in g, rows (known d_y, −known d_x)
+        s0, s1 = known * dirs[:, 1], -known * dirs[:, 0]
+        n00, n01, n11 = (s0 * s0).sum(axis=1), (s0 * s1).sum(axis=1), (s1 * s1).sum(axis=1)
+        h0, h1 = (s0 * cubic).sum(axis=1), (s1 * cubic).sum(axis=1)
+        det = n00 * n11 - n01 * n01
+        gx, gy = (n11 * h0 - n01 * h1) / det, (n00 * h1 - n01 * h0) / det
+        norm = np.sqrt(gx * gx + gy * gy)
+        g = np.column_stack([gx / norm, gy / norm])
+        n1, d1 = _second_roots(a, b, c, d, r_p, r_q, g[:, None, :])
+        n2, d2 = _second_roots(a, b, c, e, s_p, s_q, g[:, None, :])
+        t = np.where(np.abs(d1[:, 0]) >= np.abs(d2[:, 0]), n1[:, 0] / d1[:, 0], n2[:, 0] / d2[:, 0])
+        station = a + t[:, None] * g
+    station[~np.all(np.isfinite(station), axis=1)] = np.nan
+    return station.reshape(lead + (2,))
+
+
+def closed_form_stations(landmarks, u):
+    """Stations (B, 2) from five landmarks (B, 5, 2) and their image coordinates (B, 5), in the given labelling.
+
+    The cross-ratios r = (A',B',C',D'), s = (A',B',C',E') as homogeneous pairs, then
+    :func:`conic_intersection`.  NaN where the labelling is degenerate: u_A, u_B, u_C not distinct or
+    u_D = u_E (the conics would share a line or coincide), no determined intersection, or X on a landmark.
+    """
+    landmarks, u = np.asarray(landmarks, dtype=float), np.asarray(u, dtype=float)
+    ua, ub, uc, ud, ue = (u[:, i] for i in range(5))
+    r = ((uc - ua) * (ud - ub), (uc - ub) * (ud - ua))
+    s = ((uc - ua) * (ue - ub), (uc - ub) * (ue - ua))
+    station = conic_intersection(landmarks, r, s)
+    with np.errstate(invalid="ignore"):
+        nearest = np.min(np.linalg.norm(landmarks - station[:, None, :], axis=2), axis=1)
+        degenerate = ((ua == ub) | (ub == uc) | (ua == uc) | (ud == ue) | ~np.all(np.isfinite(station), axis=1)
+                      | (nearest < 1e-9 * np.ptp(landmarks.reshape(len(u), -1), axis=1)))
+    station[degenerate] = np.nan
+    return station
 
 
 def _consistency(points, u, station):
     """Relative smallest singular value of the 1-D camera fit at ``station`` (0 when exact)."""
-    d = points - station
-    d = d / np.linalg.norm(d, axis=1)[:, None]
-    scale = max(np.ptp(u), 1.0)
-    uu = (u - np.mean(u)) / scale
-    system = np.hstack([uu[:, None] * d, -d])
-    sv = np.linalg.svd(system, compute_uv=False)
+    system = camera_system(np.asarray(station, dtype=float)[None], points[None], np.asarray(u, dtype=float)[None])[0]
+    sv = np.linalg.svd(system[0], compute_uv=False)
     return sv[-1] / sv[0]
 
 
@@ -178,18 +210,17 @@ def chasles_station(landmarks, u):
     u = np.asarray(u, dtype=float).reshape(5)
     orders = [(0, 1, 2, 3, 4)] + [tuple([i for i in range(5) if i not in de] + list(de))
                                   for de in combinations(range(5), 2) if de != (3, 4)]
+    # all ten labellings at once; NaN where one is degenerate (a repeated u among A, B, C or D = E, no
+    # determined intersection, X on a landmark)
+    stations = closed_form_stations(points[list(orders)], u[list(orders)])
     best = None
-    for order in orders:
+    for order, x in zip(orders, stations):
+        if np.isnan(x[0]):
+            continue
         p, uu = points[list(order)], u[list(order)]
-        if len({uu[0], uu[1], uu[2]}) < 3 or uu[3] == uu[4]:
-            continue  # both conics would share a line (A, B, C) or coincide (D, E)
         # cross-ratios as homogeneous pairs: r = (C−A)(D−B) : (C−B)(D−A)
         r = ((uu[2] - uu[0]) * (uu[3] - uu[1]), (uu[2] - uu[1]) * (uu[3] - uu[0]))
         s = ((uu[2] - uu[0]) * (uu[4] - uu[1]), (uu[2] - uu[1]) * (uu[4] - uu[0]))
-        with np.errstate(all="ignore"):
-            x = _intersect(p, r, s)
-        if x is None or np.min(np.linalg.norm(points - x, axis=1)) < 1e-9 * np.ptp(points):
-            continue
         quality = _consistency(points, u, x)
         conics = np.vstack([_conic(*p[:4], r), _conic(*p[[0, 1, 2, 4]], s)])
         candidate = ChaslesSolution(x, order, _ratio(r), _ratio(s), conics, float(quality))

@@ -24,9 +24,47 @@ import numpy as np
 
 from adjust.engine.model import Model
 
-from .geometry import wedge
+__all__ = ["HorizontalPhoto", "tangents", "image_coordinates", "jacobian_terms"]
 
-__all__ = ["HorizontalPhoto"]
+
+def _offsets(station, landmarks):
+    """d = L − S as (d_x, d_y), each (…, n), for stations (…, 2) and landmarks (…, n, 2)."""
+    station, landmarks = np.asarray(station, dtype=float), np.asarray(landmarks, dtype=float)
+    return landmarks[..., 0] - station[..., None, 0], landmarks[..., 1] - station[..., None, 1]
+
+
+def tangents(station, kappa, landmarks):
+    """(a·d, tan(κ − θ)) of each landmark, each (…, n), vectorised over stacks of photos.
+
+    ``station`` (…, 2) [m], ``kappa`` (…) [rad], ``landmarks`` (…, n, 2) [m]; with a = (cos κ, sin κ)
+    and d = L − S, a·d = ρ cos(κ − θ) (> 0: the landmark is in front) and
+    tan(κ − θ) = (d ∧ a)/(a·d) = (d_x sin κ − d_y cos κ)/(d_x cos κ + d_y sin κ).
+    """
+    dx, dy = _offsets(station, landmarks)
+    kappa = np.asarray(kappa, dtype=float)[..., None]
+    cos, sin = np.cos(kappa), np.sin(kappa)
+    along = dx * cos + dy * sin
+    return along, (dx * sin - dy * cos) / along
+
+
+def image_coordinates(station, kappa, principal_distance, principal_point, landmarks):
+    """u = u0 + c · tan(κ − θ) of each landmark (…, n); c, u0 (…) in the units of u."""
+    _, tangent = tangents(station, kappa, landmarks)
+    return (np.asarray(principal_point, dtype=float)[..., None]
+            + np.asarray(principal_distance, dtype=float)[..., None] * tangent)
+
+
+def jacobian_terms(station, kappa, principal_distance, landmarks):
+    """(tan(κ − θ), ∂u/∂κ, g) of each landmark: the Jacobian of u = u0 + c·tan(κ − θ), over stacks.
+
+    ∂u/∂κ = c sec²(κ − θ) (…, n); g = ∂u/∂L = c sec²(κ − θ) (d_y, −d_x)/ρ² (…, n, 2), since
+    ∂θ/∂L = (−d_y, d_x)/ρ²; the station's row is −g, ∂u/∂c = tan(κ − θ), ∂u/∂u0 = 1.
+    """
+    dx, dy = _offsets(station, landmarks)
+    _, tangent = tangents(station, kappa, landmarks)
+    c_secant2 = np.asarray(principal_distance, dtype=float)[..., None] * (1.0 + tangent ** 2)
+    factor = c_secant2 / (dx * dx + dy * dy)
+    return tangent, c_secant2, np.stack([factor * dy, -factor * dx], axis=-1)
 
 
 class HorizontalPhoto(Model):
@@ -42,35 +80,19 @@ class HorizontalPhoto(Model):
     def __init__(self, n_landmarks):
         self.n_landmarks = int(n_landmarks)
 
-    def _geometry(self, station, orientation, landmarks):
-        kappa = orientation[0]
-        axis = np.array([np.cos(kappa), np.sin(kappa)])
-        d = np.vstack(landmarks) - station          # (n, 2): S → L
-        along = d @ axis                            # a·d = ρ cos(κ − θ)
-        across = wedge(d, axis)                     # d∧a = ρ sin(κ − θ)
-        return d, along, across
-
     def predict(self, station, orientation, interior, *landmarks):
         c, u0 = interior
-        _, along, across = self._geometry(station, orientation, landmarks)
-        return u0 + c * across / along
+        return image_coordinates(station, orientation[0], c, u0, np.vstack(landmarks))
 
     def evaluate(self, station, orientation, interior, *landmarks):
         c, u0 = interior
-        d, along, across = self._geometry(station, orientation, landmarks)
-        tangent = across / along
-        secant2 = 1.0 + tangent ** 2
-        rho2 = np.einsum("ij,ij->i", d, d)
-        # ∂u/∂θ = −c sec²(κ−θ);  ∂θ/∂L = (−d_y, d_x)/ρ²,  ∂θ/∂S = −∂θ/∂L
-        dtheta_dl = np.column_stack([-d[:, 1], d[:, 0]]) / rho2[:, None]
-        du_dl = (-c * secant2)[:, None] * dtheta_dl
+        tangent, c_secant2, du_dl = jacobian_terms(station, orientation[0], c, np.vstack(landmarks))
         n = len(landmarks)
         jacobians = [-du_dl,                                            # station
-                     (c * secant2)[:, None],                            # κ
+                     c_secant2[:, None],                                # κ
                      np.column_stack([tangent, np.ones(n)])]            # c, u0
         for i in range(n):
             block = np.zeros((n, 2))
             block[i] = du_dl[i]
             jacobians.append(block)
         return u0 + c * tangent, jacobians
-

@@ -1,10 +1,11 @@
 """Initial values for a photo: its camera given the station, and resections.
 
-* :func:`fit_camera` — κ, c, u0 of a projective photo whose station is known,
-  from the linear form u (a·d) = u0 (a·d) + c (d ∧ a) of
-  ``u = u0 + c tan(κ − θ)`` (exact for five points, least squares beyond).
-* :func:`fit_orientation` — κ of a calibrated photo: κ = θ + atan((u − u0)/c),
-  averaged on the circle.
+* :func:`fit_cameras` (one photo: :func:`fit_camera`) — κ, c, u0 of projective
+  photos whose stations are known, from the linear form u (a·d) = u0 (a·d) + c (d ∧ a)
+  of ``u = u0 + c tan(κ − θ)`` (exact for five points, least squares beyond),
+  vectorised over a stack of photos;
+* :func:`fit_orientations` (one photo: :func:`fit_orientation`) — κ of calibrated
+  photos: κ = θ + atan((u − u0)/c), averaged on the circle.
 * :func:`dlt_resection` — the 1-D direct linear transformation: the 2×3 camera
   matrix from ≥ 5 landmarks and its centre (Hartley & Zisserman 2003, §7.1,
   in one dimension less).
@@ -17,34 +18,88 @@ from __future__ import annotations
 
 import numpy as np
 
+from adjust.engine.linalg import spd_inverse
+
 from .geometry import perp
 
-__all__ = ["fit_camera", "fit_orientation", "dlt_resection", "three_ray_resection",
-           "camera_bearings"]
+__all__ = ["fit_camera", "fit_cameras", "fit_orientation", "fit_orientations", "camera_system",
+           "dlt_resection", "three_ray_resection", "camera_bearings"]
+
+
+def camera_system(station, landmarks, u):
+    """The homogeneous system of the camera fit at known stations, vectorised over a stack (B, …).
+
+    With unit rays d_i = (L_i − S)/ρ_i and u scaled as ũ_i = (u_i − ū)/s (s = max(ptp u, 1)), the model
+    u = u0 + c tan(κ − θ) reads ũ_i (q·d_i) = p·d_i, q = λa, p = λ(ũ0 a + c̃ b), a = (cos κ, sin κ),
+    b = (sin κ, −cos κ): the rows (ũ_i d_i, −d_i) of M (B, n, 4) times (q, p) vanish.
+
+    Returns
+    -------
+    system (B, n, 4), rays (B, n, 2), scaled ũ (B, n), shift ū (B,), scale s (B,)
+    """
+    d = np.asarray(landmarks, dtype=float) - np.asarray(station, dtype=float)[:, None, :]
+    rays = d / np.linalg.norm(d, axis=2)[..., None]
+    u = np.asarray(u, dtype=float)
+    shift = u.mean(axis=1)
+    scale = np.maximum(np.ptp(u, axis=1), 1.0)
+    uu = (u - shift[:, None]) / scale[:, None]
+    return np.concatenate([uu[..., None] * rays, -rays], axis=2), rays, uu, shift, scale
+
+
+def fit_cameras(station, landmarks, u):
+    """κ [rad], c and u0 (each (B,)) of projective photos taken from known stations (B, 2); NaN if undetermined.
+
+    The null vector (q, p) of :func:`camera_system` M, i.e. the eigenvector of the Gram matrix G = MᵀM
+    of its smallest eigenvalue λ₁: the linear fit with q = a0 + μ a0⊥ (a0 the mean ray; the landmarks
+    are in front, q·a0 = λ > 0), then two inverse iterations with G, each of which shrinks the distance
+    to that eigenvector by λ₁/λ₂ ≪ 1; where they have not settled (λ₁/λ₂ not small: an inconsistent
+    start), LAPACK's ``eigh``.  The sign of λ puts the landmarks in front of the camera (a·d_i > 0 for
+    most of them).  Exact for five landmarks, least squares beyond.
+    """
+    landmarks = np.asarray(landmarks, dtype=float)
+    with np.errstate(all="ignore"):
+        system, rays, uu, shift, scale = camera_system(station, landmarks, u)
+        mean = rays.mean(axis=1)
+        mean = mean / np.linalg.norm(mean, axis=1)[:, None]
+        rx, ry = rays[..., 0], rays[..., 1]
+        on_axis = rx * mean[:, 0:1] + ry * mean[:, 1:2]
+        off_axis = ry * mean[:, 0:1] - rx * mean[:, 1:2]                    # d·a0⊥, a0⊥ = (−a0_y, a0_x)
+        linear = np.stack([uu * off_axis, -rx, -ry], axis=-1)                               # (B, n, 3)
+        solution = (spd_inverse(np.swapaxes(linear, 1, 2) @ linear)
+                    @ (np.swapaxes(linear, 1, 2) @ (-uu * on_axis)[..., None]))[..., 0]
+        null = np.concatenate([mean + solution[:, 0:1] * np.column_stack([-mean[:, 1], mean[:, 0]]),
+                               solution[:, 1:]], axis=1)
+        gram = np.swapaxes(system, 1, 2) @ system
+        # a tiny shift keeps G + δI positive definite when the data are exactly consistent (λ₁ = 0)
+        inverse = spd_inverse(gram + 1e-14 * np.einsum("bii->b", gram)[:, None, None] * np.eye(4))
+        for _ in range(2):
+            previous = null
+            null = (inverse @ null[..., None])[..., 0]
+            null = null / np.linalg.norm(null, axis=1)[:, None]
+            null = null * np.sign(np.einsum("bi,bi->b", null, previous))[:, None]
+        unsettled = np.flatnonzero(~(np.linalg.norm(null - previous, axis=1) < 1e-12))
+        if unsettled.size:
+            finite_gram = np.where(np.isfinite(gram[unsettled]), gram[unsettled], 0.0)
+            null[unsettled] = np.linalg.eigh(finite_gram)[1][..., 0]
+        finite = np.all(np.isfinite(null), axis=1) & np.all(np.isfinite(gram), axis=(1, 2))
+        q, p = null[:, :2], null[:, 2:]
+        flip = np.sum(np.einsum("bni,bi->bn", rays, q) > 0, axis=1) < landmarks.shape[1] / 2
+        q[flip], p[flip] = -q[flip], -p[flip]
+        lam = np.linalg.norm(q, axis=1)
+        axis = q / lam[:, None]
+        across = np.column_stack([axis[:, 1], -axis[:, 0]])
+        kappa = np.arctan2(axis[:, 1], axis[:, 0])
+        c = np.einsum("bi,bi->b", p, across) / lam * scale
+        u0 = np.einsum("bi,bi->b", p, axis) / lam * scale + shift
+    kappa[~finite] = c[~finite] = u0[~finite] = np.nan
+    return kappa, c, u0
 
 
 def fit_camera(station, landmarks, u):
-    """κ [rad], c and u0 of a projective photo taken from ``station``.
-
-    With a = (cos κ, sin κ), b = (sin κ, −cos κ) and unit rays d_i, the model
-    is u_i (q·d_i) = p·d_i with q = λa, p = λ(u0 a + c b): a homogeneous linear
-    system in (q, p), solved by SVD.  The sign of λ puts the landmarks in front
-    of the camera (a·d_i > 0 for most of them).
-    """
-    d = np.asarray(landmarks, dtype=float) - np.asarray(station, dtype=float)
-    d = d / np.linalg.norm(d, axis=1)[:, None]
-    u = np.asarray(u, dtype=float)
-    shift, scale = np.mean(u), max(np.ptp(u), 1.0)
-    uu = (u - shift) / scale
-    _, _, vt = np.linalg.svd(np.hstack([uu[:, None] * d, -d]))
-    q, p = vt[-1][:2], vt[-1][2:]
-    if np.sum(d @ q > 0) < d.shape[0] / 2:
-        q, p = -q, -p
-    lam = np.linalg.norm(q)
-    a = q / lam
-    b = np.array([a[1], -a[0]])
-    kappa = float(np.arctan2(a[1], a[0]))
-    return kappa, float(p @ b / lam) * scale, float(p @ a / lam) * scale + shift
+    """κ [rad], c and u0 of one projective photo taken from ``station``: :func:`fit_cameras` of a stack of one."""
+    kappa, c, u0 = fit_cameras(np.asarray(station, dtype=float)[None], np.asarray(landmarks, dtype=float)[None],
+                               np.asarray(u, dtype=float)[None])
+    return float(kappa[0]), float(c[0]), float(u0[0])
 
 
 def camera_bearings(u, principal_distance, principal_point):
@@ -52,12 +107,20 @@ def camera_bearings(u, principal_distance, principal_point):
     return np.arctan((np.asarray(u, dtype=float) - principal_point) / principal_distance)
 
 
+def fit_orientations(station, landmarks, u, principal_distance, principal_point):
+    """κ [rad] (B,) of calibrated photos (c, u0 (B,)) at stations (B, 2): circular mean of θ_i + atan((u_i − u0)/c)."""
+    d = np.asarray(landmarks, dtype=float) - np.asarray(station, dtype=float)[:, None, :]
+    principal_distance = np.asarray(principal_distance, dtype=float)[:, None]
+    principal_point = np.asarray(principal_point, dtype=float)[:, None]
+    with np.errstate(all="ignore"):
+        theta = np.arctan2(d[..., 1], d[..., 0]) + camera_bearings(u, principal_distance, principal_point)
+        return np.arctan2(np.mean(np.sin(theta), axis=1), np.mean(np.cos(theta), axis=1))
+
+
 def fit_orientation(station, landmarks, u, principal_distance, principal_point):
-    """κ [rad] of a calibrated photo: circular mean of θ_i + atan((u_i − u0)/c)."""
-    d = np.asarray(landmarks, dtype=float) - np.asarray(station, dtype=float)
-    theta = np.arctan2(d[:, 1], d[:, 0])
-    kappa = theta + camera_bearings(u, principal_distance, principal_point)
-    return float(np.arctan2(np.mean(np.sin(kappa)), np.mean(np.cos(kappa))))
+    """κ [rad] of one calibrated photo: :func:`fit_orientations` of a stack of one."""
+    return float(fit_orientations(np.asarray(station, dtype=float)[None], np.asarray(landmarks, dtype=float)[None],
+                                  np.asarray(u, dtype=float)[None], [principal_distance], [principal_point])[0])
 
 
 def dlt_resection(landmarks, u):

@@ -8,7 +8,7 @@ import pytest
 import reference as ref
 from adjust.errors import SingularConfigurationError
 from adjust.models import chasles_conic, chasles_station, closed_form_covariance, dlt_resection
-from adjust.models.chasles import _intersect
+from adjust.models.chasles import conic_intersection as _intersect
 from helpers import fan_of_landmarks, image_coordinates
 
 EXAMPLES = [

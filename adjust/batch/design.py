@@ -34,10 +34,10 @@ from math import comb
 
 import numpy as np
 
-from adjust.kernels.gauss_newton import spd_inverse
 from adjust.errors import ProblemError
 from adjust.location.initial import initial_camera
-from adjust.engine.linalg import CONDITION_LIMIT
+from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse
+from adjust.models.photo1d import jacobian_terms
 
 __all__ = ["rank_subsets", "SubsetRanking", "alignment_widths", "OBJECTIVES", "MAX_SUBSETS"]
 
@@ -152,11 +152,7 @@ def alignment_widths(phi, subsets):
 def _rows(points, station, camera, landmark_covariance, projective):
     """Design rows A (n, k) of the core unknowns and g_iᵀ Σ_i g_i (n,) at the approximate station."""
     kappa, c, _ = camera
-    d = points - station
-    axis = np.array([np.cos(kappa), np.sin(kappa)])
-    tangent = (d[:, 0] * axis[1] - d[:, 1] * axis[0]) / (d @ axis)
-    c_secant2 = c * (1.0 + tangent ** 2)
-    g = (c_secant2 / np.einsum("ij,ij->i", d, d))[:, None] * np.column_stack([d[:, 1], -d[:, 0]])
+    tangent, c_secant2, g = jacobian_terms(station, kappa, c, points)       # the photo model's Jacobian
     columns = [-g[:, 0], -g[:, 1], c_secant2] + ([tangent, np.ones_like(tangent)] if projective else [])
     return np.column_stack(columns), np.einsum("ni,nij,nj->n", g, landmark_covariance, g)
 

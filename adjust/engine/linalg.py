@@ -18,7 +18,7 @@ from scipy.linalg.lapack import dpocon
 
 from adjust.errors import SingularConfigurationError
 
-__all__ = ["NormalEquations", "CONDITION_LIMIT", "column_norms"]
+__all__ = ["NormalEquations", "CONDITION_LIMIT", "column_norms", "spd_inverse"]
 
 #: Largest condition number of the equilibrated normal matrix that we accept.
 #: At κ ≈ 1e12 a solution in double precision keeps only ~4 significant digits
@@ -120,3 +120,37 @@ class NormalEquations:
         if not step.size:
             return 0.0
         return float(np.max(np.abs(step) / np.sqrt(np.diag(self._inverse))))
+
+
+def spd_inverse(matrix):
+    """Inverses of symmetric positive-definite matrices (B, k, k), by a Cholesky vectorised over B.
+
+    LAPACK called once per tiny matrix costs ~1 µs each; this loops over the k
+    columns in Python with every operation on all B problems at once:
+    N = L Lᵀ, X = L⁻¹ (forward substitution), N⁻¹ = Xᵀ X.  A matrix that is not
+    positive definite gives NaN (the square root of a negative pivot).
+    """
+    k = matrix.shape[-1]
+    if k > 8:               # the Python loop grows as k³; LAPACK per matrix is then cheaper
+        try:
+            return np.linalg.inv(matrix)
+        except np.linalg.LinAlgError:
+            return np.full_like(matrix, np.nan)
+    a = [[matrix[:, i, j] for j in range(k)] for i in range(k)]
+    chol = [[None] * k for _ in range(k)]
+    with np.errstate(all="ignore"):
+        for j in range(k):
+            pivot = a[j][j] - sum((chol[j][m] ** 2 for m in range(j)), 0.0)
+            chol[j][j] = np.sqrt(pivot)
+            for i in range(j + 1, k):
+                chol[i][j] = (a[i][j] - sum((chol[i][m] * chol[j][m] for m in range(j)), 0.0)) / chol[j][j]
+        inv = [[None] * k for _ in range(k)]
+        for i in range(k):
+            inv[i][i] = 1.0 / chol[i][i]
+            for j in range(i - 1, -1, -1):
+                inv[i][j] = -sum((chol[i][m] * inv[m][j] for m in range(j, i)), 0.0) * inv[i][i]
+        out = np.empty_like(matrix)
+        for i in range(k):
+            for j in range(i + 1):
+                out[:, i, j] = out[:, j, i] = sum(inv[m][i] * inv[m][j] for m in range(i, k))
+    return out

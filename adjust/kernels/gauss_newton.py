@@ -50,7 +50,8 @@ from functools import cached_property
 import numpy as np
 
 from adjust.engine.backends.gauss_newton import COST_RESOLUTION, FLAT_STEP
-from adjust.engine.linalg import CONDITION_LIMIT
+from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse
+from adjust.models.photo1d import image_coordinates, jacobian_terms
 
 __all__ = ["PhotoStack", "StackSolution", "solve_stack", "spd_inverse", "MESSAGES"]
 
@@ -133,40 +134,6 @@ class StackSolution:
     condition: np.ndarray               # (B,) 1-norm condition of the equilibrated reduced N
 
 
-def spd_inverse(matrix):
-    """Inverses of symmetric positive-definite matrices (B, k, k), by a Cholesky vectorised over B.
-
-    LAPACK called once per tiny matrix costs ~1 µs each; this loops over the k
-    columns in Python with every operation on all B problems at once:
-    N = L Lᵀ, X = L⁻¹ (forward substitution), N⁻¹ = Xᵀ X.  A matrix that is not
-    positive definite gives NaN (the square root of a negative pivot).
-    """
-    k = matrix.shape[-1]
-    if k > 8:               # the Python loop grows as k³; LAPACK per matrix is then cheaper
-        try:
-            return np.linalg.inv(matrix)
-        except np.linalg.LinAlgError:
-            return np.full_like(matrix, np.nan)
-    a = [[matrix[:, i, j] for j in range(k)] for i in range(k)]
-    chol = [[None] * k for _ in range(k)]
-    with np.errstate(all="ignore"):
-        for j in range(k):
-            pivot = a[j][j] - sum((chol[j][m] ** 2 for m in range(j)), 0.0)
-            chol[j][j] = np.sqrt(pivot)
-            for i in range(j + 1, k):
-                chol[i][j] = (a[i][j] - sum((chol[i][m] * chol[j][m] for m in range(j)), 0.0)) / chol[j][j]
-        inv = [[None] * k for _ in range(k)]
-        for i in range(k):
-            inv[i][i] = 1.0 / chol[i][i]
-            for j in range(i - 1, -1, -1):
-                inv[i][j] = -sum((chol[i][m] * inv[m][j] for m in range(j, i)), 0.0) * inv[i][i]
-        out = np.empty_like(matrix)
-        for i in range(k):
-            for j in range(i + 1):
-                out[:, i, j] = out[:, j, i] = sum(inv[m][i] * inv[m][j] for m in range(i, k))
-    return out
-
-
 def _take(array, idx):
     """The rows ``idx`` of ``array`` (all of them, without a copy, for None)."""
     return array if idx is None else array[idx]
@@ -177,20 +144,14 @@ def _linearize(s, idx, station, kappa, interior, landmarks, full=False):
 
     ``full``: also Z = K − K A Q Aᵀ K itself (the statistics); the iteration needs only its diagonal.
     """
-    dx, dy = landmarks[..., 0] - station[:, 0:1], landmarks[..., 1] - station[:, 1:2]
-    cos, sin = np.cos(kappa)[:, None], np.sin(kappa)[:, None]
-    along = dx * cos + dy * sin                     # a·d
-    tangent = (dx * sin - dy * cos) / along         # (d∧a)/(a·d) = tan(κ − θ)
-    c = interior[:, 0:1]
-    c_secant2 = c * (1.0 + tangent ** 2)
-    # g_i = ∂u_i/∂ℓ_i = −c sec²φ (−d_y, d_x)/ρ²;  ∂u/∂station = −g
-    factor = c_secant2 / (dx * dx + dy * dy)
-    gx, gy = factor * dy, -factor * dx
+    # the photo model's Jacobian: g_i = ∂u_i/∂ℓ_i, ∂u/∂station = −g, ∂u/∂κ = c sec²(κ − θ)
+    tangent, c_secant2, g = jacobian_terms(station, kappa, interior[:, 0], landmarks)
+    gx, gy = g[..., 0], g[..., 1]
     columns = [-gx, -gy, c_secant2]
     if s.interior_free:
         columns += [tangent, np.ones_like(tangent)]
     design = np.stack(columns, axis=-1)                                               # (b, n, k)
-    e_u = _take(s.u, idx) - (interior[:, 1:2] + c * tangent)
+    e_u = _take(s.u, idx) - (interior[:, 1:2] + interior[:, 0:1] * tangent)
     e_l = _take(s.landmarks, idx) - landmarks
     cov = _take(s.landmark_covariance, idx)
     sgx = cov[..., 0, 0] * gx + cov[..., 0, 1] * gy                                   # Σ_i g_i
@@ -220,9 +181,7 @@ def _linearize(s, idx, station, kappa, interior, landmarks, full=False):
 
 def _cost(s, idx, station, kappa, interior, landmarks):
     """χ² = e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i of the problems ``idx`` (no Jacobian)."""
-    dx, dy = landmarks[..., 0] - station[:, 0:1], landmarks[..., 1] - station[:, 1:2]
-    cos, sin = np.cos(kappa)[:, None], np.sin(kappa)[:, None]
-    e_u = _take(s.u, idx) - (interior[:, 1:2] + interior[:, 0:1] * (dx * sin - dy * cos) / (dx * cos + dy * sin))
+    e_u = _take(s.u, idx) - image_coordinates(station, kappa, interior[:, 0], interior[:, 1], landmarks)
     e_l = _take(s.landmarks, idx) - landmarks
     w = _take(s.landmark_weight, idx)
     ex, ey = e_l[..., 0], e_l[..., 1]

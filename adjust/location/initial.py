@@ -20,41 +20,25 @@ from adjust.models import (chasles_station, fit_camera, fit_orientation, three_r
 from adjust.models.resection import camera_bearings
 
 from adjust.errors import SingularConfigurationError, SolveError
+from adjust.kernels.acceptance import accepts, expected_errors, reprojection_scores
 from adjust.kernels.search import subsets
 
 __all__ = ["initial_station", "initial_camera", "subsets"]
 
 def _score(photo, points, station, map_covariances=None):
     """(landmarks behind the camera, median absolute reprojection error, its expected size) of the
-    camera fitted at ``station``.
-
-    The expected size is the median σ of u_i − û_i from the image noise and, if given, the map
-    noise carried into the image: σ_i² = Σ_u,ii + g_iᵀ Σ_P,i g_i with g_i = ∂u_i/∂P_i (a landmark
-    3 m off at 500 m moves ~9 units in a photo of c = 1500).
+    camera fitted at ``station`` (the rule of :mod:`adjust.kernels.acceptance`, for one photo); None if
+    no reprojection error is finite.
     """
-    with np.errstate(all="ignore"):
-        kappa, c, u0 = initial_camera(photo, points, station)
-        d = points - station
-        a = np.array([np.cos(kappa), np.sin(kappa)])
-        along = d @ a
-        tangent = (d[:, 0] * a[1] - d[:, 1] * a[0]) / along
-        predicted = u0 + c * tangent
-        # the median absolute error: one blunder among the landmarks does not decide the ranking
-        # (and a landmark at the candidate itself, whose direction is undefined, is left out)
-        errors = np.abs(photo.u - predicted)
-        if not np.any(np.isfinite(errors)):
-            return None
-        error = float(np.median(errors[np.isfinite(errors)]))
-        variance = np.diag(photo.covariance)[::2 if photo.camera == "frame" else 1].copy()   # frame: u₁, v₁, …
-        if map_covariances is not None:
-            rho2 = np.einsum("ij,ij->i", d, d)
-            g = (-c * (1 + tangent ** 2) / rho2)[:, None] * np.column_stack([-d[:, 1], d[:, 0]])
-            variance = variance + np.einsum("ij,ijk,ik->i", g, map_covariances, g)
-        expected = float(np.sqrt(np.median(variance[np.isfinite(variance)]))) if np.any(np.isfinite(variance)) \
-            else 0.0
-    if not np.isfinite(error):
+    kappa, c, u0 = (np.array([value]) for value in initial_camera(photo, points, station))
+    landmarks, at = points[None], np.asarray(station, dtype=float)[None]
+    behind, error = reprojection_scores(at, kappa, c, u0, landmarks, photo.u[None])
+    if not np.isfinite(error[0]):
         return None
-    return int(np.sum(along <= 0)), error, expected
+    variance = np.diag(photo.covariance)[::2 if photo.camera == "frame" else 1]   # frame: u₁, v₁, …
+    expected = expected_errors(at, kappa, c, landmarks, variance[None],
+                               None if map_covariances is None else map_covariances[None])
+    return int(behind[0]), float(error[0]), float(expected[0])
 
 
 def _candidates(photo, points):
@@ -98,7 +82,7 @@ def initial_station(problem, station_id):
                 continue
             if best is None or score[:2] < best[0]:
                 best = (score[:2], x, f"{source} (photo {photo.id})")
-            if score[0] == 0 and score[1] <= score[2]:  # all in front, median error at the noise level: done
+            if accepts(*score):                 # all in front, median error at the noise level: done
                 return best[1], best[2]
     if best is None:
         calibrated = any(p.camera == "calibrated" for p in problem.photos_of(station_id))
