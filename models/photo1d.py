@@ -33,6 +33,14 @@ def _offsets(station, landmarks):
     return landmarks[..., 0] - station[..., None, 0], landmarks[..., 1] - station[..., None, 1]
 
 
+def _projection(station, kappa, landmarks):
+    """(d_x, d_y, a·d, d ∧ a) of each landmark, each (…, n)."""
+    dx, dy = _offsets(station, landmarks)
+    kappa = np.asarray(kappa, dtype=float)[..., None]
+    cos, sin = np.cos(kappa), np.sin(kappa)
+    return dx, dy, dx * cos + dy * sin, dx * sin - dy * cos
+
+
 def tangents(station, kappa, landmarks):
     """(a·d, tan(κ − θ)) of each landmark, each (…, n), vectorised over stacks of photos.
 
@@ -40,18 +48,15 @@ def tangents(station, kappa, landmarks):
     and d = L − S, a·d = ρ cos(κ − θ) (> 0: the landmark is in front) and
     tan(κ − θ) = (d ∧ a)/(a·d) = (d_x sin κ − d_y cos κ)/(d_x cos κ + d_y sin κ).
     """
-    dx, dy = _offsets(station, landmarks)
-    kappa = np.asarray(kappa, dtype=float)[..., None]
-    cos, sin = np.cos(kappa), np.sin(kappa)
-    along = dx * cos + dy * sin
-    return along, (dx * sin - dy * cos) / along
+    _, _, along, across = _projection(station, kappa, landmarks)
+    return along, across / along
 
 
 def image_coordinates(station, kappa, principal_distance, principal_point, landmarks):
-    """u = u0 + c · tan(κ − θ) of each landmark (…, n); c, u0 (…) in the units of u."""
-    _, tangent = tangents(station, kappa, landmarks)
+    """u = u0 + c · tan(κ − θ) = u0 + c (d ∧ a)/(a·d) of each landmark (…, n); c, u0 (…) in the units of u."""
+    _, _, along, across = _projection(station, kappa, landmarks)
     return (np.asarray(principal_point, dtype=float)[..., None]
-            + np.asarray(principal_distance, dtype=float)[..., None] * tangent)
+            + np.asarray(principal_distance, dtype=float)[..., None] * across / along)
 
 
 def jacobian_terms(station, kappa, principal_distance, landmarks):
@@ -60,8 +65,8 @@ def jacobian_terms(station, kappa, principal_distance, landmarks):
     ∂u/∂κ = c sec²(κ − θ) (…, n); g = ∂u/∂L = c sec²(κ − θ) (d_y, −d_x)/ρ² (…, n, 2), since
     ∂θ/∂L = (−d_y, d_x)/ρ²; the station's row is −g, ∂u/∂c = tan(κ − θ), ∂u/∂u0 = 1.
     """
-    dx, dy = _offsets(station, landmarks)
-    _, tangent = tangents(station, kappa, landmarks)
+    dx, dy, along, across = _projection(station, kappa, landmarks)
+    tangent = across / along
     c_secant2 = np.asarray(principal_distance, dtype=float)[..., None] * (1.0 + tangent ** 2)
     factor = c_secant2 / (dx * dx + dy * dy)
     return tangent, c_secant2, np.stack([factor * dy, -factor * dx], axis=-1)

@@ -54,3 +54,25 @@ def test_landmark_jacobian_touches_only_its_own_row():
     for i, block in enumerate(jac[3:]):
         others = np.delete(block, i, axis=0)
         assert np.all(others == 0) and np.all(block[i] != 0)
+
+
+def test_stacked_model_functions_equal_the_model_photo_by_photo():
+    """tangents / image_coordinates / jacobian_terms over a stack (B, n) are HorizontalPhoto row by row."""
+    from adjust.models.photo1d import image_coordinates as stacked_u, jacobian_terms
+
+    rng = np.random.default_rng(11)
+    stations, kappa = rng.uniform(-300, 300, (4, 2)), rng.uniform(-np.pi, np.pi, 4)
+    c, u0 = rng.uniform(800, 2500, 4), rng.uniform(-30, 30, 4)
+    landmarks = np.array([fan_of_landmarks(6, station=s, heading_deg=np.degrees(k), seed=i)
+                          for i, (s, k) in enumerate(zip(stations, kappa))])
+    u = stacked_u(stations, kappa, c, u0, landmarks)
+    tangent, c_secant2, g = jacobian_terms(stations, kappa, c, landmarks)
+    for b in range(4):
+        model = HorizontalPhoto(6)
+        predicted, jac = model.evaluate(stations[b], np.array([kappa[b]]), np.array([c[b], u0[b]]), *landmarks[b])
+        np.testing.assert_array_equal(u[b], model.predict(stations[b], np.array([kappa[b]]),
+                                                          np.array([c[b], u0[b]]), *landmarks[b]))
+        np.testing.assert_allclose(predicted, u[b], rtol=1e-14)
+        np.testing.assert_array_equal(-g[b], jac[0])
+        np.testing.assert_array_equal(c_secant2[b], jac[1][:, 0])
+        np.testing.assert_array_equal(tangent[b], jac[2][:, 0])

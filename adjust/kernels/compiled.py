@@ -4,7 +4,13 @@ The arithmetic of :mod:`adjust.kernels.initial` (closed-form station, camera
 fit, the start's acceptance) and :mod:`adjust.kernels.gauss_newton` (the
 reduced normal equations, the line-searched Gauss-Newton iteration, the
 covariances and redundancy numbers), written out for one problem and looped
-over the stack.  One difference: the start runs the single path's whole
+over the stack.  The formulas have one home each — the photo model in
+:mod:`adjust.models.photo1d`, the Chasles closed form in :mod:`adjust.models.chasles`,
+the camera fit in :mod:`adjust.models.resection`, the start-acceptance rule in
+:mod:`adjust.kernels.acceptance` — whose broadcasting numba cannot compile; the
+scalar copies here (``_photo_terms``, ``_image_coordinate``, ``_closed_form``, ``_fit_camera``,
+``_expected_error``, ``_accepts``) are each checked against it on random inputs
+in ``tests/test_compiled.py``.  One difference: the start runs the single path's whole
 search over five-subsets (:func:`adjust.location.initial.initial_station`), where the
 numpy stack tries the first five landmarks and leaves the rest to Python.  The numpy modules vectorise over the problems, so each of
 their ~300 operations per iteration walks arrays of a few thousand problems:
@@ -44,7 +50,7 @@ _jit = njit(cache=True, error_model="numpy", nogil=True)
 
 @_jit
 def _spd_inverse(a, k, chol, inv, out):
-    """out[:k, :k] = a[:k, :k]⁻¹ by Cholesky, as :func:`adjust.kernels.gauss_newton.spd_inverse` (NaN if not PD)."""
+    """out[:k, :k] = a[:k, :k]⁻¹ by Cholesky, as :func:`adjust.engine.linalg.spd_inverse` (NaN if not PD)."""
     for j in range(k):
         pivot = a[j, j]
         for m in range(j):
@@ -97,11 +103,36 @@ def _finite_median(values, n, work):
     return _median(work, m, values) if m else np.nan
 
 
+# --------------------------------------------------------------------------- the photo model
+
+@_jit
+def _photo_terms(lx, ly, x, y, cos, sin, c):
+    """a·d, tan(κ − θ), ∂u/∂κ = c sec²(κ − θ) and g = ∂u/∂ℓ of one landmark (x, y: the station).
+
+    The scalar copy of :func:`adjust.models.photo1d.tangents` and :func:`~adjust.models.photo1d.jacobian_terms`
+    (numba compiles neither their broadcasting nor their ``...`` indexing); tests/test_compiled.py checks it
+    against them.
+    """
+    dx, dy = lx - x, ly - y
+    along = dx * cos + dy * sin
+    tangent = (dx * sin - dy * cos) / along
+    c_secant2 = c * (1.0 + tangent * tangent)
+    factor = c_secant2 / (dx * dx + dy * dy)
+    return along, tangent, c_secant2, factor * dy, -factor * dx
+
+
+@_jit
+def _image_coordinate(lx, ly, x, y, cos, sin, c, u0):
+    """u = u0 + c (d ∧ a)/(a·d) of one landmark: the scalar copy of :func:`adjust.models.photo1d.image_coordinates`."""
+    dx, dy = lx - x, ly - y
+    return u0 + c * (dx * sin - dy * cos) / (dx * cos + dy * sin)
+
+
 # --------------------------------------------------------------------------- initial values
 
 @_jit
 def _second_root(a, b, c, k, p, q, dx, dy):
-    """N, D of the conic through A, B, C, K with cross-ratio p/q on the direction d (batched_initial)."""
+    """N, D of the conic through A, B, C, K with cross-ratio p/q on the direction d (:mod:`adjust.models.chasles`)."""
     acx, acy = c[0] - a[0], c[1] - a[1]
     akx, aky = k[0] - a[0], k[1] - a[1]
     abx, aby = b[0] - a[0], b[1] - a[1]
@@ -116,7 +147,10 @@ def _second_root(a, b, c, k, p, q, dx, dy):
 
 @_jit
 def _closed_form(landmarks, u, directions):
-    """Station from the first five landmarks, as :func:`adjust.kernels.initial.closed_form_stations`; NaN if degenerate."""
+    """Station from the first five landmarks, as :func:`adjust.models.chasles.closed_form_stations`; NaN if degenerate.
+
+    The scalar copy for the compiled search (tests/test_compiled.py checks it against the original).
+    """
     a, b, c, d, e = landmarks[0], landmarks[1], landmarks[2], landmarks[3], landmarks[4]
     ua, ub, uc, ud, ue = u[0], u[1], u[2], u[3], u[4]
     r_p, r_q = (uc - ua) * (ud - ub), (uc - ub) * (ud - ua)
@@ -158,7 +192,8 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
                 out):
     """κ, c, u0 at (x, y), the landmarks behind the camera, and the median |error| of the finite errors.
 
-    The fit of :func:`adjust.kernels.initial.fit_cameras`; the score of :func:`adjust.location.initial._score`.
+    The scalar copies of :func:`adjust.models.resection.fit_cameras` (or ``fit_orientations``) and of the
+    score of :func:`adjust.kernels.acceptance.reprojection_scores`; tests/test_compiled.py checks them.
     """
     n = u.shape[0]
     rx, ry, uu = scratch[0], scratch[1], scratch[2]
@@ -262,27 +297,36 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
     behind = 0
     error = scratch[3, :n]
     for i in range(n):
-        dx, dy = landmarks[i, 0] - x, landmarks[i, 1] - y
-        along = dx * cos + dy * sin
+        along, _, _, _, _ = _photo_terms(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c)
         behind += not (along > 0)
-        error[i] = abs(u[i] - (u0 + c * (dx * sin - dy * cos) / along))
+        error[i] = abs(u[i] - _image_coordinate(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c, u0))
     return kappa, c, u0, behind, _finite_median(error, n, scratch[0])
 
 
 @_jit
 def _expected_error(landmarks, x, y, kappa, c, u_covariance, landmark_covariance, variance, work):
-    """Median σ of a correct start's reprojection errors, as :func:`adjust.kernels.initial.expected_error`."""
+    """Median σ of a correct start's reprojection errors, as :func:`adjust.kernels.acceptance.expected_errors`."""
     n = landmarks.shape[0]
     cos, sin = np.cos(kappa), np.sin(kappa)
     for i in range(n):
-        dx, dy = landmarks[i, 0] - x, landmarks[i, 1] - y
-        tangent = (dx * sin - dy * cos) / (dx * cos + dy * sin)
-        factor = -c * (1 + tangent * tangent) / (dx * dx + dy * dy)
-        gx, gy = -factor * dy, factor * dx
+        _, _, _, gx, gy = _photo_terms(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c)
         s = landmark_covariance[i]
         variance[i] = u_covariance[i, i] + gx * (s[0, 0] * gx + s[0, 1] * gy) + gy * (s[1, 0] * gx + s[1, 1] * gy)
     median = _finite_median(variance, n, work)
     return np.sqrt(median) if np.isfinite(median) else 0.0
+
+
+@_jit
+def _accepts(behind, error, image_floor, landmarks, x, y, kappa, c, u_covariance, landmark_covariance, variance,
+             work):
+    """:func:`adjust.kernels.acceptance.accepts` with its expected size, for one start.
+
+    ``image_floor`` = √min Σ_u,ii: the expected size √median(Σ_u,ii + g_iᵀ Σ_i g_i) over the landmarks
+    with a finite g_i is at least that, so an error below it is accepted without computing the median.
+    """
+    return behind == 0 and (error <= image_floor
+                            or error <= _expected_error(landmarks, x, y, kappa, c, u_covariance, landmark_covariance,
+                                                        variance, work))
 
 
 @_jit
@@ -332,11 +376,8 @@ def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks,
                 continue
             if not found or behind < best_behind or (behind == best_behind and error < best_error):
                 best, best_behind, best_error, found = (x, y, k, c, u0), behind, error, True
-            # the expected size is √median(Σ_u,ii + g_iᵀ Σ_i g_i) ≥ √min Σ_u,ii over the landmarks with a finite
-            # error (those have a finite g_i): below that bound the rule holds without computing it
-            if behind == 0 and (error <= image_floor
-                                or error <= _expected_error(lb, x, y, k, c, u_covariance[b], landmark_covariance[b],
-                                                            scratch[0], scratch[4])):
+            if _accepts(behind, error, image_floor, lb, x, y, k, c, u_covariance[b], landmark_covariance[b],
+                        scratch[0], scratch[4]):
                 stop = True
                 break
         station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1] = best
@@ -397,8 +438,7 @@ def _cost(u, u_weight, prior, landmark_weight, x, y, kappa, c, u0, landmarks, e_
     cos, sin = np.cos(kappa), np.sin(kappa)
     total = 0.0
     for i in range(n):
-        dx, dy = landmarks[i, 0] - x, landmarks[i, 1] - y
-        e_u[i] = u[i] - (u0 + c * (dx * sin - dy * cos) / (dx * cos + dy * sin))
+        e_u[i] = u[i] - _image_coordinate(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c, u0)
         ex, ey = prior[i, 0] - landmarks[i, 0], prior[i, 1] - landmarks[i, 1]
         w = landmark_weight[i]
         total += w[0, 0] * ex * ex + (w[0, 1] + w[1, 0]) * ex * ey + w[1, 1] * ey * ey
@@ -428,11 +468,7 @@ def _linearize(u, u_covariance, prior, landmark_covariance, x, y, kappa, c, u0, 
     z_diag, k_design_q = w.z_diag, w.k_design_q
     cos, sin = np.cos(kappa), np.sin(kappa)
     for i in range(n):
-        dx, dy = landmarks[i, 0] - x, landmarks[i, 1] - y
-        tangent = (dx * sin - dy * cos) / (dx * cos + dy * sin)
-        c_secant2 = c * (1.0 + tangent * tangent)
-        factor = c_secant2 / (dx * dx + dy * dy)
-        gx, gy = factor * dy, -factor * dx
+        _, tangent, c_secant2, gx, gy = _photo_terms(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c)
         design[i, 0], design[i, 1], design[i, 2] = -gx, -gy, c_secant2
         if k == 5:
             design[i, 3], design[i, 4] = tangent, 1.0
