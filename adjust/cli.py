@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import warnings
 from contextlib import contextmanager
 
 import numpy as np
@@ -288,7 +289,17 @@ def _solution_outputs(args, solution):
 
 
 def main(argv=None):
-    """Entry point of the ``adjust`` command; returns the exit status."""
+    """Entry point of the ``adjust`` command; returns the exit status.
+
+    Library warnings (numpy's RuntimeWarnings on extreme inputs, matplotlib's) never reach the terminal:
+    what a user needs to know is in the report's warnings or the one-line error.
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return _main(argv)
+
+
+def _main(argv):
     try:
         args = _parser().parse_args(argv)
     except SystemExit as exc:  # usage errors (status 2), --help and --version (status 0)

@@ -211,7 +211,7 @@ def check_solution(problem, solution_stations, condition_number, weakest):
                         reasons.append(f"; in photo {p.id} the directions {', '.join(parallel)} are nearly "
                                        f"parallel, which the article (§5) warns against")
             warnings.append(f"station {sid} is poorly determined: its 1σ error ellipse is {semi_major:.3g} m "
-                            f"long, {semi_major / typical:.0%} of the typical distance to its landmarks "
+                            f"long, {100 * semi_major / typical:.3g} % of the typical distance to its landmarks "
                             f"({typical:.0f} m)" + "".join(reasons))
     if condition_number > WEAK_CONDITION:
         warnings.append(f"the normal matrix is ill-conditioned (condition number {condition_number:.1e}); "

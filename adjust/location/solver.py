@@ -22,6 +22,8 @@ Two functional models of the same photos:
 
 from __future__ import annotations
 
+import os
+
 import numpy as np
 
 from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance, fit_camera
@@ -39,6 +41,7 @@ from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, JointPrior, Parame
 from adjust.stats.robust import ESTIMATORS, robust_adjustment
 from adjust.location.solution import Solution
 from adjust.location.stack import solve_stacked, stack_shape
+from adjust.problem.file import Problem, load
 from adjust.location.survey import datum_reason, network_blocks, survey_groups
 from adjust.stats.vce import NotEstimableError, estimate_variance_components
 
@@ -272,6 +275,16 @@ def variance_component_groups(problem, model="collinearity"):
     return components
 
 
+def _as_problem(problem):
+    """A :class:`~adjust.problem.file.Problem` from a Problem or the path of a problem file."""
+    if isinstance(problem, Problem):
+        return problem
+    if isinstance(problem, (str, os.PathLike)):
+        return load(problem)
+    raise ProblemError(f"solve takes a Problem (adjust.load, adjust.from_dict) or the path of a problem file, "
+                       f"got {type(problem).__name__}")
+
+
 def _closed_form_takes(problem, linear_solver, options):
     """Refuse what the closed form would silently drop: survey observations, a backend, solver options."""
     if problem.survey:
@@ -292,8 +305,8 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
 
     Parameters
     ----------
-    problem : Problem
-        From :func:`adjust.load`.
+    problem : Problem, str or path-like
+        From :func:`adjust.load`, or the path of a problem file to load.
     method : {"adjustment", "closed-form"}
         The Gauss-Markov adjustment (any number of photos and landmarks), or
         the article's closed form (one projective photo, five landmarks).
@@ -326,6 +339,7 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
     SolveError
         A configuration that cannot be solved, with its reason (exit status 3).
     """
+    problem = _as_problem(problem)
     if not 0 < confidence < 1:
         raise ProblemError(f"confidence must be between 0 and 1, got {confidence}")
     for name, value in (("alpha", alpha), ("alpha0", alpha0), ("beta0", beta0)):

@@ -28,7 +28,10 @@ every ``xy`` / ``xy0`` a coordinate of that CRS; a landmark may give
 problem is then solved in a local transverse Mercator (``Problem.georeference``).
 
 Every check names the file and the field (``landmarks[2].xy``); after loading,
-the rest of the program trusts the data.
+the rest of the program trusts the data.  Numbers are finite, their magnitudes within
+[:data:`SMALLEST`, :data:`LARGEST`] (so that their squares and products stay normal floats), and a
+coordinate is representable to its own σ (its float spacing below the σ); tuples and numpy arrays are
+taken wherever a list is, nesting is limited to :data:`MAX_DEPTH` levels.
 """
 
 from __future__ import annotations
@@ -49,7 +52,16 @@ except ModuleNotFoundError:  # pragma: no cover - Python < 3.11
     import tomli as tomllib
 
 __all__ = ["Landmark", "LandmarkCovariance", "Photo", "Station", "Problem", "load", "from_dict", "CAMERAS",
-           "camera_unknowns"]
+           "camera_unknowns", "Reader", "LARGEST", "SMALLEST", "MAX_DEPTH"]
+
+#: Largest magnitude of a number in a problem: its square, and products of two such numbers, stay finite.
+LARGEST = 1e150
+#: Smallest magnitude of a positive number (a σ, a focal length): its square stays a normal float.
+SMALLEST = 1e-150
+#: Deepest nesting of tables and lists a problem may have (a real one has four levels).
+MAX_DEPTH = 32
+#: Float spacing relative to a value: np.spacing(x) ≤ SPACING·|x| for normal floats.
+SPACING = float(np.finfo(float).eps)
 
 #: Camera types: one-dimensional (u only) projective or calibrated, and the tilted 3-D "frame" (u, v).
 CAMERAS = ("projective", "calibrated", "frame")
@@ -169,10 +181,14 @@ def load(path):
     except OSError as exc:
         raise ProblemError(f"{name}: cannot read ({exc.strerror})") from None
     try:
+        decoded = text.decode("utf-8-sig")      # a byte-order mark, as some editors write, is not content
         if path.suffix.lower() == ".json":
-            data = json.loads(text.decode("utf-8"))
+            data = json.loads(decoded)
         else:
-            data = tomllib.loads(text.decode("utf-8"))
+            data = tomllib.loads(decoded)
+    except RecursionError:
+        raise ProblemError(f"{name}: nested more deeply than a problem file can be (at most {MAX_DEPTH} levels)") \
+            from None
     except UnicodeDecodeError:
         raise ProblemError(f"{name}: not a text file (UTF-8 expected)") from None
     except json.JSONDecodeError as exc:
@@ -182,7 +198,7 @@ def load(path):
     return from_dict(data, source=name)
 
 
-class _Reader:
+class Reader:
     """Typed access to a nested mapping, with errors that name the field."""
 
     def __init__(self, source):
@@ -208,12 +224,29 @@ class _Reader:
     def number(self, value, where, positive=False):
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             self.fail(where, f"expected a number, got {_show(value)}")
-        value = float(value)
+        try:
+            value = float(value)
+        except OverflowError:       # an int beyond the float range
+            self.fail(where, f"expected a number of magnitude at most {LARGEST:g}, got {_show(value)}")
         if not math.isfinite(value):
             self.fail(where, f"expected a finite number, got {value}")
         if positive and value <= 0:
             self.fail(where, f"must be positive, got {value:g}")
+        if abs(value) > LARGEST:
+            self.fail(where, f"{value:g} is beyond the magnitude a computation can square ({LARGEST:g})")
+        if positive and value < SMALLEST:
+            self.fail(where, f"{value:g} is below the magnitude a computation can square ({SMALLEST:g})")
         return value
+
+    def resolvable(self, values, covariance, where):
+        """Fail unless the float spacing of the values is below their σ (the smallest σ of ``covariance``)."""
+        if covariance is None or not np.all(np.isfinite(covariance)):
+            return
+        sigma = math.sqrt(max(float(np.min(np.linalg.eigvalsh(covariance))), 0.0))
+        largest = float(np.max(np.abs(values))) if np.size(values) else 0.0
+        if SPACING * largest > sigma:
+            self.fail(where, f"{largest:g} cannot be held to its σ {sigma:g}: floating point spaces numbers "
+                             f"{SPACING * largest:.2g} apart there (subtract a local origin, or give a larger σ)")
 
     def text(self, value, where):
         if not isinstance(value, str) or not value:
@@ -231,8 +264,10 @@ class _Reader:
         m = np.array([self.vector(row, f"{where}[{i}]", size) for i, row in enumerate(value)])
         if not np.allclose(m, m.T, rtol=1e-12, atol=0):
             self.fail(where, "covariance matrix is not symmetric")
-        if np.any(np.linalg.eigvalsh(m) <= 0):
-            self.fail(where, "covariance matrix is not positive definite")
+        eigenvalues = np.linalg.eigvalsh(m)
+        if np.any(eigenvalues <= SMALLEST ** 2 / SPACING) or np.max(eigenvalues) > LARGEST:
+            self.fail(where, "covariance matrix is not positive definite (or beyond the range a computation "
+                             "can factor)")
         return m
 
     def covariance(self, table, where, size, allow_fixed):
@@ -258,6 +293,23 @@ class _Reader:
         return None
 
 
+def _plain(rd, value, where, depth):
+    """``value`` with tuples and numpy arrays as lists and numpy scalars as Python numbers; nesting limited."""
+    if depth > MAX_DEPTH:
+        rd.fail(where, f"nested more deeply than a problem can be (at most {MAX_DEPTH} levels)")
+    if isinstance(value, dict):
+        return {k: _plain(rd, v, f"{where}.{k}", depth + 1) for k, v in value.items()}
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    if isinstance(value, (list, tuple)):
+        return [_plain(rd, v, f"{where}[{i}]", depth + 1) for i, v in enumerate(value)]
+    if isinstance(value, np.bool_):
+        return bool(value)
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
 def _show(value):
     text = repr(value)
     return text if len(text) <= 40 else text[:37] + "..."
@@ -265,7 +317,8 @@ def _show(value):
 
 def from_dict(data, source="<problem>"):
     """Validate a problem given as a mapping (the parsed file); see the module docstring."""
-    rd = _Reader(source)
+    rd = Reader(source)
+    data = _plain(rd, data, "problem", 0)
     rd.table(data, "problem")
     georeference = None
     if "crs" in data or any(isinstance(e, dict) and "lonlat" in e for e in _list_or_empty(data.get("landmarks"))):
@@ -310,7 +363,9 @@ def from_dict(data, source="<problem>"):
             if "sigma" not in entry:
                 rd.fail(where, "missing field 'sigma_z' (the σ of the height, needed with 'cov')")
             z_variance = covariance[0, 0]
-        landmarks[ident] = Landmark(ident, rd.vector(entry["xy"], f"{where}.xy", 2), covariance, z, z_variance)
+        xy = rd.vector(entry["xy"], f"{where}.xy", 2)
+        rd.resolvable(xy, covariance, f"{where}.xy")
+        landmarks[ident] = Landmark(ident, xy, covariance, z, z_variance)
     landmark_covariances = _landmark_covariances(rd, data, landmarks)
     for block in landmark_covariances:
         for k, ident in enumerate(block.ids):
@@ -426,6 +481,7 @@ def _photo(rd, entry, where, landmarks, seen):
     u_table = _u_table(rd, entry, where, landmarks)
     u = np.array([rd.number(v, f"{where}.u.{k}") for k, v in u_table.items()])
     covariance = rd.covariance(entry, where, u.size, allow_fixed=False)
+    rd.resolvable(u, covariance, f"{where}.u")
     focal = principal_point = None
     if camera == "calibrated":
         for key in ("focal", "u0"):
