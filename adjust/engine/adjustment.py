@@ -138,10 +138,16 @@ class Adjustment:
             offset += group.size
         self.n_observations = offset
         self._cholesky = {g.name: self._factor(g) for g in self.all_groups}
+        for chol in self._cholesky.values():
+            chol.flags.writeable = False          # handed out by cholesky(): shared, not to be changed
         # a diagonal Σ_g (the common case) whitens by a division, without a BLAS call per group
         self._diagonal = {name: np.diag(chol).copy() for name, chol in self._cholesky.items()
                           if np.count_nonzero(chol - np.diag(np.diag(chol))) == 0}
         self.sparse = linear_solver == "schur" or (linear_solver == "auto" and self.n_parameters > SPARSE_THRESHOLD)
+
+    def cholesky(self, group):
+        """L_g, the lower Cholesky factor of a group's covariance Σ_g = L_g L_gᵀ (its whitening factor; read-only)."""
+        return self._cholesky[group]
 
     def whiten(self, group, values):
         """L_g⁻¹ values for a group's Cholesky factor L_g (a vector or a matrix of its rows)."""

@@ -43,6 +43,10 @@ class AdjustmentResult:
         r = n − u.
     sigma0_prior : float
         σ0, the a-priori standard deviation of unit weight.
+    misclosure : ndarray (n,)
+        ẽ = L⁻¹ (l − f(x̂)), the whitened misclosures at the estimate (v = −L ẽ).
+    design : ndarray (n, u), or scipy.sparse.csr_matrix on the sparse path
+        Ã = L⁻¹ ∂f/∂x at the estimate, the whitened design matrix of the statistics.
     """
 
     def __init__(self, adjustment, solution):
@@ -54,8 +58,8 @@ class AdjustmentResult:
         self.cost_history = solution.cost_history
         self.redundancy = adjustment.redundancy
         self.sigma0_prior = adjustment.sigma0
-        self._misclosure, self._design = adjustment.linearize(self.x)
-        self.normal_equations = adjustment.normal_equations(self._design)
+        self.misclosure, self.design = adjustment.linearize(self.x)
+        self.normal_equations = adjustment.normal_equations(self.design)
 
     # ----------------------------------------------------------- parameters
     @cached_property
@@ -80,7 +84,7 @@ class AdjustmentResult:
     @cached_property
     def weighted_sum_of_squares(self):
         """Ω = vᵀ P v = σ0² · vᵀ Σ_ll⁻¹ v."""
-        return self.sigma0_prior ** 2 * float(self._misclosure @ self._misclosure)
+        return self.sigma0_prior ** 2 * float(self.misclosure @ self.misclosure)
 
     @cached_property
     def variance_factor(self):
@@ -129,8 +133,8 @@ class AdjustmentResult:
     def residuals(self, group):
         """Corrections v = f(x̂) − l of one group (pseudo-observations: ``"prior:<block>"``)."""
         rows = self.adjustment.rows[group]
-        chol = self.adjustment._cholesky[group]
-        return -(chol @ self._misclosure[rows])
+        chol = self.adjustment.cholesky(group)
+        return -(chol @ self.misclosure[rows])
 
     def adjusted_observations(self, group):
         """l̂ = l + v."""
@@ -140,7 +144,7 @@ class AdjustmentResult:
         """(columns, Ã_g): the columns a group touches and its whitened design rows on them (dense)."""
         adjustment = self.adjustment
         columns = adjustment.group_columns(self.group(group))
-        design = self._design[adjustment.rows[group]][:, columns]
+        design = self.design[adjustment.rows[group]][:, columns]
         return columns, (design.toarray() if hasattr(design, "toarray") else design)
 
     def hat_block(self, group):
@@ -152,25 +156,37 @@ class AdjustmentResult:
             cache[group].flags.writeable = False          # shared by the statistics that use it
         return cache[group]
 
+    def _inverse_factor(self, group):
+        """L_g⁻¹ of one group (computed once per group, read-only)."""
+        cache = self.__dict__.setdefault("_inverse_factors", {})
+        if group not in cache:
+            chol = self.adjustment.cholesky(group)
+            cache[group] = solve_triangular(chol, np.eye(chol.shape[0]), lower=True)
+            cache[group].flags.writeable = False
+        return cache[group]
+
     def residual_cofactor(self, group):
         """Q_vv of one group (its diagonal block): Q_ll − A Q_xx Aᵀ."""
-        chol = self.adjustment._cholesky[group]
+        chol = self.adjustment.cholesky(group)
         whitened = np.eye(chol.shape[0]) - self.hat_block(group)
         return chol @ whitened @ chol.T / self.sigma0_prior ** 2
 
     def redundancy_numbers(self, group):
         """r_i = (Q_vv P)_ii of one group (in [0, 1] for uncorrelated observations; Σ r_i = r)."""
-        chol = self.adjustment._cholesky[group]
+        chol = self.adjustment.cholesky(group)
         reduced = np.eye(chol.shape[0]) - self.hat_block(group)
         # (Q_vv P)_gg = L (I − H̃_gg) L⁻¹, P block-diagonal like Σ_ll
-        product = chol @ solve_triangular(chol.T, reduced.T, lower=False).T
-        return np.diag(product).copy()
+        return np.diag(chol @ reduced @ self._inverse_factor(group)).copy()
+
+    def weighted_residuals(self, group):
+        """Σ⁻¹ v of one group (a-priori scale): the numerator of Baarda's w."""
+        inverse = self._inverse_factor(group)
+        return inverse.T @ (inverse @ self.residuals(group))
 
     def test_weights(self, group):
         """M_ii, the diagonal of M = Σ⁻¹ Σ_vv Σ⁻¹ of one group (a-priori scale): the denominator of Baarda's w."""
-        chol = self.adjustment._cholesky[group]
-        inverse = solve_triangular(chol, np.eye(chol.shape[0]), lower=True)
-        reduced = np.eye(chol.shape[0]) - self.hat_block(group)
+        inverse = self._inverse_factor(group)
+        reduced = np.eye(inverse.shape[0]) - self.hat_block(group)
         return np.einsum("ki,kl,li->i", inverse, reduced, inverse)
 
     def controllability(self, group):
@@ -180,9 +196,14 @@ class AdjustmentResult:
         correlations r_i can be negative or exceed 1, while c_i stays in [0, 1]
         (Σ_vv ≤ Σ, so M ≤ Σ⁻¹).
         """
-        chol = self.adjustment._cholesky[group]
-        inverse = solve_triangular(chol, np.eye(chol.shape[0]), lower=True)
+        inverse = self._inverse_factor(group)
         return self.test_weights(group) / np.einsum("ki,ki->i", inverse, inverse)
+
+    def influence(self, group, rows):
+        """Σ_xx[rows, g] A_gᵀ Σ_g⁻¹: the shift of the parameters ``rows`` (column indices) per unit error
+        of each observation of the group (∂x̂/∂l_g, a-priori scale)."""
+        columns, design = self.group_design(group)           # Ã_g = L⁻¹ A_g on its columns
+        return self.normal_equations.selected(rows, columns) @ design.T @ self._inverse_factor(group)
 
     @property
     def group_names(self):

@@ -200,33 +200,28 @@ class Diagnostics:
                 if group.name in priors:
                     touched |= {b for block in group.blocks for b in users.get(block, ())}
                 concerned = {name: cols for name, cols in reliability.items() if name in touched}
-            chol = adjustment._cholesky[group.name]
-            columns, design = result.group_design(group.name)           # Ã_g = L⁻¹ A_g on its columns
-            reduced = np.eye(group.size) - result.hat_block(group.name)  # I − H̃_gg
             v = result.residuals(group.name)
-            sigma_vv = chol @ reduced @ chol.T
-            inv_chol = solve_triangular(chol, np.eye(group.size), lower=True)
-            weighted_v = inv_chol.T @ (inv_chol @ v)          # Σ⁻¹ v
-            m = inv_chol.T @ reduced @ inv_chol               # Σ⁻¹ Σ_vv Σ⁻¹
-            numbers = np.diag(chol @ reduced @ inv_chol)      # (Σ_vv Σ⁻¹)_ii
-            control = np.diag(m) / np.einsum("ki,ki->i", inv_chol, inv_chol)  # M_ii/(Σ⁻¹)_ii, = r_i if uncorrelated
-            # Σ_xx[R, g] Ãᵀ_g L⁻ᵀ: the shift of each reliability block per unit error of each observation
-            influence = {name: result.normal_equations.selected(cols, columns) @ design.T @ inv_chol
-                         for name, cols in concerned.items()}
+            weighted_v = result.weighted_residuals(group.name)              # Σ⁻¹ v
+            m = result.test_weights(group.name)                             # (Σ⁻¹ Σ_vv Σ⁻¹)_ii
+            numbers = result.redundancy_numbers(group.name)                 # (Σ_vv Σ⁻¹)_ii
+            control = result.controllability(group.name)                    # M_ii/(Σ⁻¹)_ii, = r_i if uncorrelated
+            variances = result.sigma0_prior ** 2 * np.diag(result.residual_cofactor(group.name))   # (Σ_vv)_ii
+            # Σ_xx[R, g] Aᵀ_g Σ⁻¹: the shift of each reliability block per unit error of each observation
+            influence = {name: result.influence(group.name, cols) for name, cols in concerned.items()}
             for i, label in enumerate(group.labels):
-                uncontrolled = bool(control[i] < UNCONTROLLED or m[i, i] <= 0)
+                uncontrolled = bool(control[i] < UNCONTROLLED or m[i] <= 0)
                 if uncontrolled:
                     w = tau = error = mdb = None
                     shift = None
                 else:
-                    root = float(np.sqrt(m[i, i]))
+                    root = float(np.sqrt(m[i]))
                     w = float(weighted_v[i] / root)
                     tau = None if ratio is None else float(w * ratio)
-                    error = float(-weighted_v[i] / m[i, i])
+                    error = float(-weighted_v[i] / m[i])
                     mdb = float(delta0 / root)
                     shift = {name: effect[:, i] * mdb for name, effect in influence.items()}  # Σ_xx Aᵀ Σ⁻¹ e_i ∇₀
                 tests.append(ObservationTest(group.name, i, label, float(v[i]),
-                                             float(np.sqrt(max(sigma_vv[i, i], 0.0))), float(numbers[i]),
+                                             float(np.sqrt(max(variances[i], 0.0))), float(numbers[i]),
                                              w, tau, error, mdb, shift, uncontrolled))
         flagged = self._snoop(tests)
         if flagged is not None:
@@ -259,16 +254,16 @@ class Diagnostics:
         result = self.result
         adjustment = result.adjustment
         rows = adjustment.rows[test.group]
-        chol_i = adjustment._cholesky[test.group]
         z = np.zeros(adjustment.n_observations)
-        z[rows] = solve_triangular(chol_i, np.eye(chol_i.shape[0])[:, test.index], lower=True)
-        reduced = z - result._design @ result.normal_equations.apply_inverse(result._design.T @ z)
+        z[rows] = adjustment.whiten(test.group, np.eye(rows.stop - rows.start)[:, test.index])   # L⁻¹ e_i
+        design = result.design
+        reduced = z - design @ result.normal_equations.apply_inverse(design.T @ z)
         column, diagonal = {}, {}
         for tst in self.observations:
             if tst.w is None:
                 continue
             g = adjustment.rows[tst.group]
-            chol = adjustment._cholesky[tst.group]
+            chol = adjustment.cholesky(tst.group)
             column.setdefault(tst.group, solve_triangular(chol.T, reduced[g], lower=False))
             diagonal[(tst.group, tst.index)] = (self.noncentrality / tst.mdb) ** 2  # M_jj, as mdb = δ0/√M_jj
         m_ii = diagonal[(test.group, test.index)]

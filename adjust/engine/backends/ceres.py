@@ -138,7 +138,7 @@ def ceres_problem(adjustment, x, losses=None):
     sizes = {name: a.size for name, a in arrays.items()}
     problem, costs = pyceres.Problem(), []
     for group in adjustment.all_groups:
-        cost = GroupCost(group, adjustment._cholesky[group.name], sizes,
+        cost = GroupCost(group, adjustment.cholesky(group.name), sizes,
                          {b: fixed[b] for b in group.blocks if b in fixed})
         if not cost.names:       # a group of fixed blocks only: a constant cost, nothing for Ceres
             continue
