@@ -38,7 +38,7 @@ import numpy as np
 from adjust.errors import SingularConfigurationError
 
 from .cross_ratio import image_cross_ratios
-from .geometry import wedge
+from .geometry import COINCIDENT, wedge
 
 __all__ = ["chasles_conic", "chasles_station", "closed_form_covariance", "ChaslesSolution"]
 
@@ -188,7 +188,7 @@ def chasles_station(landmarks, u):
         s = ((uu[2] - uu[0]) * (uu[4] - uu[1]), (uu[2] - uu[1]) * (uu[4] - uu[0]))
         with np.errstate(all="ignore"):
             x = _intersect(p, r, s)
-        if x is None or np.min(np.linalg.norm(points - x, axis=1)) < 1e-9 * np.ptp(points):
+        if x is None or np.min(np.linalg.norm(points - x, axis=1)) < COINCIDENT * np.ptp(points):
             continue
         quality = _consistency(points, u, x)
         conics = np.vstack([_conic(*p[:4], r), _conic(*p[[0, 1, 2, 4]], s)])

@@ -2,7 +2,11 @@
 
 import numpy as np
 
-__all__ = ["wedge", "perp"]
+__all__ = ["wedge", "perp", "COINCIDENT"]
+
+#: Relative size (a distance or a width against the extent of the points) below which points count as
+#: coincident or exactly collinear.
+COINCIDENT = 1e-9
 
 
 def wedge(u, v):

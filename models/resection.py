@@ -17,7 +17,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from .geometry import perp
+from .geometry import COINCIDENT, perp
+
+#: A unit-free figure (a normalised spread, a relative component, the sine of an angle) below which it counts
+#: as zero: the configuration is degenerate.
+NEGLIGIBLE = 1e-12
 
 __all__ = ["fit_camera", "fit_orientation", "dlt_resection", "three_ray_resection",
            "camera_bearings"]
@@ -71,14 +75,14 @@ def dlt_resection(landmarks, u):
     u = np.asarray(u, dtype=float)
     centre, spread = pts.mean(axis=0), np.sqrt(np.mean(np.sum((pts - pts.mean(axis=0)) ** 2, axis=1)))
     q = (pts - centre) / spread
-    uc, us = np.mean(u), max(np.std(u), 1e-12)
+    uc, us = np.mean(u), max(np.std(u), NEGLIGIBLE)
     uu = (u - uc) / us
     homog = np.column_stack([q, np.ones(len(q))])
     system = np.hstack([-homog, uu[:, None] * homog])
     _, _, vt = np.linalg.svd(system)
     camera = vt[-1].reshape(2, 3)
     null = np.cross(camera[0], camera[1])
-    if abs(null[2]) < 1e-12 * np.linalg.norm(null):
+    if abs(null[2]) < NEGLIGIBLE * np.linalg.norm(null):
         return None
     return centre + spread * null[:2] / null[2]
 
@@ -110,7 +114,7 @@ def three_ray_resection(landmarks, ray_angles):
 
     def centre(a, b, gamma):
         s = np.sin(gamma)
-        if abs(s) < 1e-12:
+        if abs(s) < NEGLIGIBLE:
             return None
         return (a + b) / 2 + 0.5 * np.cos(gamma) / s * perp(b - a)
 
@@ -123,7 +127,7 @@ def three_ray_resection(landmarks, ray_angles):
         return None
     foot = o12 + ((l1 - o12) @ axis) / length2 * axis
     x = 2 * foot - l1
-    if np.linalg.norm(x - l1) < 1e-9 * np.linalg.norm(l2 - l1):
+    if np.linalg.norm(x - l1) < COINCIDENT * np.linalg.norm(l2 - l1):
         return None
     return x
 

@@ -13,17 +13,45 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from scipy.linalg import cho_factor, cho_solve
+from scipy.linalg import cho_factor, cho_solve, eigh
 from scipy.linalg.lapack import dpocon
 
 from adjust.errors import SingularConfigurationError
 
-__all__ = ["NormalEquations", "CONDITION_LIMIT", "column_norms"]
+__all__ = ["NormalEquations", "CONDITION_LIMIT", "WEAKEST_SHARE", "column_norms", "weakest_labels",
+           "singular_error", "diagnose"]
 
 #: Largest condition number of the equilibrated normal matrix that we accept.
 #: At κ ≈ 1e12 a solution in double precision keeps only ~4 significant digits
 #: (ε·κ ≈ 1e-4); beyond that the configuration is treated as singular.
 CONDITION_LIMIT = 1e12
+#: Share of the unit weakest eigenvector above which a parameter is named as (part of) what the
+#: observations do not determine.
+WEAKEST_SHARE = 0.2
+
+
+def singular_error(condition, undetermined, why=""):
+    """The :class:`SingularConfigurationError` naming the parameters (or blocks) left undetermined."""
+    shown = "inf" if not np.isfinite(condition) or condition > 1e300 else f"{condition:.1e}"
+    return SingularConfigurationError(f"the normal matrix is singular (condition number {shown}): "
+                                      f"the observations do not determine {', '.join(undetermined)}{why}")
+
+
+def weakest_labels(vector, labels, count):
+    """Up to ``count`` labels of the largest components (beyond :data:`WEAKEST_SHARE`) of a unit vector."""
+    vector = np.asarray(vector)
+    return [labels[i] for i in np.argsort(-np.abs(vector)) if abs(vector[i]) > WEAKEST_SHARE][:count]
+
+
+def diagnose(normal, labels):
+    """Raise :func:`singular_error` with the parameters along the weakest eigenvector of ``normal``.
+
+    ``normal`` is an equilibrated normal matrix (or a Schur complement of one) whose lower triangle
+    is read; ``labels`` names its rows.
+    """
+    eigenvalues, eigenvectors = eigh(normal, lower=True)
+    condition = eigenvalues[-1] / max(eigenvalues[0], np.finfo(float).tiny)
+    raise singular_error(condition, weakest_labels(eigenvectors[:, 0], labels, 6))
 
 
 def column_norms(squares, labels):
@@ -31,9 +59,7 @@ def column_norms(squares, labels):
     norms = np.sqrt(np.asarray(squares, dtype=float).ravel())
     if np.any(norms == 0):
         missing = [labels[i] for i in np.flatnonzero(norms == 0)]
-        raise SingularConfigurationError(
-            f"the normal matrix is singular (condition number inf): the observations do not determine "
-            f"{', '.join(missing)} (its column of the design matrix is zero)")
+        raise singular_error(np.inf, missing, " (its column of the design matrix is zero)")
     return norms
 
 
@@ -71,26 +97,14 @@ class NormalEquations:
         except np.linalg.LinAlgError:
             singular = True
         if singular:
-            self._diagnose(normal)
+            diagnose(normal, self.labels)
         self.condition_number = 1.0 / rcond
 
     def weakest(self, count=4):
         """Labels of the parameters along the weakest direction of the equilibrated normal matrix."""
         scaled = self.design / self.scale
         _, eigenvectors = np.linalg.eigh(scaled.T @ scaled)
-        weakest = eigenvectors[:, 0]
-        return [self.labels[i] for i in np.argsort(-np.abs(weakest)) if abs(weakest[i]) > 0.2][:count]
-
-    def _diagnose(self, normal):
-        """Raise with the parameters along the weakest eigenvector of the equilibrated N."""
-        eigenvalues, eigenvectors = np.linalg.eigh(normal)
-        condition = eigenvalues[-1] / max(eigenvalues[0], np.finfo(float).tiny)
-        weakest = eigenvectors[:, 0]
-        involved = [self.labels[i] for i in np.argsort(-np.abs(weakest)) if abs(weakest[i]) > 0.2][:6]
-        shown = "inf" if not np.isfinite(condition) or condition > 1e300 else f"{condition:.1e}"
-        raise SingularConfigurationError(
-            f"the normal matrix is singular (condition number {shown}): "
-            f"the observations do not determine {', '.join(involved)}")
+        return weakest_labels(eigenvectors[:, 0], self.labels, count)
 
     def solve(self, misclosure):
         """Least-squares step δ = (ÃᵀÃ)⁻¹ Ãᵀ ẽ."""

@@ -42,12 +42,11 @@ from functools import cached_property, lru_cache
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.linalg import cho_factor, cho_solve, eigh
+from scipy.linalg import cho_factor, cho_solve
 from scipy.linalg.lapack import dpocon, dpotri
 from scipy.sparse.linalg import LinearOperator, eigsh
 
-from adjust.errors import SingularConfigurationError
-from adjust.engine.linalg import CONDITION_LIMIT, column_norms
+from adjust.engine.linalg import CONDITION_LIMIT, column_norms, diagnose, singular_error, weakest_labels
 
 __all__ = ["SchurNormalEquations", "independent_blocks", "MAX_ELIMINATED_SIZE"]
 
@@ -256,10 +255,8 @@ class SchurNormalEquations:
             condition = eigenvalues[:, -1] / np.maximum(eigenvalues[:, 0], np.finfo(float).tiny)
             bad = np.flatnonzero((eigenvalues[:, 0] <= 0) | (condition >= CONDITION_LIMIT))
             if bad.size:
-                shown = "inf" if eigenvalues[bad[0], 0] <= 0 else f"{condition[bad[0]]:.1e}"
-                raise SingularConfigurationError(
-                    f"the normal matrix is singular (condition number {shown}): the observations do not "
-                    f"determine {ordering.eliminated_blocks[group.slot_blocks[bad[0]]]}")
+                raise singular_error(np.inf if eigenvalues[bad[0], 0] <= 0 else condition[bad[0]],
+                                     [ordering.eliminated_blocks[group.slot_blocks[bad[0]]]])
             worst = max(worst, float(condition.max()))
             inverses.append(np.linalg.inv(stack).ravel())
         self._inverse_ee = sp.csr_matrix(
@@ -277,7 +274,7 @@ class SchurNormalEquations:
         except np.linalg.LinAlgError:
             singular, rcond = True, 0.0
         if singular:
-            self._diagnose(self._reduced_camera_system())
+            diagnose(self._reduced_camera_system(), [self.labels[c] for c in self._c_cols])
         self.condition_number = max(1.0 / rcond, worst)
 
     def _reduced_camera_system(self):
@@ -298,18 +295,6 @@ class SchurNormalEquations:
         g = stacked[inverse_perm]
         g.sum_duplicates()          # canonical CSR: each (row, column) once, columns sorted
         return g
-
-    def _diagnose(self, schur):
-        """Raise with the parameters along the weakest eigenvector of S."""
-        eigenvalues, eigenvectors = eigh(schur)
-        condition = eigenvalues[-1] / max(eigenvalues[0], np.finfo(float).tiny)
-        weakest = eigenvectors[:, 0]
-        involved = [self.labels[self._c_cols[i]] for i in np.argsort(-np.abs(weakest))
-                    if abs(weakest[i]) > 0.2][:6]
-        shown = "inf" if not np.isfinite(condition) or condition > 1e300 else f"{condition:.1e}"
-        raise SingularConfigurationError(
-            f"the normal matrix is singular (condition number {shown}): "
-            f"the observations do not determine {', '.join(involved)}")
 
     # ------------------------------------------------------------ solutions
     def _solve_scaled(self, rhs):
@@ -374,5 +359,4 @@ class SchurNormalEquations:
         u = self.scale.size
         operator = LinearOperator((u, u), matvec=self._solve_scaled, dtype=float)
         _, vectors = eigsh(self._normal, k=1, sigma=0, which="LM", OPinv=operator)
-        weakest = vectors[:, 0]
-        return [self.labels[i] for i in np.argsort(-np.abs(weakest)) if abs(weakest[i]) > 0.2][:count]
+        return weakest_labels(vectors[:, 0], self.labels, count)

@@ -33,7 +33,9 @@ from numba import njit
 from adjust.engine.backends.gauss_newton import COST_RESOLUTION, FLAT_STEP
 from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT, PhotoStack, StackSolution
 from adjust.models.chasles import CUBIC_DIRECTIONS as _DIRECTIONS
+from adjust.kernels.initial import NULL_SHIFT, SETTLED
 from adjust.kernels.search import subsets
+from adjust.models.geometry import COINCIDENT
 
 __all__ = ["initial_values", "solve_stack"]
 
@@ -148,7 +150,7 @@ def _closed_form(landmarks, u, directions):
             lo, hi = min(lo, landmarks[i, m]), max(hi, landmarks[i, m])
         nearest = min(nearest, np.hypot(landmarks[i, 0] - x, landmarks[i, 1] - y))
     if (ua == ub or ub == uc or ua == uc or ud == ue or not (np.isfinite(x) and np.isfinite(y))
-            or nearest < 1e-9 * (hi - lo)):
+            or nearest < COINCIDENT * (hi - lo)):
         return np.nan, np.nan
     return x, y
 
@@ -219,7 +221,7 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
         trace = g4[0, 0] + g4[1, 1] + g4[2, 2] + g4[3, 3]
         shifted[:, :] = g4                       # G + δI, δ a tiny shift (exactly consistent data: λ₁ = 0)
         for p in range(4):
-            shifted[p, p] += 1e-14 * trace
+            shifted[p, p] += NULL_SHIFT * trace
         _spd_inverse(shifted, 4, chol, inv, out)
         for _ in range(2):
             norm = dot = 0.0
@@ -240,7 +242,7 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
             moved += (null[p] - previous[p]) ** 2
             for q in range(4):
                 finite_gram = finite_gram and np.isfinite(g4[p, q])
-        if not (np.sqrt(moved) < 1e-12):     # not settled (λ₁/λ₂ not small): LAPACK's eigh
+        if not (np.sqrt(moved) < SETTLED):     # not settled (λ₁/λ₂ not small): LAPACK's eigh
             null[:] = np.linalg.eigh(g4 if finite_gram else np.where(np.isfinite(g4), g4, 0.0))[1][:, 0]
         finite = finite_gram
         for p in range(4):

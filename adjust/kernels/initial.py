@@ -18,11 +18,17 @@ from __future__ import annotations
 import numpy as np
 
 from adjust.models.chasles import CUBIC_DIRECTIONS as _DIRECTIONS
-from adjust.models.geometry import wedge
+from adjust.models.geometry import COINCIDENT, wedge
 
 from adjust.kernels.gauss_newton import spd_inverse
 
-__all__ = ["closed_form_stations", "fit_cameras", "expected_error", "initial_values"]
+__all__ = ["closed_form_stations", "fit_cameras", "expected_error", "initial_values", "NULL_SHIFT", "SETTLED"]
+
+#: The shift δ = NULL_SHIFT·trace(G) added to the Gram matrix G of the camera fit, so that G + δI stays
+#: positive definite when the data are exactly consistent (λ₁ = 0).
+NULL_SHIFT = 1e-14
+#: Change of the unit null vector between two inverse iterations below which it has settled.
+SETTLED = 1e-12
 
 
 
@@ -65,7 +71,7 @@ def closed_form_stations(landmarks, u):
         station = a + t[:, None] * g
     degenerate = ((ua == ub) | (ub == uc) | (ua == uc) | (ud == ue) | ~np.all(np.isfinite(station), axis=1)
                   | (np.min(np.linalg.norm(landmarks - station[:, None, :], axis=2), axis=1)
-                     < 1e-9 * np.ptp(landmarks.reshape(len(u), -1), axis=1)))
+                     < COINCIDENT * np.ptp(landmarks.reshape(len(u), -1), axis=1)))
     station[degenerate] = np.nan
     return station
 
@@ -100,14 +106,14 @@ def fit_cameras(landmarks, u, station, focal=None, principal_point=None):
             system = np.concatenate([uu[..., None] * rays, -rays], axis=2)                      # (B, n, 4)
             gram = np.swapaxes(system, 1, 2) @ system
             # a tiny shift keeps G + δI positive definite when the data are exactly consistent (λ₁ = 0)
-            inverse = spd_inverse(gram + 1e-14 * np.einsum("bii->b", gram)[:, None, None] * np.eye(4))
+            inverse = spd_inverse(gram + NULL_SHIFT * np.einsum("bii->b", gram)[:, None, None] * np.eye(4))
             for _ in range(2):
                 previous = null
                 null = (inverse @ null[..., None])[..., 0]
                 null = null / np.linalg.norm(null, axis=1)[:, None]
                 null = null * np.sign(np.einsum("bi,bi->b", null, previous))[:, None]
             # where λ₁/λ₂ is not small (an inconsistent start) the iteration has not settled: LAPACK's eigh there
-            unsettled = np.flatnonzero(~(np.linalg.norm(null - previous, axis=1) < 1e-12))
+            unsettled = np.flatnonzero(~(np.linalg.norm(null - previous, axis=1) < SETTLED))
             if unsettled.size:
                 finite_gram = np.where(np.isfinite(gram[unsettled]), gram[unsettled], 0.0)
                 null[unsettled] = np.linalg.eigh(finite_gram)[1][..., 0]

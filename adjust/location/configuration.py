@@ -42,6 +42,7 @@ from itertools import combinations
 import numpy as np
 
 from adjust.errors import SingularConfigurationError
+from adjust.models.geometry import COINCIDENT
 
 __all__ = ["check_problem", "check_station", "check_solution", "explain_singularity",
            "WEAK_CONDITION", "WEAK_ELLIPSE", "NEAR_COLLINEAR", "NEAR_PARALLEL_DEG"]
@@ -52,8 +53,6 @@ WEAK_CONDITION = 1e8
 WEAK_ELLIPSE = 0.1
 #: Width/length ratio (smallest/largest singular value of the centred points) called nearly collinear.
 NEAR_COLLINEAR = 0.02
-#: Relative tolerance under which points count as coincident or exactly collinear.
-EXACT = 1e-9
 #: Angle under which two directions count as nearly parallel (the article's AB rule).
 NEAR_PARALLEL_DEG = 2.0
 #: Relative smallest singular value of the conic fit through landmarks and station called "near".
@@ -97,7 +96,7 @@ def check_problem(problem):
         alone = len(problem.photos_of(photo.station)) == 1
         for i, j in combinations(range(len(ids)), 2):
             distance = float(np.linalg.norm(points[i] - points[j]))
-            if distance <= EXACT * extent:
+            if distance <= COINCIDENT * extent:
                 raise SingularConfigurationError(
                     f"{problem.source}: photo {photo.id!r}: landmarks {ids[i]} and {ids[j]} coincide on the map")
             if distance <= NEAR_POINT * extent:
@@ -106,7 +105,7 @@ def check_problem(problem):
         if photo.camera != "projective":
             continue
         thickness = _thickness(points)
-        if thickness <= EXACT and alone:
+        if thickness <= COINCIDENT and alone:
             raise SingularConfigurationError(
                 f"{problem.source}: photo {photo.id!r}: all its landmarks ({_names(ids)}) are on one line: "
                 f"a projective photo of collinear points does not fix the station")
@@ -115,7 +114,7 @@ def check_problem(problem):
                             f"of their length, the article's Aneto case): the station is weakly determined")
         if len(ids) == 5:
             for four in combinations(range(5), 4):
-                if _thickness(points[list(four)]) <= EXACT and alone:
+                if _thickness(points[list(four)]) <= COINCIDENT and alone:
                     raise SingularConfigurationError(
                         f"{problem.source}: photo {photo.id!r}: landmarks {_names(ids[i] for i in four)} are "
                         f"collinear, so their cross-ratio is fixed by the map and five landmarks no longer "
@@ -164,7 +163,7 @@ def check_station(problem, sid, xy):
     distances = np.linalg.norm(points - np.asarray(xy), axis=1)
     nearest = int(np.argmin(distances))
     extent = _extent(points)
-    if distances[nearest] <= EXACT * extent:
+    if distances[nearest] <= COINCIDENT * extent:
         raise SingularConfigurationError(
             f"{problem.source}: station {sid!r} coincides with landmark {ids[nearest]}, which its photos see: "
             f"the direction to it is undefined")

@@ -53,6 +53,8 @@ __all__ = ["Landmark", "LandmarkCovariance", "Photo", "Station", "Problem", "loa
 
 #: Camera types: one-dimensional (u only) projective or calibrated, and the tilted 3-D "frame" (u, v).
 CAMERAS = ("projective", "calibrated", "frame")
+#: Relative asymmetry |m − mᵀ| of a covariance matrix in a problem file beyond which it is rejected.
+SYMMETRY = 1e-12
 
 
 def camera_unknowns(photo):
@@ -229,7 +231,7 @@ class _Reader:
         if not isinstance(value, list) or len(value) != size:
             self.fail(where, f"expected a {size}×{size} matrix (list of {size} rows), got {_show(value)}")
         m = np.array([self.vector(row, f"{where}[{i}]", size) for i, row in enumerate(value)])
-        if not np.allclose(m, m.T, rtol=1e-12, atol=0):
+        if not np.allclose(m, m.T, rtol=SYMMETRY, atol=0):
             self.fail(where, "covariance matrix is not symmetric")
         if np.any(np.linalg.eigvalsh(m) <= 0):
             self.fail(where, "covariance matrix is not positive definite")

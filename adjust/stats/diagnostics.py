@@ -51,6 +51,8 @@ __all__ = ["Diagnostics", "GlobalTest", "ObservationTest", "UNCONTROLLED", "tau_
 #: Controllability M_ii/(Σ⁻¹)_ii (the redundancy number for uncorrelated observations) below which
 #: an observation counts as uncontrolled (its MDB exceeds δ₀/√0.01 = 10 δ₀ ≈ 41 σ at the defaults).
 UNCONTROLLED = 0.01
+#: Relative difference of two |w| below which they count as equal (hypotheses the data cannot tell apart).
+TIE = 1e-9
 
 
 def tau_critical(alpha, redundancy):
@@ -232,7 +234,7 @@ class Diagnostics:
     def _snoop(self, tests):
         """Index of the largest |w| beyond the critical value, or None.
 
-        Equal |w| (to 1e-9) means hypotheses that the data cannot tell apart (see
+        Equal |w| (to :data:`TIE`) means hypotheses that the data cannot tell apart (see
         :meth:`alternatives`); the first in order wins — observations before the
         pseudo-observations of stochastic blocks, so a measurement is suspected
         before the prior information.
@@ -241,7 +243,7 @@ class Diagnostics:
         largest = max(scores, default=-1.0)
         if largest <= self.critical_value:
             return None
-        return next(i for i, score in enumerate(scores) if score >= largest * (1 - 1e-9))
+        return next(i for i, score in enumerate(scores) if score >= largest * (1 - TIE))
 
     def correlations(self, test):
         """Correlation of every observation's w with the w of ``test``: ρ_ij = M_ij / √(M_ii M_jj).
