@@ -343,3 +343,29 @@ def test_a_singular_configuration_is_reported_as_by_gauss_newton():
     for backend in ("gauss-newton", "ceres"):
         with pytest.raises(SingularConfigurationError, match="do not determine point"):
             single.solve(backend=backend)
+
+
+# ------------------------------------------- the engine's own problems (tests/test_engine_fits.py)
+
+def test_straight_line_on_ceres_equals_polyfit():
+    from engine_problems import line_adjustment, line_data
+
+    t, y, sigma = line_data()
+    result = line_adjustment(t, y, sigma).solve(backend="ceres")
+    (b, a), unscaled = np.polyfit(t, y, 1, w=1 / sigma, cov="unscaled")
+    sigmas = np.sqrt(np.diag(unscaled))
+    np.testing.assert_array_less(np.abs(result.value("line") - [a, b]) / sigmas[::-1], 1e-7)
+    np.testing.assert_allclose(result.covariance_prior, unscaled[::-1, ::-1], rtol=1e-6)
+
+
+@pytest.mark.parametrize("linear_solver", ["dense", "schur"])
+def test_circle_fit_on_ceres_equals_scipy_least_squares(linear_solver):
+    """Within 1e-7 σ of scipy's estimate (as the examples above), the covariance to 1e-6."""
+    from engine_problems import circle_adjustment, circle_data, scipy_circle_fit
+
+    x, covariance, variance_factor = scipy_circle_fit()
+    points, sigma = circle_data()
+    result = circle_adjustment(points, sigma, linear_solver).solve(backend="ceres")
+    np.testing.assert_array_less(np.abs(result.x - x) / np.sqrt(np.diag(covariance)), 1e-7)
+    np.testing.assert_allclose(result.covariance_posterior, covariance, rtol=1e-6)
+    assert result.variance_factor == pytest.approx(variance_factor, rel=1e-8)
