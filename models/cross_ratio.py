@@ -22,6 +22,7 @@ from __future__ import annotations
 import numpy as np
 
 from adjust.engine.model import Model
+from adjust.errors import ProblemError
 
 from .geometry import wedge
 
@@ -90,7 +91,7 @@ class PencilCrossRatio(Model):
 
     def __init__(self, n_landmarks):
         if n_landmarks < 4:
-            raise ValueError("a cross-ratio needs four landmarks")
+            raise ProblemError("a cross-ratio needs four landmarks")
         self.n_landmarks = int(n_landmarks)
 
 

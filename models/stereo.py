@@ -23,6 +23,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from adjust.errors import ProblemError
+
 from .collinearity import rotation
 
 __all__ = ["normal_case", "restitution", "normal_restitution", "rigorous_errors", "usual_errors",
@@ -158,7 +160,7 @@ def precision_table(focal, overlap, frame, sigma, photo_scales, strategy="printe
         ``photo_scale``, ``flying_height_m``, ``base_m``, ``sigma_x_m``, ``sigma_y_m``, ``sigma_z_m``.
     """
     if strategy not in STRATEGIES:
-        raise ValueError(f"unknown strategy {strategy!r}; choose one of {', '.join(STRATEGIES)}")
+        raise ProblemError(f"unknown strategy {strategy!r}; choose one of {', '.join(STRATEGIES)}")
     rows = []
     for scale in photo_scales:
         height, base = focal * scale, (1 - overlap) * frame * scale          # mm

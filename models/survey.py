@@ -27,6 +27,7 @@ from __future__ import annotations
 import numpy as np
 
 from adjust.engine.model import Model
+from adjust.errors import ProblemError
 
 __all__ = ["Directions", "Angles", "Azimuths", "Distances", "CoordinateDifferences", "wrap", "bearing"]
 
@@ -50,7 +51,7 @@ class _PointModel(Model):
         self.pairs = np.asarray(pairs, dtype=int).reshape(-1, 2)
         self.n_points = int(n_points)
         if self.pairs.size and (self.pairs.min() < 0 or self.pairs.max() >= n_points):
-            raise ValueError("point index out of range")
+            raise ProblemError("point index out of range")
 
     def _vectors(self, points):
         p = np.vstack(points)

@@ -92,7 +92,7 @@ def test_calibrated_photo_on_its_danger_circle_exit_3(tmp_path, capsys):
 
 def test_vce_without_redundancy_solves_and_says_so(repo_root, capsys):
     status, err = _run(capsys, repo_root / "examples/barcelona_port.toml", "--vce")
-    assert status == 0 and "--vce ignored: no variance component can be estimated" in err and "-0.00" not in err
+    assert status == 0 and "vce ignored: no variance component can be estimated" in err and "-0.00" not in err
 
 
 def test_station_on_a_landmark_exit_3(tmp_path, capsys):

@@ -82,7 +82,7 @@ def test_default_stays_plain_least_squares():
 
 
 def test_vce_and_robust_together_are_refused():
-    with pytest.raises(adjust.ProblemError, match="either --vce or --robust"):
+    with pytest.raises(adjust.ProblemError, match="either vce or robust"):
         adjust.solve(_problem(), vce=True, robust="huber")
 
 

@@ -98,10 +98,10 @@ def rank_subsets(problem, choose, objective="trace", station=None, mapper=None):
     n = len(photo.landmarks)
     smallest = 5 if photo.camera == "projective" else 3
     if not smallest <= choose <= n:
-        raise ProblemError(f"--choose {choose}: a {photo.camera} photo needs at least {smallest} landmarks, "
+        raise ProblemError(f"choose={choose}: a {photo.camera} photo needs at least {smallest} landmarks, "
                            f"and there are {n} candidates")
     if comb(n, choose) > MAX_SUBSETS:
-        raise ProblemError(f"--choose {choose} of {n}: {comb(n, choose):,} subsets, more than the "
+        raise ProblemError(f"choose={choose} of {n}: {comb(n, choose):,} subsets, more than the "
                            f"{MAX_SUBSETS:,} ranked at once")
     points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
     if station is not None:

@@ -56,7 +56,7 @@ def cluster(workers=None, scheduler=None):
         try:
             client = Client(scheduler)
         except (OSError, TimeoutError, ValueError) as exc:
-            raise ProblemError(f"--scheduler {scheduler}: cannot reach the Dask scheduler ({exc})") from None
+            raise ProblemError(f"scheduler={scheduler!r}: cannot reach the Dask scheduler ({exc})") from None
         try:
             yield client
         finally:
@@ -177,7 +177,7 @@ def batch_files(files, out, *, client=None, connect=None, files_per_task=FILES_P
         ``progress(done, total)`` after each task, counting files.
     """
     if files_per_task < 1:
-        raise ProblemError(f"--files-per-task: must be positive, got {files_per_task}")
+        raise ProblemError(f"files_per_task must be positive, got {files_per_task}")
     out = Path(out)
     try:
         out.mkdir(parents=True, exist_ok=True)

@@ -112,9 +112,9 @@ def simulate(problem, runs, seed=0, alpha=0.01, mapper=None, progress=None):
     """
     _check(problem)
     if runs < 10:
-        raise ProblemError(f"--runs: at least 10 runs are needed, got {runs}")
+        raise ProblemError(f"runs: at least 10 runs are needed, got {runs}")
     if not 0 < alpha < 1:
-        raise ProblemError(f"--alpha: must be between 0 and 1, got {alpha}")
+        raise ProblemError(f"alpha must be between 0 and 1, got {alpha}")
     truth, predicted = _truth(problem)
     copies = perturbed_copies(truth, runs, seed)
     chunks = [copies[i:i + RUNS_PER_TASK] for i in range(0, runs, RUNS_PER_TASK)]

@@ -16,6 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from adjust.errors import ProblemError
+
 __all__ = ["Model", "ObservationGroup", "Identity", "Selection", "JoinedModel", "join_groups", "numerical_jacobian"]
 
 
@@ -107,7 +109,7 @@ class ObservationGroup:
         object.__setattr__(self, "blocks", tuple(self.blocks))
         object.__setattr__(self, "labels", tuple(self.labels))
         if len(self.labels) != values.size:
-            raise ValueError(f"group {self.name}: {len(self.labels)} labels for {values.size} values")
+            raise ProblemError(f"group {self.name}: {len(self.labels)} labels for {values.size} values")
 
     @property
     def size(self) -> int:

@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from adjust.errors import ProblemError
+
 __all__ = ["ParameterBlock", "JointPrior", "FREE", "FIXED", "STOCHASTIC"]
 
 FREE, FIXED, STOCHASTIC = "free", "fixed", "stochastic"
@@ -56,12 +58,12 @@ class ParameterBlock:
         object.__setattr__(self, "value", value)
         object.__setattr__(self, "labels", tuple(self.labels))
         if len(self.labels) != value.size:
-            raise ValueError(f"block {self.name}: {len(self.labels)} labels for {value.size} values")
+            raise ProblemError(f"block {self.name}: {len(self.labels)} labels for {value.size} values")
         if self.status not in _STATUSES:
-            raise ValueError(f"block {self.name}: status must be one of {_STATUSES}")
+            raise ProblemError(f"block {self.name}: status must be one of {_STATUSES}")
         if self.status == STOCHASTIC:
             if self.prior_covariance is None:
-                raise ValueError(f"block {self.name}: a stochastic block needs prior_covariance")
+                raise ProblemError(f"block {self.name}: a stochastic block needs prior_covariance")
             cov = np.array(self.prior_covariance, dtype=float).reshape(value.size, value.size)
             object.__setattr__(self, "prior_covariance", cov)
         start = value if self.start is None else np.array(self.start, dtype=float).reshape(-1)

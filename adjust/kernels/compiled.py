@@ -7,16 +7,16 @@ covariances and redundancy numbers), written out for one problem and looped
 over the stack.  One difference: the start runs the single path's whole
 search over five-subsets (:func:`adjust.location.initial.initial_station`), where the
 numpy stack tries the first five landmarks and leaves the rest to Python.  The numpy modules vectorise over the problems, so each of
-their ~300 operations per iteration walks arrays of a few thousand problems:
-about 10 µs per five-landmark problem, bound by memory traffic.  Here a
+their ~300 operations per iteration walks arrays of a few thousand problems,
+bound by memory traffic.  Here a
 problem's ~5,000 floating-point operations run in registers and L1 cache.
 Same formulas, same order of operations where it matters (the Cholesky, the
 line search, the stopping rule), so the two agree to rounding;
 ``tests/test_batched_compiled.py`` checks them against each other and the
 single path.  The kernels release the GIL (``nogil=True``).
 
-The kernels are compiled on first use and cached on disk (``cache=True``:
-~20 s once per installation on the reference machine, then ~0.1 s to load).  Scratch arrays are allocated once per
+The kernels are compiled on first use and cached on disk (``cache=True``: compiled
+once per installation, then loaded; the times are in ``docs/benchmarks.md``).  Scratch arrays are allocated once per
 call, not per problem: an allocation costs about as much as a problem's
 arithmetic.  Division by zero gives inf/NaN (``error_model="numpy"``), which
 the checks turn into a failed row, as in the numpy modules.

@@ -322,12 +322,12 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
     if robust is not None and robust not in ESTIMATORS:
         raise ProblemError(f"unknown robust estimator {robust!r}; choose one of {', '.join(sorted(ESTIMATORS))}")
     if method == "closed-form" and (vce or robust):
-        raise ProblemError("--vce and --robust need --method adjustment")
+        raise ProblemError("vce and robust need method='adjustment'")
     if vce and robust:
-        raise ProblemError("choose either --vce or --robust, not both")
+        raise ProblemError("choose either vce or robust, not both")
     if problem.datum == "inner" and (vce or robust or method != "adjustment"):
-        raise ProblemError(f"{problem.source}: datum = 'inner' takes the plain adjustment (no --vce, --robust "
-                           f"or closed form)")
+        raise ProblemError(f"{problem.source}: datum = 'inner' takes the plain adjustment (no vce, no robust, "
+                           f"method='adjustment')")
     warnings = check_problem(problem)
     if method == "closed-form":
         return _closed_form(problem, confidence, warnings)
@@ -347,9 +347,9 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
             result = solve_inner_constraints(adjustment, network_blocks(adjustment), **options)
         else:
             result = adjustment.solve(**options)
-    except NotEstimableError as exc:   # --vce on a problem without the redundancy for it
+    except NotEstimableError as exc:   # vce on a problem without the redundancy for it
         result = adjustment.solve(**options)
-        warnings = list(warnings) + [f"--vce ignored: {exc}"]
+        warnings = list(warnings) + [f"vce ignored: {exc}"]
     except SingularConfigurationError as exc:
         start = {sid: np.array(info["xy"]) for sid, info in initial.items()}
         reasons = explain_singularity(problem, start)

@@ -100,7 +100,7 @@ def features(solution, what="the GIS export"):
 def to_geojson(solution):
     """The FeatureCollection (a dict) of the solution (module docstring)."""
     collection = [{"type": "Feature", "geometry": {"type": kind, "coordinates": positions},
-                   "properties": properties} for kind, positions, properties in features(solution, "--geojson")]
+                   "properties": properties} for kind, positions, properties in features(solution, "the GeoJSON export")]
     return {"type": "FeatureCollection", "name": solution.title or solution.problem.source, "features": collection}
 
 

@@ -49,7 +49,7 @@ def _name(properties):
 def to_kml(solution):
     """The KML document (text) of the solution."""
     placemarks = []
-    for kind, positions, properties in features(solution, "--kml"):
+    for kind, positions, properties in features(solution, "the KML export"):
         data = "".join(f"<Data name={quoteattr(key)}><value>{escape(value if isinstance(value, str) else json.dumps(value, ensure_ascii=False))}"
                        f"</value></Data>" for key, value in properties.items())
         placemarks.append(f"<Placemark><name>{escape(_name(properties))}</name>"

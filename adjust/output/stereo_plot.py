@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from adjust.errors import ProblemError
 from adjust.models.stereo import adjusted_errors, overlap_limits, rigorous_errors
 
 __all__ = ["precision_map"]
@@ -49,7 +50,7 @@ def precision_map(focal, overlap, frame, sigma, photo_scale, method="rigorous", 
         values = np.array([adjusted_errors(u, v, -height, base, focal, sigma) for u, v in zip(gx.ravel(), gy.ravel())])
         sx, sy, sz = (values[:, k].reshape(gx.shape) for k in range(3))
     else:
-        raise ValueError(f"unknown method {method!r}")
+        raise ProblemError(f"unknown method {method!r}")
     ground = photo_scale / 1000.0                       # image mm → ground m
     fig, axes = plt.subplots(1, 3, figsize=(16, 4.4), constrained_layout=True)
     footprint = frame * ground

@@ -46,6 +46,8 @@ import numpy as np
 from scipy.linalg import solve_triangular
 from scipy.stats import chi2, norm, t
 
+from adjust.errors import ProblemError
+
 __all__ = ["Diagnostics", "GlobalTest", "ObservationTest", "UNCONTROLLED", "tau_critical"]
 
 #: Controllability M_ii/(Σ⁻¹)_ii (the redundancy number for uncorrelated observations) below which
@@ -141,11 +143,11 @@ class Diagnostics:
     def __init__(self, result, alpha=0.05, alpha0=0.001, beta0=0.80, reliability_blocks=None, excluded=0,
                  reliability_scope="all"):
         if reliability_scope not in ("all", "concerned"):
-            raise ValueError(f"reliability_scope must be 'all' or 'concerned', got {reliability_scope!r}")
+            raise ProblemError(f"reliability_scope must be 'all' or 'concerned', got {reliability_scope!r}")
         self.reliability_scope = reliability_scope
         for name, value in (("alpha", alpha), ("alpha0", alpha0), ("beta0", beta0)):
             if not 0 < value < 1:
-                raise ValueError(f"{name} must be in (0, 1), got {value}")
+                raise ProblemError(f"{name} must be in (0, 1), got {value}")
         self.result = result
         self.alpha, self.alpha0, self.beta0 = float(alpha), float(alpha0), float(beta0)
         #: observations effectively removed (robust weight 0): they carry no weight in vᵀPv and

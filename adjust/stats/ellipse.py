@@ -20,6 +20,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.stats import chi2, f
 
+from adjust.errors import ProblemError
+
 __all__ = ["error_ellipse", "confidence_scale", "sigma_in_direction", "pedal_curve"]
 
 
@@ -29,7 +31,7 @@ def confidence_scale(confidence, dof=None):
     ``dof`` None: Σ known, k = √χ²₂(p); ``dof`` = r: a-posteriori Σ, k = √(2 F₂,ᵣ(p)).
     """
     if not 0 < confidence < 1:
-        raise ValueError(f"confidence must be in (0, 1), got {confidence}")
+        raise ProblemError(f"confidence must be in (0, 1), got {confidence}")
     if dof is None:
         return float(np.sqrt(chi2.ppf(confidence, 2)))
     return float(np.sqrt(2 * f.ppf(confidence, 2, dof)))

@@ -34,7 +34,7 @@ from __future__ import annotations
 import numpy as np
 
 from adjust.stats.diagnostics import UNCONTROLLED
-from adjust.errors import ConvergenceError
+from adjust.errors import ConvergenceError, ProblemError
 
 __all__ = ["ESTIMATORS", "robust_adjustment"]
 
@@ -88,7 +88,7 @@ def robust_adjustment(adjustment, estimator="huber", *, tol=1e-3, max_iterations
         The robust scale s used for u_i = v_i/(s σ_i).
     """
     if estimator not in ESTIMATORS:
-        raise ValueError(f"unknown robust estimator {estimator!r}; choose one of {sorted(ESTIMATORS)}")
+        raise ProblemError(f"unknown robust estimator {estimator!r}; choose one of {sorted(ESTIMATORS)}")
     plain = adjustment.solve(**options)
     groups = [g.name for g in adjustment.all_groups]
     controllability = {g: plain.controllability(g) for g in groups}
