@@ -38,7 +38,7 @@ import numpy as np
 from adjust.errors import SingularConfigurationError
 
 from .cross_ratio import image_cross_ratios
-from .geometry import wedge
+from .geometry import COINCIDENT, wedge
 from .resection import camera_system
 
 __all__ = ["chasles_conic", "chasles_station", "closed_form_covariance", "ChaslesSolution", "CUBIC_DIRECTIONS",
@@ -145,7 +145,7 @@ def closed_form_stations(landmarks, u):
     with np.errstate(invalid="ignore"):
         nearest = np.min(np.linalg.norm(landmarks - station[:, None, :], axis=2), axis=1)
         degenerate = ((ua == ub) | (ub == uc) | (ua == uc) | (ud == ue) | ~np.all(np.isfinite(station), axis=1)
-                      | (nearest < 1e-9 * np.ptp(landmarks.reshape(len(u), -1), axis=1)))
+                      | (nearest < COINCIDENT * np.ptp(landmarks.reshape(len(u), -1), axis=1)))
     station[degenerate] = np.nan
     return station
 

@@ -20,7 +20,16 @@ import numpy as np
 
 from adjust.engine.linalg import spd_inverse
 
-from .geometry import perp
+from .geometry import COINCIDENT, perp
+
+#: A unit-free figure (a normalised spread, a relative component, the sine of an angle) below which it counts
+#: as zero: the configuration is degenerate.
+NEGLIGIBLE = 1e-12
+#: The shift δ = NULL_SHIFT·trace(G) added to the Gram matrix G of the camera fit, so that G + δI stays
+#: positive definite when the data are exactly consistent (λ₁ = 0).
+NULL_SHIFT = 1e-14
+#: Change of the unit null vector between two inverse iterations below which it has settled.
+SETTLED = 1e-12
 
 __all__ = ["fit_camera", "fit_cameras", "fit_orientation", "fit_orientations", "camera_system",
            "dlt_resection", "three_ray_resection", "camera_bearings"]
@@ -71,13 +80,13 @@ def fit_cameras(station, landmarks, u):
                                solution[:, 1:]], axis=1)
         gram = np.swapaxes(system, 1, 2) @ system
         # a tiny shift keeps G + δI positive definite when the data are exactly consistent (λ₁ = 0)
-        inverse = spd_inverse(gram + 1e-14 * np.einsum("bii->b", gram)[:, None, None] * np.eye(4))
+        inverse = spd_inverse(gram + NULL_SHIFT * np.einsum("bii->b", gram)[:, None, None] * np.eye(4))
         for _ in range(2):
             previous = null
             null = (inverse @ null[..., None])[..., 0]
             null = null / np.linalg.norm(null, axis=1)[:, None]
             null = null * np.sign(np.einsum("bi,bi->b", null, previous))[:, None]
-        unsettled = np.flatnonzero(~(np.linalg.norm(null - previous, axis=1) < 1e-12))
+        unsettled = np.flatnonzero(~(np.linalg.norm(null - previous, axis=1) < SETTLED))
         if unsettled.size:
             finite_gram = np.where(np.isfinite(gram[unsettled]), gram[unsettled], 0.0)
             null[unsettled] = np.linalg.eigh(finite_gram)[1][..., 0]
@@ -134,14 +143,14 @@ def dlt_resection(landmarks, u):
     u = np.asarray(u, dtype=float)
     centre, spread = pts.mean(axis=0), np.sqrt(np.mean(np.sum((pts - pts.mean(axis=0)) ** 2, axis=1)))
     q = (pts - centre) / spread
-    uc, us = np.mean(u), max(np.std(u), 1e-12)
+    uc, us = np.mean(u), max(np.std(u), NEGLIGIBLE)
     uu = (u - uc) / us
     homog = np.column_stack([q, np.ones(len(q))])
     system = np.hstack([-homog, uu[:, None] * homog])
     _, _, vt = np.linalg.svd(system)
     camera = vt[-1].reshape(2, 3)
     null = np.cross(camera[0], camera[1])
-    if abs(null[2]) < 1e-12 * np.linalg.norm(null):
+    if abs(null[2]) < NEGLIGIBLE * np.linalg.norm(null):
         return None
     return centre + spread * null[:2] / null[2]
 
@@ -173,7 +182,7 @@ def three_ray_resection(landmarks, ray_angles):
 
     def centre(a, b, gamma):
         s = np.sin(gamma)
-        if abs(s) < 1e-12:
+        if abs(s) < NEGLIGIBLE:
             return None
         return (a + b) / 2 + 0.5 * np.cos(gamma) / s * perp(b - a)
 
@@ -186,7 +195,7 @@ def three_ray_resection(landmarks, ray_angles):
         return None
     foot = o12 + ((l1 - o12) @ axis) / length2 * axis
     x = 2 * foot - l1
-    if np.linalg.norm(x - l1) < 1e-9 * np.linalg.norm(l2 - l1):
+    if np.linalg.norm(x - l1) < COINCIDENT * np.linalg.norm(l2 - l1):
         return None
     return x
 

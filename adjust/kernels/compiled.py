@@ -13,16 +13,16 @@ scalar copies here (``_photo_terms``, ``_image_coordinate``, ``_closed_form``, `
 in ``tests/test_compiled.py``.  One difference: the start runs the single path's whole
 search over five-subsets (:func:`adjust.location.initial.initial_station`), where the
 numpy stack tries the first five landmarks and leaves the rest to Python.  The numpy modules vectorise over the problems, so each of
-their ~300 operations per iteration walks arrays of a few thousand problems:
-about 10 µs per five-landmark problem, bound by memory traffic.  Here a
+their ~300 operations per iteration walks arrays of a few thousand problems,
+bound by memory traffic.  Here a
 problem's ~5,000 floating-point operations run in registers and L1 cache.
 Same formulas, same order of operations where it matters (the Cholesky, the
 line search, the stopping rule), so the two agree to rounding;
 ``tests/test_batched_compiled.py`` checks them against each other and the
 single path.  The kernels release the GIL (``nogil=True``).
 
-The kernels are compiled on first use and cached on disk (``cache=True``:
-~20 s once per installation on the reference machine, then ~0.1 s to load).  Scratch arrays are allocated once per
+The kernels are compiled on first use and cached on disk (``cache=True``: compiled
+once per installation, then loaded; the times are in ``docs/benchmarks.md``).  Scratch arrays are allocated once per
 call, not per problem: an allocation costs about as much as a problem's
 arithmetic.  Division by zero gives inf/NaN (``error_model="numpy"``), which
 the checks turn into a failed row, as in the numpy modules.
@@ -39,7 +39,9 @@ from numba import njit
 from adjust.engine.backends.gauss_newton import COST_RESOLUTION, FLAT_STEP
 from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT, PhotoStack, StackSolution
 from adjust.models.chasles import CUBIC_DIRECTIONS as _DIRECTIONS
+from adjust.models.resection import NULL_SHIFT, SETTLED
 from adjust.kernels.search import subsets
+from adjust.models.geometry import COINCIDENT
 
 __all__ = ["initial_values", "solve_stack"]
 
@@ -182,7 +184,7 @@ def _closed_form(landmarks, u, directions):
             lo, hi = min(lo, landmarks[i, m]), max(hi, landmarks[i, m])
         nearest = min(nearest, np.hypot(landmarks[i, 0] - x, landmarks[i, 1] - y))
     if (ua == ub or ub == uc or ua == uc or ud == ue or not (np.isfinite(x) and np.isfinite(y))
-            or nearest < 1e-9 * (hi - lo)):
+            or nearest < COINCIDENT * (hi - lo)):
         return np.nan, np.nan
     return x, y
 
@@ -254,7 +256,7 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
         trace = g4[0, 0] + g4[1, 1] + g4[2, 2] + g4[3, 3]
         shifted[:, :] = g4                       # G + δI, δ a tiny shift (exactly consistent data: λ₁ = 0)
         for p in range(4):
-            shifted[p, p] += 1e-14 * trace
+            shifted[p, p] += NULL_SHIFT * trace
         _spd_inverse(shifted, 4, chol, inv, out)
         for _ in range(2):
             norm = dot = 0.0
@@ -275,7 +277,7 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
             moved += (null[p] - previous[p]) ** 2
             for q in range(4):
                 finite_gram = finite_gram and np.isfinite(g4[p, q])
-        if not (np.sqrt(moved) < 1e-12):     # not settled (λ₁/λ₂ not small): LAPACK's eigh
+        if not (np.sqrt(moved) < SETTLED):     # not settled (λ₁/λ₂ not small): LAPACK's eigh
             null[:] = np.linalg.eigh(g4 if finite_gram else np.where(np.isfinite(g4), g4, 0.0))[1][:, 0]
         finite = finite_gram
         for p in range(4):

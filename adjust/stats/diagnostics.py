@@ -46,11 +46,15 @@ import numpy as np
 from scipy.linalg import solve_triangular
 from scipy.stats import chi2, norm, t
 
+from adjust.errors import ProblemError
+
 __all__ = ["Diagnostics", "GlobalTest", "ObservationTest", "UNCONTROLLED", "tau_critical"]
 
 #: Controllability M_ii/(Σ⁻¹)_ii (the redundancy number for uncorrelated observations) below which
 #: an observation counts as uncontrolled (its MDB exceeds δ₀/√0.01 = 10 δ₀ ≈ 41 σ at the defaults).
 UNCONTROLLED = 0.01
+#: Relative difference of two |w| below which they count as equal (hypotheses the data cannot tell apart).
+TIE = 1e-9
 
 
 def tau_critical(alpha, redundancy):
@@ -139,11 +143,11 @@ class Diagnostics:
     def __init__(self, result, alpha=0.05, alpha0=0.001, beta0=0.80, reliability_blocks=None, excluded=0,
                  reliability_scope="all"):
         if reliability_scope not in ("all", "concerned"):
-            raise ValueError(f"reliability_scope must be 'all' or 'concerned', got {reliability_scope!r}")
+            raise ProblemError(f"reliability_scope must be 'all' or 'concerned', got {reliability_scope!r}")
         self.reliability_scope = reliability_scope
         for name, value in (("alpha", alpha), ("alpha0", alpha0), ("beta0", beta0)):
             if not 0 < value < 1:
-                raise ValueError(f"{name} must be in (0, 1), got {value}")
+                raise ProblemError(f"{name} must be in (0, 1), got {value}")
         self.result = result
         self.alpha, self.alpha0, self.beta0 = float(alpha), float(alpha0), float(beta0)
         #: observations effectively removed (robust weight 0): they carry no weight in vᵀPv and
@@ -200,33 +204,28 @@ class Diagnostics:
                 if group.name in priors:
                     touched |= {b for block in group.blocks for b in users.get(block, ())}
                 concerned = {name: cols for name, cols in reliability.items() if name in touched}
-            chol = adjustment._cholesky[group.name]
-            columns, design = result.group_design(group.name)           # Ã_g = L⁻¹ A_g on its columns
-            reduced = np.eye(group.size) - result.hat_block(group.name)  # I − H̃_gg
             v = result.residuals(group.name)
-            sigma_vv = chol @ reduced @ chol.T
-            inv_chol = solve_triangular(chol, np.eye(group.size), lower=True)
-            weighted_v = inv_chol.T @ (inv_chol @ v)          # Σ⁻¹ v
-            m = inv_chol.T @ reduced @ inv_chol               # Σ⁻¹ Σ_vv Σ⁻¹
-            numbers = np.diag(chol @ reduced @ inv_chol)      # (Σ_vv Σ⁻¹)_ii
-            control = np.diag(m) / np.einsum("ki,ki->i", inv_chol, inv_chol)  # M_ii/(Σ⁻¹)_ii, = r_i if uncorrelated
-            # Σ_xx[R, g] Ãᵀ_g L⁻ᵀ: the shift of each reliability block per unit error of each observation
-            influence = {name: result.normal_equations.selected(cols, columns) @ design.T @ inv_chol
-                         for name, cols in concerned.items()}
+            weighted_v = result.weighted_residuals(group.name)              # Σ⁻¹ v
+            m = result.test_weights(group.name)                             # (Σ⁻¹ Σ_vv Σ⁻¹)_ii
+            numbers = result.redundancy_numbers(group.name)                 # (Σ_vv Σ⁻¹)_ii
+            control = result.controllability(group.name)                    # M_ii/(Σ⁻¹)_ii, = r_i if uncorrelated
+            variances = result.sigma0_prior ** 2 * np.diag(result.residual_cofactor(group.name))   # (Σ_vv)_ii
+            # Σ_xx[R, g] Aᵀ_g Σ⁻¹: the shift of each reliability block per unit error of each observation
+            influence = {name: result.influence(group.name, cols) for name, cols in concerned.items()}
             for i, label in enumerate(group.labels):
-                uncontrolled = bool(control[i] < UNCONTROLLED or m[i, i] <= 0)
+                uncontrolled = bool(control[i] < UNCONTROLLED or m[i] <= 0)
                 if uncontrolled:
                     w = tau = error = mdb = None
                     shift = None
                 else:
-                    root = float(np.sqrt(m[i, i]))
+                    root = float(np.sqrt(m[i]))
                     w = float(weighted_v[i] / root)
                     tau = None if ratio is None else float(w * ratio)
-                    error = float(-weighted_v[i] / m[i, i])
+                    error = float(-weighted_v[i] / m[i])
                     mdb = float(delta0 / root)
                     shift = {name: effect[:, i] * mdb for name, effect in influence.items()}  # Σ_xx Aᵀ Σ⁻¹ e_i ∇₀
                 tests.append(ObservationTest(group.name, i, label, float(v[i]),
-                                             float(np.sqrt(max(sigma_vv[i, i], 0.0))), float(numbers[i]),
+                                             float(np.sqrt(max(variances[i], 0.0))), float(numbers[i]),
                                              w, tau, error, mdb, shift, uncontrolled))
         flagged = self._snoop(tests)
         if flagged is not None:
@@ -237,7 +236,7 @@ class Diagnostics:
     def _snoop(self, tests):
         """Index of the largest |w| beyond the critical value, or None.
 
-        Equal |w| (to 1e-9) means hypotheses that the data cannot tell apart (see
+        Equal |w| (to :data:`TIE`) means hypotheses that the data cannot tell apart (see
         :meth:`alternatives`); the first in order wins — observations before the
         pseudo-observations of stochastic blocks, so a measurement is suspected
         before the prior information.
@@ -246,7 +245,7 @@ class Diagnostics:
         largest = max(scores, default=-1.0)
         if largest <= self.critical_value:
             return None
-        return next(i for i, score in enumerate(scores) if score >= largest * (1 - 1e-9))
+        return next(i for i, score in enumerate(scores) if score >= largest * (1 - TIE))
 
     def correlations(self, test):
         """Correlation of every observation's w with the w of ``test``: ρ_ij = M_ij / √(M_ii M_jj).
@@ -259,16 +258,16 @@ class Diagnostics:
         result = self.result
         adjustment = result.adjustment
         rows = adjustment.rows[test.group]
-        chol_i = adjustment._cholesky[test.group]
         z = np.zeros(adjustment.n_observations)
-        z[rows] = solve_triangular(chol_i, np.eye(chol_i.shape[0])[:, test.index], lower=True)
-        reduced = z - result._design @ result.normal_equations.apply_inverse(result._design.T @ z)
+        z[rows] = adjustment.whiten(test.group, np.eye(rows.stop - rows.start)[:, test.index])   # L⁻¹ e_i
+        design = result.design
+        reduced = z - design @ result.normal_equations.apply_inverse(design.T @ z)
         column, diagonal = {}, {}
         for tst in self.observations:
             if tst.w is None:
                 continue
             g = adjustment.rows[tst.group]
-            chol = adjustment._cholesky[tst.group]
+            chol = adjustment.cholesky(tst.group)
             column.setdefault(tst.group, solve_triangular(chol.T, reduced[g], lower=False))
             diagonal[(tst.group, tst.index)] = (self.noncentrality / tst.mdb) ** 2  # M_jj, as mdb = δ0/√M_jj
         m_ii = diagonal[(test.group, test.index)]
