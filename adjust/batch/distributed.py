@@ -104,8 +104,9 @@ def _error(out, name, source, status, exc):
 def solve_files(jobs, out):
     """Solve ``jobs`` [(file, name), …] together and write ``out``/name.json (or .error.json) each.
 
-    A task of :func:`batch_files`; returns [(name, status), …] with status 0 (solved), 2 (cannot read)
-    or 3 (cannot solve).
+    A task of :func:`batch_files`; returns [(name, status), …] with status 0 (solved), 2 (cannot read),
+    3 (cannot solve) or 1 (an internal error of this program, recorded like the others: one bad file never
+    stops the rest).
     """
     out = Path(out)
     loaded, statuses = [], {}
@@ -115,11 +116,23 @@ def solve_files(jobs, out):
         except ProblemError as exc:
             _error(out, name, str(path), 2, exc)
             statuses[name] = 2
-    results = solve_many([p for p, _ in loaded], errors="return")
+        except Exception as exc:        # noqa: BLE001 - recorded, and the other files go on
+            _error(out, name, str(path), 1, exc)
+            statuses[name] = 1
+    try:
+        results = solve_many([p for p, _ in loaded], errors="return")
+    except Exception:                   # noqa: BLE001 - one problem broke the stack: solve them one by one
+        results = []
+        for problem, _ in loaded:
+            try:
+                results.append(solve_many([problem], errors="return")[0])
+            except Exception as exc:    # noqa: BLE001
+                results.append(exc)
     for (problem, name), result in zip(loaded, results):
-        if isinstance(result, SolveError):
-            _error(out, name, problem.source, 3, result)
-            statuses[name] = 3
+        if isinstance(result, BaseException):
+            status = 3 if isinstance(result, SolveError) else 2 if isinstance(result, ProblemError) else 1
+            _error(out, name, problem.source, status, result)
+            statuses[name] = status
             continue
         write_json(out / f"{name}.json", result.to_dict())
         try:
@@ -139,15 +152,18 @@ class BatchSummary:
         self.solved = sum(1 for s in statuses if s == 0)
         self.unreadable = sum(1 for s in statuses if s == 2)
         self.unsolvable = sum(1 for s in statuses if s == 3)
+        self.internal = sum(1 for s in statuses if s == 1)
 
     @property
     def status(self):
-        """0 when every input has a result, 2 when some could not be read, else 3 when some not solved."""
-        return 2 if self.unreadable else 3 if self.unsolvable else 0
+        """0 when every input has a result, 2 when some could not be read, else 3 when some not solved, else 1
+        when this program failed on some (an internal error, recorded in their .error.json)."""
+        return 2 if self.unreadable else 3 if self.unsolvable else 1 if self.internal else 0
 
     def __str__(self):
-        return (f"{self.total} files: {self.solved} solved, {self.skipped} done before, "
+        text = (f"{self.total} files: {self.solved} solved, {self.skipped} done before, "
                 f"{self.unreadable} unreadable, {self.unsolvable} not solvable")
+        return text + (f", {self.internal} internal errors (please report)" if self.internal else "")
 
 
 def _clean_temporaries(out):
