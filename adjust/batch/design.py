@@ -114,9 +114,8 @@ def rank_subsets(problem, choose, objective="trace", station=None, mapper=None):
         from adjust.location.solver import solve
         solution = solve(problem)
         xy = solution.stations[photo.station].xy
-        params = solution.photos[photo.id]["parameters"]
-        camera = (np.radians(params["kappa_deg"]["value"]), params["principal_distance"]["value"],
-                  params["principal_point"]["value"])
+        fitted = solution.cameras[photo.id]
+        camera = (fitted.kappa, fitted.principal_distance, fitted.principal_point)
     covariance = np.array([np.zeros((2, 2)) if problem.landmarks[k].fixed else problem.landmarks[k].covariance
                            for k in photo.landmarks])
     design, spread = _rows(points, xy, camera, covariance, photo.camera == "projective")

@@ -8,13 +8,16 @@ None when the redundancy is 0).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
 from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction
+from adjust.location.estimates import (CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row,
+                                       result_document)
 from adjust.location.initial import initial_camera
 from adjust.location.survey import instrument_estimates, survey_rows
-from adjust.output.files import json_list, wrapped_degrees
+from adjust.output.files import json_list
 
 __all__ = ["Solution", "StationEstimate"]
 
@@ -84,20 +87,18 @@ class StationEstimate:
         return out
 
 
-def _camera_warnings(problem, stations, photos):
+def _camera_warnings(problem, stations, cameras):
     """Mirrored images (c < 0) and landmarks behind the camera, at the solution."""
     warnings = []
     for photo in problem.photos:
-        params = photos[photo.id]["parameters"]
-        if "principal_distance" not in params:
+        camera = cameras[photo.id]
+        c = camera.principal_distance
+        if c is None:
             continue
-        c = params["principal_distance"]["value"]
-        heading = params.get("kappa_deg", params.get("heading_deg"))
         if c < 0:
             warnings.append(f"photo {photo.id}: the principal distance is negative ({c:.1f}): the image is "
                             f"mirrored, or the map is (x must point east, y north, u grow to the right)")
-        kappa = np.radians(heading["value"])
-        axis = np.array([np.cos(kappa), np.sin(kappa)])
+        axis = np.array([np.cos(camera.kappa), np.sin(camera.kappa)])
         xy = stations[photo.station].xy
         behind = [k for k in photo.landmarks if (problem.landmarks[k].xy - xy) @ axis <= 0]
         if behind:
@@ -105,57 +106,83 @@ def _camera_warnings(problem, stations, photos):
     return warnings
 
 
+#: The camera blocks of each kind of photo: (block suffix, parameter names, angles?).
+_FRAME_LAYOUT = (("attitude", ("heading", "pitch", "roll"), True),
+                 ("interior", ("principal_distance", "principal_point_u", "principal_point_v"), False),
+                 ("distortion", ("k1",), False))
+_HORIZONTAL_LAYOUT = (("orientation", ("kappa",), True), ("interior", ("principal_distance", "principal_point"), False))
+
+
 class Solution:
-    """Stations, cameras, adjusted landmarks and observations of a solved problem.
+    """Stations, cameras, adjusted landmarks and observations of a solved problem; immutable.
 
     Build it with :meth:`from_adjustment` or :meth:`from_closed_form`; read it by
-    name (``solution.stations["X"].covariance``), print :meth:`summary`, or
-    write :meth:`to_dict` as JSON.
+    name (``solution.stations["X"].covariance``, ``solution.cameras["p"].kappa``
+    [rad], ``solution.landmark_estimates["A"].xy``), print :meth:`summary`, or
+    write :meth:`to_dict` as JSON (``photos`` and ``landmarks`` are its sections).
     """
 
     def __init__(self, *, problem, method, model, converged, iterations, message, redundancy,
-                 sigma0_prior, sigma0_post, stations, photos, landmarks, observations,
+                 sigma0_prior, sigma0_post, stations, cameras, landmarks, observations,
                  initial=None, closed_form=None, adjustment=None, warnings=(), diagnostics=None,
                  variance_components=None, robust=None, instruments=None):
-        self.problem = problem
-        self.title = problem.title
-        self.method = method
-        self.model = model
-        self.converged = converged
-        self.iterations = iterations
-        self.message = message
-        self.redundancy = redundancy
-        self.sigma0_prior = sigma0_prior
-        self.sigma0_post = sigma0_post
-        self.stations = stations
-        self.photos = photos
-        self.landmarks = landmarks
-        self.observations = observations
-        self.initial = initial
-        self.closed_form = closed_form
-        #: the engine's :class:`~adjust.engine.result.AdjustmentResult` (None for the closed form)
-        self.adjustment = adjustment
-        #: the tests (:class:`~adjust.stats.diagnostics.Diagnostics`; None for the closed form)
-        self.diagnostics = diagnostics
-        #: ``{name: VarianceComponent}`` when estimated
-        self.variance_components = variance_components
-        #: ``{"estimator": …, "iterations": …}`` of a robust adjustment (weights are in the observations)
-        self.robust = robust
-        #: ``{instrument: {"scale": {...}, "constant": {...}}}`` of the distance instruments (empty: none)
-        self.instruments = instruments or {}
-        #: one line per condition the user should know of (weak geometry, mirrored image, …)
-        self.warnings = list(warnings) + _camera_warnings(problem, stations, photos)
+        self.__dict__.update(
+            problem=problem, title=problem.title, method=method, model=model, converged=converged,
+            iterations=iterations, message=message, redundancy=redundancy, sigma0_prior=sigma0_prior,
+            sigma0_post=sigma0_post,
+            #: ``{station id: StationEstimate}``
+            stations=stations,
+            #: ``{photo id: CameraEstimate}`` (κ in radians)
+            cameras=cameras,
+            #: ``{landmark id: LandmarkEstimate}``
+            landmark_estimates=landmarks,
+            #: the JSON rows of the observations (image coordinates, cross-ratios, survey), with their tests
+            observations=observations,
+            #: ``{station id: {"xy": [...], "source": ...}}``: the start values (None for the closed form)
+            initial=initial, closed_form=closed_form,
+            #: the engine's :class:`~adjust.engine.result.AdjustmentResult` (None for the closed form)
+            adjustment=adjustment,
+            #: the tests (:class:`~adjust.stats.diagnostics.Diagnostics`; None for the closed form)
+            diagnostics=diagnostics,
+            #: ``{name: VarianceComponent}`` when estimated
+            variance_components=variance_components,
+            #: ``{"estimator": …, "iterations": …}`` of a robust adjustment (weights are in the observations)
+            robust=robust,
+            #: ``{instrument: {"scale": {...}, "constant": {...}}}`` of the distance instruments (empty: none)
+            instruments=instruments or {},
+            #: one line per condition the user should know of (weak geometry, mirrored image, …)
+            warnings=list(warnings))
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"a Solution is immutable: cannot set {name!r}")
+
+    def __delattr__(self, name):
+        raise AttributeError(f"a Solution is immutable: cannot delete {name!r}")
 
     @property
     def global_test(self):
         """The global test of the variance factor, or None (r = 0, closed form)."""
         return None if self.diagnostics is None else self.diagnostics.global_test
 
+    @cached_property
+    def photos(self):
+        """The JSON's ``photos``: ``{photo id: {"station", "camera", "parameters": {...}}}`` (angles in degrees)."""
+        return {pid: camera.to_dict() for pid, camera in self.cameras.items()}
+
+    @cached_property
+    def landmarks(self):
+        """The JSON's ``landmarks``: ``{landmark id: {"xy", "given", "status", "cov", "cov_post", …}}``."""
+        return {lid: landmark.to_dict() for lid, landmark in self.landmark_estimates.items()}
+
     # ---------------------------------------------------------------- builders
     @classmethod
     def from_adjustment(cls, problem, result, model, initial, *, diagnostics=None, confidence=0.95,
-                        variance_components=None, robust=None, warnings=()):
-        """Collect a solved adjustment of a photo-location problem (and its tests)."""
+                        variance_components=None, robust=None, warnings=(), checks=None):
+        """Collect a solved adjustment of a photo-location problem (and its tests).
+
+        ``warnings`` are the problem's; ``checks(stations)``, given the station estimates, returns the
+        warnings at the solution, written after those of the cameras.
+        """
         post = result.variance_factor is not None      # r > 0 (not covariance_posterior: the u × u matrix)
         tests = {} if diagnostics is None else {(t.group, t.index): t for t in diagnostics.observations}
         station_blocks = [f"station:{sid}" for sid in initial]
@@ -187,60 +214,48 @@ class Solution:
                                             result.covariance(name, posterior=True) if post else None,
                                             confidence, result.redundancy if post else None, z, sigma_z,
                                             sigma_z_post)
-        photos = {}
+        cameras = {}
         for photo in problem.photos:
-            entry = {"station": photo.station, "camera": photo.camera, "parameters": {}}
-            if photo.camera == "frame":
-                layout = ((f"photo:{photo.id}:attitude", ("heading_deg", "pitch_deg", "roll_deg"), np.degrees),
-                          (f"photo:{photo.id}:interior",
-                           ("principal_distance", "principal_point_u", "principal_point_v"), None),
-                          (f"photo:{photo.id}:distortion", ("k1",), None))
-            else:
-                layout = ((f"photo:{photo.id}:orientation", ("kappa_deg",), np.degrees),
-                          (f"photo:{photo.id}:interior", ("principal_distance", "principal_point"), None))
+            parameters = {}
             if model == "collinearity" or photo.camera == "frame":
-                for block, labels, to_unit in layout:
+                for suffix, names, angle in _FRAME_LAYOUT if photo.camera == "frame" else _HORIZONTAL_LAYOUT:
+                    block = f"photo:{photo.id}:{suffix}"
                     value = result.value(block)
                     status = result.adjustment.blocks[block].status
                     s_prior = sd(result.covariance(block))
                     s_post = sd(result.covariance(block, posterior=True)) if post else None
-                    for i, label in enumerate(labels):
-                        conv = to_unit or (lambda v: v)
-                        entry["parameters"][label] = {
-                            "value": wrapped_degrees(value[i]) if to_unit is not None else float(value[i]),
-                            "sigma": float(conv(s_prior[i])),
-                            "sigma_post": None if s_post is None else float(conv(s_post[i])),
-                            "status": status}
+                    for i, name in enumerate(names):
+                        parameters[name] = ParameterEstimate(float(value[i]), float(s_prior[i]),
+                                                             None if s_post is None else float(s_post[i]),
+                                                             status, angle)
             if model == "cross-ratio" and photo.camera != "frame":
                 # the cross-ratios eliminate the camera; report the one the adjusted geometry implies
                 points = np.array([result.value(f"landmark:{k}") for k in photo.landmarks])
                 camera = initial_camera(photo, points, result.value(f"station:{photo.station}"))
-                for label, value in zip(("kappa_deg", "principal_distance", "principal_point"), camera):
-                    entry["parameters"][label] = {
-                        "value": wrapped_degrees(value) if label == "kappa_deg" else float(value),
-                        "sigma": None, "sigma_post": None, "status": "derived"}
-            photos[photo.id] = entry
+                for name, value in zip(("kappa", "principal_distance", "principal_point"), camera):
+                    parameters[name] = ParameterEstimate(float(value), None, None, "derived", name == "kappa")
+            cameras[photo.id] = CameraEstimate(photo.station, photo.camera, parameters)
         landmarks = {}
         for lid, landmark in problem.landmarks.items():
             name = f"landmark:{lid}"
             status = result.adjustment.blocks[name].status
-            entry = {"xy": json_list(result.value(name)), "given": json_list(landmark.xy), "status": status,
-                     "cov": json_list(result.covariance(name)),
-                     "cov_post": json_list(result.covariance(name, posterior=True)) if post else None}
+            heights = {}
             if f"{name}:z" in result.adjustment.blocks:
-                entry["z"] = float(result.value(f"{name}:z")[0])
-                entry["given_z"] = landmark.z
-                entry["z_residual"] = entry["z"] - landmark.z
-                entry["sigma_z"] = float(np.sqrt(result.covariance(f"{name}:z")[0, 0]))
-                entry["sigma_z_post"] = (float(np.sqrt(result.covariance(f"{name}:z", posterior=True)[0, 0]))
-                                         if post else None)
+                heights = {"z": float(result.value(f"{name}:z")[0]), "given_z": landmark.z,
+                           "sigma_z": float(np.sqrt(result.covariance(f"{name}:z")[0, 0])),
+                           "sigma_z_post": (float(np.sqrt(result.covariance(f"{name}:z", posterior=True)[0, 0]))
+                                            if post else None)}
+            fit = {}
             if status == "stochastic":
                 group, rows = result.adjustment.prior_rows[name]
-                entry["residual"] = json_list(result.residuals(group)[rows])
-                entry["redundancy_numbers"] = json_list(result.redundancy_numbers(group)[rows])
-                if tests:
-                    entry["tests"] = {axis: test_fields(group, rows.start + i) for i, axis in enumerate(("x", "y"))}
-            landmarks[lid] = entry
+                fit = {"residual": result.residuals(group)[rows],
+                       "redundancy_numbers": result.redundancy_numbers(group)[rows],
+                       "tests": {axis: test_fields(group, rows.start + i) for i, axis in enumerate(("x", "y"))}
+                       if tests else None}
+            landmarks[lid] = LandmarkEstimate(result.value(name).copy(), landmark.xy, status,
+                                              result.covariance(name),
+                                              result.covariance(name, posterior=True) if post else None,
+                                              **fit, **heights)
         observations = []
         for photo in problem.photos:
             group = f"photo:{photo.id}"
@@ -251,49 +266,47 @@ class Solution:
             if robust is not None:  # report the stated σ, not the reweighted one
                 sigmas = sigmas * np.sqrt(robust["weights"][group])
             for i, label in enumerate(values.labels):
-                if photo.camera == "frame":
-                    landmark, axis = label.rsplit(".", 1)
-                    row = {"kind": "image_coordinate", "photo": photo.id, "landmark": landmark, "axis": axis,
-                           axis: float(values.values[i])}
-                elif model == "collinearity":
-                    row = {"kind": "image_coordinate", "photo": photo.id, "landmark": label, "axis": "u",
-                           "u": float(values.values[i])}
+                if photo.camera == "frame" or model == "collinearity":
+                    landmark, axis = label.rsplit(".", 1) if photo.camera == "frame" else (label, "u")
+                    row = image_row(photo.id, landmark, values.values[i], sigmas[i], residuals[i], numbers[i],
+                                    axis)
                 else:
                     row = {"kind": "cross_ratio", "photo": photo.id, "landmark": photo.landmarks[3 + i],
                            "landmarks": list(photo.landmarks[:3]) + [photo.landmarks[3 + i]],
-                           "value": float(values.values[i])}
-                row.update({"sigma": float(sigmas[i]), "adjusted": float(values.values[i] + residuals[i]),
-                            "residual": float(residuals[i]), "redundancy_number": float(numbers[i])})
+                           "value": float(values.values[i]), "sigma": float(sigmas[i]),
+                           "adjusted": float(values.values[i] + residuals[i]), "residual": float(residuals[i]),
+                           "redundancy_number": float(numbers[i])}
                 row.update(test_fields(group, i))
                 observations.append(row)
         if problem.survey:
             observations += survey_rows(problem, result, test_fields)
+        warnings = list(warnings) + _camera_warnings(problem, stations, cameras)
+        warnings += checks(stations) if checks is not None else []
         return cls(problem=problem, method="adjustment", model=model, converged=result.converged,
                    iterations=result.iterations, message=result.message, redundancy=result.redundancy,
                    sigma0_prior=result.sigma0_prior, sigma0_post=result.sigma0_post, stations=stations,
-                   photos=photos, landmarks=landmarks, observations=observations, initial=initial,
+                   cameras=cameras, landmarks=landmarks, observations=observations, initial=initial,
                    adjustment=result, warnings=warnings, diagnostics=diagnostics,
                    variance_components=variance_components, robust=robust,
                    instruments=instrument_estimates(problem, result))
 
     @classmethod
-    def from_closed_form(cls, problem, chasles, propagation, camera, *, confidence=0.95, warnings=()):
-        """Collect the article's closed form (one projective photo, five landmarks)."""
+    def from_closed_form(cls, problem, chasles, propagation, camera, *, confidence=0.95, warnings=(), checks=None):
+        """Collect the article's closed form (one projective photo, five landmarks); ``checks`` as in
+        :meth:`from_adjustment`."""
         photo = problem.photos[0]
         kappa, c, u0 = camera
-        station = StationEstimate(photo.station, chasles.station.copy(), propagation["covariance"], None,
-                                  confidence)
-        not_propagated = {"sigma": None, "sigma_post": None, "status": "free"}
-        photos = {photo.id: {"station": photo.station, "camera": photo.camera, "parameters": {
-            "kappa_deg": {"value": wrapped_degrees(kappa), **not_propagated},
-            "principal_distance": {"value": float(c), **not_propagated},
-            "principal_point": {"value": float(u0), **not_propagated}}}}
-        landmarks = {lid: {"xy": json_list(l.xy), "given": json_list(l.xy), "status": "fixed" if l.fixed else "stochastic",
-                           "cov": json_list(np.zeros((2, 2)) if l.fixed else l.covariance), "cov_post": None}
+        stations = {photo.station: StationEstimate(photo.station, chasles.station.copy(), propagation["covariance"],
+                                                   None, confidence)}
+        cameras = {photo.id: CameraEstimate(photo.station, photo.camera, {
+            "kappa": ParameterEstimate(float(kappa), None, None, "free", angle=True),
+            "principal_distance": ParameterEstimate(float(c), None, None, "free"),
+            "principal_point": ParameterEstimate(float(u0), None, None, "free")})}
+        landmarks = {lid: LandmarkEstimate(l.xy, l.xy, "fixed" if l.fixed else "stochastic",
+                                           np.zeros((2, 2)) if l.fixed else l.covariance, None)
                      for lid, l in problem.landmarks.items()}
         sigmas = np.sqrt(np.diag(photo.covariance))
-        observations = [{"kind": "image_coordinate", "photo": photo.id, "landmark": k, "u": float(u),
-                         "sigma": float(s), "adjusted": float(u), "residual": 0.0, "redundancy_number": 0.0}
+        observations = [image_row(photo.id, k, u, s, 0.0, 0.0, with_axis=False)
                         for k, u, s in zip(photo.landmarks, photo.u, sigmas)]
         names = [photo.landmarks[i] for i in chasles.order]
         closed_form = {
@@ -302,24 +315,20 @@ class Solution:
                        "terms": ["x^2", "y^2", "xy", "x", "y", "1"]},
             "h": propagation["h"], "j": propagation["j"], "k": propagation["k"],
             "M": json_list(propagation["M"]), "det_M": propagation["det_M"]}
+        warnings = list(warnings) + _camera_warnings(problem, stations, cameras)
+        warnings += checks(stations) if checks is not None else []
         return cls(problem=problem, method="closed-form", model="chasles", converged=True, iterations=0,
                    message="closed form (intersection of two Chasles conics)", redundancy=0,
-                   sigma0_prior=problem.sigma0, sigma0_post=None, stations={photo.station: station},
-                   photos=photos, landmarks=landmarks, observations=observations,
+                   sigma0_prior=problem.sigma0, sigma0_post=None, stations=stations,
+                   cameras=cameras, landmarks=landmarks, observations=observations,
                    initial=None, closed_form=closed_form, warnings=warnings)
 
     # ----------------------------------------------------------------- output
     def to_dict(self):
         """The JSON document written by ``adjust solve --json``."""
-        out = {"title": self.title, "source": self.problem.source, "method": self.method, "model": self.model,
-               "converged": self.converged, "iterations": self.iterations, "message": self.message,
-               "redundancy": self.redundancy, "sigma0_prior": self.sigma0_prior,
-               "sigma0_post": self.sigma0_post,
-               "stations": {sid: s.to_dict() for sid, s in self.stations.items()},
-               "photos": self.photos, "landmarks": self.landmarks, "observations": self.observations,
-               "warnings": self.warnings}
-        if self.initial is not None:
-            out["initial"] = {"stations": self.initial}
+        out = result_document(self, self.problem, method=self.method, model=self.model, stations=self.stations,
+                              cameras=self.cameras, landmarks=self.landmark_estimates,
+                              observations=self.observations, warnings=self.warnings, initial=self.initial)
         if self.closed_form is not None:
             out["closed_form"] = self.closed_form
         if self.diagnostics is not None:

@@ -359,29 +359,39 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
     diagnostics = Diagnostics(result, alpha=alpha, alpha0=alpha0, beta0=beta0,
                               reliability_blocks=[f"station:{sid}" for sid in initial], reliability_scope="concerned",
                               excluded=robust_info["rejected"] if robust_info else 0)
-    solution = Solution.from_adjustment(problem, result, model, initial, diagnostics=diagnostics,
-                                        confidence=confidence, variance_components=components,
-                                        robust=robust_info, warnings=warnings)
-    if problem.datum == "inner":
-        solution.warnings.append("datum = 'inner': the coordinates and their covariances refer to the centroid, "
-                                 "mean orientation (and scale) of the start values xy0 (a free network: only "
-                                 "distances, angles and residuals are independent of that choice)")
     normal = result.normal_equations
     weakest = normal.weakest() if normal.condition_number > WEAK_CONDITION else []
-    solution.warnings += check_solution(problem, solution.stations, normal.condition_number, weakest)
+
+    def checks(stations):
+        notes = []
+        if problem.datum == "inner":
+            notes.append("datum = 'inner': the coordinates and their covariances refer to the centroid, "
+                         "mean orientation (and scale) of the start values xy0 (a free network: only "
+                         "distances, angles and residuals are independent of that choice)")
+        notes += check_solution(problem, stations, normal.condition_number, weakest)
+        return notes + _component_warnings(components)
+
+    return Solution.from_adjustment(problem, result, model, initial, diagnostics=diagnostics,
+                                    confidence=confidence, variance_components=components,
+                                    robust=robust_info, warnings=warnings, checks=checks)
+
+
+def _component_warnings(components):
+    """What the estimated variance components tell of the stated σ (none without --vce)."""
+    notes = []
     for c in (components or {}).values():
         if c.at_boundary:
-            solution.warnings.append(f"variance component {c.name!r} runs to zero and is held at {c.factor:g}: "
-                                     f"its stated σ are far too pessimistic, or its errors cannot be told "
-                                     f"apart from the others'")
+            notes.append(f"variance component {c.name!r} runs to zero and is held at {c.factor:g}: "
+                         f"its stated σ are far too pessimistic, or its errors cannot be told "
+                         f"apart from the others'")
         elif c.estimated and c.redundancy < WEAK_COMPONENT:
-            solution.warnings.append(f"variance component {c.name!r} rests on a redundancy of only "
-                                     f"{c.redundancy:.1f}: its factor {c.factor:.3g} ± {c.sigma:.2g} is poorly "
-                                     f"determined")
+            notes.append(f"variance component {c.name!r} rests on a redundancy of only "
+                         f"{c.redundancy:.1f}: its factor {c.factor:.3g} ± {c.sigma:.2g} is poorly "
+                         f"determined")
         elif not c.estimated:
-            solution.warnings.append(f"variance component {c.name!r} is not estimable (redundancy "
-                                     f"{c.redundancy:.2f}) and was held at 1")
-    return solution
+            notes.append(f"variance component {c.name!r} is not estimable (redundancy "
+                         f"{c.redundancy:.2f}) and was held at 1")
+    return notes
 
 
 def _closed_form(problem, confidence=0.95, warnings=()):
@@ -398,7 +408,6 @@ def _closed_form(problem, confidence=0.95, warnings=()):
     propagation = closed_form_covariance(points[order], photo.u[order], chasles.station,
                                          photo.covariance[np.ix_(order, order)], landmark_cov)
     camera = initial_camera(photo, points, chasles.station)
-    solution = Solution.from_closed_form(problem, chasles, propagation, camera, confidence=confidence,
-                                         warnings=warnings)
-    solution.warnings += check_solution(problem, solution.stations, 0.0, [])
-    return solution
+    return Solution.from_closed_form(problem, chasles, propagation, camera, confidence=confidence,
+                                     warnings=warnings,
+                                     checks=lambda stations: check_solution(problem, stations, 0.0, []))

@@ -187,17 +187,17 @@ def station_shift_bound(solution, station, radius2, false_easting=0.0, k0=1.0):
     estimate = solution.stations[station]
     shifts, variances, deltas = [], [], []
     for photo in problem.photos_of(station):
-        points = np.array([solution.landmarks[k]["xy"] for k in photo.landmarks])
+        points = np.array([solution.landmark_estimates[k].xy for k in photo.landmarks])
         offset = np.array([false_easting, 0.0])
         delta = arc_to_chord(np.broadcast_to(estimate.xy - offset, points.shape), points - offset, radius2, k0)
         deltas.append(np.abs(delta))
-        params = solution.photos[photo.id]["parameters"]
-        if photo.camera == "frame" or "kappa_deg" not in params:
+        camera = solution.cameras[photo.id]
+        if photo.camera == "frame" or camera.kappa is None:
             shifts = None
             continue
         if shifts is None:
             continue
-        kappa, c = math.radians(params["kappa_deg"]["value"]), params["principal_distance"]["value"]
+        kappa, c = camera.kappa, camera.principal_distance
         theta = np.arctan2(points[:, 1] - estimate.xy[1], points[:, 0] - estimate.xy[0])
         shifts.append(abs(c) * delta / np.cos(kappa - theta) ** 2)
         variances.append(np.linalg.eigvalsh(photo.covariance)[0])

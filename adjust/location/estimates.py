@@ -1,0 +1,154 @@
+"""Typed estimates of a located photo and the JSON built from them, in one place.
+
+A :class:`~adjust.location.solution.Solution` (the single path) and a
+:class:`~adjust.batch.many.BatchResult` (the stacked kernels) hold their
+cameras and landmarks as the records here — angles in radians, covariances as
+arrays — and write their JSON with these builders: ``to_dict()`` of a record,
+:func:`image_row` for an image observation, :func:`result_document` for the
+keys both documents share.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from types import MappingProxyType
+
+import numpy as np
+
+from adjust.output.files import json_list, wrapped_degrees
+
+__all__ = ["ParameterEstimate", "CameraEstimate", "LandmarkEstimate", "image_row", "result_document"]
+
+
+@dataclass(frozen=True)
+class ParameterEstimate:
+    """One camera parameter: its value and a-priori / a-posteriori σ (None: not propagated).
+
+    Angles (``angle=True``) are in radians here; the JSON writes them in degrees,
+    the value wrapped to [−180°, 180°).
+    """
+
+    value: float
+    sigma: float | None
+    sigma_post: float | None
+    status: str
+    angle: bool = False
+
+    def to_dict(self):
+        convert = np.degrees if self.angle else (lambda v: v)
+        return {"value": wrapped_degrees(self.value) if self.angle else float(self.value),
+                "sigma": None if self.sigma is None else float(convert(self.sigma)),
+                "sigma_post": None if self.sigma_post is None else float(convert(self.sigma_post)),
+                "status": self.status}
+
+
+def _label(name, parameter):
+    """The JSON key of a parameter: angles carry their unit (``kappa_deg``)."""
+    return f"{name}_deg" if parameter.angle else name
+
+
+@dataclass(frozen=True)
+class CameraEstimate:
+    """The camera of one photo: its station, kind (projective, calibrated, frame) and parameters by name.
+
+    ``parameters`` names: ``kappa`` (horizontal photos) or ``heading``, ``pitch``, ``roll`` (frame photos),
+    ``principal_distance``, ``principal_point`` (or ``principal_point_u``, ``_v``), ``k1``; empty when the
+    model estimates no camera.
+    """
+
+    station: str
+    kind: str
+    parameters: MappingProxyType
+
+    def __post_init__(self):
+        object.__setattr__(self, "parameters", MappingProxyType(dict(self.parameters)))
+
+    @property
+    def kappa(self):
+        """κ [rad]: the azimuth of the camera axis, ccw from +x (a frame photo's heading), or None."""
+        angle = self.parameters.get("kappa", self.parameters.get("heading"))
+        return None if angle is None else angle.value
+
+    @property
+    def principal_distance(self):
+        """c [px], or None."""
+        c = self.parameters.get("principal_distance")
+        return None if c is None else c.value
+
+    @property
+    def principal_point(self):
+        """u0 [px] of a horizontal photo, or None."""
+        u0 = self.parameters.get("principal_point")
+        return None if u0 is None else u0.value
+
+    def to_dict(self):
+        return {"station": self.station, "camera": self.kind,
+                "parameters": {_label(name, p): p.to_dict() for name, p in self.parameters.items()}}
+
+
+@dataclass(frozen=True)
+class LandmarkEstimate:
+    """An adjusted landmark [m] with its covariances [m²], its map position and, when stochastic, its tests.
+
+    ``residual`` and ``redundancy_numbers`` are those of the map coordinates (stochastic landmarks);
+    ``tests`` the JSON fields of their tests, by axis; ``z`` and its σ for landmarks of frame photos.
+    """
+
+    xy: np.ndarray
+    given: np.ndarray
+    status: str
+    covariance: np.ndarray
+    covariance_posterior: np.ndarray | None
+    residual: np.ndarray | None = None
+    redundancy_numbers: np.ndarray | None = None
+    tests: MappingProxyType | None = None
+    z: float | None = None
+    given_z: float | None = None
+    sigma_z: float | None = None
+    sigma_z_post: float | None = None
+
+    def to_dict(self):
+        out = {"xy": json_list(self.xy), "given": json_list(self.given), "status": self.status,
+               "cov": json_list(self.covariance), "cov_post": json_list(self.covariance_posterior)}
+        if self.z is not None:
+            out.update({"z": self.z, "given_z": self.given_z, "z_residual": self.z - self.given_z,
+                        "sigma_z": self.sigma_z, "sigma_z_post": self.sigma_z_post})
+        if self.residual is not None:
+            out["residual"] = json_list(self.residual)
+            out["redundancy_numbers"] = json_list(self.redundancy_numbers)
+            if self.tests is not None:
+                out["tests"] = dict(self.tests)
+        return out
+
+
+def image_row(photo, landmark, value, sigma, residual, redundancy_number, axis="u", with_axis=True):
+    """The JSON row of one image coordinate: observed ``value`` [px], σ, v and r_i (``with_axis``: the axis key)."""
+    row = {"kind": "image_coordinate", "photo": photo, "landmark": landmark}
+    if with_axis:
+        row["axis"] = axis
+    row.update({axis: float(value), "sigma": float(sigma), "adjusted": float(value + residual),
+                "residual": float(residual), "redundancy_number": float(redundancy_number)})
+    return row
+
+
+def result_document(result, problem, *, method, model, stations, cameras, landmarks, observations,
+                    warnings=None, initial=None):
+    """The keys a Solution's and a BatchResult's JSON share, from ``title`` to ``initial``, in order.
+
+    ``result`` gives ``converged``, ``iterations``, ``message``, ``redundancy``, ``sigma0_prior`` and
+    ``sigma0_post``; ``stations``, ``cameras`` and ``landmarks`` are records by id, ``observations`` the
+    JSON rows; ``warnings`` (a list) and ``initial`` ({station: {"xy": [...], "source": ...}}) are written
+    when given.
+    """
+    out = {"title": problem.title, "source": problem.source, "method": method, "model": model,
+           "converged": result.converged, "iterations": result.iterations, "message": result.message,
+           "redundancy": result.redundancy, "sigma0_prior": result.sigma0_prior, "sigma0_post": result.sigma0_post,
+           "stations": {sid: s.to_dict() for sid, s in stations.items()},
+           "photos": {pid: c.to_dict() for pid, c in cameras.items()},
+           "landmarks": {lid: lm.to_dict() for lid, lm in landmarks.items()},
+           "observations": list(observations)}
+    if warnings is not None:
+        out["warnings"] = warnings
+    if initial is not None:
+        out["initial"] = {"stations": initial}
+    return out

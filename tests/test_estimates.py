@@ -1,0 +1,63 @@
+"""Typed results: the records of adjust.location.estimates, immutability, and the JSON built from them."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+import adjust
+from adjust.location.estimates import CameraEstimate, LandmarkEstimate, ParameterEstimate
+
+
+@pytest.fixture(scope="module")
+def port_solution():
+    from pathlib import Path
+    return adjust.solve(adjust.load(Path(__file__).resolve().parent.parent / "examples/barcelona_port.toml"))
+
+
+def test_a_solution_cannot_be_changed_after_it_is_built(port_solution):
+    with pytest.raises(AttributeError, match="immutable"):
+        port_solution.warnings = ["added afterwards"]
+    with pytest.raises(AttributeError, match="immutable"):
+        port_solution.converged = False
+    with pytest.raises(AttributeError, match="immutable"):
+        del port_solution.stations
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        port_solution.cameras["photo1"].kind = "frame"
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        port_solution.landmark_estimates["A"].status = "fixed"
+    with pytest.raises(TypeError):
+        port_solution.cameras["photo1"].parameters["kappa"] = None
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        port_solution.cameras["photo1"].parameters["kappa"].value = 0.0
+
+
+def test_the_camera_is_held_in_radians_and_written_in_wrapped_degrees(port_solution):
+    camera = port_solution.cameras["photo1"]
+    written = port_solution.to_dict()["photos"]["photo1"]["parameters"]
+    assert camera.kappa == port_solution.adjustment.value("photo:photo1:orientation")[0]
+    assert written["kappa_deg"]["value"] == pytest.approx((np.degrees(camera.kappa) + 180) % 360 - 180, abs=1e-12)
+    assert written["kappa_deg"]["sigma"] == pytest.approx(np.degrees(camera.parameters["kappa"].sigma), rel=1e-15)
+    assert written["principal_distance"]["value"] == camera.principal_distance
+    assert written["principal_point"]["value"] == camera.principal_point
+
+
+def test_the_landmarks_are_arrays_and_their_json_the_same_numbers(port_solution):
+    for lid, landmark in port_solution.landmark_estimates.items():
+        assert isinstance(landmark.xy, np.ndarray) and landmark.covariance.shape == (2, 2)
+        assert port_solution.landmarks[lid] == landmark.to_dict()
+        assert landmark.to_dict()["xy"] == landmark.xy.tolist()
+
+
+def test_a_parameter_without_propagation_writes_null_sigmas():
+    parameter = ParameterEstimate(np.radians(190.0), None, None, "derived", angle=True)
+    assert parameter.to_dict() == {"value": pytest.approx(-170.0), "sigma": None, "sigma_post": None,
+                                   "status": "derived"}
+    camera = CameraEstimate("S", "projective", {"kappa": parameter})
+    assert set(camera.to_dict()["parameters"]) == {"kappa_deg"} and camera.principal_distance is None
+
+
+def test_a_landmark_of_a_frame_photo_writes_its_height_residual():
+    landmark = LandmarkEstimate(np.zeros(2), np.zeros(2), "fixed", np.zeros((2, 2)), None, z=12.5, given_z=12.0,
+                                sigma_z=0.1, sigma_z_post=None)
+    assert landmark.to_dict()["z_residual"] == 0.5 and "residual" not in landmark.to_dict()
