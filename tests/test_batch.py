@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import adjust
-from adjust.batch.many import noisy_copies
+from adjust.batch.many import SingleResult, StackedResult, noisy_copies
 from adjust.location.stack import prepare_stack
 from adjust.kernels.gauss_newton import solve_stack
 from helpers import one_photo_problem, port_copies
@@ -208,3 +208,50 @@ def test_coordinates_of_millions_of_metres_with_millimetre_maps_stay_in_the_batc
     for result, problem in zip(adjust.solve_many(problems, engine=engine), problems):
         assert result.solved_by == "batch"
         _check_equal(result, adjust.solve(problem))
+
+
+def test_both_roles_are_batch_results_with_one_interface(repo_root):
+    two_photos = adjust.load(repo_root / "examples" / "two_photos_one_station.toml")
+    stacked, single = adjust.solve_many([_scene(6, 0), two_photos])
+    assert isinstance(stacked, StackedResult) and isinstance(single, SingleResult)
+    names = ("station_id", "xy", "covariance", "covariance_posterior", "redundancy", "variance_factor",
+             "sigma0_prior", "sigma0_post", "residuals", "redundancy_numbers", "converged", "iterations",
+             "message", "start", "solved_by", "stations", "landmark_estimates")
+    for result in (stacked, single):
+        assert isinstance(result, adjust.BatchResult)
+        for name in names:
+            getattr(result, name)
+        assert result.station().id == result.station_id
+        assert set(result.to_dict()) <= set(adjust.solve(result.problem).to_dict())
+    assert isinstance(adjust.BatchResult.from_solution(adjust.solve(two_photos)), SingleResult)
+    with pytest.raises(TypeError):
+        adjust.BatchResult()
+
+
+def test_a_stacked_result_is_converged_only_by_the_kernels_status():
+    """``converged`` reads the status code of the row (0: not converged), not a constant."""
+    from types import SimpleNamespace
+    problem = _scene(6, 0)
+    store = SimpleNamespace(solved=SimpleNamespace(status=np.array([1, 0, 2, 3])))
+    assert [StackedResult(problem, store, row).converged for row in range(4)] == [True, False, True, True]
+    result = adjust.solve_many([problem])[0]
+    assert result.to_dict()["converged"] is result.converged is True
+
+
+#: The examples of the stack's shape (one horizontal photo, no survey), and two of other shapes.
+EXAMPLES = ["aneto_aligned.toml", "barcelona_eixample.toml", "barcelona_eixample_4units.toml", "barcelona_port.toml",
+            "barcelona_port_lonlat.toml", "barcelona_port_utm.toml", "design_candidates.toml",
+            "barcelona_port_correlated_map.toml", "two_photos_one_station.toml"]
+
+
+@pytest.mark.parametrize("example", EXAMPLES)
+def test_the_stacked_json_equals_the_single_paths_for_the_examples(repo_root, example):
+    """The JSON of a stacked result, built from its arrays, against the single path's, key by key;
+    a result of the single path carries the Solution's own entries."""
+    problem = adjust.load(repo_root / "examples" / example)
+    result = adjust.solve_many([problem])[0]
+    single = adjust.solve(problem)
+    if result.solved_by == "single":
+        assert result.to_dict() == {k: v for k, v in single.to_dict().items() if k in result.to_dict()}
+    else:
+        _check_equal(result, single)

@@ -20,8 +20,10 @@ calibrated photo whose five-subsets all fail (the single path goes on to
 three-ray resections).  The cameras start from the linear fit at that station,
 as in :func:`adjust.location.initial.initial_camera`.
 
-Results are :class:`BatchResult` objects: light per-problem views of the
-stacked arrays, built without copying, whose :meth:`BatchResult.to_dict`
+Results are :class:`BatchResult` objects in one of two roles: a
+:class:`StackedResult`, a light per-problem view of the stacked arrays, built
+without copying, or a :class:`SingleResult`, the single path's
+:class:`~adjust.location.solution.Solution`; :meth:`BatchResult.to_dict`
 carries the single path's keys for the fields it holds (station, camera,
 landmarks, observations, redundancy, σ̂0; not the tests of
 :mod:`adjust.stats.diagnostics`, the warnings or the report — for those, solve the
@@ -30,17 +32,20 @@ problem with :func:`adjust.solve`).
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
+
 import numpy as np
 
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC
 from adjust.errors import ProblemError, SolveError
 from adjust.kernels.gauss_newton import MESSAGES
+from adjust.location.estimates import CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row, result_document
 from adjust.location.solution import StationEstimate
 from adjust.location.solver import solve
 from adjust.location.stack import ENGINES, kernel_engine, prepare_stack, solve_stacked, stack_shape
-from adjust.output.files import json_list, wrapped_degrees
+from adjust.output.files import json_list
 
-__all__ = ["solve_many", "prepare_stack", "noisy_copies", "BatchResult", "ENGINES"]
+__all__ = ["solve_many", "prepare_stack", "noisy_copies", "BatchResult", "StackedResult", "SingleResult", "ENGINES"]
 
 
 def solve_many(problems, *, confidence=0.95, errors="raise", engine="compiled", threads=1, **options):
@@ -81,10 +86,10 @@ def solve_many(problems, *, confidence=0.95, errors="raise", engine="compiled", 
             if solved.failed[row]:
                 single.append(i)
             else:
-                results[i] = BatchResult(problems[i], store, row, confidence)
+                results[i] = StackedResult(problems[i], store, row, confidence)
     for i in sorted(single):
         try:
-            results[i] = BatchResult.from_solution(solve(problems[i], confidence=confidence, **options))
+            results[i] = SingleResult(solve(problems[i], confidence=confidence, **options))
         except SolveError as exc:
             if errors == "raise":
                 raise type(exc)(f"problem {i} ({problems[i].source}): {exc}") from None
@@ -133,60 +138,35 @@ class _Store:
         self.projective = stack.interior_free
 
 
-class BatchResult:
-    """One problem's result in :func:`solve_many`: a view of the stacked arrays.
+class BatchResult(ABC):
+    """One problem's result in :func:`solve_many`: the interface of its two roles.
 
-    Attributes and properties carry the single path's names: ``station_id``,
-    ``xy``, ``covariance`` (a priori, σ0²Q_xx), ``covariance_posterior``
-    (σ̂0²Q_xx, None when r = 0), ``redundancy``, ``variance_factor``,
-    ``sigma0_post``, ``residuals`` (image coordinates, v = f(x̂) − u),
-    ``redundancy_numbers``, ``converged``, ``iterations``, ``message``;
+    :class:`StackedResult` is a view of the stacked arrays, :class:`SingleResult` wraps the
+    :class:`~adjust.location.solution.Solution` of the single path (a problem of another shape, or one
+    the stack flagged).  Both carry the single path's names: ``station_id``, ``xy``, ``covariance``
+    (a priori, σ0²Q_xx), ``covariance_posterior`` (σ̂0²Q_xx, None when r = 0), ``redundancy``,
+    ``variance_factor``, ``sigma0_prior``, ``sigma0_post``, ``residuals`` (image coordinates,
+    v = f(x̂) − u), ``redundancy_numbers``, ``converged``, ``iterations``, ``message``, ``start``,
+    ``solved_by``, ``stations`` and ``landmark_estimates`` (typed, by id), :meth:`station`, and
     :meth:`to_dict` the single path's JSON keys for these fields.
     """
 
-    def __init__(self, problem, store, row, confidence=0.95):
-        self.problem, self._store, self._row, self.confidence = problem, store, row, confidence
+    problem = None
+    solved_by = None            # "batch" (the stacked kernel) or "single" (adjust.solve)
 
     @classmethod
     def from_solution(cls, solution):
         """Wrap a :class:`~adjust.location.solution.Solution` of the single path (an odd-shaped problem)."""
-        result = cls(solution.problem, None, 0)
-        result._solution = solution
-        return result
-
-    _solution = None
+        return SingleResult(solution)
 
     @property
     def station_id(self):
-        return self.problem.photos[0].station if self.problem.photos else next(iter(self._solution.stations))
+        return self.problem.photos[0].station if self.problem.photos else next(iter(self.stations))
 
     @property
-    def xy(self):
-        """Adjusted station [m]."""
-        if self._solution is not None:
-            return self._solution.stations[self.station_id].xy
-        return self._store.solved.station[self._row]
-
-    @property
-    def covariance(self):
-        """Σ_xx of the station, a priori [m²]."""
-        if self._solution is not None:
-            return self._solution.stations[self.station_id].covariance
-        return self._store.solved.core_covariance[self._row, :2, :2]
-
-    @property
-    def redundancy(self):
-        """r = n − u."""
-        return self._solution.redundancy if self._solution is not None else self._store.redundancy
-
-    @property
-    def variance_factor(self):
-        """σ̂0² = vᵀPv / r, None when r = 0."""
-        if self._solution is not None:
-            return None if self._solution.sigma0_post is None else self._solution.sigma0_post ** 2
-        if self.redundancy <= 0:
-            return None
-        return float(self.problem.sigma0 ** 2 * self._store.solved.chi2[self._row] / self.redundancy)
+    def sigma0_prior(self):
+        """σ0, the a-priori standard deviation of unit weight."""
+        return self.problem.sigma0
 
     @property
     def sigma0_post(self):
@@ -195,118 +175,246 @@ class BatchResult:
         return None if factor is None else float(np.sqrt(factor))
 
     @property
+    @abstractmethod
+    def xy(self):
+        """Adjusted station [m]."""
+
+    @property
+    @abstractmethod
+    def covariance(self):
+        """Σ_xx of the station, a priori [m²]."""
+
+    @property
+    @abstractmethod
     def covariance_posterior(self):
         """Σ̂_xx = σ̂0² Q_xx of the station, None when r = 0."""
-        if self._solution is not None:
-            return self._solution.stations[self.station_id].covariance_posterior
-        factor = self.variance_factor
-        return None if factor is None else factor / self.problem.sigma0 ** 2 * self.covariance
 
     @property
+    @abstractmethod
+    def redundancy(self):
+        """r = n − u."""
+
+    @property
+    @abstractmethod
+    def variance_factor(self):
+        """σ̂0² = vᵀPv / r, None when r = 0."""
+
+    @property
+    @abstractmethod
     def residuals(self):
         """v = f(x̂) − u of the image coordinates, in the photo's order."""
-        if self._solution is not None:
-            return np.array([row["residual"] for row in self._solution.observations])
-        return self._store.solved.u_residuals[self._row]
 
     @property
+    @abstractmethod
     def redundancy_numbers(self):
         """r_i of the image coordinates, in the photo's order."""
-        if self._solution is not None:
-            return np.array([row["redundancy_number"] for row in self._solution.observations])
-        return self._store.solved.u_redundancy[self._row]
 
     @property
+    @abstractmethod
     def converged(self):
-        return True if self._solution is None else self._solution.converged
+        """Whether the iteration met its stopping rule."""
 
     @property
+    @abstractmethod
     def iterations(self):
-        return self._solution.iterations if self._solution is not None else int(self._store.solved.iterations[self._row])
+        """Gauss-Newton iterations."""
 
     @property
+    @abstractmethod
     def message(self):
-        if self._solution is not None:
-            return self._solution.message
-        return MESSAGES[int(self._store.solved.status[self._row])]
+        """How the iteration ended."""
 
     @property
+    @abstractmethod
     def start(self):
         """(initial station, its source): the ``to_dict()["initial"]`` entry, e.g. ``"chasles (photo p)"``."""
-        if self._solution is not None:
-            entry = self._solution.initial[self.station_id]
-            return np.asarray(entry["xy"], dtype=float), entry["source"]
-        return self._store.stack.station[self._row].copy(), self._store.starts[self._row]
 
     @property
-    def solved_by(self):
-        """"batch" (the stacked kernel) or "single" (:func:`adjust.solve`)."""
-        return "single" if self._solution is not None else "batch"
+    @abstractmethod
+    def stations(self):
+        """``{station id: StationEstimate}``."""
 
+    @property
+    @abstractmethod
+    def landmark_estimates(self):
+        """``{landmark id: LandmarkEstimate}``: the adjusted landmarks."""
+
+    @abstractmethod
     def station(self):
         """The :class:`~adjust.location.solution.StationEstimate` (ellipses, pedal curve)."""
-        if self._solution is not None:
-            return self._solution.stations[self.station_id]
-        post = self.covariance_posterior
-        return StationEstimate(self.station_id, self.xy.copy(), self.covariance.copy(),
-                               None if post is None else post.copy(), self.confidence,
-                               self.redundancy if post is not None else None)
 
+    @abstractmethod
     def to_dict(self):
         """The single path's JSON keys for the fields held (no tests, warnings, report)."""
-        if self._solution is not None:
-            full = self._solution.to_dict()
-            return {key: full[key] for key in _KEYS if key in full}
-        problem, solved, row = self.problem, self._store.solved, self._row
-        photo = problem.photos[0]
-        scale = None if self.variance_factor is None else self.variance_factor / problem.sigma0 ** 2
-        core = solved.core_covariance[row]
-        sd = np.sqrt(np.diag(core))
-        sd_post = None if scale is None else sd * np.sqrt(scale)
-        values = [solved.kappa[row], solved.interior[row, 0], solved.interior[row, 1]]
-        parameters = {}
-        for i, label in enumerate(("kappa_deg", "principal_distance", "principal_point")):
-            estimated = i == 0 or self._store.projective
-            sigma = sd[i + 2] if estimated else 0.0
-            sigma_post = None if sd_post is None else (sd_post[i + 2] if estimated else 0.0)
-            convert = np.degrees if i == 0 else float
-            parameters[label] = {"value": wrapped_degrees(values[i]) if i == 0 else float(values[i]),
-                                 "sigma": float(convert(sigma)),
-                                 "sigma_post": None if sigma_post is None else float(convert(sigma_post)),
-                                 "status": FREE if estimated else FIXED}
-        index = {k: i for i, k in enumerate(photo.landmarks)}
-        landmarks = {}
-        for lid, landmark in problem.landmarks.items():
-            i = index[lid]
-            stochastic = not landmark.fixed
-            cov = solved.landmark_covariance[row, i] if stochastic else np.zeros((2, 2))
-            entry = {"xy": json_list(solved.landmarks[row, i]), "given": json_list(landmark.xy),
-                     "status": STOCHASTIC if stochastic else FIXED, "cov": json_list(cov),
-                     "cov_post": None if scale is None else json_list(scale * cov)}
-            if stochastic:
-                entry["residual"] = json_list(solved.landmark_residuals[row, i])
-                entry["redundancy_numbers"] = json_list(solved.landmark_redundancy[row, i])
-            landmarks[lid] = entry
-        sigmas = np.sqrt(np.diag(photo.covariance))
-        residuals = solved.u_residuals[row]
-        observations = [{"kind": "image_coordinate", "photo": photo.id, "landmark": k, "axis": "u", "u": float(u),
-                         "sigma": float(s), "adjusted": float(u + v), "residual": float(v),
-                         "redundancy_number": float(r)}
-                        for k, u, s, v, r in zip(photo.landmarks, photo.u, sigmas, residuals,
-                                                 solved.u_redundancy[row])]
-        start, start_source = self.start
-        return {"title": problem.title, "source": problem.source, "method": "adjustment", "model": "collinearity",
-                "converged": True, "iterations": self.iterations, "message": self.message,
-                "redundancy": self.redundancy, "sigma0_prior": problem.sigma0, "sigma0_post": self.sigma0_post,
-                "stations": {self.station_id: self.station().to_dict()},
-                "photos": {photo.id: {"station": photo.station, "camera": photo.camera, "parameters": parameters}},
-                "landmarks": landmarks, "observations": observations,
-                "initial": {"stations": {self.station_id: {"xy": json_list(start), "source": start_source}}}}
 
     def __repr__(self):
         x, y = self.xy
         return f"<BatchResult {self.station_id}=({x:.2f}, {y:.2f}); r={self.redundancy}; {self.solved_by}>"
 
+
+class SingleResult(BatchResult):
+    """A :class:`BatchResult` of the single path: a view of its :class:`~adjust.location.solution.Solution`."""
+
+    solved_by = "single"
+
+    def __init__(self, solution):
+        self.solution = solution
+        self.problem = solution.problem
+
+    xy = property(lambda self: self.station().xy)
+    covariance = property(lambda self: self.station().covariance)
+    covariance_posterior = property(lambda self: self.station().covariance_posterior)
+    redundancy = property(lambda self: self.solution.redundancy)
+    sigma0_prior = property(lambda self: self.solution.sigma0_prior)
+    sigma0_post = property(lambda self: self.solution.sigma0_post)
+    converged = property(lambda self: self.solution.converged)
+    iterations = property(lambda self: self.solution.iterations)
+    message = property(lambda self: self.solution.message)
+    stations = property(lambda self: self.solution.stations)
+    landmark_estimates = property(lambda self: self.solution.landmark_estimates)
+
+    @property
+    def variance_factor(self):
+        post = self.solution.sigma0_post
+        return None if post is None else post ** 2
+
+    @property
+    def residuals(self):
+        return np.array([row["residual"] for row in self.solution.observations])
+
+    @property
+    def redundancy_numbers(self):
+        return np.array([row["redundancy_number"] for row in self.solution.observations])
+
+    @property
+    def start(self):
+        entry = self.solution.initial[self.station_id]
+        return np.asarray(entry["xy"], dtype=float), entry["source"]
+
+    def station(self):
+        return self.solution.stations[self.station_id]
+
+    def to_dict(self):
+        full = self.solution.to_dict()
+        return {key: full[key] for key in _KEYS if key in full}
+
+
+class StackedResult(BatchResult):
+    """A :class:`BatchResult` of the stacked kernels: a view of row ``row`` of a solved stack's arrays."""
+
+    solved_by = "batch"
+
+    def __init__(self, problem, store, row, confidence=0.95):
+        self.problem, self._store, self._row, self.confidence = problem, store, row, confidence
+
+    @property
+    def xy(self):
+        return self._store.solved.station[self._row]
+
+    @property
+    def covariance(self):
+        return self._store.solved.core_covariance[self._row, :2, :2]
+
+    @property
+    def redundancy(self):
+        return self._store.redundancy
+
+    @property
+    def variance_factor(self):
+        if self.redundancy <= 0:
+            return None
+        return float(self.problem.sigma0 ** 2 * self._store.solved.chi2[self._row] / self.redundancy)
+
+    @property
+    def covariance_posterior(self):
+        factor = self.variance_factor
+        return None if factor is None else factor / self.problem.sigma0 ** 2 * self.covariance
+
+    @property
+    def residuals(self):
+        return self._store.solved.u_residuals[self._row]
+
+    @property
+    def redundancy_numbers(self):
+        return self._store.solved.u_redundancy[self._row]
+
+    @property
+    def converged(self):
+        return bool(self._store.solved.status[self._row] in CONVERGED)
+
+    @property
+    def iterations(self):
+        return int(self._store.solved.iterations[self._row])
+
+    @property
+    def message(self):
+        return MESSAGES[int(self._store.solved.status[self._row])]
+
+    @property
+    def start(self):
+        return self._store.stack.station[self._row].copy(), self._store.starts[self._row]
+
+    @property
+    def stations(self):
+        return {self.station_id: self.station()}
+
+    def station(self):
+        post = self.covariance_posterior
+        return StationEstimate(self.station_id, self.xy.copy(), self.covariance.copy(),
+                               None if post is None else post.copy(), self.confidence,
+                               self.redundancy if post is not None else None)
+
+    @property
+    def _scale(self):
+        """σ̂0²/σ0², the factor from the a-priori to the a-posteriori covariances (None when r = 0)."""
+        return None if self.variance_factor is None else self.variance_factor / self.problem.sigma0 ** 2
+
+    @property
+    def camera(self):
+        """The :class:`~adjust.location.estimates.CameraEstimate` of the photo (κ [rad], c, u0)."""
+        solved, row, photo = self._store.solved, self._row, self.problem.photos[0]
+        sd = np.sqrt(np.diag(solved.core_covariance[row]))
+        scale = self._scale
+        values = (solved.kappa[row], solved.interior[row, 0], solved.interior[row, 1])
+        parameters = {}
+        for i, name in enumerate(("kappa", "principal_distance", "principal_point")):
+            estimated = i == 0 or self._store.projective
+            sigma = float(sd[i + 2]) if estimated else 0.0
+            sigma_post = None if scale is None else (float(sd[i + 2] * np.sqrt(scale)) if estimated else 0.0)
+            parameters[name] = ParameterEstimate(float(values[i]), sigma, sigma_post, FREE if estimated else FIXED,
+                                                 angle=i == 0)
+        return CameraEstimate(photo.station, photo.camera, parameters)
+
+    @property
+    def landmark_estimates(self):
+        solved, row, scale = self._store.solved, self._row, self._scale
+        index = {k: i for i, k in enumerate(self.problem.photos[0].landmarks)}
+        landmarks = {}
+        for lid, landmark in self.problem.landmarks.items():
+            i = index[lid]
+            stochastic = not landmark.fixed
+            cov = solved.landmark_covariance[row, i] if stochastic else np.zeros((2, 2))
+            fit = ({"residual": solved.landmark_residuals[row, i],
+                    "redundancy_numbers": solved.landmark_redundancy[row, i]} if stochastic else {})
+            landmarks[lid] = LandmarkEstimate(solved.landmarks[row, i], landmark.xy,
+                                              STOCHASTIC if stochastic else FIXED, cov,
+                                              None if scale is None else scale * cov, **fit)
+        return landmarks
+
+    def to_dict(self):
+        photo = self.problem.photos[0]
+        sigmas = np.sqrt(np.diag(photo.covariance))
+        observations = [image_row(photo.id, k, u, s, v, r) for k, u, s, v, r in
+                        zip(photo.landmarks, photo.u, sigmas, self.residuals, self.redundancy_numbers)]
+        start, source = self.start
+        return result_document(self, self.problem, method="adjustment", model="collinearity",
+                               stations=self.stations, cameras={photo.id: self.camera},
+                               landmarks=self.landmark_estimates, observations=observations,
+                               initial={self.station_id: {"xy": json_list(start), "source": source}})
+
+
+#: The kernels' status codes of a converged iteration (the keys of MESSAGES but "not converged").
+CONVERGED = frozenset(code for code in MESSAGES if code != 0)
 
 #: The keys of the single path's JSON a :class:`BatchResult` carries.
 _KEYS = ("title", "source", "method", "model", "converged", "iterations", "message", "redundancy", "sigma0_prior",

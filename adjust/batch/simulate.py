@@ -65,14 +65,14 @@ def perturbed_copies(problem, count, seed=0):
 
 def _truth(problem):
     """The problem with its observations replaced by their adjusted values, and its solution."""
-    fitted = solve_many([problem])[0].to_dict()
-    adjusted = {(row["photo"], row["landmark"]): row["adjusted"] for row in fitted["observations"]
-                if row["kind"] == "image_coordinate"}
-    photos = tuple(replace(p, u=np.array([adjusted[p.id, k] for k in p.landmarks])) for p in problem.photos)
-    landmarks = {k: replace(lm, xy=np.array(fitted["landmarks"][k]["xy"])) for k, lm in problem.landmarks.items()}
+    fitted = solve_many([problem])[0]
+    # the residuals are in the photos' order: ``u + v`` are the adjusted image coordinates of each photo
+    residuals = np.split(fitted.residuals, np.cumsum([len(p.u) for p in problem.photos])[:-1])
+    photos = tuple(replace(p, u=p.u + v) for p, v in zip(problem.photos, residuals))
+    landmarks = {k: replace(lm, xy=fitted.landmark_estimates[k].xy.copy()) for k, lm in problem.landmarks.items()}
     # The runs start from the adjusted stations: the start is not under test, and the batch's closed-form
     # start is rejected for most noisy problems with r > 0 (then a Python search over subsets, ~70 ms each).
-    stations = {k: replace(st, xy0=np.array(fitted["stations"][k]["xy"])) if k in fitted["stations"] else st
+    stations = {k: replace(st, xy0=fitted.stations[k].xy.copy()) if k in fitted.stations else st
                 for k, st in problem.stations.items()}
     truth = replace(problem, photos=photos, landmarks=landmarks, stations=stations)
     return truth, solve_many([truth])[0]
