@@ -123,7 +123,7 @@ class Solution:
     """
 
     def __init__(self, *, problem, method, model, converged, iterations, message, redundancy,
-                 sigma0_prior, sigma0_post, stations, cameras, landmarks, observations,
+                 sigma0_prior, sigma0_post, stations, cameras, landmark_estimates, observations,
                  initial=None, closed_form=None, adjustment=None, warnings=(), diagnostics=None,
                  variance_components=None, robust=None, instruments=None):
         self.__dict__.update(
@@ -135,7 +135,7 @@ class Solution:
             #: ``{photo id: CameraEstimate}`` (κ in radians)
             cameras=cameras,
             #: ``{landmark id: LandmarkEstimate}``
-            landmark_estimates=landmarks,
+            landmark_estimates=landmark_estimates,
             #: the JSON rows of the observations (image coordinates, cross-ratios, survey), with their tests
             observations=observations,
             #: ``{station id: {"xy": [...], "source": ...}}``: the start values (None for the closed form)
@@ -285,7 +285,7 @@ class Solution:
         return cls(problem=problem, method="adjustment", model=model, converged=result.converged,
                    iterations=result.iterations, message=result.message, redundancy=result.redundancy,
                    sigma0_prior=result.sigma0_prior, sigma0_post=result.sigma0_post, stations=stations,
-                   cameras=cameras, landmarks=landmarks, observations=observations, initial=initial,
+                   cameras=cameras, landmark_estimates=landmarks, observations=observations, initial=initial,
                    adjustment=result, warnings=warnings, diagnostics=diagnostics,
                    variance_components=variance_components, robust=robust,
                    instruments=instrument_estimates(problem, result))
@@ -320,7 +320,7 @@ class Solution:
         return cls(problem=problem, method="closed-form", model="chasles", converged=True, iterations=0,
                    message="closed form (intersection of two Chasles conics)", redundancy=0,
                    sigma0_prior=problem.sigma0, sigma0_post=None, stations=stations,
-                   cameras=cameras, landmarks=landmarks, observations=observations,
+                   cameras=cameras, landmark_estimates=landmarks, observations=observations,
                    initial=None, closed_form=closed_form, warnings=warnings)
 
     # ----------------------------------------------------------------- output
