@@ -62,6 +62,8 @@ def _parser():
     p.add_argument("--linear-solver", choices=LINEAR_SOLVERS, default="auto",
                    help="normal equations: dense, or schur (sparse, landmarks eliminated); auto (default) "
                         f"takes schur above {SPARSE_THRESHOLD} unknowns")
+    p.add_argument("--max-sight", type=float, default=100.0, metavar="KM",
+                   help="warn when a station lies farther than this from its nearest landmark (100 km)")
     p.add_argument("--quiet", action="store_true", help="do not print the report")
     p.add_argument("--format", choices=("text", "markdown", "json"), default="text",
                    help="what is printed: the text report (default), the report as Markdown, or the JSON document")
@@ -271,6 +273,12 @@ def _stereo_plot(args, scales):
     save_figure(fig, args.plot, dpi=120, close=True)
 
 
+def _max_sight(args):
+    if not (np.isfinite(args.max_sight) and args.max_sight > 0):
+        raise ProblemError(f"--max-sight: must be a finite positive distance in km, got {args.max_sight:g}")
+    return args.max_sight * 1e3
+
+
 def _solution_outputs(args, solution):
     """--plot, --plot-residuals, --geojson, --kml: each written atomically."""
     from adjust.output.geojson import write_geojson
@@ -329,7 +337,7 @@ def _main(argv):
                 require_georeference(problem, f"--{option}")
         solution = solve(problem, method=args.method, model=args.model, alpha=args.alpha, alpha0=args.alpha0,
                          beta0=args.beta0, confidence=args.confidence, vce=args.vce, robust=args.robust,
-                         backend=args.backend, linear_solver=args.linear_solver)
+                         backend=args.backend, linear_solver=args.linear_solver, max_sight=_max_sight(args))
         with staged():                 # every output or none: a failure half-way replaces nothing
             if args.json:
                 try:

@@ -172,7 +172,11 @@ def check_station(problem, sid, xy):
     return []
 
 
-def check_solution(problem, solution_stations, condition_number, weakest):
+#: Default farthest distance [m] from which a photo plausibly shows a landmark (haze, the Earth's curvature).
+MAX_SIGHT = 100e3
+
+
+def check_solution(problem, solution_stations, condition_number, weakest, max_sight=MAX_SIGHT):
     """Checks at the solution; returns warnings, raises for a station on a landmark.
 
     Parameters
@@ -183,6 +187,8 @@ def check_solution(problem, solution_stations, condition_number, weakest):
         Of the equilibrated normal matrix.
     weakest : list of str
         Parameter labels along its weakest direction.
+    max_sight : float
+        A station farther than this from its nearest landmark [m] is implausible: a warning.
     """
     warnings = []
     for sid, station in solution_stations.items():
@@ -192,6 +198,10 @@ def check_solution(problem, solution_stations, condition_number, weakest):
         if not ids:
             continue
         distances = np.linalg.norm(np.array([problem.landmarks[k].xy for k in ids]) - station.xy, axis=1)
+        if np.min(distances) > max_sight:
+            warnings.append(f"station {sid} lies {np.min(distances) / 1e3:.0f} km from its nearest landmark, "
+                            f"farther than a photo shows landmarks ({max_sight / 1e3:g} km): check the "
+                            f"landmarks' coordinates (a lon/lat order, a unit, a sign)")
         semi_major = station.ellipse["semi_major"]
         typical = float(np.median(distances))
         if semi_major > WEAK_ELLIPSE * typical:

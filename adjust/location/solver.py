@@ -29,7 +29,7 @@ import numpy as np
 from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance, fit_camera
 from adjust.models.cross_ratio import image_cross_ratios
 
-from adjust.location.configuration import WEAK_CONDITION, check_problem, check_solution, check_station, explain_singularity
+from adjust.location.configuration import MAX_SIGHT, WEAK_CONDITION, check_problem, check_solution, check_station, explain_singularity
 from adjust.engine.datum import solve_inner_constraints
 from adjust.stats.diagnostics import Diagnostics
 from adjust.engine.adjustment import Adjustment
@@ -300,7 +300,7 @@ def _closed_form_takes(problem, linear_solver, options):
 
 
 def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alpha0=0.001, beta0=0.80,
-          confidence=0.95, vce=False, robust=None, linear_solver="auto", **options):
+          confidence=0.95, vce=False, robust=None, linear_solver="auto", max_sight=MAX_SIGHT, **options):
     """Locate the station(s) of a problem.
 
     Parameters
@@ -325,6 +325,8 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
     linear_solver : {"auto", "dense", "schur"}
         Dense normal equations, or the sparse Schur-complement path (``"auto"``:
         sparse above :data:`adjust.engine.adjustment.SPARSE_THRESHOLD` parameters).
+    max_sight : float
+        A station farther than this [m] from its nearest landmark gets a warning (default 100 km).
     **options
         Passed to the solver backend (``max_iterations``, ``xtol``, ``ftol``).
 
@@ -335,11 +337,81 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
     Raises
     ------
     ProblemError
-        Bad options or a problem the method does not take (exit status 2).
+        Bad options or a problem the method does not take (exit status 2); landmarks given as
+        ``lonlat`` that are evidently ``[lat, lon]`` (see :func:`_check_lonlat_order`).
     SolveError
         A configuration that cannot be solved, with its reason (exit status 3).
     """
     problem = _as_problem(problem)
+    if isinstance(max_sight, bool) or not (isinstance(max_sight, (int, float)) and 0 < max_sight < np.inf):
+        raise ProblemError(f"max_sight must be a finite positive distance in metres, got {max_sight!r}")
+    arguments = dict(method=method, model=model, alpha=alpha, alpha0=alpha0, beta0=beta0, confidence=confidence,
+                     vce=vce, robust=robust, linear_solver=linear_solver, max_sight=max_sight, **options)
+    solution = _solve(problem, **arguments)
+    _check_lonlat_order(problem, solution, arguments)
+    return solution
+
+
+def _mirrored(problem, solution):
+    """Whether a horizontal photo of the solution is mirrored: c < 0, or a landmark behind its camera."""
+    for photo in problem.photos:
+        camera = solution.cameras[photo.id]
+        if photo.camera == "frame" or camera.principal_distance is None:
+            continue
+        axis = np.array([np.cos(camera.kappa), np.sin(camera.kappa)])
+        xy = solution.stations[photo.station].xy
+        if camera.principal_distance < 0 or any((problem.landmarks[k].xy - xy) @ axis <= 0 for k in photo.landmarks):
+            return True
+    return False
+
+
+def _lonlat_swapped(problem):
+    """The problem with every landmark's (lon, lat) read as (lat, lon) — None unless given in lon/lat.
+
+    For the check of the order only: the map covariances are kept as they are (the scale factor of the
+    swapped plane differs from the problem's by < 1e-3 within its 200 km) and stations start from the
+    closed form.
+    """
+    from dataclasses import replace
+
+    from adjust.problem.crs import WGS84, Georeference
+    georeference = problem.georeference
+    if georeference is None or georeference.crs != WGS84 or not problem.landmarks:
+        return None
+    ids = list(problem.landmarks)
+    swapped = georeference.lonlat(np.array([problem.landmarks[k].xy for k in ids]))[:, ::-1]
+    if np.any(np.abs(swapped[:, 1]) > 90):
+        return None
+    other = Georeference.centred(WGS84, swapped)
+    plane = other.from_geodetic(swapped)
+    landmarks = {k: replace(problem.landmarks[k], xy=plane[i]) for i, k in enumerate(ids)}
+    stations = {sid: replace(st, xy0=None) for sid, st in problem.stations.items()}
+    return replace(problem, landmarks=landmarks, stations=stations, georeference=other)
+
+
+def _check_lonlat_order(problem, solution, arguments):
+    """Raise when ``lonlat = [lat, lon]`` is evident: as given a photo comes out mirrored, swapped it does not."""
+    if not _mirrored(problem, solution):
+        return
+    swapped = _lonlat_swapped(problem)
+    if swapped is None:
+        return
+    try:
+        other = _solve(swapped, **arguments)
+    except (ProblemError, SolveError):
+        return
+    if _mirrored(swapped, other):
+        return
+    lon, lat = swapped.georeference.lonlat(next(iter(other.stations.values())).xy)[0]
+    raise ProblemError(f"{problem.source}: the landmarks' lonlat look like [lat, lon] (the order web maps copy): "
+                       f"read as [lon, lat] the photo comes out mirrored, read as [lat, lon] it does not and the "
+                       f"station is at lon {lon:.6f}, lat {lat:.6f}; give lonlat = [lon, lat], or latlon = "
+                       f"[lat, lon]")
+
+
+def _solve(problem, method, model, alpha, alpha0, beta0, confidence, vce, robust, linear_solver, max_sight,
+           **options):
+    """:func:`solve` of a loaded problem, without the check of the lon/lat order."""
     if not 0 < confidence < 1:
         raise ProblemError(f"confidence must be between 0 and 1, got {confidence}")
     for name, value in (("alpha", alpha), ("alpha0", alpha0), ("beta0", beta0)):
@@ -360,7 +432,7 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
         _closed_form_takes(problem, linear_solver, options)
     warnings = check_problem(problem)
     if method == "closed-form":
-        return _closed_form(problem, confidence, warnings)
+        return _closed_form(problem, confidence, warnings, max_sight)
     adjustment, initial = build_adjustment(problem, model, linear_solver)
     components = robust_info = None
     try:
@@ -398,7 +470,7 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
             notes.append("datum = 'inner': the coordinates and their covariances refer to the centroid, "
                          "mean orientation (and scale) of the start values xy0 (a free network: only "
                          "distances, angles and residuals are independent of that choice)")
-        notes += check_solution(problem, stations, normal.condition_number, weakest)
+        notes += check_solution(problem, stations, normal.condition_number, weakest, max_sight)
         return notes + _component_warnings(components)
 
     return Solution.from_adjustment(problem, result, model, initial, diagnostics=diagnostics,
@@ -424,7 +496,7 @@ def _component_warnings(components):
     return notes
 
 
-def _closed_form(problem, confidence=0.95, warnings=()):
+def _closed_form(problem, confidence=0.95, warnings=(), max_sight=MAX_SIGHT):
     if len(problem.photos) != 1 or problem.photos[0].camera != "projective" \
             or len(problem.photos[0].landmarks) != 5:
         raise ProblemError(f"{problem.source}: the closed form takes exactly one projective photo "
@@ -440,4 +512,4 @@ def _closed_form(problem, confidence=0.95, warnings=()):
     camera = initial_camera(photo, points, chasles.station)
     return Solution.from_closed_form(problem, chasles, propagation, camera, confidence=confidence,
                                      warnings=warnings,
-                                     checks=lambda stations: check_solution(problem, stations, 0.0, []))
+                                     checks=lambda stations: check_solution(problem, stations, 0.0, [], max_sight))

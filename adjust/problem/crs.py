@@ -241,13 +241,17 @@ def georeference_problem(rd, data):
     for i, entry in enumerate(landmarks):
         where = f"landmarks[{i}]"
         rd.table(entry, where)
-        if "lonlat" in entry and "xy" in entry:
-            rd.fail(where, "give xy or lonlat, not both")
+        given = [k for k in ("xy", "lonlat", "latlon") if k in entry]
+        if len(given) > 1:
+            rd.fail(where, f"give one of xy, lonlat or latlon, not {' and '.join(given)}")
         if "lonlat" in entry:
             lon, lat = _lonlat(rd, entry["lonlat"], f"{where}.lonlat")
             lonlat.append(from_wgs84.transform(lon, lat))
+        elif "latlon" in entry:            # the order web maps copy: [lat, lon]
+            lat, lon = _lonlat(rd, entry["latlon"], f"{where}.latlon", latitude_first=True)
+            lonlat.append(from_wgs84.transform(lon, lat))
         elif crs is None:
-            rd.fail(where, "missing field 'lonlat' (the other landmarks give lon/lat; "
+            rd.fail(where, "missing field 'lonlat' or 'latlon' (the other landmarks give lon/lat; "
                            "or give 'crs' for the problem's xy)")
         elif "xy" in entry:
             xy = rd.vector(entry["xy"], f"{where}.xy", 2)
@@ -272,6 +276,7 @@ def georeference_problem(rd, data):
     for i, entry in enumerate(landmarks):
         entry = dict(entry)
         entry.pop("lonlat", None)
+        entry.pop("latlon", None)
         entry["xy"] = plane[i].tolist()
         if "sigma" in entry:
             sigma = rd.number(entry.pop("sigma"), f"landmarks[{i}].sigma", positive=True)
@@ -294,13 +299,17 @@ def georeference_problem(rd, data):
     return out, georeference
 
 
-def _lonlat(rd, value, where):
-    lon, lat = rd.vector(value, where, 2)
+def _lonlat(rd, value, where, latitude_first=False):
+    """(lon, lat) of ``lonlat = [lon, lat]``, or (lat, lon) of ``latlon = [lat, lon]`` (``latitude_first``)."""
+    first, second = rd.vector(value, where, 2)
+    lon, lat = (second, first) if latitude_first else (first, second)
+    order = "[lat, lon]" if latitude_first else "[lon, lat]"
+    lon_at, lat_at = (1, 0) if latitude_first else (0, 1)
     if not -180 <= lon <= 180:
-        rd.fail(f"{where}[0]", f"longitude must be in [-180, 180], got {lon:g} (the order is [lon, lat])")
+        rd.fail(f"{where}[{lon_at}]", f"longitude must be in [-180, 180], got {lon:g} (the order is {order})")
     if not -90 <= lat <= 90:
-        rd.fail(f"{where}[1]", f"latitude must be in [-90, 90], got {lat:g} (the order is [lon, lat])")
-    return lon, lat
+        rd.fail(f"{where}[{lat_at}]", f"latitude must be in [-90, 90], got {lat:g} (the order is {order})")
+    return (lat, lon) if latitude_first else (lon, lat)
 
 
 def _scaled_joint(rd, data, landmarks, k):
@@ -325,10 +334,14 @@ def _scaled_joint(rd, data, landmarks, k):
 def _station(rd, entry, where, georeference, has_crs, from_wgs84):
     rd.table(entry, where)
     entry = dict(entry)
-    if "lonlat0" in entry:
-        if "xy0" in entry:
-            rd.fail(where, "give xy0 or lonlat0, not both")
-        lon, lat = _lonlat(rd, entry.pop("lonlat0"), f"{where}.lonlat0")
+    given = [k for k in ("xy0", "lonlat0", "latlon0") if k in entry]
+    if len(given) > 1:
+        rd.fail(where, f"give one of xy0, lonlat0 or latlon0, not {' and '.join(given)}")
+    if "lonlat0" in entry or "latlon0" in entry:
+        if "lonlat0" in entry:
+            lon, lat = _lonlat(rd, entry.pop("lonlat0"), f"{where}.lonlat0")
+        else:
+            lat, lon = _lonlat(rd, entry.pop("latlon0"), f"{where}.latlon0", latitude_first=True)
         entry["xy0"] = georeference.from_geodetic([from_wgs84.transform(lon, lat)])[0].tolist()
     elif "xy0" in entry:
         if not has_crs:

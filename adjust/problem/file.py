@@ -24,7 +24,8 @@ A problem file (TOML, or JSON of the same structure) holds::
 
 Geographic problems (:mod:`adjust.problem.crs`): ``crs = "EPSG:25831"`` at the top makes
 every ``xy`` / ``xy0`` a coordinate of that CRS; a landmark may give
-``lonlat = [lon, lat]`` (WGS 84) instead of ``xy``, a station ``lonlat0``.  The
+``lonlat = [lon, lat]`` (WGS 84) instead of ``xy`` (or ``latlon = [lat, lon]``, the order web maps copy),
+a station ``lonlat0`` (``latlon0``).  The
 problem is then solved in a local transverse Mercator (``Problem.georeference``).
 
 Every check names the file and the field (``landmarks[2].xy``); after loading,
@@ -323,7 +324,8 @@ def from_dict(data, source="<problem>"):
     data = _plain(rd, data, "problem", 0)
     rd.table(data, "problem")
     georeference = None
-    if "crs" in data or any(isinstance(e, dict) and "lonlat" in e for e in _list_or_empty(data.get("landmarks"))):
+    if "crs" in data or any(isinstance(e, dict) and ("lonlat" in e or "latlon" in e)
+                            for e in _list_or_empty(data.get("landmarks"))):
         from adjust.problem.crs import georeference_problem
         data, georeference = georeference_problem(rd, data)   # xy in the local conformal plane from here on
     surveyed = any(k in data for k in SECTIONS)
