@@ -248,10 +248,36 @@ def test_a_cauchy_loss_down_weights_a_blunder_as_scipy_does():
 
     def whitened(x):
         return (np.linalg.norm(points - x, axis=1) - distances) / 0.01
-    reference = least_squares(whitened, start, loss="cauchy", f_scale=1.0,
-                              xtol=1e-15, ftol=1e-15, gtol=1e-15).x
-    # both at the stationary point of the same objective, which is curved on the scale of σ
-    assert np.all(np.abs(robust.value("point") - reference) <= 1e-6 * sigma)
+
+    def gradient(x):     # ∇F of F = ½ Σ ln(1 + r_i²): Σ r_i/(1 + r_i²) ∂r_i/∂x
+        d = x - points
+        rays = d / np.linalg.norm(d, axis=1)[:, None] / 0.01
+        r = whitened(x)
+        return (r / (1 + r ** 2)) @ rays
+
+    def hessian(x, h=1e-6):
+        return np.column_stack([(gradient(x + h * e) - gradient(x - h * e)) / (2 * h) for e in np.eye(2)])
+
+    # The stationary point x* of the same objective, defined by its gradient (not by its cost, whose rounding
+    # noise hides the last digits): Newton steps from scipy's least_squares(loss="cauchy") point until the
+    # step is below 1e-12 σ.
+    reference = least_squares(whitened, start, loss="cauchy", f_scale=1.0, xtol=1e-15, ftol=1e-15, gtol=1e-15).x
+    for _ in range(20):
+        step = np.linalg.solve(hessian(reference), gradient(reference))
+        reference = reference - step
+        if np.all(np.abs(step) <= 1e-12 * sigma):
+            break
+    assert np.all(np.abs(gradient(reference)) * sigma <= 1e-8)
+    # Ceres decides on cost comparisons, so it can only be trusted to where F rises above its rounding:
+    # ½ λ_min |Δ|² ≤ δF in σ units (λ_min of D H D, D = diag σ), with δF = Σ |ψ_i| ε d_i/σ_i the rounding of the
+    # whitened residuals r_i = (|P − X| − d_i)/σ_i carried into F (ψ_i = r_i/(1 + r_i²)); ×10 because δF is the
+    # typical, not the largest, rounding.
+    r = whitened(reference)
+    rounding = float(np.sum(np.abs(r / (1 + r ** 2)) * np.finfo(float).eps * distances / 0.01))
+    curvature = float(np.min(np.linalg.eigvalsh(np.diag(sigma) @ hessian(reference) @ np.diag(sigma))))
+    bound = np.sqrt(2 * 10 * rounding / curvature)
+    assert bound < 1e-3      # the bound is far below the effect checked next (a blunder's pull of ~0.02 σ)
+    assert np.all(np.abs(robust.value("point") - reference) <= bound * sigma)
     # the blunder moves the least-squares point by > 3 σ, the robust one by < 0.1 σ
     assert np.max(np.abs(plain.value("point") - clean.value("point")) / sigma) > 3
     assert np.max(np.abs(robust.value("point") - robust_clean.value("point")) / sigma) < 0.1
