@@ -1,5 +1,6 @@
 """adjust pick: the session driven headless by synthetic mouse and key events (Agg backend)."""
 
+import sys
 import tomllib
 
 import matplotlib
@@ -193,3 +194,15 @@ def test_cli_refuses_repeated_or_empty_ids(capsys, tmp_path, ids):
     matplotlib.image.imsave(image, np.zeros((HEIGHT, WIDTH)))
     status, _, err = run(capsys, "pick", image, "--out", tmp_path / "u.toml", "--ids", ids)
     assert status == 2 and err.count("\n") == 1 and "--ids" in err
+
+
+@pytest.mark.parametrize("environ, words", [
+    ({"MPLBACKEND": "TkAgg"}, ["no display", "DISPLAY"]),                # was: "set MPLBACKEND", though it was set
+    ({"DISPLAY": ":0", "MPLBACKEND": "Agg"}, ["MPLBACKEND=Agg", "unset it"]),
+    ({"DISPLAY": ":0"}, ["draws no window"]),
+])
+def test_the_reason_for_no_window_is_the_real_one(environ, words, monkeypatch):
+    monkeypatch.setattr(sys, "platform", "linux")
+    message = pick._no_window_reason("agg", environ)
+    for word in words:
+        assert word in message

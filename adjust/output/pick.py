@@ -286,10 +286,25 @@ def show(session):
     backend = matplotlib.get_backend()
     if backend.lower() not in {b.lower() for b in interactive}:
         session.cancel()
-        raise ProblemError(f"adjust pick needs a window: matplotlib's backend is {backend!r} "
-                           f"(set MPLBACKEND, e.g. TkAgg or QtAgg, on a machine with a display)")
+        raise ProblemError(_no_window_reason(backend))
     with matplotlib.rc_context(session_rc()):
         plt.show(block=True)
+
+
+def _no_window_reason(backend, environ=None):
+    """Why no window can open, in the words of the real cause: no display, or a non-interactive backend."""
+    import os
+    import sys
+    environ = os.environ if environ is None else environ
+    headless = sys.platform.startswith("linux") and not (environ.get("DISPLAY") or environ.get("WAYLAND_DISPLAY"))
+    if headless:
+        return (f"adjust pick needs a window, and this session has no display (DISPLAY and WAYLAND_DISPLAY are "
+                f"unset, so matplotlib fell back to the backend {backend!r}): run it on a desktop, or over ssh -X")
+    if environ.get("MPLBACKEND"):
+        return (f"adjust pick needs a window, but MPLBACKEND={environ['MPLBACKEND']} selects the non-interactive "
+                f"backend {backend!r}: unset it or set an interactive one (TkAgg, QtAgg)")
+    return (f"adjust pick needs a window: matplotlib's backend is {backend!r}, which draws no window (set "
+            f"MPLBACKEND to TkAgg or QtAgg, and install tkinter or PySide6)")
 
 
 def pick(path, ids=None):
