@@ -395,3 +395,13 @@ def test_circle_fit_on_ceres_equals_scipy_least_squares(linear_solver):
     np.testing.assert_array_less(np.abs(result.x - x) / np.sqrt(np.diag(covariance)), 1e-7)
     np.testing.assert_allclose(result.covariance_posterior, covariance, rtol=1e-6)
     assert result.variance_factor == pytest.approx(variance_factor, rel=1e-8)
+
+
+@pytest.mark.parametrize("path", EXAMPLE_FILES, ids=lambda p: p.name)
+def test_every_example_solves_with_ceres_from_the_command_line(capsys, tmp_path, path):
+    """`adjust solve FILE --backend ceres --json OUT`: exit 0 for every example (the free network too)."""
+    out = tmp_path / "out.json"
+    status = main(["solve", str(path), "--backend", "ceres", "--quiet", "--json", str(out)])
+    err = capsys.readouterr().err
+    assert status == 0, err
+    assert "Ceres" in json.loads(out.read_text())["message"]

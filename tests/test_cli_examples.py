@@ -79,3 +79,24 @@ def test_the_closed_form_refuses_what_it_would_drop(capsys, argv, words):
     assert status == 2 and err.count("\n") == 1
     for word in words:
         assert word in err
+
+
+@pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
+def test_every_format_and_method_of_an_example(capsys, path):
+    """The text and JSON reports, and the closed form: solved, or refused in one line (exit 2) when the
+    problem is not one projective photo of five landmarks."""
+    for fmt in ("text", "json"):
+        assert main(["solve", str(path), "--format", fmt]) == 0
+        out = capsys.readouterr().out
+        if fmt == "json":
+            assert _finite(json.loads(out))
+        else:
+            assert out.startswith("adjust — ")
+    status = main(["solve", str(path), "--method", "closed-form", "--quiet"])
+    err = capsys.readouterr().err
+    problem = adjust.load(path)
+    takes = (len(problem.photos) == 1 and problem.photos[0].camera == "projective"
+             and len(problem.photos[0].landmarks) == 5 and not problem.survey)
+    assert status == (0 if takes else 2), err
+    if status:
+        assert err.count("\n") == 1 and ("closed" in err or "method='adjustment'" in err)

@@ -79,6 +79,12 @@ def _paths(value, prefix=()):
     return out
 
 
+def _get(data, path):
+    for key in path:
+        data = data[key]
+    return data
+
+
 def _set(data, path, value):
     target = data
     for key in path[:-1]:
@@ -150,14 +156,30 @@ def _check_run(folder, argv, capsys):
     return status
 
 
+#: Numbers at and beyond the edges of the floating-point range, for the numeric fields.
+EXTREME = st.sampled_from([1e308, -1e308, 1.7976931348623157e308, 1e200, 1e154, 1e150, 1e-150, 1e-154, 1e-300,
+                           5e-324, -5e-324, 0.0, -1.0, 10 ** 400, -(10 ** 400), float("nan"), float("inf")])
+
+
+def _numeric(value):
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
 @SETTINGS
 @given(problem=problems(), as_json=st.booleans(), data=st.data())
 def test_a_corrupted_field_gets_a_clean_exit(tmp_path_factory, capsys, problem, as_json, data):
+    """One to three fields replaced: numbers by extremes half of the time, any field by anything otherwise."""
     folder = tmp_path_factory.mktemp("corrupt")
-    paths = _paths(problem)
-    path = data.draw(st.sampled_from(paths), label="field")
-    value = data.draw(st.one_of(st.just(_DELETE), HOSTILE), label="value")
-    _set(problem, path, value)
+    for _ in range(data.draw(st.integers(1, 3), label="corruptions")):
+        paths = _paths(problem)
+        numbers = [p for p in paths if _numeric(_get(problem, p))]
+        if numbers and data.draw(st.booleans(), label="a number"):
+            path = data.draw(st.sampled_from(numbers), label="number field")
+            value = data.draw(st.one_of(EXTREME, st.floats(allow_nan=False, allow_infinity=False)), label="extreme")
+        else:
+            path = data.draw(st.sampled_from(paths), label="field")
+            value = data.draw(st.one_of(st.just(_DELETE), HOSTILE), label="value")
+        _set(problem, path, value)
     problem_file = _write(folder, problem, as_json)
     _check_run(folder, ["solve", problem_file, "--quiet", "--json", folder / "out.json"], capsys)
 
