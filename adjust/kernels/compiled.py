@@ -36,7 +36,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 from numba import njit
 
-from adjust.engine.backends.gauss_newton import COST_RESOLUTION, FLAT_STEP
+from adjust.engine import termination
 from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT, PhotoStack, StackSolution
 from adjust.models.chasles import CUBIC_DIRECTIONS as _DIRECTIONS
 from adjust.models.resection import NULL_SHIFT, SETTLED
@@ -46,6 +46,12 @@ from adjust.models.geometry import COINCIDENT
 __all__ = ["initial_values", "solve_stack"]
 
 _jit = njit(cache=True, error_model="numpy", nogil=True)
+
+#: The line search's acceptance and the stopping rule of :mod:`adjust.engine.termination`, compiled from
+#: the very functions the numpy stack and the single path call (no copy).
+step_accepted = _jit(termination.step_accepted)
+termination_status = _jit(termination.termination_status)
+at_cost_floor = _jit(termination.at_cost_floor)
 
 
 # --------------------------------------------------------------------------- small dense linear algebra
@@ -434,14 +440,23 @@ def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, fo
 # --------------------------------------------------------------------------- Gauss-Newton
 
 @_jit
-def _cost(u, u_weight, prior, landmark_weight, x, y, kappa, c, u0, landmarks, e_u, diagonal):
-    """χ² = e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i (``e_u`` is scratch)."""
+def _cost(u, u_weight, prior, landmark_weight, x, y, kappa, c, u0, landmarks, e_u, e_l, diagonal):
+    """χ² = e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i (``e_u``, ``e_l`` are scratch)."""
     n = u.shape[0]
     cos, sin = np.cos(kappa), np.sin(kappa)
-    total = 0.0
     for i in range(n):
         e_u[i] = u[i] - _image_coordinate(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c, u0)
-        ex, ey = prior[i, 0] - landmarks[i, 0], prior[i, 1] - landmarks[i, 1]
+        e_l[i, 0], e_l[i, 1] = prior[i, 0] - landmarks[i, 0], prior[i, 1] - landmarks[i, 1]
+    return _weighted_norm(e_u, e_l, u_weight, landmark_weight, diagonal)
+
+
+@_jit
+def _weighted_norm(e_u, e_l, u_weight, landmark_weight, diagonal):
+    """e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i, as :func:`adjust.kernels.gauss_newton._weighted_norm`."""
+    n = e_u.shape[0]
+    total = 0.0
+    for i in range(n):
+        ex, ey = e_l[i, 0], e_l[i, 1]
         w = landmark_weight[i]
         total += w[0, 0] * ex * ex + (w[0, 1] + w[1, 0]) * ex * ey + w[1, 1] * ey * ey
     quadratic = 0.0
@@ -614,9 +629,10 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
     w = _workspace(n, k)
     d_landmarks, e_l, e_u, g, gradient, k_design = w.d_landmarks, w.e_l, w.e_u, w.g, w.gradient, w.k_design
     k_reduced, misfit, q_core, sigma_g, step = w.k_reduced, w.misfit, w.q_core, w.sigma_g, w.step
-    trial_landmarks, z, z_diag, reduced, design = w.trial_landmarks, w.z, w.z_diag, w.reduced, w.design
+    trial_landmarks, z, z_diag, design = w.trial_landmarks, w.z, w.z_diag, w.design
     core_values = w.core_values
     u_weight, chol, inv = np.empty((n, n)), np.zeros((n, n)), np.zeros((n, n))
+    linear_change, trial_e_l = np.empty(n), np.empty((n, 2))
     landmark_weight = np.zeros((n, 2, 2))
     stochastic = np.zeros(n, dtype=np.bool_)
     for b in range(count):
@@ -642,7 +658,7 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
         x, y, kap, c, u0 = station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1]
         lm = landmarks[b]
         lm[:, :] = pb
-        cost = _cost(ub, u_weight, pb, landmark_weight, x, y, kap, c, u0, lm, misfit, diagonal)
+        cost = _cost(ub, u_weight, pb, landmark_weight, x, y, kap, c, u0, lm, misfit, trial_e_l, diagonal)
         cond = _linearize(ub, sb, pb, lb, x, y, kap, c, u0, lm, k, w, diagonal)
         state, broke = 0, False
         for iteration in range(1, max_iterations + 1):
@@ -652,36 +668,36 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
                 for q in range(k):
                     s += q_core[p, q] * gradient[q]
                 step[p] = s
-            linear_cost = 0.0          # the linear model's cost after the step, (y − A δp)ᵀ K (y − A δp)
             for i in range(n):
-                s, r = k_reduced[i], reduced[i]
+                s, r = k_reduced[i], 0.0
                 for p in range(k):
                     s -= k_design[i, p] * step[p]
-                    r -= design[i, p] * step[p]
-                linear_cost += r * s
+                    r += design[i, p] * step[p]
                 for m in range(2):
                     d_landmarks[i, m] = e_l[i, m] + sigma_g[i, m] * s
-            predicted = cost - linear_cost                 # ‖Ã δ‖², the decrease the linear model predicts
+                linear_change[i] = r + g[i, 0] * d_landmarks[i, 0] + g[i, 1] * d_landmarks[i, 1]
+            # ‖Ã δ‖², the decrease the linear model predicts: the whitened linear change A δp + g·δℓ, δℓ
+            predicted = _weighted_norm(linear_change, d_landmarks, u_weight, landmark_weight, diagonal)
             _standard_deviations(w, lb, stochastic, k, n)
             ratio = _in_sigma(step, d_landmarks, w, stochastic, k, n)       # max |δ|/σ
             bad = not np.isfinite(ratio) or not (cond / limit < 1)
             accepted, factor, new_cost = False, 1.0, np.nan
             if not bad:
-                for halving in range(31):
+                for halving in range(termination.HALVINGS + 1):
                     f = 0.5 ** halving
                     for i in range(n):
                         for m in range(2):
                             trial_landmarks[i, m] = lm[i, m] + f * d_landmarks[i, m]
                     trial = _cost(ub, u_weight, pb, landmark_weight, x + f * step[0], y + f * step[1],
                                   kap + f * step[2], c + f * step[3] if k == 5 else c,
-                                  u0 + f * step[4] if k == 5 else u0, trial_landmarks, misfit, diagonal)
-                    if np.isfinite(trial) and (trial <= cost * (1 + 1e-12) + 1e-300
-                                               or (halving == 0 and predicted <= COST_RESOLUTION * cost)):
+                                  u0 + f * step[4] if k == 5 else u0, trial_landmarks, misfit, trial_e_l,
+                                  diagonal)
+                    if step_accepted(trial, cost, predicted, halving):
                         accepted, factor, new_cost = True, f, trial
                         break
             if not accepted:
-                if not bad and ratio < FLAT_STEP:      # already at the numerical floor
-                    state = 3
+                if not bad and at_cost_floor(ratio):
+                    state = termination.COST_AT_FLOOR
                 else:
                     failed[b] = True
                 broke = True
@@ -693,33 +709,32 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
                 for m in range(2):
                     lm[i, m] += factor * d_landmarks[i, m]
             previous, cost = cost, new_cost
-            # the float spacing 4ε|x| of the parameters, in σ: a step below it is rounding
+            # the float spacing of the parameters, in σ: a step below it is rounding
             core_values[0], core_values[1], core_values[2] = x, y, kap
             if k == 5:
                 core_values[3], core_values[4] = c, u0
-            resolution = 4 * np.finfo(np.float64).eps * _in_sigma(core_values, lm, w, stochastic, k, n)
-            if ratio < max(xtol, resolution):
-                state, broke = 1, True
-                break
-            if abs(previous - cost) <= ftol * cost and ratio < FLAT_STEP:
-                state, broke = 2, True
+            resolution = termination.SPACING * _in_sigma(core_values, lm, w, stochastic, k, n)
+            state = termination_status(ratio, resolution, previous, cost, xtol, ftol)
+            if state:
+                broke = True
                 break
             cond = _linearize(ub, sb, pb, lb, x, y, kap, c, u0, lm, k, w, diagonal)
         if not broke:
             failed[b] = True                           # no convergence in max_iterations
         status[b] = state
         station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1] = x, y, kap, c, u0
-        # Statistics at the final estimates.  After a last step below FLAT_STEP·σ the linearisation before
-        # it serves: the Jacobian moved by a relative 1e-8·σ/ρ (σ ≪ ρ, the distances), far below the 1e-7
-        # the covariances are compared to; χ² and e_u are those of the accepted trial at the final point.
-        if state == 1 and ratio < FLAT_STEP:
+        # Statistics at the final estimates.  After a last step below FLAT_STEP·σ the
+        # linearisation before it serves: the Jacobian moved by a relative 1e-8·σ/ρ (σ ≪ ρ, the distances),
+        # far below the 1e-7 the covariances are compared to; χ² and e_u are those of the accepted trial at
+        # the final point.
+        if state == termination.STEP_BELOW_XTOL and ratio < termination.FLAT_STEP:
             chi2[b] = cost
             for i in range(n):
                 e_u[i] = misfit[i]
                 e_l[i, 0], e_l[i, 1] = pb[i, 0] - lm[i, 0], pb[i, 1] - lm[i, 1]
         else:
             cond = _linearize(ub, sb, pb, lb, x, y, kap, c, u0, lm, k, w, diagonal)
-            chi2[b] = _cost(ub, u_weight, pb, landmark_weight, x, y, kap, c, u0, lm, misfit, diagonal)
+            chi2[b] = _cost(ub, u_weight, pb, landmark_weight, x, y, kap, c, u0, lm, misfit, trial_e_l, diagonal)
         condition[b] = cond
         finite = np.isfinite(chi2[b]) and cond < limit
         for p in range(k):
@@ -745,7 +760,8 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
                     landmark_cov_out[b, i, m, q] = lb[i, m, q] - z_diag[i] * sigma_g[i, m] * sigma_g[i, q]
 
 
-def solve_stack(s: PhotoStack, *, max_iterations=50, xtol=1e-10, ftol=1e-14, threads=1) -> StackSolution:
+def solve_stack(s: PhotoStack, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL,
+                ftol=termination.FTOL, threads=1) -> StackSolution:
     """:func:`adjust.kernels.gauss_newton.solve_stack`, compiled: the same iteration, estimates and statistics.
 
     ``threads`` > 1 solves that many parts of the stack at once, each in its own thread.

@@ -25,12 +25,12 @@ normal matrix is solved column-equilibrated (D = √diag N), as
     r_ℓi = Z_ii (Σ_i g_i) ⊙ g_i    (those of the landmark pseudo-observations),
 
 and Σ r = tr(C Z) = n − k.  The iteration is that of
-:mod:`adjust.engine.backends.gauss_newton`, with its constants — the largest step
-x + 2⁻ʰ δ (h ≤ 30) that does not increase the cost (the full step untested when
-the predicted decrease ‖Ã δ‖² is below ``COST_RESOLUTION``·cost), stop when
-max |δ|/σ < max(xtol, 4ε|x|/σ) or the cost change is below ftol with a step
-below ``FLAT_STEP`` σ — per problem; converged problems leave the
-active set.  A problem that fails (no decreasing step, no convergence, a
+:mod:`adjust.engine.backends.gauss_newton`, with its line search and stopping
+rule (:mod:`adjust.engine.termination`, the same predicates on arrays) — per
+problem; converged problems leave the active set.  The predicted decrease
+‖Ã δ‖² of the full step is the whitened norm of the linear change of the
+observations, image coordinates A δp + (g_i · δℓ_i)_i and landmarks δℓ_i, as
+the single path computes it (a sum of squares: no cancellation).  A problem that fails (no decreasing step, no convergence, a
 condition number of the equilibrated reduced normal matrix above
 ``CONDITION_LIMIT``, a non-finite value) is flagged, not raised: the caller
 sends it to the single-problem path, which gives the authoritative answer or
@@ -49,17 +49,13 @@ from functools import cached_property
 
 import numpy as np
 
-from adjust.engine.backends.gauss_newton import COST_RESOLUTION, FLAT_STEP
+from adjust.engine import termination
 from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse
+from adjust.engine.termination import MESSAGES
 from adjust.models.photo1d import image_coordinates, jacobian_terms
 
 __all__ = ["PhotoStack", "StackSolution", "solve_stack", "spd_inverse", "MESSAGES"]
 
-#: How an iteration ended, by code (the single path's messages).
-MESSAGES = {0: "not converged",
-            1: "converged (parameter change below xtol·σ)",
-            2: "converged (relative cost change below ftol)",
-            3: "converged (cost at its numerical floor)"}
 #: Borderline conditions are left to the single-problem path (see the module docstring).
 BATCH_CONDITION_LIMIT = CONDITION_LIMIT / 1e4
 
@@ -182,7 +178,11 @@ def _linearize(s, idx, station, kappa, interior, landmarks, full=False):
 def _cost(s, idx, station, kappa, interior, landmarks):
     """χ² = e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i of the problems ``idx`` (no Jacobian)."""
     e_u = _take(s.u, idx) - image_coordinates(station, kappa, interior[:, 0], interior[:, 1], landmarks)
-    e_l = _take(s.landmarks, idx) - landmarks
+    return _weighted_norm(s, idx, e_u, _take(s.landmarks, idx) - landmarks)
+
+
+def _weighted_norm(s, idx, e_u, e_l):
+    """e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i of the problems ``idx`` (fixed landmarks weigh nothing)."""
     w = _take(s.landmark_weight, idx)
     ex, ey = e_l[..., 0], e_l[..., 1]
     prior = (w[..., 0, 0] * ex * ex + (w[..., 0, 1] + w[..., 1, 0]) * ex * ey + w[..., 1, 1] * ey * ey).sum(axis=1)
@@ -190,15 +190,15 @@ def _cost(s, idx, station, kappa, interior, landmarks):
 
 
 def _step(s, lin):
-    """(δstation, δκ, δinterior, δlandmarks, max |δ|/σ) from one linearisation."""
+    """(δp, δℓ, σ of the core unknowns, diag Z) from one linearisation; δp = (δstation, δκ[, δinterior])."""
     step = np.einsum("bkl,bl->bk", lin["q_core"], lin["gradient"])
     misfit = lin["k_reduced"] - np.einsum("bnk,bk->bn", lin["k_design"], step)        # K (y − A δp)
     d_landmarks = lin["e_l"] + lin["sigma_g"] * misfit[..., None]
     sigma_core = np.sqrt(np.einsum("bii->bi", lin["q_core"]))
-    return step, d_landmarks, sigma_core, lin["z_diag"], misfit
+    return step, d_landmarks, sigma_core, lin["z_diag"]
 
 
-def solve_stack(s, *, max_iterations=50, xtol=1e-10, ftol=1e-14):
+def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL, ftol=termination.FTOL):
     """Iterate every problem of ``s`` to its least-squares solution; returns a :class:`StackSolution`."""
     count = s.u.shape[0]
     k = s.n_core
@@ -215,10 +215,10 @@ def solve_stack(s, *, max_iterations=50, xtol=1e-10, ftol=1e-14):
             if not active.size:
                 break
             iterations[active] = iteration
-            step, d_landmarks, sigma_core, z_diag, misfit = _step(s, lin)
-            # ‖Ã δ‖², the decrease the linear model predicts: cost − (y − A δp)ᵀ K (y − A δp)
-            predicted = cost[active] - ((lin["reduced"] - np.einsum("bnk,bk->bn", lin["design"], step))
-                                        * misfit).sum(axis=1)
+            step, d_landmarks, sigma_core, z_diag = _step(s, lin)
+            # ‖Ã δ‖², the decrease the linear model predicts
+            linear_change = np.einsum("bnk,bk->bn", lin["design"], step) + (lin["g"] * d_landmarks).sum(axis=2)
+            predicted = _weighted_norm(s, active, linear_change, d_landmarks)
             landmark_sd = np.sqrt(np.einsum("bnii->bni", s.landmark_covariance[active])
                                   - z_diag[..., None] * lin["sigma_g"] ** 2)
             ratio = np.max(np.abs(step) / sigma_core, axis=1)
@@ -229,7 +229,7 @@ def solve_stack(s, *, max_iterations=50, xtol=1e-10, ftol=1e-14):
             accepted = np.zeros(len(active), dtype=bool)
             new_cost = np.full(len(active), np.nan)
             factor = np.ones(len(active))
-            for halving in range(31):
+            for halving in range(termination.HALVINGS + 1):
                 todo = np.flatnonzero(~accepted & ~bad)
                 if not todo.size:
                     break
@@ -238,13 +238,12 @@ def solve_stack(s, *, max_iterations=50, xtol=1e-10, ftol=1e-14):
                 trial = _cost(s, t, station[t] + f * step[todo, :2], kappa[t] + f * step[todo, 2],
                               interior[t] + f * step[todo, 3:5] if k == 5 else interior[t],
                               landmarks[t] + f * d_landmarks[todo])
-                ok = np.isfinite(trial) & ((trial <= cost[t] * (1 + 1e-12) + 1e-300)
-                                           | ((halving == 0) & (predicted[todo] <= COST_RESOLUTION * cost[t])))
+                ok = termination.step_accepted(trial, cost[t], predicted[todo], halving)
                 accepted[todo[ok]] = True
                 new_cost[todo[ok]] = trial[ok]
                 factor[todo[ok]] = f
-            floor = ~accepted & ~bad & (ratio < FLAT_STEP)     # already at the numerical floor
-            status[active[floor]] = 3
+            floor = ~accepted & ~bad & termination.at_cost_floor(ratio)
+            status[active[floor]] = termination.COST_AT_FLOOR
             failed[active[~accepted & ~floor]] = True
             move = np.flatnonzero(accepted)
             m, f = active[move], factor[move][:, None]
@@ -254,15 +253,14 @@ def solve_stack(s, *, max_iterations=50, xtol=1e-10, ftol=1e-14):
                 interior[m] += f * step[move, 3:5]
             landmarks[m] += f[:, :, None] * d_landmarks[move]
             previous, cost[m] = cost[m], new_cost[move]
-            # the float spacing 4ε|x| of the parameters, in σ: a step below it is rounding
+            # the float spacing of the parameters, in σ: a step below it is rounding
             core = np.column_stack([station[m], kappa[m], interior[m]])[:, :k]
-            spacing = 4 * np.finfo(float).eps
+            spacing = termination.SPACING
             resolution = np.maximum(
                 (spacing * np.abs(core) / sigma_core[move]).max(axis=1),
                 np.where(s.stochastic[m][..., None], spacing * np.abs(landmarks[m]) / landmark_sd[move], 0.0)
                 .reshape(len(m), -1).max(axis=1, initial=0.0))
-            flat = (np.abs(previous - cost[m]) <= ftol * cost[m]) & (ratio[move] < FLAT_STEP)
-            done = np.where(ratio[move] < np.maximum(xtol, resolution), 1, np.where(flat, 2, 0))
+            done = termination.termination_status(ratio[move], resolution, previous, cost[m], xtol, ftol)
             status[m[done > 0]] = done[done > 0]
             active = m[done == 0]
             if active.size:

@@ -1,0 +1,100 @@
+"""When a Gauss-Newton iteration takes a step and when it stops: one rule for every path.
+
+The single path (:mod:`adjust.engine.backends.gauss_newton`), the numpy stack
+(:mod:`adjust.kernels.gauss_newton`) and the compiled stack
+(:mod:`adjust.kernels.compiled`, which compiles these very functions with
+``numba.njit``) call the predicates below, as scipy's ``_lsq/common.py`` gives
+its solvers one ``check_termination``.  They are written in plain Python with
+numpy's element-wise operations only (``&``, ``|``, ``np.maximum``, a sum of
+exclusive cases for a code), so one function takes Python or numba scalars
+and numpy arrays of problems alike; this module imports no numba.
+
+Line search.  A trial x + 2⁻ʰ δ (h = 0 … :data:`HALVINGS`) is accepted when
+its cost ẽᵀẽ is finite and not above the current cost (to
+:data:`COST_SLACK`), or — for the full step only — when the decrease the
+linear model predicts, ‖Ã δ‖², is below the cost's rounding noise
+(:data:`COST_RESOLUTION` · cost): the comparison of costs then decides
+nothing, and the (accurate) step is taken untested.
+
+Stopping.  After an accepted step of max_i |δ_i|/σ_i = ``ratio`` (σ_i the
+a-priori standard deviations; on the sparse path an upper bound):
+
+1. the step is negligible: ``ratio < max(xtol, resolution)``, with
+   ``resolution`` the float spacing :data:`SPACING` · |x_i| of the parameters
+   in σ — a smaller step is rounding;
+2. the cost no longer changes: ``|Δcost| ≤ ftol · cost`` while the step is
+   already below :data:`FLAT_STEP` σ; with ``ftol = 0`` only a cost unchanged to the
+   last bit stops by this rule.
+
+When no trial is accepted and the step is below :data:`FLAT_STEP` σ, the
+iteration is at the numerical floor of the minimum (converged, code 3);
+otherwise it has failed.
+
+Reference: Å. Björck, *Numerical Methods for Least Squares Problems*, SIAM
+1996, §9.2 (Gauss-Newton with line search).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["FLAT_STEP", "COST_RESOLUTION", "COST_SLACK", "ZERO_COST", "HALVINGS", "SPACING", "XTOL", "FTOL",
+           "MAX_ITERATIONS", "NOT_CONVERGED", "STEP_BELOW_XTOL", "COST_BELOW_FTOL", "COST_AT_FLOOR", "MESSAGES",
+           "step_accepted", "termination_status", "at_cost_floor"]
+
+#: A step (in σ) small enough to stop at once the cost no longer changes.  The cost cannot see
+#: steps below √(ε·cost) σ ≈ 1e-7 σ, but the Gauss-Newton step itself is accurate to ~ε·√κ·‖ẽ‖
+#: (1e-10 σ for κ = 1e10), so iterating on to 1e-8 σ costs one iteration and makes two
+#: linear solvers (dense, Schur) agree to that level.
+FLAT_STEP = 1e-8
+#: Relative size of the cost's rounding noise: a predicted decrease below it is not tested by the line
+#: search, and a relative change below it is not a change.  Residuals of angles near 2π or of coordinates
+#: of 10⁶ m with σ of millimetres carry relative errors of 1e-16·|l|/σ ≈ 1e-10 into each term of ẽᵀẽ.
+COST_RESOLUTION = 1e-10
+#: A trial cost this much (relative) above the current one still counts as no increase: the two costs,
+#: summed in different orders at points a step apart, differ by rounding.
+COST_SLACK = 1e-12
+#: An absolute allowance that lets a zero cost accept a zero (or denormal) trial cost.
+ZERO_COST = 1e-300
+#: The line search tries the steps 2⁻ʰ δ, h = 0 … HALVINGS.
+HALVINGS = 30
+#: A parameter is known to its float spacing: 4ε|x| (a step below it is rounding; coordinates of 10⁵ m with
+#: σ of a millimetre: 4ε|x|/σ ≈ 1e-7 σ, above xtol).
+SPACING = 4 * np.finfo(float).eps
+#: Default tolerances and iteration limit of the Gauss-Newton paths.
+XTOL = 1e-10
+FTOL = 1e-14
+MAX_ITERATIONS = 50
+
+#: How an iteration ended, by code (``StackSolution.status``) and message.
+NOT_CONVERGED, STEP_BELOW_XTOL, COST_BELOW_FTOL, COST_AT_FLOOR = 0, 1, 2, 3
+MESSAGES = {NOT_CONVERGED: "not converged",
+            STEP_BELOW_XTOL: "converged (parameter change below xtol·σ)",
+            COST_BELOW_FTOL: "converged (relative cost change below ftol)",
+            COST_AT_FLOOR: "converged (cost at its numerical floor)"}
+
+
+def step_accepted(trial_cost, cost, predicted, halving):
+    """Whether the line search takes the trial x + 2⁻ʰ δ of cost ``trial_cost`` (element-wise).
+
+    ``predicted`` is ‖Ã δ‖², the decrease of the cost the linear model predicts for the full step
+    (h = ``halving`` = 0).
+    """
+    return np.isfinite(trial_cost) & ((trial_cost <= cost * (1 + COST_SLACK) + ZERO_COST)
+                                      | ((halving == 0) & (predicted <= COST_RESOLUTION * cost)))
+
+
+def termination_status(ratio, resolution, previous_cost, cost, xtol, ftol):
+    """The code after an accepted step (element-wise): STEP_BELOW_XTOL, COST_BELOW_FTOL or NOT_CONVERGED.
+
+    ``ratio`` max |δ_i|/σ_i of the step taken, ``resolution`` max SPACING·|x_i|/σ_i at the new point,
+    the costs before and after the step.
+    """
+    limit = np.maximum(xtol, resolution)
+    flat = (np.abs(previous_cost - cost) <= ftol * cost) & (ratio < FLAT_STEP)
+    return STEP_BELOW_XTOL * (ratio < limit) + COST_BELOW_FTOL * (flat & (ratio >= limit))   # exclusive cases
+
+
+def at_cost_floor(ratio):
+    """Whether an iteration whose line search accepted no trial is at the numerical floor of the minimum."""
+    return ratio < FLAT_STEP
