@@ -1,9 +1,10 @@
 """solve_many: the batched results equal the single-problem results.
 
 Tolerances (the issue's): the station to 1e-9 relative, covariances to 1e-7
-relative.  Both paths stop when the step is below xtol = 1e-10 standard
-deviations, so their estimates differ by ≲ 1e-10 σ (σ ≤ 100 m against
-coordinates of 10³ m: ≪ 1e-9 relative); the covariances are smooth functions
+relative.  Both paths stop by one rule at the same iteration (a step below
+xtol = 1e-10 standard deviations, or below 1e-8 σ with the cost unchanged to
+1e-10 of it), so their estimates differ by rounding, ≲ 1e-10 σ (σ ≤ 100 m
+against coordinates of 10³ m: ≪ 1e-9 relative); the covariances are smooth functions
 of the estimates (relative change ~ 1e-10 σ / distance) and of the rounding of
 the normal equations (condition ≲ 1e6 × ε ≈ 1e-10), so 1e-7 leaves a margin of
 100 or more.  Residuals, differences of nearly equal numbers, are compared to
@@ -62,17 +63,11 @@ def _check_equal(result, solution):
         assert result.sigma0_post == pytest.approx(solution.sigma0_post, rel=COVARIANCE_RTOL)
     assert result.redundancy == solution.redundancy
     assert result.converged and solution.converged
-    # the cost-change rule (|Δcost| ≤ 1e-14·cost, once the step is below FLAT_STEP = 1e-8 σ) compares a
-    # change at the rounding level of the cost (~1e-14 relative for a sum of 10–30 squares), which differs
-    # between the implementations, so where either path stops by it the two may stop one step apart; the
-    # parameter-change rule (1e-10 σ against a rounding floor ~1e-13 σ) decides alike
+    # both paths stop by one rule (adjust.engine.termination) whose thresholds lie far above their
+    # rounding: the step against 1e-10 σ (rounding floor ~1e-13 σ), the cost change against 1e-10 of the
+    # cost (rounding ~1e-14 relative for a sum of 10–30 squares), so they stop at the same iteration
+    assert (result.iterations, result.message) == (solution.iterations, solution.message)
     full = solution.to_dict()
-    xtol_message = "converged (parameter change below xtol·σ)"
-    if result.message == solution.message == xtol_message:
-        assert result.iterations == solution.iterations
-    else:
-        assert abs(result.iterations - solution.iterations) <= 1
-        full["iterations"], full["message"] = result.iterations, result.message
     sigmas = np.array([row["sigma"] for row in solution.observations])
     np.testing.assert_allclose(result.residuals, [row["residual"] for row in solution.observations],
                                rtol=0, atol=COVARIANCE_RTOL * float(np.min(sigmas)))

@@ -1,15 +1,12 @@
 """The compiled stack (adjust.kernels.compiled) against the numpy stack and its own small parts.
 
-Both stacks implement the same equations with the same stopping rule, so
-they differ only by rounding.  Tolerances: the estimates to 1e-9 relative
-(both stop below xtol = 1e-10 σ); the covariances and redundancy numbers
-to 1e-9 relative (cond ≲ 1e6 of the reduced normal matrix × ε ≈ 1e-10).
-Where either stack stops by the cost-change rule (its test compares a change
-at the cost's rounding level, see tests/test_batch.py) the estimates are
-compared at 1e-6 σ instead: that rule's guard is FLAT_STEP = 1e-8 σ per
-step, and the two stacks may stop a few such steps apart.  Residuals, χ² and
-the condition number follow from the estimates; their tolerances are given
-where they are checked.
+Both stacks implement the same equations with the same stopping rule
+(adjust.engine.termination, whose thresholds lie far above the rounding), so
+they stop at the same iteration by the same rule and differ only by rounding.
+Tolerances: the estimates to 1e-9 relative; the covariances and redundancy
+numbers to 1e-9 relative (cond ≲ 1e6 of the reduced normal matrix × ε ≈
+1e-10).  Residuals, χ² and the condition number follow from the estimates;
+their tolerances are given where they are checked.
 """
 
 import numpy as np
@@ -24,7 +21,6 @@ from adjust.location.initial import initial_camera, initial_station
 from helpers import one_photo_problem, port_copies
 
 RTOL = 1e-9
-XTOL_STOP = 1
 
 
 SCENES = {
@@ -79,11 +75,9 @@ def _compare(stacks, a, b):
     np.testing.assert_allclose(stacks["compiled"].station, stacks["numpy"].station, rtol=RTOL)
     np.testing.assert_allclose(stacks["compiled"].interior, stacks["numpy"].interior, rtol=RTOL)
     assert not a.failed.any() and not b.failed.any()
-    both_xtol = (a.status == XTOL_STOP) & (b.status == XTOL_STOP)
-    np.testing.assert_array_equal(a.iterations[both_xtol], b.iterations[both_xtol])
-    sigma = np.sqrt(np.einsum("bii->bi", a.core_covariance[:, :2, :2]))
-    tolerance = np.where(both_xtol[:, None], RTOL * np.abs(a.station), 1e-6 * sigma)
-    assert np.all(np.abs(a.station - b.station) <= tolerance)
+    np.testing.assert_array_equal(b.status, a.status)
+    np.testing.assert_array_equal(b.iterations, a.iterations)
+    np.testing.assert_allclose(b.station, a.station, rtol=RTOL)
     for field in ("core_covariance", "landmark_covariance"):
         for row in range(len(a.station)):
             _scaled(getattr(b, field)[row], getattr(a, field)[row])

@@ -23,8 +23,11 @@ a-priori standard deviations; on the sparse path an upper bound):
    ``resolution`` the float spacing :data:`SPACING` · |x_i| of the parameters
    in σ — a smaller step is rounding;
 2. the cost no longer changes: ``|Δcost| ≤ ftol · cost`` while the step is
-   already below :data:`FLAT_STEP` σ; with ``ftol = 0`` only a cost unchanged to the
-   last bit stops by this rule.
+   already below :data:`FLAT_STEP` σ.  The default ftol (:data:`FTOL`) is the
+   cost's rounding resolution: a relative change below it is noise, and a
+   threshold there (1e-14 once, for a cost rounded to ~3e-14) fires by chance,
+   on one BLAS kernel and not on another.  With ``ftol = 0`` only a cost
+   unchanged to the last bit stops by this rule.
 
 When no trial is accepted and the step is below :data:`FLAT_STEP` σ, the
 iteration is at the numerical floor of the minimum (converged, code 3);
@@ -61,9 +64,10 @@ HALVINGS = 30
 #: A parameter is known to its float spacing: 4ε|x| (a step below it is rounding; coordinates of 10⁵ m with
 #: σ of a millimetre: 4ε|x|/σ ≈ 1e-7 σ, above xtol).
 SPACING = 4 * np.finfo(float).eps
-#: Default tolerances and iteration limit of the Gauss-Newton paths.
+#: Default tolerances and iteration limit of the Gauss-Newton paths: the step in σ; the relative cost
+#: change, no finer than the cost's rounding resolution (a finer one decides by the last bits of the sums).
 XTOL = 1e-10
-FTOL = 1e-14
+FTOL = COST_RESOLUTION
 MAX_ITERATIONS = 50
 
 #: How an iteration ended, by code (``StackSolution.status``) and message.

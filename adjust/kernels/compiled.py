@@ -723,11 +723,12 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
             failed[b] = True                           # no convergence in max_iterations
         status[b] = state
         station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1] = x, y, kap, c, u0
-        # Statistics at the final estimates.  After a last step below FLAT_STEP·σ the
+        # Statistics at the final estimates.  After a last (accepted) step below FLAT_STEP·σ the
         # linearisation before it serves: the Jacobian moved by a relative 1e-8·σ/ρ (σ ≪ ρ, the distances),
         # far below the 1e-7 the covariances are compared to; χ² and e_u are those of the accepted trial at
         # the final point.
-        if state == termination.STEP_BELOW_XTOL and ratio < termination.FLAT_STEP:
+        converged_by_step = state == termination.STEP_BELOW_XTOL or state == termination.COST_BELOW_FTOL
+        if converged_by_step and ratio < termination.FLAT_STEP:
             chi2[b] = cost
             for i in range(n):
                 e_u[i] = misfit[i]
