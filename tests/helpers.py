@@ -81,6 +81,18 @@ def write_port_copies(folder, count, seed=3, digits=4):
     return paths
 
 
+#: Keyword sets of :func:`one_photo_problem` that cover every branch of the stacks: each camera, Σ_u
+#: diagonal and full, fixed landmarks, a given xy0, σ0 and a photo order other than the file's.
+ONE_PHOTO_SCENES = {
+    "projective": dict(n=8),
+    "correlated-fixed": dict(n=7, correlated=True, fixed=(2,)),
+    "calibrated": dict(n=6, camera="calibrated"),
+    "calibrated-correlated-fixed": dict(n=9, camera="calibrated", correlated=True, fixed=(0, 5)),
+    "xy0": dict(n=6, xy0=(300.0, -500.0)),
+    "sigma0-reversed": dict(n=7, sigma0=2.0, reverse=True, fixed=(1,)),
+}
+
+
 def one_photo_problem(n, seed, camera="projective", fixed=(), correlated=False, xy0=None, sigma0=None,
                       reverse=False):
     """A synthetic one-photo problem with noise: n landmarks 400–3000 m away, σ_u 1.5, σ_map 4 m."""

@@ -18,7 +18,7 @@ import adjust
 from adjust.batch.many import SingleResult, StackedResult, noisy_copies
 from adjust.location.stack import prepare_stack
 from adjust.kernels.gauss_newton import solve_stack
-from helpers import one_photo_problem, port_copies
+from helpers import ONE_PHOTO_SCENES, one_photo_problem, port_copies
 
 STATION_RTOL = 1e-9
 COVARIANCE_RTOL = 1e-7
@@ -102,17 +102,10 @@ def test_perturbed_copies_of_example_1_equal_the_single_path(repo_root):
         _check_equal(result, adjust.solve(problem))
 
 
-@pytest.mark.parametrize("options", [
-    dict(n=8),
-    dict(n=7, correlated=True, fixed=(2,)),
-    dict(n=6, camera="calibrated"),
-    dict(n=9, camera="calibrated", correlated=True, fixed=(0, 5)),
-    dict(n=6, xy0=(300.0, -500.0)),
-    dict(n=7, sigma0=2.0, reverse=True, fixed=(1,)),
-], ids=["projective", "correlated-fixed", "calibrated", "calibrated-correlated-fixed", "xy0", "sigma0-reversed"])
+@pytest.mark.parametrize("name", list(ONE_PHOTO_SCENES))
 @pytest.mark.parametrize("engine", ["compiled", "numpy"])
-def test_redundant_problems_equal_the_single_path(options, engine):
-    problems = [_scene(seed=seed, **options) for seed in range(3)]
+def test_redundant_problems_equal_the_single_path(name, engine):
+    problems = [_scene(seed=seed, **ONE_PHOTO_SCENES[name]) for seed in range(3)]
     for result, problem in zip(adjust.solve_many(problems, engine=engine), problems):
         assert result.solved_by == "batch"
         assert result.redundancy > 0

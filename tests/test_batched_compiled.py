@@ -18,20 +18,12 @@ from adjust.kernels import gauss_newton as reference
 from adjust.location.stack import pack_stack
 from adjust.kernels.initial import initial_values
 from adjust.location.initial import initial_camera, initial_station
-from helpers import one_photo_problem, port_copies
+from helpers import ONE_PHOTO_SCENES, one_photo_problem, port_copies
 
 RTOL = 1e-9
 
 
-SCENES = {
-    "projective": dict(n=8),
-    "correlated-fixed": dict(n=7, correlated=True, fixed=(2,)),
-    "calibrated": dict(n=6, camera="calibrated"),
-    "calibrated-correlated-fixed": dict(n=9, camera="calibrated", correlated=True, fixed=(0, 5)),
-    "xy0": dict(n=6, xy0=(300.0, -500.0)),
-    "five": dict(n=5),
-    "twelve": dict(n=12, fixed=(3,)),
-}
+SCENES = {**ONE_PHOTO_SCENES, "five": dict(n=5), "twelve": dict(n=12, fixed=(3,))}
 
 
 def _both(problems, camera, **options):

@@ -9,7 +9,9 @@ decisions first), on numpy arrays as on scalars.
 import numpy as np
 import pytest
 
+import adjust
 from adjust.engine import termination
+from helpers import ONE_PHOTO_SCENES, one_photo_problem
 
 compiled = pytest.importorskip("adjust.kernels.compiled")
 
@@ -98,25 +100,11 @@ def test_every_status_has_a_message():
     assert sorted(termination.MESSAGES) == sorted(codes) == [0, 1, 2, 3]
 
 
-#: The scenes of tests/test_batch.py: every camera, Σ_u diagonal and full, fixed landmarks, a given xy0, σ0.
-SCENES = {
-    "projective": dict(n=8),
-    "correlated-fixed": dict(n=7, correlated=True, fixed=(2,)),
-    "calibrated": dict(n=6, camera="calibrated"),
-    "calibrated-correlated-fixed": dict(n=9, camera="calibrated", correlated=True, fixed=(0, 5)),
-    "xy0": dict(n=6, xy0=(300.0, -500.0)),
-    "sigma0-reversed": dict(n=7, sigma0=2.0, reverse=True, fixed=(1,)),
-}
-
-
-@pytest.mark.parametrize("name", sorted(SCENES))
+@pytest.mark.parametrize("name", sorted(ONE_PHOTO_SCENES))
 def test_the_three_paths_stop_at_the_same_iteration_by_the_same_rule(name):
     """The single path, the numpy stack and the compiled stack on 12 noisy problems each: equal iteration
     counts and messages (the thresholds lie far above the paths' rounding, whatever the BLAS kernel)."""
-    import adjust
-    from helpers import one_photo_problem
-
-    problems = [one_photo_problem(seed=seed, **SCENES[name]) for seed in range(100, 112)]
+    problems = [one_photo_problem(seed=seed, **ONE_PHOTO_SCENES[name]) for seed in range(100, 112)]
     single = [adjust.solve(problem) for problem in problems]
     expected = [(solution.iterations, solution.message) for solution in single]
     for engine in ("numpy", "compiled"):
