@@ -17,7 +17,9 @@ their ~300 operations per iteration walks arrays of a few thousand problems,
 bound by memory traffic.  Here a
 problem's ~5,000 floating-point operations run in registers and L1 cache.
 Same formulas, same order of operations where it matters (the Cholesky, the
-line search, the stopping rule), so the two agree to rounding;
+cost), and the line search's acceptance and the stopping rule are the
+functions of :mod:`adjust.engine.termination` themselves, compiled, so the
+two agree to rounding and stop alike;
 ``tests/test_batched_compiled.py`` checks them against each other and the
 single path.  The kernels release the GIL (``nogil=True``).
 
