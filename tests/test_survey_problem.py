@@ -273,7 +273,10 @@ def test_minimal_constraints_leave_the_shape_and_sigma0_unchanged():
               for k in NETWORK}
         shapes.append([np.linalg.norm(xy[a] - xy[b]) for a in NETWORK for b in NETWORK if a < b])
         azimuth = [o for o in solution.observations if o["kind"] == "azimuth"][0]
-        assert abs(azimuth["residual"]) < 1e-9 and azimuth["redundancy_number"] < 1e-9
+        # r = 1 − h_ii is 0 up to the rounding of the hat matrix, ε·κ of the equilibrated normal matrix
+        # (κ ≈ 4.5e7 here: ~1e-8), of either sign
+        rounding = np.finfo(float).eps * solution.adjustment.normal_equations.condition_number
+        assert abs(azimuth["residual"]) < 1e-9 and abs(azimuth["redundancy_number"]) <= rounding
     assert solutions[0].redundancy == solutions[1].redundancy == len(LINES) - 7
     assert np.isclose(solutions[0].sigma0_post, solutions[1].sigma0_post, rtol=1e-9)
     # the two converge to xtol·σ (≪ 1e-6 m): the shapes agree far below the 5 mm of the distances
