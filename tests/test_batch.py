@@ -1,9 +1,10 @@
 """solve_many: the batched results equal the single-problem results.
 
 Tolerances (the issue's): the station to 1e-9 relative, covariances to 1e-7
-relative.  Both paths stop when the step is below xtol = 1e-10 standard
-deviations, so their estimates differ by ≲ 1e-10 σ (σ ≤ 100 m against
-coordinates of 10³ m: ≪ 1e-9 relative); the covariances are smooth functions
+relative.  Both paths stop by one rule at the same iteration (a step below
+xtol = 1e-10 standard deviations, or below 1e-8 σ with the cost unchanged to
+1e-10 of it), so their estimates differ by rounding, ≲ 1e-10 σ (σ ≤ 100 m
+against coordinates of 10³ m: ≪ 1e-9 relative); the covariances are smooth functions
 of the estimates (relative change ~ 1e-10 σ / distance) and of the rounding of
 the normal equations (condition ≲ 1e6 × ε ≈ 1e-10), so 1e-7 leaves a margin of
 100 or more.  Residuals, differences of nearly equal numbers, are compared to
@@ -17,7 +18,7 @@ import adjust
 from adjust.batch.many import SingleResult, StackedResult, noisy_copies
 from adjust.location.stack import prepare_stack
 from adjust.kernels.gauss_newton import solve_stack
-from helpers import one_photo_problem, port_copies
+from helpers import ONE_PHOTO_SCENES, one_photo_problem, port_copies
 
 STATION_RTOL = 1e-9
 COVARIANCE_RTOL = 1e-7
@@ -62,17 +63,11 @@ def _check_equal(result, solution):
         assert result.sigma0_post == pytest.approx(solution.sigma0_post, rel=COVARIANCE_RTOL)
     assert result.redundancy == solution.redundancy
     assert result.converged and solution.converged
-    # the cost-change rule (|Δcost| ≤ 1e-14·cost, once the step is below FLAT_STEP = 1e-8 σ) compares a
-    # change at the rounding level of the cost (~1e-14 relative for a sum of 10–30 squares), which differs
-    # between the implementations, so where either path stops by it the two may stop one step apart; the
-    # parameter-change rule (1e-10 σ against a rounding floor ~1e-13 σ) decides alike
+    # both paths stop by one rule (adjust.engine.termination) whose thresholds lie far above their
+    # rounding: the step against 1e-10 σ (rounding floor ~1e-13 σ), the cost change against 1e-10 of the
+    # cost (rounding ~1e-14 relative for a sum of 10–30 squares), so they stop at the same iteration
+    assert (result.iterations, result.message) == (solution.iterations, solution.message)
     full = solution.to_dict()
-    xtol_message = "converged (parameter change below xtol·σ)"
-    if result.message == solution.message == xtol_message:
-        assert result.iterations == solution.iterations
-    else:
-        assert abs(result.iterations - solution.iterations) <= 1
-        full["iterations"], full["message"] = result.iterations, result.message
     sigmas = np.array([row["sigma"] for row in solution.observations])
     np.testing.assert_allclose(result.residuals, [row["residual"] for row in solution.observations],
                                rtol=0, atol=COVARIANCE_RTOL * float(np.min(sigmas)))
@@ -107,17 +102,10 @@ def test_perturbed_copies_of_example_1_equal_the_single_path(repo_root):
         _check_equal(result, adjust.solve(problem))
 
 
-@pytest.mark.parametrize("options", [
-    dict(n=8),
-    dict(n=7, correlated=True, fixed=(2,)),
-    dict(n=6, camera="calibrated"),
-    dict(n=9, camera="calibrated", correlated=True, fixed=(0, 5)),
-    dict(n=6, xy0=(300.0, -500.0)),
-    dict(n=7, sigma0=2.0, reverse=True, fixed=(1,)),
-], ids=["projective", "correlated-fixed", "calibrated", "calibrated-correlated-fixed", "xy0", "sigma0-reversed"])
+@pytest.mark.parametrize("name", list(ONE_PHOTO_SCENES))
 @pytest.mark.parametrize("engine", ["compiled", "numpy"])
-def test_redundant_problems_equal_the_single_path(options, engine):
-    problems = [_scene(seed=seed, **options) for seed in range(3)]
+def test_redundant_problems_equal_the_single_path(name, engine):
+    problems = [_scene(seed=seed, **ONE_PHOTO_SCENES[name]) for seed in range(3)]
     for result, problem in zip(adjust.solve_many(problems, engine=engine), problems):
         assert result.solved_by == "batch"
         assert result.redundancy > 0
