@@ -19,6 +19,12 @@ distortion (dimensionless: radius measured in units of c).  For τ = ρ = k₁ =
 the u equation is exactly the 1-D model u = u₀ + c tan(κ − θ).  The heading /
 pitch / roll parametrisation has no gimbal lock for near-horizontal views, where
 the ω-φ-κ of aerial photogrammetry (:mod:`.collinearity`) has one.
+
+Given a ``reference`` rotation R₀ (camera → world, columns r, w, −f: see
+:mod:`.rotation`), the attitude block is instead the rotation vector θ of
+R = R₀ exp([θ]×), with ∂R/∂θ_k = R [J_r(θ) e_k]× (J_r the right Jacobian):
+no gimbal lock in any direction of view while |θ| < 2π.  Problem files use
+this form for every frame photo, R₀ its start rotation.
 """
 
 from __future__ import annotations
@@ -27,36 +33,16 @@ import numpy as np
 
 from adjust.engine.model import Model
 
+from .rotation import camera_axes, exp_rotation, right_jacobian, skew
+
 __all__ = ["TiltedPhoto", "camera_axes"]
-
-
-def camera_axes(heading, pitch, roll):
-    """Unit vectors f (forward), r (right), w (up) and their derivatives w.r.t. (κ, τ, ρ).
-
-    Returns ``(f, r, w)`` and ``(df, dr, dw)``, each d* a (3, 3) array whose rows are
-    ∂/∂κ, ∂/∂τ, ∂/∂ρ.
-    """
-    ck, sk, ct, st, cr, sr = (np.cos(heading), np.sin(heading), np.cos(pitch), np.sin(pitch),
-                              np.cos(roll), np.sin(roll))
-    f = np.array([ct * ck, ct * sk, st])
-    df = np.array([[-ct * sk, ct * ck, 0.0], [-st * ck, -st * sk, ct], [0.0, 0.0, 0.0]])
-    r0 = np.array([sk, -ck, 0.0])
-    dr0 = np.array([[ck, sk, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]])
-    w0 = np.cross(r0, f)
-    dw0 = np.array([np.cross(dr0[i], f) + np.cross(r0, df[i]) for i in range(3)])
-    r = cr * r0 + sr * w0
-    w = -sr * r0 + cr * w0
-    dr = cr * dr0 + sr * dw0
-    dw = -sr * dr0 + cr * dw0
-    dr[2], dw[2] = w, -r                    # ∂/∂ρ
-    return (f, r, w), (df, dr, dw)
 
 
 class TiltedPhoto(Model):
     """Image coordinates (u₁, v₁, u₂, v₂, …) of n landmarks in one tilted photo.
 
     Parameter blocks, in order: ``station`` (x, y), ``station height`` (z),
-    ``attitude`` (κ, τ, ρ) [rad], ``interior`` (c, u₀, v₀), ``distortion`` (k₁),
+    ``attitude`` (κ, τ, ρ) [rad] or the rotation vector θ [rad] about ``reference``, ``interior`` (c, u₀, v₀), ``distortion`` (k₁),
     then for each landmark its (x, y) and its (z) block.  Heights are separate
     blocks so that the same station and landmarks can also be seen by
     one-dimensional photos, which know nothing of heights.
@@ -64,15 +50,26 @@ class TiltedPhoto(Model):
 
     kind = "image point"
 
-    def __init__(self, n_landmarks):
+    def __init__(self, n_landmarks, reference=None):
         self.n_landmarks = int(n_landmarks)
+        #: R₀ of the rotation-vector attitude (None: the attitude is heading, pitch, roll)
+        self.reference = None if reference is None else np.array(reference, dtype=float).reshape(3, 3)
 
+    def axes(self, attitude):
+        """(f, r, w) and their derivatives (rows: the three attitude parameters), as :func:`camera_axes`."""
+        if self.reference is None:
+            return camera_axes(*attitude)
+        rotation = self.reference @ exp_rotation(attitude)
+        jr = right_jacobian(attitude)
+        # ∂R/∂θ_k = R [J_r e_k]×: column j of it is R (J_r e_k × e_j)
+        d = np.array([rotation @ skew(jr[:, k]) for k in range(3)])               # (3, 3, 3): k, row, column
+        return (-rotation[:, 2], rotation[:, 0], rotation[:, 1]), (-d[:, :, 2], d[:, :, 0], d[:, :, 1])
 
     def evaluate(self, station, height, attitude, interior, distortion, *landmarks):
         n = self.n_landmarks
         xy, z = landmarks[0::2], landmarks[1::2]
         delta = np.column_stack([np.vstack(xy), np.concatenate(z)]) - np.r_[station, height]
-        (f, r, w), (df, dr, dw) = camera_axes(*attitude)
+        (f, r, w), (df, dr, dw) = self.axes(attitude)
         c, u0, v0 = interior
         k1 = distortion[0]
         a, b, e = delta @ f, delta @ r, delta @ w

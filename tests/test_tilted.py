@@ -37,6 +37,37 @@ def test_jacobian_matches_finite_differences(seed):
         assert np.allclose(a, n, rtol=0, atol=FD_RTOL * max(np.max(np.abs(n)), 1e-12))
 
 
+@pytest.mark.parametrize("view", ["nadir", "zenith", "oblique", "horizontal"])
+@pytest.mark.parametrize("seed", range(3))
+def test_rotation_vector_jacobian_matches_finite_differences(view, seed):
+    """The attitude as a rotation vector θ about R₀, at θ ≠ 0 and through both conventions' locks."""
+    from adjust.models.rotation import attitude_rotation
+    rng = np.random.default_rng(200 + seed)
+    pitch = {"nadir": -90.0, "zenith": 90.0, "oblique": -40.0, "horizontal": 0.0}[view]
+    reference = attitude_rotation("heading-pitch-roll", np.radians([60.0, pitch, 5.0]))
+    blocks = _blocks(seed=seed)
+    # landmarks in front of the camera: along its axis f = −R₀ e₃, spread across it
+    centre = np.r_[blocks[0], blocks[1]]
+    for i in range(6):
+        p = centre - 400 * reference[:, 2] + reference[:, :2] @ rng.uniform(-150, 150, 2)
+        blocks[5 + 2 * i], blocks[6 + 2 * i] = p[:2], p[2:]
+    blocks[2] = rng.normal(0, 0.2, 3)                       # θ away from 0: the right Jacobian matters
+    model = TiltedPhoto(6, reference=reference)
+    for a, n in zip(model.jacobian(*blocks), numerical_jacobian(model, blocks)):
+        assert a.shape == n.shape
+        assert np.allclose(a, n, rtol=0, atol=FD_RTOL * max(np.max(np.abs(n)), 1e-12))
+
+
+def test_rotation_vector_at_zero_is_the_reference_attitude():
+    from adjust.models.rotation import attitude_rotation
+    blocks = _blocks()
+    reference = attitude_rotation("heading-pitch-roll", blocks[2])
+    local = list(blocks)
+    local[2] = np.zeros(3)
+    assert np.allclose(TiltedPhoto(6, reference=reference).predict(*local), TiltedPhoto(6).predict(*blocks),
+                       rtol=1e-12)
+
+
 def test_level_undistorted_photo_reduces_to_the_one_dimensional_model():
     blocks = _blocks(k1=0.0)
     blocks[2] = np.array([blocks[2][0], 0.0, 0.0])             # no pitch, no roll
