@@ -237,3 +237,41 @@ HOEPKE = {
 6.0879679e+00 -8.0558460e-01 -6.9311949e-01 -4.3512841e-01 4.4896359e+00 4.1216902e-01 -2.8592028e-01
 5.7948283e+00 3.1081758e-01 5.1659894e+00""".split(),
 }
+
+# ---------------------------------------------------------------- space resections of aerial photos
+# /work/shared/reference/resections.json (its README): image x right, y up, positive photo, in mm; object
+# coordinates right-handed, Z up, in m.  Columns of the points: x, y, X, Y, Z.
+#
+# E. M. Mikhail, J. S. Bethel, J. C. McGlone, Introduction to Modern Photogrammetry, Wiley 2001, sample data
+# as in github jeffwalton/photogrammetry-resection (resect.inp, cam.inp; single_photo_resection.ipynb, the
+# stored output of scipy's leastsq).  M = M_κ M_φ M_ω object → camera: our omega-phi-kappa.
+WALTON = {
+    "focal_mm": 152.222,
+    "points": {"ph12": [56.515, -78.969, 913928.64, 575198.44, 189.64],
+               "t19": [1.242, 1.134, 914270.77, 575432.35, 191.26],
+               "ph11": [95.576, 97.171, 914684.64, 575022.09, 186.72],
+               "ph21": [-70.988, 92.733, 914662.47, 575738.30, 191.94],
+               "s311": [0.651, -30.068, 914137.97, 575435.45, 190.69]},
+    "start": ([914250.0, 575400.0, 800.0], [0.0, 0.0, -1.57]),                 # cam.inp: XYZ [m], ω φ κ [rad]
+    "centre": [914260.4218627542, 575441.8355519563, 839.1304372341308],       # printed (scipy leastsq)
+    "omega_phi_kappa_rad": [-0.006507481143624354, -0.008521803654879007, -1.5753221236896509],
+    "ssr_mm2": 0.000751104878973308,
+    # the notebook's BFGS run differs from its leastsq by up to 2e-4 m: the printed digits beyond that are the
+    # optimiser's stopping point, not the least-squares minimum
+    "centre_digits": 1e-3, "angle_digits": 1e-7,
+}
+
+# Space resection example of the Wuhan University photogrammetry textbook (f = 153.24 mm, scale 1:40 000,
+# x0 = y0 = 0), widely quoted.  Its rotation: R = R_φ(Y) R_ω(X) R_κ(Z) camera → object, R_φ =
+# [[cos, 0, −sin], [0, 1, 0], [sin, 0, cos]], R_ω, R_κ counter-clockwise about X and Z (φ-ω-κ, Y primary).
+# The textbook's approximate values: Xs, Ys the mean of the points, Zs = m f + mean Z, angles 0.
+WUHAN = {
+    "focal_mm": 153.24, "scale": 40000,
+    "points": {"1": [-86.15, -68.99, 36589.41, 25273.32, 2195.17],
+               "2": [-53.40, 82.21, 37631.08, 31324.51, 728.69],
+               "3": [-14.78, -76.63, 39100.97, 24934.98, 2386.50],
+               "4": [10.46, 64.43, 40426.54, 30319.81, 757.31]},
+    "centre": [39795.45, 27476.46, 7572.69],                                   # printed, to 0.01 m
+    "phi_omega_kappa_rad": [-0.003987, 0.002114, -0.067578],                   # printed, to 1e-6 rad
+    "centre_digits": 0.01, "angle_digits": 1e-6,
+}

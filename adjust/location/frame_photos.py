@@ -1,28 +1,57 @@
-"""Tilted 3-D ("frame") photos in the photo-location problem: blocks, initial values, the group.
+"""Frame photos (tilted 3-D, aerial or terrestrial) in the photo-location problem: blocks, starts, the checks.
 
 A frame photo observes both image coordinates (u right, v up) of landmarks with
 heights, through :class:`~adjust.models.tilted.TiltedPhoto`.  Heights are blocks
 of their own (``station:<id>:z``, ``landmark:<id>:z``), so one-dimensional photos
 of the same station and landmarks share the horizontal blocks.
 
-Initial values: the station's (x, y) and the heading κ, c, u₀ come from the
-one-dimensional machinery applied to u (the closed form, the linear camera fit);
-then, with the pitch set to 0 and small angles, v_i ≈ A − c (z_S − z_i)/d_i with
-d_i the horizontal distance, which is linear in (A, z_S): A is v₀ (free
-interior) or v₀ − c τ (calibrated), z_S the station height unless it is given.
+The attitude block is the rotation vector θ of R = R₀ exp([θ]×) about the start
+rotation R₀ (:mod:`adjust.models.rotation`): the iteration meets no gimbal lock,
+whichever way the camera looks.  The result reports R in the photo's
+``attitude`` convention (heading-pitch-roll or omega-phi-kappa), its covariance
+carried by ∂(angles)/∂θ.
+
+The start, in order of preference: what the file gives (the station's ``xy0``
+and ``z0`` or ``z``, the photo's ``attitude0``), the rest from a closed-form
+resection — for a calibrated photo, Grunert's three-point resection on every
+triple (or a seeded sample) with the pose that all landmarks agree with best
+(none behind the camera, the smallest rms reprojection error), and the DLT too
+from six landmarks on; for a free interior orientation, the DLT (six landmarks
+not on one plane).  Only a free camera with too few or coplanar landmarks falls
+back to the level start of the one-dimensional machinery: the station and
+heading from u, then v_i ≈ A − c (z_S − z_i)/d_i, linear in (A, z_S).
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from adjust.models import fit_camera, fit_orientation
+from adjust.models.rotation import ANGLE_LABELS, angle_jacobian, attitude_angles, attitude_rotation, exp_rotation
+from adjust.models.space_resection import best_pose, depths, dlt_frame, pose_score
 from adjust.models.tilted import TiltedPhoto
 
 from adjust.engine.model import ObservationGroup
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, ParameterBlock
+from adjust.errors import SolveError
+from adjust.kernels.search import subsets
+from adjust.location.initial import initial_station
+from adjust.output.files import wrapped_degrees
 
-__all__ = ["height_blocks", "frame_photo", "initial_height_and_level"]
+__all__ = ["FrameStart", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",
+           "frame_parameters", "landmarks_behind", "behind_in_result", "require_in_front"]
+
+
+@dataclass(frozen=True)
+class FrameStart:
+    """The start of one frame photo: R₀ (camera → world), the centre S [m], (c, u₀, v₀) and where they come from."""
+
+    rotation: np.ndarray
+    centre: np.ndarray
+    interior: tuple
+    source: str
 
 
 def height_blocks(problem, heights):
@@ -52,26 +81,91 @@ def initial_height_and_level(photo, points, heights, station_xy, c, station_z=No
     return float(z), float(level)
 
 
-def frame_photo(problem, photo, station_xy, station_z):
-    """Parameter blocks and the observation group of one frame photo.
+def _points(problem, photo):
+    return np.array([[*problem.landmarks[k].xy, problem.landmarks[k].z] for k in photo.landmarks])
 
-    Returns ``(blocks, group)``; ``station_z`` is the (initial) height of its station.
+
+def _level_start(problem, photo):
+    """The start of a free camera from the one-dimensional machinery (u), pitch 0 and v's level."""
+    points = _points(problem, photo)
+    xy, source = initial_station(problem, photo.station)
+    kappa, c, u0 = fit_camera(xy, points[:, :2], photo.u)
+    z, v0 = initial_height_and_level(photo, points[:, :2], points[:, 2], xy, c, problem.stations[photo.station].z)
+    return FrameStart(attitude_rotation("heading-pitch-roll", [kappa, 0.0, 0.0]), np.r_[xy, z], (c, u0, v0),
+                      f"{source}, level")
+
+
+def closed_form_start(problem, photo):
+    """The :class:`FrameStart` of a frame photo from its own landmarks alone (see the module docstring)."""
+    points, uv = _points(problem, photo), np.column_stack([photo.u, photo.v])
+    candidates = []
+    dlt = dlt_frame(points, uv)
+    if photo.focal is not None:
+        interior = (photo.focal, photo.principal_point, photo.principal_point_v)
+        pose = best_pose(points, uv, interior, subsets(len(points), 3))
+        if pose is not None:
+            candidates.append((pose[2:], FrameStart(pose[0], pose[1], interior,
+                                                    f"three-point resection (photo {photo.id})")))
+    elif dlt is not None:
+        interior = dlt[2]
+    if dlt is not None:
+        candidates.append((pose_score(dlt[0], dlt[1], interior, points, uv),
+                           FrameStart(dlt[0], dlt[1], interior, f"DLT (photo {photo.id})")))
+    candidates = [c for c in candidates if np.isfinite(c[0][1])]
+    if not candidates:
+        if photo.focal is None:
+            return _level_start(problem, photo)
+        raise SolveError(f"photo {photo.id!r}: no closed-form resection (its landmarks are collinear, or no three "
+                         f"of them are seen along distinct rays); give the station's xy0 and z0 and the photo's "
+                         f"attitude0")
+    return min(candidates, key=lambda c: c[0])[1]
+
+
+def frame_starts(problem, given=True):
+    """``{photo id: FrameStart}`` of every frame photo: the file's start where given (``given``), else closed form.
+
+    The station's given ``z`` is always used: it is known, not a start.
     """
-    points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
-    heights = np.array([problem.landmarks[k].z for k in photo.landmarks])
+    starts = {}
+    for photo in problem.photos:
+        if photo.camera != "frame":
+            continue
+        station = problem.stations[photo.station]
+        xy0 = station.xy0 if given else None
+        z0 = station.z if station.z is not None else (station.z0 if given else None)
+        attitude0 = photo.attitude0 if given else None
+        complete = xy0 is not None and z0 is not None and attitude0 is not None and photo.focal is not None
+        closed = None if complete else closed_form_start(problem, photo)
+        centre = closed.centre.copy() if closed is not None else np.zeros(3)
+        sources = []
+        if xy0 is not None:
+            centre[:2] = xy0
+            sources.append("xy0")
+        if z0 is not None:
+            centre[2] = z0
+            sources.append("z" if station.z is not None else "z0")
+        if attitude0 is not None:
+            rotation = attitude_rotation(photo.attitude, attitude0)
+            sources.append("attitude0")
+        else:
+            rotation = closed.rotation
+        interior = ((photo.focal, photo.principal_point, photo.principal_point_v) if photo.focal is not None
+                    else closed.interior)
+        if closed is not None and (attitude0 is None or xy0 is None or z0 is None or photo.focal is None):
+            sources.append(closed.source)
+        starts[photo.id] = FrameStart(rotation, centre, interior, ", ".join(sources))
+    return starts
+
+
+def frame_photo(problem, photo, start):
+    """Parameter blocks and the observation group of one frame photo started from ``start`` (:class:`FrameStart`).
+
+    Returns ``(blocks, group)``; the attitude block is the rotation vector θ about ``start.rotation``.
+    """
     calibrated = photo.focal is not None
-    if calibrated:
-        c, u0, v0 = photo.focal, photo.principal_point, photo.principal_point_v
-        kappa = fit_orientation(station_xy, points, photo.u, c, u0)
-        _, level = initial_height_and_level(photo, points, heights, station_xy, c, station_z)
-        pitch = (v0 - level) / c
-    else:
-        kappa, c, u0 = fit_camera(station_xy, points, photo.u)
-        _, v0 = initial_height_and_level(photo, points, heights, station_xy, c, station_z)
-        pitch = 0.0
     pid = photo.id
-    blocks = [ParameterBlock(f"photo:{pid}:attitude", [kappa, pitch, 0.0], ("heading", "pitch", "roll")),
-              ParameterBlock(f"photo:{pid}:interior", [c, u0, v0],
+    blocks = [ParameterBlock(f"photo:{pid}:attitude", [0.0, 0.0, 0.0], ("theta_x", "theta_y", "theta_z")),
+              ParameterBlock(f"photo:{pid}:interior", list(start.interior),
                              ("principal_distance", "principal_point_u", "principal_point_v"),
                              FIXED if calibrated else FREE),
               ParameterBlock(f"photo:{pid}:distortion", [0.0], ("k1",), FREE if photo.distortion else FIXED)]
@@ -81,4 +175,83 @@ def frame_photo(problem, photo, station_xy, station_z):
         names += (f"landmark:{k}", f"landmark:{k}:z")
     values = np.column_stack([photo.u, photo.v]).ravel()
     labels = tuple(f"{k}.{axis}" for k in photo.landmarks for axis in "uv")
-    return blocks, ObservationGroup(f"photo:{pid}", TiltedPhoto(len(points)), names, values, photo.covariance, labels)
+    model = TiltedPhoto(len(photo.landmarks), reference=start.rotation)
+    return blocks, ObservationGroup(f"photo:{pid}", model, names, values, photo.covariance, labels)
+
+
+def _rotation(result, photo):
+    """(R, θ) of a frame photo in an adjustment result."""
+    group = next(g for g in result.adjustment.groups if g.name == f"photo:{photo.id}")
+    theta = result.value(f"photo:{photo.id}:attitude")
+    return group.model.reference @ exp_rotation(theta), theta
+
+
+def frame_parameters(result, photo):
+    """The reported camera of a frame photo: its angles [deg] in the photo's convention, interior, k₁.
+
+    ``{label: {"value", "sigma", "sigma_post", "status"}}``; the angles' covariance is J Σ_θ Jᵀ with
+    J = ∂(angles)/∂θ (:func:`~adjust.models.rotation.angle_jacobian`).
+    """
+    post = result.variance_factor is not None
+    rotation, theta = _rotation(result, photo)
+    name = f"photo:{photo.id}:attitude"
+    jacobian = angle_jacobian(photo.attitude, rotation, theta)
+    angles = attitude_angles(photo.attitude, rotation)
+    covariances = [jacobian @ result.covariance(name) @ jacobian.T]
+    covariances.append(jacobian @ result.covariance(name, posterior=True) @ jacobian.T if post else None)
+    s_prior, s_post = (None if c is None else np.degrees(np.sqrt(np.diag(c))) for c in covariances)
+    out = {}
+    for i, label in enumerate(ANGLE_LABELS[photo.attitude]):
+        out[f"{label}_deg"] = {"value": wrapped_degrees(angles[i]), "sigma": float(s_prior[i]),
+                               "sigma_post": None if s_post is None else float(s_post[i]), "status": "free"}
+    for block, labels in ((f"photo:{photo.id}:interior",
+                           ("principal_distance", "principal_point_u", "principal_point_v")),
+                          (f"photo:{photo.id}:distortion", ("k1",))):
+        value = result.value(block)
+        status = result.adjustment.blocks[block].status
+        sd = np.sqrt(np.diag(result.covariance(block)))
+        sd_post = np.sqrt(np.diag(result.covariance(block, posterior=True))) if post else None
+        for i, label in enumerate(labels):
+            out[label] = {"value": float(value[i]), "sigma": float(sd[i]),
+                          "sigma_post": None if sd_post is None else float(sd_post[i]), "status": status}
+    return out
+
+
+def landmarks_behind(photo, rotation, centre, points):
+    """Ids of the photo's landmarks (points (n, 3)) not in front of the camera (R, S): depth f·(X − S) ≤ 0.
+
+    f is the optical axis in the world frame (the full 3-D direction of view, not its heading).
+    """
+    return [k for k, d in zip(photo.landmarks, depths(rotation, centre, points)) if not d > 0]
+
+
+def reported_behind(problem, photo, station, parameters):
+    """:func:`landmarks_behind` at a reported solution: the station estimate and the photo's parameters [deg]."""
+    angles = np.radians([parameters[f"{a}_deg"]["value"] for a in ANGLE_LABELS[photo.attitude]])
+    return landmarks_behind(photo, attitude_rotation(photo.attitude, angles), np.r_[station.xy, station.z],
+                            _points(problem, photo))
+
+
+def behind_in_result(problem, result):
+    """``{photo id: [landmarks behind]}`` of the frame photos of an adjustment result (adjusted landmarks)."""
+    out = {}
+    for photo in problem.photos:
+        if photo.camera != "frame":
+            continue
+        rotation, _ = _rotation(result, photo)
+        centre = np.r_[result.value(f"station:{photo.station}"), result.value(f"station:{photo.station}:z")]
+        points = np.array([np.r_[result.value(f"landmark:{k}"), result.value(f"landmark:{k}:z")]
+                           for k in photo.landmarks])
+        behind = landmarks_behind(photo, rotation, centre, points)
+        if behind:
+            out[photo.id] = behind
+    return out
+
+
+def require_in_front(problem, behind, tried):
+    """Raise :class:`~adjust.errors.SolveError` naming the landmarks behind each frame photo (``behind``)."""
+    if behind:
+        named = "; ".join(f"photo {pid}: {', '.join(ids)}" for pid, ids in behind.items())
+        raise SolveError(f"{problem.source}: the adjustment ends with landmarks behind the camera ({named}), "
+                         f"started from {tried}: a false minimum; give the station's xy0 and z0 and the photo's "
+                         f"attitude0 nearer the truth, or check the image coordinates (u right, v up)")

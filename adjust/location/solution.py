@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction
+from adjust.location.frame_photos import frame_parameters, reported_behind
 from adjust.location.initial import initial_camera
 from adjust.location.survey import instrument_estimates, survey_rows
 from adjust.output.files import json_list, wrapped_degrees
@@ -92,14 +93,17 @@ def _camera_warnings(problem, stations, photos):
         if "principal_distance" not in params:
             continue
         c = params["principal_distance"]["value"]
-        heading = params.get("kappa_deg", params.get("heading_deg"))
+        heading = params.get("kappa_deg")
         if c < 0:
             warnings.append(f"photo {photo.id}: the principal distance is negative ({c:.1f}): the image is "
                             f"mirrored, or the map is (x must point east, y north, u grow to the right)")
-        kappa = np.radians(heading["value"])
-        axis = np.array([np.cos(kappa), np.sin(kappa)])
-        xy = stations[photo.station].xy
-        behind = [k for k in photo.landmarks if (problem.landmarks[k].xy - xy) @ axis <= 0]
+        if photo.camera == "frame":     # the 3-D optical axis, not the heading
+            behind = reported_behind(problem, photo, stations[photo.station], params)
+        else:
+            kappa = np.radians(heading["value"])
+            axis = np.array([np.cos(kappa), np.sin(kappa)])
+            xy = stations[photo.station].xy
+            behind = [k for k in photo.landmarks if (problem.landmarks[k].xy - xy) @ axis <= 0]
         if behind:
             warnings.append(f"photo {photo.id}: landmark(s) {', '.join(behind)} behind the camera")
     return warnings
@@ -191,10 +195,8 @@ class Solution:
         for photo in problem.photos:
             entry = {"station": photo.station, "camera": photo.camera, "parameters": {}}
             if photo.camera == "frame":
-                layout = ((f"photo:{photo.id}:attitude", ("heading_deg", "pitch_deg", "roll_deg"), np.degrees),
-                          (f"photo:{photo.id}:interior",
-                           ("principal_distance", "principal_point_u", "principal_point_v"), None),
-                          (f"photo:{photo.id}:distortion", ("k1",), None))
+                entry["parameters"] = frame_parameters(result, photo)
+                layout = ()
             else:
                 layout = ((f"photo:{photo.id}:orientation", ("kappa_deg",), np.degrees),
                           (f"photo:{photo.id}:interior", ("principal_distance", "principal_point"), None))

@@ -26,15 +26,15 @@ import os
 
 import numpy as np
 
-from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance, fit_camera
+from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance
 from adjust.models.cross_ratio import image_cross_ratios
 
 from adjust.location.configuration import WEAK_CONDITION, check_problem, check_solution, check_station, explain_singularity
 from adjust.engine.datum import solve_inner_constraints
 from adjust.stats.diagnostics import Diagnostics
 from adjust.engine.adjustment import Adjustment
-from adjust.location.frame_photos import frame_photo, height_blocks, initial_height_and_level
-from adjust.errors import ProblemError, SingularConfigurationError, SolveError
+from adjust.location.frame_photos import behind_in_result, frame_photo, frame_starts, height_blocks, require_in_front
+from adjust.errors import ConvergenceError, ProblemError, SingularConfigurationError, SolveError
 from adjust.location.initial import initial_camera, initial_station
 from adjust.engine.model import ObservationGroup
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, JointPrior, ParameterBlock
@@ -72,11 +72,12 @@ def _require_distinct_image_coordinates(problem, photo, what):
                 f"(a cross-ratio would be 0, 1 or infinite); the collinearity model can")
 
 
-def build_adjustment(problem, model="collinearity", linear_solver="auto"):
+def build_adjustment(problem, model="collinearity", linear_solver="auto", given_starts=True):
     """The :class:`~adjust.engine.adjustment.Adjustment` of a problem, with initial values.
 
     On the sparse path (``linear_solver``, see :class:`~adjust.engine.adjustment.Adjustment`)
-    the landmarks are the blocks eliminated by the Schur complement.
+    the landmarks are the blocks eliminated by the Schur complement.  ``given_starts`` False: frame
+    photos and their stations start from the closed-form resection, not from the file's xy0, z0, attitude0.
 
     Returns
     -------
@@ -101,22 +102,28 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto"):
     # own photos alone: the joint adjustment then starts from locally consistent stations
     refine = sum(1 for sid in problem.stations if problem.photos_of(sid)) > 1
     refined = _own_resections(problem) if refine else {}
+    frames = frame_starts(problem, given_starts)
     for sid in problem.stations:
         if not problem.photos_of(sid) and sid not in surveyed:
             continue
+        framed = [frames[p.id] for p in sorted(problem.photos_of(sid), key=lambda p: -len(p.landmarks))
+                  if p.id in frames]
         if sid in refined:
             xy, source = refined[sid]
+        elif framed:
+            xy, source = framed[0].centre[:2], framed[0].source
         elif problem.photos_of(sid):
             xy, source = initial_station(problem, sid)
         else:
             xy, source = _survey_start(problem, sid)
-        check_station(problem, sid, xy)  # a start on a landmark would divide by zero
+        if len(framed) < len(problem.photos_of(sid)):
+            check_station(problem, sid, xy)  # a start on a landmark would divide by zero (a 1-D photo)
         initial[sid] = {"xy": [float(v) for v in xy], "source": source}
         blocks.append(ParameterBlock(f"station:{sid}", xy, ("x", "y")))
     for lid, landmark in problem.landmarks.items():
         blocks.append(ParameterBlock(f"landmark:{lid}", landmark.xy, ("x", "y"),
                                      FIXED if landmark.fixed else STOCHASTIC, landmark.covariance))
-    heights = _station_heights(problem, initial)
+    heights = _station_heights(problem, initial, frames)
     if heights or any(lm.z is not None for lm in problem.landmarks.values()):
         blocks += height_blocks(problem, heights)
     groups = []
@@ -125,8 +132,7 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto"):
         station = f"station:{photo.station}"
         landmark_blocks = tuple(f"landmark:{k}" for k in photo.landmarks)
         if photo.camera == "frame":
-            frame_blocks, group = frame_photo(problem, photo, np.array(initial[photo.station]["xy"]),
-                                              heights[photo.station][0])
+            frame_blocks, group = frame_photo(problem, photo, frames[photo.id])
             blocks += frame_blocks
             groups.append(group)
         elif model == "collinearity":
@@ -240,24 +246,15 @@ def _survey_start(problem, sid):
                      f"landmark); give [[stations]] xy0")
 
 
-def _station_heights(problem, initial):
-    """``{station: (z, fixed)}`` for the stations of frame photos: the given z, a z0, or an estimate."""
+def _station_heights(problem, initial, frames):
+    """``{station: (z, fixed)}`` for the stations of frame photos: the given z, else the start of its frame
+    photo with the most landmarks (``frames``: :func:`~adjust.location.frame_photos.frame_starts`)."""
     heights = {}
     for sid, station in problem.stations.items():
-        frames = [p for p in problem.photos_of(sid) if p.camera == "frame"]
-        if not frames:
+        framed = [p for p in sorted(problem.photos_of(sid), key=lambda p: -len(p.landmarks)) if p.id in frames]
+        if not framed:
             continue
-        if station.z is not None:
-            heights[sid] = (station.z, True)
-        elif station.z0 is not None:
-            heights[sid] = (station.z0, False)
-        else:
-            photo = frames[0]
-            points = _points(problem, photo)
-            z = np.array([problem.landmarks[k].z for k in photo.landmarks])
-            xy = np.array(initial[sid]["xy"])
-            c = photo.focal if photo.focal is not None else fit_camera(xy, points, photo.u)[1]
-            heights[sid] = (initial_height_and_level(photo, points, z, xy, c)[0], False)
+        heights[sid] = (station.z, True) if station.z is not None else (float(frames[framed[0].id].centre[2]), False)
         initial[sid]["z"] = heights[sid][0]
     return heights
 
@@ -362,30 +359,28 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
     if method == "closed-form":
         return _closed_form(problem, confidence, warnings)
     adjustment, initial = build_adjustment(problem, model, linear_solver)
-    components = robust_info = None
+    checked = list(warnings)
     try:
-        if vce:
-            result, estimated, _ = estimate_variance_components(
-                adjustment, variance_component_groups(problem, model), **options)
-            components = {c.name: c for c in estimated}
-        elif robust:
-            result, weights, iterations, scale = robust_adjustment(adjustment, robust, **options)
-            rejected = sum(int(np.sum(w <= REJECTED_WEIGHT)) for w in weights.values())
-            robust_info = {"estimator": robust, "iterations": iterations, "weights": weights, "scale": scale,
-                           "rejected": rejected}
-        elif problem.datum == "inner":
-            result = solve_inner_constraints(adjustment, network_blocks(adjustment), **options)
-        else:
-            result = adjustment.solve(**options)
-    except NotEstimableError as exc:   # vce on a problem without the redundancy for it
-        result = adjustment.solve(**options)
-        warnings = list(warnings) + [f"vce ignored: {exc}"]
-    except SingularConfigurationError as exc:
-        start = {sid: np.array(info["xy"]) for sid, info in initial.items()}
-        reasons = explain_singularity(problem, start)
-        datum = datum_reason(adjustment) if problem.survey else None
-        reasons = ([datum] if datum else []) + reasons
-        raise SingularConfigurationError(str(exc) + "".join(f"; {r}" for r in reasons)) from None
+        result, components, robust_info, warnings = _adjust(problem, adjustment, initial, vce, robust, model,
+                                                            checked, options)
+        behind = behind_in_result(problem, result)
+        failure = ("ended with landmarks behind the camera "
+                   f"({'; '.join(f'photo {k}: ' + ', '.join(v) for k, v in behind.items())})")
+    except ConvergenceError as exc:
+        if not _given_frame_starts(problem):
+            raise
+        behind, failure = True, f"did not converge ({exc})"
+    if behind and _given_frame_starts(problem):
+        # a false minimum (or none) from the file's start: once more from the closed-form resection
+        restart = [f"the file's start {failure}: restarted from the closed-form resection"]
+        adjustment, initial = build_adjustment(problem, model, linear_solver, given_starts=False)
+        result, components, robust_info, warnings = _adjust(problem, adjustment, initial, vce, robust, model,
+                                                            checked + restart, options)
+        behind = behind_in_result(problem, result)
+        tried = "the file's start and from the closed-form resection"
+    else:
+        tried = ", ".join(dict.fromkeys(info["source"] for info in initial.values()))
+    require_in_front(problem, behind, tried)
     diagnostics = Diagnostics(result, alpha=alpha, alpha0=alpha0, beta0=beta0,
                               reliability_blocks=[f"station:{sid}" for sid in initial], reliability_scope="concerned",
                               excluded=robust_info["rejected"] if robust_info else 0)
@@ -412,6 +407,42 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
             solution.warnings.append(f"variance component {c.name!r} is not estimable (redundancy "
                                      f"{c.redundancy:.2f}) and was held at 1")
     return solution
+
+
+def _given_frame_starts(problem):
+    """Whether a frame photo starts from something the file gives (xy0, z0, attitude0) rather than its closed form."""
+    frames = [p for p in problem.photos if p.camera == "frame"]
+    return any(problem.stations[p.station].xy0 is not None or problem.stations[p.station].z0 is not None
+               or p.attitude0 is not None for p in frames)
+
+
+def _adjust(problem, adjustment, initial, vce, robust, model, warnings, options):
+    """(result, variance components, robust info, warnings) of the adjustment as asked for."""
+    components = robust_info = None
+    try:
+        if vce:
+            result, estimated, _ = estimate_variance_components(
+                adjustment, variance_component_groups(problem, model), **options)
+            components = {c.name: c for c in estimated}
+        elif robust:
+            result, weights, iterations, scale = robust_adjustment(adjustment, robust, **options)
+            rejected = sum(int(np.sum(w <= REJECTED_WEIGHT)) for w in weights.values())
+            robust_info = {"estimator": robust, "iterations": iterations, "weights": weights, "scale": scale,
+                           "rejected": rejected}
+        elif problem.datum == "inner":
+            result = solve_inner_constraints(adjustment, network_blocks(adjustment), **options)
+        else:
+            result = adjustment.solve(**options)
+    except NotEstimableError as exc:   # vce on a problem without the redundancy for it
+        result = adjustment.solve(**options)
+        warnings = warnings + [f"vce ignored: {exc}"]
+    except SingularConfigurationError as exc:
+        start = {sid: np.array(info["xy"]) for sid, info in initial.items()}
+        reasons = explain_singularity(problem, start)
+        datum = datum_reason(adjustment) if problem.survey else None
+        reasons = ([datum] if datum else []) + reasons
+        raise SingularConfigurationError(str(exc) + "".join(f"; {r}" for r in reasons)) from None
+    return result, components, robust_info, warnings
 
 
 def _closed_form(problem, confidence=0.95, warnings=()):

@@ -44,6 +44,7 @@ from pathlib import Path
 import numpy as np
 
 from adjust.errors import ProblemError
+from adjust.models.rotation import ANGLE_LABELS, ATTITUDES
 from adjust.problem.survey import SECTIONS, parse_instruments, parse_survey
 
 try:
@@ -124,6 +125,10 @@ class Photo:
     v: np.ndarray | None = None
     principal_point_v: float | None = None
     distortion: bool = False
+    #: frame photos: the convention the attitude is reported in (:data:`adjust.models.rotation.ATTITUDES`)
+    #: and its start [rad] in that convention (None: from the closed-form resection)
+    attitude: str = "heading-pitch-roll"
+    attitude0: np.ndarray | None = None
 
     @property
     def n_observations(self) -> int:
@@ -466,7 +471,8 @@ def _landmark_covariances(rd, data, landmarks):
 def _photo(rd, entry, where, landmarks, seen):
     rd.table(entry, where)
     rd.keys(entry, where, required=("id", "station", "u"),
-            optional=("camera", "sigma", "cov", "focal", "u0", "name", "v", "v0", "distortion"))
+            optional=("camera", "sigma", "cov", "focal", "u0", "name", "v", "v0", "distortion", "attitude",
+                      "attitude0"))
     ident = rd.text(entry["id"], f"{where}.id")
     if ident in seen:
         rd.fail(f"{where}.id", f"duplicate photo id {ident!r}")
@@ -477,9 +483,9 @@ def _photo(rd, entry, where, landmarks, seen):
         rd.fail(f"{where}.camera", f"expected 'projective', 'calibrated' or 'frame', got {_show(camera)}")
     if camera == "frame":
         return _frame_photo(rd, entry, where, landmarks, ident, station)
-    for key in ("v", "v0", "distortion"):
+    for key in ("v", "v0", "distortion", "attitude", "attitude0"):
         if key in entry:
-            rd.fail(f"{where}.{key}", "only a frame camera takes v, v0 and distortion")
+            rd.fail(f"{where}.{key}", "only a frame camera takes v, v0, distortion, attitude and attitude0")
     u_table = _u_table(rd, entry, where, landmarks)
     u = np.array([rd.number(v, f"{where}.u.{k}") for k, v in u_table.items()])
     covariance = rd.covariance(entry, where, u.size, allow_fixed=False)
@@ -536,7 +542,17 @@ def _frame_photo(rd, entry, where, landmarks, ident, station):
     distortion = entry.get("distortion", False)
     if not isinstance(distortion, bool):
         rd.fail(f"{where}.distortion", f"expected true or false, got {_show(distortion)}")
-    return Photo(ident, station, "frame", keys, u, covariance, focal, u0, v, v0, distortion)
+    attitude = entry.get("attitude", ATTITUDES[0])
+    if not isinstance(attitude, str) or attitude not in ATTITUDES:
+        rd.fail(f"{where}.attitude", f"expected {' or '.join(repr(a) for a in ATTITUDES)}, got {_show(attitude)}")
+    attitude0 = None
+    if "attitude0" in entry:
+        given = entry["attitude0"]
+        if not isinstance(given, list) or len(given) != 3:
+            rd.fail(f"{where}.attitude0", f"expected three angles [deg] ({', '.join(ANGLE_LABELS[attitude])}), "
+                    f"got {_show(given)}")
+        attitude0 = np.radians([rd.number(a, f"{where}.attitude0[{i}]") for i, a in enumerate(given)])
+    return Photo(ident, station, "frame", keys, u, covariance, focal, u0, v, v0, distortion, attitude, attitude0)
 
 
 def _check_counts(rd, problem):
