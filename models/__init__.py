@@ -10,7 +10,11 @@ parameter blocks it touches; closed forms live beside the model they solve.
 * :mod:`.chasles` — the article's closed form: intersection of two Chasles
   conics and its closed-form covariance;
 * :mod:`.resection` — initial values: a camera given its station, and the
-  three-ray resection of a calibrated photo.
+  three-ray resection of a calibrated photo;
+* :mod:`.collinearity`, :mod:`.tilted` — frame photos (both image coordinates);
+  :mod:`.rotation` — their attitude (rotation vector, omega-phi-kappa,
+  heading-pitch-roll); :mod:`.space_resection` — their closed-form starts (DLT,
+  Grunert's three points).
 """
 
 from .chasles import ChaslesSolution, chasles_conic, chasles_station, closed_form_covariance
