@@ -15,6 +15,7 @@ import numpy as np
 from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction
 from adjust.location.estimates import (CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row,
                                        result_document)
+from adjust.location.frame_photos import frame_parameters, reported_behind
 from adjust.location.initial import initial_camera
 from adjust.location.survey import instrument_estimates, survey_rows
 from adjust.output.files import json_list
@@ -98,18 +99,19 @@ def _camera_warnings(problem, stations, cameras):
         if c < 0:
             warnings.append(f"photo {photo.id}: the principal distance is negative ({c:.1f}): the image is "
                             f"mirrored, or the map is (x must point east, y north, u grow to the right)")
-        axis = np.array([np.cos(camera.kappa), np.sin(camera.kappa)])
-        xy = stations[photo.station].xy
-        behind = [k for k in photo.landmarks if (problem.landmarks[k].xy - xy) @ axis <= 0]
+        if photo.camera == "frame":     # the 3-D optical axis, not the heading
+            behind = reported_behind(problem, photo, stations[photo.station], camera)
+        else:
+            axis = np.array([np.cos(camera.kappa), np.sin(camera.kappa)])
+            xy = stations[photo.station].xy
+            behind = [k for k in photo.landmarks if (problem.landmarks[k].xy - xy) @ axis <= 0]
         if behind:
             warnings.append(f"photo {photo.id}: landmark(s) {', '.join(behind)} behind the camera")
     return warnings
 
 
-#: The camera blocks of each kind of photo: (block suffix, parameter names, angles?).
-_FRAME_LAYOUT = (("attitude", ("heading", "pitch", "roll"), True),
-                 ("interior", ("principal_distance", "principal_point_u", "principal_point_v"), False),
-                 ("distortion", ("k1",), False))
+#: The camera blocks of a horizontal photo: (block suffix, parameter names, angles?); frame photos:
+#: :func:`~adjust.location.frame_photos.frame_parameters`.
 _HORIZONTAL_LAYOUT = (("orientation", ("kappa",), True), ("interior", ("principal_distance", "principal_point"), False))
 
 
@@ -217,8 +219,10 @@ class Solution:
         cameras = {}
         for photo in problem.photos:
             parameters = {}
-            if model == "collinearity" or photo.camera == "frame":
-                for suffix, names, angle in _FRAME_LAYOUT if photo.camera == "frame" else _HORIZONTAL_LAYOUT:
+            if photo.camera == "frame":
+                parameters = frame_parameters(result, photo)
+            elif model == "collinearity":
+                for suffix, names, angle in _HORIZONTAL_LAYOUT:
                     block = f"photo:{photo.id}:{suffix}"
                     value = result.value(block)
                     status = result.adjustment.blocks[block].status
