@@ -38,7 +38,9 @@ from adjust.engine.backends import BACKENDS  # noqa: E402
 from adjust.engine.backends.ceres import GroupCost, ceres_covariance, ceres_problem  # noqa: E402
 from adjust.cli import main  # noqa: E402
 from adjust.errors import ConvergenceError, ProblemError, SingularConfigurationError  # noqa: E402
+from adjust.engine.datum import solve_inner_constraints  # noqa: E402
 from adjust.location.solver import MODELS  # noqa: E402
+from adjust.location.survey import network_blocks  # noqa: E402
 from adjust.models.survey import Directions, bearing  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -61,8 +63,18 @@ def _cases():
 CASES = _cases()
 
 
+def _adjustment(path, model):
+    """The example's adjustment; for a free network (datum = "inner") the one with its inner-constraint
+    conditions as pseudo-observations, which both backends then solve."""
+    problem = adjust.load(path)
+    adjustment, _ = adjust.build_adjustment(problem, model)
+    if problem.datum == "inner":
+        adjustment = solve_inner_constraints(adjustment, network_blocks(adjustment), ftol=0.0).adjustment
+    return adjustment
+
+
 def _both(path, model):
-    adjustment, _ = adjust.build_adjustment(adjust.load(path), model)
+    adjustment = _adjustment(path, model)
     return adjustment, adjustment.solve(ftol=0.0), adjustment.solve(backend="ceres")
 
 
@@ -107,7 +119,7 @@ def test_ceres_covariance_equals_ours(path, model):
     At the same x both invert the same ÃᵀÃ: they differ by rounding, ≤ ε·κ ≤ 1.2e-7 (the
     equilibrated condition number is ≤ 5.3e8 on the examples); 1e-6 is the issue's requirement.
     """
-    adjustment, _ = adjust.build_adjustment(adjust.load(path), model)
+    adjustment = _adjustment(path, model)
     result = adjustment.solve(ftol=0.0)
     blocks = list(adjustment.columns)                     # every estimated block, jointly
     fixed = [name for name, b in adjustment.blocks.items() if not b.estimated
