@@ -65,3 +65,15 @@ def test_an_internal_error_on_one_file_is_recorded_and_the_rest_solved(tmp_path,
                                           "message": "a defect of this program"}
     assert "copy.json" in records
     assert summary.status == 1 and summary.internal == 1 and "1 internal errors" in str(summary)
+
+
+@pytest.mark.parametrize("name", ["a-file", "/dev/null"])
+def test_the_output_folder_must_be_a_folder(capsys, tmp_path, repo_root, name):
+    out = tmp_path / name if not name.startswith("/") else name
+    if not name.startswith("/"):
+        out.write_text("keep")
+    status = main(["batch", str(repo_root / GOOD), "--out", str(out), "--workers", "0", "--no-progress"])
+    err = capsys.readouterr().err
+    assert status == 2 and err.count("\n") == 1 and "not a folder" in err
+    if not name.startswith("/"):
+        assert out.read_text() == "keep"

@@ -195,6 +195,8 @@ def batch_files(files, out, *, client=None, connect=None, files_per_task=FILES_P
     if files_per_task < 1:
         raise ProblemError(f"files_per_task must be positive, got {files_per_task}")
     out = Path(out)
+    if out.exists() and not out.is_dir():
+        raise ProblemError(f"{out}: the output folder is a file (or a device), not a folder; nothing written")
     try:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
