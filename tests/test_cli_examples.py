@@ -100,3 +100,12 @@ def test_every_format_and_method_of_an_example(capsys, path):
     assert status == (0 if takes else 2), err
     if status:
         assert err.count("\n") == 1 and ("closed" in err or "method='adjustment'" in err)
+
+
+def test_residual_plot_of_the_cross_ratio_model(capsys, tmp_path):
+    """Found by tests/test_properties.py: --model cross-ratio --plot-residuals was a KeyError ('points')."""
+    out = tmp_path / "r.png"
+    status = main(["solve", str(ROOT / "examples/barcelona_port.toml"), "--model", "cross-ratio", "--quiet",
+                   "--plot-residuals", str(out)])
+    assert status == 0, capsys.readouterr().err
+    assert out.stat().st_size > 0

@@ -251,7 +251,7 @@ def plot_residuals(solution, fig=None):
     """
     plt = _pyplot(fig)
     photos = solution.problem.photos
-    survey = [r for r in solution.observations if r.get("kind") not in (None, "image_coordinate")]
+    survey = [r for r in solution.observations if "photo" not in r and "points" in r]
     kinds = list(dict.fromkeys(r["kind"] for r in survey))
     panels = len(photos) + len(kinds)
     if panels == 0:
@@ -262,7 +262,8 @@ def plot_residuals(solution, fig=None):
     for ax, photo in zip(axes, photos):
         rows = [r for r in solution.observations if r.get("photo") == photo.id]
         _residual_bars(ax, rows, photo.id, lambda r: r["landmark"], scaled=False)
-        ax.set_ylabel("residual [image units]")
+        ratios = any(r.get("kind") == "cross_ratio" for r in rows)
+        ax.set_ylabel("residual [cross-ratio]" if ratios else "residual [image units]")
         ax.set_title(f"photo {photo.id} ({photo.camera}); bars: v, ticks: ±σ", fontsize=9)
     for ax, kind in zip(axes[len(photos):], kinds):
         rows = [r for r in survey if r["kind"] == kind]
