@@ -143,11 +143,17 @@ class Adjustment:
         # a diagonal Σ_g (the common case) whitens by a division, without a BLAS call per group
         self._diagonal = {name: np.diag(chol).copy() for name, chol in self._cholesky.items()
                           if np.count_nonzero(chol - np.diag(np.diag(chol))) == 0}
+        for diagonal in self._diagonal.values():
+            diagonal.flags.writeable = False
         self.sparse = linear_solver == "schur" or (linear_solver == "auto" and self.n_parameters > SPARSE_THRESHOLD)
 
     def cholesky(self, group):
         """L_g, the lower Cholesky factor of a group's covariance Σ_g = L_g L_gᵀ (its whitening factor; read-only)."""
         return self._cholesky[group]
+
+    def diagonal_factor(self, group):
+        """The diagonal of L_g when Σ_g is diagonal (the common ``sigma = …``), else None (read-only)."""
+        return self._diagonal.get(group)
 
     def whiten(self, group, values):
         """L_g⁻¹ values for a group's Cholesky factor L_g (a vector or a matrix of its rows)."""

@@ -129,6 +129,14 @@ class NormalEquations:
         """The sub-matrix ((ÃᵀÃ)⁻¹)[rows, cols] for index arrays ``rows``, ``cols``."""
         return self._inverse[np.ix_(rows, cols)]
 
+    def selected_rows(self, rows):
+        """((ÃᵀÃ)⁻¹)[rows, :], all columns."""
+        return self._inverse[rows]
+
+    def hat_diagonal(self):
+        """h_i = (Ã (ÃᵀÃ)⁻¹ Ãᵀ)_ii, the diagonal of the whitened hat matrix, without its n × n."""
+        return np.einsum("ij,ij->i", self.design @ self._inverse, self.design)
+
     def step_ratio(self, step):
         """max_i |δ_i| / σ_i: the size of a step against the precision of each parameter."""
         if not step.size:

@@ -16,7 +16,12 @@ Everything is evaluated at the final estimate, from one linearisation, and is
 shared by all backends.  Only the diagonal blocks of Q_vv (one per observation
 group) are formed, and only the blocks of Q_xx they need (the columns each group
 touches, :meth:`~adjust.engine.linalg.NormalEquations.selected`), so that the sparse
-path never forms the u × u inverse.
+path never forms the u × u inverse.  A group with a diagonal Σ_g (each photo's
+``sigma = …``, each landmark's) needs only the diagonal h_i of the whitened hat
+matrix H̃ = Ã Q_xx Ãᵀ σ0², taken for all rows at once from the reduced system
+(:meth:`~adjust.engine.schur.SchurNormalEquations.hat_diagonal`): a photo of n
+landmarks costs O(n), not its n × n block H̃_gg.  A full Σ_g is an m × m input,
+and its m × m block H̃_gg is then formed.
 """
 
 from __future__ import annotations
@@ -156,6 +161,18 @@ class AdjustmentResult:
             cache[group].flags.writeable = False          # shared by the statistics that use it
         return cache[group]
 
+    @cached_property
+    def hat_diagonal(self):
+        """h_i = H̃_ii = (Ã Σ_xx Ãᵀ)_ii for every row (all groups, pseudo-observations included), read-only."""
+        diagonal = self.normal_equations.hat_diagonal()
+        diagonal.flags.writeable = False
+        return diagonal
+
+    def _diagonal(self, group):
+        """(l, h): the diagonal of L_g and the group's h_i when Σ_g is diagonal, else None."""
+        factor = self.adjustment.diagonal_factor(group)
+        return None if factor is None else (factor, self.hat_diagonal[self.adjustment.rows[group]])
+
     def _inverse_factor(self, group):
         """L_g⁻¹ of one group (computed once per group, read-only)."""
         cache = self.__dict__.setdefault("_inverse_factors", {})
@@ -171,8 +188,19 @@ class AdjustmentResult:
         whitened = np.eye(chol.shape[0]) - self.hat_block(group)
         return chol @ whitened @ chol.T / self.sigma0_prior ** 2
 
+    def residual_cofactor_diagonal(self, group):
+        """(Q_vv)_ii of one group, the diagonal of :meth:`residual_cofactor` (O(m) for a diagonal Σ_g)."""
+        diagonal = self._diagonal(group)
+        if diagonal is None:
+            return np.diag(self.residual_cofactor(group)).copy()
+        factor, hat = diagonal
+        return factor * (1.0 - hat) * factor / self.sigma0_prior ** 2
+
     def redundancy_numbers(self, group):
         """r_i = (Q_vv P)_ii of one group (in [0, 1] for uncorrelated observations; Σ r_i = r)."""
+        diagonal = self._diagonal(group)
+        if diagonal is not None:
+            return 1.0 - diagonal[1]                              # L (I − H̃_gg) L⁻¹ with L diagonal
         chol = self.adjustment.cholesky(group)
         reduced = np.eye(chol.shape[0]) - self.hat_block(group)
         # (Q_vv P)_gg = L (I − H̃_gg) L⁻¹, P block-diagonal like Σ_ll
@@ -180,11 +208,18 @@ class AdjustmentResult:
 
     def weighted_residuals(self, group):
         """Σ⁻¹ v of one group (a-priori scale): the numerator of Baarda's w."""
+        factor = self.adjustment.diagonal_factor(group)
+        if factor is not None:
+            return self.residuals(group) / factor / factor
         inverse = self._inverse_factor(group)
         return inverse.T @ (inverse @ self.residuals(group))
 
     def test_weights(self, group):
         """M_ii, the diagonal of M = Σ⁻¹ Σ_vv Σ⁻¹ of one group (a-priori scale): the denominator of Baarda's w."""
+        diagonal = self._diagonal(group)
+        if diagonal is not None:
+            factor, hat = diagonal
+            return (1.0 - hat) / factor / factor
         inverse = self._inverse_factor(group)
         reduced = np.eye(inverse.shape[0]) - self.hat_block(group)
         return np.einsum("ki,kl,li->i", inverse, reduced, inverse)
@@ -196,14 +231,33 @@ class AdjustmentResult:
         correlations r_i can be negative or exceed 1, while c_i stays in [0, 1]
         (Σ_vv ≤ Σ, so M ≤ Σ⁻¹).
         """
+        diagonal = self._diagonal(group)
+        if diagonal is not None:
+            return 1.0 - diagonal[1]
         inverse = self._inverse_factor(group)
         return self.test_weights(group) / np.einsum("ki,ki->i", inverse, inverse)
 
     def influence(self, group, rows):
         """Σ_xx[rows, g] A_gᵀ Σ_g⁻¹: the shift of the parameters ``rows`` (column indices) per unit error
         of each observation of the group (∂x̂/∂l_g, a-priori scale)."""
-        columns, design = self.group_design(group)           # Ã_g = L⁻¹ A_g on its columns
-        return self.normal_equations.selected(rows, columns) @ design.T @ self._inverse_factor(group)
+        return self.influences([group], rows)[0]
+
+    def influences(self, groups, rows):
+        """:meth:`influence` of several groups at once, from one Σ_xx[rows, :] (all columns) and one
+        product with the groups' design rows: a few calls for thousands of small groups, and each
+        group's figures the same whichever groups come with it."""
+        adjustment = self.adjustment
+        slices = [adjustment.rows[g] for g in groups]
+        index = np.concatenate([np.arange(s.start, s.stop) for s in slices])
+        covariance = self.normal_equations.selected_rows(np.asarray(rows))      # Σ_xx[rows, :]
+        effect = np.asarray(self.design[index] @ covariance.T).T                 # Σ_xx[rows, :] Ã_gᵀ
+        out, offset = [], 0
+        for g, s in zip(groups, slices):
+            part = effect[:, offset:offset + s.stop - s.start]
+            offset += s.stop - s.start
+            factor = adjustment.diagonal_factor(g)
+            out.append(part / factor if factor is not None else part @ self._inverse_factor(g))
+        return out
 
     @property
     def group_names(self):

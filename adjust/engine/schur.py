@@ -52,6 +52,8 @@ __all__ = ["SchurNormalEquations", "independent_blocks", "MAX_ELIMINATED_SIZE"]
 
 #: Largest parameter block put in the eliminated set E (its N_EE block is inverted explicitly).
 MAX_ELIMINATED_SIZE = 6
+#: Numbers in one chunk of rows of T S⁻¹ (:meth:`SchurNormalEquations.hat_diagonal`): 16 MB.
+CHUNK = 2 ** 21
 
 
 def independent_blocks(pairs, sizes, candidates):
@@ -348,6 +350,46 @@ class SchurNormalEquations:
             block[np.ix_(e_rows, e_cols)] += _submatrix(self._inverse_ee, self._position[rows[e_rows]],
                                                         self._position[cols[e_cols]])
         return block / np.outer(self.scale[rows], self.scale[cols])
+
+    def selected_rows(self, rows):
+        """((ÃᵀÃ)⁻¹)[rows, :], all columns, in O(u·|rows| + |C|·|rows|) memory (never u × |C|).
+
+        (G_I S⁻¹) Gᵀ is taken as G (G_I S⁻¹)ᵀ, a sparse product row by row, so that every entry is
+        the same whatever else is asked with it.
+        """
+        rows = np.asarray(rows, dtype=np.intp)
+        u = self.scale.size
+        if self._c_cols.size:
+            row_support, g_rows = _compact_rows(self._g, rows)
+            block = np.asarray(self._g @ (g_rows @ self._schur_inverse[row_support]).T).T
+        else:
+            block = np.zeros((rows.size, u))
+        e_rows = self._in_e[rows]
+        if np.any(e_rows):
+            block[np.flatnonzero(e_rows)[:, None], self._e_cols] += \
+                self._inverse_ee[self._position[rows[e_rows]]].toarray()
+        return block / np.outer(self.scale[rows], self.scale)
+
+    def hat_diagonal(self):
+        """h_i = (Ã (ÃᵀÃ)⁻¹ Ãᵀ)_ii for every row of Ã, in O(nnz(Ã)·|C|) time and O(n + |C|²) memory.
+
+        With X = Ã D⁻¹ and Q_s = G S⁻¹ Gᵀ + N_EE⁻¹ (on E × E), h_i = t_i S⁻¹ t_iᵀ + x_i,E N_EE⁻¹ x_i,Eᵀ,
+        t_i the row i of T = X G (the rows of X seen from the reduced system): the n × n hat matrix,
+        and the u × u cofactor matrix, are never formed.  T S⁻¹ is taken in chunks of rows of at
+        most :data:`CHUNK` numbers.
+        """
+        design = self.design
+        scaled = sp.csr_matrix((design.data / self.scale[design.indices], design.indices, design.indptr),
+                               shape=design.shape)
+        e_part = scaled[:, self._e_cols]
+        out = np.asarray(e_part.multiply(e_part @ self._inverse_ee).sum(axis=1)).ravel()
+        if self._c_cols.size:
+            reduced = (scaled @ self._g).tocsr()                          # T = X G (n × |C|, sparse)
+            step = max(1, CHUNK // self._c_cols.size)
+            for start in range(0, reduced.shape[0], step):
+                rows = reduced[start:start + step]
+                out[start:start + step] += np.asarray(rows.multiply(rows @ self._schur_inverse).sum(axis=1)).ravel()
+        return out
 
     def inverse(self):
         """The full (ÃᵀÃ)⁻¹ (u × u, dense): for small problems and tests only."""

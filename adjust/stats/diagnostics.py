@@ -193,25 +193,34 @@ class Diagnostics:
                        for name in self.reliability_blocks}
         priors = {g.name for g in adjustment.prior_groups}
         users = {}
-        for g in adjustment.groups:
+        for g in adjustment.groups:            # {block: the reliability blocks of the groups that use it}
+            used = [b for b in dict.fromkeys(g.blocks) if b in reliability]
             for b in g.blocks:
-                users.setdefault(b, set()).update(g.blocks)
-        tests = []
+                users.setdefault(b, set()).update(used)
+        concerned = {}                  # {group: the reliability blocks whose shift it reports}
         for group in adjustment.all_groups:
-            concerned = reliability
+            concerned[group.name] = list(reliability)
             if self.reliability_scope == "concerned":
                 touched = set(group.blocks)
                 if group.name in priors:
                     touched |= {b for block in group.blocks for b in users.get(block, ())}
-                concerned = {name: cols for name, cols in reliability.items() if name in touched}
+                concerned[group.name] = [name for name in reliability if name in touched]
+        # Σ_xx[R, g] Aᵀ_g Σ⁻¹: the shift of each reliability block per unit error of each observation,
+        # for all the groups a block concerns in a few calls (thousands of landmarks, one photo)
+        influences = {group.name: {} for group in adjustment.all_groups}
+        for name, cols in reliability.items():
+            batch = [g.name for g in adjustment.all_groups if name in concerned[g.name]]
+            for g, effect in zip(batch, result.influences(batch, cols) if batch else ()):
+                influences[g][name] = effect
+        tests = []
+        for group in adjustment.all_groups:
             v = result.residuals(group.name)
             weighted_v = result.weighted_residuals(group.name)              # Σ⁻¹ v
             m = result.test_weights(group.name)                             # (Σ⁻¹ Σ_vv Σ⁻¹)_ii
             numbers = result.redundancy_numbers(group.name)                 # (Σ_vv Σ⁻¹)_ii
             control = result.controllability(group.name)                    # M_ii/(Σ⁻¹)_ii, = r_i if uncorrelated
-            variances = result.sigma0_prior ** 2 * np.diag(result.residual_cofactor(group.name))   # (Σ_vv)_ii
-            # Σ_xx[R, g] Aᵀ_g Σ⁻¹: the shift of each reliability block per unit error of each observation
-            influence = {name: result.influence(group.name, cols) for name, cols in concerned.items()}
+            variances = result.sigma0_prior ** 2 * result.residual_cofactor_diagonal(group.name)   # (Σ_vv)_ii
+            influence = {name: influences[group.name][name] for name in concerned[group.name]}
             for i, label in enumerate(group.labels):
                 uncontrolled = bool(control[i] < UNCONTROLLED or m[i] <= 0)
                 if uncontrolled:
