@@ -40,6 +40,7 @@ from __future__ import annotations
 from itertools import combinations
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from adjust.errors import SingularConfigurationError
 from adjust.models.geometry import COINCIDENT
@@ -71,6 +72,16 @@ def _thickness(points):
     return float(sv[-1] / sv[0]) if sv[0] > 0 else 0.0
 
 
+def _close_pairs(points, radius):
+    """The pairs (i, j), i < j, in the order of ``combinations``, of points at most about ``radius`` apart.
+
+    A k-d tree finds them in O(n log n) (the pairs of 10,000 landmarks would be 5·10⁷); the radius is
+    widened by a part in 10⁹ so that the caller's own distance decides the pairs on its edge.
+    """
+    pairs = cKDTree(points).query_pairs(radius * (1 + 1e-9), output_type="ndarray")
+    return sorted(map(tuple, pairs.tolist()))
+
+
 def _names(ids):
     return ", ".join(ids)
 
@@ -94,7 +105,7 @@ def check_problem(problem):
         points = np.array([problem.landmarks[k].xy for k in ids])
         extent = _extent(points)
         alone = len(problem.photos_of(photo.station)) == 1
-        for i, j in combinations(range(len(ids)), 2):
+        for i, j in _close_pairs(points, NEAR_POINT * extent):
             distance = float(np.linalg.norm(points[i] - points[j]))
             if distance <= COINCIDENT * extent:
                 raise SingularConfigurationError(
