@@ -400,3 +400,24 @@ def test_stations_of_a_multi_station_problem_start_from_their_own_adjustment(rep
         assert initial[sid]["source"] == f"{solution.initial[sid]['source']}, then adjusted from its own photos"
         # both stop below 1e-10 σ (σ ≤ 100 m, coordinates ~10³ m): 1e-9 relative, as in tests/test_batch.py
         np.testing.assert_allclose(initial[sid]["xy"], solution.stations[sid].xy, rtol=1e-9)
+
+
+def test_landmarks_no_photo_or_observation_uses_are_left_out_with_a_warning():
+    from adjust.location.solver import build_adjustment
+
+    seen = fan_of_landmarks(8, seed=4)
+    u = image_coordinates((0.0, 0.0), seen, np.radians(60.0), 1500.0, 10.0)
+    photos = [{"id": "P", "station": "S", "sigma": 1.0, "u": {f"L{i}": float(v) for i, v in enumerate(u)}}]
+    data = problem_dict(seen, photos)
+    used = adjust.solve(adjust.from_dict(data))
+    unseen = fan_of_landmarks(20, heading_deg=240.0, seed=5)
+    data["landmarks"] += [{"id": f"far{i}", "xy": [float(x), float(y)], "sigma": 2.0} for i, (x, y) in enumerate(unseen)]
+    problem = adjust.from_dict(data)
+    solution = adjust.solve(problem)
+    (warning,) = [w for w in solution.warnings if "no photo or observation uses" in w]
+    assert warning.startswith("20 landmarks") and warning.endswith(": far0, far1, far2, far3, far4, …")
+    assert set(solution.landmarks) == set(used.landmarks)
+    assert np.array_equal(solution.stations["S"].xy, used.stations["S"].xy)
+    assert solution.redundancy == used.redundancy
+    adjustment, _ = build_adjustment(problem)
+    assert not [b for b in adjustment.blocks if b.startswith("landmark:far")]

@@ -45,7 +45,7 @@ from adjust.problem.file import Problem, load
 from adjust.location.survey import datum_reason, network_blocks, survey_groups
 from adjust.stats.vce import NotEstimableError, estimate_variance_components
 
-__all__ = ["solve", "build_adjustment", "variance_component_groups", "landmark_covariance_matrix", "METHODS",
+__all__ = ["solve", "build_adjustment", "unused_landmarks", "without_unused_landmarks", "variance_component_groups", "landmark_covariance_matrix", "METHODS",
            "MODELS"]
 
 METHODS = ("adjustment", "closed-form")
@@ -72,11 +72,41 @@ def _require_distinct_image_coordinates(problem, photo, what):
                 f"(a cross-ratio would be 0, 1 or infinite); the collinearity model can")
 
 
+#: How many ids of unused landmarks the warning names.
+NAMED_UNUSED = 5
+
+
+def unused_landmarks(problem):
+    """Ids of the landmarks that no photo, no survey observation and no joint covariance uses, in file order.
+
+    They would add a block and a pseudo-observation each and change nothing.
+    """
+    used = {k for photo in problem.photos for k in photo.landmarks}
+    used |= {p for s in problem.survey for pts in s.points for p in pts}
+    used |= {k for c in problem.landmark_covariances for k in c.ids}
+    return [k for k in problem.landmarks if k not in used]
+
+
+def without_unused_landmarks(problem):
+    """(problem, warnings): the problem without its :func:`unused_landmarks`, and a warning naming them."""
+    from dataclasses import replace
+
+    unused = unused_landmarks(problem)
+    if not unused:
+        return problem, []
+    named = ", ".join(unused[:NAMED_UNUSED]) + (", …" if len(unused) > NAMED_UNUSED else "")
+    drop = set(unused)
+    kept = replace(problem, landmarks={k: v for k, v in problem.landmarks.items() if k not in drop})
+    return kept, [f"{len(unused)} landmark{'s' if len(unused) > 1 else ''} that no photo or observation uses "
+                  f"{'are' if len(unused) > 1 else 'is'} left out of the adjustment: {named}"]
+
+
 def build_adjustment(problem, model="collinearity", linear_solver="auto"):
     """The :class:`~adjust.engine.adjustment.Adjustment` of a problem, with initial values.
 
     On the sparse path (``linear_solver``, see :class:`~adjust.engine.adjustment.Adjustment`)
-    the landmarks are the blocks eliminated by the Schur complement.
+    the landmarks are the blocks eliminated by the Schur complement.  Landmarks that no photo or
+    observation uses (:func:`unused_landmarks`) get no block.
 
     Returns
     -------
@@ -95,6 +125,7 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto"):
                 raise ProblemError(f"{problem.source}: photo {photo.id!r}: the cross-ratio model takes "
                                    f"projective photos with at least 5 landmarks")
             _require_distinct_image_coordinates(problem, photo, "the cross-ratio model")
+    problem = without_unused_landmarks(problem)[0]
     blocks, initial = [], {}
     surveyed = {p for s in problem.survey for pts in s.points for p in pts}
     # with several stations, each closed-form start (a minimal five, noisy) is first adjusted from its
@@ -358,7 +389,8 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
                            f"method='adjustment')")
     if method == "closed-form":
         _closed_form_takes(problem, linear_solver, options)
-    warnings = check_problem(problem)
+    problem, warnings = without_unused_landmarks(problem)
+    warnings += check_problem(problem)
     if method == "closed-form":
         return _closed_form(problem, confidence, warnings)
     adjustment, initial = build_adjustment(problem, model, linear_solver)
