@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from adjust.engine.model import Model
+from adjust.engine.model import Model, dense_jacobian
 
 __all__ = ["HorizontalPhoto", "tangents", "image_coordinates", "jacobian_terms"]
 
@@ -89,15 +89,17 @@ class HorizontalPhoto(Model):
         c, u0 = interior
         return image_coordinates(station, orientation[0], c, u0, np.vstack(landmarks))
 
-    def evaluate(self, station, orientation, interior, *landmarks):
+    def evaluate_rows(self, station, orientation, interior, *landmarks):
+        """u and its Jacobian, each landmark's block on its own row only (O(n) for n landmarks)."""
         c, u0 = interior
         tangent, c_secant2, du_dl = jacobian_terms(station, orientation[0], c, np.vstack(landmarks))
         n = len(landmarks)
-        jacobians = [-du_dl,                                            # station
-                     c_secant2[:, None],                                # κ
-                     np.column_stack([tangent, np.ones(n)])]            # c, u0
-        for i in range(n):
-            block = np.zeros((n, 2))
-            block[i] = du_dl[i]
-            jacobians.append(block)
+        jacobians = [(None, -du_dl),                                    # station
+                     (None, c_secant2[:, None]),                        # κ
+                     (None, np.column_stack([tangent, np.ones(n)]))]    # c, u0
+        jacobians += [(np.array([i]), du_dl[i:i + 1]) for i in range(n)]
         return u0 + c * tangent, jacobians
+
+    def evaluate(self, *blocks):
+        predicted, jacobians = self.evaluate_rows(*blocks)
+        return predicted, [dense_jacobian(rows, jacobian, predicted.size) for rows, jacobian in jacobians]

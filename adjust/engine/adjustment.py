@@ -137,18 +137,35 @@ class Adjustment:
             self.rows[group.name] = slice(offset, offset + group.size)
             offset += group.size
         self.n_observations = offset
-        self._cholesky = {g.name: self._factor(g) for g in self.all_groups}
-        for chol in self._cholesky.values():
-            chol.flags.writeable = False          # handed out by cholesky(): shared, not to be changed
-        # a diagonal Σ_g (the common case) whitens by a division, without a BLAS call per group
-        self._diagonal = {name: np.diag(chol).copy() for name, chol in self._cholesky.items()
-                          if np.count_nonzero(chol - np.diag(np.diag(chol))) == 0}
-        for diagonal in self._diagonal.values():
-            diagonal.flags.writeable = False
+        # a diagonal Σ_g (the common case) keeps only the diagonal of L_g and whitens by a division,
+        # without a BLAS call per group and without an m × m factor for a photo of m landmarks
+        factors = {g.name: self._factor(g) for g in self.all_groups}
+        self._diagonal = {name: f for name, f in factors.items() if f.ndim == 1}
+        self._cholesky = {name: f for name, f in factors.items() if f.ndim == 2}
+        for factor in factors.values():
+            factor.flags.writeable = False          # handed out by cholesky(): shared, not to be changed
+        # the pseudo-observations of single stochastic blocks with a diagonal Σ (each landmark's σ): their
+        # whitened Jacobian is the constant L⁻¹, so they are linearised all at once, not group by group
+        simple = [g for g in self.prior_groups if len(g.blocks) == 1 and g.name in self._diagonal]
+        self._simple_priors = {g.name for g in simple}
+        span = [np.empty(0, dtype=np.intp)]
+        self._prior_index = (np.concatenate(span + [np.arange(self.rows[g.name].start, self.rows[g.name].stop)
+                                                    for g in simple]),
+                             np.concatenate(span + [np.arange(self.columns[g.blocks[0]].start,
+                                                              self.columns[g.blocks[0]].stop) for g in simple]),
+                             np.concatenate([np.empty(0)] + [g.values for g in simple]),
+                             np.concatenate([np.empty(0)] + [self._diagonal[g.name] for g in simple]))
+        self._prior_starts = np.cumsum([0] + [g.size for g in simple[:-1]]).astype(np.intp)   # of each group
         self.sparse = linear_solver == "schur" or (linear_solver == "auto" and self.n_parameters > SPARSE_THRESHOLD)
 
     def cholesky(self, group):
-        """L_g, the lower Cholesky factor of a group's covariance Σ_g = L_g L_gᵀ (its whitening factor; read-only)."""
+        """L_g, the lower Cholesky factor of a group's covariance Σ_g = L_g L_gᵀ (its whitening factor; read-only).
+
+        An m × m matrix, made on each call for a diagonal Σ_g (see :meth:`diagonal_factor`)."""
+        if group in self._diagonal:
+            chol = np.diag(self._diagonal[group])
+            chol.flags.writeable = False
+            return chol
         return self._cholesky[group]
 
     def diagonal_factor(self, group):
@@ -176,8 +193,13 @@ class Adjustment:
 
     @staticmethod
     def _factor(group):
+        """L_g, or the diagonal of L_g (1-D) for a diagonal Σ_g (no O(m³) Cholesky, no m × m factor)."""
+        covariance = group.covariance
+        if np.count_nonzero(covariance) == np.count_nonzero(np.diagonal(covariance)):
+            if np.all(np.diagonal(covariance) > 0):
+                return np.sqrt(np.diagonal(covariance))
         try:
-            return cholesky(group.covariance, lower=True)
+            return cholesky(covariance, lower=True)
         except np.linalg.LinAlgError:
             raise ProblemError(f"covariance of {group.name} is not positive definite") from None
 
@@ -217,38 +239,80 @@ class Adjustment:
         misclosure = np.empty(self.n_observations)
         parts = []
         for group in self.all_groups:
+            if group.name in self._simple_priors:
+                continue
             rows = self.rows[group.name]
             misclosure[rows], columns, block = self._whitened_rows(group, values)
-            parts.append((np.arange(rows.start, rows.stop), columns, block))
+            parts.append((rows.start, columns, block))
+        rows, columns, observed, scale = self._prior_index            # l + v = x, Ã = L⁻¹ on the block
+        misclosure[rows] = (observed - x[columns]) / scale
+        parts.append((0, columns, (rows, np.arange(rows.size), 1.0 / scale)))
         if self.sparse:   # exact zeros dropped: they decide which blocks the Schur path may eliminate
-            triplets = [(rows[r], columns[c], block[r, c]) for rows, columns, block in parts
-                        for r, c in [np.nonzero(block)]]
+            triplets = []
+            for start, columns, block in parts:
+                if isinstance(block, tuple):                  # (rows, local columns, values) of the group
+                    r, c, data = block
+                else:
+                    r, c = np.nonzero(block)
+                    data = block[r, c]
+                triplets.append((start + r, columns[c], data))
             rows, cols, data = (np.concatenate(t) for t in zip(*triplets))
-            return misclosure, sp.csr_matrix((data, (rows, cols)), shape=(self.n_observations, self.n_parameters))
+            design = sp.csr_matrix((data, (rows, cols)), shape=(self.n_observations, self.n_parameters))
+            design.eliminate_zeros()
+            return misclosure, design
         design = np.zeros((self.n_observations, self.n_parameters))
-        for rows, columns, block in parts:
-            design[np.ix_(rows, columns)] = block
+        for start, columns, block in parts:
+            if isinstance(block, tuple):
+                r, c, data = block
+                np.add.at(design, (start + r, columns[c]), data)
+            else:
+                design[np.ix_(np.arange(start, start + block.shape[0]), columns)] = block
         return misclosure, design
 
     def _whitened_rows(self, group, values):
-        """(ẽ_g, the group's columns, Ã_g on those columns) at the block ``values``."""
-        predicted, jacobians = group.model.evaluate(*(values[b] for b in group.blocks))
+        """(ẽ_g, the group's columns, Ã_g on those columns) at the block ``values``.
+
+        Ã_g is an array, or, for a group with a diagonal Σ_g (whitening scales rows, and keeps the
+        pattern), the triplets (rows, local columns, values) of its entries (O(m) for m image
+        coordinates of m landmarks, :meth:`~adjust.engine.model.Model.evaluate_rows`).
+        """
+        predicted, jacobians = group.model.evaluate_rows(*(values[b] for b in group.blocks))
         columns = self.group_columns(group)
         local = [b for b in dict.fromkeys(group.blocks) if b in self.columns]
         starts = dict(zip(local, np.cumsum([0] + [self.blocks[b].size for b in local])))
-        block = np.zeros((group.size, columns.size))
-        for name, jac in zip(group.blocks, jacobians):
-            if name in starts:   # a block the model takes twice gets the sum of its Jacobians
-                block[:, starts[name]:starts[name] + self.blocks[name].size] += jac
-        return (self.whiten(group.name, group.model.residual(group.values, predicted)), columns,
-                self.whiten(group.name, block))
+        misclosure = self.whiten(group.name, group.model.residual(group.values, predicted))
+        diagonal = self._diagonal.get(group.name)
+        if diagonal is None:
+            block = np.zeros((group.size, columns.size))
+            for name, (rows, jac) in zip(group.blocks, jacobians):
+                if name in starts:   # a block the model takes twice gets the sum of its Jacobians
+                    block[slice(None) if rows is None else rows,
+                          starts[name]:starts[name] + self.blocks[name].size] += jac
+            return misclosure, columns, self.whiten(group.name, block)
+        triplets = []
+        for name, (rows, jac) in zip(group.blocks, jacobians):
+            if name in starts:
+                jac = np.asarray(jac, dtype=float).reshape(-1, self.blocks[name].size)
+                rows = np.arange(group.size) if rows is None else np.asarray(rows)
+                r = np.repeat(rows, jac.shape[1])
+                triplets.append((r, np.tile(np.arange(starts[name], starts[name] + jac.shape[1]), rows.size),
+                                 jac.ravel() / diagonal[r]))
+        if not triplets:
+            return misclosure, columns, (np.empty(0, dtype=np.intp),) * 2 + (np.empty(0),)
+        return misclosure, columns, tuple(np.concatenate(t) for t in zip(*triplets))
 
     def cost(self, x):
         """Weighted sum of squares ẽᵀẽ = (l − f)ᵀ Σ⁻¹ (l − f) (no Jacobian)."""
         values = self.block_values(x)
+        rows, columns, observed, scale = self._prior_index
+        e = (observed - x[columns]) / scale
+        squares = iter(np.add.reduceat(e * e, self._prior_starts).tolist() if e.size else ())
         total = 0.0
-        for group in self.all_groups:
-            predicted = group.model.evaluate(*(values[b] for b in group.blocks))[0]
+        for group in self.all_groups:              # summed group by group, in order, as the statistics are
+            if group.name in self._simple_priors:
+                total += next(squares)
+                continue
+            predicted = group.model.predict(*(values[b] for b in group.blocks))
             e = self.whiten(group.name, group.model.residual(group.values, predicted))
             total += float(e @ e)
         return total

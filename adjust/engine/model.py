@@ -18,7 +18,7 @@ import numpy as np
 
 from adjust.errors import ProblemError
 
-__all__ = ["Model", "ObservationGroup", "Identity", "Selection", "JoinedModel", "join_groups", "numerical_jacobian"]
+__all__ = ["Model", "ObservationGroup", "dense_jacobian", "Identity", "Selection", "JoinedModel", "join_groups", "numerical_jacobian"]
 
 
 class Model:
@@ -49,9 +49,29 @@ class Model:
         """Prediction and Jacobian together; implement this instead of both to share work."""
         return self.predict(*blocks), self.jacobian(*blocks)
 
+    def evaluate_rows(self, *blocks):
+        """Prediction and, per block, ``(rows, jacobian)``: the observations whose derivative with respect
+        to the block may be non-zero (None: all of them) and ∂f/∂x_b on those rows, (len(rows), k_b).
+
+        The default takes every row of :meth:`evaluate`.  A model whose blocks each touch few of its
+        observations (a landmark, its one image coordinate) overrides this, so that m observations of m
+        such blocks cost O(m), not the m × m zeros of :meth:`evaluate` (see :func:`dense_jacobian`).
+        """
+        predicted, jacobians = self.evaluate(*blocks)
+        return predicted, [(None, jacobian) for jacobian in jacobians]
+
     def residual(self, observed, predicted):
         """Misclosure l − f(x).  Override for observations on a circle (angles)."""
         return observed - predicted
+
+
+def dense_jacobian(rows, jacobian, size):
+    """∂f/∂x_b on all ``size`` observations from :meth:`Model.evaluate_rows`' ``(rows, jacobian)``."""
+    if rows is None:
+        return jacobian
+    full = np.zeros((size, jacobian.shape[1]))
+    full[rows] = jacobian
+    return full
 
 
 def numerical_jacobian(model, blocks, step=1e-6):
@@ -103,7 +123,11 @@ class ObservationGroup:
 
     def __post_init__(self):
         values = np.array(self.values, dtype=float).reshape(-1)
-        cov = np.array(self.covariance, dtype=float).reshape(values.size, values.size)
+        cov = self.covariance
+        shared = (isinstance(cov, np.ndarray) and cov.dtype == np.float64 and not cov.flags.writeable
+                  and cov.shape == (values.size, values.size))
+        if not shared:      # a read-only array (a photo's Σ_u, m × m) is shared, not copied
+            cov = np.array(cov, dtype=float).reshape(values.size, values.size)
         object.__setattr__(self, "values", values)
         object.__setattr__(self, "covariance", cov)
         object.__setattr__(self, "blocks", tuple(self.blocks))
