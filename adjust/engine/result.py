@@ -122,8 +122,12 @@ class AdjustmentResult:
         blocks, columns = self.adjustment.blocks, self.adjustment.columns
         if block not in columns or other not in columns:
             return np.zeros((blocks[block].size, blocks[other].size))
-        rows, cols = (np.arange(columns[b].start, columns[b].stop) for b in (block, other))
-        covariance = self.prior_block(rows, cols)
+        cache = self.__dict__.setdefault("_block_covariances", {})     # a block's own: asked for both scales
+        if (block, other) not in cache:
+            rows, cols = (np.arange(columns[b].start, columns[b].stop) for b in (block, other))
+            cache[block, other] = self.prior_block(rows, cols)
+            cache[block, other].flags.writeable = False
+        covariance = cache[block, other].copy()
         return self.variance_factor * covariance / self.sigma0_prior ** 2 if posterior else covariance
 
     def prior_block(self, rows, cols):
@@ -138,8 +142,10 @@ class AdjustmentResult:
     def residuals(self, group):
         """Corrections v = f(x̂) − l of one group (pseudo-observations: ``"prior:<block>"``)."""
         rows = self.adjustment.rows[group]
-        chol = self.adjustment.cholesky(group)
-        return -(chol @ self.misclosure[rows])
+        factor = self.adjustment.diagonal_factor(group)
+        if factor is not None:
+            return -(factor * self.misclosure[rows])
+        return -(self.adjustment.cholesky(group) @ self.misclosure[rows])
 
     def adjusted_observations(self, group):
         """l̂ = l + v."""

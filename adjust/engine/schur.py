@@ -341,7 +341,8 @@ class SchurNormalEquations:
         rows, cols = np.asarray(rows, dtype=np.intp), np.asarray(cols, dtype=np.intp)
         if self._c_cols.size:
             row_support, g_rows = _compact_rows(self._g, rows)
-            col_support, g_cols = _compact_rows(self._g, cols)
+            same = rows.shape == cols.shape and np.array_equal(rows, cols)     # a block's own covariance
+            col_support, g_cols = (row_support, g_rows) if same else _compact_rows(self._g, cols)
             block = g_rows @ self._schur_inverse[np.ix_(row_support, col_support)] @ g_cols.T
         else:
             block = np.zeros((rows.size, cols.size))

@@ -244,7 +244,9 @@ class Reader:
         """Fail unless the float spacing of the values is below their σ (the smallest σ of ``covariance``)."""
         if covariance is None or not np.all(np.isfinite(covariance)):
             return
-        sigma = math.sqrt(max(float(np.min(np.linalg.eigvalsh(covariance))), 0.0))
+        diagonal = np.count_nonzero(covariance) == np.count_nonzero(np.diagonal(covariance))
+        smallest = np.min(np.diagonal(covariance)) if diagonal else np.min(np.linalg.eigvalsh(covariance))  # no O(n³)
+        sigma = math.sqrt(max(float(smallest), 0.0))
         largest = float(np.max(np.abs(values))) if np.size(values) else 0.0
         if SPACING * largest > sigma:
             self.fail(where, f"{largest:g} cannot be held to its σ {sigma:g}: floating point spaces numbers "
@@ -289,7 +291,10 @@ class Reader:
             self.fail(where, f"missing field: give {options}")
         if given[0] == "sigma":
             sigma = self.number(table["sigma"], f"{where}.sigma", positive=True)
-            return sigma ** 2 * np.eye(size)
+            covariance = np.eye(size)
+            covariance *= sigma ** 2          # in place: one m × m array for a photo of m landmarks
+            covariance.flags.writeable = False
+            return covariance
         if given[0] == "cov":
             return self.matrix(table["cov"], f"{where}.cov", size)
         return None

@@ -268,16 +268,19 @@ class Diagnostics:
         adjustment = result.adjustment
         rows = adjustment.rows[test.group]
         z = np.zeros(adjustment.n_observations)
-        z[rows] = adjustment.whiten(test.group, np.eye(rows.stop - rows.start)[:, test.index])   # L⁻¹ e_i
+        unit = np.zeros(rows.stop - rows.start)
+        unit[test.index] = 1.0
+        z[rows] = adjustment.whiten(test.group, unit)                                # L⁻¹ e_i
         design = result.design
         reduced = z - design @ result.normal_equations.apply_inverse(design.T @ z)
         column, diagonal = {}, {}
         for tst in self.observations:
             if tst.w is None:
                 continue
-            g = adjustment.rows[tst.group]
-            chol = adjustment.cholesky(tst.group)
-            column.setdefault(tst.group, solve_triangular(chol.T, reduced[g], lower=False))
+            if tst.group not in column:                                            # L⁻ᵀ (I − H̃) L⁻¹ e_i
+                g, factor = adjustment.rows[tst.group], adjustment.diagonal_factor(tst.group)
+                column[tst.group] = (reduced[g] / factor if factor is not None else
+                                     solve_triangular(adjustment.cholesky(tst.group).T, reduced[g], lower=False))
             diagonal[(tst.group, tst.index)] = (self.noncentrality / tst.mdb) ** 2  # M_jj, as mdb = δ0/√M_jj
         m_ii = diagonal[(test.group, test.index)]
         return {(tst.group, tst.index): float(column[tst.group][tst.index] / np.sqrt(m_ii * diagonal[(tst.group,
