@@ -300,3 +300,30 @@ def test_concerned_scope_reports_the_shift_of_the_stations_an_observation_concer
         assert set(b.external_reliability) == expected
         for name in expected:
             assert np.array_equal(b.external_reliability[name], a.external_reliability[name])
+
+
+def test_statistics_of_a_photo_of_2000_landmarks_never_form_an_n_by_n_array():
+    """Issue 16, item 6: r_i, w, MDB and the MDB's shift of the station per observation group block
+    (the photo's h_i from the reduced system), never the photo's n × n block of Q_vv or of the hat matrix."""
+    import tracemalloc
+
+    from adjust.location.solver import build_adjustment
+
+    n = 2000
+    landmarks = fan_of_landmarks(n, seed=7)
+    u = image_coordinates((0.0, 0.0), landmarks, np.radians(60.0), 1500.0, 10.0)
+    u = u + np.random.default_rng(8).normal(size=n)
+    photo = {"id": "p", "station": "s", "sigma": 1.0, "u": {f"L{i}": float(v) for i, v in enumerate(u)}}
+    adjustment, _ = build_adjustment(adjust.from_dict(problem_dict(landmarks, [photo], sigma_map=2.0)))
+    result = adjustment.solve()
+    tracemalloc.start()
+    try:
+        tests = Diagnostics(result, reliability_blocks=["station:s"], reliability_scope="concerned").observations
+        numbers = np.concatenate([result.redundancy_numbers(g) for g in result.group_names])
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 8 * n * n / 2, f"peak {peak / 1e6:.1f} MB: half of one n × n array is {4 * n * n / 1e6:.0f} MB"
+    assert len(tests) == 3 * n and numbers.sum() == pytest.approx(result.redundancy, rel=1e-9)
+    assert all(t.external_reliability is not None and set(t.external_reliability) == {"station:s"}
+               for t in tests if not t.uncontrolled)
