@@ -242,9 +242,11 @@ class Reader:
 
     def resolvable(self, values, covariance, where):
         """Fail unless the float spacing of the values is below their σ (the smallest σ of ``covariance``)."""
-        if covariance is None or not np.all(np.isfinite(covariance)):
+        if covariance is None:
             return
-        diagonal = np.count_nonzero(covariance) == np.count_nonzero(np.diagonal(covariance))
+        diagonal = np.count_nonzero(covariance) == np.count_nonzero(np.diagonal(covariance))   # no n × n temporary
+        if not np.all(np.isfinite(np.diagonal(covariance) if diagonal else covariance)):
+            return
         smallest = np.min(np.diagonal(covariance)) if diagonal else np.min(np.linalg.eigvalsh(covariance))  # no O(n³)
         sigma = math.sqrt(max(float(smallest), 0.0))
         largest = float(np.max(np.abs(values))) if np.size(values) else 0.0
@@ -291,8 +293,8 @@ class Reader:
             self.fail(where, f"missing field: give {options}")
         if given[0] == "sigma":
             sigma = self.number(table["sigma"], f"{where}.sigma", positive=True)
-            covariance = np.eye(size)
-            covariance *= sigma ** 2          # in place: one m × m array for a photo of m landmarks
+            # one m × m array for a photo of m landmarks, read-only: the adjustment shares it, not copies it
+            covariance = np.diag(np.full(size, sigma ** 2))
             covariance.flags.writeable = False
             return covariance
         if given[0] == "cov":
