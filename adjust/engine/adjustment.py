@@ -40,6 +40,9 @@ LINEAR_SOLVERS = ("auto", "dense", "schur")
 #: Number of parameters above which ``linear_solver="auto"`` takes the sparse Schur path.  Below it a
 #: dense Cholesky of the u × u normal matrix (u³/3 flops, 8u² bytes) is cheaper than the sparse bookkeeping.
 SPARSE_THRESHOLD = 300
+#: Entries (rows × columns) up to which a group's whitened Jacobian is linearised as a dense block: below it
+#: the per-block triplets cost more Python than the zeros (a photo of 180 landmarks is 180 × 365).
+DENSE_GROUP = 2 ** 16
 
 
 class Adjustment:
@@ -273,8 +276,9 @@ class Adjustment:
         """(ẽ_g, the group's columns, Ã_g on those columns) at the block ``values``.
 
         Ã_g is an array, or, for a group with a diagonal Σ_g (whitening scales rows, and keeps the
-        pattern), the triplets (rows, local columns, values) of its entries (O(m) for m image
-        coordinates of m landmarks, :meth:`~adjust.engine.model.Model.evaluate_rows`).
+        pattern) of more than :data:`DENSE_GROUP` entries, the triplets (rows, local columns, values)
+        of its entries (O(m) for m image coordinates of m landmarks,
+        :meth:`~adjust.engine.model.Model.evaluate_rows`).
         """
         predicted, jacobians = group.model.evaluate_rows(*(values[b] for b in group.blocks))
         columns = self.group_columns(group)
@@ -282,7 +286,7 @@ class Adjustment:
         starts = dict(zip(local, np.cumsum([0] + [self.blocks[b].size for b in local])))
         misclosure = self.whiten(group.name, group.model.residual(group.values, predicted))
         diagonal = self._diagonal.get(group.name)
-        if diagonal is None:
+        if diagonal is None or group.size * columns.size <= DENSE_GROUP:
             block = np.zeros((group.size, columns.size))
             for name, (rows, jac) in zip(group.blocks, jacobians):
                 if name in starts:   # a block the model takes twice gets the sum of its Jacobians
