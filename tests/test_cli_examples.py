@@ -109,3 +109,13 @@ def test_residual_plot_of_the_cross_ratio_model(capsys, tmp_path):
                    "--plot-residuals", str(out)])
     assert status == 0, capsys.readouterr().err
     assert out.stat().st_size > 0
+
+
+@pytest.mark.parametrize("option", ["--alpha", "--alpha0"])
+def test_a_tiny_significance_level_gives_finite_critical_values(capsys, tmp_path, option):
+    """Found by tests/test_properties.py: --alpha0 1.4e-45 wrote inf (1 − α0/2 rounds to 1; now isf(α0/2))."""
+    out = tmp_path / "out.json"
+    status = main(["solve", str(ROOT / "examples/design_candidates.toml"), option, "1.4e-45", "--quiet",
+                   "--json", str(out)])
+    assert status == 0, capsys.readouterr().err
+    assert _finite(json.loads(out.read_text()))

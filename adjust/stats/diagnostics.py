@@ -64,7 +64,7 @@ def tau_critical(alpha, redundancy):
     """
     if redundancy < 2:
         return None
-    q = t.ppf(1 - alpha / 2, redundancy - 1)
+    q = t.isf(alpha / 2, redundancy - 1)     # isf: 1 − α/2 would round to 1 for a tiny α
     return float(np.sqrt(redundancy) * q / np.sqrt(redundancy - 1 + q * q))
 
 
@@ -159,7 +159,7 @@ class Diagnostics:
     @property
     def critical_value(self):
         """k = z(1 − α₀/2), the critical value of |w|."""
-        return float(norm.ppf(1 - self.alpha0 / 2))
+        return float(norm.isf(self.alpha0 / 2))     # isf: 1 − α0/2 would round to 1 for a tiny α0
 
     @property
     def tau_critical_value(self):
@@ -179,7 +179,7 @@ class Diagnostics:
             return None
         statistic = self.result.weighted_sum_of_squares / r / self.result.sigma0_prior ** 2
         return GlobalTest(float(statistic), float(chi2.ppf(self.alpha / 2, r) / r),
-                          float(chi2.ppf(1 - self.alpha / 2, r) / r), self.alpha, r)
+                          float(chi2.isf(self.alpha / 2, r) / r), self.alpha, r)
 
     @cached_property
     def observations(self):
