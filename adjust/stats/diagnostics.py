@@ -44,9 +44,9 @@ from functools import cached_property
 
 import numpy as np
 from scipy.linalg import solve_triangular
-from scipy.stats import chi2, norm, t
 
 from adjust.errors import ProblemError
+from adjust.stats.quantiles import chi2, norm, t   # the quantiles without importing scipy.stats (~1 s)
 
 __all__ = ["Diagnostics", "GlobalTest", "ObservationTest", "UNCONTROLLED", "tau_critical"]
 

@@ -18,9 +18,9 @@ For a covariance Σ = [[σx², σxy], [σxy, σy²]] (seed 000, §5):
 from __future__ import annotations
 
 import numpy as np
-from scipy.stats import chi2, f
 
 from adjust.errors import ProblemError
+from adjust.stats.quantiles import chi2, f   # the quantiles without importing scipy.stats (~1 s)
 
 __all__ = ["error_ellipse", "confidence_scale", "sigma_in_direction", "pedal_curve"]
 
