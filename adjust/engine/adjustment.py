@@ -33,6 +33,7 @@ from adjust.engine.model import Identity, ObservationGroup, numerical_jacobian
 from adjust.engine.linalg import NormalEquations
 from adjust.engine.parameters import STOCHASTIC
 from adjust.engine.schur import SchurNormalEquations
+from adjust.engine.threads import blas_threads
 
 __all__ = ["Adjustment", "LINEAR_SOLVERS", "SPARSE_THRESHOLD"]
 
@@ -345,5 +346,6 @@ class Adjustment:
 
         if check_jacobian:
             self.check_jacobians()
-        solution = get_backend(backend)(self, **options)
+        with blas_threads():       # small matrices: one BLAS thread (large factorisations take them all)
+            solution = get_backend(backend)(self, **options)
         return AdjustmentResult(self, solution)

@@ -16,6 +16,7 @@ import numpy as np
 from scipy.linalg import cho_factor, cho_solve, eigh
 from scipy.linalg.lapack import dpocon
 
+from adjust.engine.threads import blas_threads
 from adjust.errors import SingularConfigurationError
 
 __all__ = ["NormalEquations", "CONDITION_LIMIT", "WEAKEST_SHARE", "column_norms", "weakest_labels",
@@ -90,7 +91,8 @@ class NormalEquations:
         scaled = self.design / norms
         normal = scaled.T @ scaled
         try:
-            self._factor = cho_factor(normal, lower=True)
+            with blas_threads(normal.shape[0]):
+                self._factor = cho_factor(normal, lower=True)
             # reciprocal condition number (1-norm) estimated from the factor, O(u²)
             rcond, info = dpocon(self._factor[0], np.abs(normal).sum(axis=0).max(), uplo="L")
             singular = info != 0 or rcond * CONDITION_LIMIT <= 1.0
@@ -118,7 +120,8 @@ class NormalEquations:
 
     @cached_property
     def _inverse(self):
-        inv_scaled = cho_solve(self._factor, np.eye(self.scale.size))
+        with blas_threads(self.scale.size):
+            inv_scaled = cho_solve(self._factor, np.eye(self.scale.size))
         return inv_scaled / np.outer(self.scale, self.scale)
 
     def inverse(self):

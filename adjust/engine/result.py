@@ -26,6 +26,7 @@ from functools import cached_property
 import numpy as np
 from scipy.linalg import solve_triangular
 
+from adjust.engine.threads import blas_threads
 
 __all__ = ["AdjustmentResult"]
 
@@ -74,7 +75,8 @@ class AdjustmentResult:
     @cached_property
     def covariance_prior(self):
         """Σ_xx = σ0² Q_xx = (Aᵀ Σ_ll⁻¹ A)⁻¹, all estimated parameters (u × u, dense: small problems)."""
-        return self.normal_equations.inverse()
+        with blas_threads():
+            return self.normal_equations.inverse()
 
     @cached_property
     def cofactor(self):
@@ -121,6 +123,7 @@ class AdjustmentResult:
         covariance = self.prior_block(rows, cols)
         return self.variance_factor * covariance / self.sigma0_prior ** 2 if posterior else covariance
 
+    @blas_threads()   # small matrices: one BLAS thread (adjust.engine.threads)
     def prior_block(self, rows, cols):
         """Σ_xx[rows, cols] (a priori) for column indices, without the u × u matrix on the sparse path."""
         return self.normal_equations.selected(rows, cols)
@@ -147,6 +150,7 @@ class AdjustmentResult:
         design = self.design[adjustment.rows[group]][:, columns]
         return columns, (design.toarray() if hasattr(design, "toarray") else design)
 
+    @blas_threads()   # small matrices: one BLAS thread (adjust.engine.threads)
     def hat_block(self, group):
         """H̃_gg = Ã_g Σ_xx Ã_gᵀ, the group's diagonal block of the whitened hat matrix (computed once per group)."""
         cache = self.__dict__.setdefault("_hat_blocks", {})
@@ -156,6 +160,7 @@ class AdjustmentResult:
             cache[group].flags.writeable = False          # shared by the statistics that use it
         return cache[group]
 
+    @blas_threads()   # small matrices: one BLAS thread (adjust.engine.threads)
     def _inverse_factor(self, group):
         """L_g⁻¹ of one group (computed once per group, read-only)."""
         cache = self.__dict__.setdefault("_inverse_factors", {})
@@ -199,6 +204,7 @@ class AdjustmentResult:
         inverse = self._inverse_factor(group)
         return self.test_weights(group) / np.einsum("ki,ki->i", inverse, inverse)
 
+    @blas_threads()   # small matrices: one BLAS thread (adjust.engine.threads)
     def influence(self, group, rows):
         """Σ_xx[rows, g] A_gᵀ Σ_g⁻¹: the shift of the parameters ``rows`` (column indices) per unit error
         of each observation of the group (∂x̂/∂l_g, a-priori scale)."""

@@ -47,6 +47,7 @@ from scipy.linalg.lapack import dpocon, dpotri
 from scipy.sparse.linalg import LinearOperator, eigsh
 
 from adjust.engine.linalg import CONDITION_LIMIT, column_norms, diagnose, singular_error, weakest_labels
+from adjust.engine.threads import blas_threads
 
 __all__ = ["SchurNormalEquations", "independent_blocks", "MAX_ELIMINATED_SIZE"]
 
@@ -268,7 +269,8 @@ class SchurNormalEquations:
         schur = self._reduced_camera_system()
         norm = schur_compiled.symmetric_one_norm(schur) if c_cols.size else 1.0
         try:   # factorised in place (S is |C|² numbers); rebuilt only to diagnose a singular one
-            self._factor = cho_factor(schur, lower=True, overwrite_a=True, check_finite=False)
+            with blas_threads(c_cols.size):
+                self._factor = cho_factor(schur, lower=True, overwrite_a=True, check_finite=False)
             rcond, info = dpocon(self._factor[0], norm, uplo="L") if c_cols.size else (1.0, 0)
             singular = info != 0 or rcond * CONDITION_LIMIT <= 1.0
         except np.linalg.LinAlgError:
@@ -326,7 +328,8 @@ class SchurNormalEquations:
         """S⁻¹ (dense, |C| × |C|), from the Cholesky factor by LAPACK dpotri."""
         if not self._c_cols.size:
             return np.zeros((0, 0))
-        inverse, info = dpotri(self._factor[0], lower=1)
+        with blas_threads(self._c_cols.size):
+            inverse, info = dpotri(self._factor[0], lower=1)
         lower = np.tril(inverse)
         return lower + np.tril(lower, -1).T
 

@@ -38,6 +38,7 @@ from adjust.errors import ProblemError, SingularConfigurationError, SolveError
 from adjust.location.initial import initial_camera, initial_station
 from adjust.engine.model import ObservationGroup
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, JointPrior, ParameterBlock
+from adjust.engine.threads import blas_threads
 from adjust.stats.robust import ESTIMATORS, robust_adjustment
 from adjust.location.solution import Solution
 from adjust.location.stack import solve_stacked, stack_shape
@@ -347,8 +348,9 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
         raise ProblemError(f"max_sight must be a finite positive distance in metres, got {max_sight!r}")
     arguments = dict(method=method, model=model, alpha=alpha, alpha0=alpha0, beta0=beta0, confidence=confidence,
                      vce=vce, robust=robust, linear_solver=linear_solver, max_sight=max_sight, **options)
-    solution = _solve(problem, **arguments)
-    _check_lonlat_order(problem, solution, arguments)
+    with blas_threads():    # the solve and its statistics: small matrices, one BLAS thread (adjust.engine.threads)
+        solution = _solve(problem, **arguments)
+        _check_lonlat_order(problem, solution, arguments)
     return solution
 
 

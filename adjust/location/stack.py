@@ -15,6 +15,7 @@ from functools import partial
 
 import numpy as np
 
+from adjust.engine.threads import blas_threads
 from adjust.errors import ProblemError, SolveError
 from adjust.kernels import gauss_newton as stack_numpy
 from adjust.kernels import initial as stack_initial
@@ -149,5 +150,7 @@ def solve_stacked(problems, engine="compiled", threads=1, **options):
     for (_, camera), members in groups.items():
         for start in range(0, len(members), CHUNK):
             chunk = members[start:start + CHUNK]
-            stack, starts = pack_stack([problems[i] for i in chunk], camera, engine, threads)
-            yield chunk, stack, solve_stack(stack, **options), starts
+            with blas_threads():     # arrays of small matrices: one BLAS thread (adjust.engine.threads)
+                stack, starts = pack_stack([problems[i] for i in chunk], camera, engine, threads)
+                solved = solve_stack(stack, **options)
+            yield chunk, stack, solved, starts

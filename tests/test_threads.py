@@ -1,0 +1,50 @@
+"""adjust.engine.threads: one BLAS thread for small matrices, all of them for large factorisations,
+and nothing changed when the user set the number of threads."""
+
+import json
+import os
+import subprocess
+import sys
+
+from adjust.engine.threads import THREAD_VARIABLES, THREADED_UNKNOWNS
+
+# run in a fresh interpreter: the BLAS libraries read their thread count when loaded (the suite sets
+# OPENBLAS_NUM_THREADS=1 in conftest.py, so an unset variable can only be seen in a child)
+CHILD = f"""
+import json
+import adjust
+from threadpoolctl import threadpool_info, threadpool_limits
+from adjust.engine.threads import blas_threads
+
+def counts():
+    return sorted({{lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"}})
+
+with threadpool_limits(2, user_api="blas"):      # the same on a one-core machine
+    before = counts()
+    with blas_threads():
+        small = counts()
+        with blas_threads({THREADED_UNKNOWNS}):
+            large = counts()
+        back = counts()
+    adjust.solve("examples/barcelona_port.toml")
+    print(json.dumps(dict(before=before, small=small, large=large, back=back, after=counts())))
+"""
+
+
+def _child(repo_root, **variables):
+    env = {k: v for k, v in os.environ.items() if k not in THREAD_VARIABLES}
+    env.update(variables)
+    out = subprocess.run([sys.executable, "-c", CHILD], cwd=repo_root, env=env, capture_output=True, text=True,
+                         check=True)
+    return json.loads(out.stdout)
+
+
+def test_small_matrices_run_in_one_blas_thread_and_large_factorisations_in_all(repo_root):
+    seen = _child(repo_root)
+    assert seen == dict(before=[2], small=[1], large=[2], back=[1], after=[2])
+
+
+def test_an_explicit_thread_variable_is_respected(repo_root):
+    for name in THREAD_VARIABLES:
+        seen = _child(repo_root, **{name: "2"})
+        assert seen == dict(before=[2], small=[2], large=[2], back=[2], after=[2]), name
