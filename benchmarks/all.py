@@ -12,14 +12,18 @@ weigh on the next), with its output printed as it comes:
    with redundancy (r = 3, several iterations, the start's subset search);
 3. ``batch_files.py``: 2,000 problem files through ``adjust batch`` on Dask,
    killed midway and rerun;
-4. ``large.py``: the 2,000-photo archive, adjust against Ceres and scipy.
+4. ``large.py``: the 2,000-photo archive, adjust against Ceres and scipy;
+5. ``blas_threads.py``: example 1 and a 1,000-photo archive with the BLAS thread variable unset and
+   set (it sets its own children's variables);
+6. ``cli_wall.py``: ``adjust solve`` of every example, cold and warm.
 
 Not included (run on their own, see docs/benchmarks.md): ``solve_large.py``,
 ``build_large.py``, ``sparse_schur.py``.
 
 ``--quick`` runs each on a tenth of its size (a smoke test of the scripts,
 not a measurement).  ``--out`` also writes everything printed to FILE.
-BLAS threads are set to 1 for all of them (see docs/benchmarks.md).
+BLAS threads are set to 1 for all of them (see docs/benchmarks.md), except where ``blas_threads.py``
+sets its own.
 """
 
 from __future__ import annotations
@@ -41,6 +45,8 @@ FULL = [
                                        "--count", "4000", "--loop-count", "100", "--repeat", "2"]),
     ("adjust batch on Dask", ["batch_files.py", "--count", "2000", "--workers", "2", "--kill-at", "800"]),
     ("large sparse problem", ["large.py"]),
+    ("BLAS threads, unset and set", ["blas_threads.py", "--photos", "1000"]),
+    ("adjust solve of every example, cold and warm", ["cli_wall.py"]),
 ]
 QUICK = [
     ("five-point batch, loops, design", ["batch.py", "--count", "2000", "--loop-count", "30", "--repeat", "1"]),
@@ -49,6 +55,8 @@ QUICK = [
                                        "--count", "400", "--loop-count", "10", "--repeat", "1"]),
     ("adjust batch on Dask", ["batch_files.py", "--count", "200", "--workers", "2", "--kill-at", "80"]),
     ("large sparse problem", ["large.py", "--photos", "200", "--stations", "100", "--landmarks", "500"]),
+    ("BLAS threads, unset and set", ["blas_threads.py", "--photos", "100", "--repeat", "1"]),
+    ("adjust solve of every example, cold and warm", ["cli_wall.py", "--repeat", "1"]),
 ]
 
 

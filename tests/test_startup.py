@@ -1,0 +1,40 @@
+"""Start-up: a command imports only what it needs (no Dask, numba, pyceres or scipy.stats for
+``adjust --help`` and ``adjust solve`` of a small problem)."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+HEAVY = ("dask", "distributed", "numba", "pyceres", "scipy.stats")
+
+CHILD = """
+import contextlib, io, json, sys
+import adjust.cli
+with contextlib.redirect_stdout(io.StringIO()):
+    try:
+        status = adjust.cli.main(sys.argv[1:])
+    except SystemExit as exc:
+        status = exc.code
+print(json.dumps({"status": status, "loaded": [m for m in %r if m in sys.modules]}))
+""" % (HEAVY,)
+
+
+def _loaded(repo_root, *args):
+    out = subprocess.run([sys.executable, "-c", CHILD, *args], cwd=repo_root, capture_output=True, text=True,
+                         check=True)
+    return json.loads(out.stdout.splitlines()[-1])
+
+
+@pytest.mark.parametrize("args", [["--help"], ["solve", "examples/barcelona_port.toml"]], ids=["help", "solve"])
+def test_commands_load_no_heavy_module(repo_root, args):
+    seen = _loaded(repo_root, *args)
+    assert seen["status"] in (0, None)
+    assert seen["loaded"] == []
+
+
+def test_import_adjust_loads_no_heavy_module():
+    code = "import sys, adjust; print([m for m in %r if m in sys.modules])" % (HEAVY,)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
