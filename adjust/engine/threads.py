@@ -20,10 +20,10 @@ from functools import lru_cache
 
 __all__ = ["blas_threads", "THREADED_UNKNOWNS", "THREAD_VARIABLES"]
 
-#: Unknowns of a dense Cholesky factorisation from which BLAS runs in all its threads.  Measured
-#: (benchmarks/blas_threads.py; cho_factor + dpotri of an n × n SPD matrix, 2 cores): two threads are
-#: slower up to n ≈ 1600 (×13 at 50, ×1.6 at 200, ×2 at 1600 on a loaded machine) and faster only for
-#: the reduced camera systems of thousands of photos.
+#: Unknowns of a dense Cholesky factorisation from which BLAS runs in all its threads.  Measured on
+#: cho_factor + dpotri of an n × n SPD matrix (2 cores, loaded: docs/benchmarks.md, "BLAS threads"):
+#: two threads are slower ×13 at n = 50, ×1.6 at 200, ×2.3 at 1600, ×1.3 at 3200; they pay only for
+#: the reduced camera systems of thousands of photos (S of 2,000 photos: 6,726 unknowns).
 THREADED_UNKNOWNS = 2000
 
 #: Environment variables by which a user sets the number of BLAS threads; when one is set, it rules.
