@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 import adjust
+from adjust.engine.termination import COST_AT_FLOOR, MESSAGES, STEP_BELOW_XTOL
 from adjust.batch.many import SingleResult, StackedResult, noisy_copies
 from adjust.location.stack import prepare_stack
 from adjust.kernels.gauss_newton import solve_stack
@@ -66,7 +67,14 @@ def _check_equal(result, solution):
     # both paths stop by one rule (adjust.engine.termination) whose thresholds lie far above their
     # rounding: the step against 1e-10 σ (rounding floor ~1e-13 σ), the cost change against 1e-10 of the
     # cost (rounding ~1e-14 relative for a sum of 10–30 squares), so they stop at the same iteration
-    assert (result.iterations, result.message) == (solution.iterations, solution.message)
+    assert result.iterations == solution.iterations
+    if solution.redundancy > 0:
+        assert result.message == solution.message
+    else:
+        # r = 0: the cost at the solution is rounding noise (~1e-25), so whether the last full step is taken
+        # ("below xtol") or refused ("at its numerical floor") is decided by its last bits, which the two
+        # paths sum in different orders; both have converged at the same iteration
+        assert {result.message, solution.message} <= {MESSAGES[STEP_BELOW_XTOL], MESSAGES[COST_AT_FLOOR]}
     full = solution.to_dict()
     sigmas = np.array([row["sigma"] for row in solution.observations])
     np.testing.assert_allclose(result.residuals, [row["residual"] for row in solution.observations],

@@ -36,7 +36,7 @@ def test_quantiles_accept_arrays():
     np.testing.assert_array_equal(quantiles.chi2.ppf(q, 5), stats.chi2.ppf(q, 5))
 
 
-def test_quantiles_do_not_import_scipy_stats():
+def test_quantiles_do_not_import_scipy_stats(tmp_path):
     code = "import sys, adjust.stats.quantiles as q; q.chi2.ppf(0.5, 3); print('scipy.stats' in sys.modules)"
-    assert subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          check=True).stdout.strip() == "False"
+    assert subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True,
+                          check=True).stdout.strip() == "False"    # outside the checkout (its bare adjust/)

@@ -21,20 +21,21 @@ print(json.dumps({"status": status, "loaded": [m for m in %r if m in sys.modules
 """ % (HEAVY,)
 
 
-def _loaded(repo_root, *args):
-    out = subprocess.run([sys.executable, "-c", CHILD, *args], cwd=repo_root, capture_output=True, text=True,
+def _loaded(folder, *args):
+    # run outside the checkout: there the bare adjust/ folder would shadow the installed package
+    out = subprocess.run([sys.executable, "-c", CHILD, *args], cwd=folder, capture_output=True, text=True,
                          check=True)
     return json.loads(out.stdout.splitlines()[-1])
 
 
 @pytest.mark.parametrize("args", [["--help"], ["solve", "examples/barcelona_port.toml"]], ids=["help", "solve"])
-def test_commands_load_no_heavy_module(repo_root, args):
-    seen = _loaded(repo_root, *args)
+def test_commands_load_no_heavy_module(repo_root, tmp_path, args):
+    seen = _loaded(tmp_path, *[str(repo_root / a) if a.startswith("examples/") else a for a in args])
     assert seen["status"] in (0, None)
     assert seen["loaded"] == []
 
 
-def test_import_adjust_loads_no_heavy_module():
+def test_import_adjust_loads_no_heavy_module(tmp_path):
     code = "import sys, adjust; print([m for m in %r if m in sys.modules])" % (HEAVY,)
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"

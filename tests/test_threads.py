@@ -5,6 +5,7 @@ import json
 import os
 import subprocess
 import sys
+import tempfile
 
 from adjust.engine.threads import THREAD_VARIABLES, THREADED_UNKNOWNS
 
@@ -12,6 +13,7 @@ from adjust.engine.threads import THREAD_VARIABLES, THREADED_UNKNOWNS
 # OPENBLAS_NUM_THREADS=1 in conftest.py, so an unset variable can only be seen in a child)
 CHILD = f"""
 import json
+import sys
 import adjust
 from threadpoolctl import threadpool_info, threadpool_limits
 from adjust.engine.threads import blas_threads
@@ -26,7 +28,7 @@ with threadpool_limits(2, user_api="blas"):      # the same on a one-core machin
         with blas_threads({THREADED_UNKNOWNS}):
             large = counts()
         back = counts()
-    adjust.solve("examples/barcelona_port.toml")
+    adjust.solve(sys.argv[1])
     print(json.dumps(dict(before=before, small=small, large=large, back=back, after=counts())))
 """
 
@@ -34,8 +36,10 @@ with threadpool_limits(2, user_api="blas"):      # the same on a one-core machin
 def _child(repo_root, **variables):
     env = {k: v for k, v in os.environ.items() if k not in THREAD_VARIABLES}
     env.update(variables)
-    out = subprocess.run([sys.executable, "-c", CHILD], cwd=repo_root, env=env, capture_output=True, text=True,
-                         check=True)
+    # run outside the checkout: there the bare adjust/ folder would shadow the installed package
+    with tempfile.TemporaryDirectory() as folder:
+        out = subprocess.run([sys.executable, "-c", CHILD, str(repo_root / "examples" / "barcelona_port.toml")],
+                             cwd=folder, env=env, capture_output=True, text=True, check=True)
     return json.loads(out.stdout)
 
 
