@@ -87,7 +87,8 @@ def _check_equal(result, solution):
             del row[key]
     for entry in full["landmarks"].values():
         entry.pop("tests", None)
-    _close(mine, {key: full[key] for key in mine})
+    shared = [key for key in mine if not (key == "message" and solution.redundancy == 0)]   # checked above
+    _close({key: mine[key] for key in shared}, {key: full[key] for key in shared})
 
 
 def test_noisy_copies_scatter_as_the_stated_covariances(repo_root):
