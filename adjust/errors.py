@@ -28,7 +28,14 @@ class SingularConfigurationError(SolveError):
 
 
 class ConvergenceError(SolveError):
-    """The iterated linearisation did not converge."""
+    """The iterated linearisation did not converge.
+
+    ``blocks`` names the parameter blocks that carried the last step and ``problems`` the
+    (group, reason) pairs whose model rejects the values reached, when the backend found them.
+    """
+
+    blocks = ()
+    problems = ()
 
 
 class JacobianError(AdjustError):

@@ -24,7 +24,7 @@ import numpy as np
 
 from adjust.engine.model import Model, dense_jacobian
 
-__all__ = ["HorizontalPhoto", "tangents", "image_coordinates", "jacobian_terms"]
+__all__ = ["HorizontalPhoto", "tangents", "image_coordinates", "jacobian_terms", "camera_faults"]
 
 
 def _offsets(station, landmarks):
@@ -72,6 +72,19 @@ def jacobian_terms(station, kappa, principal_distance, landmarks):
     return tangent, c_secant2, np.stack([factor * dy, -factor * dx], axis=-1)
 
 
+def camera_faults(station, kappa, principal_distance, landmarks):
+    """(mirrored (…) bool, behind (…, n) bool): what makes a camera no photograph, over stacks.
+
+    Mirrored: not c > 0; behind: not a·d > 0 (a landmark on the image plane, or an undefined
+    direction, counts as behind).  Both satisfy the equations — tan(κ − θ) has period π, and a
+    projective camera (κ, c, u0 free) is any homography of the pencil of rays, whose pole can fall
+    among the landmarks — but no photograph was taken so.
+    """
+    with np.errstate(all="ignore"):
+        along, _ = tangents(station, kappa, landmarks)
+    return ~(np.asarray(principal_distance, dtype=float) > 0), ~(along > 0)
+
+
 class HorizontalPhoto(Model):
     """Image coordinates u of ``n`` landmarks in one photo.
 
@@ -88,6 +101,19 @@ class HorizontalPhoto(Model):
     def predict(self, station, orientation, interior, *landmarks):
         c, u0 = interior
         return image_coordinates(station, orientation[0], c, u0, np.vstack(landmarks))
+
+    def check(self, station, orientation, interior, *landmarks):
+        """A principal distance c ≤ 0 (a mirrored camera) and the landmarks behind the camera
+        (:func:`camera_faults`), as ``[(None or landmark index, reason), …]``."""
+        c, points = float(interior[0]), np.vstack(landmarks)
+        mirrored, behind = camera_faults(station, orientation[0], c, points)
+        problems = [(None, f"principal distance c = {c:.4g} ≤ 0 (a mirrored camera)")] if mirrored else []
+        if np.any(behind):
+            dx, dy = _offsets(station, points)
+            off = np.degrees(np.angle(np.exp(1j * (orientation[0] - np.arctan2(dy, dx)))))      # κ − θ
+            problems += [(int(i), f"{off[i]:+.1f}° off the optical axis: behind the camera")
+                         for i in np.flatnonzero(behind)]
+        return problems
 
     def evaluate_rows(self, station, orientation, interior, *landmarks):
         """u and its Jacobian, each landmark's block on its own row only (O(n) for n landmarks)."""

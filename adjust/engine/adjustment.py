@@ -229,6 +229,19 @@ class Adjustment:
         return {name: (x[self.columns[name]] if name in self.columns else block.value)
                 for name, block in self.blocks.items()}
 
+    def domain_problems(self, x, limit=6):
+        """``[(group name, reason), …]``: the groups whose model rejects its block values at x
+        (:meth:`~adjust.engine.model.Model.check`; e.g. a landmark behind a camera), at most ``limit``."""
+        values = self.block_values(x)
+        out = []
+        for group in self.groups:
+            for index, reason in group.model.check(*(values[b] for b in group.blocks)):
+                label = "" if index is None or index >= len(group.labels) else f"{group.labels[index]} "
+                out.append((group.name, label + reason))
+                if len(out) >= limit:
+                    return out
+        return out
+
     def linearize(self, x):
         """Whitened misclosures ẽ and design matrix Ã at x.
 

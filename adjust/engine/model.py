@@ -64,6 +64,15 @@ class Model:
         """Misclosure l − f(x).  Override for observations on a circle (angles)."""
         return observed - predicted
 
+    def check(self, *blocks):
+        """Why these block values describe no physical state, though the equations hold for them.
+
+        A list of ``(observation index or None, reason)``, empty when the values are valid (the
+        default).  Not called during the iteration: the engine asks it to explain an iteration that
+        does not converge, or a solution reached (e.g. a camera that has turned its back on a landmark).
+        """
+        return []
+
 
 def dense_jacobian(rows, jacobian, size):
     """∂f/∂x_b on all ``size`` observations from :meth:`Model.evaluate_rows`' ``(rows, jacobian)``."""
