@@ -30,6 +30,7 @@ import pyceres
 from scipy.linalg import solve_triangular
 
 from adjust.errors import ConvergenceError, ProblemError, SingularConfigurationError
+from adjust.engine.backends.diagnosis import domain_notes
 from adjust.engine.backends.run import SolverRun
 
 __all__ = ["ceres", "ceres_covariance", "ceres_problem", "GroupCost", "LOSSES"]
@@ -215,12 +216,16 @@ def ceres(adjustment, *, max_iterations=200, losses=None, linear_solver="SPARSE_
     summary = pyceres.SolverSummary()
     pyceres.solve(options, problem, summary)
     termination = summary.termination_type
-    if termination != pyceres.TerminationType.CONVERGENCE:
-        raise ConvergenceError(f"Ceres ended with {termination.name} after {summary.num_successful_steps} steps "
-                               f"({summary.message}; cost {2 * summary.final_cost:.6g})")
     x = np.empty(adjustment.n_parameters)
     for name, columns in adjustment.columns.items():
         x[columns] = arrays[name]
+    if termination != pyceres.TerminationType.CONVERGENCE:
+        problems = adjustment.domain_problems(x)      # e.g. a camera that has turned its back on a landmark
+        error = ConvergenceError("; ".join([f"Ceres ended with {termination.name} after "
+                                            f"{summary.num_successful_steps} steps ({summary.message}; cost "
+                                            f"{2 * summary.final_cost:.6g})"] + domain_notes(problems)))
+        error.problems = tuple(problems)
+        raise error
     iterations = summary.num_successful_steps + summary.num_unsuccessful_steps
     solver = summary.linear_solver_type_used.name
     return SolverRun(x, iterations, True, f"converged (Ceres, {solver}: {summary.message})", tuple(history.costs))

@@ -23,6 +23,7 @@ import numpy as np
 
 from adjust.errors import ConvergenceError
 from adjust.engine import termination
+from adjust.engine.backends.diagnosis import non_convergence
 from adjust.engine.backends.run import SolverRun
 
 __all__ = ["gauss_newton"]
@@ -35,12 +36,14 @@ def gauss_newton(adjustment, *, max_iterations=termination.MAX_ITERATIONS, xtol=
     misclosure, design = adjustment.linearize(x)
     cost = float(misclosure @ misclosure)
     history = [cost]
+    taken, ratios = [], []      # the last two steps taken and every step's size, to say why it did not converge
     for iteration in range(1, max_iterations + 1):
         normal = adjustment.normal_equations(design)
         step = normal.solve(misclosure)
         if not np.all(np.isfinite(step)):
             raise ConvergenceError(f"the iteration produced a non-finite step at iteration {iteration}")
         ratio = normal.step_ratio(step)
+        ratios.append(ratio)
         predicted = float(np.linalg.norm(design @ step)) ** 2    # ‖Ã δ‖², the linear model's decrease
         for halving in range(termination.HALVINGS + 1):
             trial = x + step * 0.5 ** halving
@@ -54,6 +57,7 @@ def gauss_newton(adjustment, *, max_iterations=termination.MAX_ITERATIONS, xtol=
             raise ConvergenceError(
                 f"no step reduces the cost at iteration {iteration} (cost {cost:.6g}, "
                 f"step {ratio:.3g} σ): the initial values are too far from a solution")
+        taken = [taken[-1], trial - x] if taken else [trial - x]
         x = trial
         previous, cost = cost, trial_cost
         history.append(cost)
@@ -62,5 +66,5 @@ def gauss_newton(adjustment, *, max_iterations=termination.MAX_ITERATIONS, xtol=
         status = int(termination.termination_status(ratio, resolution, previous, cost, xtol, ftol))
         if status:
             return SolverRun(x, iteration, True, termination.MESSAGES[status], tuple(history))
-    raise ConvergenceError(
-        f"no convergence in {max_iterations} iterations (last step {ratio:.3g} σ, cost {cost:.6g})")
+    raise non_convergence(adjustment, normal, x, taken, ratios, history,
+                          f"no convergence in {max_iterations} iterations (last step {ratio:.3g} σ, cost {cost:.6g})")
