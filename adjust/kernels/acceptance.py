@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from adjust.models.photo1d import image_coordinates, jacobian_terms, tangents
+from adjust.models.photo1d import camera_faults, image_coordinates, jacobian_terms
 
 __all__ = ["finite_median", "reprojection_scores", "expected_errors", "accepts"]
 
@@ -37,13 +37,14 @@ def finite_median(values):
 def reprojection_scores(station, kappa, principal_distance, principal_point, landmarks, u):
     """(landmarks behind the camera (B,) int, median |u − û| over the finite errors (B,), NaN if none).
 
-    "Behind": not a·d > 0 (a landmark on the image plane, or an undefined direction, counts as behind).
+    "Behind": :func:`adjust.models.photo1d.camera_faults` (not a·d > 0: a landmark on the image plane, or an
+    undefined direction, counts as behind).
     """
+    _, behind = camera_faults(station, kappa, principal_distance, landmarks)
     with np.errstate(all="ignore"):
-        along, _ = tangents(station, kappa, landmarks)
         predicted = image_coordinates(station, kappa, principal_distance, principal_point, landmarks)
         error = finite_median(np.abs(np.asarray(u, dtype=float) - predicted))
-    return np.sum(~(along > 0), axis=1), error
+    return np.sum(behind, axis=1), error
 
 
 def expected_errors(station, kappa, principal_distance, landmarks, u_variance, landmark_covariance=None):
