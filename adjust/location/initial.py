@@ -16,14 +16,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from adjust.models import (chasles_station, fit_camera, fit_orientation, three_ray_resection)
+from adjust.models import (HorizontalPhoto, chasles_station, fit_camera, fit_orientation, three_ray_resection)
+from adjust.models.photo1d import image_coordinates
 from adjust.models.resection import camera_bearings
 
 from adjust.errors import SingularConfigurationError, SolveError
 from adjust.kernels.acceptance import accepts, expected_errors, reprojection_scores
 from adjust.kernels.search import subsets
 
-__all__ = ["initial_station", "initial_camera", "subsets"]
+__all__ = ["initial_station", "initial_camera", "start_camera", "subsets"]
 
 def _score(photo, points, station, map_covariances=None):
     """(landmarks behind the camera, median absolute reprojection error, its expected size) of the
@@ -100,3 +101,35 @@ def initial_camera(photo, points, station):
         kappa = fit_orientation(station, points, photo.u, photo.focal, photo.principal_point)
         return kappa, photo.focal, photo.principal_point
     return fit_camera(station, points, photo.u)
+
+
+def start_camera(photo, points, station):
+    """(κ, c, u0) to start a photo's camera from: :func:`initial_camera`, if that is a camera at all.
+
+    The linear fit of a projective camera is any homography of the pencil of rays: at a station
+    some metres off (a start from another photo of the station) and with rays bunched in a few
+    degrees it can come out with c ≤ 0 or its pole among the landmarks (a landmark behind the
+    camera), from where Gauss-Newton goes to a spurious solution (the 1,200-photo benchmark,
+    photo P0700: c −43, κ 75° off).  Then the camera is the best, by median absolute error over
+    all landmarks, of the exact fits to three of them that pass :meth:`HorizontalPhoto.check
+    <adjust.models.HorizontalPhoto.check>` (c > 0, every landmark in front), if it fits better than
+    the linear fit; otherwise the linear fit as it is (a mirrored image, c < 0 with every landmark in
+    front and the error at the noise level, stays mirrored and is reported so).
+    """
+    camera = initial_camera(photo, points, station)
+    model = HorizontalPhoto(len(points))
+    if photo.focal is not None or not model.check(station, camera[:1], camera[1:], *points):
+        return camera
+    with np.errstate(all="ignore"):
+        linear = np.abs(photo.u - image_coordinates(station, camera[0], camera[1], camera[2], points))
+    best = (float(np.median(linear)) if np.all(np.isfinite(linear)) else np.inf, camera)
+    with np.errstate(all="ignore"):
+        for subset in subsets(len(points), 3):
+            idx = list(subset)
+            kappa, c, u0 = fit_camera(station, points[idx], photo.u[idx])
+            if model.check(station, [kappa], [c, u0], *points):
+                continue
+            error = float(np.median(np.abs(photo.u - image_coordinates(station, kappa, c, u0, points))))
+            if np.isfinite(error) and error < best[0]:
+                best = (error, (kappa, c, u0))
+    return best[1]

@@ -17,6 +17,7 @@ from adjust.location.estimates import (CameraEstimate, LandmarkEstimate, Paramet
                                        result_document)
 from adjust.location.frame_photos import frame_parameters, reported_behind
 from adjust.location.initial import initial_camera
+from adjust.models import HorizontalPhoto
 from adjust.location.survey import instrument_estimates, survey_rows
 from adjust.output.files import json_list
 
@@ -96,17 +97,21 @@ def _camera_warnings(problem, stations, cameras):
         c = camera.principal_distance
         if c is None:
             continue
-        if c < 0:
-            warnings.append(f"photo {photo.id}: the principal distance is negative ({c:.1f}): the image is "
-                            f"mirrored, or the map is (x must point east, y north, u grow to the right)")
         if photo.camera == "frame":     # the 3-D optical axis, not the heading
-            behind = reported_behind(problem, photo, stations[photo.station], camera)
-        else:
-            axis = np.array([np.cos(camera.kappa), np.sin(camera.kappa)])
-            xy = stations[photo.station].xy
-            behind = [k for k in photo.landmarks if (problem.landmarks[k].xy - xy) @ axis <= 0]
+            mirrored, behind = c <= 0, reported_behind(problem, photo, stations[photo.station], camera)
+        else:                           # the photo model's own check (c ≤ 0, a·d ≤ 0)
+            points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
+            faults = HorizontalPhoto(len(points)).check(stations[photo.station].xy, [camera.kappa],
+                                                        [c, camera.principal_point], *points)
+            mirrored = any(i is None for i, _ in faults)
+            behind = [photo.landmarks[i] for i, _ in faults if i is not None]
+        if mirrored:
+            warnings.append(f"photo {photo.id}: the principal distance is not positive ({c:.1f}): the image is "
+                            f"mirrored, or the map is (x must point east, y north, u grow to the right)")
         if behind:
-            warnings.append(f"photo {photo.id}: landmark(s) {', '.join(behind)} behind the camera")
+            warnings.append(f"photo {photo.id}: landmark(s) {', '.join(behind)} behind the camera: no photograph "
+                            f"is taken so (a spurious solution, from a wrong start of its camera, or a blunder); "
+                            f"its station is not located")
     return warnings
 
 

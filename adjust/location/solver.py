@@ -35,7 +35,7 @@ from adjust.stats.diagnostics import Diagnostics
 from adjust.engine.adjustment import Adjustment
 from adjust.location.frame_photos import behind_in_result, frame_photo, frame_starts, height_blocks, require_in_front
 from adjust.errors import ConvergenceError, ProblemError, SingularConfigurationError, SolveError
-from adjust.location.initial import initial_camera, initial_station
+from adjust.location.initial import initial_camera, initial_station, start_camera
 from adjust.engine.model import ObservationGroup
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, JointPrior, ParameterBlock
 from adjust.engine.threads import blas_threads
@@ -168,7 +168,7 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto", given_
             blocks += frame_blocks
             groups.append(group)
         elif model == "collinearity":
-            kappa, c, u0 = initial_camera(photo, points, np.array(initial[photo.station]["xy"]))
+            kappa, c, u0 = start_camera(photo, points, np.array(initial[photo.station]["xy"]))
             blocks.append(ParameterBlock(f"photo:{photo.id}:orientation", [kappa], ("kappa",)))
             blocks.append(ParameterBlock(f"photo:{photo.id}:interior", [c, u0],
                                          ("principal_distance", "principal_point"),
@@ -383,14 +383,15 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
 
 
 def _mirrored(problem, solution):
-    """Whether a horizontal photo of the solution is mirrored: c < 0, or a landmark behind its camera."""
+    """Whether a horizontal photo of the solution is mirrored: c ≤ 0, or a landmark behind its camera
+    (:meth:`HorizontalPhoto.check <adjust.models.HorizontalPhoto.check>`)."""
     for photo in problem.photos:
         camera = solution.cameras[photo.id]
         if photo.camera == "frame" or camera.principal_distance is None:
             continue
-        axis = np.array([np.cos(camera.kappa), np.sin(camera.kappa)])
-        xy = solution.stations[photo.station].xy
-        if camera.principal_distance < 0 or any((problem.landmarks[k].xy - xy) @ axis <= 0 for k in photo.landmarks):
+        if HorizontalPhoto(len(photo.landmarks)).check(
+                solution.stations[photo.station].xy, [camera.kappa],
+                [camera.principal_distance, camera.principal_point], *_points(problem, photo)):
             return True
     return False
 

@@ -21,7 +21,8 @@ from adjust.kernels import gauss_newton as stack_numpy
 from adjust.kernels import initial as stack_initial
 from adjust.kernels.gauss_newton import PhotoStack
 from adjust.kernels.initial import fit_cameras
-from adjust.location.initial import initial_station
+from adjust.location.initial import initial_station, start_camera
+from adjust.models.photo1d import camera_faults
 
 __all__ = ["stack_shape", "pack_stack", "prepare_stack", "solve_stacked", "kernel_engine", "ENGINES", "CHUNK"]
 
@@ -95,6 +96,12 @@ def pack_stack(problems, camera, engine="compiled", threads=1):
                                        s.interior[rows, 0] if calibrated else None,
                                        s.interior[rows, 1] if calibrated else None)
         s.kappa[rows], s.interior[rows] = kappa, np.column_stack([c, u0])
+    if not calibrated:      # the single path's camera start where the linear fit is no camera (start_camera)
+        mirrored, behind = camera_faults(stack.station, stack.kappa, stack.interior[:, 0], stack.landmarks)
+        for row in np.flatnonzero(np.all(np.isfinite(stack.station), axis=1) & (mirrored | np.any(behind, axis=1))):
+            points = stack.landmarks[row]
+            kappa, c, u0 = start_camera(photos[row], points, stack.station[row])
+            stack.kappa[row], stack.interior[row] = kappa, (c, u0)
     return stack, sources
 
 
