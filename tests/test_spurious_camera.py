@@ -118,3 +118,11 @@ def test_the_stacks_start_the_camera_by_the_same_rule(one_photo):
         stack, _ = pack_stack([one_photo], "projective", engine)
         assert np.allclose(stack.kappa[0], kappa, rtol=0, atol=1e-12), engine
         assert np.allclose(stack.interior[0], interior, rtol=1e-12), engine
+
+
+def test_too_few_iterations_are_named_as_such(problem):
+    """From the good start, 5 of the 7 iterations: the step is still shrinking and no model is out of its domain."""
+    with pytest.raises(adjust.ConvergenceError, match="is still shrinking .*more iterations") as caught:
+        adjust.solve(problem, max_iterations=5)
+    assert "two-cycle" not in str(caught.value) and caught.value.problems == ()
+    assert caught.value.blocks
