@@ -1,5 +1,7 @@
 """Shared test helpers: synthetic scenes with known truth."""
 
+import math
+
 import numpy as np
 
 from adjust.models import HorizontalPhoto
@@ -129,3 +131,14 @@ def port_copies(repo_root, count, seed):
     import adjust
     from adjust.batch.many import noisy_copies
     return noisy_copies(adjust.load(repo_root / "examples" / "barcelona_port.toml"), count, seed)
+
+
+def finite_json(value):
+    """Whether every number in a JSON document (nested dicts and lists) is finite."""
+    if isinstance(value, float):
+        return math.isfinite(value)
+    if isinstance(value, dict):
+        return all(finite_json(v) for v in value.values())
+    if isinstance(value, list):
+        return all(finite_json(v) for v in value)
+    return True

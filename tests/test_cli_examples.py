@@ -2,13 +2,13 @@
 files written; and the free-network (datum = "inner") examples from the command line equal adjust.solve."""
 
 import json
-import math
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import adjust
+from helpers import finite_json
 from adjust.cli import main
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -18,16 +18,6 @@ EXAMPLES = sorted(ROOT.glob("examples/*.toml")) + sorted(ROOT.glob("examples/cit
 def _geographic(path):
     problem = adjust.load(path)
     return problem.georeference is not None
-
-
-def _finite(value):
-    if isinstance(value, float):
-        return math.isfinite(value)
-    if isinstance(value, dict):
-        return all(_finite(v) for v in value.values())
-    if isinstance(value, list):
-        return all(_finite(v) for v in value)
-    return True
 
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
@@ -43,7 +33,7 @@ def test_every_output_option_of_an_example(capsys, tmp_path, path):
     assert status == 0, captured.err
     assert "Traceback" not in captured.err and "internal error" not in captured.err
     document = json.loads(out["out.json"].read_text())
-    assert _finite(document) and document["converged"] is True
+    assert finite_json(document) and document["converged"] is True
     for name in ("map.png", "residuals.svg") + (("g.geojson", "g.kml") if _geographic(path) else ()):
         assert out[name].stat().st_size > 0, name
     if _geographic(path):
@@ -89,7 +79,7 @@ def test_every_format_and_method_of_an_example(capsys, path):
         assert main(["solve", str(path), "--format", fmt]) == 0
         out = capsys.readouterr().out
         if fmt == "json":
-            assert _finite(json.loads(out))
+            assert finite_json(json.loads(out))
         else:
             assert out.startswith("adjust — ")
     status = main(["solve", str(path), "--method", "closed-form", "--quiet"])
@@ -118,4 +108,4 @@ def test_a_tiny_significance_level_gives_finite_critical_values(capsys, tmp_path
     status = main(["solve", str(ROOT / "examples/design_candidates.toml"), option, "1.4e-45", "--quiet",
                    "--json", str(out)])
     assert status == 0, capsys.readouterr().err
-    assert _finite(json.loads(out.read_text()))
+    assert finite_json(json.loads(out.read_text()))

@@ -10,7 +10,6 @@ sets how many each test draws (default 60: under two minutes for the module on t
 """
 
 import json
-import math
 import os
 import tomllib
 
@@ -20,6 +19,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from adjust.cli import main
+from helpers import finite_json
 
 EXAMPLES = int(os.environ.get("ADJUST_PROPERTY_EXAMPLES", "60"))
 SETTINGS = settings(max_examples=EXAMPLES, derandomize=True, deadline=None, database=None,
@@ -98,16 +98,6 @@ def _set(data, path, value):
 _DELETE = object()
 
 
-def _finite(value):
-    if isinstance(value, float):
-        return math.isfinite(value)
-    if isinstance(value, dict):
-        return all(_finite(v) for v in value.values())
-    if isinstance(value, list):
-        return all(_finite(v) for v in value)
-    return True
-
-
 def _write(folder, data, as_json):
     path = folder / ("problem.json" if as_json else "problem.toml")
     if as_json:
@@ -149,7 +139,7 @@ def _check_run(folder, argv, capsys):
         written = folder / "out.json"
         if "--json" in map(str, argv):
             document = json.loads(written.read_text())
-            assert _finite(document)
+            assert finite_json(document)
     else:
         assert len(lines) == 1 and lines[0].startswith("adjust: "), captured.err
         assert all(out.read_text() == "sentinel" for out in outputs)
