@@ -12,23 +12,63 @@ landmarks identified in the photo and on a map, and say how good that point is::
 The engine (:class:`Adjustment`) is general: parameter blocks
 (:class:`ParameterBlock`), observation groups of any :class:`Model`, full
 covariances; the photo models live in :mod:`adjust.models`.
+
+The names below are loaded on first use (PEP 562, as SPEC 1 of the Scientific
+Python project describes), so that ``import adjust`` and a command that needs
+only part of the package do not pay for the rest.
 """
+
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING
 
 __version__ = "0.1.0"
 
-from adjust.batch.many import BatchResult, solve_many
-from adjust.batch.design import SubsetRanking, rank_subsets
-from adjust.engine.adjustment import Adjustment
-from adjust.errors import (AdjustError, ConvergenceError, JacobianError, ProblemError, SingularConfigurationError,
-                     SolveError)
-from adjust.location.solver import build_adjustment, solve
-from adjust.engine.model import Identity, Model, ObservationGroup, join_groups, numerical_jacobian
-from adjust.engine.parameters import ParameterBlock
-from adjust.problem.file import Problem, from_dict, load
-from adjust.location.solution import Solution
-from adjust.engine.result import AdjustmentResult
+#: public name → the module that defines it
+_HOMES = {
+    "BatchResult": "adjust.batch.many", "solve_many": "adjust.batch.many",
+    "SubsetRanking": "adjust.batch.design", "rank_subsets": "adjust.batch.design",
+    "Adjustment": "adjust.engine.adjustment",
+    "AdjustError": "adjust.errors", "ConvergenceError": "adjust.errors", "JacobianError": "adjust.errors",
+    "ProblemError": "adjust.errors", "SingularConfigurationError": "adjust.errors", "SolveError": "adjust.errors",
+    "build_adjustment": "adjust.location.solver", "solve": "adjust.location.solver",
+    "Identity": "adjust.engine.model", "Model": "adjust.engine.model", "ObservationGroup": "adjust.engine.model",
+    "join_groups": "adjust.engine.model", "numerical_jacobian": "adjust.engine.model",
+    "ParameterBlock": "adjust.engine.parameters",
+    "Problem": "adjust.problem.file", "from_dict": "adjust.problem.file", "load": "adjust.problem.file",
+    "Solution": "adjust.location.solution",
+    "AdjustmentResult": "adjust.engine.result",
+}
 
 __all__ = ["load", "from_dict", "solve", "solve_many", "BatchResult", "rank_subsets", "SubsetRanking", "build_adjustment", "Problem", "Solution",
            "Adjustment", "AdjustmentResult", "ParameterBlock", "Model", "ObservationGroup", "Identity", "join_groups",
            "numerical_jacobian", "AdjustError", "ProblemError", "SolveError",
            "SingularConfigurationError", "ConvergenceError", "JacobianError", "__version__"]
+
+
+def __getattr__(name):
+    home = _HOMES.get(name)
+    if home is None:
+        raise AttributeError(f"module 'adjust' has no attribute {name!r}")
+    value = getattr(importlib.import_module(home), name)
+    globals()[name] = value          # loaded once
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))
+
+
+if TYPE_CHECKING:   # what static checkers and IDEs see
+    from adjust.batch.design import SubsetRanking, rank_subsets
+    from adjust.batch.many import BatchResult, solve_many
+    from adjust.engine.adjustment import Adjustment
+    from adjust.engine.model import Identity, Model, ObservationGroup, join_groups, numerical_jacobian
+    from adjust.engine.parameters import ParameterBlock
+    from adjust.engine.result import AdjustmentResult
+    from adjust.errors import (AdjustError, ConvergenceError, JacobianError, ProblemError,
+                               SingularConfigurationError, SolveError)
+    from adjust.location.solution import Solution
+    from adjust.location.solver import build_adjustment, solve
+    from adjust.problem.file import Problem, from_dict, load

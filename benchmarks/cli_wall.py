@@ -3,11 +3,14 @@
 Run:  python benchmarks/cli_wall.py [--repeat 5] [--only NAME]
 
 Each example is solved by the installed ``adjust`` command in its own process, as a user runs it
-(``adjust solve FILE --quiet``).  *Cold* is the first run with ``NUMBA_CACHE_DIR`` a new empty folder
-(as after an install: the compiled kernels are compiled, not loaded); *warm* the best of ``--repeat``
-runs after it, with that cache.  Wall is elapsed time, CPU the child's user + system time.  The
-import of ``adjust`` alone (``python -c "import adjust"``) is timed the same way for reference.
-BLAS thread variables are left as they are in the caller's environment.
+(``adjust solve FILE --quiet``).  *Cold* is the first run with nothing cached: ``NUMBA_CACHE_DIR``
+and ``PYTHONPYCACHEPREFIX`` new empty folders (the compiled kernels are compiled, every module —
+numpy's too — compiled to bytecode); *warm* the best of ``--repeat`` runs after it, with both
+caches, as a user's Python keeps them (``PYTHONDONTWRITEBYTECODE``, which some sandboxes set and
+which makes every run compile every module again, is removed from the children's environment).
+Wall is elapsed time, CPU the child's user + system time.  The import of ``adjust`` alone
+(``python -c "import adjust"``) and of numpy (the floor of any command) are timed the same way for
+reference.  BLAS thread variables are left as they are in the caller's environment.
 """
 
 from __future__ import annotations
@@ -45,11 +48,14 @@ def main(argv=None):
     examples = [e for e in examples if not args.only or args.only in e.name]
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; warm: best of {args.repeat}\n")
     print(f"{'command':60s} {'cold wall':>9s} {'cold CPU':>9s} {'warm wall':>9s} {'warm CPU':>9s}")
-    rows = [("python -c 'import adjust'", [sys.executable, "-c", "import adjust"])]
+    rows = [("python -c 'import numpy'", [sys.executable, "-c", "import numpy"]),
+            ("python -c 'import adjust'", [sys.executable, "-c", "import adjust"]),
+            ("adjust --help", [adjust, "--help"])]
     rows += [(f"adjust solve {e.relative_to(ROOT)}", [adjust, "solve", str(e), "--quiet"]) for e in examples]
     for title, command in rows:
-        with tempfile.TemporaryDirectory() as cache:
-            env = dict(os.environ, NUMBA_CACHE_DIR=cache)
+        with tempfile.TemporaryDirectory() as cache, tempfile.TemporaryDirectory() as bytecode:
+            env = dict(os.environ, NUMBA_CACHE_DIR=cache, PYTHONPYCACHEPREFIX=bytecode)
+            env.pop("PYTHONDONTWRITEBYTECODE", None)
             cold = timed(command, env)
             warm = min(timed(command, env) for _ in range(args.repeat))
         print(f"{title:60s} {cold[0]:9.2f} {cold[1]:9.2f} {warm[0]:9.2f} {warm[1]:9.2f}", flush=True)

@@ -155,7 +155,7 @@ def test_cost_functions_evaluate_the_engines_whitened_rows(path):
     values = adjustment.block_values(x)
     sizes = {name: v.size for name, v in values.items()}
     for group in adjustment.all_groups:
-        cost = GroupCost(group, adjustment.cholesky(group.name), sizes)
+        cost = GroupCost(group, adjustment.inverse_cholesky(group.name), sizes)
         point = [np.array(values[name], dtype=float) for name in cost.names]
         residual, jacobians = cost.evaluate(*point)
         misclosure, design = _engine_rows(adjustment, x, group)

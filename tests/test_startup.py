@@ -1,6 +1,6 @@
-"""Start-up: a command imports only what it needs (no Dask, numba, pyceres, scipy.stats, scipy.spatial,
-matplotlib, pyproj or ssl for
-``adjust --help`` and ``adjust solve`` of a small problem)."""
+"""Start-up: a command imports only what it needs (no Dask, numba, pyceres, scipy, matplotlib, pyproj
+or ssl for ``adjust --help`` and ``adjust solve`` of a small problem; nothing but the package itself
+for ``import adjust``)."""
 
 import json
 import subprocess
@@ -8,8 +8,9 @@ import sys
 
 import pytest
 
-HEAVY = ("dask", "distributed", "numba", "pyceres", "scipy.stats",
-         "scipy.spatial",      # 0.1–0.5 s: a k-d tree only for problems of hundreds of landmarks
+HEAVY = ("dask", "distributed", "numba", "pyceres",
+         "scipy",       # 0.3–0.5 s (its array-API layer imports numpy.testing, f2py, ma …): a small problem's
+                        # solve runs on numpy's LAPACK (adjust.engine.dense) and quantiles of its own
          "matplotlib", "pyproj", "ssl")     # ssl: xml.sax.saxutils imports urllib.request (the KML writer's)
 
 CHILD = """
@@ -39,6 +40,17 @@ def test_commands_load_no_heavy_module(repo_root, tmp_path, args):
 
 
 def test_import_adjust_loads_no_heavy_module(tmp_path):
-    code = "import sys, adjust; print([m for m in %r if m in sys.modules])" % (HEAVY,)
+    code = "import sys, adjust; print([m for m in %r if m in sys.modules])" % (HEAVY + ("numpy",),)
     out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_every_public_name_loads_on_first_use():
+    import adjust
+
+    for name in adjust.__all__:
+        value = getattr(adjust, name)
+        assert name == "__version__" or getattr(value, "__name__", name) == name
+    assert set(adjust.__all__) <= set(dir(adjust))
+    with pytest.raises(AttributeError, match="no attribute 'solv'"):
+        adjust.solv

@@ -14,6 +14,7 @@ from adjust.engine.threads import THREAD_VARIABLES, THREADED_UNKNOWNS
 CHILD = f"""
 import json
 import sys
+import numpy                    # its BLAS ("import adjust" alone loads nothing)
 import adjust
 from threadpoolctl import threadpool_info, threadpool_limits
 from adjust.engine.threads import blas_threads
@@ -52,3 +53,32 @@ def test_an_explicit_thread_variable_is_respected(repo_root):
     for name in THREAD_VARIABLES:
         seen = _child(repo_root, **{name: "2"})
         assert seen == dict(before=[2], small=[2], large=[2], back=[2], after=[2]), name
+
+
+LATE_SCIPY = """
+import json
+import numpy
+from threadpoolctl import threadpool_info
+from adjust.engine.threads import blas_threads
+
+def counts():
+    return {lib["filepath"]: lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"}
+
+with blas_threads():            # a small solve first: scipy (and its own BLAS) not loaded yet
+    first = counts()
+import scipy.linalg             # a large problem then loads it
+with blas_threads():
+    small = counts()
+print(json.dumps(dict(first=first, small=small, after=counts())))
+"""
+
+
+def test_scipys_blas_loaded_after_the_first_solve_is_limited_too():
+    env = {k: v for k, v in os.environ.items() if k not in THREAD_VARIABLES}
+    with tempfile.TemporaryDirectory() as folder:
+        out = subprocess.run([sys.executable, "-c", LATE_SCIPY], cwd=folder, env=env, capture_output=True,
+                             text=True, check=True)
+    seen = json.loads(out.stdout)
+    assert len(seen["small"]) > len(seen["first"])          # scipy's OpenBLAS is a library of its own
+    assert set(seen["small"].values()) == {1}
+    assert seen["after"] == {path: os.cpu_count() for path in seen["after"]} or os.cpu_count() == 1

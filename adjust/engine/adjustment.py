@@ -25,16 +25,13 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
-import scipy.sparse as sp
-from scipy.linalg import cholesky, solve_triangular
 
 from adjust.errors import JacobianError, ProblemError
 from adjust.engine.covariance import is_diagonal, scaled
+from adjust.engine.dense import cholesky, triangular_inverse
 from adjust.engine.model import Identity, ObservationGroup, numerical_jacobian
 from adjust.engine.linalg import NormalEquations
 from adjust.engine.parameters import STOCHASTIC
-from adjust.engine import sparse
-from adjust.engine.schur import SchurNormalEquations, reduced_size
 from adjust.engine.threads import blas_threads
 
 __all__ = ["Adjustment", "LINEAR_SOLVERS", "SPARSE_THRESHOLD", "SPARSE_CHOLESKY_SIZE"]
@@ -157,9 +154,10 @@ class Adjustment:
         factors = {g.name: self._factor(g) for g in self.all_groups}
         self._diagonal = {name: f for name, f in factors.items() if f.ndim == 1}
         self._cholesky = {name: f for name, f in factors.items() if f.ndim == 2}
+        self._inverse_cholesky = {name: triangular_inverse(f) for name, f in self._cholesky.items()}
         self._row_patterns = {}     # group name → (rows, local columns) of its Jacobian entries (see _row_pattern)
         self._layouts = {}          # group name → (its columns, the first local column of each block it touches)
-        for factor in factors.values():
+        for factor in [*factors.values(), *self._inverse_cholesky.values()]:
             factor.flags.writeable = False          # handed out by cholesky(): shared, not to be changed
         # the pseudo-observations of single stochastic blocks with a diagonal Σ (each landmark's σ): their
         # whitened Jacobian is the constant L⁻¹, so they are linearised all at once, not group by group
@@ -186,6 +184,14 @@ class Adjustment:
             return chol
         return self._cholesky[group]
 
+    def inverse_cholesky(self, group):
+        """L_g⁻¹, the whitening matrix of a group (read-only; an m × m matrix, made on each call for a diagonal Σ_g)."""
+        if group in self._diagonal:
+            inverse = np.diag(1.0 / self._diagonal[group])
+            inverse.flags.writeable = False
+            return inverse
+        return self._inverse_cholesky[group]
+
     def diagonal_factor(self, group):
         """The diagonal of L_g when Σ_g is diagonal (the common ``sigma = …``), else None (read-only)."""
         return self._diagonal.get(group)
@@ -195,11 +201,14 @@ class Adjustment:
         diagonal = self._diagonal.get(group)
         if diagonal is not None:
             return values / (diagonal if values.ndim == 1 else diagonal[:, None])
-        return solve_triangular(self._cholesky[group], values, lower=True)
+        return self._inverse_cholesky[group] @ values
 
     def normal_equations(self, design):
         """Factorised normal equations of a whitened design matrix from :meth:`linearize`."""
         if self.sparse:
+            from adjust.engine import sparse      # the sparse path's modules (and scipy) are loaded only for it
+            from adjust.engine.schur import SchurNormalEquations, reduced_size
+
             blocks = list(self.columns.items())
             large = self.linear_solver == "auto" and reduced_size(design, blocks, self.eliminate) >= SPARSE_CHOLESKY_SIZE
             if sparse.available() and (self.linear_solver == "sparse" or large):
@@ -223,7 +232,7 @@ class Adjustment:
             if is_diagonal(covariance):
                 raise ProblemError(f"covariance of {group.name} is not positive definite")
         try:
-            return cholesky(covariance, lower=True)
+            return cholesky(covariance)
         except np.linalg.LinAlgError:
             raise ProblemError(f"covariance of {group.name} is not positive definite") from None
 
@@ -285,6 +294,8 @@ class Adjustment:
         misclosure[rows] = (observed - x[columns]) / scale
         parts.append((0, columns, (rows, np.arange(rows.size), 1.0 / scale)))
         if self.sparse:   # exact zeros dropped: they decide which blocks the Schur path may eliminate
+            import scipy.sparse as sp
+
             triplets = []
             for start, columns, block in parts:
                 if isinstance(block, tuple):                  # (rows, local columns, values) of the group

@@ -13,14 +13,13 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from scipy.linalg import cho_factor, cho_solve, eigh
-from scipy.linalg.lapack import dpocon
 
+from adjust.engine.dense import cholesky, rcond_spd, triangular_inverse
 from adjust.engine.threads import blas_threads
 from adjust.errors import SingularConfigurationError
 
-__all__ = ["NormalEquations", "CONDITION_LIMIT", "WEAKEST_SHARE", "column_norms", "weakest_labels",
-           "singular_error", "diagnose", "spd_inverse"]
+__all__ = ["NormalEquations", "CONDITION_LIMIT", "WEAKEST_SHARE", "INVERSE_FACTOR_ORDER", "column_norms",
+           "weakest_labels", "singular_error", "diagnose", "spd_inverse"]
 
 #: Largest condition number of the equilibrated normal matrix that we accept.
 #: At κ ≈ 1e12 a solution in double precision keeps only ~4 significant digits
@@ -29,6 +28,11 @@ CONDITION_LIMIT = 1e12
 #: Share of the unit weakest eigenvector above which a parameter is named as (part of) what the
 #: observations do not determine.
 WEAKEST_SHARE = 0.2
+#: Order of a dense normal matrix up to which its solves go through the explicit inverse factor L⁻¹
+#: (numpy: two matrix products a solve, and no scipy import); above it, through scipy's triangular
+#: solves with L.  Chosen by ``benchmarks/dense_solve.py`` (docs/benchmarks.md, "Start-up"): up to
+#: this order L⁻¹ costs no more per iteration; beyond it, the factor and a solve cost more than twice.
+INVERSE_FACTOR_ORDER = 64
 
 
 def singular_error(condition, undetermined, why=""):
@@ -50,7 +54,7 @@ def diagnose(normal, labels):
     ``normal`` is an equilibrated normal matrix (or a Schur complement of one) whose lower triangle
     is read; ``labels`` names its rows.
     """
-    eigenvalues, eigenvectors = eigh(normal, lower=True)
+    eigenvalues, eigenvectors = np.linalg.eigh(normal, UPLO="L")
     condition = eigenvalues[-1] / max(eigenvalues[0], np.finfo(float).tiny)
     raise singular_error(condition, weakest_labels(eigenvectors[:, 0], labels, 6))
 
@@ -68,8 +72,8 @@ def column_norms(squares, labels):
 class NormalEquations:
     """Factorised normal equations of a whitened design matrix.
 
-    The condition number (``condition_number``, 1-norm, estimated by LAPACK
-    ``dpocon`` from the Cholesky factor) is checked against
+    The condition number (``condition_number``, 1-norm, estimated from the Cholesky factor as LAPACK
+    ``dpocon`` does: :func:`~adjust.engine.dense.rcond_spd`) is checked against
     :data:`CONDITION_LIMIT`; only a singular matrix is eigen-decomposed, to
     name the parameters it leaves undetermined.
 
@@ -90,17 +94,28 @@ class NormalEquations:
         self.scale = norms
         scaled = self.design / norms
         normal = scaled.T @ scaled
+        order = normal.shape[0]
+        rcond, self._inverse_factor = 0.0, None
         try:
-            with blas_threads(normal.shape[0]):
-                self._factor = cho_factor(normal, lower=True)
-            # reciprocal condition number (1-norm) estimated from the factor, O(u²)
-            rcond, info = dpocon(self._factor[0], np.abs(normal).sum(axis=0).max(), uplo="L")
-            singular = info != 0 or rcond * CONDITION_LIMIT <= 1.0
+            with blas_threads(order):
+                self._factor = cholesky(normal)
+                if order <= INVERSE_FACTOR_ORDER:
+                    self._inverse_factor = triangular_inverse(self._factor)
+                # reciprocal condition number (1-norm) estimated from the factor, O(u²) a step
+                rcond = rcond_spd(self._solve_scaled, np.abs(normal).sum(axis=0).max(), order)
         except np.linalg.LinAlgError:
-            singular = True
-        if singular:
+            pass
+        if not rcond * CONDITION_LIMIT > 1.0:          # also NaN: a factor that is not finite
             diagnose(normal, self.labels)
         self.condition_number = 1.0 / rcond
+
+    def _solve_scaled(self, rhs):
+        """N_s⁻¹ b for the equilibrated N_s = L Lᵀ: by L⁻¹ (two products) or by two triangular solves."""
+        if self._inverse_factor is not None:
+            return self._inverse_factor.T @ (self._inverse_factor @ rhs)
+        from scipy.linalg import cho_solve        # a large dense system only: scipy is not loaded for small ones
+
+        return cho_solve((self._factor, True), rhs, check_finite=False)
 
     def weakest(self, count=4):
         """Labels of the parameters along the weakest direction of the equilibrated normal matrix."""
@@ -116,12 +131,13 @@ class NormalEquations:
         """(ÃᵀÃ)⁻¹ b for a vector or matrix b (u × k), through the factor."""
         rhs = np.asarray(rhs, dtype=float)
         scale = self.scale if rhs.ndim == 1 else self.scale[:, None]
-        return cho_solve(self._factor, rhs / scale) / scale
+        return self._solve_scaled(rhs / scale) / scale
 
     @cached_property
     def _inverse(self):
         with blas_threads(self.scale.size):
-            inv_scaled = cho_solve(self._factor, np.eye(self.scale.size))
+            inv_scaled = (self._inverse_factor.T @ self._inverse_factor if self._inverse_factor is not None
+                          else self._solve_scaled(np.eye(self.scale.size)))
         return inv_scaled / np.outer(self.scale, self.scale)
 
     def inverse(self):

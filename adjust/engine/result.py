@@ -29,7 +29,6 @@ from __future__ import annotations
 from functools import cached_property
 
 import numpy as np
-from scipy.linalg import solve_triangular
 
 from adjust.engine.threads import blas_threads
 
@@ -195,15 +194,9 @@ class AdjustmentResult:
         factor = self.adjustment.diagonal_factor(group)
         return None if factor is None else (factor, self.hat_diagonal[self.adjustment.rows[group]])
 
-    @blas_threads()   # small matrices: one BLAS thread (adjust.engine.threads)
     def _inverse_factor(self, group):
-        """L_g⁻¹ of one group (computed once per group, read-only)."""
-        cache = self.__dict__.setdefault("_inverse_factors", {})
-        if group not in cache:
-            chol = self.adjustment.cholesky(group)
-            cache[group] = solve_triangular(chol, np.eye(chol.shape[0]), lower=True)
-            cache[group].flags.writeable = False
-        return cache[group]
+        """L_g⁻¹ of one group (the adjustment's whitening matrix, read-only)."""
+        return self.adjustment.inverse_cholesky(group)
 
     def residual_cofactor(self, group):
         """Q_vv of one group (its diagonal block): Q_ll − A Q_xx Aᵀ."""

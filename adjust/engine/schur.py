@@ -43,9 +43,10 @@ from functools import cached_property, lru_cache
 import numpy as np
 import scipy.sparse as sp
 from scipy.linalg import cho_factor, cho_solve
-from scipy.linalg.lapack import dpocon, dpotri
+from scipy.linalg.lapack import dpotri
 from scipy.sparse.linalg import LinearOperator, eigsh
 
+from adjust.engine.dense import rcond_spd
 from adjust.engine.linalg import CONDITION_LIMIT, column_norms, diagnose, singular_error, weakest_labels
 from adjust.engine.threads import blas_threads
 
@@ -304,8 +305,8 @@ class SchurNormalEquations(EquilibratedSolves):
         try:   # factorised in place (S is |C|² numbers); rebuilt only to diagnose a singular one
             with blas_threads(c_cols.size):
                 self._factor = cho_factor(schur, lower=True, overwrite_a=True, check_finite=False)
-            rcond, info = dpocon(self._factor[0], norm, uplo="L") if c_cols.size else (1.0, 0)
-            singular = info != 0 or rcond * CONDITION_LIMIT <= 1.0
+            rcond = rcond_spd(self._solve_reduced, norm, c_cols.size) if c_cols.size else 1.0
+            singular = not rcond * CONDITION_LIMIT > 1.0           # also NaN
         except np.linalg.LinAlgError:
             singular, rcond = True, 0.0
         if singular:
@@ -332,10 +333,14 @@ class SchurNormalEquations(EquilibratedSolves):
         return g
 
     # ------------------------------------------------------------ solutions
+    def _solve_reduced(self, rhs):
+        """S⁻¹ b through the Cholesky factor of the reduced camera system."""
+        return cho_solve(self._factor, rhs, check_finite=False)
+
     def _solve_scaled(self, rhs):
         """N_s⁻¹ b by block elimination: y_C = S⁻¹ (b_C − Wᵀ b_E), y_E = N_EE⁻¹ b_E − W y_C."""
         b_e, b_c = rhs[self._e_cols], rhs[self._c_cols]
-        y_c = cho_solve(self._factor, b_c - self._w.T @ b_e, check_finite=False) if b_c.size else b_c
+        y_c = self._solve_reduced(b_c - self._w.T @ b_e) if b_c.size else b_c
         y_e = self._inverse_ee @ b_e - self._w @ y_c
         out = np.empty_like(rhs)
         out[self._e_cols], out[self._c_cols] = y_e, y_c

@@ -33,8 +33,8 @@ from functools import cached_property, lru_cache
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.sparse.linalg import LinearOperator, onenormest
 
+from adjust.engine.dense import rcond_spd
 from adjust.engine.linalg import CONDITION_LIMIT, column_norms, singular_error
 from adjust.engine.schur import DesignPattern, EquilibratedSolves, SchurNormalEquations
 
@@ -103,8 +103,8 @@ class SparseNormalEquations(EquilibratedSolves):
 
     Notes
     -----
-    ``condition_number`` is ‖N_s‖₁ times Higham's block estimate of ‖N_s⁻¹‖₁ (scipy's
-    ``onenormest``, a few solves), the figure LAPACK ``dpocon`` gives on the dense paths.  A
+    ``condition_number`` is ‖N_s‖₁ times the estimate of ‖N_s⁻¹‖₁ LAPACK ``dpocon`` makes
+    (:func:`~adjust.engine.dense.rcond_spd`, a few solves), as on the dense paths.  A
     singular matrix is handed to the Schur path, which names the parameters it leaves undetermined.
     """
 
@@ -128,10 +128,9 @@ class SparseNormalEquations(EquilibratedSolves):
         try:
             self._factor = cholmod.symbolic(lower)          # AMD, postordered: O(nnz), no caching needed
             cholmod.numeric(lower, self._factor)
-            inverse = LinearOperator((u, u), matvec=self._solve_scaled, rmatvec=self._solve_scaled,
-                                     matmat=self._solve_scaled, rmatmat=self._solve_scaled, dtype=float)
-            condition = float(abs(self._normal).sum(axis=0).max()) * onenormest(inverse) if u > 1 else 1.0
-            singular = not np.isfinite(condition) or condition >= CONDITION_LIMIT
+            rcond = rcond_spd(self._solve_scaled, float(abs(self._normal).sum(axis=0).max()), u)
+            singular = not rcond * CONDITION_LIMIT > 1.0           # also NaN
+            condition = 1.0 / rcond if rcond > 0 else np.inf
         except ArithmeticError:
             singular, condition = True, np.inf
         if singular:   # the Schur path names what is undetermined

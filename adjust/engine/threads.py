@@ -15,6 +15,7 @@ nothing is changed.  The limits are set through threadpoolctl, per process (not 
 from __future__ import annotations
 
 import os
+import sys
 from contextlib import ContextDecorator
 from functools import lru_cache
 
@@ -30,10 +31,14 @@ THREADED_UNKNOWNS = 2000
 THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 
 
-@lru_cache(maxsize=1)
-def _controller():
-    """The BLAS libraries loaded in this process and their thread count at first use: (controller, threads)."""
-    from threadpoolctl import ThreadpoolController   # on first solve: numpy's and scipy's BLAS are loaded by then
+@lru_cache(maxsize=2)
+def _controller(scipy_loaded):
+    """The BLAS libraries loaded in this process and their thread count at first use: (controller, threads).
+
+    numpy's BLAS is loaded with numpy; scipy's (its own OpenBLAS) only once scipy.linalg is imported, which
+    a small problem never does: the controller is made again when it is (``scipy_loaded``, the cache key).
+    """
+    from threadpoolctl import ThreadpoolController
 
     controller = ThreadpoolController().select(user_api="blas")
     return controller, max([lib.num_threads for lib in controller.lib_controllers], default=1)
@@ -53,7 +58,7 @@ class blas_threads(ContextDecorator):
     def __enter__(self):
         limiter = None
         if not any(os.environ.get(name) for name in THREAD_VARIABLES):
-            controller, threads = _controller()
+            controller, threads = _controller("scipy.linalg" in sys.modules)
             limiter = controller.limit(limits=threads if self.unknowns >= THREADED_UNKNOWNS else 1)
         self._entered.append(limiter)
         return self

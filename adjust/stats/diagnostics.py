@@ -43,7 +43,6 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-from scipy.linalg import solve_triangular
 
 from adjust.errors import ProblemError
 from adjust.stats.quantiles import chi2, norm, t   # the quantiles without importing scipy.stats (~1 s)
@@ -280,7 +279,7 @@ class Diagnostics:
             if tst.group not in column:                                            # L⁻ᵀ (I − H̃) L⁻¹ e_i
                 g, factor = adjustment.rows[tst.group], adjustment.diagonal_factor(tst.group)
                 column[tst.group] = (reduced[g] / factor if factor is not None else
-                                     solve_triangular(adjustment.cholesky(tst.group).T, reduced[g], lower=False))
+                                     adjustment.inverse_cholesky(tst.group).T @ reduced[g])
             diagonal[(tst.group, tst.index)] = (self.noncentrality / tst.mdb) ** 2  # M_jj, as mdb = δ0/√M_jj
         m_ii = diagonal[(test.group, test.index)]
         return {(tst.group, tst.index): float(column[tst.group][tst.index] / np.sqrt(m_ii * diagonal[(tst.group,

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import numpy as np
 import pyceres
-from scipy.linalg import solve_triangular
 
 from adjust.errors import ConvergenceError, ProblemError, SingularConfigurationError
 from adjust.engine.backends.diagnosis import domain_notes
@@ -53,8 +52,9 @@ class GroupCost(pyceres.CostFunction):
     Parameters
     ----------
     group : ObservationGroup
-    cholesky : ndarray (m, m)
-        Lower Cholesky factor L of the group's covariance, Σ_g = L Lᵀ.
+    whitening : ndarray (m, m)
+        L⁻¹, the inverse of the lower Cholesky factor of the group's covariance Σ_g = L Lᵀ
+        (:meth:`~adjust.engine.adjustment.Adjustment.inverse_cholesky`).
     sizes : dict
         ``{block name: number of components}``.
 
@@ -65,12 +65,12 @@ class GroupCost(pyceres.CostFunction):
     Jacobians, as in :meth:`~adjust.engine.adjustment.Adjustment.linearize`.
     """
 
-    def __init__(self, group, cholesky, sizes, fixed=None):
+    def __init__(self, group, whitening, sizes, fixed=None):
         super().__init__()
         self.group = group
-        # L⁻¹ once per group (Ceres evaluates each block dozens of times): two small products per
-        # call instead of two triangular solves; the whitened values agree with the engine's to ~κ(L)·ε
-        self.whitening = solve_triangular(cholesky, np.eye(group.size), lower=True)
+        # L⁻¹, the engine's whitening matrix of the group (Ceres evaluates each block dozens of times:
+        # two small products per call, the same as the engine's own whitening)
+        self.whitening = whitening
         # fixed blocks are not Ceres parameter blocks at all (their values are closed over): pyceres
         # 2.6 mishandles the NULL Jacobian Ceres passes for a constant block (heap corruption)
         self.fixed = dict(fixed or {})
@@ -139,7 +139,7 @@ def ceres_problem(adjustment, x, losses=None):
     sizes = {name: a.size for name, a in arrays.items()}
     problem, costs = pyceres.Problem(), []
     for group in adjustment.all_groups:
-        cost = GroupCost(group, adjustment.cholesky(group.name), sizes,
+        cost = GroupCost(group, adjustment.inverse_cholesky(group.name), sizes,
                          {b: fixed[b] for b in group.blocks if b in fixed})
         if not cost.names:       # a group of fixed blocks only: a constant cost, nothing for Ceres
             continue
