@@ -31,8 +31,8 @@ WEAKEST_SHARE = 0.2
 #: Order of a dense normal matrix up to which its solves go through the explicit inverse factor L⁻¹
 #: (numpy: two matrix products a solve, and no scipy import); above it, through scipy's triangular
 #: solves with L.  Chosen by ``benchmarks/dense_solve.py`` (docs/benchmarks.md, "Start-up"): up to
-#: this order L⁻¹ costs no more per iteration; beyond it, the factor and a solve cost more than twice.
-INVERSE_FACTOR_ORDER = 64
+#: this order L⁻¹ costs no more per iteration; beyond it, the factor and a solve cost more.
+INVERSE_FACTOR_ORDER = 100
 
 
 def singular_error(condition, undetermined, why=""):
