@@ -41,13 +41,16 @@ _HOMES = {
     "AdjustmentResult": "adjust.engine.result",
 }
 
-__all__ = ["load", "from_dict", "solve", "solve_many", "BatchResult", "rank_subsets", "SubsetRanking", "build_adjustment", "Problem", "Solution",
-           "Adjustment", "AdjustmentResult", "ParameterBlock", "Model", "ObservationGroup", "Identity", "join_groups",
-           "numerical_jacobian", "AdjustError", "ProblemError", "SolveError",
-           "SingularConfigurationError", "ConvergenceError", "JacobianError", "__version__"]
+#: the subpackages, attributes of ``adjust`` on first use too (``adjust.models.HorizontalPhoto``)
+_SUBPACKAGES = ("batch", "cli", "engine", "errors", "kernels", "location", "models", "output", "problem", "serve",
+                "stats")
+
+__all__ = [*_HOMES, "__version__"]
 
 
 def __getattr__(name):
+    if name in _SUBPACKAGES:
+        return importlib.import_module(f"adjust.{name}")     # the import sets the attribute
     home = _HOMES.get(name)
     if home is None:
         raise AttributeError(f"module 'adjust' has no attribute {name!r}")
@@ -57,7 +60,7 @@ def __getattr__(name):
 
 
 def __dir__():
-    return sorted(set(globals()) | set(__all__))
+    return sorted(set(globals()) | set(__all__) | set(_SUBPACKAGES))
 
 
 if TYPE_CHECKING:   # what static checkers and IDEs see

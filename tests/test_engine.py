@@ -291,3 +291,13 @@ def test_joint_prior_must_cover_stochastic_blocks_once():
     adjustment = Adjustment([a, c], [], joint_priors=[JointPrior("j", ("a", "c"), np.eye(4))])
     assert [g.name for g in adjustment.prior_groups] == ["prior:j"]
     assert adjustment.prior_rows["c"] == ("prior:j", slice(2, 4))
+
+
+def test_a_non_finite_normal_matrix_is_a_singular_configuration_naming_its_parameters():
+    from adjust.engine.linalg import NormalEquations
+    from adjust.errors import SingularConfigurationError
+
+    design = np.eye(4)[:, :3] + 0.1
+    design[2, 1] = np.nan
+    with pytest.raises(SingularConfigurationError, match=r"do not determine b.*not finite"):
+        NormalEquations(design, ["a", "b", "c"])

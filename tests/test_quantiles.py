@@ -59,8 +59,10 @@ def test_normal_quantile_is_as_exact_as_scipys():
 def test_chi2_two_dof_closed_form_is_correctly_rounded():
     """x = −2 ln(1 − q) (isf: −2 ln q), within 1 ulp of mpmath's; scipy's gammaincinv(1, q) is coarser."""
     for q in GRID:
-        assert _ulps(quantiles.chi2.ppf(q, 2), -2 * mpmath.log1p(-mpmath.mpf(q))) <= 1, q
-        assert _ulps(quantiles.chi2.isf(q, 2), -2 * mpmath.log(mpmath.mpf(q))) <= 1, q
+        with mpmath.workdps(40):
+            exact_ppf, exact_isf = -2 * mpmath.log1p(-mpmath.mpf(q)), -2 * mpmath.log(mpmath.mpf(q))
+        assert _ulps(quantiles.chi2.ppf(q, 2), exact_ppf) <= 1, q
+        assert _ulps(quantiles.chi2.isf(q, 2), exact_isf) <= 1, q
         assert quantiles.chi2.ppf(q, 2) == pytest.approx(stats.chi2.ppf(q, 2), rel=1e-13)
 
 

@@ -54,3 +54,22 @@ def test_every_public_name_loads_on_first_use():
     assert set(adjust.__all__) <= set(dir(adjust))
     with pytest.raises(AttributeError, match="no attribute 'solv'"):
         adjust.solv
+
+
+def test_subpackages_are_attributes_on_first_use(tmp_path):
+    code = ("import adjust; print(adjust.models.HorizontalPhoto.__name__, adjust.engine.dense.__name__, "
+            "'models' in dir(adjust))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["HorizontalPhoto", "adjust.engine.dense", "True"]
+
+
+def test_the_names_static_checkers_see_are_the_public_names(repo_root):
+    """adjust/__init__.py lists its names twice (the lazy table, the TYPE_CHECKING imports): the same."""
+    import ast
+
+    import adjust
+
+    tree = ast.parse((repo_root / "adjust" / "__init__.py").read_text(encoding="utf-8"))
+    guarded = [node for node in tree.body if isinstance(node, ast.If) and ast.unparse(node.test) == "TYPE_CHECKING"]
+    names = {alias.name for node in guarded for imp in node.body for alias in imp.names}
+    assert names | {"__version__"} == set(adjust.__all__)

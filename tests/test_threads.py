@@ -82,3 +82,37 @@ def test_scipys_blas_loaded_after_the_first_solve_is_limited_too():
     assert len(seen["small"]) > len(seen["first"])          # scipy's OpenBLAS is a library of its own
     assert set(seen["small"].values()) == {1}
     assert seen["after"] == {path: os.cpu_count() for path in seen["after"]} or os.cpu_count() == 1
+
+
+NESTED_SCIPY = """
+import json
+import numpy
+from threadpoolctl import threadpool_info
+from adjust.engine.threads import blas_threads
+
+def counts():
+    return sorted({lib["num_threads"] for lib in threadpool_info() if lib["user_api"] == "blas"})
+
+seen = {}
+with blas_threads():                    # adjust.solve's block, entered before the problem is known
+    with blas_threads():                # the first factorisation of a large problem imports scipy inside
+        import scipy.linalg
+        with blas_threads():
+            seen["inner"] = counts()
+    seen["outer"] = counts()            # scipy's BLAS keeps the enclosing block's single thread
+    with blas_threads(10 ** 6):
+        seen["large"] = counts()
+    seen["outer again"] = counts()
+seen["after"] = counts()
+print(json.dumps(seen))
+"""
+
+
+def test_a_blas_library_loaded_inside_a_block_keeps_the_enclosing_count():
+    env = {k: v for k, v in os.environ.items() if k not in THREAD_VARIABLES}
+    with tempfile.TemporaryDirectory() as folder:
+        out = subprocess.run([sys.executable, "-c", NESTED_SCIPY], cwd=folder, env=env, capture_output=True,
+                             text=True, check=True)
+    seen = json.loads(out.stdout)
+    everything = sorted({os.cpu_count()})
+    assert seen == {"inner": [1], "outer": [1], "large": everything, "outer again": [1], "after": everything}

@@ -154,10 +154,10 @@ class Adjustment:
         factors = {g.name: self._factor(g) for g in self.all_groups}
         self._diagonal = {name: f for name, f in factors.items() if f.ndim == 1}
         self._cholesky = {name: f for name, f in factors.items() if f.ndim == 2}
-        self._inverse_cholesky = {name: triangular_inverse(f) for name, f in self._cholesky.items()}
+        self._inverse_cholesky = {}  # group name → L_g⁻¹ of a correlated group, made on first use
         self._row_patterns = {}     # group name → (rows, local columns) of its Jacobian entries (see _row_pattern)
         self._layouts = {}          # group name → (its columns, the first local column of each block it touches)
-        for factor in [*factors.values(), *self._inverse_cholesky.values()]:
+        for factor in factors.values():
             factor.flags.writeable = False          # handed out by cholesky(): shared, not to be changed
         # the pseudo-observations of single stochastic blocks with a diagonal Σ (each landmark's σ): their
         # whitened Jacobian is the constant L⁻¹, so they are linearised all at once, not group by group
@@ -190,6 +190,11 @@ class Adjustment:
             inverse = np.diag(1.0 / self._diagonal[group])
             inverse.flags.writeable = False
             return inverse
+        if group not in self._inverse_cholesky:
+            with blas_threads():
+                inverse = triangular_inverse(self._cholesky[group])
+            inverse.flags.writeable = False
+            self._inverse_cholesky[group] = inverse
         return self._inverse_cholesky[group]
 
     def diagonal_factor(self, group):
@@ -201,7 +206,7 @@ class Adjustment:
         diagonal = self._diagonal.get(group)
         if diagonal is not None:
             return values / (diagonal if values.ndim == 1 else diagonal[:, None])
-        return self._inverse_cholesky[group] @ values
+        return self.inverse_cholesky(group) @ values
 
     def normal_equations(self, design):
         """Factorised normal equations of a whitened design matrix from :meth:`linearize`."""

@@ -12,10 +12,14 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["cholesky", "triangular_inverse", "inverse_norm_estimate", "rcond_spd", "ESTIMATOR_STEPS"]
+__all__ = ["cholesky", "triangular_inverse", "inverse_norm_estimate", "rcond_spd", "ESTIMATOR_STEPS",
+           "SUBSTITUTION_ORDER"]
 
 #: Most solves (ITMAX of LAPACK dlacn2) the 1-norm estimator runs before its final test vector.
 ESTIMATOR_STEPS = 5
+#: Order up to which :func:`triangular_inverse` substitutes in numpy (a Python step a row); above it,
+#: LAPACK's blocked dtrtri through scipy does the O(n³) work faster.
+SUBSTITUTION_ORDER = 200
 
 
 def cholesky(matrix):
@@ -30,12 +34,34 @@ def cholesky(matrix):
 
 
 def triangular_inverse(factor):
-    """L⁻¹ of a non-singular lower-triangular L (lower triangular; ``numpy.linalg.inv``, LU with partial pivoting).
+    """L⁻¹ of a non-singular lower-triangular L, exactly lower triangular.
 
-    Backward stable like LAPACK's dtrtri: ‖X L − I‖ ≤ c·n·ε·‖X‖‖L‖ (Higham, *Accuracy and Stability of
-    Numerical Algorithms*, 2nd ed., §14.2–14.3); the upper triangle is set to zero exactly.
+    Forward substitution on the identity, row by row (x_i = (e_i − L[i, :i] X[:i]) / L_ii, as LAPACK's
+    unblocked dtrti2), for orders up to :data:`SUBSTITUTION_ORDER`; above it LAPACK's dtrtri through
+    scipy.  Both are backward stable componentwise: |L X − I| ≤ c·n·ε·|L||X| (Higham, *Accuracy and
+    Stability of Numerical Algorithms*, 2nd ed., §8.1, §14.2) — unlike an LU of L (``numpy.linalg.inv``),
+    whose row exchanges make it up to 10³ times worse.
     """
-    return np.tril(np.linalg.inv(factor))
+    factor = np.asarray(factor, dtype=float)
+    order = factor.shape[0]
+    if order > SUBSTITUTION_ORDER:
+        from scipy.linalg.lapack import dtrtri
+
+        inverse, info = dtrtri(factor, lower=1)
+        if info != 0:
+            raise np.linalg.LinAlgError("the triangular factor is singular")
+        return np.tril(inverse)
+    inverse = np.zeros((order, order))
+    with np.errstate(divide="raise", invalid="raise"):
+        try:
+            for i in range(order):
+                inverse[i, i] = 1.0
+                if i:
+                    inverse[i, :i] -= factor[i, :i] @ inverse[:i, :i]
+                inverse[i, :i + 1] /= factor[i, i]
+        except FloatingPointError:
+            raise np.linalg.LinAlgError("the triangular factor is singular") from None
+    return inverse
 
 
 def inverse_norm_estimate(apply, order):
@@ -76,6 +102,8 @@ def rcond_spd(apply, norm, order):
     ``norm`` is ‖A‖₁ (the largest column sum of |A|); ``apply(x)`` = A⁻¹x through A's factor.  0 for a
     zero matrix; NaN when the products are not finite (to be read as singular).
     """
+    if order == 0:
+        return 1.0
     if norm == 0:
         return 0.0
     with np.errstate(all="ignore"):

@@ -30,9 +30,9 @@ CONDITION_LIMIT = 1e12
 WEAKEST_SHARE = 0.2
 #: Order of a dense normal matrix up to which its solves go through the explicit inverse factor L⁻¹
 #: (numpy: two matrix products a solve, and no scipy import); above it, through scipy's triangular
-#: solves with L.  Chosen by ``benchmarks/dense_solve.py`` (docs/benchmarks.md, "Start-up"): up to
-#: this order L⁻¹ costs no more per iteration; beyond it, the factor and a solve cost more.
-INVERSE_FACTOR_ORDER = 100
+#: solves with L.  Chosen by ``benchmarks/dense_solve.py`` (docs/benchmarks.md, "Start-up"): up to this
+#: order the numpy path costs at most a third more per iteration, a fraction of a millisecond.
+INVERSE_FACTOR_ORDER = 50
 
 
 def singular_error(condition, undetermined, why=""):
@@ -54,6 +54,13 @@ def diagnose(normal, labels):
     ``normal`` is an equilibrated normal matrix (or a Schur complement of one) whose lower triangle
     is read; ``labels`` names its rows.
     """
+    lower = np.tril(normal)
+    if not np.all(np.isfinite(lower)):     # NaN or inf from the Jacobian: no eigenvalues to look at
+        bad = ~np.isfinite(np.diagonal(lower))          # a column of Ã with a NaN or inf makes its diagonal so
+        if not bad.any():
+            bad = ~np.isfinite(lower).all(axis=0) | ~np.isfinite(lower).all(axis=1)
+        named = [labels[i] for i in np.flatnonzero(bad)]
+        raise singular_error(np.inf, named[:6], " (their entries of the normal matrix are not finite)")
     eigenvalues, eigenvectors = np.linalg.eigh(normal, UPLO="L")
     condition = eigenvalues[-1] / max(eigenvalues[0], np.finfo(float).tiny)
     raise singular_error(condition, weakest_labels(eigenvectors[:, 0], labels, 6))
@@ -96,6 +103,8 @@ class NormalEquations:
         normal = scaled.T @ scaled
         order = normal.shape[0]
         rcond, self._inverse_factor = 0.0, None
+        if order > INVERSE_FACTOR_ORDER:
+            import scipy.linalg  # noqa: F401  (its solves below; loaded before the block, which then limits its BLAS)
         try:
             with blas_threads(order):
                 self._factor = cholesky(normal)

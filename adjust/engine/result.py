@@ -194,10 +194,6 @@ class AdjustmentResult:
         factor = self.adjustment.diagonal_factor(group)
         return None if factor is None else (factor, self.hat_diagonal[self.adjustment.rows[group]])
 
-    def _inverse_factor(self, group):
-        """L_g⁻¹ of one group (the adjustment's whitening matrix, read-only)."""
-        return self.adjustment.inverse_cholesky(group)
-
     def residual_cofactor(self, group):
         """Q_vv of one group (its diagonal block): Q_ll − A Q_xx Aᵀ."""
         chol = self.adjustment.cholesky(group)
@@ -220,14 +216,14 @@ class AdjustmentResult:
         chol = self.adjustment.cholesky(group)
         reduced = np.eye(chol.shape[0]) - self.hat_block(group)
         # (Q_vv P)_gg = L (I − H̃_gg) L⁻¹, P block-diagonal like Σ_ll
-        return np.diag(chol @ reduced @ self._inverse_factor(group)).copy()
+        return np.diag(chol @ reduced @ self.adjustment.inverse_cholesky(group)).copy()
 
     def weighted_residuals(self, group):
         """Σ⁻¹ v of one group (a-priori scale): the numerator of Baarda's w."""
         factor = self.adjustment.diagonal_factor(group)
         if factor is not None:
             return self.residuals(group) / factor / factor
-        inverse = self._inverse_factor(group)
+        inverse = self.adjustment.inverse_cholesky(group)
         return inverse.T @ (inverse @ self.residuals(group))
 
     def test_weights(self, group):
@@ -236,7 +232,7 @@ class AdjustmentResult:
         if diagonal is not None:
             factor, hat = diagonal
             return (1.0 - hat) / factor / factor
-        inverse = self._inverse_factor(group)
+        inverse = self.adjustment.inverse_cholesky(group)
         reduced = np.eye(inverse.shape[0]) - self.hat_block(group)
         return np.einsum("ki,kl,li->i", inverse, reduced, inverse)
 
@@ -250,7 +246,7 @@ class AdjustmentResult:
         diagonal = self._diagonal(group)
         if diagonal is not None:
             return 1.0 - diagonal[1]
-        inverse = self._inverse_factor(group)
+        inverse = self.adjustment.inverse_cholesky(group)
         return self.test_weights(group) / np.einsum("ki,ki->i", inverse, inverse)
 
     @blas_threads()   # small matrices: one BLAS thread (adjust.engine.threads)
@@ -273,7 +269,7 @@ class AdjustmentResult:
             part = effect[:, offset:offset + s.stop - s.start]
             offset += s.stop - s.start
             factor = adjustment.diagonal_factor(g)
-            out.append(part / factor if factor is not None else part @ self._inverse_factor(g))
+            out.append(part / factor if factor is not None else part @ self.adjustment.inverse_cholesky(g))
         return out
 
     @property

@@ -31,12 +31,24 @@ THREADED_UNKNOWNS = 2000
 THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 
 
-@lru_cache(maxsize=2)
-def _controller(scipy_loaded):
+#: Modules whose import loads a BLAS library of their own (scipy's OpenBLAS, through scipy.linalg or
+#: scipy.special; cvxopt's, for CHOLMOD): the controller is made again when one of them is loaded.
+BLAS_MODULES = ("scipy.linalg", "scipy.special", "cvxopt")
+
+#: The contexts entered in this process, outermost first: [count, limiters, the libraries they cover].
+_ACTIVE = []
+
+
+def _loaded_blas_modules():
+    return tuple(name for name in BLAS_MODULES if name in sys.modules)
+
+
+@lru_cache(maxsize=None)
+def _controller(modules):
     """The BLAS libraries loaded in this process and their thread count at first use: (controller, threads).
 
-    numpy's BLAS is loaded with numpy; scipy's (its own OpenBLAS) only once scipy.linalg is imported, which
-    a small problem never does: the controller is made again when it is (``scipy_loaded``, the cache key).
+    numpy's BLAS is loaded with numpy; scipy's only once scipy.linalg or scipy.special is imported, which
+    a small problem never does: ``modules`` (those of :data:`BLAS_MODULES` loaded) is the cache key.
     """
     from threadpoolctl import ThreadpoolController
 
@@ -48,7 +60,9 @@ class blas_threads(ContextDecorator):
     """Context (or decorator): BLAS in one thread, or in all of them for ``unknowns`` ≥ THREADED_UNKNOWNS.
 
     ``unknowns``: the order of the matrix factorised inside (0: only small matrices).  Nothing is changed
-    when the user set one of :data:`THREAD_VARIABLES`.  Contexts nest: each restores the count it found.
+    when the user set one of :data:`THREAD_VARIABLES`.  Contexts nest: each restores the count it found;
+    a BLAS library loaded inside a context (scipy's, imported for a large problem) gets the enclosing
+    context's count when the inner one exits, and its own back when the outermost exits.
     """
 
     def __init__(self, unknowns=0):
@@ -56,15 +70,27 @@ class blas_threads(ContextDecorator):
         self._entered = []     # a stack: the same decorator may be entered again before it exits
 
     def __enter__(self):
-        limiter = None
+        entry = None
         if not any(os.environ.get(name) for name in THREAD_VARIABLES):
-            controller, threads = _controller("scipy.linalg" in sys.modules)
-            limiter = controller.limit(limits=threads if self.unknowns >= THREADED_UNKNOWNS else 1)
-        self._entered.append(limiter)
+            controller, threads = _controller(_loaded_blas_modules())
+            count = threads if self.unknowns >= THREADED_UNKNOWNS else 1
+            entry = [count, [controller.limit(limits=count)], {lib.filepath for lib in controller.lib_controllers}]
+            _ACTIVE.append(entry)
+        self._entered.append(entry)
         return self
 
     def __exit__(self, *exc):
-        limiter = self._entered.pop()
-        if limiter is not None:
+        entry = self._entered.pop()
+        if entry is None:
+            return False
+        _ACTIVE.remove(entry)
+        for limiter in reversed(entry[1]):
             limiter.restore_original_limits()
+        if _ACTIVE:
+            outer = _ACTIVE[-1]
+            controller, _ = _controller(_loaded_blas_modules())
+            new = [lib.filepath for lib in controller.lib_controllers if lib.filepath not in outer[2]]
+            if new:     # loaded inside: the enclosing count now, their own back when the enclosing context exits
+                outer[1].append(controller.select(filepath=new).limit(limits=outer[0]))
+                outer[2].update(new)
         return False

@@ -52,8 +52,8 @@ def _normal_quantile(q):
 
 
 def _two_dof(df):
-    """True when the degrees of freedom are the scalar 2 (the χ²₂ closed form applies)."""
-    return np.ndim(df) == 0 and df == 2
+    """True when every degree of freedom asked is 2 (the χ²₂ closed form applies), whatever the shape."""
+    return bool(np.all(np.asarray(df) == 2))
 
 
 def _chi2_ppf(q, df):
