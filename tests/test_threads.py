@@ -73,12 +73,17 @@ print(json.dumps(dict(first=first, small=small, after=counts())))
 """
 
 
-def test_scipys_blas_loaded_after_the_first_solve_is_limited_too():
+def _unset_child(code):
+    """The JSON a child prints, run with no thread variable set, outside the checkout."""
     env = {k: v for k, v in os.environ.items() if k not in THREAD_VARIABLES}
     with tempfile.TemporaryDirectory() as folder:
-        out = subprocess.run([sys.executable, "-c", LATE_SCIPY], cwd=folder, env=env, capture_output=True,
-                             text=True, check=True)
-    seen = json.loads(out.stdout)
+        out = subprocess.run([sys.executable, "-c", code], cwd=folder, env=env, capture_output=True, text=True,
+                             check=True)
+    return json.loads(out.stdout)
+
+
+def test_scipys_blas_loaded_after_the_first_solve_is_limited_too():
+    seen = _unset_child(LATE_SCIPY)
     assert len(seen["small"]) > len(seen["first"])          # scipy's OpenBLAS is a library of its own
     assert set(seen["small"].values()) == {1}
     assert seen["after"] == {path: os.cpu_count() for path in seen["after"]} or os.cpu_count() == 1
@@ -109,10 +114,6 @@ print(json.dumps(seen))
 
 
 def test_a_blas_library_loaded_inside_a_block_keeps_the_enclosing_count():
-    env = {k: v for k, v in os.environ.items() if k not in THREAD_VARIABLES}
-    with tempfile.TemporaryDirectory() as folder:
-        out = subprocess.run([sys.executable, "-c", NESTED_SCIPY], cwd=folder, env=env, capture_output=True,
-                             text=True, check=True)
-    seen = json.loads(out.stdout)
+    seen = _unset_child(NESTED_SCIPY)
     everything = sorted({os.cpu_count()})
     assert seen == {"inner": [1], "outer": [1], "large": everything, "outer again": [1], "after": everything}
