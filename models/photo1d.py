@@ -98,9 +98,17 @@ class HorizontalPhoto(Model):
     def __init__(self, n_landmarks):
         self.n_landmarks = int(n_landmarks)
 
-    def predict(self, station, orientation, interior, *landmarks):
-        c, u0 = interior
-        return image_coordinates(station, orientation[0], c, u0, np.vstack(landmarks))
+    def stack_key(self):
+        """Photos of one number of landmarks are evaluated together (:meth:`evaluate_stack`)."""
+        return self.n_landmarks
+
+    def predict(self, *blocks):
+        return self.predict_stack(*(np.asarray(b, dtype=float)[None] for b in blocks))[0]
+
+    def predict_stack(self, station, orientation, interior, *landmarks):
+        """u of B photos of n landmarks each (blocks stacked (B, k)): (B, n)."""
+        return image_coordinates(station, orientation[:, 0], interior[:, 0], interior[:, 1],
+                                 np.stack(landmarks, axis=1))
 
     def check(self, station, orientation, interior, *landmarks):
         """A principal distance c ≤ 0 (a mirrored camera) and the landmarks behind the camera
@@ -115,16 +123,20 @@ class HorizontalPhoto(Model):
                          for i in np.flatnonzero(behind)]
         return problems
 
-    def evaluate_rows(self, station, orientation, interior, *landmarks):
+    def evaluate_rows(self, *blocks):
         """u and its Jacobian, each landmark's block on its own row only (O(n) for n landmarks)."""
-        c, u0 = interior
-        tangent, c_secant2, du_dl = jacobian_terms(station, orientation[0], c, np.vstack(landmarks))
-        n = len(landmarks)
-        jacobians = [(None, -du_dl),                                    # station
-                     (None, c_secant2[:, None]),                        # κ
-                     (None, np.column_stack([tangent, np.ones(n)]))]    # c, u0
-        jacobians += [(np.array([i]), du_dl[i:i + 1]) for i in range(n)]
-        return u0 + c * tangent, jacobians
+        predicted, jacobians = self.evaluate_stack(*(np.asarray(b, dtype=float)[None] for b in blocks))
+        return predicted[0], [(rows, jacobian[0]) for rows, jacobian in jacobians]
+
+    def evaluate_stack(self, station, orientation, interior, *landmarks):
+        """:meth:`evaluate_rows` of B photos of n landmarks each (blocks stacked (B, k)), in one call."""
+        c, u0 = interior[:, 0], interior[:, 1]
+        tangent, c_secant2, du_dl = jacobian_terms(station, orientation[:, 0], c, np.stack(landmarks, axis=1))
+        jacobians = [(None, -du_dl),                                                   # station
+                     (None, c_secant2[:, :, None]),                                    # κ
+                     (None, np.stack([tangent, np.ones_like(tangent)], axis=-1))]     # c, u0
+        jacobians += [(np.array([i]), du_dl[:, i:i + 1]) for i in range(len(landmarks))]
+        return u0[:, None] + c[:, None] * tangent, jacobians
 
     def evaluate(self, *blocks):
         predicted, jacobians = self.evaluate_rows(*blocks)

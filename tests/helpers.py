@@ -1,6 +1,8 @@
 """Shared test helpers: synthetic scenes with known truth."""
 
+import importlib.util
 import math
+from pathlib import Path
 
 import numpy as np
 
@@ -155,3 +157,15 @@ def seen_once(problem):
                                                              if k != lonely])})
                         if p in others else p for p in problem.photos[1:]]
     return type(problem)(**{**problem.__dict__, "photos": tuple(photos)}), lonely
+
+
+def city_archive(n_photos, n_stations, n_landmarks, seed):
+    """The Problem of examples/city_archive/make_city_archive.py's scene of that size."""
+    import adjust
+
+    path = Path(__file__).resolve().parents[1] / "examples" / "city_archive" / "make_city_archive.py"
+    spec = importlib.util.spec_from_file_location("make_city_archive", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    problem, _ = module.scene(n_photos=n_photos, n_stations=n_stations, n_landmarks=n_landmarks, seed=seed)
+    return adjust.from_dict(problem, source="archive")

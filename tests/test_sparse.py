@@ -1,13 +1,9 @@
 """The supernodal Cholesky of the whole normal matrix (adjust/engine/sparse.py) against the dense and Schur paths."""
 
-import importlib.util
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-import adjust
-from helpers import seen_once
+from helpers import city_archive, seen_once
 from adjust.engine import adjustment as adjustment_module
 from adjust.engine import sparse
 from adjust.engine.adjustment import Adjustment
@@ -21,12 +17,7 @@ SparseNormalEquations = sparse.SparseNormalEquations
 
 @pytest.fixture(scope="module")
 def archive():
-    path = Path(__file__).resolve().parents[1] / "examples" / "city_archive" / "make_city_archive.py"
-    spec = importlib.util.spec_from_file_location("make_city_archive", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    problem, _ = module.scene(n_photos=14, n_stations=6, n_landmarks=40, seed=7)
-    return adjust.from_dict(problem, source="archive")
+    return city_archive(n_photos=14, n_stations=6, n_landmarks=40, seed=7)
 
 
 @pytest.fixture(scope="module")

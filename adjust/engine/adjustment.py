@@ -35,6 +35,7 @@ from adjust.engine.linalg import NormalEquations
 from adjust.engine.parameters import STOCHASTIC
 from adjust.engine import sparse
 from adjust.engine.schur import SchurNormalEquations, reduced_size
+from adjust.engine.stacks import GroupStack, stack_groups
 from adjust.engine.threads import blas_threads
 
 __all__ = ["Adjustment", "LINEAR_SOLVERS", "SPARSE_THRESHOLD", "SPARSE_CHOLESKY_SIZE"]
@@ -173,6 +174,17 @@ class Adjustment:
                              np.concatenate([np.empty(0)] + [g.values for g in simple]),
                              np.concatenate([np.empty(0)] + [self._diagonal[g.name] for g in simple]))
         self._prior_starts = np.cumsum([0] + [g.size for g in simple[:-1]]).astype(np.intp)   # of each group
+        # the other groups of one model kind and a diagonal Σ are linearised as stacks, one call for many
+        # (adjust.engine.stacks); the block values are read from x followed by the fixed blocks' values
+        fixed = [b for b in self.blocks.values() if not b.estimated]
+        self._fixed_values = np.concatenate([np.empty(0)] + [np.asarray(b.value, dtype=float).ravel() for b in fixed])
+        bounds = self.n_parameters + np.cumsum([0] + [b.size for b in fixed])
+        value_index = {name: np.arange(cols.start, cols.stop) for name, cols in self.columns.items()}
+        value_index.update((b.name, np.arange(a, z)) for b, a, z in zip(fixed, bounds[:-1], bounds[1:]))
+        self._stacks = [GroupStack(groups, self.rows, self.columns, value_index, self.diagonal_factor)
+                        for groups in stack_groups([g for g in self.all_groups if g.name not in self._simple_priors],
+                                                   self.diagonal_factor)]
+        self._stacked = {name for stack in self._stacks for name in stack.names}
         self.sparse = linear_solver in ("schur", "sparse") or (linear_solver == "auto"
                                                                and self.n_parameters > SPARSE_THRESHOLD)
 
@@ -276,11 +288,15 @@ class Adjustment:
         misclosure = np.empty(self.n_observations)
         parts = []
         for group in self.all_groups:
-            if group.name in self._simple_priors:
+            if group.name in self._simple_priors or group.name in self._stacked:
                 continue
             rows = self.rows[group.name]
             misclosure[rows], columns, block = self._whitened_rows(group, values)
             parts.append((rows.start, columns, block))
+        stacked = np.concatenate([x, self._fixed_values])
+        for stack in self._stacks:                                    # (global rows, columns, values)
+            misclosure[stack.rows], entries = stack.linearize(stacked)
+            parts.append((0, np.arange(self.n_parameters), entries))
         rows, columns, observed, scale = self._prior_index            # l + v = x, Ã = L⁻¹ on the block
         misclosure[rows] = (observed - x[columns]) / scale
         parts.append((0, columns, (rows, np.arange(rows.size), 1.0 / scale)))
@@ -356,11 +372,16 @@ class Adjustment:
         values = self.block_values(x)
         rows, columns, observed, scale = self._prior_index
         e = (observed - x[columns]) / scale
-        squares = iter(np.add.reduceat(e * e, self._prior_starts).tolist() if e.size else ())
+        squares = dict(zip([g.name for g in self.prior_groups if g.name in self._simple_priors],
+                           np.add.reduceat(e * e, self._prior_starts).tolist() if e.size else ()))
+        stacked = np.concatenate([x, self._fixed_values])
+        for stack in self._stacks:
+            e = stack.misclosure(stacked)
+            squares.update(zip(stack.names, np.einsum("ij,ij->i", e, e).tolist()))
         total = 0.0
         for group in self.all_groups:              # summed group by group, in order, as the statistics are
-            if group.name in self._simple_priors:
-                total += next(squares)
+            if group.name in squares:
+                total += squares[group.name]
                 continue
             predicted = group.model.predict(*(values[b] for b in group.blocks))
             e = self.whiten(group.name, group.model.residual(group.values, predicted))

@@ -61,6 +61,28 @@ class Model:
         predicted, jacobians = self.evaluate(*blocks)
         return predicted, [(None, jacobian) for jacobian in jacobians]
 
+    def stack_key(self):
+        """What makes models evaluable together by :meth:`evaluate_stack`: models of one class with equal
+        keys compute the same function of the same block sizes.  None (the default): not stacked."""
+        return None
+
+    def evaluate_stack(self, *blocks):
+        """:meth:`evaluate_rows` of B groups at once, each block a stack (B, k_b) of the groups' values.
+
+        Returns the predictions (B, m) and, per block, ``(rows, jacobians)`` with jacobians
+        (B, len(rows), k_b) (rows as :meth:`evaluate_rows` gives them, the same for every group of a
+        key).  The default loops over the groups; a model with a :meth:`stack_key` overrides it with one
+        vectorised call, and its :meth:`residual` then takes (B, m) stacks too.
+        """
+        results = [self.evaluate_rows(*(block[i] for block in blocks)) for i in range(len(blocks[0]))]
+        predicted = np.stack([p for p, _ in results])
+        return predicted, [(rows, np.stack([r[1][b][1] for r in results]))
+                           for b, (rows, _) in enumerate(results[0][1])]
+
+    def predict_stack(self, *blocks):
+        """:meth:`predict` of B groups at once (see :meth:`evaluate_stack`): predictions (B, m)."""
+        return self.evaluate_stack(*blocks)[0]
+
     def residual(self, observed, predicted):
         """Misclosure l − f(x).  Override for observations on a circle (angles)."""
         return observed - predicted
