@@ -165,7 +165,7 @@ class Adjustment:
         # the pseudo-observations of single stochastic blocks with a diagonal Σ (each landmark's σ): their
         # whitened Jacobian is the constant L⁻¹, so they are linearised all at once, not group by group
         simple = [g for g in self.prior_groups if len(g.blocks) == 1 and g.name in self._diagonal]
-        self._simple_priors = {g.name for g in simple}
+        self._simple_priors = [g.name for g in simple]
         span = [np.empty(0, dtype=np.intp)]
         self._prior_index = (np.concatenate(span + [np.arange(self.rows[g.name].start, self.rows[g.name].stop)
                                                     for g in simple]),
@@ -181,10 +181,12 @@ class Adjustment:
         bounds = self.n_parameters + np.cumsum([0] + [b.size for b in fixed])
         value_index = {name: np.arange(cols.start, cols.stop) for name, cols in self.columns.items()}
         value_index.update((b.name, np.arange(a, z)) for b, a, z in zip(fixed, bounds[:-1], bounds[1:]))
+        batched = set(self._simple_priors)
         self._stacks = [GroupStack(groups, self.rows, self.columns, value_index, self.diagonal_factor)
-                        for groups in stack_groups([g for g in self.all_groups if g.name not in self._simple_priors],
+                        for groups in stack_groups([g for g in self.all_groups if g.name not in batched],
                                                    self.diagonal_factor)]
-        self._stacked = {name for stack in self._stacks for name in stack.names}
+        batched.update(name for stack in self._stacks for name in stack.names)
+        self._unstacked = [g for g in self.all_groups if g.name not in batched]      # linearised one by one
         self.sparse = linear_solver in ("schur", "sparse") or (linear_solver == "auto"
                                                                and self.n_parameters > SPARSE_THRESHOLD)
 
@@ -284,12 +286,10 @@ class Adjustment:
         design : ndarray (n, u), or scipy.sparse.csr_matrix on the sparse path
             Ã = L⁻¹ ∂f/∂x.
         """
-        values = self.block_values(x)
+        values = self.block_values(x) if self._unstacked else None
         misclosure = np.empty(self.n_observations)
         parts = []
-        for group in self.all_groups:
-            if group.name in self._simple_priors or group.name in self._stacked:
-                continue
+        for group in self._unstacked:
             rows = self.rows[group.name]
             misclosure[rows], columns, block = self._whitened_rows(group, values)
             parts.append((rows.start, columns, block))
@@ -369,11 +369,10 @@ class Adjustment:
 
     def cost(self, x):
         """Weighted sum of squares ẽᵀẽ = (l − f)ᵀ Σ⁻¹ (l − f) (no Jacobian)."""
-        values = self.block_values(x)
+        values = self.block_values(x) if self._unstacked else None
         rows, columns, observed, scale = self._prior_index
         e = (observed - x[columns]) / scale
-        squares = dict(zip([g.name for g in self.prior_groups if g.name in self._simple_priors],
-                           np.add.reduceat(e * e, self._prior_starts).tolist() if e.size else ()))
+        squares = dict(zip(self._simple_priors, np.add.reduceat(e * e, self._prior_starts).tolist() if e.size else ()))
         stacked = np.concatenate([x, self._fixed_values])
         for stack in self._stacks:
             e = stack.misclosure(stacked)
