@@ -27,10 +27,10 @@ def solved(archive):
     return dense.solve(), whole.solve()
 
 
-def _normal(archive):
+def _normal(archive, covariances=False):
     adjustment, _ = build_adjustment(archive, linear_solver="sparse")
     misclosure, design = adjustment.linearize(adjustment.start_vector())
-    return adjustment, misclosure, design, adjustment.normal_equations(design)
+    return adjustment, misclosure, design, adjustment.normal_equations(design, covariances=covariances)
 
 
 def _roundoff(matrix):
@@ -57,9 +57,11 @@ def test_sparse_path_equals_dense_path(solved):
         assert np.allclose(whole.residual_cofactor(group), dense.residual_cofactor(group), rtol=1e-7, atol=1e-9)
 
 
-def test_every_entry_equals_the_dense_inverse_at_one_point(archive):
-    # one linearisation, three factorisations: they differ by round-off ε·κ(N_s) only
-    adjustment, misclosure, design, whole = _normal(archive)
+@pytest.mark.parametrize("covariances", [False, True], ids=["CHOLMOD", "chompack"])
+def test_every_entry_equals_the_dense_inverse_at_one_point(archive, covariances):
+    # one linearisation, three factorisations: they differ by round-off ε·κ(N_s) only (with covariances=True
+    # chompack's factor, the one of the projected inverse, serves the solves; else CHOLMOD's)
+    adjustment, misclosure, design, whole = _normal(archive, covariances)
     schur = SchurNormalEquations(design, adjustment.parameter_labels, list(adjustment.columns.items()))
     full = design.toarray()
     dense = np.linalg.inv(full.T @ full)
@@ -85,10 +87,11 @@ def test_every_entry_equals_the_dense_inverse_at_one_point(archive):
     assert np.max(np.abs(whole.selected(i, j) - dense[np.ix_(i, j)]) / relative[np.ix_(i, j)]) < tolerance
 
 
-def test_condition_number_is_the_one_norm_estimate(archive):
+@pytest.mark.parametrize("covariances", [False, True], ids=["CHOLMOD", "chompack"])
+def test_condition_number_is_the_one_norm_estimate(archive, covariances):
     # Higham's estimator (onenormest) gives a lower bound of ‖N⁻¹‖₁ that is exact or within a factor 3
     # in practice (Higham & Tisseur 2000, Table 6.1); dpocon's is the same kind of estimate
-    adjustment, _, design, whole = _normal(archive)
+    adjustment, _, design, whole = _normal(archive, covariances)
     scale = whole.scale
     normal = (design.T @ design).toarray() / np.outer(scale, scale)    # N_s, unit diagonal
     exact = np.linalg.norm(normal, 1) * np.linalg.norm(np.linalg.inv(normal), 1)
@@ -109,6 +112,9 @@ def test_singular_block_is_named(archive):
     free = Adjustment(blocks, adjustment.groups, linear_solver="sparse", eliminate=adjustment.eliminate)
     with pytest.raises(SingularConfigurationError, match=f"landmark:{lonely}"):
         free.solve()
+    _, design = free.linearize(free.start_vector())
+    with pytest.raises(SingularConfigurationError, match=f"landmark:{lonely}"):     # chompack's factor
+        free.normal_equations(design, covariances=True)
 
 
 def test_auto_chooses_by_the_size_of_the_reduced_system(archive, monkeypatch):

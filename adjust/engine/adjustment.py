@@ -211,13 +211,18 @@ class Adjustment:
             return values / (diagonal if values.ndim == 1 else diagonal[:, None])
         return solve_triangular(self._cholesky[group], values, lower=True)
 
-    def normal_equations(self, design):
-        """Factorised normal equations of a whitened design matrix from :meth:`linearize`."""
+    def normal_equations(self, design, covariances=False):
+        """Factorised normal equations of a whitened design matrix from :meth:`linearize`.
+
+        ``covariances``: blocks of the cofactor matrix will be asked (the statistics at a solution); the
+        whole-matrix sparse path then factorises once, with the factor its projected inverse needs.
+        """
         if self.sparse:
             blocks = list(self.columns.items())
             large = self.linear_solver == "auto" and reduced_size(design, blocks, self.eliminate) >= SPARSE_CHOLESKY_SIZE
             if sparse.available() and (self.linear_solver == "sparse" or large):
-                return sparse.SparseNormalEquations(design, self.parameter_labels, blocks, self.eliminate)
+                return sparse.SparseNormalEquations(design, self.parameter_labels, blocks, self.eliminate,
+                                                    covariances=covariances)
             return SchurNormalEquations(design, self.parameter_labels, blocks, self.eliminate)
         return NormalEquations(design, self.parameter_labels)
 

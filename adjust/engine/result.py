@@ -65,7 +65,7 @@ class AdjustmentResult:
         self.redundancy = adjustment.redundancy
         self.sigma0_prior = adjustment.sigma0
         self.misclosure, self.design = adjustment.linearize(self.x)
-        self.normal_equations = adjustment.normal_equations(self.design)
+        self.normal_equations = adjustment.normal_equations(self.design, covariances=True)
 
     # ----------------------------------------------------------- parameters
     @cached_property

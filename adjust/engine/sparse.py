@@ -8,7 +8,9 @@ Cholesky of the reduced camera system of :mod:`adjust.engine.schur`.
 
 Covariance blocks come from the *projected inverse*: the entries of Q_s = N_s⁻¹ on the pattern of
 L + Lᵀ, by the Takahashi recursion run backwards over the supernodes (chompack's multifrontal
-factor and ``projected_inverse``, made once, when a covariance is first asked),
+factor and ``projected_inverse``, made once, when a covariance is first asked; normal equations made
+with ``covariances=True``, those of a result, factorise with chompack alone and solve with that
+factor, so that a solution's statistics cost one factorisation, not two),
 
     Q_s[R, j] = −Q_s[R, R] L[R, j] / L[j, j],   Q_s[j, j] = 1/L[j, j]² − Q_s[R, j]ᵀ L[R, j] / L[j, j]
 
@@ -108,7 +110,7 @@ class SparseNormalEquations(EquilibratedSolves):
     singular matrix is handed to the Schur path, which names the parameters it leaves undetermined.
     """
 
-    def __init__(self, design, labels, blocks, eliminate=None):
+    def __init__(self, design, labels, blocks, eliminate=None, covariances=False):
         from cvxopt import cholmod, matrix, spmatrix
 
         design = sp.csr_matrix(design)
@@ -122,12 +124,16 @@ class SparseNormalEquations(EquilibratedSolves):
         self._normal = (scaled.T @ scaled).tocsr()
         self._pattern = DesignPattern(design, blocks, None)
         u = self.scale.size
-        lower = sp.tril(self._normal).tocoo()
-        lower = spmatrix(matrix(lower.data), matrix(lower.row.astype(np.int64)),
-                               matrix(lower.col.astype(np.int64)), (u, u))
+        self._factor = self._multifrontal = None
         try:
-            self._factor = cholmod.symbolic(lower)          # AMD, postordered: O(nnz), no caching needed
-            cholmod.numeric(lower, self._factor)
+            if covariances:   # chompack's factor, which the projected inverse needs anyway, serves the solves
+                self._multifrontal = self._chompack_factor()
+            else:
+                lower = sp.tril(self._normal).tocoo()
+                lower = spmatrix(matrix(lower.data), matrix(lower.row.astype(np.int64)),
+                                 matrix(lower.col.astype(np.int64)), (u, u))
+                self._factor = cholmod.symbolic(lower)          # AMD, postordered: O(nnz), no caching needed
+                cholmod.numeric(lower, self._factor)
             inverse = LinearOperator((u, u), matvec=self._solve_scaled, rmatvec=self._solve_scaled,
                                      matmat=self._solve_scaled, rmatmat=self._solve_scaled, dtype=float)
             condition = float(abs(self._normal).sum(axis=0).max()) * onenormest(inverse) if u > 1 else 1.0
@@ -141,27 +147,40 @@ class SparseNormalEquations(EquilibratedSolves):
 
     # ------------------------------------------------------------ solutions
     def _solve_scaled(self, rhs):
-        """N_s⁻¹ b through CHOLMOD's factor (for a vector or the columns of a matrix)."""
+        """N_s⁻¹ b through CHOLMOD's or chompack's factor (for a vector or the columns of a matrix)."""
+        import chompack
         from cvxopt import cholmod, matrix
 
         rhs = np.asarray(rhs, dtype=float)
         b = matrix(np.asfortranarray(rhs.reshape(rhs.shape[0], -1)))
-        cholmod.solve(self._factor, b)
+        if self._factor is not None:
+            cholmod.solve(self._factor, b)
+        else:
+            chompack.trsm(self._multifrontal, b)
+            chompack.trsm(self._multifrontal, b, trans="T")
         return np.array(b).reshape(rhs.shape)
 
     # ---------------------------------------------------------- covariances
-    @cached_property
-    def _projected_inverse(self):
-        """Q_s on the pattern of L (chompack's block values, permuted order), by the Takahashi recursion."""
+    def _chompack_factor(self):
+        """chompack's multifrontal Cholesky factor of N_s, on the supernodes of the pattern's symbolic analysis."""
         import chompack
         from cvxopt import matrix
 
         self._symbolic = symbolic = _symbolic(self._pattern)
         lower = sp.tril(self._normal).tocoo()
         slots, found = symbolic.find(lower.row, lower.col)
-        inverse = chompack.cspmatrix(symbolic.symbolic, blkval=matrix(0.0, (symbolic.size, 1)))
-        np.asarray(inverse.blkval)[slots[found], 0] = lower.data[found]     # N lies on the pattern of L
-        chompack.cholesky(inverse)
+        factor = chompack.cspmatrix(symbolic.symbolic, blkval=matrix(0.0, (symbolic.size, 1)))
+        np.asarray(factor.blkval)[slots[found], 0] = lower.data[found]     # N lies on the pattern of L
+        chompack.cholesky(factor)
+        return factor
+
+    @cached_property
+    def _projected_inverse(self):
+        """Q_s on the pattern of L (chompack's block values, permuted order), by the Takahashi recursion."""
+        import chompack
+
+        # a copy of the factor that serves the solves (made with covariances=True), else a factor of its own
+        inverse = self._multifrontal.copy() if self._multifrontal is not None else self._chompack_factor()
         chompack.projected_inverse(inverse)
         self._inverse_factor = inverse                 # owns the values viewed below
         return np.asarray(inverse.blkval)[:, 0]
