@@ -53,11 +53,20 @@ def available():
     return True
 
 
+#: chompack merges a supernode into its parent while the two have at most this many columns or the
+#: merge adds at most this many zero rows (``merge_size_fill``): fewer, larger dense blocks.  At 2,000
+#: photos 4,473 supernodes become 851, L's blocks grow by 8 % and its Cholesky and Takahashi sweep
+#: take 5.0 s instead of 5.4 s.
+MERGE = (16, 4)
+
+
 class _Symbolic:
     """The ordering and supernodal structure of one pattern of N, and where each entry of L is stored.
 
     chompack keeps supernode k (columns snptr[k] … snptr[k+1] − 1 of P N Pᵀ, consecutive) as a dense
     column-major block of nj_k rows, the sorted row indices snrowidx[sncolptr[k] …], at blkptr[k].
+    chompack is handed N already in the AMD order (``order``: N[order][:, order]), permuted here by
+    scipy rather than by cvxopt's indexing; its own supernodal postorder follows.
     """
 
     def __init__(self, pattern):
@@ -67,8 +76,14 @@ class _Symbolic:
         u = pattern.shape[1]
         design = sp.csr_matrix((np.ones(pattern.indices.size), pattern.indices, pattern.indptr), shape=pattern.shape)
         lower = sp.tril(design.T @ design).tocoo()
-        self.symbolic = s = chompack.symbolic(spmatrix(1.0, lower.row.tolist(), lower.col.tolist(), (u, u)),
-                                              p=amd.order)
+        self.order = np.array(amd.order(spmatrix(1.0, lower.row.tolist(), lower.col.tolist(), (u, u))),
+                              dtype=np.int64).ravel()
+        position = np.empty(u, dtype=np.int64)
+        position[self.order] = np.arange(u)
+        row, col = position[lower.row], position[lower.col]
+        self.symbolic = s = chompack.symbolic(
+            spmatrix(1.0, np.maximum(row, col).tolist(), np.minimum(row, col).tolist(), (u, u)),
+            merge_function=chompack.merge_size_fill(*MERGE))
         snptr, self.sncolptr, self.blkptr = (np.array(a, dtype=np.int64).ravel()
                                              for a in (s.snptr, s.sncolptr, s.blkptr))
         rows = np.array(s.snrowidx, dtype=np.int64).ravel()
@@ -77,7 +92,7 @@ class _Symbolic:
         owner = np.repeat(np.arange(s.Nsn), np.diff(self.sncolptr))
         self.keys = owner * u + rows                   # sorted: by supernode, then row
         self.size = int(self.blkptr[-1])
-        self.inverse_permutation = np.array(s.ip, dtype=np.int64).ravel()      # original → permuted
+        self.inverse_permutation = np.array(s.ip, dtype=np.int64).ravel()[position]   # original → permuted
         self.u = u
 
     def find(self, rows, cols):
@@ -152,13 +167,17 @@ class SparseNormalEquations(EquilibratedSolves):
         from cvxopt import cholmod, matrix
 
         rhs = np.asarray(rhs, dtype=float)
-        b = matrix(np.asfortranarray(rhs.reshape(rhs.shape[0], -1)))
         if self._factor is not None:
+            b = matrix(np.asfortranarray(rhs.reshape(rhs.shape[0], -1)))
             cholmod.solve(self._factor, b)
-        else:
-            chompack.trsm(self._multifrontal, b)
-            chompack.trsm(self._multifrontal, b, trans="T")
-        return np.array(b).reshape(rhs.shape)
+            return np.array(b).reshape(rhs.shape)
+        order = self._symbolic.order                   # chompack's factor is of N[order][:, order]
+        b = matrix(np.asfortranarray(rhs.reshape(rhs.shape[0], -1)[order]))
+        chompack.trsm(self._multifrontal, b)
+        chompack.trsm(self._multifrontal, b, trans="T")
+        out = np.empty(rhs.shape[:1] + (b.size[1],))
+        out[order] = np.asarray(b)
+        return out.reshape(rhs.shape)
 
     # ---------------------------------------------------------- covariances
     def _chompack_factor(self):
