@@ -60,7 +60,7 @@ def test_sparse_path_equals_dense_path(solved):
 @pytest.mark.parametrize("covariances", [False, True], ids=["CHOLMOD", "chompack"])
 def test_every_entry_equals_the_dense_inverse_at_one_point(archive, covariances):
     # one linearisation, three factorisations: they differ by round-off ε·κ(N_s) only (with covariances=True
-    # chompack's factor, the one of the projected inverse, serves the solves; else CHOLMOD's)
+    # the projected inverse is made in place on the factor the condition number came from)
     adjustment, misclosure, design, whole = _normal(archive, covariances)
     schur = SchurNormalEquations(design, adjustment.parameter_labels, list(adjustment.columns.items()))
     full = design.toarray()

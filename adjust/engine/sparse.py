@@ -9,8 +9,8 @@ Cholesky of the reduced camera system of :mod:`adjust.engine.schur`.
 Covariance blocks come from the *projected inverse*: the entries of Q_s = N_s⁻¹ on the pattern of
 L + Lᵀ, by the Takahashi recursion run backwards over the supernodes (chompack's multifrontal
 factor and ``projected_inverse``, made once, when a covariance is first asked; normal equations made
-with ``covariances=True``, those of a result, factorise with chompack alone and solve with that
-factor, so that a solution's statistics cost one factorisation, not two),
+with ``covariances=True``, those of a result, factorise with chompack first and take the condition
+number from that factor, and CHOLMOD's factor, which makes every solve, only when a solve is asked),
 
     Q_s[R, j] = −Q_s[R, R] L[R, j] / L[j, j],   Q_s[j, j] = 1/L[j, j]² − Q_s[R, j]ᵀ L[R, j] / L[j, j]
 
@@ -126,8 +126,6 @@ class SparseNormalEquations(EquilibratedSolves):
     """
 
     def __init__(self, design, labels, blocks, eliminate=None, covariances=False):
-        from cvxopt import cholmod, matrix, spmatrix
-
         design = sp.csr_matrix(design)
         design.sort_indices()
         self.labels = list(labels)
@@ -139,18 +137,15 @@ class SparseNormalEquations(EquilibratedSolves):
         self._normal = (scaled.T @ scaled).tocsr()
         self._pattern = DesignPattern(design, blocks, None)
         u = self.scale.size
-        self._factor = self._multifrontal = None
+        self._multifrontal = None
         try:
-            if covariances:   # chompack's factor, which the projected inverse needs anyway, serves the solves
+            if covariances:   # chompack's factor, which the projected inverse needs anyway, gives the condition
                 self._multifrontal = self._chompack_factor()
+                solve = self._solve_multifrontal
             else:
-                lower = sp.tril(self._normal).tocoo()
-                lower = spmatrix(matrix(lower.data), matrix(lower.row.astype(np.int64)),
-                                 matrix(lower.col.astype(np.int64)), (u, u))
-                self._factor = cholmod.symbolic(lower)          # AMD, postordered: O(nnz), no caching needed
-                cholmod.numeric(lower, self._factor)
-            inverse = LinearOperator((u, u), matvec=self._solve_scaled, rmatvec=self._solve_scaled,
-                                     matmat=self._solve_scaled, rmatmat=self._solve_scaled, dtype=float)
+                self._factor
+                solve = self._solve_scaled
+            inverse = LinearOperator((u, u), matvec=solve, rmatvec=solve, matmat=solve, rmatmat=solve, dtype=float)
             condition = float(abs(self._normal).sum(axis=0).max()) * onenormest(inverse) if u > 1 else 1.0
             singular = not np.isfinite(condition) or condition >= CONDITION_LIMIT
         except ArithmeticError:
@@ -161,16 +156,34 @@ class SparseNormalEquations(EquilibratedSolves):
         self.condition_number = condition
 
     # ------------------------------------------------------------ solutions
+    @cached_property
+    def _factor(self):
+        """CHOLMOD's supernodal factor of N_s (AMD, postordered: O(nnz), no caching needed); it makes every solve."""
+        from cvxopt import cholmod, matrix, spmatrix
+
+        u = self.scale.size
+        lower = sp.tril(self._normal).tocoo()
+        lower = spmatrix(matrix(lower.data), matrix(lower.row.astype(np.int64)),
+                         matrix(lower.col.astype(np.int64)), (u, u))
+        factor = cholmod.symbolic(lower)
+        cholmod.numeric(lower, factor)
+        return factor
+
     def _solve_scaled(self, rhs):
-        """N_s⁻¹ b through CHOLMOD's or chompack's factor (for a vector or the columns of a matrix)."""
-        import chompack
+        """N_s⁻¹ b through CHOLMOD's factor (for a vector or the columns of a matrix)."""
         from cvxopt import cholmod, matrix
 
         rhs = np.asarray(rhs, dtype=float)
-        if self._factor is not None:
-            b = matrix(np.asfortranarray(rhs.reshape(rhs.shape[0], -1)))
-            cholmod.solve(self._factor, b)
-            return np.array(b).reshape(rhs.shape)
+        b = matrix(np.asfortranarray(rhs.reshape(rhs.shape[0], -1)))
+        cholmod.solve(self._factor, b)
+        return np.array(b).reshape(rhs.shape)
+
+    def _solve_multifrontal(self, rhs):
+        """N_s⁻¹ b through chompack's factor, before the projected inverse overwrites it (the condition only)."""
+        import chompack
+        from cvxopt import matrix
+
+        rhs = np.asarray(rhs, dtype=float)
         order = self._symbolic.order                   # chompack's factor is of N[order][:, order]
         b = matrix(np.asfortranarray(rhs.reshape(rhs.shape[0], -1)[order]))
         chompack.trsm(self._multifrontal, b)
@@ -198,8 +211,9 @@ class SparseNormalEquations(EquilibratedSolves):
         """Q_s on the pattern of L (chompack's block values, permuted order), by the Takahashi recursion."""
         import chompack
 
-        # a copy of the factor that serves the solves (made with covariances=True), else a factor of its own
-        inverse = self._multifrontal.copy() if self._multifrontal is not None else self._chompack_factor()
+        # in place, on the factor made with covariances=True (else on one of its own): solves are CHOLMOD's
+        inverse = self._multifrontal if self._multifrontal is not None else self._chompack_factor()
+        self._multifrontal = None
         chompack.projected_inverse(inverse)
         self._inverse_factor = inverse                 # owns the values viewed below
         return np.asarray(inverse.blkval)[:, 0]
