@@ -11,7 +11,9 @@ symbolic and numeric factorisations; the condition estimates (``onenormest``, so
 Gauss-Newton steps' solves; the choice of path (the Schur ordering and the design patterns); chompack's
 symbolic analysis, its multifrontal Cholesky and its Takahashi sweep (the projected inverse); the reads
 of the covariance blocks; the rest (the loop, forming N, the equilibration).  Profiling slows the
-Python parts more than the compiled ones; the profile's clock is CPU time.
+Python parts more than the compiled ones.  The profile's clock is perf_counter (a CPU clock costs a
+system call per event and inflates the Python parts further): on a shared machine compare the CPU and
+wall totals printed, and keep the load average beside the figures.
 """
 
 from __future__ import annotations
@@ -78,12 +80,12 @@ def main(argv=None):
         stats = pstats.Stats(str(args.stats))
     else:
         adjustment, setup = large.build(args.photos, args.stations, args.landmarks, args.seed)
-        profile = cProfile.Profile(time.process_time)        # CPU seconds: the machine is shared
-        cpu = time.process_time()
+        profile = cProfile.Profile()      # perf_counter: a CPU clock costs a system call per event
+        cpu, wall = time.process_time(), time.perf_counter()
         profile.runcall(large.run_adjust, adjustment)
-        cpu = time.process_time() - cpu
+        cpu, wall = time.process_time() - cpu, time.perf_counter() - wall
         print(f"{args.photos} photos: {adjustment.n_parameters} unknowns, set-up {setup:.1f} s (not profiled), "
-              f"profiled CPU {cpu:.1f} s, load average {os.getloadavg()[0]:.2f}")
+              f"profiled {cpu:.1f} s CPU ({wall:.1f} s wall), load average {os.getloadavg()[0]:.2f}")
         if args.save:
             profile.dump_stats(str(args.save))
         stats = pstats.Stats(profile)
