@@ -102,13 +102,18 @@ class HorizontalPhoto(Model):
         """Photos of one number of landmarks are evaluated together (:meth:`evaluate_stack`)."""
         return self.n_landmarks
 
-    def predict(self, *blocks):
-        return self.predict_stack(*(np.asarray(b, dtype=float)[None] for b in blocks))[0]
+    def predict(self, station, orientation, interior, *landmarks):
+        return self._predict(station, orientation[0], interior, np.vstack(landmarks))
 
     def predict_stack(self, station, orientation, interior, *landmarks):
         """u of B photos of n landmarks each (blocks stacked (B, k)): (B, n)."""
-        return image_coordinates(station, orientation[:, 0], interior[:, 0], interior[:, 1],
-                                 np.stack(landmarks, axis=1))
+        return self._predict(station, orientation[:, 0], interior, np.stack(landmarks, axis=1))
+
+    @staticmethod
+    def _predict(station, kappa, interior, points):
+        """u of one photo (points (n, 2)) or of a stack (points (B, n, 2), the other blocks (B, k))."""
+        interior = np.asarray(interior, dtype=float)
+        return image_coordinates(station, kappa, interior[..., 0], interior[..., 1], points)
 
     def check(self, station, orientation, interior, *landmarks):
         """A principal distance c ≤ 0 (a mirrored camera) and the landmarks behind the camera
@@ -123,20 +128,25 @@ class HorizontalPhoto(Model):
                          for i in np.flatnonzero(behind)]
         return problems
 
-    def evaluate_rows(self, *blocks):
+    def evaluate_rows(self, station, orientation, interior, *landmarks):
         """u and its Jacobian, each landmark's block on its own row only (O(n) for n landmarks)."""
-        predicted, jacobians = self.evaluate_stack(*(np.asarray(b, dtype=float)[None] for b in blocks))
-        return predicted[0], [(rows, jacobian[0]) for rows, jacobian in jacobians]
+        return self._evaluate(station, orientation[0], interior, np.vstack(landmarks))
 
     def evaluate_stack(self, station, orientation, interior, *landmarks):
         """:meth:`evaluate_rows` of B photos of n landmarks each (blocks stacked (B, k)), in one call."""
-        c, u0 = interior[:, 0], interior[:, 1]
-        tangent, c_secant2, du_dl = jacobian_terms(station, orientation[:, 0], c, np.stack(landmarks, axis=1))
+        return self._evaluate(station, orientation[:, 0], interior, np.stack(landmarks, axis=1))
+
+    @staticmethod
+    def _evaluate(station, kappa, interior, points):
+        """u and the rows of :meth:`evaluate_rows`, for one photo (points (n, 2)) or a stack ((B, n, 2))."""
+        interior = np.asarray(interior, dtype=float)
+        c, u0 = interior[..., 0], interior[..., 1]
+        tangent, c_secant2, du_dl = jacobian_terms(station, kappa, c, points)
         jacobians = [(None, -du_dl),                                                   # station
-                     (None, c_secant2[:, :, None]),                                    # κ
+                     (None, c_secant2[..., None]),                                     # κ
                      (None, np.stack([tangent, np.ones_like(tangent)], axis=-1))]     # c, u0
-        jacobians += [(np.array([i]), du_dl[:, i:i + 1]) for i in range(len(landmarks))]
-        return u0[:, None] + c[:, None] * tangent, jacobians
+        jacobians += [(np.array([i]), du_dl[..., i:i + 1, :]) for i in range(points.shape[-2])]
+        return u0[..., None] + c[..., None] * tangent, jacobians
 
     def evaluate(self, *blocks):
         predicted, jacobians = self.evaluate_rows(*blocks)
