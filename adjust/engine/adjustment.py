@@ -32,6 +32,7 @@ from adjust.engine.dense import cholesky, triangular_inverse
 from adjust.engine.model import Identity, ObservationGroup, numerical_jacobian
 from adjust.engine.linalg import NormalEquations
 from adjust.engine.parameters import STOCHASTIC
+from adjust.engine.stacks import GroupStack, stack_groups
 from adjust.engine.threads import blas_threads
 
 __all__ = ["Adjustment", "LINEAR_SOLVERS", "SPARSE_THRESHOLD", "SPARSE_CHOLESKY_SIZE"]
@@ -162,7 +163,7 @@ class Adjustment:
         # the pseudo-observations of single stochastic blocks with a diagonal Σ (each landmark's σ): their
         # whitened Jacobian is the constant L⁻¹, so they are linearised all at once, not group by group
         simple = [g for g in self.prior_groups if len(g.blocks) == 1 and g.name in self._diagonal]
-        self._simple_priors = {g.name for g in simple}
+        self._simple_priors = [g.name for g in simple]
         span = [np.empty(0, dtype=np.intp)]
         self._prior_index = (np.concatenate(span + [np.arange(self.rows[g.name].start, self.rows[g.name].stop)
                                                     for g in simple]),
@@ -171,6 +172,19 @@ class Adjustment:
                              np.concatenate([np.empty(0)] + [g.values for g in simple]),
                              np.concatenate([np.empty(0)] + [self._diagonal[g.name] for g in simple]))
         self._prior_starts = np.cumsum([0] + [g.size for g in simple[:-1]]).astype(np.intp)   # of each group
+        # the other groups of one model kind and a diagonal Σ are linearised as stacks, one call for many
+        # (adjust.engine.stacks); the block values are read from x followed by the fixed blocks' values
+        fixed = [b for b in self.blocks.values() if not b.estimated]
+        self._fixed_values = np.concatenate([np.empty(0)] + [np.asarray(b.value, dtype=float).ravel() for b in fixed])
+        bounds = self.n_parameters + np.cumsum([0] + [b.size for b in fixed])
+        value_index = {name: np.arange(cols.start, cols.stop) for name, cols in self.columns.items()}
+        value_index.update((b.name, np.arange(a, z)) for b, a, z in zip(fixed, bounds[:-1], bounds[1:]))
+        batched = set(self._simple_priors)
+        self._stacks = [GroupStack(groups, self.rows, self.columns, value_index, self.diagonal_factor)
+                        for groups in stack_groups([g for g in self.all_groups if g.name not in batched],
+                                                   self.diagonal_factor)]
+        batched.update(name for stack in self._stacks for name in stack.names)
+        self._unstacked = [g for g in self.all_groups if g.name not in batched]      # linearised one by one
         self.sparse = linear_solver in ("schur", "sparse") or (linear_solver == "auto"
                                                                and self.n_parameters > SPARSE_THRESHOLD)
 
@@ -208,8 +222,12 @@ class Adjustment:
             return values / (diagonal if values.ndim == 1 else diagonal[:, None])
         return self.inverse_cholesky(group) @ values
 
-    def normal_equations(self, design):
-        """Factorised normal equations of a whitened design matrix from :meth:`linearize`."""
+    def normal_equations(self, design, covariances=False):
+        """Factorised normal equations of a whitened design matrix from :meth:`linearize`.
+
+        ``covariances``: blocks of the cofactor matrix will be asked (the statistics at a solution); the
+        whole-matrix sparse path then factorises once, with the factor its projected inverse needs.
+        """
         if self.sparse:
             from adjust.engine import sparse      # the sparse path's modules (and scipy) are loaded only for it
             from adjust.engine.schur import SchurNormalEquations, reduced_size
@@ -217,7 +235,8 @@ class Adjustment:
             blocks = list(self.columns.items())
             large = self.linear_solver == "auto" and reduced_size(design, blocks, self.eliminate) >= SPARSE_CHOLESKY_SIZE
             if sparse.available() and (self.linear_solver == "sparse" or large):
-                return sparse.SparseNormalEquations(design, self.parameter_labels, blocks, self.eliminate)
+                return sparse.SparseNormalEquations(design, self.parameter_labels, blocks, self.eliminate,
+                                                    covariances=covariances)
             return SchurNormalEquations(design, self.parameter_labels, blocks, self.eliminate)
         return NormalEquations(design, self.parameter_labels)
 
@@ -286,15 +305,17 @@ class Adjustment:
         design : ndarray (n, u), or scipy.sparse.csr_matrix on the sparse path
             Ã = L⁻¹ ∂f/∂x.
         """
-        values = self.block_values(x)
+        values = self.block_values(x) if self._unstacked else None
         misclosure = np.empty(self.n_observations)
         parts = []
-        for group in self.all_groups:
-            if group.name in self._simple_priors:
-                continue
+        for group in self._unstacked:
             rows = self.rows[group.name]
             misclosure[rows], columns, block = self._whitened_rows(group, values)
             parts.append((rows.start, columns, block))
+        stacked = np.concatenate([x, self._fixed_values])
+        for stack in self._stacks:                                    # (global rows, columns, values)
+            misclosure[stack.rows], entries = stack.linearize(stacked)
+            parts.append((0, np.arange(self.n_parameters), entries))
         rows, columns, observed, scale = self._prior_index            # l + v = x, Ã = L⁻¹ on the block
         misclosure[rows] = (observed - x[columns]) / scale
         parts.append((0, columns, (rows, np.arange(rows.size), 1.0 / scale)))
@@ -369,14 +390,18 @@ class Adjustment:
 
     def cost(self, x):
         """Weighted sum of squares ẽᵀẽ = (l − f)ᵀ Σ⁻¹ (l − f) (no Jacobian)."""
-        values = self.block_values(x)
+        values = self.block_values(x) if self._unstacked else None
         rows, columns, observed, scale = self._prior_index
         e = (observed - x[columns]) / scale
-        squares = iter(np.add.reduceat(e * e, self._prior_starts).tolist() if e.size else ())
+        squares = dict(zip(self._simple_priors, np.add.reduceat(e * e, self._prior_starts).tolist() if e.size else ()))
+        stacked = np.concatenate([x, self._fixed_values])
+        for stack in self._stacks:
+            e = stack.misclosure(stacked)
+            squares.update(zip(stack.names, np.einsum("ij,ij->i", e, e).tolist()))
         total = 0.0
         for group in self.all_groups:              # summed group by group, in order, as the statistics are
-            if group.name in self._simple_priors:
-                total += next(squares)
+            if group.name in squares:
+                total += squares[group.name]
                 continue
             predicted = group.model.predict(*(values[b] for b in group.blocks))
             e = self.whiten(group.name, group.model.residual(group.values, predicted))

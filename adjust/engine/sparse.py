@@ -8,7 +8,9 @@ Cholesky of the reduced camera system of :mod:`adjust.engine.schur`.
 
 Covariance blocks come from the *projected inverse*: the entries of Q_s = N_s⁻¹ on the pattern of
 L + Lᵀ, by the Takahashi recursion run backwards over the supernodes (chompack's multifrontal
-factor and ``projected_inverse``, made once, when a covariance is first asked),
+factor and ``projected_inverse``, made once, when a covariance is first asked; normal equations made
+with ``covariances=True``, those of a result, factorise with chompack first and take the condition
+number from that factor, and CHOLMOD's factor, which makes every solve, only when a solve is asked),
 
     Q_s[R, j] = −Q_s[R, R] L[R, j] / L[j, j],   Q_s[j, j] = 1/L[j, j]² − Q_s[R, j]ᵀ L[R, j] / L[j, j]
 
@@ -51,11 +53,20 @@ def available():
     return True
 
 
+#: chompack merges a supernode into its parent while the two have at most this many columns or the
+#: merge adds at most this many zero rows (``merge_size_fill``): fewer, larger dense blocks.  At 2,000
+#: photos 4,473 supernodes become 851, L's blocks grow by 8 % and its Cholesky and Takahashi sweep
+#: take 5.0 s instead of 5.4 s.
+MERGE = (16, 4)
+
+
 class _Symbolic:
     """The ordering and supernodal structure of one pattern of N, and where each entry of L is stored.
 
     chompack keeps supernode k (columns snptr[k] … snptr[k+1] − 1 of P N Pᵀ, consecutive) as a dense
     column-major block of nj_k rows, the sorted row indices snrowidx[sncolptr[k] …], at blkptr[k].
+    chompack is handed N already in the AMD order (``order``: N[order][:, order]), permuted here by
+    scipy rather than by cvxopt's indexing; its own supernodal postorder follows.
     """
 
     def __init__(self, pattern):
@@ -65,8 +76,14 @@ class _Symbolic:
         u = pattern.shape[1]
         design = sp.csr_matrix((np.ones(pattern.indices.size), pattern.indices, pattern.indptr), shape=pattern.shape)
         lower = sp.tril(design.T @ design).tocoo()
-        self.symbolic = s = chompack.symbolic(spmatrix(1.0, lower.row.tolist(), lower.col.tolist(), (u, u)),
-                                              p=amd.order)
+        self.order = np.array(amd.order(spmatrix(1.0, lower.row.tolist(), lower.col.tolist(), (u, u))),
+                              dtype=np.int64).ravel()
+        position = np.empty(u, dtype=np.int64)
+        position[self.order] = np.arange(u)
+        row, col = position[lower.row], position[lower.col]
+        self.symbolic = s = chompack.symbolic(
+            spmatrix(1.0, np.maximum(row, col).tolist(), np.minimum(row, col).tolist(), (u, u)),
+            merge_function=chompack.merge_size_fill(*MERGE))
         snptr, self.sncolptr, self.blkptr = (np.array(a, dtype=np.int64).ravel()
                                              for a in (s.snptr, s.sncolptr, s.blkptr))
         rows = np.array(s.snrowidx, dtype=np.int64).ravel()
@@ -75,7 +92,7 @@ class _Symbolic:
         owner = np.repeat(np.arange(s.Nsn), np.diff(self.sncolptr))
         self.keys = owner * u + rows                   # sorted: by supernode, then row
         self.size = int(self.blkptr[-1])
-        self.inverse_permutation = np.array(s.ip, dtype=np.int64).ravel()      # original → permuted
+        self.inverse_permutation = np.array(s.ip, dtype=np.int64).ravel()[position]   # original → permuted
         self.u = u
 
     def find(self, rows, cols):
@@ -108,9 +125,7 @@ class SparseNormalEquations(EquilibratedSolves):
     singular matrix is handed to the Schur path, which names the parameters it leaves undetermined.
     """
 
-    def __init__(self, design, labels, blocks, eliminate=None):
-        from cvxopt import cholmod, matrix, spmatrix
-
+    def __init__(self, design, labels, blocks, eliminate=None, covariances=False):
         design = sp.csr_matrix(design)
         design.sort_indices()
         self.labels = list(labels)
@@ -122,13 +137,15 @@ class SparseNormalEquations(EquilibratedSolves):
         self._normal = (scaled.T @ scaled).tocsr()
         self._pattern = DesignPattern(design, blocks, None)
         u = self.scale.size
-        lower = sp.tril(self._normal).tocoo()
-        lower = spmatrix(matrix(lower.data), matrix(lower.row.astype(np.int64)),
-                               matrix(lower.col.astype(np.int64)), (u, u))
+        self._multifrontal = None
         try:
-            self._factor = cholmod.symbolic(lower)          # AMD, postordered: O(nnz), no caching needed
-            cholmod.numeric(lower, self._factor)
-            rcond = rcond_spd(self._solve_scaled, float(abs(self._normal).sum(axis=0).max()), u)
+            if covariances:   # chompack's factor, which the projected inverse needs anyway, gives the condition
+                self._multifrontal = self._chompack_factor()
+                solve = self._solve_multifrontal
+            else:
+                self._factor
+                solve = self._solve_scaled
+            rcond = rcond_spd(solve, float(abs(self._normal).sum(axis=0).max()), u)
             singular = not rcond * CONDITION_LIMIT > 1.0           # also NaN
             condition = 1.0 / rcond if rcond > 0 else np.inf
         except ArithmeticError:
@@ -139,6 +156,19 @@ class SparseNormalEquations(EquilibratedSolves):
         self.condition_number = condition
 
     # ------------------------------------------------------------ solutions
+    @cached_property
+    def _factor(self):
+        """CHOLMOD's supernodal factor of N_s (AMD, postordered: O(nnz), no caching needed); it makes every solve."""
+        from cvxopt import cholmod, matrix, spmatrix
+
+        u = self.scale.size
+        lower = sp.tril(self._normal).tocoo()
+        lower = spmatrix(matrix(lower.data), matrix(lower.row.astype(np.int64)),
+                         matrix(lower.col.astype(np.int64)), (u, u))
+        factor = cholmod.symbolic(lower)
+        cholmod.numeric(lower, factor)
+        return factor
+
     def _solve_scaled(self, rhs):
         """N_s⁻¹ b through CHOLMOD's factor (for a vector or the columns of a matrix)."""
         from cvxopt import cholmod, matrix
@@ -148,19 +178,42 @@ class SparseNormalEquations(EquilibratedSolves):
         cholmod.solve(self._factor, b)
         return np.array(b).reshape(rhs.shape)
 
+    def _solve_multifrontal(self, rhs):
+        """N_s⁻¹ b through chompack's factor, before the projected inverse overwrites it (the condition only)."""
+        import chompack
+        from cvxopt import matrix
+
+        rhs = np.asarray(rhs, dtype=float)
+        order = self._symbolic.order                   # chompack's factor is of N[order][:, order]
+        b = matrix(np.asfortranarray(rhs.reshape(rhs.shape[0], -1)[order]))
+        chompack.trsm(self._multifrontal, b)
+        chompack.trsm(self._multifrontal, b, trans="T")
+        out = np.empty(rhs.shape[:1] + (b.size[1],))
+        out[order] = np.asarray(b)
+        return out.reshape(rhs.shape)
+
     # ---------------------------------------------------------- covariances
-    @cached_property
-    def _projected_inverse(self):
-        """Q_s on the pattern of L (chompack's block values, permuted order), by the Takahashi recursion."""
+    def _chompack_factor(self):
+        """chompack's multifrontal Cholesky factor of N_s, on the supernodes of the pattern's symbolic analysis."""
         import chompack
         from cvxopt import matrix
 
         self._symbolic = symbolic = _symbolic(self._pattern)
         lower = sp.tril(self._normal).tocoo()
         slots, found = symbolic.find(lower.row, lower.col)
-        inverse = chompack.cspmatrix(symbolic.symbolic, blkval=matrix(0.0, (symbolic.size, 1)))
-        np.asarray(inverse.blkval)[slots[found], 0] = lower.data[found]     # N lies on the pattern of L
-        chompack.cholesky(inverse)
+        factor = chompack.cspmatrix(symbolic.symbolic, blkval=matrix(0.0, (symbolic.size, 1)))
+        np.asarray(factor.blkval)[slots[found], 0] = lower.data[found]     # N lies on the pattern of L
+        chompack.cholesky(factor)
+        return factor
+
+    @cached_property
+    def _projected_inverse(self):
+        """Q_s on the pattern of L (chompack's block values, permuted order), by the Takahashi recursion."""
+        import chompack
+
+        # in place, on the factor made with covariances=True (else on one of its own): solves are CHOLMOD's
+        inverse = self._multifrontal if self._multifrontal is not None else self._chompack_factor()
+        self._multifrontal = None
         chompack.projected_inverse(inverse)
         self._inverse_factor = inverse                 # owns the values viewed below
         return np.asarray(inverse.blkval)[:, 0]
