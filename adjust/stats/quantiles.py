@@ -11,8 +11,8 @@ problem's report always needs have a form of their own, as exact as scipy's and 
   (PPND16, Applied Statistics 37, 1988), in the standard library as
   :meth:`statistics.NormalDist.inv_cdf`; within 4 ulp of the exact quantile, as scipy's ndtri is;
 * χ² with 2 degrees of freedom (the 95 % ellipse, a global test with r = 2): x = −2 ln(1 − q),
-  ``isf`` −2 ln q, the inverse of P(X ≤ x) = 1 − e^(−x/2); correctly rounded to within 1 ulp,
-  where scipy's iterative gammaincinv(1, q) is up to 37 ulp off.
+  ``isf`` −2 ln q, the inverse of P(X ≤ x) = 1 − e^(−x/2); within 1 ulp of the exact value,
+  closer than scipy's iterative gammaincinv(1, q).
 
 Only the standard forms (loc 0, scale 1), the lower-tail quantile ``ppf`` and, for the χ², normal
 and t, the upper-tail one ``isf`` (P(X > x) = q: exact for a tiny q, where 1 − q would round to 1)
