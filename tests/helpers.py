@@ -169,3 +169,17 @@ def city_archive(n_photos, n_stations, n_landmarks, seed):
     spec.loader.exec_module(module)
     problem, _ = module.scene(n_photos=n_photos, n_stations=n_stations, n_landmarks=n_landmarks, seed=seed)
     return adjust.from_dict(problem, source="archive")
+
+
+def write_jpeg(path, size=(640, 480), orientation=None, exif_tags=None, gps=None):
+    """A plain JPEG carrying the given EXIF tags (Exif IFD ``exif_tags``, GPS IFD ``gps``)."""
+    from PIL import Image
+    exif = Image.Exif()
+    if orientation is not None:
+        exif[0x0112] = orientation
+    for tag, value in (exif_tags or {}).items():
+        exif.get_ifd(0x8769)[tag] = value
+    for tag, value in (gps or {}).items():
+        exif.get_ifd(0x8825)[tag] = value
+    Image.new("RGB", size, (90, 100, 110)).save(path, exif=exif)
+    return path

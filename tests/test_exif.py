@@ -16,21 +16,10 @@ import adjust
 from adjust.cli import main
 from adjust.errors import ProblemError
 from adjust.problem.exif import DEFAULT_GPS_SIGMA_M, FOCAL_SIGMA, read_exif
+from helpers import write_jpeg
 
 ROOT = Path(__file__).resolve().parent.parent
 NURNBERG = ROOT / "examples/nurnberg"
-
-
-def write_jpeg(path, size=(640, 480), orientation=None, exif_tags=None, gps=None):
-    exif = Image.Exif()
-    if orientation is not None:
-        exif[0x0112] = orientation
-    for tag, value in (exif_tags or {}).items():
-        exif.get_ifd(0x8769)[tag] = value
-    for tag, value in (gps or {}).items():
-        exif.get_ifd(0x8825)[tag] = value
-    Image.new("RGB", size, (90, 100, 110)).save(path, exif=exif)
-    return path
 
 
 def test_orientation_turns_the_size_and_35mm_focal_is_on_the_diagonal(tmp_path):
@@ -78,26 +67,19 @@ def test_no_tags_and_bad_files(tmp_path):
 
 def test_cli_prints_and_writes_json_and_refuses_junk(tmp_path, capsys):
     out = tmp_path / "e.json"
-    assert main(["exif", str(NURNBERG / "nurnberg_standin.jpg"), "--json", str(out)]) == 0
+    assert main(["exif", str(NURNBERG / "nurnberg.jpg"), "--json", str(out)]) == 0
     text = capsys.readouterr().out
+    # the real photo's tags (an iPhone XR): 26 mm-equivalent, GPS 49°27'27.22" N 11°04'37.23" E ± 7.95 m
     assert "GPSImgDirection 206.0° (from true north)" in text and "c = 3028.7 ± 67.3 px" in text
+    assert "camera        Apple iPhone XR" in text
     doc = json.loads(out.read_text())
-    assert doc["focal_35mm"] == 26 and doc["lat"] == pytest.approx(49.45762585, abs=1e-7)
+    assert doc["focal_35mm"] == 26 and doc["focal_mm"] == 4.25
+    assert (doc["lat"], doc["lon"]) == pytest.approx((49.457561111, 11.077008333), abs=1e-8)
+    assert doc["gps_sigma_m"] == pytest.approx(7.9546, abs=1e-4)
     (tmp_path / "junk.jpg").write_bytes(b"\xff\xd8junk")
     result = subprocess.run([sys.executable, "-m", "adjust.cli", "exif", str(tmp_path / "junk.jpg")],
                             cwd=tmp_path, capture_output=True, text=True)
     assert result.returncode == 2 and result.stderr.count("\n") == 1 and "Traceback" not in result.stderr
-
-
-def test_standin_photo_is_what_its_script_writes(tmp_path):
-    sys.path.insert(0, str(NURNBERG))
-    try:
-        import make_standin_photo
-    finally:
-        sys.path.remove(str(NURNBERG))
-    fresh, kept = read_exif(make_standin_photo.main(tmp_path / "s.jpg")), read_exif(NURNBERG / "nurnberg_standin.jpg")
-    assert {k: v for k, v in fresh.to_dict().items() if k != "path"} == \
-        {k: v for k, v in kept.to_dict().items() if k != "path"}
 
 
 @pytest.fixture(scope="module")
@@ -106,15 +88,14 @@ def nurnberg():
 
 
 def test_nurnberg_is_solved_through_exif_with_the_gps_distance_in_the_report(nurnberg):
-    reference = json.loads(Path("/work/shared/reference/real_photos.json").read_text()) \
-        if Path("/work/shared/reference/real_photos.json").exists() else None
+    reference = json.loads((ROOT / "examples/real_photos/real_photos.json").read_text())
     photo = nurnberg.problem.photos[0]
     assert photo.camera == "calibrated" and photo.exif.calibrated
     assert photo.focal == pytest.approx(photo.exif.info.principal_distance) and photo.principal_point == 2016
     check = nurnberg.gps_checks["photographer"]
     answer = nurnberg.summary().split("\nproblem")[0]
     assert f"lies {check['distance_m']:.1f} m from the solution" in answer
-    assert "the solution's 95% ellipse" in answer and "GPS's 95% circle" in answer
+    assert "the solution's 95% region" in answer and "GPS's 95% circle" in answer
     # the distance, by the geodesic between the reported lon/lat and the EXIF GPS
     from pyproj import Geod
     doc = nurnberg.to_dict()["answer"]["stations"]["photographer"]
@@ -125,17 +106,21 @@ def test_nurnberg_is_solved_through_exif_with_the_gps_distance_in_the_report(nur
     station = nurnberg.stations["photographer"]
     gps = nurnberg.problem.georeference.from_wgs84([[check["lon_deg"], check["lat_deg"]]])[0]
     delta = gps - station.xy
-    assert check["inside_solution_ellipse"] == (delta @ np.linalg.solve(station.covariance, delta)
-                                                <= check["chi2_quantile"])
-    assert check["inside_gps_circle"] == (np.hypot(*delta) <= 10.0 * math.sqrt(check["chi2_quantile"]) + 1e-9)
-    if reference is not None:     # the GPS of the stand-in is the case's stated position
-        lat, lon = reference["cases"]["nurnberg"]["truth"]
-        assert (check["lat_deg"], check["lon_deg"]) == pytest.approx((lat, lon), abs=1e-6)
+    assert check["inside_solution_ellipse"] == station.inside_stated_region(gps)
+    assert station.inside_stated_region(gps) == (delta @ np.linalg.solve(station.covariance, delta)
+                                                 <= station.region_scale[0] ** 2)
+    sigma = check["gps_sigma_m"] * nurnberg.problem.georeference.scale(gps[None])[0]
+    assert check["gps_sigma_source"] == "EXIF GPSHPositioningError"
+    assert check["inside_gps_circle"] == (np.hypot(*delta) <= sigma * math.sqrt(check["chi2_quantile"]) + 1e-9)
+    # the phone's GPS is 10.2 m from the position the case states (its 'truth'), within its own 2σ
+    from pyproj import Geod
+    lat, lon = reference["cases"]["nurnberg"]["truth"]
+    assert Geod(ellps="WGS84").inv(lon, lat, check["lon_deg"], check["lat_deg"])[2] == pytest.approx(10.21, abs=0.01)
     assert "GPSImgDirection 206.0° (true north)" in nurnberg.summary()
 
 
 def _copy_case(tmp_path, replace):
-    shutil.copy(NURNBERG / "nurnberg_standin.jpg", tmp_path)
+    shutil.copy(NURNBERG / "nurnberg.jpg", tmp_path)
     text = (NURNBERG / "nurnberg.toml").read_text()
     for old, new in replace:
         assert old in text
@@ -145,7 +130,7 @@ def _copy_case(tmp_path, replace):
 
 
 def test_gps_prior_pulls_the_station_and_says_it_is_no_check(tmp_path, nurnberg):
-    path = _copy_case(tmp_path, [("gps_sigma_m = 10.0", "gps_prior_sigma_m = 2.0")])
+    path = _copy_case(tmp_path, [("sigma = 3.0\n", "sigma = 3.0\ngps_prior_sigma_m = 2.0\n")])
     solution = adjust.solve(adjust.load(path))
     check = solution.gps_checks["photographer"]
     assert check["prior"] and check["distance_m"] < nurnberg.gps_checks["photographer"]["distance_m"] / 2
@@ -154,7 +139,10 @@ def test_gps_prior_pulls_the_station_and_says_it_is_no_check(tmp_path, nurnberg)
 
 
 def test_default_gps_sigma_and_projective_offer(tmp_path):
-    path = _copy_case(tmp_path, [("gps_sigma_m = 10.0", ""), ('camera = "calibrated"', 'camera = "projective"')])
+    path = _copy_case(tmp_path, [('camera = "calibrated"', 'camera = "projective"')])
+    write_jpeg(tmp_path / "nurnberg.jpg", (4032, 3024), exif_tags={0xA405: 26},
+               gps={1: "N", 2: (IFDRational(49, 1), IFDRational(27, 1), IFDRational(2722, 100)), 3: "E",
+                    4: (IFDRational(11, 1), IFDRational(4, 1), IFDRational(3723, 100))})
     solution = adjust.solve(adjust.load(path))
     check = solution.gps_checks["photographer"]
     assert check["gps_sigma_m"] == DEFAULT_GPS_SIGMA_M and check["gps_sigma_source"].startswith("assumed")
@@ -162,10 +150,10 @@ def test_default_gps_sigma_and_projective_offer(tmp_path):
 
 
 @pytest.mark.parametrize("replace, message", [
-    ([('exif = "nurnberg_standin.jpg"', 'exif = "missing.jpg"')], "missing.jpg: no such image file"),
-    ([("gps_sigma_m = 10.0", "gps_sigma_m = -1")], "gps_sigma_m: must be positive"),
-    ([("gps_sigma_m = 10.0", "gps_sigma_m = 1\ngps_prior_sigma_m = 1")], "not both"),
-    ([('exif = "nurnberg_standin.jpg"', '')], "given without exif"),
+    ([('exif = "nurnberg.jpg"', 'exif = "missing.jpg"')], "missing.jpg: no such image file"),
+    ([("sigma = 3.0\n", "sigma = 3.0\ngps_sigma_m = -1\n")], "gps_sigma_m: must be positive"),
+    ([("sigma = 3.0\n", "sigma = 3.0\ngps_sigma_m = 1\ngps_prior_sigma_m = 1\n")], "not both"),
+    ([('exif = "nurnberg.jpg"', 'gps_sigma_m = 5.0')], "given without exif"),
 ])
 def test_bad_exif_fields_name_the_field(tmp_path, replace, message):
     with pytest.raises(ProblemError, match=message):
@@ -174,6 +162,6 @@ def test_bad_exif_fields_name_the_field(tmp_path, replace, message):
 
 def test_calibrated_without_a_focal_length_in_exif_fails(tmp_path):
     path = _copy_case(tmp_path, [])
-    write_jpeg(tmp_path / "nurnberg_standin.jpg", (4032, 3024))
-    with pytest.raises(ProblemError, match=r"photos\[0\]\.exif: nurnberg_standin.jpg gives no focal length"):
+    write_jpeg(tmp_path / "nurnberg.jpg", (4032, 3024))
+    with pytest.raises(ProblemError, match=r"photos\[0\]\.exif: nurnberg.jpg gives no focal length"):
         adjust.load(path)
