@@ -421,3 +421,67 @@ def test_landmarks_no_photo_or_observation_uses_are_left_out_with_a_warning():
     assert solution.redundancy == used.redundancy
     adjustment, _ = build_adjustment(problem)
     assert not [b for b in adjustment.blocks if b.startswith("landmark:far")]
+
+
+# --------------------------------------------------------------------- a camera calibrated to a σ
+def _calibrated_to_a_sigma(sigma_focal=None, sigma_u0=None, camera="calibrated"):
+    """Six landmarks, exact u of a camera c = 1500, u0 = 1000 at the origin; the camera held, free or known to σ."""
+    landmarks = fan_of_landmarks(6, seed=4)
+    u = image_coordinates((0.0, 0.0), landmarks, np.radians(60.0), 1500.0, 1000.0)
+    photo = {"id": "p", "station": "s", "camera": camera, "sigma": 2.0, "u": {f"L{i}": float(v) for i, v in enumerate(u)}}
+    if camera == "calibrated":
+        photo.update(focal=1500.0, u0=1000.0)
+    if sigma_focal is not None:
+        photo.update(sigma_focal=sigma_focal, sigma_u0=sigma_u0)
+    return adjust.from_dict(problem_dict(landmarks, [photo]))
+
+
+def test_a_camera_known_to_a_sigma_adds_its_prior_to_the_normal_equations():
+    """Σ_xx with (c, u0) stochastic = (N_projective + P_prior)⁻¹ at the same (exact) solution: independent algebra."""
+    free = adjust.solve(_calibrated_to_a_sigma(camera="projective"))
+    known = adjust.solve(_calibrated_to_a_sigma(30.0, 20.0))
+    assert known.adjustment.adjustment.blocks["photo:p:interior"].status == "stochastic"
+    assert known.redundancy == free.redundancy + 2
+    names = list(free.adjustment.adjustment.columns)
+    assert names == list(known.adjustment.adjustment.columns)
+    information = np.linalg.inv(free.adjustment.cofactor)
+    cols = free.adjustment.adjustment.columns["photo:p:interior"]
+    information[cols, cols] += np.diag([1 / 30.0 ** 2, 1 / 20.0 ** 2])
+    expected = np.linalg.inv(information)
+    station = free.adjustment.adjustment.columns["station:s"]
+    assert np.allclose(known.stations["s"].covariance, expected[station, station], rtol=1e-9)
+    assert np.allclose(known.stations["s"].xy, 0.0, atol=1e-6)
+    parameters = known.cameras["p"].parameters
+    assert parameters["principal_distance"].status == "stochastic"
+    assert parameters["principal_distance"].sigma == pytest.approx(np.sqrt(expected[cols, cols][0, 0]), rel=1e-9)
+
+
+def test_a_camera_known_to_a_sigma_lies_between_the_held_and_the_free_camera():
+    held = adjust.solve(_calibrated_to_a_sigma()).stations["s"].covariance
+    free = adjust.solve(_calibrated_to_a_sigma(camera="projective")).stations["s"].covariance
+    tight = adjust.solve(_calibrated_to_a_sigma(1e-6, 1e-6)).stations["s"].covariance
+    loose = adjust.solve(_calibrated_to_a_sigma(1e6, 1e6)).stations["s"].covariance
+    middle = adjust.solve(_calibrated_to_a_sigma(30.0, 20.0)).stations["s"].covariance
+    assert np.allclose(tight, held, rtol=1e-6) and np.allclose(loose, free, rtol=1e-6)
+    assert np.trace(held) < np.trace(middle) < np.trace(free)
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"sigma_focal": 30.0}, "missing field 'sigma_u0'"),
+    ({"camera": "projective", "sigma_focal": 3.0, "sigma_u0": 2.0, "focal": None}, "only a calibrated camera takes"),
+    ({"sigma_v0": 3.0}, "only a frame camera takes v0 and sigma_v0"),
+    ({"sigma_focal": -1.0, "sigma_u0": 2.0}, "sigma_focal: must be positive"),
+])
+def test_sigma_of_a_calibrated_camera_is_checked(change, message):
+    data = problem_dict(fan_of_landmarks(6, seed=4), [{"id": "p", "station": "s", "camera": "calibrated", "sigma": 2.0,
+                                                       "focal": 1500.0, "u0": 1000.0,
+                                                       "u": {f"L{i}": 900.0 + 40 * i for i in range(6)}}])
+    photo = data["photos"][0]
+    for key, value in change.items():
+        if value is None:
+            photo.pop(key, None)
+            photo.pop("u0", None)
+        else:
+            photo[key] = value
+    with pytest.raises(adjust.ProblemError, match=message):
+        adjust.from_dict(data)

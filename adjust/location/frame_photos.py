@@ -168,7 +168,8 @@ def frame_photo(problem, photo, start):
     blocks = [ParameterBlock(f"photo:{pid}:attitude", [0.0, 0.0, 0.0], ("theta_x", "theta_y", "theta_z")),
               ParameterBlock(f"photo:{pid}:interior", list(start.interior),
                              ("principal_distance", "principal_point_u", "principal_point_v"),
-                             FIXED if calibrated else FREE),
+                             FREE if not calibrated else FIXED if photo.interior_covariance is None else STOCHASTIC,
+                             photo.interior_covariance if calibrated else None),
               ParameterBlock(f"photo:{pid}:distortion", [0.0], ("k1",), FREE if photo.distortion else FIXED)]
     names = (f"station:{photo.station}", f"station:{photo.station}:z", f"photo:{pid}:attitude",
              f"photo:{pid}:interior", f"photo:{pid}:distortion")

@@ -5,7 +5,8 @@ Blocks (see docs/models.md):
 ==============================  ========  ====================================
 ``station:<id>``                (x, y)    free
 ``photo:<id>:orientation``      (κ)       free
-``photo:<id>:interior``         (c, u0)   free (projective) / fixed (calibrated)
+``photo:<id>:interior``         (c, u0)   free (projective) / fixed (calibrated) / stochastic
+                                          (calibrated to a σ: ``sigma_focal``, EXIF)
 ``landmark:<id>``               (x, y)    stochastic (``sigma``/``cov``) or fixed
 ==============================  ========  ====================================
 
@@ -171,8 +172,7 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto", given_
             kappa, c, u0 = start_camera(photo, points, np.array(initial[photo.station]["xy"]))
             blocks.append(ParameterBlock(f"photo:{photo.id}:orientation", [kappa], ("kappa",)))
             blocks.append(ParameterBlock(f"photo:{photo.id}:interior", [c, u0],
-                                         ("principal_distance", "principal_point"),
-                                         FREE if photo.camera == "projective" else FIXED))
+                                         ("principal_distance", "principal_point"), *_interior_status(photo)))
             groups.append(ObservationGroup(
                 f"photo:{photo.id}", HorizontalPhoto(len(points)),
                 (station, f"photo:{photo.id}:orientation", f"photo:{photo.id}:interior") + landmark_blocks,
@@ -193,6 +193,16 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto", given_
              for c in problem.landmark_covariances]
     return Adjustment(blocks, groups, sigma0=problem.sigma0, linear_solver=linear_solver,
                       eliminate=landmark_blocks, joint_priors=joint), initial
+
+
+def _interior_status(photo):
+    """(status, prior covariance) of a photo's interior block: free (projective), fixed (calibrated), or
+    stochastic (calibrated to a σ: ``sigma_focal`` …, an EXIF focal length)."""
+    if photo.camera == "projective":
+        return FREE, None
+    if photo.interior_covariance is None:
+        return FIXED, None
+    return STOCHASTIC, photo.interior_covariance
 
 
 def _own_problem(problem, sid):

@@ -42,8 +42,8 @@ def stack_shape(problem):
     photo = problem.photos[0]
     if photo.camera not in ("projective", "calibrated") or set(photo.landmarks) != set(problem.landmarks):
         return None
-    if any(lm.z is not None for lm in problem.landmarks.values()):
-        return None
+    if any(lm.z is not None for lm in problem.landmarks.values()) or photo.interior_covariance is not None:
+        return None     # the stack holds c, u0 free or fixed, not known to a σ
     return len(photo.landmarks), photo.camera
 
 

@@ -205,7 +205,8 @@ def _photos(solution):
     notes = [f"{photo.id}: {photo.name}" for photo in solution.problem.photos if photo.name]
     for pid, photo in solution.photos.items():
         for name, p in photo["parameters"].items():
-            status = {"fixed": "fixed", "derived": "derived from the station; not adjusted"}.get(p["status"], "")
+            status = {"fixed": "fixed", "derived": "derived from the station; not adjusted",
+                      "stochastic": "prior"}.get(p["status"], "")
             table.rows.append([pid, photo["station"], photo["camera"], name, f"{p['value']:.4f}",
                                _fmt(p["sigma"], ".4f"), status])
     return Section("Photos", "cameras; σ a priori", table=table, notes=notes)
@@ -221,8 +222,8 @@ def _exif(solution):
         info = use.info
         notes.append(f"{photo.id}: {info.path} ({info.width} × {info.height} px, orientation {info.orientation})")
         if info.principal_distance is not None:
-            how = ("used: the camera is calibrated with them (c held; its EXIF σ is not propagated)" if use.calibrated
-                   else "offered: camera = \"calibrated\" would use them")
+            how = (f"used as priors: c and u0 estimated, u0 = W/2 ± {use.principal_point_sigma:g} px"
+                   if use.calibrated else "offered: camera = \"calibrated\" would use them")
             notes.append(f"  {info.principal_distance_source} → c = {info.principal_distance:.1f} ± "
                          f"{info.principal_distance_sigma:.1f} px, u0 = {info.principal_point:g} px; {how}")
         if info.image_direction_deg is not None:

@@ -18,7 +18,9 @@ The principal distance c [px], in order of preference:
    definition, c_w = f₃₅ · max(W, H) / 36 mm — 2.2 % for a 4:3 photo at 26 mm.
 
 The principal point is taken at the centre of the displayed image, u0 = W/2 (the origin of
-``adjust pick``'s u).  A GPS position without ``GPSHPositioningError`` gets no σ here: the
+``adjust pick``'s u), with σ = :data:`PRINCIPAL_POINT_SIGMA` · W.  A calibrated camera from EXIF is known
+to these σ, not exactly: (c, u0) become a stochastic block — a pseudo-observation, the adjustment
+estimates both and propagates their uncertainty.  A GPS position without ``GPSHPositioningError`` gets no σ here: the
 problem file's ``gps_sigma_m`` or :data:`DEFAULT_GPS_SIGMA_M` supply it.
 """
 
@@ -29,12 +31,17 @@ from dataclasses import asdict, dataclass
 
 from adjust.errors import ProblemError
 
-__all__ = ["ExifInfo", "PhotoExif", "read_exif", "apply_exif", "EXIF_FIELDS", "DEFAULT_GPS_SIGMA_M", "FOCAL_SIGMA"]
+__all__ = ["ExifInfo", "PhotoExif", "read_exif", "apply_exif", "EXIF_FIELDS", "DEFAULT_GPS_SIGMA_M", "FOCAL_SIGMA",
+           "PRINCIPAL_POINT_SIGMA"]
 
 #: σ [m] of an EXIF GPS position that states none: a phone's fix outdoors (an assumption; set gps_sigma_m).
 DEFAULT_GPS_SIGMA_M = 10.0
 #: relative σ of c from FocalLength × FocalPlaneXResolution (a nominal focal length, not a calibration).
 FOCAL_SIGMA = 0.02
+#: σ of the principal point of a camera that is not calibrated, relative to the image width: u0 = W/2 ± 2 % W
+#: (an assumption: the two phone photos of examples/real_photos fitted at their stated positions put u0 at
+#: −2.2 % and +0.9 % of the width from the centre, docs/validation.md).
+PRINCIPAL_POINT_SIGMA = 0.02
 #: diagonal of the 24 × 36 mm frame [mm]
 FULL_FRAME_DIAGONAL = math.hypot(24.0, 36.0)
 
@@ -222,6 +229,11 @@ class PhotoExif:
     prior: bool
     calibrated: bool
 
+    @property
+    def principal_point_sigma(self):
+        """σ [px] of u0 = W/2 given to a camera calibrated from EXIF."""
+        return PRINCIPAL_POINT_SIGMA * self.info.width
+
 
 def apply_exif(rd, data, georeference, base):
     """Read the ``exif`` of each photo of a (plane) problem mapping.
@@ -269,6 +281,9 @@ def apply_exif(rd, data, georeference, base):
                                          f"or FocalLengthIn35mmFilm): give focal and u0, or camera = "
                                          f"\"projective\"")
             entry["focal"], entry["u0"] = info.principal_distance, info.principal_point
+            # known to the EXIF's σ, not exactly: (c, u0) a stochastic block (a prior), not a constant
+            entry["sigma_focal"] = info.principal_distance_sigma
+            entry["sigma_u0"] = PRINCIPAL_POINT_SIGMA * info.width
         if prior_sigma is not None:
             if georeference is None:
                 rd.fail(f"{where}.gps_prior_sigma_m", "the EXIF GPS is a lon/lat: the problem must be geographic "

@@ -98,6 +98,8 @@ class Landmark:
     z_variance: float | None = None
     #: what the landmark is, as the file names it ("" when not given); written to every output
     name: str = ""
+    #: the file gave no σ: ``covariance`` is the default of a web-map point (:mod:`adjust.problem.defaults`)
+    sigma_default: bool = False
 
     @property
     def fixed(self) -> bool:
@@ -143,6 +145,12 @@ class Photo:
     attitude0: np.ndarray | None = None
     #: what the photo shows, as the file names it ("" when not given)
     name: str = ""
+    #: a calibrated camera known only to a σ: the a-priori covariance of (c, u0) — 1-D photos — or of
+    #: (c, u0, v0) — frame photos — [units of u²]; None: ``focal`` and the principal point are held
+    interior_covariance: np.ndarray | None = None
+    #: how the default σ of the image coordinates was made ("" when the file gave ``sigma`` or ``cov``;
+    #: :mod:`adjust.problem.defaults`)
+    sigma_default: str = ""
     #: the photo's EXIF as the problem uses it (:class:`adjust.problem.exif.PhotoExif`; None: no ``exif``)
     exif: object = None
 
@@ -435,8 +443,11 @@ def from_dict(data, source="<problem>", base=None, files=True):
                 rd.fail(f"{where}.{given[0]}", f"landmark {ident!r} has its covariance in {joint[ident]}; "
                         f"give no {given[0]} here")
             covariance = np.full((2, 2), np.nan)   # the marginal block of the joint covariance, below
+        elif not any(k in entry for k in ("sigma", "cov", "fixed")):
+            covariance = _default_map_covariance()
         else:
             covariance = rd.covariance(entry, where, 2, allow_fixed=True)
+        sigma_default = not any(k in entry for k in ("sigma", "cov", "fixed")) and ident not in joint
         z = rd.number(entry["z"], f"{where}.z") if "z" in entry else None
         z_variance = None
         if "sigma_z" in entry:
@@ -444,12 +455,12 @@ def from_dict(data, source="<problem>", base=None, files=True):
                 rd.fail(f"{where}.sigma_z", "given without z")
             z_variance = rd.number(entry["sigma_z"], f"{where}.sigma_z", positive=True) ** 2
         elif z is not None and covariance is not None:
-            if "sigma" not in entry:
+            if "sigma" not in entry and not sigma_default:
                 rd.fail(where, "missing field 'sigma_z' (the σ of the height, needed with 'cov')")
             z_variance = covariance[0, 0]
         xy = rd.vector(entry["xy"], f"{where}.xy", 2)
         rd.resolvable(xy, covariance, f"{where}.xy")
-        landmarks[ident] = Landmark(ident, xy, covariance, z, z_variance, rd.name(entry, where))
+        landmarks[ident] = Landmark(ident, xy, covariance, z, z_variance, rd.name(entry, where), sigma_default)
     landmark_covariances = _landmark_covariances(rd, data, landmarks)
     for block in landmark_covariances:
         for k, ident in enumerate(block.ids):
@@ -550,7 +561,7 @@ def _photo(rd, entry, where, landmarks, seen):
     rd.table(entry, where)
     rd.keys(entry, where, required=("id", "station", "u"),
             optional=("camera", "sigma", "cov", "focal", "u0", "name", "v", "v0", "distortion", "attitude",
-                      "attitude0"))
+                      "attitude0", "sigma_focal", "sigma_u0", "sigma_v0"))
     ident = rd.text(entry["id"], f"{where}.id")
     if ident in seen:
         rd.fail(f"{where}.id", f"duplicate photo id {ident!r}")
@@ -566,21 +577,65 @@ def _photo(rd, entry, where, landmarks, seen):
             rd.fail(f"{where}.{key}", "only a frame camera takes v, v0, distortion, attitude and attitude0")
     u_table = _u_table(rd, entry, where, landmarks)
     u = np.array([rd.number(v, f"{where}.u.{k}") for k, v in u_table.items()])
-    covariance = rd.covariance(entry, where, u.size, allow_fixed=False, diagonal=True)
-    rd.resolvable(u, covariance, f"{where}.u")
-    focal = principal_point = None
+    focal = principal_point = interior = None
+    if "sigma_v0" in entry:
+        rd.fail(f"{where}.sigma_v0", "only a frame camera takes v0 and sigma_v0")
     if camera == "calibrated":
         for key in ("focal", "u0"):
             if key not in entry:
                 rd.fail(where, f"missing field {key!r} (a calibrated camera needs focal and u0)")
         focal = rd.number(entry["focal"], f"{where}.focal", positive=True)
         principal_point = rd.number(entry["u0"], f"{where}.u0")
+        interior = _interior_covariance(rd, entry, where, ("focal", "u0"))
     else:
-        for key in ("focal", "u0"):
+        for key in ("focal", "u0", "sigma_focal", "sigma_u0"):
             if key in entry:
-                rd.fail(f"{where}.{key}", "only a calibrated camera takes focal and u0")
+                rd.fail(f"{where}.{key}", "only a calibrated camera takes focal and u0" +
+                        (" (and their sigma_focal, sigma_u0)" if key.startswith("sigma") else ""))
+    covariance, made = _image_covariance(rd, entry, where, u.size, focal,
+                                         [landmarks[k].xy for k in u_table], u)
+    rd.resolvable(u, covariance, f"{where}.u")
     return Photo(ident, station, camera, tuple(u_table), u, covariance, focal, principal_point,
-                 name=rd.name(entry, where))
+                 name=rd.name(entry, where), interior_covariance=interior, sigma_default=made)
+
+
+def _default_map_covariance():
+    """The default 2 × 2 Σ of a landmark that gives no σ (read-only)."""
+    from adjust.problem.defaults import MAP_SIGMA_M
+    covariance = np.diag(np.full(2, MAP_SIGMA_M ** 2))
+    covariance.flags.writeable = False
+    return covariance
+
+
+def _image_covariance(rd, entry, where, size, focal, points, u, v=None):
+    """(Σ_u as :meth:`Reader.covariance` gives it, how a default was made): the file's ``sigma``/``cov``, or
+    the default angle of :mod:`adjust.problem.defaults` times the (provisional) principal distance."""
+    if "sigma" in entry or "cov" in entry:
+        return rd.covariance(entry, where, size, allow_fixed=False, diagonal=True), ""
+    from adjust.problem.defaults import IMAGE_SIGMA_ARCMIN, default_image_sigma, provisional_principal_distance
+    c, source = focal, "the given principal distance"
+    if c is None:
+        c, source = provisional_principal_distance(points, u, v), "the closed-form resection's principal distance"
+    if c is None:
+        rd.fail(where, "missing field: give 'sigma' or 'cov' (no default: the photo has no closed-form resection "
+                       "to scale the default angle by)")
+    sigma = default_image_sigma(c)
+    covariance = np.full(size, sigma ** 2)
+    covariance.flags.writeable = False
+    return covariance, (f"default {IMAGE_SIGMA_ARCMIN:g}′ of angle = {sigma:.3g} px at c = {c:.0f} px "
+                        f"({source})")
+
+
+def _interior_covariance(rd, entry, where, keys):
+    """diag(σ²) of a calibrated camera's (c, principal point) from ``sigma_<key>`` (all of them, or none: held)."""
+    names = [f"sigma_{k}" for k in keys]
+    given = [n for n in names if n in entry]
+    if not given:
+        return None
+    if len(given) < len(names):
+        missing = next(n for n in names if n not in entry)
+        rd.fail(where, f"missing field {missing!r} (a calibrated camera known to a σ needs {', '.join(names)})")
+    return np.diag([rd.number(entry[n], f"{where}.{n}", positive=True) ** 2 for n in names])
 
 
 def _u_table(rd, entry, where, landmarks):
@@ -611,13 +666,17 @@ def _frame_photo(rd, entry, where, landmarks, ident, station):
     keys = tuple(u_table)
     u = np.array([rd.number(u_table[k], f"{where}.u.{k}") for k in keys])
     v = np.array([rd.number(v_table[k], f"{where}.v.{k}") for k in keys])
-    covariance = rd.covariance(entry, where, 2 * len(keys), allow_fixed=False, diagonal=True)
     given = [k for k in ("focal", "u0", "v0") if k in entry]
     if given and len(given) < 3:
         rd.fail(where, "a calibrated frame camera needs all of focal, u0 and v0 (give none to estimate them)")
     focal = rd.number(entry["focal"], f"{where}.focal", positive=True) if given else None
     u0 = rd.number(entry["u0"], f"{where}.u0") if given else None
     v0 = rd.number(entry["v0"], f"{where}.v0") if given else None
+    interior = _interior_covariance(rd, entry, where, ("focal", "u0", "v0")) if given else None
+    covariance, made = _image_covariance(rd, entry, where, 2 * len(keys), focal,
+                                         [[*landmarks[k].xy, landmarks[k].z] for k in keys], u, v)
+    if not given and any(f"sigma_{k}" in entry for k in ("focal", "u0", "v0")):
+        rd.fail(where, "sigma_focal, sigma_u0 and sigma_v0 need focal, u0 and v0 (a calibrated frame camera)")
     distortion = entry.get("distortion", False)
     if not isinstance(distortion, bool):
         rd.fail(f"{where}.distortion", f"expected true or false, got {_show(distortion)}")
@@ -632,7 +691,7 @@ def _frame_photo(rd, entry, where, landmarks, ident, station):
                     f"got {_show(given)}")
         attitude0 = np.radians([rd.number(a, f"{where}.attitude0[{i}]") for i, a in enumerate(given)])
     return Photo(ident, station, "frame", keys, u, covariance, focal, u0, v, v0, distortion, attitude, attitude0,
-                 name=rd.name(entry, where))
+                 name=rd.name(entry, where), interior_covariance=interior, sigma_default=made)
 
 
 def _check_counts(rd, problem):
