@@ -47,7 +47,8 @@ def test_geographic_report_opens_with_lon_lat_ellipse_bearing_and_link(lonlat):
     where = next(line for line in lines if line.startswith("where"))
     assert f"lat {lat:.6f}°" in where and f"lon {lon:.6f}°" in where
     sure = next(line for line in lines if line.startswith("how sure"))
-    e = lonlat.stations["mirador"].ellipse_confidence
+    e = lonlat.stations["mirador"].ellipse_stated      # r = 0: the a-priori confidence ellipse
+    assert e == {**lonlat.stations["mirador"].ellipse_confidence, "basis": "a priori"}
     assert f"{e['semi_major']:.1f} m × {e['semi_minor']:.1f} m" in sure and "95%" in sure
     looking = next(line for line in lines if line.startswith("looking"))
     kappa = math.degrees(lonlat.cameras["photo1"].kappa)
@@ -57,8 +58,10 @@ def test_geographic_report_opens_with_lon_lat_ellipse_bearing_and_link(lonlat):
     assert "true north" in looking
     assert any(f"openstreetmap.org/?mlat={lat:.6f}&mlon={lon:.6f}" in line for line in lines)
     assert any(f"geo:{lat:.6f},{lon:.6f}" in line for line in lines)
-    # the local plane's x, y come only later
-    assert lines.index(where) < 5 and not any("1911.650" in line for line in lines)
+    # the caveats come first (r = 0: nothing checks the σ), the local plane's x, y only later
+    caveats = lonlat.caveats["mirador"]
+    assert len(caveats) == 1 and caveats[0].startswith("redundancy r = 0") and lines[4].startswith("CAVEAT")
+    assert lines.index(where) < 5 + len(caveats) and not any("1911.650" in line for line in lines)
 
 
 def test_the_bearing_is_true_north_by_the_geodesic(lonlat):
@@ -100,6 +103,6 @@ def test_many_stations_are_listed_up_to_a_bound_then_summarised():
     assert len(answer) < 6 * MAX_LISTED
     summary = next(line for line in answer if "more stations" in line)
     assert f"and {len(solution.stations) - MAX_LISTED} more stations" in summary
-    majors = [s.ellipse_confidence["semi_major"] for s in solution.stations.values()]
+    majors = [s.ellipse_stated["semi_major"] for s in solution.stations.values()]
     assert f"largest {max(majors):.1f} m" in summary
     assert len(solution.to_dict()["answer"]["stations"]) == len(solution.stations)

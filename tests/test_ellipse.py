@@ -77,3 +77,18 @@ def test_station_estimate_offers_the_curve_and_directional_sigma(repo_root):
     assert station.pedal_curve(points=9).shape == (9, 2)
     doc = station.to_dict()
     assert doc["ellipse_conf"]["confidence"] == 0.95 and doc["ellipse_conf_post"] is None
+
+
+def test_stated_scale_is_the_larger_of_the_a_priori_and_a_posteriori_regions():
+    from adjust.stats.ellipse import stated_scale
+    from scipy import stats
+    prior = np.sqrt(stats.chi2.ppf(0.95, 2))
+    assert stated_scale(0.95) == (pytest.approx(prior), "a priori")          # r = 0
+    assert stated_scale(0.95, 0, None) == (pytest.approx(prior), "a priori")
+    # σ̂0 = σ0 on r = 4: √(2 F₂,₄) = 3.72 > 2.45, the a-posteriori region
+    k, basis = stated_scale(0.95, 4, 1.0)
+    assert basis == "a posteriori" and k == pytest.approx(np.sqrt(2 * stats.f.ppf(0.95, 2, 4)))
+    # σ̂0 small on a large r: the a-priori region is the larger
+    assert stated_scale(0.95, 200, 0.25)[1] == "a priori"
+    k, basis = stated_scale(0.95, 200, 4.0)
+    assert basis == "a posteriori" and k == pytest.approx(2 * np.sqrt(2 * stats.f.ppf(0.95, 2, 200)))

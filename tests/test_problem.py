@@ -82,8 +82,6 @@ BAD = [
     # (what, replace this, with this, message must contain)
     ("unknown landmark id", "E = 1100.0 }", "E = 1100.0, Z = 5.0 }", "photos[0].u.Z: unknown landmark 'Z'"),
     ("missing field", 'xy = [300.0, 1100.0]\n', "", "landmarks[1]: missing field 'xy'"),
-    ("missing sigma", "sigma = 3.0\n[[landmarks]]\nid = \"B\"", "[[landmarks]]\nid = \"B\"",
-     "landmarks[0]: missing field: give 'sigma', 'cov' or 'fixed = true'"),
     ("non-numeric value", "A = 100.0", 'A = "left"', "photos[0].u.A: expected a number, got 'left'"),
     ("non-numeric coordinate", "xy = [0.0, 1000.0]", 'xy = [0.0, "north"]', "landmarks[0].xy[1]: expected a number"),
     ("wrong length", "xy = [0.0, 1000.0]", "xy = [0.0]", "landmarks[0].xy: expected a list of 2 numbers"),
@@ -188,9 +186,13 @@ def test_bad_landmark_covariance_names_the_block(tmp_path, what, old, new, messa
     assert message in str(info.value) and str(info.value).startswith(str(path)), str(info.value)
 
 
-def test_landmark_missing_from_every_covariance_still_needs_one(tmp_path):
+def test_landmark_missing_from_every_covariance_gets_the_default_sigma(tmp_path):
+    from adjust.problem.defaults import MAP_SIGMA_M
     text = JOINT.replace('ids = ["A", "D"]', 'ids = ["D"]').replace(
         "cov = [[9.0, 0.0, 4.0, 0.0], [0.0, 9.0, 0.0, 4.0], [4.0, 0.0, 9.0, 0.0], [0.0, 4.0, 0.0, 9.0]]",
         "cov = [[9.0, 0.0], [0.0, 9.0]]")
-    with pytest.raises(ProblemError, match=r"landmarks\[0\]: missing field: give 'sigma'"):
-        adjust.load(write(tmp_path, text))
+    problem = adjust.load(write(tmp_path, text))
+    assert problem.landmarks["A"].sigma_default and not problem.landmarks["D"].sigma_default
+    assert np.array_equal(problem.landmarks["A"].covariance, MAP_SIGMA_M ** 2 * np.eye(2))
+
+

@@ -95,6 +95,10 @@ def test_a_converged_spurious_solution_is_a_warning(problem, monkeypatch):
     solution = adjust.solve(problem, backend="ceres", max_iterations=200)
     assert any(w.startswith("photo P0700: landmark(s) L0519 behind the camera") and "spurious solution" in w
                for w in solution.warnings)
+    # never a plain answer: the caveat comes first in the report and is in the JSON's answer
+    assert any(c.startswith("photo P0700: landmark(s) L0519 behind the camera") for c in solution.caveats["S0342"])
+    assert "CAVEAT" in solution.summary().split("\nwhere")[0]
+    assert solution.to_dict()["answer"]["stations"]["S0342"]["caveats"] == solution.caveats["S0342"]
 
 
 @pytest.fixture

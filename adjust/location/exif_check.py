@@ -1,10 +1,12 @@
 """The check of a solution against the photos' own GPS (their EXIF), beside the answer.
 
-For a station X̂ with the a-priori covariance Σ and a photo's GPS position G (in the problem's
+For a station X̂ with the covariance Σ of its stated region (:meth:`StationEstimate.region_scale
+<adjust.location.solution.StationEstimate.region_scale>`: σ0²·Q, or σ̂0²·Q scaled to the same χ²₂
+quantile when the a-posteriori region is the larger) and a photo's GPS position G (in the problem's
 plane) with the isotropic σ, δ = G − X̂ is tested three ways at the confidence p of the solution's
 ellipses (k² = χ²₂(p)):
 
-* inside the solution's ellipse: δᵀ Σ⁻¹ δ ≤ k²;
+* inside the solution's stated region: δᵀ Σ⁻¹ δ ≤ k²;
 * inside the GPS's circle: |δ|² / σ² ≤ k²;
 * together: δᵀ (Σ + σ² I)⁻¹ δ ≤ k², the test of the difference of two independent estimates
   (Niemeier 2008, *Ausgleichungsrechnung*, §7.3 — the congruence test of two epochs).
@@ -45,8 +47,9 @@ def gps_checks(solution):
         delta = gps - station.xy
         k2 = confidence_scale(station.confidence) ** 2
         sigma2 = (k * use.gps_sigma_m) ** 2
-        solution_d2 = float(delta @ np.linalg.solve(station.covariance, delta))
-        combined_d2 = float(delta @ np.linalg.solve(station.covariance + sigma2 * np.eye(2), delta))
+        covariance = station.covariance * station.region_scale[0] ** 2 / k2     # the stated region's Σ
+        solution_d2 = float(delta @ np.linalg.solve(covariance, delta))
+        combined_d2 = float(delta @ np.linalg.solve(covariance + sigma2 * np.eye(2), delta))
         checks[photo.station] = {
             **base, "distance_m": float(np.hypot(*delta) / k),
             "bearing_deg": compass_bearing(np.arctan2(delta[1], delta[0]), georeference.convergence_deg(station.xy)),

@@ -12,7 +12,7 @@ from functools import cached_property
 
 import numpy as np
 
-from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction
+from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction, stated_scale
 from adjust.location.estimates import (CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row,
                                        result_document)
 from adjust.location.exif_check import gps_checks
@@ -66,6 +66,31 @@ class StationEstimate:
         return error_ellipse(self.covariance_posterior, self.confidence, self.dof)
 
     @property
+    def variance_ratio(self):
+        """σ̂0²/σ0² of the solution (None when r = 0): the a-posteriori covariance over the a-priori one."""
+        if self.covariance_posterior is None:
+            return None
+        return float(np.trace(self.covariance_posterior) / np.trace(self.covariance))
+
+    @property
+    def region_scale(self):
+        """(k, basis) of the stated region: k times the a-priori standard ellipse (:func:`stated_scale`)."""
+        return stated_scale(self.confidence, self.dof, self.variance_ratio)
+
+    @property
+    def ellipse_stated(self):
+        """The region the answer states: the larger of the a-priori and a-posteriori confidence ellipses."""
+        k, basis = self.region_scale
+        e = error_ellipse(self.covariance)
+        return {"semi_major": k * e["semi_major"], "semi_minor": k * e["semi_minor"], "angle_deg": e["angle_deg"],
+                "confidence": self.confidence, "scale": k, "basis": basis}
+
+    def inside_stated_region(self, xy):
+        """Whether a point [m] lies in the stated region: (x − x̂)ᵀ Σ⁻¹ (x − x̂) ≤ k² (Σ a priori)."""
+        delta = np.asarray(xy, dtype=float) - self.xy
+        return float(delta @ np.linalg.solve(self.covariance, delta)) <= self.region_scale[0] ** 2
+
+    @property
     def sigma(self):
         """(σx, σy) a priori [m]."""
         return np.sqrt(np.diag(self.covariance))
@@ -85,7 +110,7 @@ class StationEstimate:
         out = {"xy": json_list(self.xy), "sigma": json_list(self.sigma), "cov": json_list(self.covariance),
                "cov_post": json_list(self.covariance_posterior), "ellipse": self.ellipse,
                "ellipse_post": self.ellipse_posterior, "ellipse_conf": self.ellipse_confidence,
-               "ellipse_conf_post": self.ellipse_confidence_posterior}
+               "ellipse_conf_post": self.ellipse_confidence_posterior, "ellipse_stated": self.ellipse_stated}
         if self.z is not None:
             out.update({"z": self.z, "sigma_z": self.sigma_z, "sigma_z_post": self.sigma_z_post})
         return out
@@ -368,6 +393,25 @@ class Solution:
         """``{station: {...}}``: the distance to the photos' EXIF GPS and its tests
         (:func:`adjust.location.exif_check.gps_checks`)."""
         return gps_checks(self)
+
+    @cached_property
+    def caveats(self):
+        """``{station id: [sentence, …]}``: why a station's stated region may not hold the truth
+        (:func:`adjust.location.caveats.caveats`; an empty list when there is no such reason)."""
+        from adjust.location.caveats import caveats
+        return caveats(self)
+
+    @cached_property
+    def defaults(self):
+        """The σ the problem left out and got by default (:mod:`adjust.problem.defaults`), one sentence each."""
+        out = [f"photo {p.id}: image σ {p.sigma_default}" for p in self.problem.photos if p.sigma_default]
+        ids = [k for k, lm in self.problem.landmarks.items() if lm.sigma_default]
+        if ids:
+            from adjust.problem.defaults import MAP_SIGMA_M
+            named = ", ".join(ids[:5]) + (", …" if len(ids) > 5 else "")
+            out.append(f"{len(ids)} landmark{'s' if len(ids) > 1 else ''} ({named}): map σ default {MAP_SIGMA_M:g} m "
+                       f"(a point read off a web map)")
+        return out
 
     @cached_property
     def answer(self):

@@ -66,8 +66,11 @@ class StationAnswer:
     """One station's answer: position, the confidence ellipse in metres, the photos' directions, links.
 
     ``lonlat`` (WGS 84 [°]) and the links are None on a plane problem; ``north`` is "true" (geographic)
-    or "grid" (the map's +y).  ``ellipse`` is the a-priori confidence ellipse (σ0²·Q), ``ellipse_posterior``
-    the a-posteriori one (None when r = 0); both with ``major_axis_bearing_deg``.
+    or "grid" (the map's +y).  ``ellipse`` is the **stated region**: the larger of the a-priori confidence
+    ellipse (σ0²·Q, ``ellipse_prior``) and the a-posteriori one (σ̂0²·Q with the F quantile,
+    ``ellipse_posterior``, None when r = 0), its ``basis`` saying which; all with ``major_axis_bearing_deg``.
+    ``caveats`` are the sentences that say why the region may not hold the truth (first in every
+    report; empty when none), ``defaults`` the σ the problem left out.
     """
 
     id: str
@@ -82,6 +85,9 @@ class StationAnswer:
     north: str
     links: MappingProxyType | None
     gps: MappingProxyType | None = None
+    ellipse_prior: MappingProxyType | None = None
+    caveats: tuple = ()
+    defaults: tuple = ()
 
     def where(self):
         """'lat 49.457771°, lon 11.076944° (WGS 84)', or 'x 758.700 m, y 1461.763 m (the problem's plane)'."""
@@ -94,12 +100,13 @@ class StationAnswer:
 
     def how_sure(self):
         e = self.ellipse
-        text = (f"{self.confidence:.0%} ellipse {e['semi_major_m']:.1f} m × {e['semi_minor_m']:.1f} m (semi-axes), "
-                f"major axis bearing {e['major_axis_bearing_deg']:.0f}°, a priori (σ0²·Q)")
-        if self.ellipse_posterior is not None:
-            p = self.ellipse_posterior
-            text += f"; a posteriori (σ̂0²·Q) {p['semi_major_m']:.1f} m × {p['semi_minor_m']:.1f} m"
-        return text
+        text = (f"{self.confidence:.0%} region {e['semi_major_m']:.1f} m × {e['semi_minor_m']:.1f} m (semi-axes), "
+                f"major axis bearing {e['major_axis_bearing_deg']:.0f}°: the {e['basis']} ellipse")
+        if self.ellipse_posterior is None:
+            return text + " (r = 0: no a-posteriori one)"
+        other = self.ellipse_posterior if e["basis"] == "a priori" else self.ellipse_prior
+        name = "a posteriori, σ̂0²·Q" if e["basis"] == "a priori" else "a priori, σ0²·Q"
+        return text + f", the larger (the {name}: {other['semi_major_m']:.1f} m × {other['semi_minor_m']:.1f} m)"
 
     def looking(self):
         shown = [d.text() for d in self.directions[:MAX_DIRECTIONS]]
@@ -111,7 +118,9 @@ class StationAnswer:
         out = {"xy_m": list(self.xy), "lon_deg": None if self.lonlat is None else self.lonlat[0],
                "lat_deg": None if self.lonlat is None else self.lonlat[1], "crs": self.crs,
                "xy_crs": None if self.xy_crs is None else list(self.xy_crs), "confidence": self.confidence,
+               "caveats": list(self.caveats), "defaults": list(self.defaults),
                "ellipse": dict(self.ellipse),
+               "ellipse_prior": None if self.ellipse_prior is None else dict(self.ellipse_prior),
                "ellipse_posterior": None if self.ellipse_posterior is None else dict(self.ellipse_posterior),
                "north": self.north, "photos": {d.photo: d.to_dict() for d in self.directions}}
         out.update(dict(self.links) if self.links else {"osm_url": None, "geo_uri": None})
@@ -133,17 +142,24 @@ class Answer:
                             "the plane's +y otherwise) in [0, 360); the photo's is its optical axis κ"}
 
 
-def _ellipse(covariance, confidence, dof, convergence):
+def _ellipse(covariance, confidence, dof, convergence, scale=None, basis=None):
+    """The JSON's ellipse: the confidence ellipse (χ² or F quantile), or ``scale`` times the standard one."""
     from adjust.stats.ellipse import error_ellipse
-    e = error_ellipse(covariance, confidence, dof)
-    return MappingProxyType({"semi_major_m": e["semi_major"], "semi_minor_m": e["semi_minor"],
-                             "major_axis_bearing_deg": axis_bearing(e["angle_deg"], convergence)})
+    e = error_ellipse(covariance, confidence if scale is None else None, dof)
+    k = 1.0 if scale is None else scale
+    out = {"semi_major_m": k * e["semi_major"], "semi_minor_m": k * e["semi_minor"],
+           "major_axis_bearing_deg": axis_bearing(e["angle_deg"], convergence)}
+    if basis is not None:
+        out["basis"] = basis
+    return MappingProxyType(out)
 
 
 def answer(solution):
     """The :class:`Answer` of a solved problem (a :class:`~adjust.location.solution.Solution`)."""
     georeference = solution.problem.georeference
     checks = getattr(solution, "gps_checks", {}) or {}
+    caveats = getattr(solution, "caveats", {}) or {}
+    defaults = tuple(getattr(solution, "defaults", ()) or ())
     photos_of = {}
     for pid, camera in solution.cameras.items():
         photos_of.setdefault(camera.station, []).append((pid, camera))
@@ -155,9 +171,11 @@ def answer(solution):
             lonlat = tuple(float(v) for v in georeference.lonlat(st.xy)[0])
             crs = georeference.crs
             xy_crs = tuple(float(v) for v in georeference.from_plane(st.xy)[0])
-        ellipse = _ellipse(st.covariance, st.confidence, None, convergence)
+        prior = _ellipse(st.covariance, st.confidence, None, convergence)
         posterior = (None if st.covariance_posterior is None else
                      _ellipse(st.covariance_posterior, st.confidence, st.dof, convergence))
+        scale, basis = st.region_scale
+        ellipse = _ellipse(st.covariance, st.confidence, None, convergence, scale, basis)
         if lonlat is not None:
             links = MappingProxyType(map_links(*lonlat, ellipse["semi_major_m"]))
         directions = []
@@ -170,7 +188,8 @@ def answer(solution):
         gps = checks.get(sid)
         stations.append(StationAnswer(sid, tuple(float(v) for v in st.xy), lonlat, crs, xy_crs, st.confidence,
                                       ellipse, posterior, tuple(directions), "true" if georeference else "grid",
-                                      links, None if gps is None else MappingProxyType(gps)))
+                                      links, None if gps is None else MappingProxyType(gps), prior,
+                                      tuple(caveats.get(sid, ())), defaults))
     return Answer(tuple(stations))
 
 
@@ -180,7 +199,7 @@ def _gps_text(gps):
     verdict = lambda inside: "inside" if inside else "OUTSIDE"   # noqa: E731
     text = (f"{gps['photo']}: EXIF GPS (lat {gps['lat_deg']:.6f}°, lon {gps['lon_deg']:.6f}°) lies "
             f"{gps['distance_m']:.1f} m from the solution, bearing {gps['bearing_deg']:.0f}°: "
-            f"{verdict(gps['inside_solution_ellipse'])} the solution's {gps['confidence']:.0%} ellipse, "
+            f"{verdict(gps['inside_solution_ellipse'])} the solution's {gps['confidence']:.0%} region, "
             f"{verdict(gps['inside_gps_circle'])} the GPS's {gps['confidence']:.0%} circle "
             f"(σ {gps['gps_sigma_m']:g} m, {gps['gps_sigma_source']}); together (Σ + σ²I): "
             f"{'consistent' if gps['consistent'] else 'NOT consistent'}")
@@ -195,6 +214,8 @@ def answer_pairs(result):
     pairs = []
     for st in stations[:MAX_LISTED]:
         name = f"{st.id}: " if len(stations) > 1 else ""
+        for i, caveat in enumerate(st.caveats):
+            pairs.append(("CAVEAT" if i == 0 else "", name + caveat))
         pairs.append(("where", name + st.where()))
         pairs.append(("how sure", st.how_sure()))
         if st.directions:
@@ -204,6 +225,8 @@ def answer_pairs(result):
             pairs.append(("", st.links["geo_uri"]))
         if st.gps is not None:
             pairs.append(("EXIF GPS", _gps_text(st.gps)))
+    for i, default in enumerate(result.stations[0].defaults if stations else ()):
+        pairs.append(("σ defaults" if i == 0 else "", default))
     rest = stations[MAX_LISTED:]
     if rest:
         majors = np.array([s.ellipse["semi_major_m"] for s in stations])

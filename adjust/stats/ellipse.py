@@ -13,6 +13,12 @@ For a covariance Σ = [[σx², σxy], [σxy, σy²]] (seed 000, §5):
   k = √χ²₂(p) when Σ is known (a priori), and by k = √(2·F₂,ᵣ(p)) when Σ is
   estimated with the a-posteriori variance factor on r degrees of freedom
   (Mikhail & Ackermann 1976, §5.8; Niemeier 2008, §6.4).
+
+The region an answer states (:func:`stated_scale`) is the larger of the two: k = √χ²₂(p) on σ0²·Q, or
+k = √(2·F₂,ᵣ(p)) on σ̂0²·Q when r > 0.  The a-priori region alone trusts σ that nothing has checked; the
+a-posteriori one alone shrinks when the residuals happen to be small (r small: σ̂0 is then itself
+uncertain).  On the real photos of docs/validation.md the larger one holds the true position where
+either alone misses it.
 """
 
 from __future__ import annotations
@@ -22,7 +28,7 @@ import numpy as np
 from adjust.errors import ProblemError
 from adjust.stats.quantiles import chi2, f   # the quantiles without importing scipy.stats (~1 s)
 
-__all__ = ["error_ellipse", "confidence_scale", "sigma_in_direction", "pedal_curve"]
+__all__ = ["error_ellipse", "confidence_scale", "stated_scale", "sigma_in_direction", "pedal_curve"]
 
 
 def confidence_scale(confidence, dof=None):
@@ -35,6 +41,19 @@ def confidence_scale(confidence, dof=None):
     if dof is None:
         return float(np.sqrt(chi2.ppf(confidence, 2)))
     return float(np.sqrt(2 * f.ppf(confidence, 2, dof)))
+
+
+def stated_scale(confidence, dof=None, variance_ratio=None):
+    """(k, basis): the factor from the a-priori standard ellipse (of σ0²·Q) to the stated region.
+
+    ``basis`` is "a priori" (k = √χ²₂(p)) or "a posteriori" (k = √(σ̂0²/σ0²) · √(2 F₂,ᵣ(p)), ``dof`` = r,
+    ``variance_ratio`` = σ̂0²/σ0²), whichever is larger; r = 0 (``dof`` None or 0): a priori.
+    """
+    prior = confidence_scale(confidence)
+    if not dof:
+        return prior, "a priori"
+    posterior = float(np.sqrt(variance_ratio)) * confidence_scale(confidence, dof)
+    return (posterior, "a posteriori") if posterior > prior else (prior, "a priori")
 
 
 def error_ellipse(covariance, confidence=None, dof=None):

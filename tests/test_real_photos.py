@@ -1,0 +1,42 @@
+"""The real-photo benchmark (benchmarks/real_photos.py) as a regression: the promise of the stated region.
+
+The nine photos of examples/real_photos solved as a user gives them, with σ left out (the defaults),
+and the real Nürnberg photo through its EXIF: the stated 95 % region must hold the true camera position
+in at least 9 of the 10, every miss must carry a caveat, and the mean error over the nine must stay below
+the peer's (docs/validation.md, "Real photos").
+"""
+
+import importlib.util
+
+import numpy as np
+import pytest
+
+
+@pytest.fixture(scope="module")
+def rows():
+    from pathlib import Path
+    root = Path(__file__).resolve().parent.parent
+    spec = importlib.util.spec_from_file_location("real_photos", root / "benchmarks/real_photos.py")
+    bench = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(bench)
+    return [(c, n, r) for c, n, r in bench.run(configurations=("defaults",))]
+
+
+def test_every_case_is_solved(rows):
+    assert len(rows) == 10 and not [r for _, _, r in rows if "failed" in r]
+
+
+def test_the_stated_region_holds_the_truth_in_nine_of_ten_and_no_miss_is_silent(rows):
+    assert sum(r["holds"] for _, _, r in rows) >= 9
+    assert all(r["caveats"] for _, _, r in rows if not r["holds"])
+
+
+def test_the_mean_error_is_below_the_peers(rows):
+    nine = [r for c, _, r in rows if c == "defaults"]
+    assert len(nine) == 9
+    assert np.mean([r["error_m"] for r in nine]) < np.mean([r["peer_error_m"] for r in nine]) == pytest.approx(528.4, abs=0.1)
+
+
+def test_the_exif_calibrated_nurnberg_photo_is_within_25_m_with_the_truth_inside(rows):
+    (row,) = [r for c, n, r in rows if c == "defaults, EXIF"]
+    assert row["error_m"] < 25 and row["holds"] and row["redundancy"] == 3
