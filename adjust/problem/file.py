@@ -213,6 +213,8 @@ class Problem:
     instruments: dict = field(default_factory=dict)
     #: "inner": a survey network without datum solved in the inner-constraint datum (:mod:`adjust.engine.datum`)
     datum: str | None = None
+    #: the DEM the file names (``dem = …``; :class:`adjust.problem.dem.Terrain`), None without one
+    terrain: object = None
 
     def photos_of(self, station):
         """Photos taken from ``station``."""
@@ -414,8 +416,12 @@ def from_dict(data, source="<problem>", base=None, files=True):
         from adjust.problem.crs import georeference_problem
         data, georeference = georeference_problem(rd, data)   # xy in the local conformal plane from here on
     from adjust.problem.exif import apply_exif
-    data, exif = apply_exif(rd, data, georeference,
-                            None if not files else Path(base) if base is not None else Path.cwd())
+    folder = None if not files else Path(base) if base is not None else Path.cwd()
+    data, exif = apply_exif(rd, data, georeference, folder)
+    terrain = None
+    if "dem" in data:
+        from adjust.problem.dem import apply_dem
+        data, terrain = apply_dem(rd, data, georeference, folder)     # landmarks without z take the DEM's
     surveyed = any(k in data for k in SECTIONS)
     # a survey network may consist of stations only (a free network, or one held by [[positions]])
     rd.keys(data, "problem", required=() if surveyed else ("landmarks",),
@@ -514,7 +520,7 @@ def from_dict(data, source="<problem>", base=None, files=True):
     problem = Problem(landmarks=landmarks, photos=tuple(photos), stations=stations,
                       sigma0=sigma0, title=title, source=source, survey=survey,
                       landmark_covariances=landmark_covariances, georeference=georeference,
-                      instruments=instruments, datum=datum)
+                      instruments=instruments, datum=datum, terrain=terrain)
     _check_counts(rd, problem)
     return problem
 
@@ -659,7 +665,8 @@ def _frame_photo(rd, entry, where, landmarks, ident, station):
         if key not in v_table:
             rd.fail(f"{where}.v", f"no v for landmark {key!r} (v needs the same landmarks as u)")
         if landmarks[key].z is None:
-            rd.fail(f"{where}.u.{key}", f"landmark {key!r} has no height z, which a frame photo needs")
+            rd.fail(f"{where}.u.{key}", f"landmark {key!r} has no height z, which a frame photo needs (nor one from "
+                                        f"a DEM: outside it, on a void, or no dem = … given)")
     for key in v_table:
         if key not in u_table:
             rd.fail(f"{where}.v.{key}", f"no u for landmark {key!r}")

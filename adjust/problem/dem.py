@@ -1,0 +1,167 @@
+"""Terrain heights from a digital elevation model: GeoTIFF, SRTM ``.hgt`` (also zipped), any raster GDAL reads.
+
+The file is read with **rasterio** (BSD-3-Clause; its wheels carry GDAL, so no system library is needed),
+the optional extra ``pip install 'adjust[dem]'``: GDAL knows every DEM format a user meets (GeoTIFF and
+Cloud-Optimised GeoTIFF, SRTM's ``.hgt`` by its SRTMHGT driver, ESRI grids, VRT mosaics) and each file's
+georeferencing; our code would know two formats and get the others wrong. A ``.zip`` holding one raster
+(SRTM tiles are distributed as ``N49E011.hgt.zip``) is read through GDAL's ``/vsizip/``.
+
+Heights are **bilinear** between the four nearest pixel centres (pixel-is-point registration, as SRTM's
+samples are: GDAL's geotransform puts the corner half a pixel outside the first sample), in the DEM's own
+CRS (a lon/lat point is transformed with pyproj first). A void (the file's nodata, −32768 for SRTM)
+among the four, or a point outside the grid, gives NaN: the caller names the landmark.
+
+Vertical datum: what the file holds — for SRTM, heights above the EGM96 geoid ("above sea level"), the
+datum of map and gazetteer heights; :data:`DEM_SIGMA_M` is its σ (SRTM3's 16 m LE90 absolute vertical
+accuracy, ÷ 1.645 for a normal error; Farr et al. 2007, *The Shuttle Radar Topography Mission*, Rev.
+Geophys. 45, table 2). A summit is under-read by a 3″ DEM (a 90 m pixel averages the needle with its
+slopes): give a summit's published height as the landmark's ``z``.
+"""
+
+from __future__ import annotations
+
+import zipfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from adjust.errors import ProblemError
+
+__all__ = ["Terrain", "read_dem", "apply_dem", "DEM_SIGMA_M", "RASTER_SUFFIXES"]
+
+#: σ [m] of a DEM height: SRTM3's 16 m LE90 as a standard deviation (module docstring).
+DEM_SIGMA_M = 16.0 / 1.645
+#: members of a ``.zip`` taken as its raster
+RASTER_SUFFIXES = (".hgt", ".tif", ".tiff", ".dem", ".asc", ".img", ".vrt")
+
+
+@dataclass(frozen=True)
+class Terrain:
+    """A DEM in memory: heights (rows, cols) [m] with NaN for voids, the affine geotransform, its CRS."""
+
+    path: str
+    heights: np.ndarray
+    transform: tuple          # (a, b, c, d, e, f): x = a·col + b·row + c, y = d·col + e·row + f (pixel corners)
+    crs: str
+    driver: str
+
+    @property
+    def shape(self):
+        return self.heights.shape
+
+    def pixel(self, x, y):
+        """(column, row) of points (x, y) in the DEM's CRS, as fractional indices of the pixel *centres*."""
+        a, b, c, d, e, f = self.transform
+        det = a * e - b * d
+        dx, dy = np.asarray(x, dtype=float) - c, np.asarray(y, dtype=float) - f
+        col = (e * dx - b * dy) / det
+        row = (-d * dx + a * dy) / det
+        return col - 0.5, row - 0.5
+
+    def sample(self, x, y):
+        """Bilinear heights [m] at points (x, y) in the DEM's CRS; NaN outside the grid or next to a void."""
+        col, row = self.pixel(x, y)
+        col, row = np.atleast_1d(col), np.atleast_1d(row)
+        rows, cols = self.heights.shape
+        c0, r0 = np.floor(col).astype(int), np.floor(row).astype(int)
+        inside = (c0 >= 0) & (r0 >= 0) & (c0 + 1 < cols) & (r0 + 1 < rows)
+        # points on the last row or column: take the cell before, at weight 1 on its far edge
+        on_edge = (np.isclose(col, cols - 1) | np.isclose(row, rows - 1)) & (col >= 0) & (row >= 0) \
+            & (col <= cols - 1) & (row <= rows - 1)
+        c0 = np.where(on_edge, np.minimum(c0, cols - 2), c0)
+        r0 = np.where(on_edge, np.minimum(r0, rows - 2), r0)
+        inside |= on_edge
+        out = np.full(col.shape, np.nan)
+        if np.any(inside):
+            ci, ri = c0[inside], r0[inside]
+            tc, tr = col[inside] - ci, row[inside] - ri
+            z = self.heights
+            total = np.zeros(ci.shape)
+            for dr, dc, weight in ((0, 0, (1 - tr) * (1 - tc)), (0, 1, (1 - tr) * tc), (1, 0, tr * (1 - tc)),
+                                   (1, 1, tr * tc)):
+                # a neighbour of weight 0 (the point on a grid line) does not count, even a void
+                total += np.where(weight == 0, 0.0, weight * z[ri + dr, ci + dc])
+            out[inside] = total
+        return out
+
+    def heights_at(self, lonlat):
+        """Bilinear heights [m] at WGS 84 points (n, 2) [lon, lat]; NaN outside the DEM or at a void."""
+        lonlat = np.atleast_2d(np.asarray(lonlat, dtype=float))
+        if self.crs in ("EPSG:4326", "OGC:CRS84"):
+            return self.sample(lonlat[:, 0], lonlat[:, 1])
+        from pyproj import Transformer
+        x, y = Transformer.from_crs("EPSG:4326", self.crs, always_xy=True).transform(lonlat[:, 0], lonlat[:, 1])
+        return self.sample(x, y)
+
+
+def _gdal_path(path):
+    """The path GDAL opens: a ``.zip``'s one raster member through ``/vsizip/``."""
+    if path.suffix.lower() != ".zip":
+        return str(path)
+    try:
+        with zipfile.ZipFile(path) as archive:
+            members = [n for n in archive.namelist() if n.lower().endswith(RASTER_SUFFIXES)]
+    except zipfile.BadZipFile:
+        raise ProblemError(f"{path}: not a zip archive") from None
+    if len(members) != 1:
+        raise ProblemError(f"{path}: a zipped DEM must hold exactly one raster ({', '.join(RASTER_SUFFIXES)}); "
+                           f"found {len(members)}")
+    return f"/vsizip/{path.resolve()}/{members[0]}"
+
+
+def read_dem(path):
+    """The :class:`Terrain` of a DEM file; ProblemError naming the file when it cannot be read."""
+    path = Path(path)
+    if not path.is_file():
+        raise ProblemError(f"{path}: no such DEM file")
+    try:
+        import rasterio
+    except ImportError:
+        raise ProblemError(f"{path}: reading a DEM needs rasterio: pip install 'adjust[dem]'") from None
+    try:
+        with rasterio.open(_gdal_path(path)) as dataset:
+            if dataset.crs is None:
+                raise ProblemError(f"{path}: the DEM has no coordinate reference system")
+            band = dataset.read(1, masked=True).astype(float)
+            heights = np.where(np.ma.getmaskarray(band), np.nan, np.ma.getdata(band))
+            t = dataset.transform
+            crs = dataset.crs.to_string()
+            driver = dataset.driver
+    except rasterio.errors.RasterioError as exc:
+        raise ProblemError(f"{path}: cannot read the DEM ({exc})") from None
+    heights.flags.writeable = False
+    return Terrain(str(path), heights, (t.a, t.b, t.c, t.d, t.e, t.f), crs, driver)
+
+
+def apply_dem(rd, data, georeference, base):
+    """A problem mapping's ``dem = "terrain.tif"``: each landmark without ``z`` takes its DEM height.
+
+    The landmark's ``sigma_z`` is :data:`DEM_SIGMA_M` unless it gives one; a landmark outside the DEM or
+    at a void keeps no height (a frame photo then names it).  The problem must be geographic (``lonlat``
+    or ``crs``): the DEM is georeferenced, the plane is not.  Returns ``(data without dem, Terrain or None)``.
+    """
+    if "dem" not in data:
+        return data, None
+    name = rd.text(data["dem"], "dem")
+    if base is None:
+        rd.fail("dem", "a problem read here may not name a file: give the landmarks' heights as z")
+    if georeference is None:
+        rd.fail("dem", "a DEM needs a geographic problem (landmarks in lonlat or latlon, or a crs): a plane's x, y "
+                       "cannot be placed on it")
+    terrain = read_dem(Path(base) / name)
+    out = {k: v for k, v in data.items() if k != "dem"}
+    entries = out.get("landmarks")
+    if not isinstance(entries, list):
+        return out, terrain
+    wanted = [i for i, e in enumerate(entries) if isinstance(e, dict) and "z" not in e and "xy" in e]
+    if wanted:
+        xy = np.array([[rd.number(v, f"landmarks[{i}].xy[{j}]") for j, v in enumerate(entries[i]["xy"][:2])]
+                       for i in wanted])
+        heights = terrain.heights_at(georeference.lonlat(xy))
+        entries = list(entries)
+        for i, z in zip(wanted, heights):
+            if np.isfinite(z):
+                entries[i] = {**entries[i], "z": float(z), "sigma_z": entries[i].get("sigma_z", DEM_SIGMA_M)}
+        out["landmarks"] = entries
+    return out, terrain
