@@ -130,6 +130,12 @@ def test_pairing_example_1_on_the_page_gives_the_cli_s_station(browser, tmp_path
         wait_for(browser, "return document.body.dataset.solved === 'yes'")
         page = browser.execute_script("return window.adjustSolved")
         assert browser.find_element("id", "status").get_attribute("class") == "ok"
+        # r = 0: the caveat is shown above the map and the photo, as the answer has it
+        caveats = browser.execute_script("return Array.from(document.querySelectorAll('#caveats li'))"
+                                         ".map(li => li.textContent)")
+        (answer,) = page["result"]["answer"]["stations"].values()
+        assert caveats == answer["caveats"] and len(caveats) == 1
+        assert caveats[0].startswith("redundancy r = 0") and browser.find_element("id", "caveats").is_displayed()
         assert len(browser.find_elements("css selector", "#overlay line.predicted")) == 5
         browser.save_screenshot(str(shots / "serve_solved.png"))
     run = subprocess.run([sys.executable, "-m", "adjust.cli", "solve", str(EXAMPLE), "--json", "cli.json", "--quiet"],

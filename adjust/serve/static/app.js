@@ -425,6 +425,7 @@ async function solve() {
   try {
     solved = await api("/api/solve", state);
     $("summary").textContent = solved.summary;
+    showCaveats(solved.result.answer.stations);
     refresh();
     fitAll();
     const st = Object.entries(solved.result.stations)[0];
@@ -435,9 +436,25 @@ async function solve() {
     document.body.dataset.solved = "yes";
   } catch (e) {
     solved = null;
+    showCaveats({});
     refresh();
     status(e.message, "error");
   }
+}
+
+// the answer's caveats first, one item each (text, never markup); hidden when there are none
+function showCaveats(stations) {
+  const list = $("caveats");
+  list.replaceChildren();
+  const many = Object.keys(stations).length > 1;
+  for (const [id, answer] of Object.entries(stations)) {
+    for (const caveat of answer.caveats || []) {
+      const item = document.createElement("li");
+      item.textContent = (many ? `${id}: ` : "") + caveat;
+      list.appendChild(item);
+    }
+  }
+  list.hidden = list.children.length === 0;
 }
 
 async function exportFile() {
