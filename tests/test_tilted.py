@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+import adjust
 from adjust.engine.model import numerical_jacobian
 from adjust.models import HorizontalPhoto
 from adjust.models.tilted import TiltedPhoto, camera_axes
@@ -84,3 +85,54 @@ def test_camera_axes_are_orthonormal_with_w_equal_r_cross_f():
     assert np.allclose(np.cross(r, f), w)                      # w = r × f: up
     (f, r, w), _ = camera_axes(0.0, 0.0, 0.0)
     assert np.allclose([f, r, w], [[1, 0, 0], [0, -1, 0], [0, 0, 1]])
+
+
+def test_a_pitched_photo_of_summits_is_unbiased_in_the_frame_model_and_biased_in_the_level_one():
+    """examples/tilted_photo.py's scene (ten summits 3–14 km, pitch 6°, roll 2°, k₁ = −0.03) with 40 draws of its
+    noise (1 px, 10 m, 5 m heights): the frame model's mean station is the truth within 3 of its standard errors
+    and its 95 % region holds the truth about 95 % of the time; the one-dimensional model of the same u is off by
+    ≈ 260 m, far beyond its standard error (docs/models.md states the bias)."""
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "examples"))
+    try:
+        import tilted_photo as scene
+    finally:
+        sys.path.pop(0)
+    from adjust.models.tilted import TiltedPhoto
+    rng = np.random.default_rng(scene.SEED)
+    bearings = np.radians(70.0 + np.linspace(-30, 30, 10) + rng.uniform(-2, 2, 10))
+    distance = rng.uniform(3000.0, 14000.0, 10)
+    xy = np.column_stack([distance * np.cos(bearings), distance * np.sin(bearings)])
+    z = rng.uniform(900.0, 3100.0, 10)
+    truth = scene.TRUTH
+    blocks = [truth["station"], np.array([truth["z"]]), truth["attitude"], truth["interior"], np.array([truth["k1"]])]
+    for p, h in zip(xy, z):
+        blocks += [p, np.array([h])]
+    exact = TiltedPhoto(10).predict(*blocks).reshape(-1, 2)
+    found = {"frame": [], "projective": []}
+    for k in range(40):
+        draw = np.random.default_rng(1000 + k)
+        uv, mxy, mz = exact + draw.normal(size=exact.shape), xy + 10 * draw.normal(size=xy.shape), z + 5 * draw.normal(size=10)
+        for camera in found:
+            landmarks = [{"id": f"S{i}", "xy": mxy[i].tolist(), "sigma": 10.0,
+                          **({"z": float(mz[i]), "sigma_z": 5.0} if camera == "frame" else {})} for i in range(10)]
+            photo = {"id": "p", "station": "col", "camera": camera, "sigma": 1.0,
+                     "u": {f"S{i}": float(uv[i, 0]) for i in range(10)}}
+            if camera == "frame":
+                photo.update(v={f"S{i}": float(uv[i, 1]) for i in range(10)}, distortion=True)
+            try:
+                station = adjust.solve(adjust.from_dict({"landmarks": landmarks, "photos": [photo]})).stations["col"]
+            except adjust.ConvergenceError:          # a two-cycle of Gauss-Newton: exit 3, never a wrong answer
+                continue
+            delta = station.xy - truth["station"]
+            found[camera].append((delta, float(delta @ np.linalg.solve(station.covariance, delta))))
+    assert len(found["projective"]) == 40 and len(found["frame"]) >= 36        # 37 of 40 converge today
+    for camera, rows in found.items():
+        offsets = np.array([d for d, _ in rows])
+        t = offsets.mean(axis=0) / (offsets.std(axis=0, ddof=1) / np.sqrt(len(rows)))
+        inside = np.mean([m2 <= 5.991 for _, m2 in rows])
+        if camera == "frame":
+            assert np.all(np.abs(t) < 3) and inside >= 0.85
+        else:
+            assert np.all(np.abs(t) > 10) and 200 < np.hypot(*offsets.mean(axis=0)) < 320 and inside < 0.2
