@@ -113,3 +113,12 @@ def test_a_clean_photo_has_no_caveat(tmp_path):
     assert solution.global_test.passed and solution.redundancy == 4
     assert solution.caveats == {"s": []}
     assert solution.to_dict()["answer"]["stations"]["s"]["caveats"] == []
+
+
+@pytest.mark.parametrize("c, width, fires", [(1500.0, 2000, False), (300.0, 2000, True), (40000.0, 300, True)])
+def test_principal_distance_implausible_for_the_image_size(tmp_path, c, width, fires):
+    """c against the image width: 2·atan(W/2c) = 67° (a phone), 146° (c = 300 on 2000 px), 0.4° (c = 40000 on 300 px)."""
+    solution, _ = _geographic(tmp_path, c=c, width=width, u0=width / 2)
+    found = [s for s in rules.camera_caveats(solution, solution.problem.photos[0]) if "field of view" in s]
+    assert bool(found) == fires
+    assert rules.FIELD_OF_VIEW_DEG == (1.0, 140.0)

@@ -11,7 +11,8 @@ Each rule below is a function of the solution's public attributes with its thres
   (r = 0) or checked on one or two degrees of freedom only;
 * :func:`camera_caveats` — a landmark behind the camera or a mirrored camera (the photo model's own
   check, as the warnings), a principal point outside the image (its width known from the photo file),
-  a principal distance far from the EXIF one (beyond :data:`FAR` combined σ);
+  a principal distance far from the EXIF one (beyond :data:`FAR` combined σ), or one whose field of view
+  across the image no lens has (:data:`FIELD_OF_VIEW_DEG`);
 * :func:`exif_caveats` — the EXIF GPS not consistent with the solution (the congruence test of
   :mod:`adjust.location.exif_check`), the optical axis far from GPSImgDirection (beyond :data:`FAR`
   combined σ, the compass taken to :data:`COMPASS_SIGMA_DEG`).
@@ -26,7 +27,7 @@ from adjust.models import HorizontalPhoto
 from adjust.models.geometry import compass_bearing
 
 __all__ = ["caveats", "global_test_caveat", "redundancy_caveat", "camera_caveats", "exif_caveats",
-           "SMALL_REDUNDANCY", "FAR", "COMPASS_SIGMA_DEG"]
+           "SMALL_REDUNDANCY", "FAR", "COMPASS_SIGMA_DEG", "FIELD_OF_VIEW_DEG"]
 
 #: Below this redundancy the region is called unchecked (r = 0) or barely checked (r = 1, 2).
 SMALL_REDUNDANCY = 3
@@ -34,6 +35,10 @@ SMALL_REDUNDANCY = 3
 FAR = 3.0
 #: σ [°] of a phone's GPSImgDirection (its compass): an assumption, stated in the caveat.
 COMPASS_SIGMA_DEG = 10.0
+#: The horizontal field of view 2·atan(W / 2c) [°] of a lens a photo can have been taken with (a 1000 mm lens
+#: on a full frame sees 2.1°, a phone's ultra-wide 120°; a fisheye is no central projection): outside, the
+#: principal distance fitted is implausible for the image size.
+FIELD_OF_VIEW_DEG = (1.0, 140.0)
 
 
 def global_test_caveat(solution):
@@ -93,6 +98,12 @@ def camera_caveats(solution, photo):
         out.append(f"photo {photo.id}: the principal point u0 = {u0.value:.0f} px lies outside the image (0 to "
                    f"{info.width} px): the camera fitted is no real camera; the geometry is too weak to fix it, "
                    f"or a landmark is misidentified")
+    if info is not None and c > 0:
+        view = 2 * np.degrees(np.arctan(info.width / (2 * c)))
+        if not FIELD_OF_VIEW_DEG[0] <= view <= FIELD_OF_VIEW_DEG[1]:
+            out.append(f"photo {photo.id}: the principal distance c = {c:.0f} px gives a {view:.1f}° field of view "
+                       f"across its {info.width} px, which no ordinary lens has ({FIELD_OF_VIEW_DEG[0]:g}°–"
+                       f"{FIELD_OF_VIEW_DEG[1]:g}°): the camera fitted is no real camera")
     if info is not None and info.principal_distance is not None:
         exif_c, exif_sigma = info.principal_distance, info.principal_distance_sigma
         # a camera calibrated from the EXIF has c = EXIF ± σ as its prior; a free one its own σ besides
