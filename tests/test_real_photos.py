@@ -22,12 +22,17 @@ def rows():
     return [(c, n, r) for c, n, r in bench.run(configurations=("defaults",))]
 
 
+def _ten(rows):
+    """The nine photographer cases from u alone and the Nürnberg photo through its EXIF (Frankfurt's is extra)."""
+    return [r for c, n, r in rows if c == "defaults" or (c, n) == ("defaults, EXIF", "nurnberg")]
+
+
 def test_every_case_is_solved(rows):
-    assert len(rows) == 10 and not [r for _, _, r in rows if "failed" in r]
+    assert len(rows) == 11 and len(_ten(rows)) == 10 and not [r for _, _, r in rows if "failed" in r]
 
 
 def test_the_stated_region_holds_the_truth_in_nine_of_ten_and_no_miss_is_silent(rows):
-    assert sum(r["holds"] for _, _, r in rows) >= 9
+    assert sum(r["holds"] for r in _ten(rows)) >= 9
     assert all(r["caveats"] for _, _, r in rows if not r["holds"])
 
 
@@ -38,5 +43,11 @@ def test_the_mean_error_is_below_the_peers(rows):
 
 
 def test_the_exif_calibrated_nurnberg_photo_is_within_25_m_with_the_truth_inside(rows):
-    (row,) = [r for c, n, r in rows if c == "defaults, EXIF"]
+    (row,) = [r for c, n, r in rows if (c, n) == ("defaults, EXIF", "nurnberg")]
     assert row["error_m"] < 25 and row["holds"] and row["redundancy"] == 3
+
+
+def test_the_exif_calibrated_frankfurt_photo_holds_the_truth(rows):
+    """The issue's case of 45 m off with the truth at M² 48.7 (c held at the EXIF value): c now a prior."""
+    (row,) = [r for c, n, r in rows if (c, n) == ("defaults, EXIF", "frankfurt")]
+    assert row["holds"] and row["m2"] < 3 and row["error_m"] < 60
