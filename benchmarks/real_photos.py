@@ -9,7 +9,8 @@ real Nürnberg photo calibrated through its EXIF (``examples/nurnberg``), and be
 phone photo calibrated through its EXIF the same way. Each configuration is one
 choice of σ: ``defaults`` (σ left out: :mod:`adjust.problem.defaults`), ``leave-one-out`` (the same, the
 image angle measured on the other eight photos only: the default checked on a photo it was not fitted
-on) and ``how-to`` (the advice the how-to gave before: 2 px, 5 m in a city, 20 m for summits). Per case: the error (geodesic, m), the
+on), ``how-to`` (the advice the how-to gave before: 2 px, 5 m in a city, 20 m for summits) and ``frame``
+(the six mountain photos as a frame camera: u, v and the landmarks' heights, σ left out). Per case: the error (geodesic, m), the
 stated region (semi-axes, which basis), the truth's M² = δᵀΣ⁻¹δ against the region's k², whether it
 holds the truth, σ̂0, r, the caveats that fired, and the peer's error beside it.
 
@@ -38,9 +39,18 @@ NURNBERG = ROOT / "examples" / "nurnberg"
 CITY = ("nurnberg", "frankfurt")
 
 
+def _heights():
+    """``{case: {(lat, lon): height or None}}``: the recommended height of each landmark (real_photos_heights.json)."""
+    cases = json.loads((DATA / "real_photos_heights.json").read_text())["cases"]
+    return {name: {tuple(lm["latlng"]): (lm["recommended"] or {}).get("height_m") for lm in case["landmarks"]}
+            for name, case in cases.items()}
+
+
 def load_cases():
-    """``{case: {"latlng", "col", "row", "truth", "photo" (path or None), "peer_error_m"}}`` from the data folder."""
+    """``{case: {"latlng", "col", "row", "z", "truth", "photo" (path or None), "peer_error_m"}}`` from the data folder
+    (``z``: each landmark's recommended height, None where there is none)."""
     peer = json.loads((DATA / "real_photos.json").read_text())["peer_error_m"]
+    heights = _heights()
     out = {}
     for path in sorted((DATA / "cases").glob("*.json")):
         case = json.loads(path.read_text())
@@ -49,6 +59,7 @@ def load_cases():
         projections = np.array(case["projections"], dtype=float)
         out[name] = {"latlng": [list(map(float, ll)) for ll in case["latlngs"]], "col": projections[:, 0],
                      "row": projections[:, 1], "truth": [float(v) for v in case["photographer_latlng"]],
+                     "z": [heights[name].get(tuple(ll)) for ll in case["latlngs"]],
                      "photo": photo if photo.exists() else None, "peer_error_m": peer[name]}
     return out
 
@@ -71,9 +82,21 @@ def problem_of(name, case, configuration, held_out_arcmin=None):
         points = [plane.landmarks[k].xy for k in photo["u"]]
         c = provisional_principal_distance(points, list(photo["u"].values()))
         photo["sigma"] = c * math.radians(held_out_arcmin / 60)
+    if configuration == "frame":      # u, v and the landmarks that have a height (v up: the photo's height − row)
+        from PIL import Image
+        height = Image.open(case["photo"]).size[1]
+        keep = [i for i, z in enumerate(case["z"]) if z is not None]
+        landmarks = [{**landmarks[i], "z": case["z"][i]} for i in keep]
+        photo.update(camera="frame", u={f"L{i + 1}": float(case["col"][i]) for i in keep},
+                     v={f"L{i + 1}": float(height - case["row"][i]) for i in keep})
     if case["photo"] is not None:
         photo["exif"] = case["photo"].name
     return {"title": f"{name} ({configuration})", "landmarks": landmarks, "photos": [photo]}, case["photo"]
+
+
+#: the cases the frame configuration takes: a shipped photo (its height for v) and summits with heights (the
+#: city cases' heights are the ground under towers whose tops were clicked: v would not fit them)
+FRAME_CASES = ("aiguillemidi1", "aiguillemidi2", "aiguillemidi3", "brevent2", "brevent3", "planpraz")
 
 
 def nurnberg_exif():
@@ -116,7 +139,7 @@ def solve_case(data, photo):
     return adjust.solve(adjust.from_dict(data, source=data["title"], base=base))
 
 
-def run(configurations=("defaults", "leave-one-out", "how-to")):
+def run(configurations=("defaults", "leave-one-out", "how-to", "frame")):
     """``[(configuration, case, row)]`` for every case and configuration, and the Nürnberg EXIF solution."""
     cases = load_cases()
     rows = []
@@ -124,6 +147,8 @@ def run(configurations=("defaults", "leave-one-out", "how-to")):
                if "leave-one-out" in configurations else {})
     for configuration in configurations:
         for name, case in cases.items():
+            if configuration == "frame" and name not in FRAME_CASES:
+                continue
             held_out = math.ceil(np.median([v for k, v in scatter.items() if k != name])) if scatter else None
             data, photo = problem_of(name, case, configuration, held_out)
             try:
@@ -147,7 +172,8 @@ def table(rows):
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for configuration, name, row in rows:
         if "failed" in row:
-            lines.append(f"| {configuration} | {name} | | failed: {row['failed']} | {row['peer_error_m']} | | | | | | |")
+            failed = row["failed"] if len(row["failed"]) <= 90 else row["failed"][:90] + " …"
+            lines.append(f"| {configuration} | {name} | | failed (exit 3): {failed} | {row['peer_error_m']} | | | | | | |")
             continue
         s0 = "—" if row["sigma0_post"] is None else f"{row['sigma0_post']:.2f}"
         lines.append(f"| {configuration} | {name} | {row['redundancy']} | {row['error_m']:.0f} | {row['peer_error_m']} | "

@@ -77,13 +77,15 @@ def test_a_spurious_solution_is_named(problem):
               else replace(b, start=np.array([c, u0])) if name == "photo:P0700:interior" else b
               for name, b in adjustment.blocks.items()]
     bad = adjust.Adjustment(blocks, adjustment.groups, adjustment.sigma0)
-    with pytest.raises(adjust.ConvergenceError, match="no convergence in 50 iterations") as caught:
-        bad.solve()
-    message = str(caught.value)
-    assert "two-cycle" in message and "photo:P0700 has left the domain of its model" in message
-    assert "L0519" in message and "behind the camera" in message
-    assert {"station:S0342", "photo:P0700:interior"} <= set(caught.value.blocks)
-    assert caught.value.problems[0][0] == "photo:P0700"
+    # plain Gauss-Newton circled the spurious point in a two-cycle for 50 iterations; relaxed (termination.relaxation)
+    # it settles there, a stationary point that is no camera: the engine's domain check names it, and the
+    # Solution built on such a point says so first (its caveat, test_a_converged_spurious_solution_is_a_warning)
+    result = bad.solve()
+    x = np.concatenate([result.value(name) for name in bad.columns])
+    problems = bad.domain_problems(x)
+    assert [group for group, _ in problems] == ["photo:P0700", "photo:P0700"]
+    assert problems[0][1].startswith("principal distance c = -4.8") and "L0519" in problems[1][1] \
+        and "behind the camera" in problems[1][1]
 
 
 def test_a_converged_spurious_solution_is_a_warning(problem, monkeypatch):

@@ -15,7 +15,7 @@ from helpers import ONE_PHOTO_SCENES, one_photo_problem
 
 compiled = pytest.importorskip("adjust.kernels.compiled")
 
-PREDICATES = ("step_accepted", "termination_status", "at_cost_floor")
+PREDICATES = ("step_accepted", "termination_status", "at_cost_floor", "relaxation")
 
 
 def _around(rng, centre, count, decades=3.0):
@@ -38,6 +38,7 @@ def _inputs(rng, count=3000):
     relative_change = rng.choice([-1.0, 1.0], count) * _around(rng, 1e-10, count, 6)
     relative_change[rng.random(count) < 0.1] = 0.0
     xtol = rng.choice([0.0, 1e-10, 1e-6], count)
+    norms = np.where(rng.random(count) < 0.1, 0.0, 10.0 ** rng.uniform(-20, 4, count))
     return {
         "ratio": _with_specials(rng, np.where(rng.random(count) < 0.5, _around(rng, termination.FLAT_STEP, count),
                                               _around(rng, 1e-10, count))),
@@ -49,13 +50,16 @@ def _inputs(rng, count=3000):
         "halving": rng.integers(0, 3, count),
         "xtol": xtol,
         "ftol": rng.choice([0.0, 1e-14, termination.FTOL], count),
+        "norms": norms,
+        "dot": norms * np.where(rng.random(count) < 0.1, termination.TWO_CYCLE, rng.uniform(-1, 1, count)),
+        "factor": 0.5 ** rng.integers(0, 6, count),
     }
 
 
 def _arguments(name, v):
     return {"step_accepted": (v["trial"], v["cost"], v["predicted"], v["halving"]),
             "termination_status": (v["ratio"], v["resolution"], v["previous"], v["cost"], v["xtol"], v["ftol"]),
-            "at_cost_floor": (v["ratio"],)}[name]
+            "at_cost_floor": (v["ratio"],), "relaxation": (v["dot"], v["norms"], v["factor"])}[name]
 
 
 @pytest.mark.parametrize("name", PREDICATES)
@@ -75,7 +79,8 @@ def test_python_and_compiled_predicates_decide_alike_on_random_inputs(name, seed
     on_compiled = np.array([jitted(*(a.item() for a in row)) for row in rows])
     np.testing.assert_array_equal(on_scalars, on_arrays)
     np.testing.assert_array_equal(on_compiled, on_arrays)
-    assert len(np.unique(on_arrays)) == (3 if name == "termination_status" else 2)   # every outcome occurs
+    outcomes = {"termination_status": 3, "relaxation": 7}.get(name, 2)     # relaxation: 1, and 2⁻¹ … 2⁻⁶
+    assert len(np.unique(on_arrays)) == outcomes                                # every outcome occurs
 
 
 def test_the_stopping_rule_on_its_edges():
@@ -111,3 +116,13 @@ def test_the_three_paths_stop_at_the_same_iteration_by_the_same_rule(name):
         results = adjust.solve_many(problems, engine=engine)
         assert [r.solved_by for r in results] == ["batch"] * len(problems)
         assert [(r.iterations, r.message) for r in results] == expected, engine
+
+
+def test_relaxation_halves_a_reversing_step_and_doubles_back_to_one():
+    r = termination.relaxation
+    assert r(0.0, 0.0, 1.0) == 1.0                               # no step before
+    assert r(-0.95, 1.0, 1.0) == 0.5 and r(-0.95, 1.0, 0.25) == 0.125     # reverses: halved
+    assert r(-0.85, 1.0, 0.5) == 1.0 and r(0.9, 1.0, 0.25) == 0.5          # not (cos > −0.9): doubled, up to 1
+    assert termination.TWO_CYCLE == -0.9
+    out = r(np.array([-1.0, 1.0, 0.0]), np.array([1.0, 1.0, 0.0]), np.array([0.5, 0.5, 0.5]))
+    assert np.array_equal(out, [0.25, 1.0, 1.0])                 # element-wise, as the numpy stack calls it

@@ -121,13 +121,12 @@ def test_a_pitched_photo_of_summits_is_unbiased_in_the_frame_model_and_biased_in
                      "u": {f"S{i}": float(uv[i, 0]) for i in range(10)}}
             if camera == "frame":
                 photo.update(v={f"S{i}": float(uv[i, 1]) for i in range(10)}, distortion=True)
-            try:
-                station = adjust.solve(adjust.from_dict({"landmarks": landmarks, "photos": [photo]})).stations["col"]
-            except adjust.ConvergenceError:          # a two-cycle of Gauss-Newton: exit 3, never a wrong answer
-                continue
+            station = adjust.solve(adjust.from_dict({"landmarks": landmarks, "photos": [photo]})).stations["col"]
             delta = station.xy - truth["station"]
             found[camera].append((delta, float(delta @ np.linalg.solve(station.covariance, delta))))
-    assert len(found["projective"]) == 40 and len(found["frame"]) >= 36        # 37 of 40 converge today
+    # every draw converges: without the relaxation of two-cycles (adjust.engine.termination.relaxation) three
+    # of the forty frame solves (draws 3, 7, 9) ran a two-cycle for 50 iterations
+    assert len(found["projective"]) == len(found["frame"]) == 40
     for camera, rows in found.items():
         offsets = np.array([d for d, _ in rows])
         t = offsets.mean(axis=0) / (offsets.std(axis=0, ddof=1) / np.sqrt(len(rows)))

@@ -9,6 +9,9 @@ numpy's element-wise operations only (``&``, ``|``, ``np.maximum``, a sum of
 exclusive cases for a code), so one function takes Python or numba scalars
 and numpy arrays of problems alike; this module imports no numba.
 
+Relaxation.  A step that reverses the one taken before it (a two-cycle) is halved, and doubled back
+towards the full Gauss-Newton step once it no longer does (:func:`relaxation`).
+
 Line search.  A trial x + 2⁻ʰ δ (h = 0 … :data:`HALVINGS`) is accepted when
 its cost ẽᵀẽ is finite and not above the current cost (to
 :data:`COST_SLACK`), or — for the full step only — when the decrease the
@@ -41,7 +44,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["FLAT_STEP", "COST_RESOLUTION", "COST_SLACK", "ZERO_COST", "HALVINGS", "SPACING", "XTOL", "FTOL",
+__all__ = ["TWO_CYCLE", "relaxation", "FLAT_STEP", "COST_RESOLUTION", "COST_SLACK", "ZERO_COST", "HALVINGS", "SPACING", "XTOL", "FTOL",
            "MAX_ITERATIONS", "NOT_CONVERGED", "STEP_BELOW_XTOL", "COST_BELOW_FTOL", "COST_AT_FLOOR", "MESSAGES",
            "step_accepted", "termination_status", "at_cost_floor"]
 
@@ -76,6 +79,25 @@ MESSAGES = {NOT_CONVERGED: "not converged",
             STEP_BELOW_XTOL: "converged (parameter change below xtol·σ)",
             COST_BELOW_FTOL: "converged (relative cost change below ftol)",
             COST_AT_FLOOR: "converged (cost at its numerical floor)"}
+
+
+#: Cosine between a Gauss-Newton step and the step taken before it below which the two are a two-cycle.
+TWO_CYCLE = -0.9
+
+
+def relaxation(dot, norms, factor):
+    """The factor α of the next Gauss-Newton step δ (element-wise): ``factor`` halved when δ reverses the step
+    taken before it, δ·δ₋ < :data:`TWO_CYCLE` |δ||δ₋| (``dot`` = δ·δ₋, ``norms`` = |δ||δ₋|, 0 when there is
+    no step before), else doubled up to 1, the plain Gauss-Newton step.
+
+    Where the Gauss-Newton map's local contraction factor ρ is −1 or below (large residuals along a weakly
+    determined direction: the second-order term of the Hessian that Gauss-Newton drops is as large as the
+    part it keeps), x + δ jumps across the minimum and back for ever while the cost does not rise; x + αδ
+    has the factor 1 + α(ρ − 1), which halving α brings inside (−1, 1) (relaxation; Björck 1996, §9.2.1).
+    The steps are compared in the parameters' own units, on every path alike.
+    """
+    reverses = (norms > 0) & (dot < TWO_CYCLE * norms)
+    return reverses * (0.5 * factor) + (1 - reverses) * np.minimum(1.0, 2.0 * factor)
 
 
 def step_accepted(trial_cost, cost, predicted, halving):

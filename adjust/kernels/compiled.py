@@ -54,6 +54,7 @@ _jit = njit(cache=True, error_model="numpy", nogil=True)
 step_accepted = _jit(termination.step_accepted)
 termination_status = _jit(termination.termination_status)
 at_cost_floor = _jit(termination.at_cost_floor)
+relaxation = _jit(termination.relaxation)
 
 
 # --------------------------------------------------------------------------- small dense linear algebra
@@ -637,7 +638,11 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
     linear_change, trial_e_l = np.empty(n), np.empty((n, 2))
     landmark_weight = np.zeros((n, 2, 2))
     stochastic = np.zeros(n, dtype=np.bool_)
+    taken_core, taken_landmarks = np.zeros(k), np.zeros((n, 2))     # the step taken last
     for b in range(count):
+        taken_core[:] = 0.0
+        taken_landmarks[:, :] = 0.0
+        relax = 1.0
         diagonal = True
         for i in range(n):
             for j in range(n):
@@ -678,6 +683,24 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
                 for m in range(2):
                     d_landmarks[i, m] = e_l[i, m] + sigma_g[i, m] * s
                 linear_change[i] = r + g[i, 0] * d_landmarks[i, 0] + g[i, 1] * d_landmarks[i, 1]
+            # the relaxation of a two-cycle (termination.relaxation), on the whole step (core and landmarks)
+            dot, now, before = 0.0, 0.0, 0.0
+            for p in range(k):
+                dot += step[p] * taken_core[p]
+                now += step[p] * step[p]
+                before += taken_core[p] * taken_core[p]
+            for i in range(n):
+                for m in range(2):
+                    dot += d_landmarks[i, m] * taken_landmarks[i, m]
+                    now += d_landmarks[i, m] * d_landmarks[i, m]
+                    before += taken_landmarks[i, m] * taken_landmarks[i, m]
+            relax = relaxation(dot, np.sqrt(now) * np.sqrt(before), relax)
+            for p in range(k):
+                step[p] *= relax
+            for i in range(n):
+                linear_change[i] *= relax
+                for m in range(2):
+                    d_landmarks[i, m] *= relax
             # ‖Ã δ‖², the decrease the linear model predicts: the whitened linear change A δp + g·δℓ, δℓ
             predicted = _weighted_norm(linear_change, d_landmarks, u_weight, landmark_weight, diagonal)
             _standard_deviations(w, lb, stochastic, k, n)
@@ -710,6 +733,9 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
             for i in range(n):
                 for m in range(2):
                     lm[i, m] += factor * d_landmarks[i, m]
+                    taken_landmarks[i, m] = factor * d_landmarks[i, m]
+            for p in range(k):
+                taken_core[p] = factor * step[p]
             previous, cost = cost, new_cost
             # the float spacing of the parameters, in σ: a step below it is rounding
             core_values[0], core_values[1], core_values[2] = x, y, kap

@@ -208,6 +208,9 @@ def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=terminatio
     status = np.zeros(count, dtype=int)
     failed = np.zeros(count, dtype=bool)
     active = np.arange(count)
+    # the step taken last (core unknowns, landmarks) and the relaxation factor of each problem
+    taken_core, taken_landmarks = np.zeros((count, k)), np.zeros_like(landmarks)
+    relax = np.ones(count)
     with np.errstate(all="ignore"):
         cost = _cost(s, None, station, kappa, interior, landmarks)
         lin = _linearize(s, None, station, kappa, interior, landmarks)
@@ -216,6 +219,12 @@ def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=terminatio
                 break
             iterations[active] = iteration
             step, d_landmarks, sigma_core, z_diag = _step(s, lin)
+            before_core, before_landmarks = taken_core[active], taken_landmarks[active]
+            dot = (step * before_core).sum(axis=1) + (d_landmarks * before_landmarks).sum(axis=(1, 2))
+            norms = (np.sqrt((step * step).sum(axis=1) + (d_landmarks * d_landmarks).sum(axis=(1, 2)))
+                     * np.sqrt((before_core * before_core).sum(axis=1) + (before_landmarks ** 2).sum(axis=(1, 2))))
+            relax[active] = termination.relaxation(dot, norms, relax[active])
+            step, d_landmarks = relax[active][:, None] * step, relax[active][:, None, None] * d_landmarks
             # ‖Ã δ‖², the decrease the linear model predicts
             linear_change = np.einsum("bnk,bk->bn", lin["design"], step) + (lin["g"] * d_landmarks).sum(axis=2)
             predicted = _weighted_norm(s, active, linear_change, d_landmarks)
@@ -252,6 +261,7 @@ def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=terminatio
             if k == 5:
                 interior[m] += f * step[move, 3:5]
             landmarks[m] += f[:, :, None] * d_landmarks[move]
+            taken_core[m], taken_landmarks[m] = f * step[move], f[:, :, None] * d_landmarks[move]
             previous, cost[m] = cost[m], new_cost[move]
             # the float spacing of the parameters, in σ: a step below it is rounding
             core = np.column_stack([station[m], kappa[m], interior[m]])[:, :k]

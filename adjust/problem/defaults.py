@@ -39,7 +39,8 @@ def provisional_principal_distance(points, u, v=None):
 
     1-D photos (``v`` None): the 1-D DLT station (:func:`adjust.models.resection.dlt_resection`, ≥ 5
     landmarks) and the camera fitted there; frame photos: the 3-D DLT's interior orientation
-    (:func:`adjust.models.space_resection.dlt_frame`, ≥ 6 landmarks not on one plane).
+    (:func:`adjust.models.space_resection.dlt_frame`, ≥ 6 landmarks not on one plane), else the 1-D DLT of
+    their u alone.
     """
     with np.errstate(all="ignore"):
         if v is None:
@@ -53,6 +54,8 @@ def provisional_principal_distance(points, u, v=None):
             from adjust.models.space_resection import dlt_frame
             found = dlt_frame(np.asarray(points, dtype=float), np.column_stack([u, v]))
             c = None if found is None else found[2][0]
+            if c is None or not np.isfinite(c) or c == 0:      # five landmarks, or on one plane: u alone
+                return provisional_principal_distance(np.asarray(points, dtype=float)[:, :2], u)
     return abs(float(c)) if c is not None and np.isfinite(c) and c != 0 else None
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from adjust.errors import ConvergenceError
-from adjust.engine.termination import COST_RESOLUTION
+from adjust.engine.termination import COST_RESOLUTION, TWO_CYCLE
 
 __all__ = ["non_convergence", "domain_notes", "NAMED_BLOCKS"]
 
@@ -68,7 +68,7 @@ def non_convergence(adjustment, normal, x, taken, ratios, history, headline):
         shown = ", ".join(f"{n} ({in_sigma[n]:.2g} σ)" for n in blocks)
         cosine = (float(taken[0] @ taken[1] / (np.linalg.norm(taken[0]) * np.linalg.norm(taken[1])))
                   if len(taken) == 2 and np.any(taken[0]) else 0.0)
-        if cosine < -0.9:
+        if cosine < TWO_CYCLE:
             notes.append(f"the step taken reverses its direction every iteration (a two-cycle, cos {cosine:.3f}) in "
                          f"{shown}")
         elif len(ratios) >= 4 and all(b < 0.9 * a for a, b in zip(ratios[-4:-1], ratios[-3:])):

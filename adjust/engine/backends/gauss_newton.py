@@ -37,11 +37,16 @@ def gauss_newton(adjustment, *, max_iterations=termination.MAX_ITERATIONS, xtol=
     cost = float(misclosure @ misclosure)
     history = [cost]
     taken, ratios = [], []      # the last two steps taken and every step's size, to say why it did not converge
+    relax = 1.0                 # the factor of the step, below 1 while it would run a two-cycle (termination.relaxation)
     for iteration in range(1, max_iterations + 1):
         normal = adjustment.normal_equations(design)
         step = normal.solve(misclosure)
         if not np.all(np.isfinite(step)):
             raise ConvergenceError(f"the iteration produced a non-finite step at iteration {iteration}")
+        before = taken[-1] if taken else np.zeros_like(step)
+        relax = float(termination.relaxation(float(step @ before), float(np.linalg.norm(step) * np.linalg.norm(before)),
+                                             relax))
+        step = relax * step
         ratio = normal.step_ratio(step)
         ratios.append(ratio)
         predicted = float(np.linalg.norm(design @ step)) ** 2    # ‖Ã δ‖², the linear model's decrease
@@ -68,3 +73,4 @@ def gauss_newton(adjustment, *, max_iterations=termination.MAX_ITERATIONS, xtol=
             return SolverRun(x, iteration, True, termination.MESSAGES[status], tuple(history))
     raise non_convergence(adjustment, normal, x, taken, ratios, history,
                           f"no convergence in {max_iterations} iterations (last step {ratio:.3g} σ, cost {cost:.6g})")
+
