@@ -5,7 +5,8 @@ Run:  python examples/tilted_photo.py            (prints the comparison)
 
 Synthetic, seeded (SEED): a photographer on a 1500 m col photographs ten summits 3–14 km
 away, 900–3100 m high, with the camera pitched up 6° and rolled 2°, a principal distance
-of 2000 px and a slight barrel distortion (k₁ = −0.03).  Image coordinates to 1 px, map
+of 2000 px and a slight barrel distortion (k₁ = −0.03), on a round Earth with refraction (the model's
+EARTH_CURVATURE, 13 m at 14 km).  Image coordinates to 1 px, map
 positions to 10 m, heights to 5 m.  The article's one-dimensional model (u only, a vertical
 image plane) is solved from the same u; the frame model from u and v with the station's
 height, the tilt, the focal length and k₁ free.
@@ -17,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 import adjust
-from adjust.models.tilted import TiltedPhoto
+from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto
 
 SEED = 314159
 HERE = Path(__file__).resolve().parent
@@ -36,7 +37,7 @@ def scene():
     blocks = [TRUTH["station"], np.array([TRUTH["z"]]), TRUTH["attitude"], TRUTH["interior"], np.array([TRUTH["k1"]])]
     for p, h in zip(xy, z):
         blocks += [p, np.array([h])]
-    uv = TiltedPhoto(10).predict(*blocks).reshape(-1, 2) + rng.normal(size=(10, 2))
+    uv = TiltedPhoto(10, curvature=EARTH_CURVATURE).predict(*blocks).reshape(-1, 2) + rng.normal(size=(10, 2))
     return xy + 10.0 * rng.normal(size=xy.shape), z + 5.0 * rng.normal(size=10), uv
 
 

@@ -15,7 +15,15 @@ r = cos ρ r₀ + sin ρ w₀, w = −sin ρ r₀ + cos ρ w₀.  With Δ = L �
     u = u₀ + c s g,   v = v₀ + c t g,
 
 u to the right and v **up**, c the principal distance and k₁ the radial
-distortion (dimensionless: radius measured in units of c).  For τ = ρ = k₁ = 0
+distortion (dimensionless: radius measured in units of c).
+
+Earth curvature and refraction: over the horizontal distance d = |L_xy − S_xy| a landmark
+stands lower, seen from S, by (1 − k) d² / 2R (R the Earth's radius, k the coefficient of
+terrestrial refraction), so the model takes Δ_z = z_L − z_S − κ d², κ = ``curvature`` [1/m]
+(:data:`EARTH_CURVATURE` for a terrestrial photo: 6.8e-8 /m, 6.8 m at 10 km, 61 m at 30 km;
+0 for a plane world, as aerial photogrammetry's textbook cases are computed): the
+correction of trigonometric heighting, with k = 0.13 (Gauss's value, the standard daytime
+coefficient).  For τ = ρ = k₁ = 0
 the u equation is exactly the 1-D model u = u₀ + c tan(κ − θ).  The heading /
 pitch / roll parametrisation has no gimbal lock for near-horizontal views, where
 the ω-φ-κ of aerial photogrammetry (:mod:`.collinearity`) has one.
@@ -35,7 +43,13 @@ from adjust.engine.model import Model
 
 from .rotation import camera_axes, exp_rotation, right_jacobian, skew
 
-__all__ = ["TiltedPhoto", "camera_axes"]
+__all__ = ["TiltedPhoto", "camera_axes", "EARTH_CURVATURE", "EARTH_RADIUS", "REFRACTION"]
+
+#: Mean radius of the Earth [m] (IUGG) and the coefficient of terrestrial refraction (Gauss, k = 0.13).
+EARTH_RADIUS = 6_371_000.0
+REFRACTION = 0.13
+#: κ = (1 − k)/2R [1/m]: a landmark at horizontal distance d appears κ d² lower than a flat Earth would have it.
+EARTH_CURVATURE = (1.0 - REFRACTION) / (2.0 * EARTH_RADIUS)
 
 
 class TiltedPhoto(Model):
@@ -50,8 +64,10 @@ class TiltedPhoto(Model):
 
     kind = "image point"
 
-    def __init__(self, n_landmarks, reference=None):
+    def __init__(self, n_landmarks, reference=None, curvature=0.0):
         self.n_landmarks = int(n_landmarks)
+        #: κ [1/m] of the curvature and refraction term −κ d² in Δ_z (module docstring; 0: a plane world)
+        self.curvature = float(curvature)
         #: R₀ of the rotation-vector attitude (None: the attitude is heading, pitch, roll)
         self.reference = None if reference is None else np.array(reference, dtype=float).reshape(3, 3)
 
@@ -69,6 +85,7 @@ class TiltedPhoto(Model):
         n = self.n_landmarks
         xy, z = landmarks[0::2], landmarks[1::2]
         delta = np.column_stack([np.vstack(xy), np.concatenate(z)]) - np.r_[station, height]
+        delta[:, 2] -= self.curvature * (delta[:, 0] ** 2 + delta[:, 1] ** 2)   # the Earth's curve, refracted
         (f, r, w), (df, dr, dw) = self.axes(attitude)
         c, u0, v0 = interior
         k1 = distortion[0]
@@ -95,14 +112,17 @@ class TiltedPhoto(Model):
             return out
 
         d_point = rows(du_dd, dv_dd)                                                         # (2n, 3)
+        # ∂(u, v)/∂L_xy: through Δ_xy and through Δ_z's −κ d² (∂/∂L_xy = −2κ Δ_xy)
+        d_xy = d_point[:, :2] - 2 * self.curvature * d_point[:, 2:] * np.repeat(delta[:, :2], 2, axis=0)
         ones, zeros = np.ones(n), np.zeros(n)
-        jacobians = [-d_point[:, :2], -d_point[:, 2:],
+        jacobians = [-d_xy, -d_point[:, 2:],
                      rows(du_dang, dv_dang),
                      rows(np.column_stack([s * g, ones, zeros]), np.column_stack([t * g, zeros, ones])),
                      rows((c * s * (s * s + t * t))[:, None], (c * t * (s * s + t * t))[:, None])]
         for i in range(n):
             block = np.zeros((2 * n, 3))
-            block[2 * i:2 * i + 2] = d_point[2 * i:2 * i + 2]
+            block[2 * i:2 * i + 2, :2] = d_xy[2 * i:2 * i + 2]
+            block[2 * i:2 * i + 2, 2:] = d_point[2 * i:2 * i + 2, 2:]
             jacobians += [block[:, :2], block[:, 2:]]
         return rows(u, v), jacobians
 

@@ -50,13 +50,13 @@ def test_frame_model_recovers_the_truth_and_the_one_dimensional_model_does_not(s
 
 
 def test_exact_data_are_reproduced_and_jacobians_check(script):
-    from adjust.models.tilted import TiltedPhoto
+    from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto
     data = script.problem_data("frame")
     truth = script.TRUTH
     blocks = [truth["station"], np.array([truth["z"]]), truth["attitude"], truth["interior"], np.array([truth["k1"]])]
     for lm in data["landmarks"]:
         blocks += [np.array(lm["xy"]), np.array([lm["z"]])]
-    uv = TiltedPhoto(10).predict(*blocks).reshape(-1, 2)
+    uv = TiltedPhoto(10, curvature=EARTH_CURVATURE).predict(*blocks).reshape(-1, 2)    # a terrestrial photo
     photo = data["photos"][0]
     photo["u"] = {k: float(v) for k, v in zip(photo["u"], uv[:, 0])}
     photo["v"] = {k: float(v) for k, v in zip(photo["v"], uv[:, 1])}

@@ -68,6 +68,8 @@ def _problem(case, start=None, attitude="omega-phi-kappa"):
             "landmarks": [{"id": k, "xy": p[2:4], "z": p[4], "fixed": True} for k, p in points.items()],
             "photos": [{"id": "photo", "station": "L", "camera": "frame", "sigma": SIGMA_MM,
                         "focal": case["focal_mm"], "u0": 0.0, "v0": 0.0, "attitude": attitude,
+                        "earth_curvature": False,       # the textbooks compute on a plane
+
                         "u": {k: p[0] for k, p in points.items()}, "v": {k: p[1] for k, p in points.items()}}]}
     if start is not None:
         centre, angles = start

@@ -6,7 +6,7 @@ import pytest
 import adjust
 from adjust.engine.model import numerical_jacobian
 from adjust.models import HorizontalPhoto
-from adjust.models.tilted import TiltedPhoto, camera_axes
+from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto, camera_axes
 from helpers import fan_of_landmarks
 
 FD_RTOL = 1e-6  # central differences with h = 1e-6·max(1, |x|): error ≪ 1e-6 of the largest entry
@@ -36,6 +36,29 @@ def test_jacobian_matches_finite_differences(seed):
     for a, n in zip(model.jacobian(*blocks), numerical_jacobian(model, blocks)):
         assert a.shape == n.shape
         assert np.allclose(a, n, rtol=0, atol=FD_RTOL * max(np.max(np.abs(n)), 1e-12))
+
+
+@pytest.mark.parametrize("curvature", [EARTH_CURVATURE, 1e-4])
+@pytest.mark.parametrize("seed", range(3))
+def test_jacobian_with_earth_curvature_matches_finite_differences(seed, curvature):
+    """κ = 1e-4 /m exaggerates the term (a landmark 2 km away 400 m lower) so that its derivative is visible."""
+    rng = np.random.default_rng(300 + seed)
+    attitude = np.array([np.radians(60) + rng.uniform(-0.3, 0.3), *rng.uniform(-0.3, 0.3, 2)])
+    blocks = _blocks(seed=seed, attitude=attitude)
+    model = TiltedPhoto(6, curvature=curvature)
+    for a, n in zip(model.jacobian(*blocks), numerical_jacobian(model, blocks)):
+        assert np.allclose(a, n, rtol=0, atol=FD_RTOL * max(np.max(np.abs(n)), 1e-12))
+
+
+def test_a_landmark_at_the_camera_height_appears_lower_by_the_refracted_curvature():
+    """Level camera, a landmark d ahead at its height: t = Δ_z/d = −κ d, v = v0 − c κ d (6.8 m at 10 km)."""
+    for d in (1000.0, 10000.0, 30000.0):
+        blocks = [np.zeros(2), np.array([1000.0]), np.zeros(3), np.array([2000.0, 0.0, 0.0]), np.zeros(1),
+                  np.array([d, 0.0]), np.array([1000.0])]
+        v = TiltedPhoto(1, curvature=EARTH_CURVATURE).predict(*blocks)[1]
+        assert v == pytest.approx(-2000.0 * EARTH_CURVATURE * d, rel=1e-12)
+        assert TiltedPhoto(1).predict(*blocks)[1] == 0.0
+    assert EARTH_CURVATURE * 10000.0 ** 2 == pytest.approx(6.83, abs=0.01)
 
 
 @pytest.mark.parametrize("view", ["nadir", "zenith", "oblique", "horizontal"])
@@ -109,7 +132,7 @@ def test_a_pitched_photo_of_summits_is_unbiased_in_the_frame_model_and_biased_in
     blocks = [truth["station"], np.array([truth["z"]]), truth["attitude"], truth["interior"], np.array([truth["k1"]])]
     for p, h in zip(xy, z):
         blocks += [p, np.array([h])]
-    exact = TiltedPhoto(10).predict(*blocks).reshape(-1, 2)
+    exact = TiltedPhoto(10, curvature=EARTH_CURVATURE).predict(*blocks).reshape(-1, 2)    # the Earth is round
     found = {"frame": [], "projective": []}
     for k in range(40):
         draw = np.random.default_rng(1000 + k)

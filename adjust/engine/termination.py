@@ -94,7 +94,8 @@ def relaxation(dot, norms, factor):
     determined direction: the second-order term of the Hessian that Gauss-Newton drops is as large as the
     part it keeps), x + δ jumps across the minimum and back for ever while the cost does not rise; x + αδ
     has the factor 1 + α(ρ − 1), which halving α brings inside (−1, 1) (relaxation; Björck 1996, §9.2.1).
-    The steps are compared in the parameters' own units, on every path alike.
+    The steps are compared in the parameters' own units, on every path alike; the stopping rules judge
+    the full step δ, not αδ (a halved step is no sign of convergence).
     """
     reverses = (norms > 0) & (dot < TWO_CYCLE * norms)
     return reverses * (0.5 * factor) + (1 - reverses) * np.minimum(1.0, 2.0 * factor)

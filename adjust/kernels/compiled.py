@@ -704,7 +704,7 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
             # ‖Ã δ‖², the decrease the linear model predicts: the whitened linear change A δp + g·δℓ, δℓ
             predicted = _weighted_norm(linear_change, d_landmarks, u_weight, landmark_weight, diagonal)
             _standard_deviations(w, lb, stochastic, k, n)
-            ratio = _in_sigma(step, d_landmarks, w, stochastic, k, n)       # max |δ|/σ
+            ratio = _in_sigma(step, d_landmarks, w, stochastic, k, n) / relax   # max |δ|/σ of the full step
             bad = not np.isfinite(ratio) or not (cond / limit < 1)
             accepted, factor, new_cost = False, 1.0, np.nan
             if not bad:

@@ -233,6 +233,7 @@ def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=terminatio
             ratio = np.max(np.abs(step) / sigma_core, axis=1)
             landmark_ratio = np.where(s.stochastic[active][..., None], np.abs(d_landmarks) / landmark_sd, 0.0)
             ratio = np.maximum(ratio, landmark_ratio.reshape(len(active), -1).max(axis=1, initial=0.0))
+            ratio = ratio / relax[active]      # of the full Gauss-Newton step, as the single path's
             bad = ~np.isfinite(ratio) | ~(lin["condition"] / BATCH_CONDITION_LIMIT < 1)
             # line search: the largest 2⁻ʰ step that does not increase the cost, problem by problem
             accepted = np.zeros(len(active), dtype=bool)

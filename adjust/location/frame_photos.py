@@ -31,7 +31,7 @@ import numpy as np
 from adjust.models import fit_camera, fit_orientation
 from adjust.models.rotation import ANGLE_LABELS, angle_jacobian, attitude_angles, attitude_rotation, exp_rotation
 from adjust.models.space_resection import best_pose, depths, dlt_frame, pose_score
-from adjust.models.tilted import TiltedPhoto
+from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto
 
 from adjust.engine.model import ObservationGroup
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, ParameterBlock
@@ -41,7 +41,7 @@ from adjust.location.estimates import ParameterEstimate
 from adjust.location.initial import initial_station
 from adjust.output.files import wrapped_degrees
 
-__all__ = ["FrameStart", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",
+__all__ = ["FrameStart", "photo_curvature", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",
            "frame_parameters", "landmarks_behind", "behind_in_result", "require_in_front"]
 
 
@@ -177,8 +177,14 @@ def frame_photo(problem, photo, start):
         names += (f"landmark:{k}", f"landmark:{k}:z")
     values = np.column_stack([photo.u, photo.v]).ravel()
     labels = tuple(f"{k}.{axis}" for k in photo.landmarks for axis in "uv")
-    model = TiltedPhoto(len(photo.landmarks), reference=start.rotation)
+    model = TiltedPhoto(len(photo.landmarks), reference=start.rotation, curvature=photo_curvature(photo))
     return blocks, ObservationGroup(f"photo:{pid}", model, names, values, photo.u_covariance, labels)
+
+
+def photo_curvature(photo):
+    """κ of a frame photo's model: the Earth's curvature and refraction (:data:`EARTH_CURVATURE`), or 0 for a
+    photo with ``earth_curvature = false`` (a plane world)."""
+    return EARTH_CURVATURE if photo.earth_curvature else 0.0
 
 
 def _rotation(result, photo):

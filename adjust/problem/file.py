@@ -151,6 +151,9 @@ class Photo:
     #: how the default σ of the image coordinates was made ("" when the file gave ``sigma`` or ``cov``;
     #: :mod:`adjust.problem.defaults`)
     sigma_default: str = ""
+    #: frame photos: whether the model bends the landmarks' heights by the Earth's curvature and refraction
+    #: (:data:`adjust.models.tilted.EARTH_CURVATURE`; false: a plane world, as aerial textbook cases)
+    earth_curvature: bool = True
     #: the photo's EXIF as the problem uses it (:class:`adjust.problem.exif.PhotoExif`; None: no ``exif``)
     exif: object = None
 
@@ -567,7 +570,7 @@ def _photo(rd, entry, where, landmarks, seen):
     rd.table(entry, where)
     rd.keys(entry, where, required=("id", "station", "u"),
             optional=("camera", "sigma", "cov", "focal", "u0", "name", "v", "v0", "distortion", "attitude",
-                      "attitude0", "sigma_focal", "sigma_u0", "sigma_v0"))
+                      "attitude0", "sigma_focal", "sigma_u0", "sigma_v0", "earth_curvature"))
     ident = rd.text(entry["id"], f"{where}.id")
     if ident in seen:
         rd.fail(f"{where}.id", f"duplicate photo id {ident!r}")
@@ -578,9 +581,10 @@ def _photo(rd, entry, where, landmarks, seen):
         rd.fail(f"{where}.camera", f"expected 'projective', 'calibrated' or 'frame', got {_show(camera)}")
     if camera == "frame":
         return _frame_photo(rd, entry, where, landmarks, ident, station)
-    for key in ("v", "v0", "distortion", "attitude", "attitude0"):
+    for key in ("v", "v0", "distortion", "attitude", "attitude0", "earth_curvature"):
         if key in entry:
-            rd.fail(f"{where}.{key}", "only a frame camera takes v, v0, distortion, attitude and attitude0")
+            rd.fail(f"{where}.{key}", "only a frame camera takes v, v0, distortion, attitude, attitude0 and "
+                                      "earth_curvature")
     u_table = _u_table(rd, entry, where, landmarks)
     u = np.array([rd.number(v, f"{where}.u.{k}") for k, v in u_table.items()])
     focal = principal_point = interior = None
@@ -687,6 +691,9 @@ def _frame_photo(rd, entry, where, landmarks, ident, station):
     distortion = entry.get("distortion", False)
     if not isinstance(distortion, bool):
         rd.fail(f"{where}.distortion", f"expected true or false, got {_show(distortion)}")
+    curvature = entry.get("earth_curvature", True)
+    if not isinstance(curvature, bool):
+        rd.fail(f"{where}.earth_curvature", f"expected true or false, got {_show(curvature)}")
     attitude = entry.get("attitude", ATTITUDES[0])
     if not isinstance(attitude, str) or attitude not in ATTITUDES:
         rd.fail(f"{where}.attitude", f"expected {' or '.join(repr(a) for a in ATTITUDES)}, got {_show(attitude)}")
@@ -698,7 +705,8 @@ def _frame_photo(rd, entry, where, landmarks, ident, station):
                     f"got {_show(given)}")
         attitude0 = np.radians([rd.number(a, f"{where}.attitude0[{i}]") for i, a in enumerate(given)])
     return Photo(ident, station, "frame", keys, u, covariance, focal, u0, v, v0, distortion, attitude, attitude0,
-                 name=rd.name(entry, where), interior_covariance=interior, sigma_default=made)
+                 name=rd.name(entry, where), interior_covariance=interior, sigma_default=made,
+                 earth_curvature=curvature)
 
 
 def _check_counts(rd, problem):

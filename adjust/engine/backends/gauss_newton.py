@@ -46,8 +46,8 @@ def gauss_newton(adjustment, *, max_iterations=termination.MAX_ITERATIONS, xtol=
         before = taken[-1] if taken else np.zeros_like(step)
         relax = float(termination.relaxation(float(step @ before), float(np.linalg.norm(step) * np.linalg.norm(before)),
                                              relax))
+        ratio = normal.step_ratio(step)     # of the full Gauss-Newton step: what stops the iteration
         step = relax * step
-        ratio = normal.step_ratio(step)
         ratios.append(ratio)
         predicted = float(np.linalg.norm(design @ step)) ** 2    # ‖Ã δ‖², the linear model's decrease
         for halving in range(termination.HALVINGS + 1):
