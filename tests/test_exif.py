@@ -165,3 +165,22 @@ def test_calibrated_without_a_focal_length_in_exif_fails(tmp_path):
     write_jpeg(tmp_path / "nurnberg.jpg", (4032, 3024))
     with pytest.raises(ProblemError, match=r"photos\[0\]\.exif: nurnberg.jpg gives no focal length"):
         adjust.load(path)
+
+
+def test_a_frame_photo_takes_its_camera_from_exif_as_priors(tmp_path):
+    """c, u0 = W/2 and v0 = H/2 (v up from the bottom row) from the EXIF, each to its σ: a stochastic interior."""
+    from adjust.problem.exif import PRINCIPAL_POINT_SIGMA
+    write_jpeg(tmp_path / "f.jpg", (2000, 1500), exif_tags={0xA405: 26})
+    landmarks = [{"id": f"S{i}", "xy": [1000.0 * i, 3000.0 + 200 * i], "z": 100.0 * i, "sigma": 1.0}
+                 for i in range(6)]
+    photo = {"id": "f", "station": "s", "camera": "frame", "exif": "f.jpg", "sigma": 1.0,
+             "u": {f"S{i}": 100.0 + 300 * i for i in range(6)}, "v": {f"S{i}": 700.0 + 10 * i for i in range(6)}}
+    problem = adjust.from_dict({"landmarks": landmarks, "photos": [photo]}, base=tmp_path)
+    loaded = problem.photos[0]
+    info = read_exif(tmp_path / "f.jpg")
+    assert (loaded.focal, loaded.principal_point, loaded.principal_point_v) == (info.principal_distance, 1000.0, 750.0)
+    assert np.allclose(np.sqrt(np.diag(loaded.interior_covariance)),
+                       [info.principal_distance_sigma, PRINCIPAL_POINT_SIGMA * 2000, PRINCIPAL_POINT_SIGMA * 2000])
+    assert loaded.exif.calibrated
+    adjustment, _ = adjust.build_adjustment(problem)
+    assert adjustment.blocks["photo:f:interior"].status == "stochastic"

@@ -183,6 +183,7 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto", given_
             groups.append(ObservationGroup(
                 f"photo:{photo.id}", PencilCrossRatio(len(points)), (station,) + landmark_blocks,
                 values, covariance, tuple(f"({a},{b},{c},{k})" for k in photo.landmarks[3:])))
+    groups += terrain_groups(problem)
     if problem.survey:
         start = {b.name: b.start for b in blocks}
         extra_blocks, extra_groups = survey_groups(problem, start)
@@ -203,6 +204,20 @@ def _interior_status(photo):
     if photo.interior_covariance is None:
         return FIXED, None
     return STOCHASTIC, photo.interior_covariance
+
+
+def terrain_groups(problem):
+    """The observation of each station on the terrain (``above_ground``): h = z − s(x, y) with its σ
+    (:class:`~adjust.models.terrain.HeightAboveSurface` on the problem's DEM)."""
+    stations = [s for s in problem.stations.values() if s.above_ground is not None]
+    if not stations:
+        return []
+    from adjust.models.terrain import HeightAboveSurface
+    from adjust.problem.dem import PlaneSurface
+    surface = PlaneSurface(problem.terrain, problem.georeference)
+    return [ObservationGroup(f"terrain:{s.id}", HeightAboveSurface(surface), (f"station:{s.id}", f"station:{s.id}:z"),
+                             np.array([s.above_ground]), np.array([[s.above_ground_variance]]), ("above ground",))
+            for s in stations]
 
 
 def _own_problem(problem, sid):
@@ -297,6 +312,11 @@ def _station_heights(problem, initial, frames):
         if not framed:
             continue
         heights[sid] = (station.z, True) if station.z is not None else (float(frames[framed[0].id].centre[2]), False)
+        if station.above_ground is not None and station.z0 is None:      # the ground under the start, and above it
+            from adjust.problem.dem import PlaneSurface
+            ground = PlaneSurface(problem.terrain, problem.georeference)(np.array(initial[sid]["xy"]))[0][0]
+            if np.isfinite(ground):
+                heights[sid] = (float(ground + station.above_ground), False)
         initial[sid]["z"] = heights[sid][0]
     return heights
 

@@ -222,7 +222,8 @@ def _exif(solution):
         info = use.info
         notes.append(f"{photo.id}: {info.path} ({info.width} × {info.height} px, orientation {info.orientation})")
         if info.principal_distance is not None:
-            how = (f"used as priors: c and u0 estimated, u0 = W/2 ± {use.principal_point_sigma:g} px"
+            point = "u0 = W/2, v0 = H/2" if photo.camera == "frame" else "u0 = W/2"
+            how = (f"used as priors: c ± its σ, {point} ± {use.principal_point_sigma:g} px, all estimated"
                    if use.calibrated else "offered: camera = \"calibrated\" would use them")
             notes.append(f"  {info.principal_distance_source} → c = {info.principal_distance:.1f} ± "
                          f"{info.principal_distance_sigma:.1f} px, u0 = {info.principal_point:g} px; {how}")

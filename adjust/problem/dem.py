@@ -28,7 +28,7 @@ import numpy as np
 
 from adjust.errors import ProblemError
 
-__all__ = ["Terrain", "read_dem", "apply_dem", "DEM_SIGMA_M", "RASTER_SUFFIXES"]
+__all__ = ["Terrain", "PlaneSurface", "read_dem", "apply_dem", "DEM_SIGMA_M", "RASTER_SUFFIXES"]
 
 #: σ [m] of a DEM height: SRTM3's 16 m LE90 as a standard deviation (module docstring).
 DEM_SIGMA_M = 16.0 / 1.645
@@ -85,6 +85,28 @@ class Terrain:
             out[inside] = total
         return out
 
+    def sample_with_gradient(self, x, y):
+        """(heights, ∂z/∂x, ∂z/∂y) at points (x, y) in the DEM's CRS: the bilinear surface and its gradient in
+        the cell each point falls in (per unit of the CRS; NaN where :meth:`sample` is NaN)."""
+        col, row = self.pixel(x, y)
+        col, row = np.atleast_1d(col), np.atleast_1d(row)
+        rows, cols = self.heights.shape
+        c0 = np.clip(np.floor(col).astype(int), 0, cols - 2)
+        r0 = np.clip(np.floor(row).astype(int), 0, rows - 2)
+        tc, tr = col - c0, row - r0
+        z = self.heights
+        z00, z01, z10, z11 = z[r0, c0], z[r0, c0 + 1], z[r0 + 1, c0], z[r0 + 1, c0 + 1]
+        dz_dcol = (1 - tr) * (z01 - z00) + tr * (z11 - z10)
+        dz_drow = (1 - tc) * (z10 - z00) + tc * (z11 - z01)
+        a, b, c, d, e, f = self.transform
+        det = a * e - b * d
+        value = self.sample(x, y)
+        bad = ~np.isfinite(value)
+        # col = (e·Δx − b·Δy)/det, row = (−d·Δx + a·Δy)/det
+        dz_dx = np.where(bad, np.nan, dz_dcol * e / det - dz_drow * d / det)
+        dz_dy = np.where(bad, np.nan, -dz_dcol * b / det + dz_drow * a / det)
+        return value, dz_dx, dz_dy
+
     def heights_at(self, lonlat):
         """Bilinear heights [m] at WGS 84 points (n, 2) [lon, lat]; NaN outside the DEM or at a void."""
         lonlat = np.atleast_2d(np.asarray(lonlat, dtype=float))
@@ -93,6 +115,38 @@ class Terrain:
         from pyproj import Transformer
         x, y = Transformer.from_crs("EPSG:4326", self.crs, always_xy=True).transform(lonlat[:, 0], lonlat[:, 1])
         return self.sample(x, y)
+
+
+class PlaneSurface:
+    """The terrain as a function of a problem's plane coordinates: ``surface(xy (n, 2))`` → (z (n,), ∇z (n, 2)).
+
+    A plane point goes to lon/lat (the :class:`~adjust.problem.crs.Georeference`) and on to the DEM's CRS;
+    the gradient is the bilinear cell's (:meth:`Terrain.sample_with_gradient`) times ∂(DEM CRS)/∂(plane),
+    the projection's Jacobian by central differences (smooth: its error is far below the DEM's).
+    """
+
+    def __init__(self, terrain, georeference):
+        self.terrain, self.georeference = terrain, georeference
+        if terrain.crs in ("EPSG:4326", "OGC:CRS84"):
+            self._to_dem = georeference.lonlat
+        else:
+            from pyproj import Transformer
+            to_dem = Transformer.from_crs("EPSG:4326", terrain.crs, always_xy=True)
+
+            def plane_to_dem(xy):
+                lonlat = georeference.lonlat(xy)
+                return np.column_stack(to_dem.transform(lonlat[:, 0], lonlat[:, 1]))
+            self._to_dem = plane_to_dem
+
+    def __call__(self, xy):
+        xy = np.atleast_2d(np.asarray(xy, dtype=float))
+        at = self._to_dem(xy)
+        z, dx, dy = self.terrain.sample_with_gradient(at[:, 0], at[:, 1])
+        gradient = np.empty((len(xy), 2))
+        for i, point in enumerate(xy):
+            jacobian = self.georeference.jacobian_from_plane(point, transform=self._to_dem)   # ∂(DEM)/∂(plane)
+            gradient[i] = np.array([dx[i], dy[i]]) @ jacobian
+        return z, gradient
 
 
 def _gdal_path(path):

@@ -238,7 +238,9 @@ class PhotoExif:
 def apply_exif(rd, data, georeference, base):
     """Read the ``exif`` of each photo of a (plane) problem mapping.
 
-    A ``camera = "calibrated"`` photo without ``focal`` and ``u0`` takes them from EXIF; a photo
+    A ``camera = "calibrated"`` photo without ``focal`` and ``u0`` takes them from EXIF, and so does a
+    ``camera = "frame"`` photo without ``focal``, ``u0``, ``v0`` whose EXIF has a focal length (v0 = H/2):
+    as priors with their σ (``sigma_focal`` …), not as constants; a photo
     with ``gps_prior_sigma_m`` adds a ``[[positions]]`` fix of its station at the EXIF GPS (in the
     problem's plane: it must be geographic).  Returns ``(data, {photo index: PhotoExif})``: a copy
     without the EXIF fields, which :func:`adjust.problem.file.from_dict` validates as usual.
@@ -275,7 +277,14 @@ def apply_exif(rd, data, georeference, base):
         elif sigma is None:
             sigma, source = DEFAULT_GPS_SIGMA_M, "assumed: no gps_sigma_m, no GPSHPositioningError"
         calibrated = entry.get("camera") == "calibrated" and "focal" not in entry and "u0" not in entry
-        if calibrated:
+        framed = entry.get("camera") == "frame" and not {"focal", "u0", "v0"} & set(entry) \
+            and info.principal_distance is not None
+        if framed:          # a frame camera from EXIF: c, u0 and v0 = H/2 (v up from the bottom row) as priors
+            entry["focal"], entry["u0"], entry["v0"] = info.principal_distance, info.principal_point, info.height / 2
+            entry["sigma_focal"] = info.principal_distance_sigma
+            entry["sigma_u0"] = entry["sigma_v0"] = PRINCIPAL_POINT_SIGMA * info.width
+            calibrated = True
+        elif calibrated:
             if info.principal_distance is None:
                 rd.fail(f"{where}.exif", f"{name} gives no focal length (FocalLength with FocalPlaneXResolution, "
                                          f"or FocalLengthIn35mmFilm): give focal and u0, or camera = "

@@ -194,6 +194,10 @@ class Station:
     z0: float | None = None
     #: the place, as the file names it ("" when not given)
     name: str = ""
+    #: the camera's height above the DEM's ground [m] and its variance [m²], observed (``above_ground``,
+    #: ``sigma_above_ground``; :mod:`adjust.models.terrain`); None: the height is not tied to the terrain
+    above_ground: float | None = None
+    above_ground_variance: float | None = None
 
 
 @dataclass(frozen=True)
@@ -483,7 +487,8 @@ def from_dict(data, source="<problem>", base=None, files=True):
     for i, entry in enumerate(data.get("stations", [])):
         where = f"stations[{i}]"
         rd.table(entry, where)
-        rd.keys(entry, where, required=("id",), optional=("xy0", "name", "z", "z0"))
+        rd.keys(entry, where, required=("id",), optional=("xy0", "name", "z", "z0", "above_ground",
+                                                          "sigma_above_ground"))
         ident = rd.text(entry["id"], f"{where}.id")
         if ident in stations:
             rd.fail(f"{where}.id", f"duplicate station id {ident!r}")
@@ -492,7 +497,19 @@ def from_dict(data, source="<problem>", base=None, files=True):
             rd.fail(where, "give z (a known height) or z0 (a start), not both")
         z = rd.number(entry["z"], f"{where}.z") if "z" in entry else None
         z0 = rd.number(entry["z0"], f"{where}.z0") if "z0" in entry else None
-        stations[ident] = Station(ident, xy0, z, z0, rd.name(entry, where))
+        above = variance = None
+        if "above_ground" in entry or "sigma_above_ground" in entry:
+            for key in ("above_ground", "sigma_above_ground"):
+                if key not in entry:
+                    rd.fail(where, f"missing field {key!r} (a camera on the terrain needs above_ground and "
+                                   f"sigma_above_ground)")
+            if terrain is None:
+                rd.fail(f"{where}.above_ground", "needs a DEM: give dem = \"terrain.tif\" at the top of the file")
+            if z is not None:
+                rd.fail(where, "give z (a known height) or above_ground (a height above the DEM), not both")
+            above = rd.number(entry["above_ground"], f"{where}.above_ground")
+            variance = rd.number(entry["sigma_above_ground"], f"{where}.sigma_above_ground", positive=True) ** 2
+        stations[ident] = Station(ident, xy0, z, z0, rd.name(entry, where), above, variance)
 
     photos = []
     if "photos" in data and (not isinstance(data["photos"], list) or not data["photos"]):
@@ -731,6 +748,7 @@ def _check_counts(rd, problem):
             rd.fail(f"photos ({names})",
                     f"station {station.id!r} is not determined: its photos give {conditions} condition(s) "
                     f"for its {unknowns} coordinates ({hint})")
-        if (station.z is not None or station.z0 is not None) and not any(p.camera == "frame" for p in photos):
-            rd.fail(f"stations ({station.id})", "z or z0 given, but no frame photo is taken from this station: "
-                    "only frame photos use heights")
+        if (station.z is not None or station.z0 is not None or station.above_ground is not None) \
+                and not any(p.camera == "frame" for p in photos):
+            rd.fail(f"stations ({station.id})", "z, z0 or above_ground given, but no frame photo is taken from this "
+                    "station: only frame photos use heights")
