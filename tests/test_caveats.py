@@ -122,3 +122,24 @@ def test_principal_distance_implausible_for_the_image_size(tmp_path, c, width, f
     found = [s for s in rules.camera_caveats(solution, solution.problem.photos[0]) if "field of view" in s]
     assert bool(found) == fires
     assert rules.FIELD_OF_VIEW_DEG == (1.0, 140.0)
+
+
+@pytest.mark.parametrize("shift, fires", [(0.0, False), (1500.0, True)])
+def test_a_frame_photos_principal_point_outside_the_image_height(tmp_path, shift, fires):
+    """examples/tilted_photo.py's frame photo (v0 = 1000 on a 3000 × 2000 image) with every v moved by ``shift``:
+    its free v0 follows, to 2500 px, above the image."""
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "examples"))
+    try:
+        import tilted_photo as scene
+    finally:
+        sys.path.pop(0)
+    write_jpeg(tmp_path / "m.jpg", (3000, 2000))
+    data = scene.problem_data("frame")
+    photo = data["photos"][0]
+    photo["exif"] = "m.jpg"
+    photo["v"] = {k: v + shift for k, v in photo["v"].items()}
+    solution = adjust.solve(adjust.from_dict(data, base=tmp_path))
+    found = [s for s in rules.camera_caveats(solution, solution.problem.photos[0]) if "principal point v0" in s]
+    assert bool(found) == fires and (not fires or "(0 to 2000 px)" in found[0])

@@ -94,10 +94,13 @@ def camera_caveats(solution, photo):
     info = photo.exif.info if photo.exif is not None else None
     parameters = camera.parameters
     u0 = parameters.get("principal_point", parameters.get("principal_point_u"))
-    if info is not None and u0 is not None and not 0 <= u0.value <= info.width:
-        out.append(f"photo {photo.id}: the principal point u0 = {u0.value:.0f} px lies outside the image (0 to "
-                   f"{info.width} px): the camera fitted is no real camera; the geometry is too weak to fix it, "
-                   f"or a landmark is misidentified")
+    v0 = parameters.get("principal_point_v")
+    for name, value, size in (("u0", u0, None if info is None else info.width),
+                              ("v0", v0, None if info is None else info.height)):
+        if size is not None and value is not None and not 0 <= value.value <= size:
+            out.append(f"photo {photo.id}: the principal point {name} = {value.value:.0f} px lies outside the image "
+                       f"(0 to {size} px): the camera fitted is no real camera; the geometry is too weak to fix it, "
+                       f"or a landmark is misidentified")
     if info is not None and c > 0:
         view = 2 * np.degrees(np.arctan(info.width / (2 * c)))
         if not FIELD_OF_VIEW_DEG[0] <= view <= FIELD_OF_VIEW_DEG[1]:
