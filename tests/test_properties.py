@@ -38,7 +38,8 @@ HOSTILE = st.one_of(
 
 @st.composite
 def problems(draw):
-    """A valid one-photo problem: 5–8 landmarks around a station, u from the model, σ of image and map."""
+    """A valid one-photo problem: 5–8 landmarks around a station, u from the model, σ of image and map (some
+    left out: the defaults)."""
     n = draw(st.integers(5, 8))
     rng = np.random.default_rng(draw(st.integers(0, 2 ** 32 - 1)))
     station = rng.uniform(-5000, 5000, 2)
@@ -53,13 +54,16 @@ def problems(draw):
     landmarks = []
     for i, k in enumerate(ids):
         entry = {"id": k, "xy": [float(xy[i, 0]), float(xy[i, 1])]}
-        if draw(st.integers(0, 4)) == 0:
+        kind = draw(st.integers(0, 4))
+        if kind == 0:
             entry["fixed"] = True
-        else:
+        elif kind != 1:                           # kind 1: σ left out, the default of a web-map point
             entry["sigma"] = float(rng.uniform(0.5, 5.0))
         landmarks.append(entry)
     photo = {"id": "p", "station": "S", "camera": "calibrated" if calibrated else "projective",
-             "sigma": float(rng.uniform(0.5, 3.0)), "u": {k: float(v) for k, v in zip(ids, u)}}
+             "u": {k: float(v) for k, v in zip(ids, u)}}
+    if draw(st.integers(0, 3)):                   # else σ left out: the default angle times c
+        photo["sigma"] = float(rng.uniform(0.5, 3.0))
     if calibrated:
         photo.update(focal=float(c), u0=float(u0))
     return {"title": "generated", "landmarks": landmarks, "photos": [photo]}
