@@ -111,6 +111,11 @@ def test_a_camera_on_the_terrain_is_held_to_it_and_counts_in_the_redundancy(tmp_
     assert station.z - surface(station.xy)[0][0] == pytest.approx(1.6, abs=3 * 2.0)
     assert np.hypot(*(station.xy - truth)) < 3 * np.sqrt(np.max(np.linalg.eigvalsh(station.covariance)))
     assert station.sigma_z < free.stations["col"].sigma_z
+    # its row in the JSON and the report: h = z − s(x, y) adjusted, v = adjusted − observed
+    (row,) = [o for o in on.to_dict()["observations"] if o["kind"] == "height above terrain"]
+    assert row["points"] == ["col"] and row["value"] == 1.6 and row["sigma"] == 2.0
+    assert row["adjusted"] == pytest.approx(station.z - surface(station.xy)[0][0], abs=1e-9)
+    assert 0 < row["redundancy_number"] < 1 and "height above terrain" in on.summary()
 
 
 @pytest.mark.parametrize("change, message", [

@@ -19,7 +19,7 @@ from adjust.location.exif_check import gps_checks
 from adjust.location.frame_photos import frame_parameters, reported_behind
 from adjust.location.initial import initial_camera
 from adjust.models import HorizontalPhoto
-from adjust.location.survey import instrument_estimates, survey_rows
+from adjust.location.survey import instrument_estimates, survey_rows, terrain_rows
 from adjust.output.answer import answer
 from adjust.output.files import json_list
 
@@ -317,6 +317,7 @@ class Solution:
                 observations.append(row)
         if problem.survey:
             observations += survey_rows(problem, result, test_fields)
+        observations += terrain_rows(problem, result, test_fields)
         warnings = list(warnings) + _camera_warnings(problem, stations, cameras)
         warnings += checks(stations) if checks is not None else []
         return cls(problem=problem, method="adjustment", model=model, converged=result.converged,

@@ -16,7 +16,7 @@ from adjust.engine.parameters import FIXED, ParameterBlock
 from adjust.models.survey import Angles, Azimuths, CoordinateDifferences, Directions, Distances, bearing
 from adjust.problem.survey import INSTRUMENT_PARAMETERS, UNITS
 
-__all__ = ["survey_groups", "survey_rows", "instrument_estimates", "network_blocks", "datum_reason"]
+__all__ = ["survey_groups", "survey_rows", "terrain_rows", "instrument_estimates", "network_blocks", "datum_reason"]
 
 
 def _block(problem, point):
@@ -87,6 +87,21 @@ def survey_rows(problem, result, test_fields):
                     fields[key] = fields[key] / factor
             row.update(fields)
             rows.append(row)
+    return rows
+
+
+def terrain_rows(problem, result, test_fields):
+    """Observation rows of the JSON for the stations on the terrain (``above_ground``: h = z − s(x, y), in m)."""
+    rows = []
+    for station in problem.stations.values():
+        name = f"terrain:{station.id}"
+        if station.above_ground is None or name not in result.adjustment.group_by_name:
+            continue
+        residual = float(result.residuals(name)[0])
+        rows.append({"kind": "height above terrain", "points": [station.id], "unit": "m",
+                     "value": station.above_ground, "sigma": float(np.sqrt(station.above_ground_variance)),
+                     "adjusted": station.above_ground + residual, "residual": residual,
+                     "redundancy_number": float(result.redundancy_numbers(name)[0]), **test_fields(name, 0)})
     return rows
 
 
