@@ -39,8 +39,8 @@ DEFAULT_GPS_SIGMA_M = 10.0
 #: relative σ of c from FocalLength × FocalPlaneXResolution (a nominal focal length, not a calibration).
 FOCAL_SIGMA = 0.02
 #: σ of the principal point of a camera that is not calibrated, relative to the image width: u0 = W/2 ± 2 % W
-#: (an assumption: the two phone photos of examples/real_photos fitted at their stated positions put u0 at
-#: −2.2 % and +0.9 % of the width from the centre, docs/validation.md).
+#: (an assumption: the two phone photos of examples/real_photos whose u fit a camera, Nürnberg and Frankfurt,
+#: fitted at their stated positions put u0 at −2.3 % and +0.9 % of the width from the centre, docs/validation.md).
 PRINCIPAL_POINT_SIGMA = 0.02
 #: diagonal of the 24 × 36 mm frame [mm]
 FULL_FRAME_DIAGONAL = math.hypot(24.0, 36.0)
