@@ -6,7 +6,7 @@ Every case of ``examples/real_photos`` (the nine photos of the project SylvainRo
 landmarks read off a web map) is solved as a user would give it — the landmarks' [lat, lon], the
 photo's u (``exif = …`` naming the photo where it is shipped), a projective camera — and, tenth, the
 real Nürnberg photo calibrated through its EXIF (``examples/nurnberg``), and beyond the ten the Frankfurt
-phone photo calibrated through its EXIF the same way. Each configuration is one
+and Osterhofen phone photos calibrated through their EXIF the same way. Each configuration is one
 choice of σ: ``defaults`` (σ left out: :mod:`adjust.problem.defaults`), ``leave-one-out`` (the same, the
 image angle measured on the other eight photos only: the default checked on a photo it was not fitted
 on), ``how-to`` (the advice the how-to gave before: 2 px, 5 m in a city, 20 m for summits) and ``frame``
@@ -159,11 +159,12 @@ def run(configurations=("defaults", "leave-one-out", "how-to", "frame")):
     data, photo = nurnberg_exif()
     rows.append(("defaults, EXIF", "nurnberg", {**evaluate(solve_case(data, photo), cases["nurnberg"]["truth"]),
                                                  "peer_error_m": cases["nurnberg"]["peer_error_m"]}))
-    # beyond the ten: the other phone photo with an EXIF focal length, calibrated through it the same way
-    data, photo = problem_of("frankfurt", cases["frankfurt"], "defaults")
-    data["photos"][0]["camera"] = "calibrated"
-    rows.append(("defaults, EXIF", "frankfurt", {**evaluate(solve_case(data, photo), cases["frankfurt"]["truth"]),
-                                                  "peer_error_m": cases["frankfurt"]["peer_error_m"]}))
+    # beyond the ten: the other phone photos with an EXIF focal length, calibrated through it the same way
+    for name in ("frankfurt", "osterhofen"):
+        data, photo = problem_of(name, cases[name], "defaults")
+        data["photos"][0]["camera"] = "calibrated"
+        rows.append(("defaults, EXIF", name, {**evaluate(solve_case(data, photo), cases[name]["truth"]),
+                                               "peer_error_m": cases[name]["peer_error_m"]}))
     return rows
 
 

@@ -23,12 +23,13 @@ def rows():
 
 
 def _ten(rows):
-    """The nine photographer cases from u alone and the Nürnberg photo through its EXIF (Frankfurt's is extra)."""
+    """The nine photographer cases from u alone and the Nürnberg photo through its EXIF (Frankfurt's and
+    Osterhofen's are extra)."""
     return [r for c, n, r in rows if c == "defaults" or (c, n) == ("defaults, EXIF", "nurnberg")]
 
 
 def test_every_case_is_solved(rows):
-    assert len(rows) == 11 and len(_ten(rows)) == 10 and not [r for _, _, r in rows if "failed" in r]
+    assert len(rows) == 12 and len(_ten(rows)) == 10 and not [r for _, _, r in rows if "failed" in r]
 
 
 def test_the_stated_region_holds_the_truth_in_nine_of_ten_and_no_miss_is_silent(rows):
@@ -51,3 +52,13 @@ def test_the_exif_calibrated_frankfurt_photo_holds_the_truth(rows):
     """The issue's case of 45 m off with the truth at M² 48.7 (c held at the EXIF value): c now a prior."""
     (row,) = [r for c, n, r in rows if (c, n) == ("defaults, EXIF", "frankfurt")]
     assert row["holds"] and row["m2"] < 3 and row["error_m"] < 60
+
+
+def test_osterhofen_calibrated_through_its_exif_is_no_plain_answer(rows):
+    """The issue's case of a calibrated real photo 2.34 km off with a landmark behind the camera and exit 0: the
+    answer now says first that a landmark is behind the camera, and why else it cannot be trusted."""
+    (row,) = [r for c, n, r in rows if (c, n) == ("defaults, EXIF", "osterhofen")]
+    assert row["error_m"] > 2000
+    texts = row["caveat_text"]
+    assert any("behind the camera" in c for c in texts) and any("GPSImgDirection" in c for c in texts)
+    assert {"global test", "camera", "EXIF"} <= set(row["caveats"])
