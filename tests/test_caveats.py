@@ -41,6 +41,9 @@ def test_redundancy_caveat_below_three(n, fires, words):
     caveat = rules.redundancy_caveat(solution)
     assert (caveat is not None) == fires and (not fires or words in caveat)
     assert rules.SMALL_REDUNDANCY == 3
+    blind = sum(1 for o in solution.observations if o.get("uncontrolled"))
+    if fires and solution.redundancy > 0 and blind:      # names how many observations no test can see
+        assert f"{blind} of the {len(solution.observations)} observations are uncontrolled" in caveat
 
 
 def _geographic(tmp_path, kappa_deg=60.0, c=C, u0=U0, width=2000, exif_c_35mm=None, gps_offset_m=None,

@@ -87,10 +87,16 @@ def test_a_problem_takes_landmark_heights_from_its_dem(tmp_path):
         assert lm.z == pytest.approx(expected[i], abs=0.05 + 1e-9) and lm.z_variance == pytest.approx(DEM_SIGMA_M ** 2)
     assert problem.landmarks["Z"].z == 400.0 and problem.landmarks["Z"].z_variance == 4.0     # given: kept
     assert problem.landmarks["far"].z is None                                                # off the tile
+    assert problem.terrain_heights == tuple(f"L{i}" for i in range(6))
+    # a DEM that no frame photo uses changes nothing, and says so; the heights it gave are listed as defaults
+    solution = adjust.solve(problem)
+    assert any("changes nothing: only frame photos" in w for w in solution.warnings)
+    assert any(d.startswith("6 landmarks (L0, L1, L2, L3, L4, L5): height from the DEM") for d in solution.defaults)
 
 
 @pytest.mark.parametrize("change, message", [
-    ({"dem": "missing.tif"}, "missing.tif: no such DEM file"),
+    ({"dem": "missing.tif"}, r"<problem>: dem: .*missing.tif: no such DEM file"),
+    ({"dem": "."}, r"<problem>: dem: .*: not a file"),
     ({"landmarks": [{"id": "A", "xy": [0.0, 0.0], "sigma": 1.0}]}, "a DEM needs a geographic problem"),
 ])
 def test_bad_dem_fields_name_the_field(tmp_path, change, message):

@@ -468,7 +468,7 @@ def test_a_camera_known_to_a_sigma_lies_between_the_held_and_the_free_camera():
 
 @pytest.mark.parametrize("change, message", [
     ({"sigma_focal": 30.0}, "missing field 'sigma_u0'"),
-    ({"camera": "projective", "sigma_focal": 3.0, "sigma_u0": 2.0, "focal": None}, "only a calibrated camera takes"),
+    ({"camera": "projective", "sigma_focal": 3.0, "sigma_u0": 2.0, "focal": None}, "only a calibrated or frame camera takes"),
     ({"sigma_v0": 3.0}, "only a frame camera takes v0 and sigma_v0"),
     ({"sigma_focal": -1.0, "sigma_u0": 2.0}, "sigma_focal: must be positive"),
 ])

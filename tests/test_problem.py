@@ -100,7 +100,7 @@ BAD = [
     ("calibrated without focal", 'station = "S"', 'station = "S"\ncamera = "calibrated"\nu0 = 500.0',
      "photos[0]: missing field 'focal'"),
     ("focal on a projective camera", 'station = "S"', 'station = "S"\nfocal = 1000.0',
-     "photos[0].focal: only a calibrated camera takes focal and u0"),
+     "photos[0].focal: only a calibrated or frame camera takes focal and u0"),
     ("misspelt photos", "[[photos]]", "[[photoz]]", "problem.photoz: unknown field"),
     ("invalid TOML", "xy = [0.0, 1000.0]", "xy = [0.0, 1000.0", "invalid TOML"),
     ("camera not a string", 'station = "S"', 'station = "S"\ncamera = ["projective"]', "photos[0].camera: expected"),

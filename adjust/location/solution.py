@@ -409,9 +409,13 @@ class Solution:
         ids = [k for k, lm in self.problem.landmarks.items() if lm.sigma_default]
         if ids:
             from adjust.problem.defaults import MAP_SIGMA_M
-            named = ", ".join(ids[:5]) + (", …" if len(ids) > 5 else "")
-            out.append(f"{len(ids)} landmark{'s' if len(ids) > 1 else ''} ({named}): map σ default {MAP_SIGMA_M:g} m "
-                       f"(a point read off a web map)")
+            out.append(f"{len(ids)} landmark{'s' if len(ids) > 1 else ''} ({', '.join(ids)}): map σ default "
+                       f"{MAP_SIGMA_M:g} m (a point read off a web map)")
+        dem = [k for k in self.problem.terrain_heights if k in self.problem.landmarks]
+        if dem:
+            from adjust.problem.dem import DEM_SIGMA_M
+            out.append(f"{len(dem)} landmark{'s' if len(dem) > 1 else ''} ({', '.join(dem)}): height from the DEM "
+                       f"{self.problem.terrain.path}, σ {DEM_SIGMA_M:.1f} m unless given")
         return out
 
     @cached_property

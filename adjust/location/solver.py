@@ -493,6 +493,9 @@ def _solve(problem, method, model, alpha, alpha0, beta0, confidence, vce, robust
         _closed_form_takes(problem, linear_solver, options)
     problem, warnings = without_unused_landmarks(problem)
     warnings += check_problem(problem)
+    if problem.terrain is not None and not any(p.camera == "frame" for p in problem.photos):
+        warnings.append(f"{problem.source}: dem {problem.terrain.path} changes nothing: only frame photos "
+                        f"(camera = \"frame\", with v) use heights")
     if method == "closed-form":
         return _closed_form(problem, confidence, warnings, max_sight)
     adjustment, initial = build_adjustment(problem, model, linear_solver)

@@ -90,7 +90,9 @@ def _header(solution):
     problem = solution.problem
     stochastic = sum(1 for lm in problem.landmarks.values() if not lm.fixed)
     contents = [_plural(len(problem.photos), "photo")] if problem.photos else []
-    contents.append(f"{_plural(len(problem.landmarks), 'landmark')} ({stochastic} with a σ)")
+    defaults = sum(1 for lm in problem.landmarks.values() if getattr(lm, "sigma_default", False))
+    contents.append(f"{_plural(len(problem.landmarks), 'landmark')} ({stochastic} with a σ"
+                    + (f", {defaults} of them the default)" if defaults else ")"))
     if problem.survey:
         contents.append(_plural(sum(len(o.values) for o in problem.survey), "survey observation"))
     pairs = [("problem", f"{problem.source}: {', '.join(contents)}"),

@@ -167,6 +167,8 @@ def _gdal_path(path):
 def read_dem(path):
     """The :class:`Terrain` of a DEM file; ProblemError naming the file when it cannot be read."""
     path = Path(path)
+    if path.exists() and not path.is_file():
+        raise ProblemError(f"{path}: not a file (a DEM file: GeoTIFF, .hgt, a zipped one)")
     if not path.is_file():
         raise ProblemError(f"{path}: no such DEM file")
     try:
@@ -193,21 +195,26 @@ def apply_dem(rd, data, georeference, base):
 
     The landmark's ``sigma_z`` is :data:`DEM_SIGMA_M` unless it gives one; a landmark outside the DEM or
     at a void keeps no height (a frame photo then names it).  The problem must be geographic (``lonlat``
-    or ``crs``): the DEM is georeferenced, the plane is not.  Returns ``(data without dem, Terrain or None)``.
+    or ``crs``): the DEM is georeferenced, the plane is not.  Returns ``(data without dem, Terrain or None,
+    the ids of the landmarks that took a DEM height)``.
     """
     if "dem" not in data:
-        return data, None
+        return data, None, ()
     name = rd.text(data["dem"], "dem")
     if base is None:
         rd.fail("dem", "a problem read here may not name a file: give the landmarks' heights as z")
     if georeference is None:
         rd.fail("dem", "a DEM needs a geographic problem (landmarks in lonlat or latlon, or a crs): a plane's x, y "
                        "cannot be placed on it")
-    terrain = read_dem(Path(base) / name)
+    try:
+        terrain = read_dem(Path(base) / name)
+    except ProblemError as exc:              # the file's own message, under the problem file and the field
+        rd.fail("dem", str(exc))
     out = {k: v for k, v in data.items() if k != "dem"}
     entries = out.get("landmarks")
+    filled = []
     if not isinstance(entries, list):
-        return out, terrain
+        return out, terrain, ()
     wanted = [i for i, e in enumerate(entries) if isinstance(e, dict) and "z" not in e and "xy" in e]
     if wanted:
         xy = np.array([[rd.number(v, f"landmarks[{i}].xy[{j}]") for j, v in enumerate(entries[i]["xy"][:2])]
@@ -217,5 +224,6 @@ def apply_dem(rd, data, georeference, base):
         for i, z in zip(wanted, heights):
             if np.isfinite(z):
                 entries[i] = {**entries[i], "z": float(z), "sigma_z": entries[i].get("sigma_z", DEM_SIGMA_M)}
+                filled.append(entries[i].get("id"))
         out["landmarks"] = entries
-    return out, terrain
+    return out, terrain, tuple(filled)

@@ -222,6 +222,8 @@ class Problem:
     datum: str | None = None
     #: the DEM the file names (``dem = …``; :class:`adjust.problem.dem.Terrain`), None without one
     terrain: object = None
+    #: the landmarks whose height came from that DEM (ids, in file order)
+    terrain_heights: tuple = ()
 
     def photos_of(self, station):
         """Photos taken from ``station``."""
@@ -425,10 +427,10 @@ def from_dict(data, source="<problem>", base=None, files=True):
     from adjust.problem.exif import apply_exif
     folder = None if not files else Path(base) if base is not None else Path.cwd()
     data, exif = apply_exif(rd, data, georeference, folder)
-    terrain = None
+    terrain, terrain_heights = None, ()
     if "dem" in data:
         from adjust.problem.dem import apply_dem
-        data, terrain = apply_dem(rd, data, georeference, folder)     # landmarks without z take the DEM's
+        data, terrain, terrain_heights = apply_dem(rd, data, georeference, folder)   # landmarks without z: the DEM's
     surveyed = any(k in data for k in SECTIONS)
     # a survey network may consist of stations only (a free network, or one held by [[positions]])
     rd.keys(data, "problem", required=() if surveyed else ("landmarks",),
@@ -540,7 +542,7 @@ def from_dict(data, source="<problem>", base=None, files=True):
     problem = Problem(landmarks=landmarks, photos=tuple(photos), stations=stations,
                       sigma0=sigma0, title=title, source=source, survey=survey,
                       landmark_covariances=landmark_covariances, georeference=georeference,
-                      instruments=instruments, datum=datum, terrain=terrain)
+                      instruments=instruments, datum=datum, terrain=terrain, terrain_heights=terrain_heights)
     _check_counts(rd, problem)
     return problem
 
@@ -617,7 +619,7 @@ def _photo(rd, entry, where, landmarks, seen):
     else:
         for key in ("focal", "u0", "sigma_focal", "sigma_u0"):
             if key in entry:
-                rd.fail(f"{where}.{key}", "only a calibrated camera takes focal and u0" +
+                rd.fail(f"{where}.{key}", "only a calibrated or frame camera takes focal and u0" +
                         (" (and their sigma_focal, sigma_u0)" if key.startswith("sigma") else ""))
     covariance, made = _image_covariance(rd, entry, where, u.size, focal,
                                          [landmarks[k].xy for k in u_table], u)
