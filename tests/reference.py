@@ -239,7 +239,7 @@ HOEPKE = {
 }
 
 # ---------------------------------------------------------------- space resections of aerial photos
-# /work/shared/reference/resections.json (its README): image x right, y up, positive photo, in mm; object
+# the project's shared reference, resections.json (its README): image x right, y up, positive photo, in mm; object
 # coordinates right-handed, Z up, in m.  Columns of the points: x, y, X, Y, Z.
 #
 # E. M. Mikhail, J. S. Bethel, J. C. McGlone, Introduction to Modern Photogrammetry, Wiley 2001, sample data

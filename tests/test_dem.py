@@ -11,7 +11,7 @@ import adjust
 from adjust.errors import ProblemError
 from adjust.problem.dem import DEM_SIGMA_M, read_dem
 
-pytest.importorskip("rasterio")
+rasterio = pytest.importorskip("rasterio")
 DATA = Path(__file__).resolve().parent / "data"
 ROOT = Path(__file__).resolve().parent.parent
 TILE, CROP = DATA / "N49E011.hgt.zip", DATA / "dem_nurnberg_srtm3_N49E011.tif"
@@ -116,3 +116,17 @@ def test_a_zip_of_two_rasters_and_no_rasterio_are_named(tmp_path, monkeypatch):
     monkeypatch.setitem(__import__("sys").modules, "rasterio", None)
     with pytest.raises(ProblemError, match=r"needs rasterio: pip install 'adjust\[dem\]'"):
         read_dem(CROP)
+
+
+def test_a_dem_that_declares_too_many_pixels_is_refused_before_it_is_read(tmp_path):
+    """A hostile file: 20 000 × 20 000 pixels declared (4e8, 3.2 GB as heights) in a few kB of empty tiles."""
+    from rasterio.transform import Affine
+    from adjust.problem.dem import MAX_PIXELS
+    path = tmp_path / "huge.tif"
+    with rasterio.open(path, "w", driver="GTiff", height=20000, width=20000, count=1, dtype="int16",
+                       crs="EPSG:4326", transform=Affine(1e-4, 0, 10.0, 0, -1e-4, 50.0), tiled=True,
+                       compress="deflate", sparse_ok=True):
+        pass
+    assert path.stat().st_size < 10 ** 6 and 20000 * 20000 > MAX_PIXELS
+    with pytest.raises(ProblemError, match=r"20000 × 20000 pixels is more than a DEM read here may have"):
+        read_dem(path)

@@ -26,7 +26,7 @@ from adjust.location.frame_photos import reported_behind
 from adjust.models import HorizontalPhoto
 from adjust.models.geometry import compass_bearing
 
-__all__ = ["caveats", "global_test_caveat", "redundancy_caveat", "camera_caveats", "exif_caveats",
+__all__ = ["caveats", "camera_faults", "global_test_caveat", "redundancy_caveat", "camera_caveats", "exif_caveats",
            "SMALL_REDUNDANCY", "FAR", "COMPASS_SIGMA_DEG", "FIELD_OF_VIEW_DEG"]
 
 #: Below this redundancy the region is called unchecked (r = 0) or barely checked (r = 1, 2).
@@ -71,7 +71,12 @@ def redundancy_caveat(solution):
             f"barely checks the σ{unseen}")
 
 
-def _horizontal_faults(problem, station, camera, photo):
+def camera_faults(problem, photo, station, camera):
+    """(mirrored, [landmarks behind]) of a photo's reported camera at its station: the photo model's own check
+    (:meth:`HorizontalPhoto.check <adjust.models.HorizontalPhoto.check>`: c ≤ 0, a·d ≤ 0), or for a frame photo
+    c ≤ 0 and the depth along its 3-D optical axis, not its heading."""
+    if photo.camera == "frame":
+        return camera.principal_distance <= 0, reported_behind(problem, photo, station, camera)
     points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
     faults = HorizontalPhoto(len(points)).check(station.xy, [camera.kappa],
                                                 [camera.principal_distance, camera.principal_point], *points)
@@ -86,10 +91,7 @@ def camera_caveats(solution, photo):
     if camera is None or station is None or camera.principal_distance is None:
         return out
     c = camera.principal_distance
-    if photo.camera == "frame":
-        mirrored, behind = c <= 0, reported_behind(problem, photo, station, camera)
-    else:
-        mirrored, behind = _horizontal_faults(problem, station, camera, photo)
+    mirrored, behind = camera_faults(problem, photo, station, camera)
     if behind:
         out.append(f"photo {photo.id}: landmark(s) {', '.join(behind)} behind the camera at the solution: no "
                    f"photograph is taken so; the station is not located (a wrong start or a misidentified landmark)")

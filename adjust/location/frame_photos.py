@@ -163,13 +163,10 @@ def frame_photo(problem, photo, start):
 
     Returns ``(blocks, group)``; the attitude block is the rotation vector θ about ``start.rotation``.
     """
-    calibrated = photo.focal is not None
     pid = photo.id
     blocks = [ParameterBlock(f"photo:{pid}:attitude", [0.0, 0.0, 0.0], ("theta_x", "theta_y", "theta_z")),
               ParameterBlock(f"photo:{pid}:interior", list(start.interior),
-                             ("principal_distance", "principal_point_u", "principal_point_v"),
-                             FREE if not calibrated else FIXED if photo.interior_covariance is None else STOCHASTIC,
-                             photo.interior_covariance if calibrated else None),
+                             ("principal_distance", "principal_point_u", "principal_point_v"), *photo.interior_status),
               ParameterBlock(f"photo:{pid}:distortion", [0.0], ("k1",), FREE if photo.distortion else FIXED)]
     names = (f"station:{photo.station}", f"station:{photo.station}:z", f"photo:{pid}:attitude",
              f"photo:{pid}:interior", f"photo:{pid}:distortion")

@@ -15,10 +15,10 @@ import numpy as np
 from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction, stated_scale
 from adjust.location.estimates import (CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row,
                                        result_document)
+from adjust.location.caveats import camera_faults
 from adjust.location.exif_check import gps_checks
-from adjust.location.frame_photos import frame_parameters, reported_behind
+from adjust.location.frame_photos import frame_parameters
 from adjust.location.initial import initial_camera
-from adjust.models import HorizontalPhoto
 from adjust.location.survey import instrument_estimates, survey_rows, terrain_rows
 from adjust.output.answer import answer
 from adjust.output.files import json_list
@@ -124,14 +124,7 @@ def _camera_warnings(problem, stations, cameras):
         c = camera.principal_distance
         if c is None:
             continue
-        if photo.camera == "frame":     # the 3-D optical axis, not the heading
-            mirrored, behind = c <= 0, reported_behind(problem, photo, stations[photo.station], camera)
-        else:                           # the photo model's own check (c ≤ 0, a·d ≤ 0)
-            points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
-            faults = HorizontalPhoto(len(points)).check(stations[photo.station].xy, [camera.kappa],
-                                                        [c, camera.principal_point], *points)
-            mirrored = any(i is None for i, _ in faults)
-            behind = [photo.landmarks[i] for i, _ in faults if i is not None]
+        mirrored, behind = camera_faults(problem, photo, stations[photo.station], camera)
         if mirrored:
             warnings.append(f"photo {photo.id}: the principal distance is not positive ({c:.1f}): the image is "
                             f"mirrored, or the map is (x must point east, y north, u grow to the right)")

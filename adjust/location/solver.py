@@ -30,6 +30,7 @@ import numpy as np
 from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance
 from adjust.models.cross_ratio import image_cross_ratios
 
+from adjust.location.caveats import camera_faults
 from adjust.location.configuration import MAX_SIGHT, WEAK_CONDITION, check_problem, check_solution, check_station, explain_singularity
 from adjust.engine.datum import solve_inner_constraints
 from adjust.stats.diagnostics import Diagnostics
@@ -38,7 +39,7 @@ from adjust.location.frame_photos import behind_in_result, frame_photo, frame_st
 from adjust.errors import ConvergenceError, ProblemError, SingularConfigurationError, SolveError
 from adjust.location.initial import initial_camera, initial_station, start_camera
 from adjust.engine.model import ObservationGroup
-from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, JointPrior, ParameterBlock
+from adjust.engine.parameters import FIXED, STOCHASTIC, JointPrior, ParameterBlock
 from adjust.engine.threads import blas_threads
 from adjust.stats.robust import ESTIMATORS, robust_adjustment
 from adjust.location.solution import Solution
@@ -172,7 +173,7 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto", given_
             kappa, c, u0 = start_camera(photo, points, np.array(initial[photo.station]["xy"]))
             blocks.append(ParameterBlock(f"photo:{photo.id}:orientation", [kappa], ("kappa",)))
             blocks.append(ParameterBlock(f"photo:{photo.id}:interior", [c, u0],
-                                         ("principal_distance", "principal_point"), *_interior_status(photo)))
+                                         ("principal_distance", "principal_point"), *photo.interior_status))
             groups.append(ObservationGroup(
                 f"photo:{photo.id}", HorizontalPhoto(len(points)),
                 (station, f"photo:{photo.id}:orientation", f"photo:{photo.id}:interior") + landmark_blocks,
@@ -196,16 +197,6 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto", given_
                       eliminate=landmark_blocks, joint_priors=joint), initial
 
 
-def _interior_status(photo):
-    """(status, prior covariance) of a photo's interior block: free (projective), fixed (calibrated), or
-    stochastic (calibrated to a σ: ``sigma_focal`` …, an EXIF focal length)."""
-    if photo.camera == "projective":
-        return FREE, None
-    if photo.interior_covariance is None:
-        return FIXED, None
-    return STOCHASTIC, photo.interior_covariance
-
-
 def terrain_groups(problem):
     """The observation of each station on the terrain (``above_ground``): h = z − s(x, y) with its σ
     (:class:`~adjust.models.terrain.HeightAboveSurface` on the problem's DEM)."""
@@ -213,8 +204,7 @@ def terrain_groups(problem):
     if not stations:
         return []
     from adjust.models.terrain import HeightAboveSurface
-    from adjust.problem.dem import PlaneSurface
-    surface = PlaneSurface(problem.terrain, problem.georeference)
+    surface = problem.surface
     return [ObservationGroup(f"terrain:{s.id}", HeightAboveSurface(surface), (f"station:{s.id}", f"station:{s.id}:z"),
                              np.array([s.above_ground]), np.array([[s.above_ground_variance]]), ("above ground",))
             for s in stations]
@@ -313,8 +303,7 @@ def _station_heights(problem, initial, frames):
             continue
         heights[sid] = (station.z, True) if station.z is not None else (float(frames[framed[0].id].centre[2]), False)
         if station.above_ground is not None and station.z0 is None:      # the ground under the start, and above it
-            from adjust.problem.dem import PlaneSurface
-            ground = PlaneSurface(problem.terrain, problem.georeference)(np.array(initial[sid]["xy"]))[0][0]
+            ground = problem.surface(np.array(initial[sid]["xy"]))[0][0]
             if np.isfinite(ground):
                 heights[sid] = (float(ground + station.above_ground), False)
         initial[sid]["z"] = heights[sid][0]
@@ -414,14 +403,13 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
 
 def _mirrored(problem, solution):
     """Whether a horizontal photo of the solution is mirrored: c ≤ 0, or a landmark behind its camera
-    (:meth:`HorizontalPhoto.check <adjust.models.HorizontalPhoto.check>`)."""
+    (:func:`~adjust.location.caveats.camera_faults`)."""
     for photo in problem.photos:
         camera = solution.cameras[photo.id]
         if photo.camera == "frame" or camera.principal_distance is None:
             continue
-        if HorizontalPhoto(len(photo.landmarks)).check(
-                solution.stations[photo.station].xy, [camera.kappa],
-                [camera.principal_distance, camera.principal_point], *_points(problem, photo)):
+        mirrored, behind = camera_faults(problem, photo, solution.stations[photo.station], camera)
+        if mirrored or behind:
             return True
     return False
 

@@ -90,7 +90,7 @@ def _header(solution):
     problem = solution.problem
     stochastic = sum(1 for lm in problem.landmarks.values() if not lm.fixed)
     contents = [_plural(len(problem.photos), "photo")] if problem.photos else []
-    defaults = sum(1 for lm in problem.landmarks.values() if getattr(lm, "sigma_default", False))
+    defaults = sum(1 for lm in problem.landmarks.values() if lm.sigma_default)
     contents.append(f"{_plural(len(problem.landmarks), 'landmark')} ({stochastic} with a σ"
                     + (f", {defaults} of them the default)" if defaults else ")"))
     if problem.survey:

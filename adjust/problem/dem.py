@@ -28,10 +28,13 @@ import numpy as np
 
 from adjust.errors import ProblemError
 
-__all__ = ["Terrain", "PlaneSurface", "read_dem", "apply_dem", "DEM_SIGMA_M", "RASTER_SUFFIXES"]
+__all__ = ["Terrain", "PlaneSurface", "read_dem", "apply_dem", "DEM_SIGMA_M", "MAX_PIXELS", "RASTER_SUFFIXES"]
 
 #: σ [m] of a DEM height: SRTM3's 16 m LE90 as a standard deviation (module docstring).
 DEM_SIGMA_M = 16.0 / 1.645
+#: Largest DEM read [pixels] (800 MB as heights): nine SRTM1 tiles; a file declaring more is refused before
+#: it is read (crop it to the area of the photo).
+MAX_PIXELS = 10 ** 8
 #: members of a ``.zip`` taken as its raster
 RASTER_SUFFIXES = (".hgt", ".tif", ".tiff", ".dem", ".asc", ".img", ".vrt")
 
@@ -59,48 +62,35 @@ class Terrain:
         row = (-d * dx + a * dy) / det
         return col - 0.5, row - 0.5
 
-    def sample(self, x, y):
-        """Bilinear heights [m] at points (x, y) in the DEM's CRS; NaN outside the grid or next to a void."""
+    def _cells(self, x, y):
+        """The bilinear cell of each point: (inside (n,), first row r₀, first column c₀, fractions t_r, t_c,
+        the four corner heights z₀₀ z₀₁ z₁₀ z₁₁), points on the last row or column in the cell before."""
         col, row = self.pixel(x, y)
         col, row = np.atleast_1d(col), np.atleast_1d(row)
         rows, cols = self.heights.shape
-        c0, r0 = np.floor(col).astype(int), np.floor(row).astype(int)
-        inside = (c0 >= 0) & (r0 >= 0) & (c0 + 1 < cols) & (r0 + 1 < rows)
-        # points on the last row or column: take the cell before, at weight 1 on its far edge
-        on_edge = (np.isclose(col, cols - 1) | np.isclose(row, rows - 1)) & (col >= 0) & (row >= 0) \
-            & (col <= cols - 1) & (row <= rows - 1)
-        c0 = np.where(on_edge, np.minimum(c0, cols - 2), c0)
-        r0 = np.where(on_edge, np.minimum(r0, rows - 2), r0)
-        inside |= on_edge
-        out = np.full(col.shape, np.nan)
-        if np.any(inside):
-            ci, ri = c0[inside], r0[inside]
-            tc, tr = col[inside] - ci, row[inside] - ri
-            z = self.heights
-            total = np.zeros(ci.shape)
-            for dr, dc, weight in ((0, 0, (1 - tr) * (1 - tc)), (0, 1, (1 - tr) * tc), (1, 0, tr * (1 - tc)),
-                                   (1, 1, tr * tc)):
-                # a neighbour of weight 0 (the point on a grid line) does not count, even a void
-                total += np.where(weight == 0, 0.0, weight * z[ri + dr, ci + dc])
-            out[inside] = total
-        return out
+        inside = (col >= 0) & (row >= 0) & (col <= cols - 1) & (row <= rows - 1)
+        c0 = np.clip(np.floor(col).astype(int), 0, cols - 2)
+        r0 = np.clip(np.floor(row).astype(int), 0, rows - 2)
+        z = self.heights
+        return inside, col - c0, row - r0, (z[r0, c0], z[r0, c0 + 1], z[r0 + 1, c0], z[r0 + 1, c0 + 1])
+
+    def sample(self, x, y):
+        """Bilinear heights [m] at points (x, y) in the DEM's CRS; NaN outside the grid or next to a void."""
+        inside, tc, tr, corners = self._cells(x, y)
+        weights = ((1 - tr) * (1 - tc), (1 - tr) * tc, tr * (1 - tc), tr * tc)
+        # a corner of weight 0 (the point on a grid line) does not count, even a void
+        total = sum(np.where(w == 0, 0.0, w * z) for w, z in zip(weights, corners))
+        return np.where(inside, total, np.nan)
 
     def sample_with_gradient(self, x, y):
         """(heights, ∂z/∂x, ∂z/∂y) at points (x, y) in the DEM's CRS: the bilinear surface and its gradient in
         the cell each point falls in (per unit of the CRS; NaN where :meth:`sample` is NaN)."""
-        col, row = self.pixel(x, y)
-        col, row = np.atleast_1d(col), np.atleast_1d(row)
-        rows, cols = self.heights.shape
-        c0 = np.clip(np.floor(col).astype(int), 0, cols - 2)
-        r0 = np.clip(np.floor(row).astype(int), 0, rows - 2)
-        tc, tr = col - c0, row - r0
-        z = self.heights
-        z00, z01, z10, z11 = z[r0, c0], z[r0, c0 + 1], z[r0 + 1, c0], z[r0 + 1, c0 + 1]
+        value = self.sample(x, y)
+        _, tc, tr, (z00, z01, z10, z11) = self._cells(x, y)
         dz_dcol = (1 - tr) * (z01 - z00) + tr * (z11 - z10)
         dz_drow = (1 - tc) * (z10 - z00) + tc * (z11 - z01)
         a, b, c, d, e, f = self.transform
         det = a * e - b * d
-        value = self.sample(x, y)
         bad = ~np.isfinite(value)
         # col = (e·Δx − b·Δy)/det, row = (−d·Δx + a·Δy)/det
         dz_dx = np.where(bad, np.nan, dz_dcol * e / det - dz_drow * d / det)
@@ -179,6 +169,9 @@ def read_dem(path):
         with rasterio.open(_gdal_path(path)) as dataset:
             if dataset.crs is None:
                 raise ProblemError(f"{path}: the DEM has no coordinate reference system")
+            if dataset.width * dataset.height > MAX_PIXELS:
+                raise ProblemError(f"{path}: {dataset.width} × {dataset.height} pixels is more than a DEM read here "
+                                   f"may have ({MAX_PIXELS:.0e}): crop it to the area of the photo")
             band = dataset.read(1, masked=True).astype(float)
             heights = np.where(np.ma.getmaskarray(band), np.nan, np.ma.getdata(band))
             t = dataset.transform

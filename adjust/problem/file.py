@@ -175,6 +175,17 @@ class Photo:
         """Σ_u[rows, rows] (image coordinates by position), without forming Σ_u."""
         return covariance_block(self.u_covariance, rows)
 
+    @property
+    def interior_status(self):
+        """(status, prior covariance) of the camera's interior block: free without ``focal`` (a projective or a
+        free frame camera), fixed with it, stochastic with its σ as well (``sigma_focal`` …, an EXIF focal)."""
+        from adjust.engine.parameters import FIXED, FREE, STOCHASTIC
+        if self.focal is None:
+            return FREE, None
+        if self.interior_covariance is None:
+            return FIXED, None
+        return STOCHASTIC, self.interior_covariance
+
     def select(self, rows):
         """This photo with only the landmarks at positions ``rows`` (their u, v and block of Σ_u)."""
         rows = np.asarray(rows, dtype=np.intp)
@@ -224,6 +235,14 @@ class Problem:
     terrain: object = None
     #: the landmarks whose height came from that DEM (ids, in file order)
     terrain_heights: tuple = ()
+
+    @property
+    def surface(self):
+        """The DEM as a function of the problem's plane (:class:`adjust.problem.dem.PlaneSurface`); None without."""
+        if self.terrain is None:
+            return None
+        from adjust.problem.dem import PlaneSurface
+        return PlaneSurface(self.terrain, self.georeference)
 
     def photos_of(self, station):
         """Photos taken from ``station``."""
@@ -452,17 +471,18 @@ def from_dict(data, source="<problem>", base=None, files=True):
         ident = rd.text(entry["id"], f"{where}.id")
         if ident in landmarks:
             rd.fail(f"{where}.id", f"duplicate landmark id {ident!r}")
+        # no σ, no cov, not fixed, not in a joint covariance: the default of a web-map point
+        sigma_default = ident not in joint and not any(k in entry for k in ("sigma", "cov", "fixed"))
         if ident in joint:
             given = [k for k in ("sigma", "cov", "fixed") if k in entry]
             if given:
                 rd.fail(f"{where}.{given[0]}", f"landmark {ident!r} has its covariance in {joint[ident]}; "
                         f"give no {given[0]} here")
             covariance = np.full((2, 2), np.nan)   # the marginal block of the joint covariance, below
-        elif not any(k in entry for k in ("sigma", "cov", "fixed")):
+        elif sigma_default:
             covariance = _default_map_covariance()
         else:
             covariance = rd.covariance(entry, where, 2, allow_fixed=True)
-        sigma_default = not any(k in entry for k in ("sigma", "cov", "fixed")) and ident not in joint
         z = rd.number(entry["z"], f"{where}.z") if "z" in entry else None
         z_variance = None
         if "sigma_z" in entry:
