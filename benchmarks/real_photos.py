@@ -237,7 +237,32 @@ def measure():
     for name in scatter:
         others = np.array([v for k, v in scatter.items() if k != name])
         print(f"  without {name:14s} median {np.median(others):5.2f}′")
+    print("\nframe camera at the true position (its height from real_photos_heights.json), c free, principal point "
+          "at the centre ± 2 % W")
+    print("case             n   rms [arcmin]   c [px]   pitch [deg]")
+    for name in FRAME_CASES:
+        rms, c, pitch = frame_scatter_at_truth(name, cases[name])
+        print(f"{name:14s} {int(sum(z is not None for z in cases[name]['z'])):2d}   {rms:12.1f}   {c:6.0f}   {pitch:6.1f}")
     return scatter
+
+
+def frame_scatter_at_truth(name, case):
+    """(rms angular residual [arcmin] of u and v on 2n − 4 dof, c, pitch [deg]) of the frame camera fitted with
+    the station held at the true position and height: the frame configuration's own model and defaults."""
+    heights = json.loads((DATA / "real_photos_heights.json").read_text())["cases"]
+    data, photo = problem_of(name, case, "frame")
+    import adjust
+    plane = adjust.from_dict(data, source=name, base=photo.parent).georeference
+    xy = plane.from_wgs84([[case["truth"][1], case["truth"][0]]])[0]
+    data["stations"] = [{"id": "camera", "z": heights[name]["camera"]["recommended"]["height_m"]}]
+    data["positions"] = [{"point": "camera", "xy": [float(xy[0]), float(xy[1])], "sigma": 1e-3}]
+    solution = solve_case(data, photo)
+    assert np.allclose(solution.stations["camera"].xy, xy, atol=0.01)
+    rows = [o for o in solution.to_dict()["observations"] if o.get("kind") == "image_coordinate"]
+    parameters = solution.cameras["photo"].parameters
+    c = parameters["principal_distance"].value
+    rms = math.sqrt(sum(o["residual"] ** 2 for o in rows) / (len(rows) - 4)) / c
+    return math.degrees(rms) * 60, c, math.degrees(parameters["pitch"].value)
 
 
 def main(argv=None):

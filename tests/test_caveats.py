@@ -9,6 +9,7 @@ from PIL.TiffImagePlugin import IFDRational
 import adjust
 from adjust.location import caveats as rules
 from adjust.models.geometry import compass_bearing
+from adjust.problem.defaults import FIELD_OF_VIEW_DEG
 from helpers import fan_of_landmarks, image_coordinates, problem_dict, write_jpeg
 
 KAPPA, C, U0 = np.radians(60.0), 1500.0, 1000.0
@@ -124,13 +125,14 @@ def test_principal_distance_implausible_for_the_image_size(tmp_path, c, width, f
     solution, _ = _geographic(tmp_path, c=c, width=width, u0=width / 2)
     found = [s for s in rules.camera_caveats(solution, solution.problem.photos[0]) if "field of view" in s]
     assert bool(found) == fires
-    assert rules.FIELD_OF_VIEW_DEG == (1.0, 140.0)
+    assert FIELD_OF_VIEW_DEG == (1.0, 140.0)
 
 
 @pytest.mark.parametrize("shift, fires", [(0.0, False), (1500.0, True)])
 def test_a_frame_photos_principal_point_outside_the_image_height(tmp_path, shift, fires):
     """examples/tilted_photo.py's frame photo (v0 = 1000 on a 3000 × 2000 image) with every v moved by ``shift``:
-    its free v0 follows, to 2500 px, above the image."""
+    its principal point known to no more than 10⁶ px (not the image centre's 2 % that its EXIF would give),
+    v0 follows, to 2500 px, above the image."""
     import sys
     from pathlib import Path
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "examples"))
@@ -141,7 +143,7 @@ def test_a_frame_photos_principal_point_outside_the_image_height(tmp_path, shift
     write_jpeg(tmp_path / "m.jpg", (3000, 2000))
     data = scene.problem_data("frame")
     photo = data["photos"][0]
-    photo["exif"] = "m.jpg"
+    photo.update(exif="m.jpg", u0=1500.0, v0=1000.0, sigma_u0=1e6, sigma_v0=1e6)
     photo["v"] = {k: v + shift for k, v in photo["v"].items()}
     solution = adjust.solve(adjust.from_dict(data, base=tmp_path))
     found = [s for s in rules.camera_caveats(solution, solution.problem.photos[0]) if "principal point v0" in s]

@@ -110,3 +110,85 @@ def test_only_frame_cameras_take_v(script):
     data["photos"][0]["v"] = {"S1": 1.0}
     with pytest.raises(ProblemError, match="only a frame camera takes v"):
         adjust.from_dict(data)
+
+
+# --------------------------------------------------------------------- a principal point known to a σ, c free
+def _exact_frame(script, **photo_fields):
+    """The script's frame problem with exact (u, v) of its truth, without k₁; ``photo_fields`` added."""
+    from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto
+    data = script.problem_data("frame")
+    truth = script.TRUTH
+    blocks = [truth["station"], np.array([truth["z"]]), truth["attitude"], truth["interior"], np.array([0.0])]
+    for lm in data["landmarks"]:
+        blocks += [np.array(lm["xy"]), np.array([lm["z"]])]
+    uv = TiltedPhoto(10, curvature=EARTH_CURVATURE).predict(*blocks).reshape(-1, 2)
+    photo = data["photos"][0]
+    photo["u"] = {k: float(v) for k, v in zip(photo["u"], uv[:, 0])}
+    photo["v"] = {k: float(v) for k, v in zip(photo["v"], uv[:, 1])}
+    photo.update(distortion=False, **photo_fields)
+    return adjust.from_dict(data)
+
+
+def test_a_principal_point_known_to_a_sigma_adds_its_prior_to_the_normal_equations(script):
+    """Σ_xx with (u0, v0) observed to a σ and c free = (N_free + P) ⁻¹, P = diag(0, σu0⁻², σv0⁻²) on the
+    interior columns, at the same (exact) solution: independent algebra on the free camera's normal matrix."""
+    free = adjust.solve(_exact_frame(script))
+    known = adjust.solve(_exact_frame(script, u0=1500.0, v0=1000.0, sigma_u0=30.0, sigma_v0=20.0))
+    assert known.redundancy == free.redundancy + 2
+    columns = free.adjustment.adjustment.columns
+    assert list(columns) == list(known.adjustment.adjustment.columns)
+    information = np.linalg.inv(free.adjustment.cofactor)
+    interior = columns["photo:summits:interior"]
+    information[interior, interior] += np.diag([0.0, 1 / 30.0 ** 2, 1 / 20.0 ** 2])
+    expected = np.linalg.inv(information)
+    station = columns["station:col"]
+    assert np.allclose(known.stations["col"].covariance, expected[station, station], rtol=1e-9)
+    assert np.allclose(known.stations["col"].xy, script.TRUTH["station"], atol=1e-5)
+    parameters = known.cameras["summits"].parameters
+    assert parameters["principal_distance"].status == "free"
+    assert parameters["principal_point_u"].status == parameters["principal_point_v"].status == "stochastic"
+    assert parameters["principal_point_v"].sigma == pytest.approx(np.sqrt(expected[interior, interior][2, 2]),
+                                                                  rel=1e-9)
+    assert np.trace(known.stations["col"].covariance) < np.trace(free.stations["col"].covariance)
+
+
+def test_a_principal_point_prior_is_a_row_of_the_adjustment_with_its_jacobian(script):
+    problem = _exact_frame(script, u0=1490.0, v0=1010.0, sigma_u0=30.0, sigma_v0=20.0)
+    adjustment, _ = adjust.build_adjustment(problem)
+    adjustment.check_jacobians()
+    group = adjustment.group_by_name["prior:photo:summits:principal_point"]
+    assert group.blocks == ("photo:summits:interior",) and np.array_equal(group.values, [1490.0, 1010.0])
+    # the prior pulls: the adjusted u0 lies between the truth (1500, what the image says) and the prior 1490
+    u0 = adjust.solve(problem).cameras["summits"].parameters["principal_point_u"].value
+    assert 1490.0 < u0 < 1500.0
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"u0": 1500.0, "v0": 1000.0}, "u0 and v0 without focal need sigma_u0 and sigma_v0"),
+    ({"u0": 1500.0, "v0": 1000.0, "sigma_u0": 30.0}, "missing field 'sigma_v0'"),
+    ({"u0": 1500.0, "v0": 1000.0, "sigma_u0": 30.0, "sigma_v0": 20.0, "sigma_focal": 9.0}, "sigma_focal needs focal"),
+    ({"u0": 1500.0}, "needs all of focal, u0 and v0"),
+])
+def test_a_principal_point_prior_is_checked(script, change, message):
+    data = script.problem_data("frame")
+    data["photos"][0].update(change)
+    with pytest.raises(ProblemError, match=message.replace("(", r"\(").replace(")", r"\)")):
+        adjust.from_dict(data)
+
+
+def test_a_frame_photo_without_an_exif_focal_length_has_its_principal_point_at_the_centre(script, tmp_path):
+    from helpers import write_jpeg
+
+    from adjust.problem.exif import PRINCIPAL_POINT_SIGMA
+    write_jpeg(tmp_path / "summits.jpg", size=(3000, 2000))
+    data = script.problem_data("frame")
+    data["photos"][0].update(exif="summits.jpg", distortion=False)
+    problem = adjust.from_dict(data, base=tmp_path)
+    photo = problem.photos[0]
+    assert (photo.focal, photo.principal_point, photo.principal_point_v) == (None, 1500.0, 1000.0)
+    assert np.allclose(photo.principal_point_covariance, np.diag([(PRINCIPAL_POINT_SIGMA * 3000) ** 2] * 2))
+    solution = adjust.solve(problem)
+    (sentence,) = [d for d in solution.defaults if "principal point" in d]
+    assert sentence == "photo summits: principal point at the image centre (1500, 1000) ± 60 px (2 % of the width: " \
+                       "an uncropped photo), c estimated"
+    assert sentence in solution.to_dict()["answer"]["stations"]["col"]["defaults"]

@@ -25,9 +25,10 @@ import numpy as np
 from adjust.location.frame_photos import reported_behind
 from adjust.models import HorizontalPhoto
 from adjust.models.geometry import compass_bearing
+from adjust.problem.defaults import FIELD_OF_VIEW_DEG
 
 __all__ = ["caveats", "camera_faults", "global_test_caveat", "redundancy_caveat", "camera_caveats", "exif_caveats",
-           "SMALL_REDUNDANCY", "FAR", "COMPASS_SIGMA_DEG", "FIELD_OF_VIEW_DEG"]
+           "SMALL_REDUNDANCY", "FAR", "COMPASS_SIGMA_DEG"]
 
 #: Below this redundancy the region is called unchecked (r = 0) or barely checked (r = 1, 2).
 SMALL_REDUNDANCY = 3
@@ -35,10 +36,9 @@ SMALL_REDUNDANCY = 3
 FAR = 3.0
 #: σ [°] of a phone's GPSImgDirection (its compass): an assumption, stated in the caveat.
 COMPASS_SIGMA_DEG = 10.0
-#: The horizontal field of view 2·atan(W / 2c) [°] of a lens a photo can have been taken with (a 1000 mm lens
-#: on a full frame sees 2.1°, a phone's ultra-wide 120°; a fisheye is no central projection): outside, the
-#: principal distance fitted is implausible for the image size.
-FIELD_OF_VIEW_DEG = (1.0, 140.0)
+# The horizontal field of view 2·atan(W / 2c) [°] a photo can have been taken with is
+# adjust.problem.defaults.FIELD_OF_VIEW_DEG (a 1000 mm lens on a full frame sees 2.1°, a phone's ultra-wide
+# 120°; a fisheye is no central projection): outside, the principal distance fitted is implausible.
 
 
 def global_test_caveat(solution):

@@ -33,7 +33,7 @@ from adjust.models.rotation import ANGLE_LABELS, angle_jacobian, attitude_angles
 from adjust.models.space_resection import best_pose, depths, dlt_frame, pose_score
 from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto
 
-from adjust.engine.model import ObservationGroup
+from adjust.engine.model import Identity, ObservationGroup, Selection
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, ParameterBlock
 from adjust.errors import SolveError
 from adjust.kernels.search import subsets
@@ -96,6 +96,16 @@ def _level_start(problem, photo):
                       f"{source}, level")
 
 
+def _trial_principal_distances(problem, photo, dlt):
+    """The c's a camera with c free and its principal point known is started at: the DLT's (when it has one)
+    and the one-dimensional camera's fitted to u at the station's start."""
+    xy, _ = initial_station(problem, photo.station)
+    trials = [fit_camera(xy, _points(problem, photo)[:, :2], photo.u)[1]]
+    if dlt is not None:
+        trials.append(dlt[2][0])
+    return [c for c in trials if np.isfinite(c) and c > 0]
+
+
 def closed_form_start(problem, photo):
     """The :class:`FrameStart` of a frame photo from its own landmarks alone (see the module docstring)."""
     points, uv = _points(problem, photo), np.column_stack([photo.u, photo.v])
@@ -107,7 +117,14 @@ def closed_form_start(problem, photo):
         if pose is not None:
             candidates.append((pose[2:], FrameStart(pose[0], pose[1], interior,
                                                     f"three-point resection (photo {photo.id})")))
-    elif dlt is not None:
+    elif photo.principal_point_covariance is not None:     # c free: three-point resections at the trial c's
+        for c in _trial_principal_distances(problem, photo, dlt):
+            trial = (c, photo.principal_point, photo.principal_point_v)
+            pose = best_pose(points, uv, trial, subsets(len(points), 3))
+            if pose is not None:
+                candidates.append((pose[2:], FrameStart(pose[0], pose[1], trial,
+                                                        f"three-point resection at c = {c:.0f} (photo {photo.id})")))
+    if photo.focal is None and dlt is not None:
         interior = dlt[2]
     if dlt is not None:
         candidates.append((pose_score(dlt[0], dlt[1], interior, points, uv),
@@ -159,9 +176,11 @@ def frame_starts(problem, given=True):
 
 
 def frame_photo(problem, photo, start):
-    """Parameter blocks and the observation group of one frame photo started from ``start`` (:class:`FrameStart`).
+    """Parameter blocks and the observation groups of one frame photo started from ``start`` (:class:`FrameStart`).
 
-    Returns ``(blocks, group)``; the attitude block is the rotation vector θ about ``start.rotation``.
+    Returns ``(blocks, groups)``: the photo's (u, v), and, for a principal point known to a σ with c free,
+    the pseudo-observation ``prior:photo:<id>:principal_point`` of the interior block's (u0, v0); the attitude
+    block is the rotation vector θ about ``start.rotation``.
     """
     pid = photo.id
     blocks = [ParameterBlock(f"photo:{pid}:attitude", [0.0, 0.0, 0.0], ("theta_x", "theta_y", "theta_z")),
@@ -175,7 +194,13 @@ def frame_photo(problem, photo, start):
     values = np.column_stack([photo.u, photo.v]).ravel()
     labels = tuple(f"{k}.{axis}" for k in photo.landmarks for axis in "uv")
     model = TiltedPhoto(len(photo.landmarks), reference=start.rotation, curvature=photo_curvature(photo))
-    return blocks, ObservationGroup(f"photo:{pid}", model, names, values, photo.u_covariance, labels)
+    groups = [ObservationGroup(f"photo:{pid}", model, names, values, photo.u_covariance, labels)]
+    if photo.principal_point_covariance is not None:
+        groups.append(ObservationGroup(
+            f"prior:photo:{pid}:principal_point", Selection(Identity(3), [1, 2]), (f"photo:{pid}:interior",),
+            np.array([photo.principal_point, photo.principal_point_v]), photo.principal_point_covariance,
+            (f"photo:{pid}:interior.principal_point_u", f"photo:{pid}:interior.principal_point_v")))
+    return blocks, groups
 
 
 def photo_curvature(photo):
@@ -217,8 +242,10 @@ def frame_parameters(result, photo):
         sd = np.sqrt(np.diag(result.covariance(block)))
         sd_post = np.sqrt(np.diag(result.covariance(block, posterior=True))) if post else None
         for i, label in enumerate(labels):
+            prior = label.startswith("principal_point") and photo.principal_point_covariance is not None
             out[label] = ParameterEstimate(float(value[i]), float(sd[i]),
-                                           None if sd_post is None else float(sd_post[i]), status)
+                                           None if sd_post is None else float(sd_post[i]),
+                                           STOCHASTIC if prior else status)
     return out
 
 

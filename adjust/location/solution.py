@@ -399,6 +399,11 @@ class Solution:
     def defaults(self):
         """The σ the problem left out and got by default (:mod:`adjust.problem.defaults`), one sentence each."""
         out = [f"photo {p.id}: image σ {p.sigma_default}" for p in self.problem.photos if p.sigma_default]
+        from adjust.problem.exif import PRINCIPAL_POINT_SIGMA
+        out += [f"photo {p.id}: principal point at the image centre ({p.principal_point:g}, {p.principal_point_v:g}) "
+                f"± {np.sqrt(p.principal_point_covariance[0, 0]):.3g} px ({100 * PRINCIPAL_POINT_SIGMA:g} % of the "
+                f"width: an uncropped photo), c estimated" for p in self.problem.photos
+                if p.exif is not None and p.exif.centred]
         ids = [k for k, lm in self.problem.landmarks.items() if lm.sigma_default]
         if ids:
             from adjust.problem.defaults import MAP_SIGMA_M

@@ -166,9 +166,9 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto", given_
         station = f"station:{photo.station}"
         landmark_blocks = tuple(f"landmark:{k}" for k in photo.landmarks)
         if photo.camera == "frame":
-            frame_blocks, group = frame_photo(problem, photo, frames[photo.id])
+            frame_blocks, frame_groups = frame_photo(problem, photo, frames[photo.id])
             blocks += frame_blocks
-            groups.append(group)
+            groups += frame_groups
         elif model == "collinearity":
             kappa, c, u0 = start_camera(photo, points, np.array(initial[photo.station]["xy"]))
             blocks.append(ParameterBlock(f"photo:{photo.id}:orientation", [kappa], ("kappa",)))

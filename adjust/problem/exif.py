@@ -228,6 +228,9 @@ class PhotoExif:
     gps_sigma_source: str
     prior: bool
     calibrated: bool
+    #: a frame photo without an EXIF focal length: its principal point put at the image centre to a σ
+    #: (:data:`PRINCIPAL_POINT_SIGMA` · W), c estimated
+    centred: bool = False
 
     @property
     def principal_point_sigma(self):
@@ -240,7 +243,8 @@ def apply_exif(rd, data, georeference, base):
 
     A ``camera = "calibrated"`` photo without ``focal`` and ``u0`` takes them from EXIF, and so does a
     ``camera = "frame"`` photo without ``focal``, ``u0``, ``v0`` whose EXIF has a focal length (v0 = H/2):
-    as priors with their σ (``sigma_focal`` …), not as constants; a photo
+    as priors with their σ (``sigma_focal`` …), not as constants; such a frame photo without a focal length
+    in its EXIF gets the principal point (W/2, H/2) to the same σ, c estimated; a photo
     with ``gps_prior_sigma_m`` adds a ``[[positions]]`` fix of its station at the EXIF GPS (in the
     problem's plane: it must be geographic).  Returns ``(data, {photo index: PhotoExif})``: a copy
     without the EXIF fields, which :func:`adjust.problem.file.from_dict` validates as usual.
@@ -277,6 +281,7 @@ def apply_exif(rd, data, georeference, base):
         elif sigma is None:
             sigma, source = DEFAULT_GPS_SIGMA_M, "assumed: no gps_sigma_m, no GPSHPositioningError"
         calibrated = entry.get("camera") == "calibrated" and "focal" not in entry and "u0" not in entry
+        centred = False
         framed = entry.get("camera") == "frame" and not {"focal", "u0", "v0"} & set(entry) \
             and info.principal_distance is not None
         if framed:          # a frame camera from EXIF: c, u0 and v0 = H/2 (v up from the bottom row) as priors
@@ -284,6 +289,11 @@ def apply_exif(rd, data, georeference, base):
             entry["sigma_focal"] = info.principal_distance_sigma
             entry["sigma_u0"] = entry["sigma_v0"] = PRINCIPAL_POINT_SIGMA * info.width
             calibrated = True
+        elif entry.get("camera") == "frame" and not {"focal", "u0", "v0"} & set(entry):
+            # no focal length: c is estimated, but the principal point of an uncropped photo is near its centre
+            entry["u0"], entry["v0"] = info.principal_point, info.height / 2
+            entry["sigma_u0"] = entry["sigma_v0"] = PRINCIPAL_POINT_SIGMA * info.width
+            centred = True
         elif calibrated:
             if info.principal_distance is None:
                 rd.fail(f"{where}.exif", f"{name} gives no focal length (FocalLength with FocalPlaneXResolution, "
@@ -302,7 +312,7 @@ def apply_exif(rd, data, georeference, base):
             xy = georeference.from_wgs84([[info.lon, info.lat]])[0]
             k = float(georeference.scale(xy)[0])
             positions.append({"point": entry.get("station"), "xy": xy.tolist(), "sigma": k * sigma})
-        used[i] = PhotoExif(info, sigma, source, prior_sigma is not None, calibrated)
+        used[i] = PhotoExif(info, sigma, source, prior_sigma is not None, calibrated, centred)
         out["photos"].append(entry)
     if positions:
         given = data.get("positions", [])

@@ -82,7 +82,8 @@ def camera_unknowns(photo):
     """Camera parameters the photo adds: 3 (projective), 1 (calibrated), 3–7 (frame: attitude,
     interior unless calibrated, k₁ if ``distortion``)."""
     if photo.camera == "frame":
-        return 3 + (0 if photo.focal is not None else 3) + (1 if photo.distortion else 0)
+        interior = 0 if photo.focal is not None else 1 if photo.principal_point_covariance is not None else 3
+        return 3 + interior + (1 if photo.distortion else 0)
     return {"projective": 3, "calibrated": 1}[photo.camera]
 
 
@@ -156,6 +157,10 @@ class Photo:
     earth_curvature: bool = True
     #: the photo's EXIF as the problem uses it (:class:`adjust.problem.exif.PhotoExif`; None: no ``exif``)
     exif: object = None
+    #: frame photos with c free: the 2 × 2 a-priori covariance of the principal point (u0, v0) =
+    #: (``principal_point``, ``principal_point_v``) [units of u²] — a pseudo-observation of the interior
+    #: block's u0, v0 — or None (no prior: the principal point free with c, or held with it)
+    principal_point_covariance: np.ndarray | None = None
 
     @property
     def n_observations(self) -> int:
@@ -683,7 +688,7 @@ def _interior_covariance(rd, entry, where, keys):
         return None
     if len(given) < len(names):
         missing = next(n for n in names if n not in entry)
-        rd.fail(where, f"missing field {missing!r} (a calibrated camera known to a σ needs {', '.join(names)})")
+        rd.fail(where, f"missing field {missing!r} (an interior orientation known to a σ needs {', '.join(names)})")
     return np.diag([rd.number(entry[n], f"{where}.{n}", positive=True) ** 2 for n in names])
 
 
@@ -717,12 +722,21 @@ def _frame_photo(rd, entry, where, landmarks, ident, station):
     u = np.array([rd.number(u_table[k], f"{where}.u.{k}") for k in keys])
     v = np.array([rd.number(v_table[k], f"{where}.v.{k}") for k in keys])
     given = [k for k in ("focal", "u0", "v0") if k in entry]
-    if given and len(given) < 3:
-        rd.fail(where, "a calibrated frame camera needs all of focal, u0 and v0 (give none to estimate them)")
-    focal = rd.number(entry["focal"], f"{where}.focal", positive=True) if given else None
+    point_prior = None
+    if given == ["u0", "v0"]:       # c free, the principal point known to a σ
+        if "sigma_focal" in entry:
+            rd.fail(f"{where}.sigma_focal", "sigma_focal needs focal (without it c is estimated freely)")
+        point_prior = _interior_covariance(rd, entry, where, ("u0", "v0"))
+        if point_prior is None:
+            rd.fail(where, "u0 and v0 without focal need sigma_u0 and sigma_v0 (a principal point known to a σ, "
+                           "c estimated), or give focal too (a calibrated frame camera)")
+    elif given and len(given) < 3:
+        rd.fail(where, "a calibrated frame camera needs all of focal, u0 and v0 (give none to estimate them, or "
+                       "u0 and v0 with sigma_u0 and sigma_v0 for a principal point known to a σ)")
+    focal = rd.number(entry["focal"], f"{where}.focal", positive=True) if "focal" in given else None
     u0 = rd.number(entry["u0"], f"{where}.u0") if given else None
     v0 = rd.number(entry["v0"], f"{where}.v0") if given else None
-    interior = _interior_covariance(rd, entry, where, ("focal", "u0", "v0")) if given else None
+    interior = _interior_covariance(rd, entry, where, ("focal", "u0", "v0")) if focal is not None else None
     covariance, made = _image_covariance(rd, entry, where, 2 * len(keys), focal,
                                          [[*landmarks[k].xy, landmarks[k].z] for k in keys], u, v)
     if not given and any(f"sigma_{k}" in entry for k in ("focal", "u0", "v0")):
@@ -745,7 +759,7 @@ def _frame_photo(rd, entry, where, landmarks, ident, station):
         attitude0 = np.radians([rd.number(a, f"{where}.attitude0[{i}]") for i, a in enumerate(given)])
     return Photo(ident, station, "frame", keys, u, covariance, focal, u0, v, v0, distortion, attitude, attitude0,
                  name=rd.name(entry, where), interior_covariance=interior, sigma_default=made,
-                 earth_curvature=curvature)
+                 earth_curvature=curvature, principal_point_covariance=point_prior)
 
 
 def _check_counts(rd, problem):
