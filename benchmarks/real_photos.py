@@ -9,9 +9,11 @@ real Nürnberg photo calibrated through its EXIF (``examples/nurnberg``), and be
 and Osterhofen phone photos calibrated through their EXIF the same way. Each configuration is one
 choice of σ: ``defaults`` (σ left out: :mod:`adjust.problem.defaults`), ``leave-one-out`` (the same, the
 image angle measured on the other eight photos only: the default checked on a photo it was not fitted
-on), ``how-to`` (the advice the how-to gave before: 2 px, 5 m in a city, 20 m for summits) and ``frame``
-(the six mountain photos as a frame camera: u, v and the landmarks' heights, σ left out). Per case: the error (geodesic, m), the
-stated region (semi-axes, which basis), the truth's M² = δᵀΣ⁻¹δ against the region's k², whether it
+on), ``how-to`` (the advice the how-to gave before: 2 px, 5 m in a city, 20 m for summits), ``frame``
+(the six mountain photos as a frame camera: u, v and the landmarks' heights, σ left out) and ``level check``
+(the mountain photos whose landmarks all have heights, u alone as ``defaults``, with those heights and the
+camera's true height plus 1.6 m as a DEM under it would give it: whether the level caveat fires). Per case:
+the error (geodesic, m), the stated region (semi-axes, which basis), the truth's M² = δᵀΣ⁻¹δ against the region's k², whether it
 holds the truth, σ̂0, r, the caveats that fired, and the peer's error beside it.
 
 ``--measure`` prints the measurement behind the default image σ: at each case's stated camera
@@ -89,9 +91,16 @@ def problem_of(name, case, configuration, held_out_arcmin=None):
         landmarks = [{**landmarks[i], "z": case["z"][i]} for i in keep]
         photo.update(camera="frame", u={f"L{i + 1}": float(case["col"][i]) for i in keep},
                      v={f"L{i + 1}": float(height - case["row"][i]) for i in keep})
+    stations = []
+    if configuration == "level check":  # u alone, the heights, the camera's height as a DEM under it would give it
+        from adjust.location.caveats import EYE_HEIGHT_M
+        heights = json.loads((DATA / "real_photos_heights.json").read_text())["cases"]
+        landmarks = [{**lm, "z": z} for lm, z in zip(landmarks, case["z"])]
+        stations = [{"id": "camera", "z": heights[name]["camera"]["recommended"]["height_m"] + EYE_HEIGHT_M}]
     if case["photo"] is not None:
         photo["exif"] = case["photo"].name
-    return {"title": f"{name} ({configuration})", "landmarks": landmarks, "photos": [photo]}, case["photo"]
+    return ({"title": f"{name} ({configuration})", "landmarks": landmarks, "photos": [photo],
+             **({"stations": stations} if stations else {})}, case["photo"])
 
 
 #: the cases the frame configuration takes: a shipped photo (its height for v) and summits with heights (the
@@ -126,7 +135,8 @@ def evaluate(solution, truth_latlng):
     k, basis = station.region_scale
     photo = solution.problem.photos[0]
     fired = {"global test": rules.global_test_caveat(solution), "redundancy": rules.redundancy_caveat(solution),
-             "camera": rules.camera_caveats(solution, photo), "EXIF": rules.exif_caveats(solution, photo)}
+             "camera": rules.camera_caveats(solution, photo), "EXIF": rules.exif_caveats(solution, photo),
+             "level": rules.level_caveat(solution, photo), "ground": rules.ground_caveat(solution, station.id)}
     return {"error_m": error, "semi_major_m": answer.ellipse["semi_major_m"],
             "semi_minor_m": answer.ellipse["semi_minor_m"], "basis": basis, "m2": m2, "k2": k * k,
             "holds": m2 <= k * k, "sigma0_post": solution.sigma0_post, "redundancy": solution.redundancy,
@@ -139,7 +149,7 @@ def solve_case(data, photo):
     return adjust.solve(adjust.from_dict(data, source=data["title"], base=base))
 
 
-def run(configurations=("defaults", "leave-one-out", "how-to", "frame")):
+def run(configurations=("defaults", "leave-one-out", "how-to", "frame", "level check")):
     """``[(configuration, case, row)]`` for every case and configuration, and the Nürnberg EXIF solution."""
     cases = load_cases()
     rows = []
@@ -148,6 +158,8 @@ def run(configurations=("defaults", "leave-one-out", "how-to", "frame")):
     for configuration in configurations:
         for name, case in cases.items():
             if configuration == "frame" and name not in FRAME_CASES:
+                continue
+            if configuration == "level check" and (name not in FRAME_CASES or None in case["z"]):
                 continue
             held_out = math.ceil(np.median([v for k, v in scatter.items() if k != name])) if scatter else None
             data, photo = problem_of(name, case, configuration, held_out)

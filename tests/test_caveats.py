@@ -148,3 +148,84 @@ def test_a_frame_photos_principal_point_outside_the_image_height(tmp_path, shift
     solution = adjust.solve(adjust.from_dict(data, base=tmp_path))
     found = [s for s in rules.camera_caveats(solution, solution.problem.photos[0]) if "principal point v0" in s]
     assert bool(found) == fires and (not fires or "(0 to 2000 px)" in found[0])
+
+
+# --------------------------------------------------------------------- the level assumption of a 1-D photo
+def _upward_scene(pitch_deg, n, seed, spread=0.9, c=3000.0):
+    """Summits 5–12 km from a camera at 500 m seen by a 3000 × 2000 px frame camera (c, principal point at the
+    centre) pitched ``pitch_deg``: every landmark inside the image, its elevation within ±``spread`` of the half
+    view about the axis. Returns (xy, z, uv)."""
+    from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto
+    rng = np.random.default_rng(seed)
+    half = np.degrees(np.arctan(1000.0 / c))
+    bearings = np.radians(70 + np.linspace(-25, 25, n) + rng.uniform(-2, 2, n))
+    d = rng.uniform(5000.0, 12000.0, n)
+    elevation = np.radians(pitch_deg + rng.uniform(-spread, spread, n) * half)
+    xy = np.column_stack([d * np.cos(bearings), d * np.sin(bearings)])
+    z = 500.0 + d * np.tan(elevation) + EARTH_CURVATURE * d ** 2
+    blocks = [np.zeros(2), np.array([500.0]), np.radians([70.0, pitch_deg, 0.0]), np.array([c, 1500.0, 1000.0]),
+              np.zeros(1)]
+    for p, h in zip(xy, z):
+        blocks += [p, np.array([h])]
+    uv = TiltedPhoto(n, curvature=EARTH_CURVATURE).predict(*blocks).reshape(-1, 2)
+    assert np.all((uv > 0) & (uv < [3000.0, 2000.0]))
+    return xy, z, uv
+
+
+def _level_solution(tmp_path, xy, z, uv, station=None, sigma=None):
+    write_jpeg(tmp_path / "p.jpg", (3000, 2000))
+    landmarks = [{"id": f"S{i}", "xy": p.tolist(), "z": float(h)} for i, (p, h) in enumerate(zip(xy, z))]
+    photo = {"id": "p", "station": "col", "camera": "projective", "exif": "p.jpg",
+             "u": {f"S{i}": float(u) for i, u in enumerate(uv[:, 0])}, **({} if sigma is None else {"sigma": sigma})}
+    data = {"landmarks": landmarks, "photos": [photo], "stations": [station or {"id": "col", "z": 500.0}]}
+    return adjust.solve(adjust.from_dict(data, base=tmp_path))
+
+
+def test_least_pitch_is_the_nearest_to_level_that_shows_every_elevation():
+    half = np.radians(18.0)
+    assert rules.least_pitch(np.radians([-10.0, 15.0]), half) == 0.0
+    assert rules.least_pitch(np.radians([5.0, 30.0]), half) == pytest.approx(np.radians(12.0))
+    assert rules.least_pitch(np.radians([-30.0, -5.0]), half) == pytest.approx(np.radians(-12.0))
+    assert rules.least_pitch(np.radians([-20.0, 17.0]), half) is None
+
+
+def test_the_level_shift_at_the_true_pitch_is_the_level_models_bias(tmp_path):
+    """Twenty summits seen pitched 15°: the 1-D station is off the truth (0, 0) by b; the station moves by about b
+    again when the u of the camera at the solution pitched 15° replace the level ones (first order: the shift is
+    taken at the solution, ~1 % of the range away from the truth, hence 10 %)."""
+    solution = _level_solution(tmp_path, *_upward_scene(15.0, 20, 5, spread=0.8))
+    bias = solution.stations["col"].xy
+    assert np.hypot(*bias) > 100
+    shift = rules.level_shift(solution, solution.problem.photos[0], np.radians(15.0), 500.0)
+    assert np.hypot(*(shift - bias)) < 0.1 * np.hypot(*bias)
+
+
+def test_a_pitched_photo_the_level_model_misses_says_why(tmp_path):
+    """Seven summits up to 32° above a camera pitched 20° (a level camera's view is ±17.6°), σ left out: the 1-D
+    model misses the truth (M² 124 against k² 48) and the caveat names the landmarks no level camera could see."""
+    solution = _level_solution(tmp_path, *_upward_scene(20.0, 7, 4))
+    station = solution.stations["col"]
+    assert not station.inside_stated_region([0.0, 0.0])
+    (caveat,) = [c for c in solution.caveats["col"] if "level camera" in c]
+    assert caveat.startswith("photo p: the one-dimensional model assumes a level camera, but from the station "
+                             "(camera at 500 m, its station's z) the landmarks lie at elevation angles")
+    assert "does not reach S0, S2, S3, S5, S6" in caveat and "give v with camera = \"frame\"" in caveat
+    assert caveat in solution.to_dict()["answer"]["stations"]["col"]["caveats"]
+
+
+def test_a_level_photo_or_one_without_heights_has_no_level_caveat(tmp_path):
+    level = _level_solution(tmp_path, *_upward_scene(0.0, 7, 4))
+    assert not [c for c in level.caveats["col"] if "level" in c]
+    xy, z, uv = _upward_scene(20.0, 7, 4)
+    unknown = _level_solution(tmp_path, xy, z, uv, station={"id": "col"})       # no camera height: no check
+    assert not [c for c in unknown.caveats["col"] if "level" in c]
+
+
+def test_landmarks_spread_wider_than_the_view_are_named_at_any_pitch(tmp_path):
+    xy, z, uv = _upward_scene(0.0, 7, 4)
+    z = z.copy()
+    z[1] = 500.0 + 0.7 * np.hypot(*xy[1])        # 35° up while another lies 16° down: more than the 36° of view
+    z[2] = 500.0 - 0.3 * np.hypot(*xy[2])
+    solution = _level_solution(tmp_path, xy, z, uv)
+    (caveat,) = [c for c in solution.caveats["col"] if "at any pitch" in c]
+    assert "a height or a landmark is wrong" in caveat

@@ -88,9 +88,9 @@ def test_a_problem_takes_landmark_heights_from_its_dem(tmp_path):
     assert problem.landmarks["Z"].z == 400.0 and problem.landmarks["Z"].z_variance == 4.0     # given: kept
     assert problem.landmarks["far"].z is None                                                # off the tile
     assert problem.terrain_heights == tuple(f"L{i}" for i in range(6))
-    # a DEM that no frame photo uses changes nothing, and says so; the heights it gave are listed as defaults
+    # a DEM that no frame photo uses changes no estimate, and says so; the heights it gave are listed as defaults
     solution = adjust.solve(problem)
-    assert any("changes nothing: only frame photos" in w for w in solution.warnings)
+    assert any("changes no estimate: only frame photos" in w for w in solution.warnings)
     assert any(d.startswith("6 landmarks (L0, L1, L2, L3, L4, L5): height from the DEM") for d in solution.defaults)
 
 
@@ -130,3 +130,27 @@ def test_a_dem_that_declares_too_many_pixels_is_refused_before_it_is_read(tmp_pa
     assert path.stat().st_size < 10 ** 6 and 20000 * 20000 > MAX_PIXELS
     with pytest.raises(ProblemError, match=r"20000 × 20000 pixels is more than a DEM read here may have"):
         read_dem(path)
+
+
+def test_a_one_dimensional_photos_camera_height_is_its_z_or_the_dem_under_it(tmp_path):
+    """The height the level check of :mod:`adjust.location.caveats` puts a 1-D photo's camera at: the station's z,
+    else the DEM's ground under the solved station plus above_ground (EYE_HEIGHT_M when not given)."""
+    from adjust.location.caveats import EYE_HEIGHT_M, camera_height
+
+    (tmp_path / "t.hgt.zip").write_bytes(TILE.read_bytes())
+    lonlat, _ = _known_samples()
+    data = {"dem": "t.hgt.zip", "landmarks": [{"id": f"L{i}", "lonlat": ll.tolist()} for i, ll in enumerate(lonlat[:6])],
+            "photos": [{"id": "p", "station": "s", "sigma": 1.0, "u": {f"L{i}": 100.0 * i for i in range(6)}}]}
+    station_lonlat = lonlat[6]
+    problem = adjust.from_dict(data, base=tmp_path)
+    xy = problem.georeference.from_wgs84([station_lonlat])[0]
+    ground = float(read_dem(TILE).heights_at(np.array([station_lonlat]))[0])
+    assert camera_height(problem, "s", xy) == (pytest.approx(ground + EYE_HEIGHT_M), "1.6 m above the DEM's ground")
+    data["stations"] = [{"id": "s", "above_ground": 30.0, "sigma_above_ground": 1.0}]
+    problem = adjust.from_dict(data, base=tmp_path)
+    assert camera_height(problem, "s", xy) == (pytest.approx(ground + 30.0), "30 m above the DEM's ground")
+    data["stations"] = [{"id": "s", "z": 420.0}]
+    assert camera_height(adjust.from_dict(data, base=tmp_path), "s", xy) == (420.0, "its station's z")
+    data["stations"] = [{"id": "s", "z0": 420.0}]
+    with pytest.raises(ProblemError, match="z0 given, but no frame photo is taken from this station"):
+        adjust.from_dict(data, base=tmp_path)

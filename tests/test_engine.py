@@ -66,6 +66,27 @@ def test_linear_model_with_correlated_observations_equals_dense_gls():
     assert np.allclose(result.residual_cofactor("line"), qvv, atol=1e-10)
 
 
+def test_a_reobserved_adjustment_moves_by_the_gain_times_the_change():
+    """x̂(l + δl) − x̂(l) = (AᵀPA)⁻¹AᵀP δl exactly for a linear model (dense GLS), weights and blocks unchanged."""
+    t = np.linspace(0, 10, 12)
+    sigma = np.linspace(0.05, 0.2, 12)
+    y = 1.0 + 0.3 * t + sigma * np.random.default_rng(5).normal(size=12)
+    change = np.random.default_rng(6).normal(size=12)
+    group = ObservationGroup("line", Line(t), ("ab",), y, np.diag(sigma ** 2), tuple(map(str, range(12))))
+    adjustment = Adjustment([ParameterBlock("ab", [0.0, 0.0], ("a", "b"))], [group])
+    first = adjustment.solve()
+    again = adjustment.reobserved({"line": y + change}, start={"ab": first.value("ab")})
+    assert np.array_equal(again.group_by_name["line"].values, y + change)
+    assert np.array_equal(adjustment.group_by_name["line"].values, y)          # the original is untouched
+    design = np.column_stack([np.ones_like(t), t])
+    weights = np.diag(sigma ** -2)
+    gain = np.linalg.solve(design.T @ weights @ design, design.T @ weights)
+    assert np.allclose(again.solve().value("ab") - first.value("ab"), gain @ change, rtol=1e-10, atol=1e-12)
+    assert np.allclose(again.solve().covariance_prior, first.covariance_prior, rtol=1e-12)
+    with pytest.raises(ProblemError, match="no observation group 'other'"):
+        adjustment.reobserved({"other": y})
+
+
 def test_sigma0_scales_cofactors_not_covariances():
     t = np.arange(6.0)
     y = 2 + t + np.array([0.1, -0.2, 0.05, 0.3, -0.1, 0.0])

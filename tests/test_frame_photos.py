@@ -192,3 +192,32 @@ def test_a_frame_photo_without_an_exif_focal_length_has_its_principal_point_at_t
     assert sentence == "photo summits: principal point at the image centre (1500, 1000) ± 60 px (2 % of the width: " \
                        "an uncropped photo), c estimated"
     assert sentence in solution.to_dict()["answer"]["stations"]["col"]["defaults"]
+
+
+def test_a_station_height_known_to_a_sigma_adds_its_prior_to_the_normal_equations(script):
+    """[[stations]] z with sigma_z: the height a stochastic block; Σ = (N_free + e_z e_zᵀ/σ_z²)⁻¹ at the same
+    (exact) solution, and its σ_z between the held height's 0 and the free one's."""
+    free = adjust.solve(_exact_frame(script))
+    problem = _exact_frame(script)
+    from dataclasses import replace
+    known = adjust.solve(replace(problem, stations={"col": replace(problem.stations["col"], z=1500.0,
+                                                                   z_variance=25.0 ** 2)}))
+    assert known.redundancy == free.redundancy + 1
+    columns = free.adjustment.adjustment.columns
+    information = np.linalg.inv(free.adjustment.cofactor)
+    z = columns["station:col:z"]
+    information[z, z] += 1 / 25.0 ** 2
+    expected = np.linalg.inv(information)
+    station = columns["station:col"]
+    assert np.allclose(known.stations["col"].covariance, expected[station, station], rtol=1e-9)
+    assert known.stations["col"].sigma_z == pytest.approx(np.sqrt(expected[z, z][0, 0]), rel=1e-9)
+    assert 0 < known.stations["col"].sigma_z < free.stations["col"].sigma_z
+
+
+def test_a_station_sigma_z_needs_its_z(script):
+    data = script.problem_data("frame")
+    data["stations"] = [{"id": "col", "sigma_z": 5.0}]
+    with pytest.raises(ProblemError, match="sigma_z needs z"):
+        adjust.from_dict(data)
+    data["stations"] = [{"id": "col", "z": 1500.0, "sigma_z": 5.0}]
+    assert adjust.from_dict(data).stations["col"].z_variance == 25.0

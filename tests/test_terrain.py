@@ -135,3 +135,49 @@ def test_above_ground_needs_a_dem(tmp_path):
     data["stations"] = [{"id": "col", "above_ground": 1.6, "sigma_above_ground": 2.0}]
     with pytest.raises(ProblemError, match="needs a DEM"):
         adjust.from_dict(data, base=tmp_path)
+
+
+@pytest.mark.parametrize("lowered, fires", [(0.0, False), (300.0, True)])
+def test_a_camera_estimated_below_the_ground_says_so(tmp_path, lowered, fires):
+    """The scene's ten summits given ``lowered`` m too low: the free frame camera comes out as much lower, below
+    the DEM's ground under it (300 m ≫ 3 × hypot(σ_z, 9.7 m)), and the answer says so first."""
+    data, truth, ground = _scene(tmp_path)
+    for lm in data["landmarks"]:
+        lm["z"] -= lowered
+    solution = adjust.solve(adjust.from_dict(data, base=tmp_path))
+    station = solution.stations["col"]
+    assert station.z == pytest.approx(ground + 1.6 - lowered, abs=4 * station.sigma_z + 2)
+    found = [c for c in solution.caveats["col"] if "below the DEM's ground" in c]
+    assert bool(found) == fires
+    if fires:
+        assert found[0].startswith("station col: the camera's height") and "no camera stands there" in found[0]
+
+
+def test_an_exif_gps_prior_with_an_altitude_gives_the_frame_station_its_height(tmp_path):
+    """gps_prior_sigma_m on a photo whose EXIF has GPSAltitude: the station's z = the altitude ± 2 × the σ, a prior
+    of the height block (not held), beside the position fix."""
+    from PIL.TiffImagePlugin import IFDRational
+
+    from adjust.problem.exif import GPS_ALTITUDE_SIGMA_FACTOR
+    from helpers import write_jpeg
+    data, truth, ground = _scene(tmp_path)
+    free = adjust.solve(adjust.from_dict(data, base=tmp_path))
+    lon, lat = adjust.from_dict(data, base=tmp_path).georeference.lonlat(truth[None])[0]
+
+    def dms(value):
+        d = int(value)
+        m = int((value - d) * 60)
+        return IFDRational(d, 1), IFDRational(m, 1), IFDRational(round(((value - d) * 60 - m) * 60 * 1e4), 10_000)
+
+    altitude = round(ground + 1.6, 1)
+    write_jpeg(tmp_path / "p.jpg", (3000, 2000), gps={1: "N", 2: dms(lat), 3: "E", 4: dms(lon), 5: b"\x00",
+                                                       6: IFDRational(round(altitude * 10), 10)})
+    data["photos"][0].update(exif="p.jpg", gps_prior_sigma_m=5.0)
+    problem = adjust.from_dict(data, base=tmp_path)
+    station = problem.stations["col"]
+    assert station.z == pytest.approx(altitude) and station.z_variance == pytest.approx((GPS_ALTITUDE_SIGMA_FACTOR * 5) ** 2)
+    solution = adjust.solve(problem)
+    assert solution.adjustment.adjustment.blocks["station:col:z"].status == "stochastic"
+    assert solution.redundancy == free.redundancy + 3        # the fix (x, y) and the altitude
+    assert solution.stations["col"].sigma_z < free.stations["col"].sigma_z
+    assert solution.stations["col"].z == pytest.approx(altitude, abs=3 * solution.stations["col"].sigma_z)

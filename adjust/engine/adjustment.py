@@ -440,6 +440,25 @@ class Adjustment:
         return Adjustment(blocks, groups, sigma0=self.sigma0, linear_solver=self.linear_solver,
                           eliminate=self.eliminate, joint_priors=joint)
 
+    def reobserved(self, values, start=None):
+        """A copy observing other values: the same models, weights and priors (a what-if).
+
+        Parameters
+        ----------
+        values : dict
+            ``{group name: l}`` the new observation vector of each group named.
+        start : dict, optional
+            ``{block name: value}`` initial values, as :meth:`rescaled`.
+        """
+        groups = [replace(g, values=np.asarray(values[g.name], dtype=float)) if g.name in values else g
+                  for g in self.groups]
+        unknown = set(values) - {g.name for g in self.groups}
+        if unknown:
+            raise ProblemError(f"no observation group {sorted(unknown)[0]!r} to observe again")
+        copy = Adjustment(list(self.blocks.values()), groups, sigma0=self.sigma0, linear_solver=self.linear_solver,
+                          eliminate=self.eliminate, joint_priors=self.joint_priors)
+        return copy.rescaled(start=start) if start else copy
+
     def check_jacobians(self, rtol=1e-5, step=1e-6):
         """Compare every model's analytic Jacobian with central differences at the start values.
 

@@ -15,20 +15,26 @@ Each rule below is a function of the solution's public attributes with its thres
   across the image no lens has (:data:`FIELD_OF_VIEW_DEG`);
 * :func:`exif_caveats` — the EXIF GPS not consistent with the solution (the congruence test of
   :mod:`adjust.location.exif_check`), the optical axis far from GPSImgDirection (beyond :data:`FAR`
-  combined σ, the compass taken to :data:`COMPASS_SIGMA_DEG`).
+  combined σ, the compass taken to :data:`COMPASS_SIGMA_DEG`);
+* :func:`level_caveat` — a one-dimensional photo whose heights say its camera cannot have been level
+  (:func:`least_pitch`), pitched so its level model would put the station outside the stated region;
+* :func:`ground_caveat` — a frame photo's camera estimated below the DEM's ground (beyond :data:`FAR`
+  combined σ).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from adjust.errors import SolveError
 from adjust.location.frame_photos import reported_behind
 from adjust.models import HorizontalPhoto
 from adjust.models.geometry import compass_bearing
 from adjust.problem.defaults import FIELD_OF_VIEW_DEG
 
 __all__ = ["caveats", "camera_faults", "global_test_caveat", "redundancy_caveat", "camera_caveats", "exif_caveats",
-           "SMALL_REDUNDANCY", "FAR", "COMPASS_SIGMA_DEG"]
+           "level_caveat", "least_pitch", "level_shift", "camera_height", "ground_caveat", "SMALL_REDUNDANCY", "FAR", "COMPASS_SIGMA_DEG",
+           "EYE_HEIGHT_M"]
 
 #: Below this redundancy the region is called unchecked (r = 0) or barely checked (r = 1, 2).
 SMALL_REDUNDANCY = 3
@@ -36,6 +42,9 @@ SMALL_REDUNDANCY = 3
 FAR = 3.0
 #: σ [°] of a phone's GPSImgDirection (its compass): an assumption, stated in the caveat.
 COMPASS_SIGMA_DEG = 10.0
+#: The camera's height above the DEM's ground [m] for the level check when its station gives none (a hand
+#: held camera; stated in the caveat).
+EYE_HEIGHT_M = 1.6
 # The horizontal field of view 2·atan(W / 2c) [°] a photo can have been taken with is
 # adjust.problem.defaults.FIELD_OF_VIEW_DEG (a 1000 mm lens on a full frame sees 2.1°, a phone's ultra-wide
 # 120°; a fisheye is no central projection): outside, the principal distance fitted is implausible.
@@ -154,11 +163,141 @@ def exif_caveats(solution, photo):
     return out
 
 
+def least_pitch(elevations, half_view):
+    """The pitch [rad] nearest to level at which a camera sees every elevation angle (rad) within ±``half_view``
+    of its axis: 0 when a level camera sees them all, None when no pitch does (they span more than the view)."""
+    low, high = float(np.min(elevations)), float(np.max(elevations))
+    if high - low > 2 * half_view:
+        return None
+    return high - half_view if high > half_view else low + half_view if low < -half_view else 0.0
+
+
+def camera_height(problem, station_id, xy):
+    """(h [m], how it is known) of a one-dimensional photo's camera: its station's z, or the DEM's ground under
+    ``xy`` plus ``above_ground`` (:data:`EYE_HEIGHT_M` when not given); None when neither is there."""
+    station = problem.stations[station_id]
+    if station.z is not None:
+        return station.z, "its station's z"
+    if problem.terrain is None:
+        return None
+    ground = float(problem.surface(np.asarray(xy, dtype=float)[None, :])[0][0])
+    if not np.isfinite(ground):
+        return None
+    above = station.above_ground if station.above_ground is not None else EYE_HEIGHT_M
+    return ground + above, f"{above:g} m above the DEM's ground"
+
+
+def level_shift(solution, photo, pitch, height):
+    """The station shift [m] (2,) when a 1-D photo's u are those of its camera at the solution pitched by
+    ``pitch`` [rad] (camera at ``height`` [m], the landmarks at their z): the solution's adjustment observing
+    u + δu (:meth:`~adjust.engine.adjustment.Adjustment.reobserved`, same weights, started at the solution) solved
+    again, δu = u(pitch) − u(level) of the tilted model (:class:`~adjust.models.tilted.TiltedPhoto`, curvature
+    and refraction), which at pitch 0 is the 1-D model. None when the photo's u are no observation group (the
+    cross-ratio model) or the adjustment of u + δu does not converge."""
+    from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto
+
+    result = solution.adjustment
+    group = f"photo:{photo.id}"
+    if group not in result.adjustment.group_by_name or not isinstance(result.adjustment.group_by_name[group].model,
+                                                                         HorizontalPhoto):
+        return None
+    problem = solution.problem
+    station = solution.stations[photo.station]
+    parameters = solution.cameras[photo.id].parameters
+    kappa = parameters["kappa"].value
+    interior = np.array([parameters["principal_distance"].value, parameters["principal_point"].value, 0.0])
+    blocks = []
+    for k in photo.landmarks:
+        blocks += [problem.landmarks[k].xy, np.array([problem.landmarks[k].z])]
+    model = TiltedPhoto(len(photo.landmarks), curvature=EARTH_CURVATURE)
+    pitched, level = (model.predict(station.xy, np.array([height]), np.array([kappa, tilt, 0.0]), interior,
+                                    np.zeros(1), *blocks)[0::2] for tilt in (pitch, 0.0))
+    adjustment = result.adjustment
+    start = {name: result.value(name) for name, block in adjustment.blocks.items() if block.estimated}
+    again = adjustment.reobserved({group: adjustment.group_by_name[group].values + pitched - level}, start=start)
+    try:
+        moved = again.solve()
+    except SolveError:               # the pitched u have no solution near this one: no shift to state
+        return None
+    return moved.value(f"station:{photo.station}") - station.xy
+
+
+def level_caveat(solution, photo):
+    """The sentence when the heights contradict a one-dimensional photo's level camera and it matters, else None.
+
+    It needs the heights of all the photo's landmarks (``z`` or the DEM), the camera's (its station's ``z``, or
+    the DEM under the station plus ``above_ground``) and the image's height H (the photo file: a level camera
+    sees ±β = ±atan(H / 2c) about the horizon). When a level camera could not have seen the landmarks' elevation
+    angles, the least pitch that shows them all (:func:`least_pitch`) is applied to the camera at the solution,
+    and the caveat fires if the station the 1-D model then gives (:func:`level_shift`) lies outside the stated
+    region. Problems with frame photos are not checked (a frame photo's pitch is solved).
+    """
+    problem = solution.problem
+    if photo.camera == "frame" or any(p.camera == "frame" for p in problem.photos):
+        return None
+    station, camera = solution.stations.get(photo.station), solution.cameras.get(photo.id)
+    if station is None or camera is None or "kappa" not in camera.parameters or photo.exif is None:
+        return None
+    if any(problem.landmarks[k].z is None for k in photo.landmarks):
+        return None
+    known = camera_height(problem, photo.station, station.xy)
+    c = camera.principal_distance
+    if known is None or not c or c <= 0:
+        return None
+    height, source = known
+    from adjust.models.tilted import EARTH_CURVATURE
+    points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
+    z = np.array([problem.landmarks[k].z for k in photo.landmarks])
+    distance = np.linalg.norm(points - station.xy, axis=1)
+    elevation = np.arctan2(z - height - EARTH_CURVATURE * distance ** 2, distance)
+    half_view = float(np.arctan(photo.exif.info.height / (2 * c)))
+    pitch = least_pitch(elevation, half_view)
+    span = (f"from the station (camera at {height:.0f} m, {source}) the landmarks lie at elevation angles "
+            f"{np.degrees(elevation.min()):+.1f}° to {np.degrees(elevation.max()):+.1f}°")
+    if pitch is None:
+        return (f"photo {photo.id}: {span}, more than its view of {np.degrees(2 * half_view):.1f}° (c = {c:.0f} px, "
+                f"{photo.exif.info.height} px high) can hold at any pitch: a height or a landmark is wrong, or the "
+                f"camera is not at this station")
+    if pitch == 0.0:
+        return None
+    shift = level_shift(solution, photo, pitch, height)
+    if shift is None:
+        return None
+    k, _ = station.region_scale
+    if float(shift @ np.linalg.solve(station.covariance, shift)) <= k * k:
+        return None
+    outside = [name for name, e in zip(photo.landmarks, elevation) if abs(e) > half_view]
+    return (f"photo {photo.id}: the one-dimensional model assumes a level camera, but {span}: a level camera's "
+            f"view of ±{np.degrees(half_view):.1f}° does not reach {', '.join(outside)}; pitched the least that shows "
+            f"them all ({np.degrees(pitch):+.1f}°) its station would be {np.hypot(*shift):.0f} m from this answer, "
+            f"outside the {100 * station.confidence:g} % region — give v with camera = \"frame\" to solve the pitch")
+
+
+def ground_caveat(solution, station_id):
+    """The sentence when a station's estimated height (a frame photo's) lies more than :data:`FAR` combined σ
+    below the DEM's ground under it (σ of the height and :data:`~adjust.problem.dem.DEM_SIGMA_M`), else None."""
+    from adjust.problem.dem import DEM_SIGMA_M
+    problem, station = solution.problem, solution.stations[station_id]
+    if problem.terrain is None or station.z is None:
+        return None
+    ground = float(problem.surface(np.asarray(station.xy, dtype=float)[None, :])[0][0])
+    if not np.isfinite(ground):
+        return None
+    combined = float(np.hypot(station.sigma_z or 0.0, DEM_SIGMA_M))
+    if station.z >= ground - FAR * combined:
+        return None
+    return (f"station {station_id}: the camera's height {station.z:.0f} m is {ground - station.z:.0f} m below the DEM's "
+            f"ground ({ground:.0f} m) under it, {(ground - station.z) / combined:.1f} combined σ: no camera stands "
+            f"there — a misidentified landmark, a wrong height, or a station that is elsewhere")
+
+
 def caveats(solution):
     """``{station id: [sentence, …]}`` for every station of a solution (an empty list: none)."""
     shared = [c for c in (global_test_caveat(solution), redundancy_caveat(solution)) if c]
-    out = {sid: list(shared) for sid in solution.stations}
+    out = {sid: list(shared) + [c for c in (ground_caveat(solution, sid),) if c] for sid in solution.stations}
     for photo in solution.problem.photos:
         if photo.station in out:
-            out[photo.station] += camera_caveats(solution, photo) + exif_caveats(solution, photo)
+            level = level_caveat(solution, photo)
+            out[photo.station] += camera_caveats(solution, photo) + exif_caveats(solution, photo) + \
+                ([level] if level else [])
     return out

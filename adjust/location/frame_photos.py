@@ -58,7 +58,8 @@ class FrameStart:
 def height_blocks(problem, heights):
     """Blocks for the heights of the landmarks that have one, and of the stations in ``heights``.
 
-    ``heights``: ``{station id: (z, fixed)}``.
+    ``heights``: ``{station id: (z, fixed)}``; a station's height known to a σ (``sigma_z``) is a stochastic
+    block with that prior.
     """
     blocks = []
     for lid, landmark in problem.landmarks.items():
@@ -67,7 +68,11 @@ def height_blocks(problem, heights):
             blocks.append(ParameterBlock(f"landmark:{lid}:z", [landmark.z], ("z",), status,
                                          None if status == FIXED else [[landmark.z_variance]]))
     for sid, (z, fixed) in heights.items():
-        blocks.append(ParameterBlock(f"station:{sid}:z", [z], ("z",), FIXED if fixed else FREE))
+        variance = problem.stations[sid].z_variance
+        if variance is not None and not fixed:
+            blocks.append(ParameterBlock(f"station:{sid}:z", [z], ("z",), STOCHASTIC, [[variance]]))
+        else:
+            blocks.append(ParameterBlock(f"station:{sid}:z", [z], ("z",), FIXED if fixed else FREE))
     return blocks
 
 

@@ -200,7 +200,8 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto", given_
 def terrain_groups(problem):
     """The observation of each station on the terrain (``above_ground``): h = z − s(x, y) with its σ
     (:class:`~adjust.models.terrain.HeightAboveSurface` on the problem's DEM)."""
-    stations = [s for s in problem.stations.values() if s.above_ground is not None]
+    stations = [s for s in problem.stations.values() if s.above_ground is not None
+                and any(p.camera == "frame" for p in problem.photos_of(s.id))]     # 1-D: the level check only
     if not stations:
         return []
     from adjust.models.terrain import HeightAboveSurface
@@ -301,7 +302,8 @@ def _station_heights(problem, initial, frames):
         framed = [p for p in sorted(problem.photos_of(sid), key=lambda p: -len(p.landmarks)) if p.id in frames]
         if not framed:
             continue
-        heights[sid] = (station.z, True) if station.z is not None else (float(frames[framed[0].id].centre[2]), False)
+        heights[sid] = ((station.z, station.z_variance is None) if station.z is not None
+                        else (float(frames[framed[0].id].centre[2]), False))
         if station.above_ground is not None and station.z0 is None:      # the ground under the start, and above it
             ground = problem.surface(np.array(initial[sid]["xy"]))[0][0]
             if np.isfinite(ground):
@@ -482,8 +484,9 @@ def _solve(problem, method, model, alpha, alpha0, beta0, confidence, vce, robust
     problem, warnings = without_unused_landmarks(problem)
     warnings += check_problem(problem)
     if problem.terrain is not None and not any(p.camera == "frame" for p in problem.photos):
-        warnings.append(f"{problem.source}: dem {problem.terrain.path} changes nothing: only frame photos "
-                        f"(camera = \"frame\", with v) use heights")
+        warnings.append(f"{problem.source}: dem {problem.terrain.path} changes no estimate: only frame photos "
+                        f"(camera = \"frame\", with v) use heights; it serves the check of the one-dimensional "
+                        f"photos' level assumption (their caveats)")
     if method == "closed-form":
         return _closed_form(problem, confidence, warnings, max_sight)
     adjustment, initial = build_adjustment(problem, model, linear_solver)

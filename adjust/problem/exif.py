@@ -32,7 +32,7 @@ from dataclasses import asdict, dataclass
 from adjust.errors import ProblemError
 
 __all__ = ["ExifInfo", "PhotoExif", "read_exif", "apply_exif", "EXIF_FIELDS", "DEFAULT_GPS_SIGMA_M", "FOCAL_SIGMA",
-           "PRINCIPAL_POINT_SIGMA"]
+           "PRINCIPAL_POINT_SIGMA", "GPS_ALTITUDE_SIGMA_FACTOR"]
 
 #: σ [m] of an EXIF GPS position that states none: a phone's fix outdoors (an assumption; set gps_sigma_m).
 DEFAULT_GPS_SIGMA_M = 10.0
@@ -42,6 +42,9 @@ FOCAL_SIGMA = 0.02
 #: (an assumption: the two phone photos of examples/real_photos whose u fit a camera, Nürnberg and Frankfurt,
 #: fitted at their stated positions put u0 at −2.3 % and +0.9 % of the width from the centre, docs/validation.md).
 PRINCIPAL_POINT_SIGMA = 0.02
+#: σ of a GPS altitude as a multiple of the fix's horizontal σ (GNSS heights are 1.5–2 times worse than
+#: positions); the altitude is taken as EXIF defines it, above sea level, as a DEM's heights are.
+GPS_ALTITUDE_SIGMA_FACTOR = 2.0
 #: diagonal of the 24 × 36 mm frame [mm]
 FULL_FRAME_DIAGONAL = math.hypot(24.0, 36.0)
 
@@ -246,14 +249,15 @@ def apply_exif(rd, data, georeference, base):
     as priors with their σ (``sigma_focal`` …), not as constants; such a frame photo without a focal length
     in its EXIF gets the principal point (W/2, H/2) to the same σ, c estimated; a photo
     with ``gps_prior_sigma_m`` adds a ``[[positions]]`` fix of its station at the EXIF GPS (in the
-    problem's plane: it must be geographic).  Returns ``(data, {photo index: PhotoExif})``: a copy
+    problem's plane: it must be geographic) and, with an altitude, the station's ``z`` = GPSAltitude ±
+    :data:`GPS_ALTITUDE_SIGMA_FACTOR` × its σ (unless the file gives the station a height).  Returns ``(data, {photo index: PhotoExif})``: a copy
     without the EXIF fields, which :func:`adjust.problem.file.from_dict` validates as usual.
     ``base`` None: no file may be named (``adjust serve`` reads no file the user did not give it).
     """
     photos = data.get("photos")
     if not isinstance(photos, list) or not any(isinstance(e, dict) and set(EXIF_FIELDS) & set(e) for e in photos):
         return data, {}
-    out, used, positions = dict(data), {}, []
+    out, used, positions, altitudes = dict(data), {}, [], {}
     out["photos"] = []
     for i, entry in enumerate(photos):
         if not isinstance(entry, dict) or not set(EXIF_FIELDS) & set(entry):
@@ -312,9 +316,28 @@ def apply_exif(rd, data, georeference, base):
             xy = georeference.from_wgs84([[info.lon, info.lat]])[0]
             k = float(georeference.scale(xy)[0])
             positions.append({"point": entry.get("station"), "xy": xy.tolist(), "sigma": k * sigma})
+            if info.altitude is not None:
+                altitudes[entry.get("station")] = (info.altitude, GPS_ALTITUDE_SIGMA_FACTOR * sigma)
         used[i] = PhotoExif(info, sigma, source, prior_sigma is not None, calibrated, centred)
         out["photos"].append(entry)
     if positions:
         given = data.get("positions", [])
         out["positions"] = (given if isinstance(given, list) else []) + positions
+    if altitudes:
+        out["stations"] = _with_altitudes(data.get("stations"), altitudes)
     return out, used
+
+
+def _with_altitudes(stations, altitudes):
+    """The ``[[stations]]`` entries with each station's EXIF GPS altitude as ``z`` ± ``sigma_z`` (a prior),
+    unless the file gives the station a height already (``z``, ``z0`` or ``above_ground``)."""
+    entries = list(stations) if isinstance(stations, list) else []
+    named = {e.get("id"): i for i, e in enumerate(entries) if isinstance(e, dict)}
+    for station, (altitude, sigma) in altitudes.items():
+        if station in named:
+            entry = entries[named[station]]
+            if not {"z", "z0", "above_ground"} & set(entry):
+                entries[named[station]] = {**entry, "z": altitude, "sigma_z": sigma}
+        else:
+            entries.append({"id": station, "z": altitude, "sigma_z": sigma})
+    return entries

@@ -202,7 +202,8 @@ class Photo:
 
 @dataclass(frozen=True)
 class Station:
-    """A camera station; ``xy0`` an optional initial value [m]; ``z`` a known height or ``z0`` a start."""
+    """A camera station; ``xy0`` an optional initial value [m]; ``z`` a known height (with ``z_variance``: known
+    to a σ, a prior) or ``z0`` a start."""
 
     id: str
     xy0: np.ndarray | None = None
@@ -214,6 +215,8 @@ class Station:
     #: ``sigma_above_ground``; :mod:`adjust.models.terrain`); None: the height is not tied to the terrain
     above_ground: float | None = None
     above_ground_variance: float | None = None
+    #: the variance [m²] of ``z`` (``sigma_z``: a height known to a σ, e.g. a GPS altitude); None: z is held
+    z_variance: float | None = None
 
 
 @dataclass(frozen=True)
@@ -514,7 +517,7 @@ def from_dict(data, source="<problem>", base=None, files=True):
     for i, entry in enumerate(data.get("stations", [])):
         where = f"stations[{i}]"
         rd.table(entry, where)
-        rd.keys(entry, where, required=("id",), optional=("xy0", "name", "z", "z0", "above_ground",
+        rd.keys(entry, where, required=("id",), optional=("xy0", "name", "z", "sigma_z", "z0", "above_ground",
                                                           "sigma_above_ground"))
         ident = rd.text(entry["id"], f"{where}.id")
         if ident in stations:
@@ -524,6 +527,11 @@ def from_dict(data, source="<problem>", base=None, files=True):
             rd.fail(where, "give z (a known height) or z0 (a start), not both")
         z = rd.number(entry["z"], f"{where}.z") if "z" in entry else None
         z0 = rd.number(entry["z0"], f"{where}.z0") if "z0" in entry else None
+        z_variance = None
+        if "sigma_z" in entry:
+            if z is None:
+                rd.fail(f"{where}.sigma_z", "sigma_z needs z (the height it is the σ of)")
+            z_variance = rd.number(entry["sigma_z"], f"{where}.sigma_z", positive=True) ** 2
         above = variance = None
         if "above_ground" in entry or "sigma_above_ground" in entry:
             for key in ("above_ground", "sigma_above_ground"):
@@ -536,7 +544,7 @@ def from_dict(data, source="<problem>", base=None, files=True):
                 rd.fail(where, "give z (a known height) or above_ground (a height above the DEM), not both")
             above = rd.number(entry["above_ground"], f"{where}.above_ground")
             variance = rd.number(entry["sigma_above_ground"], f"{where}.sigma_above_ground", positive=True) ** 2
-        stations[ident] = Station(ident, xy0, z, z0, rd.name(entry, where), above, variance)
+        stations[ident] = Station(ident, xy0, z, z0, rd.name(entry, where), above, variance, z_variance)
 
     photos = []
     if "photos" in data and (not isinstance(data["photos"], list) or not data["photos"]):
@@ -784,7 +792,7 @@ def _check_counts(rd, problem):
             rd.fail(f"photos ({names})",
                     f"station {station.id!r} is not determined: its photos give {conditions} condition(s) "
                     f"for its {unknowns} coordinates ({hint})")
-        if (station.z is not None or station.z0 is not None or station.above_ground is not None) \
-                and not any(p.camera == "frame" for p in photos):
-            rd.fail(f"stations ({station.id})", "z, z0 or above_ground given, but no frame photo is taken from this "
-                    "station: only frame photos use heights")
+        if station.z0 is not None and not any(p.camera == "frame" for p in photos):
+            rd.fail(f"stations ({station.id})", "z0 given, but no frame photo is taken from this station: only frame "
+                    "photos estimate a height (a one-dimensional photo's station takes z or above_ground, the "
+                    "camera's height for the check of its level assumption)")
