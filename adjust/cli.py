@@ -11,6 +11,7 @@ output path), 3 when the problem cannot be solved
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import warnings
 from contextlib import contextmanager
@@ -23,6 +24,7 @@ from adjust.engine.adjustment import LINEAR_SOLVERS, SPARSE_THRESHOLD
 from adjust.batch.design import OBJECTIVES, rank_subsets
 from adjust.errors import ProblemError, SolveError, exit_status, one_line
 from adjust.output.files import FIGURE_SUFFIXES, check_output, check_outputs, json_text, staged, write_json
+from adjust.problem.text import visible
 from adjust.location.solver import METHODS, MODELS, solve
 from adjust.problem.file import load
 from adjust.stats.robust import ESTIMATORS
@@ -36,18 +38,31 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"adjust: error: {message}\n")
 
 
+#: the exit statuses of every command, as ``adjust --help`` lists them (docs/usage.md)
+EXIT_STATUSES = """exit status:
+  0    done (solved, written)
+  1    an internal error of this program (please report it with the input)
+  2    bad input: a file, a field, an argument, an output path; an input that is no regular file
+  3    well-formed but not solvable (degenerate geometry, singular normal matrix, no convergence)
+  130  interrupted (Ctrl-C)
+  141  the reader of the standard output went away (| head)
+errors are one line on stderr; "python -m adjust" is the same command"""
+
+
 def _parser():
-    parser = _Parser(prog="adjust", description="Least-squares location of the station of a photograph.")
+    parser = _Parser(prog="adjust", description="Least-squares location of the station of a photograph.",
+                     epilog=EXIT_STATUSES, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--version", action="version", version=f"adjust {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     p = commands.add_parser("solve", help="locate the station(s) of a problem file",
                             description="Solve a problem file (TOML or JSON) and print a report.")
-    p.add_argument("file", help="problem file (.toml or .json)")
+    p.add_argument("file", help="problem file (.toml or .json; - reads it from the standard input)")
     p.add_argument("--method", choices=METHODS, default="adjustment",
                    help="Gauss-Markov adjustment (default) or the article's closed form")
     p.add_argument("--model", choices=MODELS, default="collinearity",
                    help="functional model of the adjustment (default: collinearity)")
-    p.add_argument("--json", metavar="OUT", help="write the result as JSON (atomically)")
+    p.add_argument("--json", metavar="OUT", help="write the result as JSON (atomically; - the standard output, "
+                                                 "instead of the report)")
     p.add_argument("--alpha", type=float, default=0.05, help="significance level of the global test (0.05)")
     p.add_argument("--alpha0", type=float, default=0.001,
                    help="significance level of data snooping, per observation (0.001)")
@@ -105,7 +120,7 @@ def _parser():
                                         "the predictions (bands derived from the number of runs).")
     m.add_argument("file", help="problem file (photos of projective or calibrated cameras)")
     m.add_argument("--runs", type=int, required=True, metavar="N", help="number of simulated observation sets")
-    m.add_argument("--seed", type=int, default=0, metavar="S", help="seed of the draws (0)")
+    m.add_argument("--seed", type=_seed, default=0, metavar="S", help="seed of the draws (0; a whole number ≥ 0)")
     m.add_argument("--alpha", type=float, default=0.01, help="family-wise significance level of the tests (0.01)")
     m.add_argument("--json", metavar="OUT", help="write the comparison as JSON (atomically)")
     m.add_argument("--scheduler", metavar="ADDRESS", help="solve the chunks of runs on this Dask cluster")
@@ -342,12 +357,57 @@ def _solution_outputs(args, solution):
 
     for option, path, write in (("--geojson", args.geojson, geojson), ("--kml", args.kml, kml),
                                 ("--plot", args.plot, plot), ("--plot-residuals", args.plot_residuals, residuals)):
-        if path is None:
+        if path is None or path == "-":
             continue
         try:
             write(path, solution)
         except OSError as exc:
             raise ProblemError(f"{path}: cannot write {option} output ({exc.strerror})") from None
+
+
+def _stdout_output(args):
+    """The option of ``adjust solve`` whose output is ``-`` (the standard output, instead of the report), or
+    None; at most one, and a text one (--json, --geojson, --kml)."""
+    dashes = [o for o, p in (("--json", args.json), ("--geojson", args.geojson), ("--kml", args.kml),
+                             ("--plot", args.plot), ("--plot-residuals", args.plot_residuals)) if p == "-"]
+    if len(dashes) > 1:
+        raise ProblemError(f"{' and '.join(dashes)}: only one output may be - (the standard output)")
+    if dashes and dashes[0].startswith("--plot"):
+        raise ProblemError(f"{dashes[0]}: a figure is no text for the standard output; give a file name")
+    return dashes[0] if dashes else None
+
+
+def _output_text(option, solution):
+    """The text ``option`` (--json, --geojson, --kml) writes, for the standard output."""
+    if option == "--json":
+        return json_text(solution.to_dict())
+    if option == "--geojson":
+        from adjust.output.geojson import geojson_text
+        return geojson_text(solution)
+    from adjust.output.kml import to_kml
+    return to_kml(solution)
+
+
+def _read_stdin():
+    """The problem ``adjust solve -`` reads from the standard input: JSON if it starts with "{", else TOML;
+    files it names (exif, dem) relative to the working folder."""
+    from pathlib import Path
+
+    from adjust.problem.file import loads
+    text = sys.stdin.buffer.read()
+    kind = "json" if text.lstrip(b"\xef\xbb\xbf \t\r\n")[:1] == b"{" else "toml"
+    return loads(text, "<stdin>", kind, base=Path.cwd())
+
+
+def _seed(text):
+    """A seed of numpy's generator: a whole number ≥ 0 (argparse's type: its error is exit 2)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number ≥ 0, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected a whole number ≥ 0, got {value}")
+    return value
 
 
 def main(argv=None):
@@ -358,7 +418,26 @@ def main(argv=None):
     """
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        return _main(argv)
+        stderr = sys.stderr
+        sys.stderr = _Visible(stderr)     # a file name or a field may hold an ESC, a BEL, a U+202E: shown escaped
+        try:
+            return _main(argv)
+        finally:
+            sys.stderr = stderr
+
+
+class _Visible:
+    """A text stream that writes what it is given with the characters no text may hold made visible
+    (:func:`adjust.problem.text.visible`; newlines, tabs and the progress line's carriage returns kept)."""
+
+    def __init__(self, stream):
+        self.stream = stream
+
+    def write(self, text):
+        return self.stream.write(visible(text, keep="\n\t\r"))
+
+    def __getattr__(self, name):
+        return getattr(self.stream, name)
 
 
 def _main(argv):
@@ -366,6 +445,10 @@ def _main(argv):
         args = _parser().parse_args(argv)
     except SystemExit as exc:  # usage errors (status 2), --help and --version (status 0)
         return exc.code if isinstance(exc.code, int) else 2
+    if sys.stdout is None and not getattr(args, "quiet", False):      # started with stdout closed (>&-)
+        print("adjust: error: standard output is closed: nowhere to print the report (give --quiet, or redirect "
+              "it)", file=sys.stderr)
+        return 2
     try:
         if args.command == "stereo-precision":
             _stereo_precision(args)
@@ -390,10 +473,12 @@ def _main(argv):
         if args.command == "exif":
             _exif(args)
             return 0
-        check_outputs([("--json", args.json, None), ("--plot", args.plot, FIGURE_SUFFIXES),
-                       ("--plot-residuals", args.plot_residuals, FIGURE_SUFFIXES), ("--geojson", args.geojson, None),
-                       ("--kml", args.kml, None)], inputs=[args.file])
-        problem = load(args.file)
+        to_stdout = _stdout_output(args)
+        check_outputs([(o, None if o == to_stdout else p, s) for o, p, s in
+                       (("--json", args.json, None), ("--plot", args.plot, FIGURE_SUFFIXES),
+                        ("--plot-residuals", args.plot_residuals, FIGURE_SUFFIXES), ("--geojson", args.geojson, None),
+                        ("--kml", args.kml, None))], inputs=[] if args.file == "-" else [args.file])
+        problem = _read_stdin() if args.file == "-" else load(args.file)
         for option in ("geojson", "kml"):
             if getattr(args, option):   # before solving: no output is written for a problem that cannot be exported
                 from adjust.output.geojson import require_georeference
@@ -402,7 +487,7 @@ def _main(argv):
                          beta0=args.beta0, confidence=args.confidence, vce=args.vce, robust=args.robust,
                          backend=args.backend, linear_solver=args.linear_solver, max_sight=_max_sight(args))
         with staged():                 # every output or none: a failure half-way replaces nothing
-            if args.json:
+            if args.json and to_stdout != "--json":
                 try:
                     write_json(args.json, solution.to_dict())
                 except OSError as exc:
@@ -410,7 +495,9 @@ def _main(argv):
             _solution_outputs(args, solution)
         for warning in solution.warnings:
             print(f"adjust: warning: {warning}", file=sys.stderr)
-        if not args.quiet:
+        if to_stdout is not None:      # the one output given as -, instead of the report
+            sys.stdout.write(_output_text(to_stdout, solution))
+        elif not args.quiet:
             if args.format == "json":
                 sys.stdout.write(json_text(solution.to_dict()))
             else:
@@ -418,6 +505,13 @@ def _main(argv):
     except (ProblemError, SolveError) as exc:
         print(one_line(exc, getattr(args, "file", "the batch")), file=sys.stderr)
         return exit_status(exc)
+    except BrokenPipeError:    # the reader of stdout went away (| head): stop quietly, as a filter does
+        try:
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())     # Python's flush at exit would complain again
+        except (OSError, ValueError, AttributeError):
+            pass
+        return 141
     except OSError as exc:     # an output that could not be put in place (disk full, permissions)
         print(f"adjust: error: {exc.filename or 'output'}: {exc.strerror or exc}", file=sys.stderr)
         return 2

@@ -6,9 +6,18 @@ status 2 (bad input) and :class:`SolveError` and its subclasses to exit status 3
 (the input is well formed but the adjustment cannot be carried out).
 """
 
-__all__ = ["AdjustError", "ProblemError", "SolveError",
-           "SingularConfigurationError", "ConvergenceError", "JacobianError", "one_line", "exit_status"]
+__all__ = ["AdjustError", "ProblemError", "SolveError", "SingularConfigurationError", "ConvergenceError",
+           "JacobianError", "one_line", "exit_status", "DISTRIBUTION", "install_hint"]
 
+
+#: The name this program is installed by (``pip install adjust-engine``; "adjust" on the index is another
+#: project's, checked on pypi.org on 2026-12-23); the import name and the command stay ``adjust``.
+DISTRIBUTION = "adjust-engine"
+
+
+def install_hint(extra):
+    """``pip install 'adjust-engine[dem]'``: the command that installs an optional part (an extra)."""
+    return f"pip install '{DISTRIBUTION}[{extra}]'"
 
 class AdjustError(Exception):
     """Base class of all errors raised by `adjust`."""

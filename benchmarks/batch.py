@@ -50,6 +50,7 @@ from adjust.location.stack import CHUNK, kernel_engine, pack_stack, prepare_stac
 ROOT = Path(__file__).resolve().parent.parent
 
 
+
 def problems(count, path, first=None, seed=1):
     """``count`` noisy copies of the (one-photo, projective) problem in ``path``, with its first landmarks."""
     base = adjust.load(path)
@@ -298,7 +299,7 @@ def main(argv=None):
     parser.add_argument("--first", type=int, help="keep only the photo's first N landmarks")
     args = parser.parse_args(argv)
     batch_problems = problems(args.count, args.problem, args.first)
-    print(f"{args.problem}{'' if args.first is None else f' (first {args.first} landmarks)'}: "
+    print(f"{os.path.relpath(args.problem, ROOT)}{'' if args.first is None else f' (first {args.first} landmarks)'}: "
           f"{len(batch_problems[0].photos[0].landmarks)} landmarks")
     loop_problems = batch_problems[:args.loop_count]
     models = [whitened(p) for p in loop_problems]

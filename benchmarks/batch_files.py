@@ -93,7 +93,7 @@ def main():
                                  work / "killed", work / "sequential", args.kill_at)
     names = sorted(os.listdir(work / "sequential"))
     match, mismatch, errors = filecmp.cmpfiles(work / "sequential", work / "dask", names, shallow=False)
-    print(f"{args.count} files in {work}; {len(match)} outputs identical byte for byte, "
+    print(f"{args.count} files in a temporary folder; {len(match)} outputs identical byte for byte, "
           f"{len(mismatch) + len(errors)} differ or are missing; {os.cpu_count()} processors")
     print(f"{'run':40} {'wall s':>8} {'ms/file':>8}  summary")
     for label, seconds, summary in rows:

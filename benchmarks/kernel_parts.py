@@ -37,6 +37,7 @@ REPS = 10
 
 
 @njit(error_model="numpy")
+
 def _closed_forms(landmarks, u, directions, reps):
     total = 0.0
     for _ in range(reps):
@@ -141,7 +142,7 @@ def main(argv=None):
             times.append(time.perf_counter() - start)
         rows.append((name, min(times) / args.count * 1e6))
     solved = bc.solve_stack(s)
-    print(f"{args.problem}: {args.count} copies, {s.u.shape[1]} landmarks, iterations "
+    print(f"{os.path.relpath(args.problem, ROOT)}: {args.count} copies, {s.u.shape[1]} landmarks, iterations "
           f"{np.bincount(solved.iterations).tolist()} (count per number)")
     for name, micro in rows:
         print(f"{name:56s} {micro:7.3f} µs")

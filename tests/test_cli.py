@@ -224,3 +224,75 @@ def test_plot_to_an_unknown_format_is_an_input_error(capsys, tmp_path, repo_root
     status, _, err = run(capsys, "solve", repo_root / "examples/barcelona_port.toml", "--quiet",
                          "--plot", tmp_path / "map.gif")
     assert status == 2 and ".png, .svg or .pdf" in err
+
+
+@pytest.mark.parametrize("kind", ["json", "toml"])
+def test_an_integer_of_5000_digits_is_an_input_error(tmp_path, capsys, kind):
+    """Python refuses to convert more than 4300 digits (a ValueError inside the parser): exit 2, one line."""
+    digits = "9" * 5000
+    text = (f'{{"landmarks": [{{"id": "A", "xy": [{digits}, 1.0], "sigma": 1}}]}}' if kind == "json" else
+            f'[[landmarks]]\nid = "A"\nxy = [{digits}, 1.0]\nsigma = 1.0\n')
+    (tmp_path / f"p.{kind}").write_text(text)
+    assert main(["solve", str(tmp_path / f"p.{kind}")]) == 2
+    (line,) = capsys.readouterr().err.splitlines()
+    assert line.startswith(f"adjust: error: {tmp_path / f'p.{kind}'}: a number beyond what a problem file can hold")
+
+
+def test_a_negative_seed_is_a_usage_error(capsys, repo_root):
+    assert main(["simulate", str(repo_root / "examples/barcelona_port.toml"), "--runs", "5", "--seed", "-1"]) == 2
+    assert "--seed: expected a whole number ≥ 0, got -1" in capsys.readouterr().err
+
+
+def test_a_closed_stdout_is_refused_before_any_work_and_quiet_runs(tmp_path, repo_root):
+    example = str(repo_root / "examples/barcelona_port.toml")
+    run = subprocess.run(f'"{sys.executable}" -m adjust.cli solve "{example}" --json out.json >&-', shell=True,
+                         cwd=tmp_path, capture_output=True, text=True)
+    assert run.returncode == 2 and "standard output is closed" in run.stderr and not (tmp_path / "out.json").exists()
+    run = subprocess.run(f'"{sys.executable}" -m adjust.cli solve "{example}" --json out.json --quiet >&-', shell=True,
+                         cwd=tmp_path, capture_output=True, text=True)
+    assert run.returncode == 0 and (tmp_path / "out.json").is_file()
+
+
+def test_a_reader_that_goes_away_stops_the_report_quietly(repo_root):
+    """stdout a pipe closed before the report is written (| head): exit 141 and no traceback."""
+    process = subprocess.Popen([sys.executable, "-m", "adjust.cli", "solve",
+                                str(repo_root / "examples/city_archive/city_archive.toml"), "--format", "json"],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process.stdout.close()
+    _, err = process.communicate(timeout=300)
+    assert process.returncode == 141 and b"Traceback" not in err and b"internal error" not in err
+
+
+def test_a_dash_reads_the_problem_from_stdin_and_writes_one_output_to_stdout(tmp_path, repo_root):
+    example = repo_root / "examples/barcelona_port.toml"
+    expected = subprocess.run([sys.executable, "-m", "adjust", "solve", str(example), "--json", "f.json", "--quiet"],
+                              cwd=tmp_path, capture_output=True, text=True, check=True)
+    assert expected.stdout == ""
+    from_file = json.loads((tmp_path / "f.json").read_text())
+    run = subprocess.run([sys.executable, "-m", "adjust", "solve", "-", "--json", "-"], cwd=tmp_path,
+                         input=example.read_text(), capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    piped = json.loads(run.stdout)                       # the JSON alone: no report around it
+    assert piped["source"] == "<stdin>" and piped["stations"] == from_file["stations"]
+    assert piped["source_sha256"] is None and from_file["source_sha256"]
+    as_json = subprocess.run([sys.executable, "-m", "adjust", "solve", "-"], cwd=tmp_path,
+                             input=json.dumps({"landmarks": [{"id": k, "xy": v["given"]} for k, v in
+                                                             from_file["landmarks"].items()],
+                                               "photos": [{"id": "p", "station": "s", "sigma": 1.0,
+                                                           "u": {o["landmark"]: o["u"] for o in from_file["observations"]
+                                                                 if o.get("axis", "u") == "u" and "u" in o}}]}),
+                             capture_output=True, text=True)
+    assert as_json.returncode == 0 and as_json.stdout.startswith("adjust — <stdin>"), as_json.stderr
+    for args, words in ((["--json", "-", "--kml", "-"], "--json and --kml: only one output may be -"),
+                        (["--plot", "-"], "--plot: a figure is no text for the standard output"),
+                        (["--json", "/dev/stdout"], "/dev/stdout: --json output is a terminal or pipe")):
+        bad = subprocess.run([sys.executable, "-m", "adjust", "solve", str(example), *args], cwd=tmp_path,
+                             capture_output=True, text=True)
+        assert bad.returncode == 2 and words in bad.stderr and bad.stdout == ""
+
+
+def test_python_m_adjust_and_the_exit_statuses_in_help():
+    run = subprocess.run([sys.executable, "-m", "adjust", "--help"], capture_output=True, text=True)
+    assert run.returncode == 0 and "exit status:" in run.stdout
+    for status in ("0 ", "1 ", "2 ", "3 ", "130", "141"):
+        assert f"\n  {status}" in run.stdout

@@ -96,7 +96,7 @@ def test_a_problem_takes_landmark_heights_from_its_dem(tmp_path):
 
 @pytest.mark.parametrize("change, message", [
     ({"dem": "missing.tif"}, r"<problem>: dem: .*missing.tif: no such DEM file"),
-    ({"dem": "."}, r"<problem>: dem: .*: not a file"),
+    ({"dem": "."}, r"<problem>: dem: .*: a directory, not a DEM file"),
     ({"landmarks": [{"id": "A", "xy": [0.0, 0.0], "sigma": 1.0}]}, "a DEM needs a geographic problem"),
 ])
 def test_bad_dem_fields_name_the_field(tmp_path, change, message):
@@ -114,7 +114,7 @@ def test_a_zip_of_two_rasters_and_no_rasterio_are_named(tmp_path, monkeypatch):
     with pytest.raises(ProblemError, match="must hold exactly one raster"):
         read_dem(tmp_path / "two.zip")
     monkeypatch.setitem(__import__("sys").modules, "rasterio", None)
-    with pytest.raises(ProblemError, match=r"needs rasterio: pip install 'adjust\[dem\]'"):
+    with pytest.raises(ProblemError, match=r"needs rasterio: pip install 'adjust-engine\[dem\]'"):
         read_dem(CROP)
 
 

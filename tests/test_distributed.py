@@ -133,3 +133,31 @@ def test_the_progress_bar_counts_files():
     stream = io.StringIO()
     ProgressBar(stream, width=4, unit="runs")(2, 4)
     assert stream.getvalue() == "\r[##..] 2/4 runs"
+
+
+def test_an_input_where_its_result_would_go_is_refused_and_done_before_is_the_record(tmp_path, capsys):
+    """``adjust batch DIR/a.json b.json --out DIR`` counted a.json "done before" (its result's file name existed:
+    it was the input) and never solved it. Now that is refused before any work; and a result counts as done only
+    if it records the input's bytes (``source_sha256``): a foreign file or a changed input is solved again."""
+    a, b = write_port_copies(tmp_path / "in", 2)
+    out = tmp_path / "in"
+    assert main(["batch", a, b, "--out", str(out), "--workers", "0", "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert f"{a}: the input lies where its result would be written" in err and "nothing written" in err
+    assert sorted(p.name for p in out.iterdir()) == ["p0000.json", "p0001.json"]
+    results = tmp_path / "results"
+    results.mkdir()
+    (results / "p0000.json").write_text("{}")                   # not a result of this input
+    assert main(["batch", a, b, "--out", str(results), "--workers", "0", "--no-progress"]) == 0
+    assert "2 files: 2 solved, 0 done before" in capsys.readouterr().err
+    first = json.loads((results / "p0000.json").read_text())
+    assert first["source_sha256"] == adjust.load(a).source_sha256
+    assert main(["batch", a, b, "--out", str(results), "--workers", "0", "--no-progress"]) == 0
+    assert "2 done before" in capsys.readouterr().err
+    data = json.loads(open(b).read())
+    data["landmarks"][0]["sigma"] = 7.0                          # the input changed since its result
+    with open(b, "w") as handle:
+        json.dump(data, handle)
+    assert main(["batch", a, b, "--out", str(results), "--workers", "0", "--no-progress"]) == 0
+    assert "1 done before" in capsys.readouterr().err
+    assert json.loads((results / "p0001.json").read_text())["source_sha256"] == adjust.load(b).source_sha256

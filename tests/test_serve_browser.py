@@ -167,3 +167,23 @@ def test_the_html_report_renders_with_its_map(browser, tmp_path, shots):
     assert width[0] <= width[1]                 # no horizontal scrolling at 1100 px
     assert heading.startswith("adjust — Example 1")
     assert "mirador" in cells and "global test" in cells
+
+
+def test_names_from_a_layer_are_shown_as_text_never_as_markup(browser, tmp_path):
+    """A CSV layer whose candidate names are HTML: the tooltips show the names literally (Leaflet would put a
+    string in as HTML — an <img onerror>, a link, a form on the page); nothing of them becomes an element."""
+    names = ['<img src=x onerror="window.pwned=1">', '<a href="javascript:alert(1)">link</a>', "<b>bold</b> & co"]
+    rows = ["name,x,y"] + [f"\"{n.replace(chr(34), chr(34) * 2)}\",{100 * i},{50 * i}" for i, n in enumerate(names)]
+    (tmp_path / "layer.csv").write_text("\n".join(rows) + "\n", encoding="utf-8")
+    with running_server() as server:
+        browser.get(server.url)
+        wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        choose_file(browser, "layer-file", tmp_path / "layer.csv")
+        wait_for(browser, f"return document.querySelectorAll('path.candidate').length === {len(names)}")
+        browser.execute_script("window.adjustMap.eachLayer(l => { if (l.getTooltip && l.getTooltip()) l.openTooltip(); });")
+        wait_for(browser, f"return document.querySelectorAll('.leaflet-tooltip').length === {len(names)}")
+        shown = browser.execute_script("return Array.from(document.querySelectorAll('.leaflet-tooltip'))"
+                                       ".map(t => t.textContent)")
+        assert sorted(shown) == sorted(names)
+        assert browser.execute_script("return document.querySelectorAll('.leaflet-tooltip *:not(span)').length") == 0
+        assert browser.execute_script("return window.pwned === undefined")

@@ -93,3 +93,29 @@ def test_a_large_problem_is_reported_without_the_full_inverse(repo_root, monkeyp
     solution = adjust.solve(problem, linear_solver="schur")
     assert solution.redundancy > 0 and all(s.covariance_posterior is not None for s in solution.stations.values())
     json.dumps(solution.to_dict())
+
+
+def _solve_path(path):
+    """A pool worker: the solution of a problem file (returned to the parent by pickling)."""
+    import adjust
+    return adjust.solve(adjust.load(path))
+
+
+def test_a_solution_pickles_deep_copies_and_comes_back_from_a_process_pool(repo_root):
+    """Its mappings were MappingProxyType (no pickle, no deepcopy): a multiprocessing pool could not return it."""
+    import copy
+    import multiprocessing
+    import pickle
+
+    import adjust
+    paths = [str(repo_root / "examples" / name) for name in ("barcelona_port.toml", "tilted_mountains.toml",
+                                                            "two_photos_one_station.toml")]
+    here = [adjust.solve(adjust.load(p)) for p in paths]
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        there = pool.map(_solve_path, paths)
+    for a, b in zip(here, there):
+        assert b.to_dict() == a.to_dict() and b.summary() == a.summary()
+        assert copy.deepcopy(a).to_dict() == a.to_dict() and pickle.loads(pickle.dumps(a)).answer == a.answer
+    parameters = here[0].cameras["photo1"].parameters
+    with pytest.raises(TypeError):
+        parameters["kappa"] = None                 # still read-only

@@ -3,7 +3,10 @@
 ``adjust batch FILES… --out DIR`` cuts the files into chunks (:data:`FILES_PER_TASK`); each task loads
 its files, solves them together with :func:`adjust.batch.many.solve_many` and writes one JSON per input,
 atomically (:func:`adjust.output.files.write_json`: a temporary file in DIR, fsync, ``os.replace``), so a crash
-leaves either the whole result or none.  A rerun skips every input whose result exists.
+leaves either the whole result or none.  A rerun skips every input whose result exists *and records it*:
+the result's ``source_sha256`` is that of the input's bytes now (a changed input, a result of another file
+or of an older version is solved again). An input that lies where its own result would go is refused
+before any work.
 
 Outputs (DIR/NAME with NAME from :func:`output_names`):
 
@@ -21,6 +24,7 @@ so the JSON is the same byte for byte whatever the chunking, the number of worke
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import sys
 import time
@@ -31,6 +35,7 @@ from adjust.batch.many import solve_many
 from adjust.errors import ProblemError, SolveError
 from adjust.output.files import write_json
 from adjust.problem.file import load
+from adjust.problem.inputs import regular_file
 
 __all__ = ["batch_files", "solve_files", "output_names", "cluster", "cluster_map", "BatchSummary",
            "FILES_PER_TASK"]
@@ -94,6 +99,16 @@ def output_names(files):
     return [stem if counts[stem] == 1 else
             f"{stem}-{hashlib.sha1(str(Path(f).resolve()).encode()).hexdigest()[:8]}"
             for f, stem in zip(files, stems)]
+
+
+def _solved_before(path, result):
+    """Whether ``result`` is this program's result of the input ``path`` as it is now: a JSON object whose
+    ``source_sha256`` is the SHA-256 of the input's bytes (False for anything else, an unreadable input too)."""
+    try:
+        recorded = json.loads(result.read_text(encoding="utf-8")).get("source_sha256")
+        return recorded is not None and recorded == hashlib.sha256(regular_file(path).read_bytes()).hexdigest()
+    except (OSError, ValueError, AttributeError, ProblemError):
+        return False
 
 
 def _error(out, name, source, status, exc):
@@ -206,7 +221,12 @@ def batch_files(files, out, *, client=None, connect=None, files_per_task=FILES_P
     names = output_names(files)
     if len(set(names)) != len(names):
         raise ProblemError("the same input file is given twice")
-    todo = [(f, n) for f, n in zip(files, names) if not (out / f"{n}.json").exists()]
+    results = {n: out / f"{n}.json" for n in names}
+    for f, n in zip(files, names):
+        if Path(f).resolve() in (results[n].resolve(), (out / f"{n}.error.json").resolve()):
+            raise ProblemError(f"{f}: the input lies where its result would be written ({results[n]}); give "
+                               f"another --out; nothing written")
+    todo = [(f, n) for f, n in zip(files, names) if not _solved_before(f, results[n])]
     skipped = len(files) - len(todo)
     chunks = [todo[i:i + files_per_task] for i in range(0, len(todo), files_per_task)]
     if connect is not None and chunks:

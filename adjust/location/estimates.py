@@ -11,11 +11,10 @@ keys both documents share.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from types import MappingProxyType
 
 import numpy as np
 
-from adjust.output.files import json_list, wrapped_degrees
+from adjust.output.files import FrozenMapping, json_list, wrapped_degrees
 
 __all__ = ["ParameterEstimate", "CameraEstimate", "LandmarkEstimate", "image_row", "result_document"]
 
@@ -58,10 +57,10 @@ class CameraEstimate:
 
     station: str
     kind: str
-    parameters: MappingProxyType
+    parameters: FrozenMapping
 
     def __post_init__(self):
-        object.__setattr__(self, "parameters", MappingProxyType(dict(self.parameters)))
+        object.__setattr__(self, "parameters", FrozenMapping(dict(self.parameters)))
 
     @property
     def kappa(self):
@@ -101,7 +100,7 @@ class LandmarkEstimate:
     covariance_posterior: np.ndarray | None
     residual: np.ndarray | None = None
     redundancy_numbers: np.ndarray | None = None
-    tests: MappingProxyType | None = None
+    tests: FrozenMapping | None = None
     z: float | None = None
     given_z: float | None = None
     sigma_z: float | None = None
@@ -146,7 +145,8 @@ def result_document(result, problem, *, method, model, stations, cameras, landma
     when given.  Each station, photo and landmark starts with its ``name`` from the file (null if none).
     """
     photo_names = {p.id: p.name for p in problem.photos}
-    out = {"title": problem.title, "source": problem.source, "method": method, "model": model,
+    out = {"title": problem.title, "source": problem.source, "source_sha256": problem.source_sha256 or None,
+           "method": method, "model": model,
            "converged": result.converged, "iterations": result.iterations, "message": result.message,
            "redundancy": result.redundancy, "sigma0_prior": result.sigma0_prior, "sigma0_post": result.sigma0_post,
            "stations": {sid: _named(getattr(problem.stations.get(sid), "name", ""), s.to_dict()) for sid, s in stations.items()},

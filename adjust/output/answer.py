@@ -15,11 +15,11 @@ grid bearing in the local transverse Mercator plus the meridian convergence γ a
 from __future__ import annotations
 
 from dataclasses import dataclass
-from types import MappingProxyType
 
 import numpy as np
 
 from adjust.models.geometry import axis_bearing, compass_bearing
+from adjust.output.files import FrozenMapping
 
 __all__ = ["compass_bearing", "axis_bearing", "compass_point", "map_links", "PhotoDirection", "StationAnswer",
            "Answer", "answer", "answer_pairs", "MAX_LISTED"]
@@ -79,13 +79,13 @@ class StationAnswer:
     crs: str | None
     xy_crs: tuple | None
     confidence: float
-    ellipse: MappingProxyType
-    ellipse_posterior: MappingProxyType | None
+    ellipse: FrozenMapping
+    ellipse_posterior: FrozenMapping | None
     directions: tuple
     north: str
-    links: MappingProxyType | None
-    gps: MappingProxyType | None = None
-    ellipse_prior: MappingProxyType | None = None
+    links: FrozenMapping | None
+    gps: FrozenMapping | None = None
+    ellipse_prior: FrozenMapping | None = None
     caveats: tuple = ()
     defaults: tuple = ()
 
@@ -151,7 +151,7 @@ def _ellipse(covariance, confidence, dof, convergence, scale=None, basis=None):
            "major_axis_bearing_deg": axis_bearing(e["angle_deg"], convergence)}
     if basis is not None:
         out["basis"] = basis
-    return MappingProxyType(out)
+    return FrozenMapping(out)
 
 
 def answer(solution):
@@ -177,7 +177,7 @@ def answer(solution):
         scale, basis = st.region_scale
         ellipse = _ellipse(st.covariance, st.confidence, None, convergence, scale, basis)
         if lonlat is not None:
-            links = MappingProxyType(map_links(*lonlat, ellipse["semi_major_m"]))
+            links = FrozenMapping(map_links(*lonlat, ellipse["semi_major_m"]))
         directions = []
         for pid, camera in photos_of.get(sid, []):
             angle = camera.parameters.get("kappa", camera.parameters.get("heading"))
@@ -188,7 +188,7 @@ def answer(solution):
         gps = checks.get(sid)
         stations.append(StationAnswer(sid, tuple(float(v) for v in st.xy), lonlat, crs, xy_crs, st.confidence,
                                       ellipse, posterior, tuple(directions), "true" if georeference else "grid",
-                                      links, None if gps is None else MappingProxyType(gps), prior,
+                                      links, None if gps is None else FrozenMapping(gps), prior,
                                       tuple(caveats.get(sid, ())), defaults))
     return Answer(tuple(stations))
 

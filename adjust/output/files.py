@@ -18,15 +18,47 @@ import json
 import os
 import stat
 import tempfile
+from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
 
 from adjust.errors import ProblemError
 
-__all__ = ["check_output", "check_outputs", "staged", "write_atomic", "write_file", "write_json", "json_text",
+__all__ = ["FrozenMapping", "check_output", "check_outputs", "staged", "write_atomic", "write_file", "write_json",
+           "json_text",
            "file_mode", "json_list", "wrapped_degrees", "rounded", "FIGURE_SUFFIXES", "LENGTH_DECIMALS",
            "DEGREE_DECIMALS", "ANGLE_DECIMALS"]
+
+
+class FrozenMapping(Mapping):
+    """A read-only mapping of a result that pickles and deep-copies (``types.MappingProxyType`` does neither, so
+    a result could not come back from a multiprocessing pool)."""
+
+    __slots__ = ("_items",)
+
+    def __init__(self, items=()):
+        self._items = dict(items)
+
+    def __getitem__(self, key):
+        return self._items[key]
+
+    def __iter__(self):
+        return iter(self._items)
+
+    def __len__(self):
+        return len(self._items)
+
+    def __repr__(self):
+        return f"FrozenMapping({self._items!r})"
+
+    def __eq__(self, other):
+        return dict(self._items) == dict(other) if isinstance(other, Mapping) else NotImplemented
+
+    __hash__ = None
+
+    def __reduce__(self):
+        return FrozenMapping, (self._items,)
 
 #: Decimals the GIS files keep (docs/conventions.md, "Numbers in GIS files"): lengths (m, image units) to
 #: 0.1 mm, longitude and latitude to 1e-9° (≈ 0.1 mm), angles and probabilities to 1e-6.
@@ -84,6 +116,9 @@ def check_output(path, option="output", inputs=(), suffixes=None):
     text = os.fspath(path) if isinstance(path, os.PathLike) else path
     if not isinstance(text, str) or not text.strip():
         raise ProblemError(f"{option}: the output path is empty")
+    if text in ("/dev/stdout", "/dev/fd/1", "/proc/self/fd/1", "/dev/stderr", "/dev/fd/2", "/proc/self/fd/2"):
+        raise ProblemError(f"{text}: {option} output is a terminal or pipe, not a regular file (outputs are written "
+                           f"atomically): give - for the standard output; nothing written")
     target = Path(text)
     if suffixes is not None and target.suffix.lower() not in suffixes:
         raise ProblemError(f"{text}: {option} must be {', '.join(suffixes[:-1])} or {suffixes[-1]}"

@@ -43,7 +43,7 @@ from adjust.errors import ProblemError
 from adjust.models.geometry import axis_bearing, compass_bearing
 from adjust.output.files import ANGLE_DECIMALS, DEGREE_DECIMALS, LENGTH_DECIMALS, rounded
 
-__all__ = ["features", "to_geojson", "write_geojson", "ellipse_ring", "require_georeference", "FIELDS",
+__all__ = ["features", "to_geojson", "geojson_text", "write_geojson", "ellipse_ring", "require_georeference", "FIELDS",
            "SHAPEFILE_NAMES", "LAYER", "shapefile_sql", "ellipse_kind", "RING_VERTICES", "ONE_SIGMA"]
 
 #: vertices of an ellipse ring (the closing vertex repeats the first)
@@ -272,7 +272,12 @@ def to_geojson(solution, frame=None):
             "features": collection}
 
 
+def geojson_text(solution):
+    """The text of :func:`to_geojson` as a file holds it (UTF-8, NaN refused)."""
+    return json.dumps(to_geojson(solution), ensure_ascii=False, allow_nan=False) + "\n"
+
+
 def write_geojson(path, solution):
-    """Write :func:`to_geojson` atomically (UTF-8, NaN refused)."""
+    """Write :func:`geojson_text` atomically."""
     from adjust.output.files import write_atomic
-    write_atomic(path, json.dumps(to_geojson(solution), ensure_ascii=False, allow_nan=False) + "\n")
+    write_atomic(path, geojson_text(solution))

@@ -17,8 +17,15 @@ import html
 from xml.sax.saxutils import escape, quoteattr
 
 from adjust.output.geojson import features
+from adjust.problem.text import xml_safe
 
 __all__ = ["to_kml", "write_kml", "FOLDERS"]
+
+def _xml(text):
+    """Text for an XML element: escaped, and the characters XML 1.0 cannot hold replaced (a file name may
+    hold them; no problem text may: :mod:`adjust.problem.text`)."""
+    return escape(xml_safe(text))
+
 
 #: the Folders, in order: (title, group); the group is the kind, "ellipse" for every ellipse_* kind
 FOLDERS = (("Stations", "station"), ("Ellipses", "ellipse"), ("Views", "view"), ("Rays", "ray"),
@@ -96,11 +103,11 @@ def _description(properties, position, extra=()):
 
 
 def _placemark(geometry, positions, properties, extra=()):
-    data = "".join(f"<Data name={quoteattr(key)}><value>{escape(str(value))}</value></Data>"
+    data = "".join(f"<Data name={quoteattr(key)}><value>{_xml(str(value))}</value></Data>"
                    for key, value in properties.items() if value is not None)
     point = positions if geometry == "Point" else None
-    return (f"<Placemark><name>{escape(_name(properties))}</name>"
-            f"<description>{escape(_description(properties, point, extra))}</description>"
+    return (f"<Placemark><name>{_xml(_name(properties))}</name>"
+            f"<description>{_xml(_description(properties, point, extra))}</description>"
             f"<styleUrl>#{_group(properties['kind'])}</styleUrl>"
             f"<ExtendedData>{data}</ExtendedData>{_geometry(geometry, positions)}</Placemark>")
 
@@ -122,7 +129,7 @@ def to_kml(solution):
         if placemarks:
             folders.append(f"<Folder><name>{title}</name>\n" + "\n".join(placemarks) + "\n</Folder>")
     styles = "".join(f'<Style id="{kind}">{style}</Style>' for kind, style in _STYLES.items())
-    title = escape(solution.title or solution.problem.source)
+    title = _xml(solution.title or solution.problem.source)
     return ('<?xml version="1.0" encoding="UTF-8"?>\n<kml xmlns="http://www.opengis.net/kml/2.2"><Document>'
             f"<name>{title}</name>{styles}\n" + "\n".join(folders) + "\n</Document></kml>\n")
 

@@ -42,6 +42,7 @@ from string import ascii_uppercase
 import numpy as np
 
 from adjust.errors import ProblemError
+from adjust.problem.inputs import regular_file
 from adjust.output.files import write_atomic
 
 __all__ = ["PickResult", "PickSession", "default_ids", "level_u", "read_image", "display_copy", "u_table",
@@ -62,6 +63,7 @@ def read_image(path):
     ProblemError naming the file if unreadable.
     """
     from PIL import Image, ImageOps, UnidentifiedImageError
+    path = regular_file(path, "image file")
     try:
         with Image.open(path) as opened:
             image = ImageOps.exif_transpose(opened)
@@ -70,6 +72,8 @@ def read_image(path):
             image = np.asarray(image)
     except FileNotFoundError:
         raise ProblemError(f"{path}: no such image file") from None
+    except Image.DecompressionBombError as exc:      # a declared size Pillow will not decode
+        raise ProblemError(f"{path}: {exc}") from None
     except (UnidentifiedImageError, OSError, ValueError, SyntaxError) as exc:
         raise ProblemError(f"{path}: cannot read the image ({exc})") from None
     if image.ndim not in (2, 3) or min(image.shape[:2]) < 2:

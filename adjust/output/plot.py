@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from adjust.problem.text import visible
 from adjust.stats.ellipse import error_ellipse
 
 __all__ = ["plot_solution", "plot_residuals", "chasles_conics", "save_figure", "INSET_BELOW"]
@@ -195,7 +196,7 @@ def plot_solution(solution, ax=None, *, conics=True, inset=None):
     ax.set_ylabel("y north [m]")
     georeference = solution.problem.georeference
     plane = "plane of the problem file" if georeference is None else "local transverse Mercator (see report)"
-    ax.set_title(f"{solution.title or solution.problem.source}\n{solution.method} ({solution.model}); {plane}",
+    ax.set_title(f"{visible(solution.title or solution.problem.source)}\n{solution.method} ({solution.model}); {plane}",
                  fontsize=10)
     # the inset goes to the corner (north arrow's excepted) that hides the fewest points, the scale bar to
     # a lower corner the inset leaves free

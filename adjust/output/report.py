@@ -20,11 +20,13 @@ would show a 0.0025 gon σ as two digits.  The JSON keeps the declared unit.
 from __future__ import annotations
 
 import html
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from adjust.output.answer import answer, answer_pairs
+from adjust.problem.text import visible
 
 __all__ = ["render_text", "render_markdown", "render_html", "render_document", "map_figure_svg", "sections",
            "CSS"]
@@ -370,31 +372,42 @@ def render_text(solution):
             lines += _text_table(section.table)
         indent = "" if section.title == "Warnings" else "  "
         lines += [indent + note for note in section.notes]
-    return "\n".join(lines) + "\n"
+    return visible("\n".join(lines) + "\n", keep="\n")     # a file name may hold what no problem text may
+
+
+#: what Markdown would read as markup in a text: backslash-escaped (emphasis, code spans, table cells, the
+#: "](" and "][" of links); < > & as entities (no raw HTML, no autolink)
+_MARKDOWN = re.compile(r"[\\`*_|<>&]|\](?=[(\[])")
+_ENTITIES = {"<": "&lt;", ">": "&gt;", "&": "&amp;"}
 
 
 def _md_cell(text):
-    return text.replace("|", "\\|")
+    """A text as Markdown shows it literally: no emphasis, link, image, code span, table break or raw HTML."""
+    return _MARKDOWN.sub(lambda m: _ENTITIES.get(m.group(), "\\" + m.group()), visible(text))
 
 
-def _md_table(columns, rows):
+def _md_table(columns, rows, bold_first=False):
+    """A GitHub table of text cells (escaped); ``bold_first``: the first column's non-empty cells in bold."""
+    def cell(text, j):
+        return f"**{_md_cell(text)}**" if bold_first and j == 0 and text else _md_cell(text)
+
     lines = ["| " + " | ".join(_md_cell(name) for name, _ in columns) + " |",
              "|" + "|".join("---:" if right else ":---" for _, right in columns) + "|"]
-    lines += ["| " + " | ".join(_md_cell(cell) for cell in row) + " |" for row in rows]
+    lines += ["| " + " | ".join(cell(c, j) for j, c in enumerate(row)) + " |" for row in rows]
     return lines
 
 
 def render_markdown(solution):
     """The report as Markdown: headings and GitHub tables (``adjust solve --format markdown``)."""
-    lines = [f"# {_title(solution)}"]
+    lines = [f"# {_md_cell(_title(solution))}"]
     for section in sections(solution):
         lines.append("")
         if section.title:
-            lines += [f"## {section.title}", ""]
+            lines += [f"## {_md_cell(section.title)}", ""]
         if section.caption:
-            lines += [section.caption, ""]
+            lines += [_md_cell(section.caption), ""]
         if section.pairs:
-            lines += _md_table([("", False), ("", False)], [[f"**{k}**" if k else "", v] for k, v in section.pairs])
+            lines += _md_table([("", False), ("", False)], [[k, v] for k, v in section.pairs], bold_first=True)
         if section.table is not None:
             lines += _md_table(section.table.columns, section.table.rows)
         if section.notes:
@@ -431,10 +444,15 @@ CSS = """\
 """
 
 
+def _html(text):
+    """A text escaped for HTML, the characters no text may hold made visible (:func:`visible`)."""
+    return html.escape(visible(text))
+
+
 def _html_table(columns, rows, css_class=None):
-    head = "".join(f"<th style='text-align:{'right' if right else 'left'}'>{html.escape(name)}</th>"
+    head = "".join(f"<th style='text-align:{'right' if right else 'left'}'>{_html(name)}</th>"
                    for name, right in columns)
-    body = "".join("<tr>" + "".join(f"<td style='text-align:{'right' if right else 'left'}'>{html.escape(cell)}</td>"
+    body = "".join("<tr>" + "".join(f"<td style='text-align:{'right' if right else 'left'}'>{_html(cell)}</td>"
                                     for cell, (_, right) in zip(row, columns)) + "</tr>" for row in rows)
     head = f"<thead><tr>{head}</tr></thead>" if any(name for name, _ in columns) else ""
     attribute = f" class='{css_class}'" if css_class else ""
@@ -444,16 +462,16 @@ def _html_table(columns, rows, css_class=None):
 def _html_section(section):
     parts = []
     if section.title:
-        parts.append(f"<h2>{html.escape(section.title)}</h2>")
+        parts.append(f"<h2>{_html(section.title)}</h2>")
     if section.caption:
-        parts.append(f"<p class='caption'>{html.escape(section.caption)}</p>")
+        parts.append(f"<p class='caption'>{_html(section.caption)}</p>")
     if section.pairs:
         parts.append(_html_table([("", False), ("", False)], section.pairs, "pairs"))
     if section.table is not None:
         parts.append(_html_table(section.table.columns, section.table.rows))
     if section.notes:
         kind = "warnings" if section.title == "Warnings" else "notes"
-        parts.append(f"<ul class='{kind}'>" + "".join(f"<li>{html.escape(n.strip())}</li>" for n in section.notes)
+        parts.append(f"<ul class='{kind}'>" + "".join(f"<li>{_html(n.strip())}</li>" for n in section.notes)
                      + "</ul>")
     return "".join(parts)
 
@@ -464,7 +482,7 @@ def render_html(solution, full=False):
     ``full=False`` (the notebook summary, ``Solution._repr_html_``): the header, the stations and the
     warnings; ``full=True``: every section, as the text report.
     """
-    parts = [f"<div class='adjust-report'><style>{CSS}</style><h1>{html.escape(_title(solution))}</h1>"]
+    parts = [f"<div class='adjust-report'><style>{CSS}</style><h1>{_html(_title(solution))}</h1>"]
     for section in sections(solution):
         if full or section.pairs or section.title in ("Stations [m]", "Warnings"):
             parts.append(_html_section(section))
@@ -505,6 +523,6 @@ def render_document(solution, figure=True):
             "1σ and confidence ellipses (a priori)</figcaption></figure></div>")
     return ("<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
             "<meta name='viewport' content='width=device-width, initial-scale=1'>"
-            f"<title>{html.escape(_title(solution))}</title>"
+            f"<title>{_html(_title(solution))}</title>"
             "<style>body { margin: 1.5rem; background: #fff; } @page { margin: 1.5cm; }</style></head>"
             f"<body>{body}</body></html>\n")

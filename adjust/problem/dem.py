@@ -1,7 +1,7 @@
 """Terrain heights from a digital elevation model: GeoTIFF, SRTM ``.hgt`` (also zipped), any raster GDAL reads.
 
 The file is read with **rasterio** (BSD-3-Clause; its wheels carry GDAL, so no system library is needed),
-the optional extra ``pip install 'adjust[dem]'``: GDAL knows every DEM format a user meets (GeoTIFF and
+the optional extra ``pip install 'adjust-engine[dem]'``: GDAL knows every DEM format a user meets (GeoTIFF and
 Cloud-Optimised GeoTIFF, SRTM's ``.hgt`` by its SRTMHGT driver, ESRI grids, VRT mosaics) and each file's
 georeferencing; our code would know two formats and get the others wrong. A ``.zip`` holding one raster
 (SRTM tiles are distributed as ``N49E011.hgt.zip``) is read through GDAL's ``/vsizip/``.
@@ -26,7 +26,8 @@ from pathlib import Path
 
 import numpy as np
 
-from adjust.errors import ProblemError
+from adjust.errors import ProblemError, install_hint
+from adjust.problem.inputs import regular_file
 
 __all__ = ["Terrain", "PlaneSurface", "read_dem", "apply_dem", "DEM_SIGMA_M", "MAX_PIXELS", "RASTER_SUFFIXES"]
 
@@ -156,15 +157,11 @@ def _gdal_path(path):
 
 def read_dem(path):
     """The :class:`Terrain` of a DEM file; ProblemError naming the file when it cannot be read."""
-    path = Path(path)
-    if path.exists() and not path.is_file():
-        raise ProblemError(f"{path}: not a file (a DEM file: GeoTIFF, .hgt, a zipped one)")
-    if not path.is_file():
-        raise ProblemError(f"{path}: no such DEM file")
+    path = regular_file(path, "DEM file (GeoTIFF, .hgt, a zipped one)")
     try:
         import rasterio
     except ImportError:
-        raise ProblemError(f"{path}: reading a DEM needs rasterio: pip install 'adjust[dem]'") from None
+        raise ProblemError(f"{path}: reading a DEM needs rasterio: {install_hint('dem')}") from None
     try:
         with rasterio.open(_gdal_path(path)) as dataset:
             if dataset.crs is None:

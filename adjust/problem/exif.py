@@ -26,10 +26,12 @@ problem file's ``gps_sigma_m`` or :data:`DEFAULT_GPS_SIGMA_M` supply it.
 
 from __future__ import annotations
 
+import io
 import math
 from dataclasses import asdict, dataclass
 
 from adjust.errors import ProblemError
+from adjust.problem.inputs import image_head
 
 __all__ = ["ExifInfo", "PhotoExif", "read_exif", "apply_exif", "EXIF_FIELDS", "DEFAULT_GPS_SIGMA_M", "FOCAL_SIGMA",
            "PRINCIPAL_POINT_SIGMA", "GPS_ALTITUDE_SIGMA_FACTOR"]
@@ -180,16 +182,17 @@ def _principal_distance(exif, stored_width, width, height):
 def read_exif(path):
     """The :class:`ExifInfo` of an image file; ProblemError naming the file if it is no readable image."""
     from PIL import Image, UnidentifiedImageError
+    head = image_head(path)           # a regular file, and of a JPEG only its head: the EXIF, not the pixels
     try:
-        with Image.open(path) as image:
+        with Image.open(io.BytesIO(head)) as image:
             stored_width, stored_height = image.size
             tags = image.getexif()
             exif = dict(tags.get_ifd(_EXIF_IFD))
             gps = dict(tags.get_ifd(_GPS_IFD))
             base = dict(tags)
-    except FileNotFoundError:
-        raise ProblemError(f"{path}: no such image file") from None
-    except (UnidentifiedImageError, OSError, ValueError, SyntaxError) as exc:
+    except Image.DecompressionBombError as exc:
+        raise ProblemError(f"{path}: {exc}") from None
+    except (UnidentifiedImageError, OSError, ValueError, SyntaxError, EOFError) as exc:
         raise ProblemError(f"{path}: cannot read the image's EXIF ({exc})") from None
     orientation = base.get(_ORIENTATION, 1)
     orientation = orientation if orientation in range(1, 9) else 1

@@ -42,6 +42,7 @@ taken wherever a list is, nesting is limited to :data:`MAX_DEPTH` levels.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 from dataclasses import dataclass, field, replace
@@ -54,6 +55,8 @@ from adjust.engine.covariance import (block as covariance_block, dense, smallest
                                       variances)
 from adjust.models.rotation import ANGLE_LABELS, ATTITUDES
 from adjust.problem.survey import SECTIONS, parse_instruments, parse_survey
+from adjust.problem.inputs import regular_file
+from adjust.problem.text import refusal
 
 try:
     import tomllib
@@ -229,6 +232,9 @@ class Problem:
     sigma0: float = 1.0
     title: str = ""
     source: str = "<problem>"
+    #: SHA-256 (hex) of the bytes of the file the problem was read from ("" when not read from a file): which
+    #: input a result came from (``source_sha256`` in its JSON; ``adjust batch`` decides "done before" by it)
+    source_sha256: str = ""
     #: survey observations (:mod:`adjust.problem.survey`)
     survey: tuple = ()
     #: joint covariances of correlated landmarks (their ``Landmark.covariance`` is the marginal 2×2 block)
@@ -265,7 +271,7 @@ def load(path):
     ProblemError
         With a one-line message naming the file and the field.
     """
-    path = Path(path)
+    path = regular_file(path)
     name = str(path)
     try:
         text = path.read_bytes()
@@ -273,7 +279,8 @@ def load(path):
         raise ProblemError(f"{name}: no such file") from None
     except OSError as exc:
         raise ProblemError(f"{name}: cannot read ({exc.strerror})") from None
-    return loads(text, name, "json" if path.suffix.lower() == ".json" else "toml", base=path.parent)
+    problem = loads(text, name, "json" if path.suffix.lower() == ".json" else "toml", base=path.parent)
+    return replace(problem, source_sha256=hashlib.sha256(text).hexdigest())
 
 
 def loads(text, source="<problem>", kind="toml", base=None, files=True):
@@ -299,6 +306,9 @@ def loads(text, source="<problem>", kind="toml", base=None, files=True):
         raise ProblemError(f"{name}: invalid JSON: {exc.msg} at line {exc.lineno}") from None
     except tomllib.TOMLDecodeError as exc:
         raise ProblemError(f"{name}: invalid TOML: {exc}") from None
+    except ValueError as exc:     # an integer of more digits than Python converts (sys.get_int_max_str_digits)
+        raise ProblemError(f"{name}: a number beyond what a problem file can hold ({str(exc).split(';')[0]})") \
+            from None
     return from_dict(data, source=name, base=base, files=files)
 
 
@@ -357,7 +367,7 @@ class Reader:
     def text(self, value, where):
         if not isinstance(value, str) or not value:
             self.fail(where, f"expected a non-empty string, got {_show(value)}")
-        return value
+        return self.printable(value, where)
 
     def name(self, entry, where):
         """The optional ``name`` of a landmark, station or photo: a string ("" when absent)."""
@@ -366,6 +376,13 @@ class Reader:
         value = entry["name"]
         if not isinstance(value, str):
             self.fail(f"{where}.name", f"expected a string, got {_show(value)}")
+        return self.printable(value, f"{where}.name")
+
+    def printable(self, value, where):
+        """``value`` if it holds no character a text may not (:func:`adjust.problem.text.refusal`)."""
+        reason = refusal(value)
+        if reason is not None:
+            self.fail(where, reason)
         return value
 
     def vector(self, value, where, size):

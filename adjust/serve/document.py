@@ -24,6 +24,7 @@ import tomli_w
 from adjust.errors import ProblemError
 from adjust.output.pick import level_u
 from adjust.problem.file import loads
+from adjust.problem.text import refusal
 
 __all__ = ["FRAMES", "CAMERAS", "SOURCE", "problem_data", "problem_text", "read_page", "page_from_file"]
 
@@ -60,6 +61,9 @@ def _text(value, where, default=None):
         return default
     if not isinstance(value, str) or not value.strip():
         _fail(where, "expected a non-empty text")
+    reason = refusal(value.strip())
+    if reason is not None:
+        _fail(where, reason)
     return value.strip()
 
 

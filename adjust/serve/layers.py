@@ -22,6 +22,7 @@ import math
 import xml.etree.ElementTree as ElementTree
 
 from adjust.errors import ProblemError
+from adjust.problem.text import refusal
 
 __all__ = ["read_layer", "KINDS", "MAX_CANDIDATES"]
 
@@ -30,6 +31,14 @@ KINDS = {".geojson": "GeoJSON", ".json": "GeoJSON", ".csv": "CSV", ".kml": "KML"
 #: candidates kept from one layer (a layer of more is a background, not a list to pick from)
 MAX_CANDIDATES = 20000
 NAME_KEYS = ("name", "id", "title", "label")
+
+
+def _label(text, where):
+    """A candidate's name, if it holds only what a problem's names may (:func:`adjust.problem.text.refusal`)."""
+    reason = refusal(text)
+    if reason is not None:
+        raise ProblemError(f"{where}: name: {reason}")
+    return text
 
 
 def _finite(values, where):
@@ -64,7 +73,8 @@ def _geojson(text, name):
         if not isinstance(geometry, dict):
             continue
         properties = feature.get("properties") if isinstance(feature.get("properties"), dict) else {}
-        label = next((str(properties[k]) for k in NAME_KEYS if properties.get(k) not in (None, "")), f"#{i + 1}")
+        label = _label(next((str(properties[k]) for k in NAME_KEYS if properties.get(k) not in (None, "")),
+                            f"#{i + 1}"), f"{name}: features[{i}]")
         points = {"Point": [geometry.get("coordinates")], "MultiPoint": geometry.get("coordinates")}.get(
             geometry.get("type"), [])
         for j, position in enumerate(points or []):
@@ -94,8 +104,8 @@ def _csv(text, name, crs, frame):
         if len(row) != len(header):
             raise ProblemError(f"{name}: line {line}: {len(row)} fields, the header has {len(header)}")
         x, y = _finite([row[columns[k]] for k in keys], f"{name}: line {line}")
-        label = next((row[columns[k]].strip() for k in ("name", "id") if k in columns and row[columns[k]].strip()),
-                     f"line {line}")
+        label = _label(next((row[columns[k]].strip() for k in ("name", "id") if k in columns and row[columns[k]].strip()),
+                            f"line {line}"), f"{name}: line {line}")
         points.append((label, x, y))
     if geographic and frame == "plane":
         raise ProblemError(f"{name}: lon/lat columns on a plane map; give x and y columns, or a geographic problem")
@@ -131,7 +141,8 @@ def _local(tag):
 def _kml(text, name):
     out = []
     for placemark in (e for e in _xml(text, name).iter() if _local(e.tag) == "Placemark"):
-        label = next((e.text or "" for e in placemark if _local(e.tag) == "name"), "").strip()
+        label = _label(next((e.text or "" for e in placemark if _local(e.tag) == "name"), "").strip(),
+                       f"{name}: Placemark #{len(out) + 1}")
         for point in (e for e in placemark.iter() if _local(e.tag) == "Point"):
             coordinates = next((e.text or "" for e in point.iter() if _local(e.tag) == "coordinates"), "")
             lon, lat = _finite(coordinates.strip().split(",")[:2], f"{name}: Placemark {label!r}")
@@ -142,7 +153,8 @@ def _kml(text, name):
 def _gpx(text, name):
     out = []
     for point in (e for e in _xml(text, name).iter() if _local(e.tag) == "wpt"):
-        label = next((e.text or "" for e in point if _local(e.tag) == "name"), "").strip() or f"#{len(out) + 1}"
+        label = _label(next((e.text or "" for e in point if _local(e.tag) == "name"), "").strip() or f"#{len(out) + 1}",
+                       f"{name}: wpt #{len(out) + 1}")
         lon, lat = _finite([point.get("lon"), point.get("lat")], f"{name}: wpt {label!r}")
         out.append({"name": label, "map": _lonlat(lon, lat, f"{name}: wpt {label!r}")})
     return out

@@ -259,12 +259,19 @@ function setMapPosition(position, name) {
   status(`${pending.id} paired${name ? ` with ${name}` : ""}; click the next landmark's vertical`);
 }
 
+// A tooltip's content as a text node: Leaflet puts a string in as HTML, and names come from the user's files.
+function textLabel(text) {
+  const span = document.createElement("span");
+  span.textContent = text;
+  return span;
+}
+
 function drawLandmarks() {
   landmarkLayer.clearLayers();
   for (const l of state.landmarks) {
     if (!l.map) continue;
     L.circleMarker(toLatLng(l.map), {radius: 5, color: "#0b3d91", weight: 2, fillOpacity: 0.6})
-      .bindTooltip(l.id, {permanent: true, direction: "right", className: "lm-label"}).addTo(landmarkLayer);
+      .bindTooltip(textLabel(l.id), {permanent: true, direction: "right", className: "lm-label"}).addTo(landmarkLayer);
   }
 }
 
@@ -281,7 +288,7 @@ function drawResult() {
     style: (f) => (f.properties.kind.startsWith("ellipse_") ? styles.ellipse(f.properties) : styles.ray),
     filter: (f) => f.properties.kind !== "landmark" && f.properties.kind !== "view",
     pointToLayer: (f, latlng) => L.circleMarker(latlng, {radius: 6, color: "#cf222e", fillOpacity: 1})
-      .bindTooltip(f.properties.id, {permanent: true, direction: "left"}),
+      .bindTooltip(textLabel(f.properties.id), {permanent: true, direction: "left"}),
   }).addTo(resultLayer);
 }
 
@@ -308,7 +315,7 @@ async function loadLayer(file) {
     for (const c of layer.candidates) {
       L.circleMarker(toLatLng(c.map), {radius: 7, color: "#2da44e", weight: 2, fillOpacity: 0.25,
                                        className: "candidate"})
-        .bindTooltip(c.name).on("click", (e) => { L.DomEvent.stop(e); setMapPosition(c.map, c.name); })
+        .bindTooltip(textLabel(c.name)).on("click", (e) => { L.DomEvent.stop(e); setMapPosition(c.map, c.name); })
         .addTo(group);
     }
     group.addTo(map);
