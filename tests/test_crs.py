@@ -173,3 +173,13 @@ def test_a_geographic_crs_takes_xy_as_lon_lat():
     by_crs = adjust.solve(from_dict({**BASE, "crs": "EPSG:4326", "landmarks": landmarks}))
     by_lonlat = adjust.solve(from_dict(_lonlat_problem()))
     np.testing.assert_allclose(by_crs.stations["X"].xy, by_lonlat.stations["X"].xy, atol=1e-6)
+
+
+def test_a_landmark_id_that_is_no_text_is_named_beside_a_joint_covariance():
+    """Found by the generated requests of tests/test_serve_hostile.py: a lon/lat problem with a joint covariance
+    and a landmark whose id is a list raised TypeError (unhashable) while its blocks were scaled."""
+    data = {"landmarks": [{"id": ["a"], "lonlat": [2.1, 41.3]}, {"id": "B", "lonlat": [2.2, 41.3]}],
+            "landmark_covariance": [{"ids": ["B"], "cov": [[1.0, 0.0], [0.0, 1.0]]}],
+            "photos": [{"id": "p", "station": "s", "u": {"B": 1.0}}]}
+    with pytest.raises(adjust.ProblemError, match=r"landmarks\[0\].id: expected a non-empty string"):
+        adjust.from_dict(data)

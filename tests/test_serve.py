@@ -91,7 +91,7 @@ def test_a_body_over_the_cap_is_refused_before_it_is_read(server):
     connection.close()
     status, _, _ = request(server, "POST", "/api/solve", body=b"x" * 10,
                            headers={"Content-Length": "ten"})
-    assert status == 411
+    assert status == 400        # a Content-Length that is no count of bytes is a bad request (RFC 9110 §8.6)
 
 
 def test_a_body_that_is_no_json_is_a_bad_request(server):

@@ -220,6 +220,20 @@ def station_shift_bound(solution, station, radius2, false_easting=0.0, k0=1.0):
 
 
 # ------------------------------------------------------------------ problem files
+def horizontal_crs(name):
+    """The pyproj CRS named ``name`` if it is a 2-D projected or geographic one (a problem's ``crs``, a layer's);
+    ValueError with the reason otherwise (unknown, vertical, compound, 3-D)."""
+    from pyproj import CRS
+    from pyproj.exceptions import CRSError
+    try:
+        crs = CRS.from_user_input(name)
+    except CRSError:
+        raise ValueError(f"unknown coordinate reference system {name!r} (give e.g. 'EPSG:25831')") from None
+    if not (crs.is_projected or crs.is_geographic) or len(crs.axis_info) != 2:
+        raise ValueError(f"{name!r} is not a 2-D projected or geographic CRS")
+    return crs
+
+
 def georeference_problem(rd, data):
     """Rewrite a problem mapping with ``crs`` / ``lonlat`` into plane coordinates.
 
@@ -228,17 +242,14 @@ def georeference_problem(rd, data):
     stations have ``xy0`` in the plane.  Errors name the file and the field.
     """
     from pyproj import CRS
-    from pyproj.exceptions import CRSError
 
     crs = None
     if "crs" in data:
         name = rd.text(data["crs"], "crs")
         try:
-            crs = CRS.from_user_input(name)
-        except CRSError:
-            rd.fail("crs", f"unknown coordinate reference system {name!r} (give e.g. 'EPSG:25831')")
-        if not (crs.is_projected or crs.is_geographic) or len(crs.axis_info) != 2:
-            rd.fail("crs", f"{name!r} is not a 2-D projected or geographic CRS")
+            crs = horizontal_crs(name)
+        except ValueError as exc:
+            rd.fail("crs", str(exc))
     landmarks = data.get("landmarks")
     if not isinstance(landmarks, list) or not landmarks:
         rd.fail("landmarks", "expected a non-empty array of tables [[landmarks]]")
@@ -327,7 +338,7 @@ def _scaled_joint(rd, data, landmarks, k):
     blocks = data.get("landmark_covariance", [])
     if not isinstance(blocks, list):
         return blocks
-    index = {e.get("id"): i for i, e in enumerate(landmarks) if isinstance(e, dict)}
+    index = {e["id"]: i for i, e in enumerate(landmarks) if isinstance(e, dict) and isinstance(e.get("id"), str)}
     out = []
     for b, entry in enumerate(blocks):
         rd.table(entry, f"landmark_covariance[{b}]")

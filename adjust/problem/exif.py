@@ -335,7 +335,7 @@ def _with_altitudes(stations, altitudes):
     """The ``[[stations]]`` entries with each station's EXIF GPS altitude as ``z`` ± ``sigma_z`` (a prior),
     unless the file gives the station a height already (``z``, ``z0`` or ``above_ground``)."""
     entries = list(stations) if isinstance(stations, list) else []
-    named = {e.get("id"): i for i, e in enumerate(entries) if isinstance(e, dict)}
+    named = {e["id"]: i for i, e in enumerate(entries) if isinstance(e, dict) and isinstance(e.get("id"), str)}
     for station, (altitude, sigma) in altitudes.items():
         if station in named:
             entry = entries[named[station]]

@@ -63,7 +63,8 @@ try:
 except ModuleNotFoundError:  # pragma: no cover - Python < 3.11
     import tomli as tomllib
 
-__all__ = ["Landmark", "LandmarkCovariance", "Photo", "Station", "Problem", "load", "loads", "from_dict", "CAMERAS",
+__all__ = ["Landmark", "LandmarkCovariance", "Photo", "Station", "Problem", "load", "loads", "parse", "from_dict",
+           "CAMERAS",
            "camera_unknowns", "Reader", "LARGEST", "SMALLEST", "MAX_DEPTH"]
 
 #: Largest magnitude of a number in a problem: its square, and products of two such numbers, stay finite.
@@ -290,6 +291,13 @@ def loads(text, source="<problem>", kind="toml", base=None, files=True):
     in :func:`from_dict`.  ``adjust serve`` parses the page's problem with it (``files=False``), so the
     page and ``adjust solve`` read the same text the same way.
     """
+    return from_dict(parse(text, source, kind), source=source, base=base, files=files)
+
+
+def parse(text, source="<problem>", kind="toml"):
+    """The mapping of a problem file's text (bytes or str; a byte-order mark dropped), not yet validated:
+    :func:`loads` and the page read a file's text with it; ProblemError naming ``source`` when it is no TOML
+    or JSON (or holds a number beyond what Python converts)."""
     name = source
     try:
         decoded = text.decode("utf-8-sig") if isinstance(text, bytes) else text.removeprefix("\ufeff")
@@ -309,7 +317,7 @@ def loads(text, source="<problem>", kind="toml", base=None, files=True):
     except ValueError as exc:     # an integer of more digits than Python converts (sys.get_int_max_str_digits)
         raise ProblemError(f"{name}: a number beyond what a problem file can hold ({str(exc).split(';')[0]})") \
             from None
-    return from_dict(data, source=name, base=base, files=files)
+    return data
 
 
 class Reader:

@@ -17,7 +17,7 @@ from __future__ import annotations
 import re
 import unicodedata
 
-__all__ = ["unprintable", "describe", "refusal", "visible", "xml_safe"]
+__all__ = ["unprintable", "describe", "refusal", "visible", "xml_safe", "has_lone_surrogate"]
 
 _REFUSED = re.compile("[\x00-\x1f\x7f-\x9f\u200e\u200f\u2028\u2029\u202a-\u202e\u2066-\u2069\ufeff"
                       "\ud800-\udfff\ufffe\uffff]")
@@ -62,3 +62,14 @@ def visible(text, keep=""):
 def xml_safe(text):
     """``text`` with the characters XML 1.0 cannot hold replaced by U+FFFD (escaping cannot write them)."""
     return _NOT_XML.sub("\ufffd", text)
+
+
+def has_lone_surrogate(document):
+    """Whether a decoded JSON document (its keys and texts, at any depth) holds a lone surrogate — which JSON's
+    ``\\ud800`` escapes allow and no text can (UTF-8 cannot write it)."""
+    import json
+    try:
+        json.dumps(document, ensure_ascii=False, allow_nan=True).encode("utf-8")
+    except UnicodeEncodeError:
+        return True
+    return False

@@ -23,7 +23,7 @@ import tomli_w
 
 from adjust.errors import ProblemError
 from adjust.output.pick import level_u
-from adjust.problem.file import loads
+from adjust.problem.file import loads, parse
 from adjust.problem.text import refusal
 
 __all__ = ["FRAMES", "CAMERAS", "SOURCE", "problem_data", "problem_text", "read_page", "page_from_file"]
@@ -43,6 +43,8 @@ def _fail(where, message):
 
 
 def _number(value, where, positive=False):
+    if isinstance(value, int) and not isinstance(value, bool) and not -1e308 < value < 1e308:
+        _fail(where, "expected a finite number, got an integer beyond the range of a float")
     if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
         _fail(where, f"expected a finite number, got {value!r}"[:200])
     if positive and value <= 0:
@@ -175,10 +177,7 @@ def page_from_file(text, name):
     """
     kind = "json" if name.lower().endswith(".json") else "toml"
     loads(text, name, kind, files=False)
-    import json
-    import tomllib
-    decoded = text.decode("utf-8-sig") if isinstance(text, bytes) else text
-    data = json.loads(decoded) if kind == "json" else tomllib.loads(decoded)
+    data = parse(text, name, kind)
 
     def refuse(where, what):
         raise ProblemError(f"{name}: {where}: the page edits {what}; edit this file in a text editor")

@@ -22,7 +22,7 @@ import math
 import xml.etree.ElementTree as ElementTree
 
 from adjust.errors import ProblemError
-from adjust.problem.text import refusal
+from adjust.problem.text import has_lone_surrogate, refusal
 
 __all__ = ["read_layer", "KINDS", "MAX_CANDIDATES"]
 
@@ -42,9 +42,11 @@ def _label(text, where):
 
 
 def _finite(values, where):
+    if any(isinstance(v, bool) for v in values):      # JSON's true and false are no coordinates (float(True) = 1)
+        raise ProblemError(f"{where}: expected numbers, got {values!r}"[:200])
     try:
         out = [float(v) for v in values]
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ProblemError(f"{where}: expected numbers, got {values!r}"[:200]) from None
     if not all(math.isfinite(v) for v in out):
         raise ProblemError(f"{where}: expected finite numbers, got {values!r}"[:200])
@@ -58,10 +60,23 @@ def _lonlat(lon, lat, where):
 
 
 def _geojson(text, name):
+    def constant(word):            # NaN, Infinity: no JSON (RFC 8259), though Python's json reads them
+        raise ProblemError(f"{name}: invalid GeoJSON ({word} is no JSON number)")
+
+    def number(text):              # 1e400 reads as infinity
+        value = float(text)
+        if not math.isfinite(value):
+            raise ProblemError(f"{name}: invalid GeoJSON (the number {text[:40]} is beyond the range of a float)")
+        return value
+
     try:
-        data = json.loads(text)
+        data = json.loads(text, parse_constant=constant, parse_float=number)
     except (json.JSONDecodeError, RecursionError) as exc:
         raise ProblemError(f"{name}: invalid GeoJSON ({getattr(exc, 'msg', 'nested too deeply')})") from None
+    except ValueError as exc:      # an integer of more digits than Python converts
+        raise ProblemError(f"{name}: invalid GeoJSON ({str(exc).split(';')[0]})") from None
+    if has_lone_surrogate(data):
+        raise ProblemError(f"{name}: invalid GeoJSON (a text holds a lone surrogate, U+D800–U+DFFF)")
     if not isinstance(data, dict) or data.get("type") not in ("FeatureCollection", "Feature"):
         raise ProblemError(f"{name}: not a GeoJSON FeatureCollection or Feature")
     items = data.get("features") if data["type"] == "FeatureCollection" else [data]
@@ -75,9 +90,11 @@ def _geojson(text, name):
         properties = feature.get("properties") if isinstance(feature.get("properties"), dict) else {}
         label = _label(next((str(properties[k]) for k in NAME_KEYS if properties.get(k) not in (None, "")),
                             f"#{i + 1}"), f"{name}: features[{i}]")
-        points = {"Point": [geometry.get("coordinates")], "MultiPoint": geometry.get("coordinates")}.get(
-            geometry.get("type"), [])
-        for j, position in enumerate(points or []):
+        kind = geometry.get("type") if isinstance(geometry.get("type"), str) else None
+        points = {"Point": [geometry.get("coordinates")], "MultiPoint": geometry.get("coordinates")}.get(kind, [])
+        if not isinstance(points, list):
+            raise ProblemError(f"{name}: features[{i}]: a MultiPoint's coordinates are a list of positions")
+        for j, position in enumerate(points):
             if not isinstance(position, list) or len(position) < 2:
                 raise ProblemError(f"{name}: features[{i}]: a position needs two numbers")
             x, y = _finite(position[:2], f"{name}: features[{i}].geometry")
@@ -86,10 +103,16 @@ def _geojson(text, name):
 
 
 def _csv(text, name, crs, frame):
-    rows = list(csv.reader(io.StringIO(text)))
+    try:
+        rows = list(csv.reader(io.StringIO(text)))
+    except csv.Error as exc:        # a field beyond csv.field_size_limit(), a NUL
+        raise ProblemError(f"{name}: invalid CSV ({exc})"[:300]) from None
     if not rows:
         raise ProblemError(f"{name}: an empty CSV file")
     header = [h.strip().lower() for h in rows[0]]
+    repeated = sorted({h for h in header if h and header.count(h) > 1})
+    if repeated:
+        raise ProblemError(f"{name}: the header names {', '.join(repeated)} twice: which one is meant?"[:300])
     columns = {h: j for j, h in enumerate(header)}
     if {"lon", "lat"} <= columns.keys():
         keys, geographic = ("lon", "lat"), True
@@ -112,12 +135,13 @@ def _csv(text, name, crs, frame):
     if not geographic and frame == "lonlat":
         if not crs:
             raise ProblemError(f"{name}: x and y columns on a lon/lat map: give the layer's CRS (e.g. EPSG:25831)")
-        from pyproj import CRS, Transformer
-        from pyproj.exceptions import CRSError
+        from pyproj import Transformer
+
+        from adjust.problem.crs import horizontal_crs
         try:
-            transform = Transformer.from_crs(CRS.from_user_input(crs), "EPSG:4326", always_xy=True).transform
-        except CRSError as exc:
-            raise ProblemError(f"{name}: CRS {crs!r}: {exc}"[:300]) from None
+            transform = Transformer.from_crs(horizontal_crs(crs), "EPSG:4326", always_xy=True).transform
+        except ValueError as exc:
+            raise ProblemError(f"{name}: crs: {exc}"[:300]) from None
         points = [(label, *transform(x, y)) for label, x, y in points]
         geographic = True
     out = []
@@ -145,7 +169,11 @@ def _kml(text, name):
                        f"{name}: Placemark #{len(out) + 1}")
         for point in (e for e in placemark.iter() if _local(e.tag) == "Point"):
             coordinates = next((e.text or "" for e in point.iter() if _local(e.tag) == "coordinates"), "")
-            lon, lat = _finite(coordinates.strip().split(",")[:2], f"{name}: Placemark {label!r}")
+            parts = coordinates.strip().split(",")
+            if len(parts) < 2:
+                raise ProblemError(f"{name}: Placemark {label!r}: coordinates: expected lon,lat[,alt], got "
+                                   f"{coordinates.strip()!r}"[:300])
+            lon, lat = _finite(parts[:2], f"{name}: Placemark {label!r}")
             out.append({"name": label or f"#{len(out) + 1}", "map": _lonlat(lon, lat, f"{name}: {label!r}")})
     return out
 

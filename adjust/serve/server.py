@@ -66,6 +66,8 @@ class Handler(BaseHTTPRequestHandler):
 
     server_version = "adjust-serve"
     protocol_version = "HTTP/1.1"
+    #: seconds a connection may wait for the rest of a request (a short body held a thread forever)
+    timeout = 30
 
     # ------------------------------------------------------------- plumbing
     def log_message(self, format, *args):      # no request log on the terminal (tokens are in URLs)
@@ -146,16 +148,27 @@ class Handler(BaseHTTPRequestHandler):
         if not self._token({}, cookie=False):
             return self._refuse(HTTPStatus.FORBIDDEN, "the API needs the X-Adjust-Token header")
         length = self.headers.get("Content-Length")
-        if length is None or not length.isdigit():
+        if length is None:
             return self._refuse(HTTPStatus.LENGTH_REQUIRED, "a request body needs a Content-Length")
+        # ASCII digits only ("²".isdigit() is true), and few of them (int() of 5000 digits raises)
+        if not (length.isascii() and length.isdigit() and len(length) <= len(str(MAX_BODY))):
+            if length.isascii() and length.isdigit():
+                return self._refuse(HTTPStatus.REQUEST_ENTITY_TOO_LARGE, f"request body of {length[:20]}… bytes; "
+                                    f"at most {MAX_BODY} (5 MB of text)")
+            return self._refuse(HTTPStatus.BAD_REQUEST, "Content-Length: expected a number of bytes")
         if int(length) > MAX_BODY:
             return self._refuse(HTTPStatus.REQUEST_ENTITY_TOO_LARGE,
                                 f"request body of {int(length)} bytes; at most {MAX_BODY} (5 MB of text)")
-        raw = self.rfile.read(int(length))
         try:
-            body = json.loads(raw.decode("utf-8"))
-        except (UnicodeDecodeError, json.JSONDecodeError, RecursionError):
-            return self._refuse(HTTPStatus.BAD_REQUEST, "the request body must be JSON (UTF-8)")
+            raw = self.rfile.read(int(length))
+        except TimeoutError:
+            return self._refuse(HTTPStatus.REQUEST_TIMEOUT, f"the body did not come within {self.timeout:g} s")
+        if len(raw) < int(length):
+            return self._refuse(HTTPStatus.BAD_REQUEST, f"the body ended after {len(raw)} of {length} bytes")
+        try:
+            body = api.parse_body(raw)
+        except ProblemError as exc:
+            return self._refuse(HTTPStatus.BAD_REQUEST, str(exc))
         routes = {"/api/problem": api.problem, "/api/solve": api.solve_page, "/api/load": api.load_file,
                   "/api/layer": api.layer}
         try:
