@@ -44,7 +44,7 @@ def test_the_page_with_the_token_sets_a_cookie_for_its_files_but_not_for_the_api
     assert status == 200 and b"leaflet.js" in body
     cookie = headers["Set-Cookie"].split(";")[0]
     assert "SameSite=Strict" in headers["Set-Cookie"] and "HttpOnly" in headers["Set-Cookie"]
-    assert headers["Referrer-Policy"] == "no-referrer" and "script-src 'self'" in headers["Content-Security-Policy"]
+    assert headers["Referrer-Policy"] == "strict-origin-when-cross-origin" and "script-src 'self'" in headers["Content-Security-Policy"]
     status, _, _ = request(server, "GET", "/static/app.js", headers={"Cookie": cookie}, token=False)
     assert status == 200
     # a cookie is what another site's page could make the browser send: the API wants the header

@@ -187,3 +187,42 @@ def test_names_from_a_layer_are_shown_as_text_never_as_markup(browser, tmp_path)
         assert sorted(shown) == sorted(names)
         assert browser.execute_script("return document.querySelectorAll('.leaflet-tooltip *:not(span)').length") == 0
         assert browser.execute_script("return window.pwned === undefined")
+
+
+def test_tile_requests_carry_the_page_s_origin_and_never_its_token(browser):
+    """OpenStreetMap's tile servers refuse a request without a Referer; the page's URL holds its token. A local
+    tile server records what the browser sends: the origin alone."""
+    import http.server
+    import threading
+    import time
+    seen = []
+
+    class Tiles(http.server.BaseHTTPRequestHandler):
+        def do_GET(self):
+            seen.append(self.headers.get("Referer"))
+            self.send_response(404)
+            self.send_header("Content-Length", "0")
+            self.end_headers()
+
+        def log_message(self, *args):
+            pass
+
+    tiles = http.server.ThreadingHTTPServer(("127.0.0.1", 0), Tiles)
+    threading.Thread(target=tiles.serve_forever, daemon=True).start()
+    try:
+        url = f"http://127.0.0.1:{tiles.server_port}/{{z}}/{{x}}/{{y}}.png"
+        with running_server(tiles=url) as server:
+            browser.get(server.url)
+            wait_for(browser, "return document.body.dataset.ready === 'yes'")
+            from selenium.webdriver.support.ui import Select
+            Select(browser.find_element("id", "frame")).select_by_value("lonlat")      # the map with tiles
+            wait_for(browser, "return document.querySelectorAll('img.leaflet-tile').length > 0")
+            deadline = time.monotonic() + 20
+            while not seen and time.monotonic() < deadline:
+                time.sleep(0.1)
+            policy = browser.execute_script("return document.querySelector('img.leaflet-tile').referrerPolicy")
+        assert policy == "strict-origin-when-cross-origin"
+        assert seen and all(r == f"http://127.0.0.1:{server.server_port}/" for r in seen), seen
+    finally:
+        tiles.shutdown()
+        tiles.server_close()

@@ -16,7 +16,8 @@ Security, as Jupyter's notebook server does it:
   resolved inside it;
 * a Content-Security-Policy lets the page load scripts only from itself and images only from
   itself, ``blob:``/``data:`` (the photo, a scanned map) and the tile server, and
-  ``Referrer-Policy: no-referrer`` keeps the token out of the tile server's logs.
+  ``Referrer-Policy: strict-origin-when-cross-origin`` (and the tile layer's ``referrerPolicy``) tells the
+  tile server the page's origin, as OpenStreetMap's requires, and keeps the token out of its logs.
 """
 
 from __future__ import annotations
@@ -48,6 +49,10 @@ OSM_ATTRIBUTION = "© <a href='https://www.openstreetmap.org/copyright'>OpenStre
 MEDIA = {".html": "text/html; charset=utf-8", ".js": "text/javascript; charset=utf-8",
          ".css": "text/css; charset=utf-8", ".png": "image/png", ".svg": "image/svg+xml", ".txt": "text/plain"}
 COOKIE = "adjust_token"
+#: what the page's requests tell other sites of where they come from: the origin only (http://127.0.0.1:PORT/),
+#: never the URL with its token; OpenStreetMap's tile servers refuse requests without a Referer
+#: (openstreetmap/tile-attribution #146, #148, #163, #276), which "no-referrer" made of every tile
+REFERRER_POLICY = "strict-origin-when-cross-origin"
 
 
 def _tile_origin(tiles):
@@ -81,7 +86,7 @@ class Handler(BaseHTTPRequestHandler):
         self.send_header("Content-Length", str(len(data)))
         self.send_header("Cache-Control", "no-store")
         self.send_header("X-Content-Type-Options", "nosniff")
-        self.send_header("Referrer-Policy", "no-referrer")
+        self.send_header("Referrer-Policy", REFERRER_POLICY)
         self.send_header("X-Frame-Options", "DENY")
         self.send_header("Content-Security-Policy", self.server.policy)
         for key, value in headers:

@@ -227,7 +227,9 @@ function makeMap() {
   if (plane) map.setView([0, 0], -3);
   else {
     map.setView([41.37, 2.17], 12);
-    if (config.tiles) L.tileLayer(config.tiles, {maxZoom: 19, attribution: config.attribution}).addTo(map);
+    // a tile server (OpenStreetMap's) wants a Referer; the page's origin alone, never its URL (the token)
+    if (config.tiles) L.tileLayer(config.tiles, {maxZoom: 19, attribution: config.attribution,
+                                                 referrerPolicy: "strict-origin-when-cross-origin"}).addTo(map);
   }
   L.control.scale({imperial: false}).addTo(map);
   map.on("click", (e) => setMapPosition(toMap(e.latlng)));
