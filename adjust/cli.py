@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+import time
 import warnings
 from contextlib import contextmanager
 
@@ -80,7 +81,7 @@ def _parser():
                         f"path above {SPARSE_THRESHOLD} unknowns")
     p.add_argument("--max-sight", type=float, default=100.0, metavar="KM",
                    help="warn when a station lies farther than this from its nearest landmark (100 km)")
-    p.add_argument("--quiet", action="store_true", help="do not print the report")
+    p.add_argument("-q", "--quiet", action="store_true", help="do not print the report (nor the progress line)")
     p.add_argument("--format", choices=("text", "markdown", "html", "json"), default="text",
                    help="what is printed: the text report (default), the report as Markdown, as a self-contained "
                         "HTML page with the map, or the JSON document")
@@ -365,6 +366,28 @@ def _solution_outputs(args, solution):
             raise ProblemError(f"{path}: cannot write {option} output ({exc.strerror})") from None
 
 
+class IterationLine:
+    """The line a long solve draws on a terminal's stderr: after ``after`` seconds, each Gauss-Newton iteration's
+    cost and step, redrawn in place (nothing for a solve that ends sooner; never when stderr is no terminal)."""
+
+    def __init__(self, stream, after=2.0, clock=time.monotonic):
+        self.stream, self.after, self.clock = stream, after, clock
+        self.start, self.shown = clock(), False
+
+    def __call__(self, iteration, cost, step):
+        if self.clock() - self.start < self.after:
+            return
+        self.stream.write(f"\radjust: iteration {iteration}: cost {cost:.6g}, step {step:.3g} σ   ")
+        self.stream.flush()
+        self.shown = True
+
+    def close(self):
+        """End the line (a newline, if it was drawn)."""
+        if self.shown:
+            self.stream.write("\n")
+            self.stream.flush()
+
+
 def _stdout_output(args):
     """The option of ``adjust solve`` whose output is ``-`` (the standard output, instead of the report), or
     None; at most one, and a text one (--json, --geojson, --kml)."""
@@ -483,9 +506,16 @@ def _main(argv):
             if getattr(args, option):   # before solving: no output is written for a problem that cannot be exported
                 from adjust.output.geojson import require_georeference
                 require_georeference(problem, f"--{option}")
-        solution = solve(problem, method=args.method, model=args.model, alpha=args.alpha, alpha0=args.alpha0,
-                         beta0=args.beta0, confidence=args.confidence, vce=args.vce, robust=args.robust,
-                         backend=args.backend, linear_solver=args.linear_solver, max_sight=_max_sight(args))
+        line = (IterationLine(sys.stderr) if not args.quiet and args.method == "adjustment"
+                and args.backend == "gauss-newton" and sys.stderr.isatty() else None)
+        try:
+            solution = solve(problem, method=args.method, model=args.model, alpha=args.alpha, alpha0=args.alpha0,
+                             beta0=args.beta0, confidence=args.confidence, vce=args.vce, robust=args.robust,
+                             backend=args.backend, linear_solver=args.linear_solver, max_sight=_max_sight(args),
+                             **({} if line is None else {"progress": line}))
+        finally:
+            if line is not None:
+                line.close()
         with staged():                 # every output or none: a failure half-way replaces nothing
             if args.json and to_stdout != "--json":
                 try:

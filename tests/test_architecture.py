@@ -31,6 +31,20 @@ LAYERS = (
 )
 
 
+#: Siblings the order above would let meet but that must not: the kernels work on arrays and never see a
+#: Problem, a result or a report; the writers of results know nothing of the kernels; the page uses the
+#: location layer's answer, never the batch machinery or the kernels under it.
+FORBIDDEN = {"adjust.kernels": ("adjust.problem", "adjust.stats", "adjust.output", "adjust.location"),
+             "adjust.output": ("adjust.kernels",),
+             "adjust.serve": ("adjust.kernels", "adjust.batch")}
+
+
+def forbidden_edge(module, target):
+    """Whether ``module`` importing ``target`` is one of the :data:`FORBIDDEN` sibling edges."""
+    return any((module == a or module.startswith(a + ".")) and (target == b or target.startswith(b + "."))
+               for a, targets in FORBIDDEN.items() for b in targets)
+
+
 def layer_of(module):
     """The index of the layer of a dotted module name (the longest matching prefix), None outside adjust."""
     best, depth = None, -1
@@ -42,14 +56,11 @@ def layer_of(module):
 
 
 def package_sources():
-    """{dotted module name: source text} of the installed layout: adjust/ and models/ as adjust.models."""
+    """{dotted module name: source text} of the package (adjust/ and its subfolders)."""
     sources = {}
     for path in sorted((ROOT / "adjust").rglob("*.py")):
         parts = path.relative_to(ROOT).with_suffix("").parts
         sources[".".join(parts[:-1] if parts[-1] == "__init__" else parts)] = path.read_text(encoding="utf-8")
-    for path in sorted((ROOT / "models").glob("*.py")):
-        name = "adjust.models" if path.stem == "__init__" else f"adjust.models.{path.stem}"
-        sources[name] = path.read_text(encoding="utf-8")
     return sources
 
 
@@ -90,6 +101,8 @@ def violations(sources, packages=()):
                 there = layer_of(name)
                 if own is not None and there is not None and there > own:
                     found.append(f"{module}:{line} imports {name}, a layer above it")
+                elif forbidden_edge(module, name):
+                    found.append(f"{module}:{line} imports {name}, a sibling it may not see")
             if not submodules:
                 for n in names:
                     if n.startswith("_") and not n.startswith("__"):
@@ -175,6 +188,19 @@ def test_the_checker_finds_a_forbidden_import(source, expected):
     sources["adjust.engine.bad"] = source
     found = violations(sources, _packages())
     assert any(expected in line and line.startswith("adjust.engine.bad:") for line in found), found
+
+
+@pytest.mark.parametrize("module, source", [
+    ("adjust.kernels.bad", "from adjust.problem.file import Problem\n"),
+    ("adjust.output.bad", "from adjust.kernels import compiled\n"),
+    ("adjust.serve.bad", "from adjust.batch.many import solve_many\n"),
+])
+def test_the_checker_finds_a_forbidden_sibling_edge(module, source):
+    """Allowed by the order of the layers, forbidden between these siblings (FORBIDDEN)."""
+    sources = package_sources()
+    sources[module] = source
+    assert any(line.startswith(f"{module}:1 imports") and "a sibling it may not see" in line
+               for line in violations(sources, _packages()))
 
 
 def test_the_checker_finds_a_cycle():

@@ -18,8 +18,7 @@ def test_ceres_backend_suite_in_a_child_process():
     outputs = []
     for _ in range(2):
         # from tests/, not the repository root: `python -m` puts the working directory first on sys.path,
-        # and the root's adjust/ source folder would shadow the installed package (whose adjust.models
-        # comes from models/)
+        # and the root's adjust/ source folder would shadow the installed package
         done = subprocess.run(command, cwd=HERE, env=env, capture_output=True, text=True)
         outputs.append(done.stdout[-4000:] + done.stderr[-2000:])
         if done.returncode >= 0 and done.returncode not in (134, 139):   # not killed by a signal

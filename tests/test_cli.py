@@ -296,3 +296,29 @@ def test_python_m_adjust_and_the_exit_statuses_in_help():
     assert run.returncode == 0 and "exit status:" in run.stdout
     for status in ("0 ", "1 ", "2 ", "3 ", "130", "141"):
         assert f"\n  {status}" in run.stdout
+
+
+def test_a_long_solve_draws_its_iterations_on_a_terminal_and_only_there(repo_root):
+    """The progress line: each Gauss-Newton step's cost and step size, after 2 s (a fake clock here), redrawn
+    in place and ended with a newline; the solve's own iterations are what it shows."""
+    import io
+
+    import adjust
+    from adjust.cli import IterationLine
+    seen = []
+    solution = adjust.solve(adjust.load(repo_root / "examples/two_photos_one_station.toml"),
+                            progress=lambda *row: seen.append(row))
+    assert [row[0] for row in seen] == list(range(1, solution.iterations + 1))
+    assert seen[-1][1] == pytest.approx(solution.adjustment.weighted_sum_of_squares, rel=1e-9)
+    ticks = iter([0.0, 1.0, 3.0, 4.0])
+    stream = io.StringIO()
+    line = IterationLine(stream, after=2.0, clock=lambda: next(ticks))
+    line(1, 10.0, 5.0)              # at 1 s: too early to draw
+    line(2, 2.5, 0.125)             # at 3 s
+    line(3, 2.4, 0.001)
+    line.close()
+    assert stream.getvalue() == ("\radjust: iteration 2: cost 2.5, step 0.125 σ   "
+                                 "\radjust: iteration 3: cost 2.4, step 0.001 σ   \n")
+    quiet = subprocess.run([sys.executable, "-m", "adjust", "solve", str(repo_root / "examples/barcelona_port.toml")],
+                           capture_output=True, text=True)      # stderr a pipe: no line
+    assert "iteration" not in quiet.stderr

@@ -1,8 +1,8 @@
 """The scalar numba copies in adjust.kernels.compiled against the one home of each algorithm, on random inputs.
 
 numba compiles neither the broadcasting nor the ``...`` indexing of the vectorised originals, so the
-compiled kernels keep scalar copies of the photo model (models/photo1d.py), the Chasles closed form
-(models/chasles.py), the camera fit (models/resection.py) and the start-acceptance rule
+compiled kernels keep scalar copies of the photo model (adjust/models/photo1d.py), the Chasles closed form
+(adjust/models/chasles.py), the camera fit (adjust/models/resection.py) and the start-acceptance rule
 (adjust/kernels/acceptance.py).  Each copy is checked here on its own, so that a change to the home
 that is not carried into the copy fails before any whole-result comparison does.  Tolerances: the same
 operations in the same order agree to the last bits (1e-14); where the copy sums in another order (the

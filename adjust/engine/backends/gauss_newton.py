@@ -30,8 +30,12 @@ __all__ = ["gauss_newton"]
 
 
 def gauss_newton(adjustment, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL,
-                 ftol=termination.FTOL):
-    """Solve ``adjustment`` by Gauss-Newton; returns a :class:`~adjust.engine.backends.run.SolverRun`."""
+                 ftol=termination.FTOL, progress=None):
+    """Solve ``adjustment`` by Gauss-Newton; returns a :class:`~adjust.engine.backends.run.SolverRun`.
+
+    ``progress``: called as ``progress(iteration, cost, step)`` after each step taken (the cost vᵀΣ⁻¹v after
+    it, the full step's size in σ), e.g. the command line's line on stderr; None: nothing is called.
+    """
     x = adjustment.start_vector()
     misclosure, design = adjustment.linearize(x)
     cost = float(misclosure @ misclosure)
@@ -66,6 +70,8 @@ def gauss_newton(adjustment, *, max_iterations=termination.MAX_ITERATIONS, xtol=
         x = trial
         previous, cost = cost, trial_cost
         history.append(cost)
+        if progress is not None:
+            progress(iteration, cost, ratio)
         misclosure, design = adjustment.linearize(x)
         resolution = normal.step_ratio(termination.SPACING * np.abs(x))
         status = int(termination.termination_status(ratio, resolution, previous, cost, xtol, ftol))

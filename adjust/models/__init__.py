@@ -1,4 +1,4 @@
-"""Functional models of `adjust` (installed as ``adjust.models``).
+"""Functional models of `adjust` (the subpackage ``adjust.models``: it imports the engine and the errors only).
 
 Each model predicts its observations and their Jacobian with respect to the
 parameter blocks it touches; closed forms live beside the model they solve.
