@@ -95,27 +95,49 @@ def test_a_large_problem_is_reported_without_the_full_inverse(repo_root, monkeyp
     json.dumps(solution.to_dict())
 
 
-def _solve_path(path):
-    """A pool worker: the solution of a problem file (returned to the parent by pickling)."""
-    import adjust
+
+#: a script run in its own process (no thread of the test session in it): a spawn pool returns solutions
+POOL_SCRIPT = """
+import multiprocessing, sys
+
+import adjust
+
+
+def solve(path):
     return adjust.solve(adjust.load(path))
 
 
-def test_a_solution_pickles_deep_copies_and_comes_back_from_a_process_pool(repo_root):
-    """Its mappings were MappingProxyType (no pickle, no deepcopy): a multiprocessing pool could not return it."""
+if __name__ == "__main__":
+    paths = sys.argv[1:]
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        there = pool.map(solve, paths)
+    here = [solve(p) for p in paths]
+    assert [s.to_dict() for s in there] == [s.to_dict() for s in here]
+    assert [s.summary() for s in there] == [s.summary() for s in here]
+    print("returned", len(there))
+"""
+
+
+def test_a_solution_pickles_deep_copies_and_comes_back_from_a_process_pool(repo_root, tmp_path):
+    """Its mappings were MappingProxyType (no pickle, no deepcopy): a multiprocessing pool could not return it.
+    The pool runs in a script of its own: inside the test session (Dask's threads of earlier tests alive) a
+    spawn pool's workers once waited for tasks that never came."""
     import copy
-    import multiprocessing
     import pickle
+    import subprocess
+    import sys
 
     import adjust
     paths = [str(repo_root / "examples" / name) for name in ("barcelona_port.toml", "tilted_mountains.toml",
                                                             "two_photos_one_station.toml")]
-    here = [adjust.solve(adjust.load(p)) for p in paths]
-    with multiprocessing.get_context("spawn").Pool(2) as pool:
-        there = pool.map(_solve_path, paths)
-    for a, b in zip(here, there):
-        assert b.to_dict() == a.to_dict() and b.summary() == a.summary()
-        assert copy.deepcopy(a).to_dict() == a.to_dict() and pickle.loads(pickle.dumps(a)).answer == a.answer
-    parameters = here[0].cameras["photo1"].parameters
+    for path in paths:
+        solution = adjust.solve(adjust.load(path))
+        assert copy.deepcopy(solution).to_dict() == solution.to_dict()
+        assert pickle.loads(pickle.dumps(solution)).answer == solution.answer
+    (tmp_path / "pool.py").write_text(POOL_SCRIPT)
+    run = subprocess.run([sys.executable, str(tmp_path / "pool.py"), *paths], capture_output=True, text=True,
+                         timeout=300, cwd=tmp_path)
+    assert run.returncode == 0 and run.stdout.strip() == "returned 3", run.stderr[-2000:]
+    parameters = adjust.solve(adjust.load(paths[0])).cameras["photo1"].parameters
     with pytest.raises(TypeError):
         parameters["kappa"] = None                 # still read-only
