@@ -397,6 +397,9 @@ def _stdout_output(args):
         raise ProblemError(f"{' and '.join(dashes)}: only one output may be - (the standard output)")
     if dashes and dashes[0].startswith("--plot"):
         raise ProblemError(f"{dashes[0]}: a figure is no text for the standard output; give a file name")
+    if dashes and args.format != "text":
+        raise ProblemError(f"--format {args.format}: the standard output holds the {dashes[0]} output (-), not the "
+                           f"report; give {dashes[0]} a file name, or leave --format out")
     return dashes[0] if dashes else None
 
 

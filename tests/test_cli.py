@@ -322,3 +322,10 @@ def test_a_long_solve_draws_its_iterations_on_a_terminal_and_only_there(repo_roo
     quiet = subprocess.run([sys.executable, "-m", "adjust", "solve", str(repo_root / "examples/barcelona_port.toml")],
                            capture_output=True, text=True)      # stderr a pipe: no line
     assert "iteration" not in quiet.stderr
+
+
+def test_a_format_beside_an_output_to_stdout_is_refused(tmp_path, repo_root):
+    run = subprocess.run([sys.executable, "-m", "adjust", "solve", str(repo_root / "examples/barcelona_port.toml"),
+                          "--json", "-", "--format", "markdown"], cwd=tmp_path, capture_output=True, text=True)
+    assert run.returncode == 2 and run.stdout == ""
+    assert "--format markdown: the standard output holds the --json output (-)" in run.stderr

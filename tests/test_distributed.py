@@ -161,3 +161,17 @@ def test_an_input_where_its_result_would_go_is_refused_and_done_before_is_the_re
     assert main(["batch", a, b, "--out", str(results), "--workers", "0", "--no-progress"]) == 0
     assert "1 done before" in capsys.readouterr().err
     assert json.loads((results / "p0001.json").read_text())["source_sha256"] == adjust.load(b).source_sha256
+
+
+def test_a_copy_of_an_input_elsewhere_is_no_input_done_before(tmp_path, capsys):
+    """The same bytes at another path: its result (a different source) is solved again, not counted done."""
+    (a,) = write_port_copies(tmp_path / "in", 1)
+    results = tmp_path / "results"
+    assert main(["batch", a, "--out", str(results), "--workers", "0", "--no-progress"]) == 0
+    capsys.readouterr()
+    (tmp_path / "other").mkdir()
+    copy = tmp_path / "other" / os.path.basename(a)
+    copy.write_bytes(open(a, "rb").read())
+    assert main(["batch", str(copy), "--out", str(results), "--workers", "0", "--no-progress"]) == 0
+    assert "1 solved, 0 done before" in capsys.readouterr().err
+    assert json.loads((results / os.path.basename(a)).read_text())["source"] == str(copy)

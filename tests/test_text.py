@@ -24,7 +24,7 @@ def _port(repo_root, tmp_path, name="case.toml"):
 def test_the_rule_names_the_first_refused_character():
     assert unprintable("Sagrada Família") is None and unprintable("Torre Agbar — 144 m") is None
     assert unprintable("ab\x0cc") == (2, "\x0c")
-    assert describe("\x0c") == "U+000C (form feed)" and describe("\u202e") == "U+202E (RIGHT-TO-LEFT OVERRIDE)"
+    assert describe("\x0c") == "U+000C (form feed)" and describe("\u202e") == "U+202E (right-to-left override)"
     assert describe("\udc80") == "U+DC80 (a lone surrogate)"
     assert refusal("x\x1by").startswith("U+001B (escape) at character 2: a text holds printable characters only")
     for text in HOSTILE.values():

@@ -4,7 +4,7 @@
 its files, solves them together with :func:`adjust.batch.many.solve_many` and writes one JSON per input,
 atomically (:func:`adjust.output.files.write_json`: a temporary file in DIR, fsync, ``os.replace``), so a crash
 leaves either the whole result or none.  A rerun skips every input whose result exists *and records it*:
-the result's ``source_sha256`` is that of the input's bytes now (a changed input, a result of another file
+the result's ``source`` is the input's path as given and its ``source_sha256`` that of the input's bytes now (a changed input, a result of another file
 or of an older version is solved again). An input that lies where its own result would go is refused
 before any work.
 
@@ -103,11 +103,13 @@ def output_names(files):
 
 def _solved_before(path, result):
     """Whether ``result`` is this program's result of the input ``path`` as it is now: a JSON object whose
-    ``source_sha256`` is the SHA-256 of the input's bytes (False for anything else, an unreadable input too)."""
+    ``source`` is that path (as given) and whose ``source_sha256`` is the SHA-256 of the input's bytes (False for
+    anything else — a copy of the input elsewhere, an unreadable input)."""
     try:
-        recorded = json.loads(result.read_text(encoding="utf-8")).get("source_sha256")
-        return recorded is not None and recorded == hashlib.sha256(regular_file(path).read_bytes()).hexdigest()
-    except (OSError, ValueError, AttributeError, ProblemError):
+        record = json.loads(result.read_text(encoding="utf-8"))
+        return (record.get("source") == str(path) and record.get("source_sha256") is not None
+                and record["source_sha256"] == hashlib.sha256(regular_file(path).read_bytes()).hexdigest())
+    except (OSError, ValueError, AttributeError, TypeError, ProblemError):
         return False
 
 

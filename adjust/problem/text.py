@@ -36,7 +36,7 @@ def describe(character):
     code = ord(character)
     if 0xD800 <= code <= 0xDFFF:
         return f"U+{code:04X} (a lone surrogate)"
-    name = unicodedata.name(character, "")
+    name = unicodedata.name(character, "").lower()
     aliases = {0x0C: "form feed", 0x1B: "escape", 0x07: "bell", 0x00: "null", 0x09: "tab", 0x0A: "line feed",
                0x0D: "carriage return"}
     return f"U+{code:04X} ({name or aliases.get(code, 'a control character')})"
