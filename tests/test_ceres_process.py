@@ -10,13 +10,19 @@ import pytest
 pytest.importorskip("pyceres")
 
 HERE = Path(__file__).resolve().parent
+#: runs of the Ceres suite before its failure counts (a run killed by a signal is repeated)
+ATTEMPTS = 6
 
 
 def test_ceres_backend_suite_in_a_child_process():
     env = {**os.environ, "ADJUST_CERES_CHILD": "1"}
     command = [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", str(HERE / "test_backends_ceres.py")]
     outputs = []
-    for _ in range(2):
+    # pyceres 2.6 kills the child now and then (tests/conftest.py). In a fresh non-editable install on
+    # 2026-12-23, 3 of 7 runs died with SIGSEGV, at different tests (the city archive's covariance, a CLI run
+    # of the panorama); two attempts failed a fresh clone's suite once. Up to six attempts: a pass still needs
+    # one whole clean run of the suite.
+    for _ in range(ATTEMPTS):
         # from tests/, not the repository root: `python -m` puts the working directory first on sys.path,
         # and the root's adjust/ source folder would shadow the installed package
         done = subprocess.run(command, cwd=HERE, env=env, capture_output=True, text=True)
