@@ -17,7 +17,8 @@ from __future__ import annotations
 import re
 import unicodedata
 
-__all__ = ["unprintable", "describe", "refusal", "visible", "xml_safe", "has_lone_surrogate"]
+__all__ = ["unprintable", "describe", "refusal", "visible", "xml_safe", "has_lone_surrogate", "strict_json",
+           "NotStrictJSON"]
 
 _REFUSED = re.compile("[\x00-\x1f\x7f-\x9f\u200e\u200f\u2028\u2029\u202a-\u202e\u2066-\u2069\ufeff"
                       "\ud800-\udfff\ufffe\uffff]")
@@ -73,3 +74,32 @@ def has_lone_surrogate(document):
     except UnicodeEncodeError:
         return True
     return False
+
+
+class NotStrictJSON(ValueError):
+    """What :func:`strict_json` refuses that Python's ``json`` reads; its message is the reason."""
+
+
+def strict_json(text):
+    """``json.loads(text)`` as strictly as a problem file is read: no NaN or Infinity (no JSON, RFC 8259), no
+    number beyond a float's range (1e400 would read as infinity), no lone surrogate in any text.
+
+    Raises :class:`NotStrictJSON` with the reason; ``json.JSONDecodeError``, ``RecursionError`` and (an integer of
+    more digits than Python converts) ``ValueError`` as ``json.loads`` does.
+    """
+    import json
+    import math
+
+    def constant(word):
+        raise NotStrictJSON(f"{word} is no JSON number")
+
+    def number(digits):
+        value = float(digits)
+        if not math.isfinite(value):
+            raise NotStrictJSON(f"the number {digits[:40]} is beyond the range of a float")
+        return value
+
+    data = json.loads(text, parse_constant=constant, parse_float=number)
+    if has_lone_surrogate(data):
+        raise NotStrictJSON("a text holds a lone surrogate (U+D800–U+DFFF)")
+    return data

@@ -8,7 +8,6 @@ into the CLI's one-line message (:func:`adjust.errors.one_line`).
 from __future__ import annotations
 
 import json
-import math
 
 import numpy as np
 
@@ -18,7 +17,7 @@ from adjust.output.geojson import geojson_text, to_geojson
 from adjust.output.kml import to_kml
 from adjust.output.report import render_document
 from adjust.problem.file import loads
-from adjust.problem.text import has_lone_surrogate
+from adjust.problem.text import NotStrictJSON, strict_json
 from adjust.serve.document import SOURCE, page_from_file, problem_data, problem_text, read_page
 from adjust.serve.layers import read_layer
 
@@ -57,30 +56,16 @@ def parse_body(raw):
     """The JSON of a request body (bytes), as strictly as a problem file is read: UTF-8, JSON (no NaN or
     Infinity, no number beyond a float's range) and no lone surrogate in any text (JSON's ``\\ud800`` escapes
     allow them; no text can hold one). ProblemError naming what is wrong."""
-    def constant(word):
-        raise ProblemError(f"request: {word} is no JSON number")
-
-    def number(text):
-        value = float(text)
-        if not math.isfinite(value):
-            raise ProblemError(f"request: the number {text[:40]} is beyond the range of a float")
-        return value
-
     try:
-        body = json.loads(raw.decode("utf-8"), parse_constant=constant, parse_float=number)
+        return strict_json(raw.decode("utf-8"))
     except UnicodeDecodeError:
         raise ProblemError("request: the body must be JSON (UTF-8)") from None
     except (json.JSONDecodeError, RecursionError):
         raise ProblemError("request: the body must be JSON (UTF-8)") from None
+    except NotStrictJSON as exc:
+        raise ProblemError(f"request: {exc}") from None
     except ValueError as exc:        # an integer of more digits than Python converts
         raise ProblemError(f"request: {str(exc).split(';')[0]}") from None
-    try:
-        lone = has_lone_surrogate(body)
-    except (RecursionError, ValueError):
-        raise ProblemError("request: nested too deeply") from None
-    if lone:
-        raise ProblemError("request: a text holds a lone surrogate (U+D800–U+DFFF), which no text can")
-    return body
 
 
 def _frame(page):

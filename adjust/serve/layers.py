@@ -22,7 +22,7 @@ import math
 import xml.etree.ElementTree as ElementTree
 
 from adjust.errors import ProblemError
-from adjust.problem.text import has_lone_surrogate, refusal
+from adjust.problem.text import refusal, strict_json
 
 __all__ = ["read_layer", "KINDS", "MAX_CANDIDATES"]
 
@@ -60,23 +60,12 @@ def _lonlat(lon, lat, where):
 
 
 def _geojson(text, name):
-    def constant(word):            # NaN, Infinity: no JSON (RFC 8259), though Python's json reads them
-        raise ProblemError(f"{name}: invalid GeoJSON ({word} is no JSON number)")
-
-    def number(text):              # 1e400 reads as infinity
-        value = float(text)
-        if not math.isfinite(value):
-            raise ProblemError(f"{name}: invalid GeoJSON (the number {text[:40]} is beyond the range of a float)")
-        return value
-
     try:
-        data = json.loads(text, parse_constant=constant, parse_float=number)
+        data = strict_json(text)
     except (json.JSONDecodeError, RecursionError) as exc:
         raise ProblemError(f"{name}: invalid GeoJSON ({getattr(exc, 'msg', 'nested too deeply')})") from None
-    except ValueError as exc:      # an integer of more digits than Python converts
+    except ValueError as exc:      # NotStrictJSON's reason, or an integer of more digits than Python converts
         raise ProblemError(f"{name}: invalid GeoJSON ({str(exc).split(';')[0]})") from None
-    if has_lone_surrogate(data):
-        raise ProblemError(f"{name}: invalid GeoJSON (a text holds a lone surrogate, U+D800–U+DFFF)")
     if not isinstance(data, dict) or data.get("type") not in ("FeatureCollection", "Feature"):
         raise ProblemError(f"{name}: not a GeoJSON FeatureCollection or Feature")
     items = data.get("features") if data["type"] == "FeatureCollection" else [data]
