@@ -23,7 +23,7 @@ from __future__ import annotations
 import importlib
 from typing import TYPE_CHECKING
 
-__version__ = "0.1.0"
+from adjust.about import VERSION as __version__  # noqa: E402  (the one home of the version)
 
 #: public name → the module that defines it
 _HOMES = {

@@ -23,6 +23,8 @@ from adjust import __version__
 from adjust.engine.backends import BACKENDS
 from adjust.engine.adjustment import LINEAR_SOLVERS, SPARSE_THRESHOLD
 from adjust.batch.design import OBJECTIVES, rank_subsets
+import adjust.about as about
+from adjust.about import has_extra, install_hint, made_by_text
 from adjust.errors import ProblemError, SolveError, exit_status, one_line
 from adjust.output.files import FIGURE_SUFFIXES, check_output, check_outputs, json_text, staged, write_json
 from adjust.problem.text import visible
@@ -219,7 +221,12 @@ def _batch(args):
     if args.workers is not None and args.workers < 0:
         raise ProblemError(f"--workers: must be 0 (this process) or positive, got {args.workers}")
     progress = None if args.no_progress or not sys.stderr.isatty() else ProgressBar()
-    connect = None if args.workers == 0 else lambda: cluster(workers=args.workers, scheduler=args.scheduler)
+    workers = args.workers
+    if workers is None and args.scheduler is None and not has_extra("batch"):
+        workers = 0     # no Dask (the batch extra): the whole batch in this process, said once
+        print(f"adjust: batch: solving in this process (for a cluster of workers: {install_hint('batch')})",
+              file=sys.stderr)
+    connect = None if workers == 0 else lambda: cluster(workers=workers, scheduler=args.scheduler)
     summary = batch_files(args.files, args.out, connect=connect, files_per_task=args.files_per_task,
                           progress=progress)
     print(f"adjust: batch: {summary}", file=sys.stderr)
@@ -305,20 +312,23 @@ def _stereo_precision(args):
         lines.append(f"{row.get('map_scale', float('nan')):10.0f} {row['photo_scale']:12.0f} "
                      f"{row['flying_height_m']:11.0f} {row['sigma_x_m']:8.2f} {row['sigma_y_m']:8.2f} "
                      f"{row['sigma_z_m']:8.2f}".replace("       nan", "         —"))
+    made_by = about.made_by({"backend": f"the normal case's formulas (strategy {args.strategy})",
+                             "linear_solver": None}, about.run_date())
+    lines.append(f"made by {about.made_by_text(made_by)}")
     try:
         with staged():
             if args.json:
-                write_json(args.json, {"focal_mm": args.focal_mm, "overlap": args.overlap,
+                write_json(args.json, {"made_by": made_by, "focal_mm": args.focal_mm, "overlap": args.overlap,
                                        "frame_mm": args.frame_mm, "sigma_mm": args.sigma_mm,
                                        "strategy": args.strategy, "rows": rows})
             if args.plot:
-                _stereo_plot(args, scales)
+                _stereo_plot(args, scales, about.made_by_text(made_by))
     except OSError as exc:
         raise ProblemError(f"{exc.filename or args.json or args.plot}: cannot write output ({exc.strerror})") from None
     sys.stdout.write("\n".join(lines) + "\n")
 
 
-def _stereo_plot(args, scales):
+def _stereo_plot(args, scales, made_by):
     from adjust.output.plot import save_figure
     from adjust.output.stereo_plot import precision_map
     method = "adjustment" if args.strategy == "adjustment" else "rigorous"
@@ -329,7 +339,7 @@ def _stereo_plot(args, scales):
     except (ArithmeticError, ValueError):     # levels of a map whose σ overflow
         raise ProblemError(f"--plot-scale {scale:g}: the precisions of the map overflow (a σ or height beyond "
                            f"the floating-point range); give the scale of a real photo") from None
-    save_figure(fig, args.plot, dpi=120, close=True)
+    save_figure(fig, args.plot, dpi=120, close=True, made_by=made_by)
 
 
 def _max_sight(args):
@@ -350,11 +360,11 @@ def _solution_outputs(args, solution):
 
     def plot(out, s):
         from adjust.output.plot import save_figure
-        save_figure(s.plot().figure, out, close=True)
+        save_figure(s.plot().figure, out, close=True, made_by=made_by_text(s.made_by, s.problem.source_sha256))
 
     def residuals(out, s):
         from adjust.output.plot import plot_residuals, save_figure
-        save_figure(plot_residuals(s), out, close=True)
+        save_figure(plot_residuals(s), out, close=True, made_by=made_by_text(s.made_by, s.problem.source_sha256))
 
     for option, path, write in (("--geojson", args.geojson, geojson), ("--kml", args.kml, kml),
                                 ("--plot", args.plot, plot), ("--plot-residuals", args.plot_residuals, residuals)):

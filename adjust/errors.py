@@ -7,17 +7,16 @@ status 2 (bad input) and :class:`SolveError` and its subclasses to exit status 3
 """
 
 __all__ = ["AdjustError", "ProblemError", "SolveError", "SingularConfigurationError", "ConvergenceError",
-           "JacobianError", "one_line", "exit_status", "DISTRIBUTION", "install_hint"]
+           "JacobianError", "one_line", "exit_status", "missing_extra"]
+
+from adjust.about import EXTRAS, install_hint
 
 
-#: The name this program is installed by (``pip install adjust-engine``; "adjust" on the index is another
-#: project's, checked on pypi.org on 2026-12-23); the import name and the command stay ``adjust``.
-DISTRIBUTION = "adjust-engine"
 
+def missing_extra(feature, extra):
+    """The :class:`ProblemError` of a ``feature`` that needs the extra ``extra``, naming its install command."""
+    return ProblemError(f"{feature} needs {EXTRAS[extra]}, which is not installed: {install_hint(extra)}")
 
-def install_hint(extra):
-    """``pip install 'adjust-engine[dem]'``: the command that installs an optional part (an extra)."""
-    return f"pip install '{DISTRIBUTION}[{extra}]'"
 
 class AdjustError(Exception):
     """Base class of all errors raised by `adjust`."""

@@ -28,7 +28,8 @@ def pytest_collection_modifyitems(config, items):
         return
     if all(Path(str(item.fspath)).name == CERES_FILE for item in items):
         return   # the file was asked for by name: run it here
-    skip = pytest.mark.skip(reason="run in a child process by tests/test_ceres_process.py")
-    for item in items:
-        if Path(str(item.fspath)).name == CERES_FILE:
-            item.add_marker(skip)
+    # deselected here (run in the child), not skipped: a skip in the summary means something is missing
+    child = [item for item in items if Path(str(item.fspath)).name == CERES_FILE]
+    if child:
+        config.hook.pytest_deselected(items=child)
+        items[:] = [item for item in items if Path(str(item.fspath)).name != CERES_FILE]

@@ -1,12 +1,35 @@
 """Shared test helpers: synthetic scenes with known truth."""
 
+import importlib
 import importlib.util
 import math
+import os
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from adjust.models import HorizontalPhoto
+
+
+def need(module):
+    """The module ``module`` for a test, or a loud failure: the README's test command (``pip install '.[test]'``)
+    installs every extra and tool the suite uses, so a missing one is a broken set-up, never a skipped test."""
+    try:
+        return importlib.import_module(module)
+    except ImportError as exc:
+        pytest.fail(f"{module} cannot be imported ({exc}); the test suite needs it: pip install '.[test]'",
+                    pytrace=False)
+
+
+def need_program(present, what):
+    """Skip a test whose system program (``what``: what is missing, how to install it) is not ``present``, on a
+    developer's machine; fail it on CI (``CI`` set, as by .ci/run), which installs every one."""
+    if present:
+        return
+    if os.environ.get("CI"):
+        pytest.fail(f"{what} is missing on CI (.ci/run installs it)", pytrace=False)
+    pytest.skip(f"{what} is not installed")
 
 
 def fan_of_landmarks(n, station=(0.0, 0.0), heading_deg=60.0, spread_deg=120.0, near=400.0, far=3000.0,

@@ -17,7 +17,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 #: The layers, lowest first: a module may import its own layer and the layers before it.
 LAYERS = (
-    ("adjust.errors",),
+    ("adjust.about", "adjust.errors"),
     ("adjust.engine",),
     ("adjust.models",),
     ("adjust.stats",),

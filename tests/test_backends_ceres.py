@@ -28,19 +28,23 @@ Tolerances (issue 5: station to 1e-8 relative, covariance to 1e-6 relative):
 """
 
 import json
+import re
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-pyceres = pytest.importorskip("pyceres")
+from helpers import need
+
+pyceres = need("pyceres")
 
 import adjust  # noqa: E402
 from adjust import Adjustment, Identity, ObservationGroup, ParameterBlock  # noqa: E402
 from adjust.engine.backends import BACKENDS  # noqa: E402
 from adjust.engine.backends.ceres import GroupCost, ceres_covariance, ceres_problem  # noqa: E402
 from adjust.cli import main  # noqa: E402
+from adjust.about import install_hint  # noqa: E402
 from adjust.errors import ConvergenceError, ProblemError, SingularConfigurationError  # noqa: E402
 from adjust.engine.datum import solve_inner_constraints  # noqa: E402
 from adjust.location.solver import MODELS  # noqa: E402
@@ -374,7 +378,7 @@ def test_without_pyceres_the_backend_says_what_to_install(monkeypatch, capsys):
     monkeypatch.setitem(sys.modules, "pyceres", None)          # import pyceres raises ImportError
     monkeypatch.delitem(sys.modules, "adjust.engine.backends.ceres")
     adjustment, *_ = _blundered_distances()
-    with pytest.raises(ProblemError, match="pip install pyceres"):
+    with pytest.raises(ProblemError, match=re.escape(install_hint("ceres"))):
         BACKENDS["ceres"](adjustment)
     status = main(["solve", str(ROOT / "examples/barcelona_port.toml"), "--backend", "ceres"])
     err = capsys.readouterr().err

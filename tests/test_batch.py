@@ -87,7 +87,11 @@ def _check_equal(result, solution):
             del row[key]
     for entry in full["landmarks"].values():
         entry.pop("tests", None)
-    shared = [key for key in mine if not (key == "message" and solution.redundancy == 0)]   # checked above
+    # made_by names the path that ran (the stacked kernels, the single path's backend): compared apart
+    assert mine["made_by"]["program"] == full["made_by"]["program"]
+    assert mine["made_by"]["backend"] in ("gauss-newton", "stacked gauss-newton (compiled kernels)",
+                                          "stacked gauss-newton (numpy kernels)")
+    shared = [key for key in mine if not (key == "message" and solution.redundancy == 0) and key != "made_by"]
     _close({key: mine[key] for key in shared}, {key: full[key] for key in shared})
 
 

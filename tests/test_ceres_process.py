@@ -6,8 +6,9 @@ import sys
 from pathlib import Path
 
 import pytest
+from helpers import need
 
-pytest.importorskip("pyceres")
+need("pyceres")
 
 HERE = Path(__file__).resolve().parent
 #: runs of the Ceres suite before its failure counts (a run killed by a signal is repeated)

@@ -15,7 +15,7 @@ from adjust.problem.crs import WGS84, station_shift_bound
 from adjust.errors import ProblemError
 from adjust.problem.file import from_dict
 
-pyproj = pytest.importorskip("pyproj")
+import pyproj  # noqa: E402
 #: PROJ's get_factors gives the derivatives of the projection of the unit ellipsoid (a = 1)
 WGS84_A = 6378137.0
 

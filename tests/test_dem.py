@@ -10,8 +10,9 @@ import pytest
 import adjust
 from adjust.errors import ProblemError
 from adjust.problem.dem import DEM_SIGMA_M, read_dem
+from helpers import need
 
-rasterio = pytest.importorskip("rasterio")
+rasterio = need("rasterio")
 DATA = Path(__file__).resolve().parent / "data"
 ROOT = Path(__file__).resolve().parent.parent
 TILE, CROP = DATA / "N49E011.hgt.zip", DATA / "dem_nurnberg_srtm3_N49E011.tif"

@@ -1,6 +1,7 @@
 """adjust batch on Dask: results equal a sequential run byte for byte; a killed run resumes.
 
-One local cluster of two worker processes is shared by the module (≈ 3 s to start).
+One local cluster of two worker processes is shared by the module (≈ 3 s to start).  Every result records the
+date of its run (``made_by``); SOURCE_DATE_EPOCH fixes it, as a user comparing runs byte for byte would.
 """
 
 import io
@@ -18,9 +19,9 @@ from adjust.batch.many import solve_many
 from adjust.cli import main
 from adjust.batch.distributed import ProgressBar, batch_files, cluster, output_names
 from adjust.output.files import write_json
-from helpers import write_port_copies
+from helpers import need, write_port_copies
 
-dask = pytest.importorskip("dask")
+dask = need("dask")
 
 
 def _sequential(paths):
@@ -33,8 +34,16 @@ def _outputs(folder):
     return {p.name: p.read_text() for p in sorted(folder.iterdir())}
 
 
+@pytest.fixture(scope="module", autouse=True)
+def fixed_date():
+    """SOURCE_DATE_EPOCH for the module, set before its cluster starts (the worker processes inherit it)."""
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setenv("SOURCE_DATE_EPOCH", "1766448000")
+        yield
+
+
 @pytest.fixture(scope="module")
-def client():
+def client(fixed_date):
     with cluster(workers=2) as c:
         yield c
 

@@ -185,7 +185,6 @@ def test_panorama_is_what_its_script_writes(repo_root):
 
 
 def test_georeferenced_examples_are_what_their_script_writes(repo_root):
-    pytest.importorskip("pyproj")
     for name, text in _script(repo_root, "make_georeferenced").texts().items():
         assert (repo_root / "examples" / name).read_text(encoding="utf-8") == text
 
@@ -202,7 +201,6 @@ def _helmert(source, target):
 
 
 def test_the_similarity_fit_is_the_closed_form(repo_root):
-    pytest.importorskip("pyproj")
     script = _script(repo_root, "make_georeferenced")
     rng = np.random.default_rng(7)
     source = rng.uniform(-3000, 3000, (5, 2))
@@ -224,14 +222,12 @@ def test_the_similarity_fit_is_the_closed_form(repo_root):
 
 def test_the_sources_agree_with_the_tramway(repo_root):
     """Torre de Jaume I stands almost exactly halfway along the 1292 m tramway: D–E ≈ 646 m."""
-    pytest.importorskip("pyproj")
     ids, real, _ = _script(repo_root, "make_georeferenced").real_utm()
     assert abs(np.linalg.norm(real[ids.index("D")] - real[ids.index("E")]) - 1292 / 2) < 10
 
 
 def test_validation_quotes_what_the_comparison_prints(repo_root):
     """docs/validation.md's 'Example 1 in its real place' is the output of make_georeferenced.py."""
-    pytest.importorskip("pyproj")
     script = _script(repo_root, "make_georeferenced")
     validation = (repo_root / "docs/validation.md").read_text(encoding="utf-8")
     for line in script.report(script.comparison()):

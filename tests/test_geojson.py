@@ -10,13 +10,14 @@ import subprocess
 import numpy as np
 import pytest
 
+from helpers import need_program
+
 import adjust
 from adjust.errors import ProblemError
 from adjust.output.files import ANGLE_DECIMALS, DEGREE_DECIMALS, LENGTH_DECIMALS
 from adjust.output.geojson import (FIELDS, LAYER, ONE_SIGMA, RING_VERTICES, SHAPEFILE_NAMES, ellipse_ring,
                                    shapefile_sql, to_geojson)
 
-pytest.importorskip("pyproj")
 
 GEOMETRIES = {"Point", "MultiPoint", "LineString", "MultiLineString", "Polygon", "MultiPolygon",
               "GeometryCollection"}
@@ -192,10 +193,7 @@ def _feature_count(info):
 
 def test_gdal_loads_it_into_geopackage_and_shapefiles_without_a_warning(solved, tmp_path):
     """ogr2ogr (GDAL): the whole file into one GeoPackage layer; one Shapefile per kind by shapefile_sql."""
-    if shutil.which("ogr2ogr") is None:
-        if os.environ.get("CI"):
-            pytest.fail("ogr2ogr is missing on CI: .ci/run installs gdal-bin")
-        pytest.skip("ogr2ogr (Debian package gdal-bin) is not installed")
+    need_program(shutil.which("ogr2ogr") is not None, "ogr2ogr (Debian package gdal-bin)")
     document = to_geojson(solved)
     (tmp_path / "out.geojson").write_text(json.dumps(document))
     done = _ogr("ogr2ogr", "-f", "GPKG", "out.gpkg", "out.geojson", cwd=tmp_path)

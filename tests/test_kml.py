@@ -12,7 +12,6 @@ import adjust
 from adjust.output.geojson import to_geojson
 from adjust.output.kml import FOLDERS, to_kml
 
-pytest.importorskip("pyproj")
 NS = {"k": "http://www.opengis.net/kml/2.2"}
 
 

@@ -7,7 +7,7 @@ import adjust
 from adjust.output import plot as plot_module
 from adjust.stats.ellipse import sigma_in_direction
 
-matplotlib = pytest.importorskip("matplotlib")
+import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.patches import Ellipse  # noqa: E402

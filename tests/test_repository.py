@@ -51,6 +51,24 @@ def test_the_distribution_name_is_the_one_the_messages_give():
     """"adjust" on the package index is another project's: this one installs as adjust-engine (adjust.errors)."""
     import tomllib
 
-    from adjust.errors import DISTRIBUTION, install_hint
+    from adjust.about import DISTRIBUTION, install_hint
     assert tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]["name"] == DISTRIBUTION
     assert install_hint("dem") == "pip install 'adjust-engine[dem]'"
+
+
+def test_the_version_and_the_extras_are_those_of_the_metadata():
+    import tomllib
+
+    import adjust
+    from adjust.about import EXTRAS, VERSION
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]
+    assert project["version"] == VERSION == adjust.__version__
+    extras = project["optional-dependencies"]
+    assert set(EXTRAS) <= set(extras)
+    for extra, module in EXTRAS.items():      # each extra brings the module whose import says it is there
+        assert any(r.split(">")[0].split("[")[0] in (module, "cvxopt") for r in extras[extra])
+    core = {r.split(">")[0] for r in project["dependencies"]}
+    assert not core & {"pyceres", "numba", "distributed", "dask", "rasterio", "chompack", "cvxopt"}
+    # the README's test command installs every extra
+    assert extras["test"][0].startswith("adjust-engine[")
+    assert set(extras["test"][0][len("adjust-engine["):-1].split(",")) == set(EXTRAS)

@@ -129,8 +129,9 @@ def test_correlated_image_coordinates_couple_landmarks(archive):
         assert np.allclose(sparse.covariance(name), dense.covariance(name), rtol=1e-8, atol=1e-12)
 
 
+@pytest.mark.parametrize("kernels", ["schur_compiled", "schur_numpy"])
 @pytest.mark.parametrize("correlated, eliminate", [(True, "landmarks"), (True, "any block"), (False, "landmarks")])
-def test_reduced_camera_system_equals_scipy_products(archive, correlated, eliminate):
+def test_reduced_camera_system_equals_scipy_products(archive, correlated, eliminate, kernels):
     # correlated Σ_u: some landmarks coupled (in C), others eliminated; fixed, free and stochastic blocks;
     # with eliminate=None blocks of 1 and 2 columns (cameras, stations, landmarks) are eliminated
     adjustment, _ = build_adjustment(_correlated(archive) if correlated else archive, linear_solver="schur")
@@ -138,10 +139,12 @@ def test_reduced_camera_system_equals_scipy_products(archive, correlated, elimin
     normal = SchurNormalEquations(design, adjustment.parameter_labels, list(adjustment.columns.items()),
                                   adjustment.eliminate if eliminate == "landmarks" else None)
     assert len(normal.eliminated_blocks) > 0 and normal._c_cols.size > 0
-    lower = normal._reduced_camera_system()
-    assert not np.any(np.triu(lower, 1))
-    # the reference: S as the module formed it with scipy sparse products before schur_compiled
+    kernels = importlib.import_module(f"adjust.engine.{kernels}")
     e, c = normal._e_cols, normal._c_cols
+    lower = kernels.reduced_camera_system(normal._normal[c][:, c].tocsr(), normal._normal[e][:, c].tocsr(),
+                                          normal._w)
+    assert lower.flags.f_contiguous and not np.any(np.triu(lower, 1))
+    # the reference: S as the module formed it with scipy sparse products before schur_compiled
     n_cc, n_ec, w = normal._normal[c][:, c], normal._normal[e][:, c], normal._w
     x = n_cc.toarray() - (n_ec.T @ w).toarray()
     reference = (x + x.T) * 0.5
@@ -158,6 +161,9 @@ def test_reduced_camera_system_equals_scipy_products(archive, correlated, elimin
     below = np.tril_indices_from(lower)
     assert np.all(np.abs(lower - reference)[below] <= tolerance[below])
     assert np.max(tolerance) < 1e-12 * np.max(np.abs(reference))     # a bound at rounding level, not a loose one
+    # ‖S‖₁ of the full symmetric S, against numpy's norm of it (sums in another order: a relative ε·|C|)
+    full = np.tril(lower) + np.tril(lower, -1).T
+    assert kernels.symmetric_one_norm(lower) == pytest.approx(np.linalg.norm(full, 1), rel=full.shape[0] * eps)
 
 
 def test_step_ratio_bounds_the_largest_step_in_sigma(archive):

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import hashlib
 import http.client
 import json
 import os
+import re
 import subprocess
 import sys
 import tomllib
@@ -21,6 +23,13 @@ from adjust.serve.server import MAX_BODY
 from serve_helpers import EXAMPLE, ROOT, example_page, request, running_server
 
 from adjust.errors import ProblemError
+
+
+def _made_by(text):
+    """A report or KML without its record of the run (the date, the input's hash: the page's input is its own
+    problem file, not the example's)."""
+    text = re.sub(r"made by .*?(\n|</description>)", r"made by …\1", text)
+    return re.sub(r"<ExtendedData>.*?</ExtendedData>", "<ExtendedData/>", text)
 
 
 @pytest.fixture(scope="module")
@@ -116,7 +125,9 @@ def test_solve_equals_adjust_solve_of_the_example(server):
     station = next(f for f in page["features"]["features"] if f["properties"]["kind"] == "station")
     np.testing.assert_allclose(station["geometry"]["coordinates"], ref["xy"], atol=1e-9)
     assert [row["id"] for row in page["image"]] == list("ABCDE")
-    assert page["summary"] == adjust.solve(adjust.load(EXAMPLE)).summary().replace(str(EXAMPLE), "page.toml")
+    assert _made_by(page["summary"]) == _made_by(adjust.solve(adjust.load(EXAMPLE)).summary()
+                                                 .replace(str(EXAMPLE), "page.toml"))
+    assert page["result"]["made_by"]["program"] == direct["made_by"]["program"]
 
 
 def test_the_exported_problem_file_solves_the_same_with_the_cli(server, tmp_path):
@@ -127,6 +138,9 @@ def test_the_exported_problem_file_solves_the_same_with_the_cli(server, tmp_path
                          cwd=tmp_path, capture_output=True, text=True, check=True)
     _, _, solved = request(server, "POST", "/api/solve", body=example_page())
     assert json.loads(run.stdout)["stations"] == json.loads(solved)["result"]["stations"]
+    # the page's result records the hash of the very file its export writes
+    assert json.loads(solved)["result"]["source_sha256"] == hashlib.sha256(body).hexdigest() \
+        == json.loads(run.stdout)["source_sha256"]
 
 
 def test_errors_are_the_cli_s_one_line(server, tmp_path):
@@ -176,7 +190,9 @@ def test_geojson_kml_and_report_exports(server, repo_root):
     assert status == 200
     assert json.loads(body)["features"] == adjust.output.geojson.to_geojson(direct)["features"]
     status, _, body = request(server, "POST", "/api/export/kml", body=page)
-    assert status == 200 and body.decode() == adjust.output.kml.to_kml(direct).replace(direct.problem.source, "page.toml")
+    assert status == 200
+    assert _made_by(body.decode()) == _made_by(adjust.output.kml.to_kml(direct).replace(direct.problem.source,
+                                                                                       "page.toml"))
     status, headers, body = request(server, "POST", "/api/export/html", body=page)
     assert status == 200 and headers["Content-Type"].startswith("text/html")
     assert b"data:image/svg+xml;base64," in body and b"@media print" in body

@@ -23,17 +23,17 @@ import numpy as np
 import pytest
 
 from serve_helpers import EXAMPLE, ROOT, running_server
+from helpers import need, need_program
 
 CHROMIUM, DRIVER = Path("/usr/bin/chromium"), Path("/usr/bin/chromedriver")
-pytestmark = pytest.mark.skipif(not (CHROMIUM.exists() and DRIVER.exists()),
-                                reason="needs Debian's chromium and chromium-driver (/usr/bin/chromium, "
-                                       "/usr/bin/chromedriver); .ci/run installs them")
 WIDTH, HEIGHT = 1100, 420        # the photo [px]; u of example 1 runs from 66 to 1044
 
 
 @pytest.fixture(scope="module")
 def browser():
-    webdriver = pytest.importorskip("selenium.webdriver")
+    need_program(CHROMIUM.exists() and DRIVER.exists(),
+                 "Debian's chromium and chromium-driver (/usr/bin/chromium, /usr/bin/chromedriver)")
+    webdriver = need("selenium.webdriver")
     from selenium.webdriver.chrome.service import Service
     profile = tempfile.mkdtemp(prefix="adjust-chromium-")
     options = webdriver.ChromeOptions()

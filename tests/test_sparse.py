@@ -1,17 +1,19 @@
 """The supernodal Cholesky of the whole normal matrix (adjust/engine/sparse.py) against the dense and Schur paths."""
 
+import re
+
 import numpy as np
 import pytest
 
-from helpers import city_archive, seen_once
+from helpers import need, city_archive, seen_once
 from adjust.engine import adjustment as adjustment_module
 from adjust.engine import sparse
 from adjust.engine.adjustment import Adjustment
 from adjust.engine.schur import SchurNormalEquations
-from adjust.errors import SingularConfigurationError
+from adjust.errors import ProblemError, SingularConfigurationError
 from adjust.location.solver import build_adjustment
 
-pytest.importorskip("chompack")
+need("chompack")
 SparseNormalEquations = sparse.SparseNormalEquations
 
 
@@ -127,5 +129,6 @@ def test_auto_chooses_by_the_size_of_the_reduced_system(archive, monkeypatch):
     assert isinstance(adjustment.normal_equations(design), SparseNormalEquations)
     monkeypatch.setattr(sparse, "available", lambda: False)                          # without chompack
     assert isinstance(adjustment.normal_equations(design), SchurNormalEquations)
-    whole, _ = build_adjustment(archive, linear_solver="sparse")
-    assert isinstance(whole.normal_equations(design), SchurNormalEquations)
+    # asked for by name, it is never replaced by the Schur path without a word: the error names the extra
+    with pytest.raises(ProblemError, match=re.escape("pip install 'adjust-engine[sparse]'")):
+        build_adjustment(archive, linear_solver="sparse")

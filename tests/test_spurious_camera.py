@@ -16,6 +16,7 @@ import pytest
 import adjust
 from adjust.location.initial import initial_camera, start_camera
 from adjust.models import HorizontalPhoto
+from helpers import need
 
 LANDMARKS = [("L0050", [1523.38, 2900.63], 1.0), ("L0329", [938.75, 3398.4], 0.5),
              ("L0358", [1184.65, 1547.16], 3.0), ("L0376", [2846.3, 3491.85], 3.0),
@@ -91,7 +92,7 @@ def test_a_spurious_solution_is_named(problem):
 def test_a_converged_spurious_solution_is_a_warning(problem, monkeypatch):
     """Ceres' function tolerance stops at the spurious point of the small problem: the solution says so
     (the Solution's camera warnings, by the photo model's check)."""
-    pytest.importorskip("pyceres")
+    need("pyceres")
     import adjust.location.solver
     monkeypatch.setattr(adjust.location.solver, "start_camera", initial_camera)       # the start before the fix
     solution = adjust.solve(problem, backend="ceres", max_iterations=200)

@@ -11,9 +11,9 @@ import pytest
 
 import adjust
 from adjust.engine import termination
-from helpers import ONE_PHOTO_SCENES, one_photo_problem
+from helpers import need, ONE_PHOTO_SCENES, one_photo_problem
 
-compiled = pytest.importorskip("adjust.kernels.compiled")
+compiled = need("adjust.kernels.compiled")
 
 PREDICATES = ("step_accepted", "termination_status", "at_cost_floor", "relaxation")
 

@@ -9,8 +9,9 @@ import adjust
 from adjust.engine.model import numerical_jacobian
 from adjust.errors import ProblemError
 from adjust.models.terrain import HeightAboveSurface
+from helpers import need
 
-rasterio = pytest.importorskip("rasterio")
+rasterio = need("rasterio")
 FD_RTOL = 1e-6
 
 

@@ -34,6 +34,7 @@ from math import comb
 
 import numpy as np
 
+import adjust.about as about
 from adjust.errors import ProblemError
 from adjust.location.initial import initial_camera
 from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse
@@ -128,7 +129,11 @@ def rank_subsets(problem, choose, objective="trace", station=None, mapper=None):
     values = np.where(np.isfinite(values), values, np.inf)
     order = np.argsort(values, kind="stable")
     return SubsetRanking(photo.landmarks, np.asarray(xy, dtype=float), camera, points, objective,
-                         subsets[order], values[order], station_covariance[order])
+                         subsets[order], values[order], station_covariance[order], source=problem.source,
+                         source_sha256=problem.source_sha256,
+                         made_by=about.made_by({"backend": "linearised at the station (no iteration)",
+                                                "linear_solver": "2 × 2 reduced normal equations per subset"},
+                                               about.run_date()))
 
 
 def _bearings(points, station, kappa):
@@ -194,11 +199,16 @@ class SubsetRanking:
         The objective of each (∞: the station is not determined).
     covariances : ndarray (M, 2, 2)
         Σ_XX, a priori [m²].
+    source, source_sha256, made_by
+        The input's path and SHA-256, and :func:`adjust.about.made_by` of the ranking.
     """
 
-    def __init__(self, landmarks, station, camera, points, objective, subsets, values, covariances):
+    def __init__(self, landmarks, station, camera, points, objective, subsets, values, covariances, *,
+                 source=None, source_sha256="", made_by=None):
         self.landmarks, self.station, self.camera, self._points = tuple(landmarks), station, camera, points
         self.objective, self.subsets, self.values, self.covariances = objective, subsets, values, covariances
+        #: the input (its path as given, the SHA-256 of its bytes) and the program that ranked it
+        self.source, self.source_sha256, self.made_by = source, source_sha256, made_by
 
     @property
     def unit(self):
@@ -262,6 +272,8 @@ class SubsetRanking:
             lines.append(f"rule of thumb (two alignments through the station within {rule['tolerance_deg']:g}°):")
             lines.append("  no subset comes that close" if rule["rank"] is None
                          else self._line(rule["rank"], rule["rank"] - 1))
+        if self.made_by is not None:
+            lines.append(f"made by {about.made_by_text(self.made_by, self.source_sha256)}")
         return "\n".join(lines) + "\n"
 
     def _line(self, label, rank):
@@ -284,7 +296,8 @@ class SubsetRanking:
             rows.append({"landmarks": self.ids(rank), "objective": float(value) if finite else None,
                          "cov": cov.tolist() if finite else None,
                          "alignments": self.alignments(rank) if finite else None})
-        return {"objective": self.objective, "unit": self.unit, "choose": int(self.subsets.shape[1]),
+        return {"source": self.source, "source_sha256": self.source_sha256 or None, "made_by": self.made_by,
+                "objective": self.objective, "unit": self.unit, "choose": int(self.subsets.shape[1]),
                 "candidates": list(self.landmarks), "station": self.station.tolist(),
                 "evaluated": int(len(self.values)), "undetermined": int(np.sum(~np.isfinite(self.values))),
                 "rule_of_thumb": self.rule_of_thumb(), "subsets": rows}

@@ -32,7 +32,8 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from adjust.batch.many import solve_many
-from adjust.errors import ProblemError, SolveError
+from adjust.about import has_extra
+from adjust.errors import ProblemError, SolveError, missing_extra
 from adjust.output.files import write_json
 from adjust.problem.file import load
 from adjust.problem.inputs import regular_file
@@ -55,6 +56,8 @@ def cluster(workers=None, scheduler=None):
     """
     import logging
 
+    if not has_extra("batch"):
+        raise missing_extra("a Dask cluster (workers, --scheduler)", "batch")
     from distributed import Client, LocalCluster
 
     if scheduler is not None:

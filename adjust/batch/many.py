@@ -36,6 +36,7 @@ from abc import ABC, abstractmethod
 
 import numpy as np
 
+import adjust.about as about
 from adjust.engine.covariance import correlated
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC
 from adjust.errors import ProblemError, SolveError
@@ -43,13 +44,13 @@ from adjust.kernels.gauss_newton import MESSAGES
 from adjust.location.estimates import CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row, result_document
 from adjust.location.solution import StationEstimate
 from adjust.location.solver import solve
-from adjust.location.stack import ENGINES, kernel_engine, prepare_stack, solve_stacked, stack_shape
+from adjust.location.stack import ENGINES, engine_name, kernel_engine, prepare_stack, solve_stacked, stack_shape
 from adjust.output.files import json_list
 
 __all__ = ["solve_many", "prepare_stack", "noisy_copies", "BatchResult", "StackedResult", "SingleResult", "ENGINES"]
 
 
-def solve_many(problems, *, confidence=0.95, errors="raise", engine="compiled", threads=1, **options):
+def solve_many(problems, *, confidence=0.95, errors="raise", engine=None, threads=1, **options):
     """Solve many problems; the list of :class:`BatchResult`, in the order given.
 
     Parameters
@@ -60,6 +61,11 @@ def solve_many(problems, *, confidence=0.95, errors="raise", engine="compiled", 
     errors : {"raise", "return"}
         On a problem that cannot be solved, raise its :class:`~adjust.errors.SolveError`
         (naming the problem's index and source), or put the exception in its place in the list.
+    engine : {"compiled", "numpy"}, optional
+        The stacked kernels: machine code (numba, the ``fast`` extra) or numpy; None (default): compiled when
+        numba is installed (:func:`adjust.location.stack.default_engine`).
+    threads : int
+        Threads of the compiled engine (default 1).
     **options
         ``max_iterations``, ``xtol``, ``ftol``, as for :func:`adjust.solve`.
 
@@ -81,8 +87,10 @@ def solve_many(problems, *, confidence=0.95, errors="raise", engine="compiled", 
     problems = list(problems)
     results = [None] * len(problems)
     single = [i for i, problem in enumerate(problems) if stack_shape(problem) is None]
+    made_by = about.made_by({"backend": f"stacked gauss-newton ({engine_name(engine, threads)} kernels)",
+                             "linear_solver": "stacked (landmarks eliminated in closed form)"}, about.run_date())
     for chunk, stack, solved, starts in solve_stacked(problems, engine, threads, **options):
-        store = _Store(stack, solved, starts)
+        store = _Store(stack, solved, starts, made_by)
         for row, i in enumerate(chunk):
             if solved.failed[row]:
                 single.append(i)
@@ -133,8 +141,8 @@ def noisy_copies(problem, count, seed=0):
 class _Store:
     """The arrays of one solved stack, shared by its :class:`BatchResult` views."""
 
-    def __init__(self, stack, solved, starts):
-        self.stack, self.solved, self.starts = stack, solved, starts
+    def __init__(self, stack, solved, starts, made_by):
+        self.stack, self.solved, self.starts, self.made_by = stack, solved, starts, made_by
         self.redundancy = stack.u.shape[1] - stack.n_core
         self.projective = stack.interior_free
 
@@ -408,7 +416,8 @@ class StackedResult(BatchResult):
         observations = [image_row(photo.id, k, u, s, v, r) for k, u, s, v, r in
                         zip(photo.landmarks, photo.u, sigmas, self.residuals, self.redundancy_numbers)]
         start, source = self.start
-        return result_document(self, self.problem, method="adjustment", model="collinearity",
+        return result_document(self, self.problem, made_by=self._store.made_by, method="adjustment",
+                               model="collinearity",
                                stations=self.stations, cameras={photo.id: self.camera},
                                landmarks=self.landmark_estimates, observations=observations,
                                initial={self.station_id: {"xy": json_list(start), "source": source}})
@@ -418,5 +427,5 @@ class StackedResult(BatchResult):
 CONVERGED = frozenset(code for code in MESSAGES if code != 0)
 
 #: The keys of the single path's JSON a :class:`BatchResult` carries.
-_KEYS = ("title", "source", "method", "model", "converged", "iterations", "message", "redundancy", "sigma0_prior",
+_KEYS = ("title", "source", "source_sha256", "made_by", "method", "model", "converged", "iterations", "message", "redundancy", "sigma0_prior",
          "sigma0_post", "stations", "photos", "landmarks", "observations", "initial")

@@ -40,7 +40,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy import stats
 
+import adjust.about as about
 from adjust.batch.many import noisy_copies, solve_many
+from adjust.location.stack import engine_name
 from adjust.errors import ProblemError, SolveError
 
 __all__ = ["simulate", "perturbed_copies", "solve_runs", "covariance_tests", "variance_factor_tests",
@@ -126,7 +128,10 @@ def simulate(problem, runs, seed=0, alpha=0.01, mapper=None, progress=None):
     xy = np.concatenate([p[0] for p in parts])
     ratio = np.concatenate([p[1] for p in parts])
     return MonteCarlo(problem.source, runs, seed, alpha, predicted.station_id, predicted.xy.copy(),
-                      predicted.covariance.copy(), predicted.redundancy, xy, ratio)
+                      predicted.covariance.copy(), predicted.redundancy, xy, ratio, problem.source_sha256,
+                      about.made_by({"backend": f"stacked gauss-newton ({engine_name()} kernels)",
+                                     "linear_solver": "stacked (landmarks eliminated in closed form)"},
+                                    about.run_date()))
 
 
 def covariance_tests(samples, truth, predicted, alpha):
@@ -187,6 +192,8 @@ class MonteCarlo:
     redundancy: int
     stations: np.ndarray          #: (N, 2) the runs' stations, NaN where a run failed
     variance_ratios: np.ndarray   #: (N,) σ̂0²/σ0², NaN where a run failed or r = 0
+    source_sha256: str = ""       #: of the input's bytes (empty: not read from a file)
+    made_by: dict = None          #: program, version, date, solver (:func:`adjust.about.made_by`)
 
     @property
     def solved(self):
@@ -223,7 +230,8 @@ class MonteCarlo:
         tests = self.tests()
         covariance = dict(tests["covariance"])
         covariance["empirical"] = covariance["empirical"].tolist()
-        return {"source": self.source, "runs": self.runs, "solved": int(self.solved.sum()), "seed": self.seed,
+        return {"source": self.source, "source_sha256": self.source_sha256 or None, "made_by": self.made_by,
+                "runs": self.runs, "solved": int(self.solved.sum()), "seed": self.seed,
                 "alpha": self.alpha, "alpha_per_test": self.alpha / self.n_tests, "station": self.station_id,
                 "truth": self.truth.tolist(), "predicted_covariance": self.predicted.tolist(),
                 "redundancy": self.redundancy, "covariance": covariance,
@@ -261,4 +269,6 @@ class MonteCarlo:
             lines.append(f"r·σ̂0²/σ0² ~ χ²_{vf['ks']['dof']}: KS D = {vf['ks']['statistic']:.4f}, "
                          f"p = {vf['ks']['p_value']:.4f}: {verdict(vf['ks']['passed'])}")
         lines.append(f"result: {'PASS' if self.passed(tests) else 'FAIL'}")
+        if self.made_by is not None:
+            lines.append(f"made by {about.made_by_text(self.made_by, self.source_sha256)}")
         return "\n".join(lines) + "\n"

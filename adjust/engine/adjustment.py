@@ -26,7 +26,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from adjust.errors import JacobianError, ProblemError
+from adjust.errors import JacobianError, ProblemError, missing_extra
 from adjust.engine.covariance import is_diagonal, scaled
 from adjust.engine.dense import cholesky, triangular_inverse
 from adjust.engine.model import Identity, ObservationGroup, numerical_jacobian
@@ -95,6 +95,10 @@ class Adjustment:
         self.sigma0 = float(sigma0)
         if linear_solver not in LINEAR_SOLVERS:
             raise ProblemError(f"unknown linear solver {linear_solver!r}; choose one of {', '.join(LINEAR_SOLVERS)}")
+        if linear_solver == "sparse":
+            from adjust.engine import sparse
+            if not sparse.available():     # asked by name: never the Schur path in its place without a word
+                raise missing_extra("linear_solver 'sparse' (CHOLMOD and chompack)", "sparse")
         self.linear_solver = linear_solver
         self.eliminate = None if eliminate is None else list(eliminate)
         self.groups = list(groups)

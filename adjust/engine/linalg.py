@@ -93,6 +93,9 @@ class NormalEquations:
         undetermined.
     """
 
+    #: the linear solver, as the ``made_by`` record of an output names it (:mod:`adjust.about`)
+    kind = "dense"
+
     design: np.ndarray
     labels: list
 

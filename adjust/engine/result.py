@@ -52,6 +52,10 @@ class AdjustmentResult:
         ẽ = L⁻¹ (l − f(x̂)), the whitened misclosures at the estimate (v = −L ẽ).
     design : ndarray (n, u), or scipy.sparse.csr_matrix on the sparse path
         Ã = L⁻¹ ∂f/∂x at the estimate, the whitened design matrix of the statistics.
+    backend : str
+        The backend that ran (``gauss-newton``, ``ceres (…)``).
+    linear_solver : str
+        The normal equations the statistics were computed with (``dense``, ``schur``, ``sparse``).
     """
 
     def __init__(self, adjustment, solution):
@@ -61,10 +65,12 @@ class AdjustmentResult:
         self.iterations = solution.iterations
         self.message = solution.message
         self.cost_history = solution.cost_history
+        self.backend = solution.backend
         self.redundancy = adjustment.redundancy
         self.sigma0_prior = adjustment.sigma0
         self.misclosure, self.design = adjustment.linearize(self.x)
         self.normal_equations = adjustment.normal_equations(self.design, covariances=True)
+        self.linear_solver = self.normal_equations.kind
 
     # ----------------------------------------------------------- parameters
     @cached_property

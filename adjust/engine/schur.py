@@ -49,13 +49,26 @@ from scipy.sparse.linalg import LinearOperator, eigsh
 from adjust.engine.dense import rcond_spd
 from adjust.engine.linalg import CONDITION_LIMIT, column_norms, diagnose, singular_error, weakest_labels
 from adjust.engine.threads import blas_threads
+from adjust.about import has_extra
 
-__all__ = ["SchurNormalEquations", "EquilibratedSolves", "DesignPattern", "reduced_size", "independent_blocks", "MAX_ELIMINATED_SIZE"]
+__all__ = ["SchurNormalEquations", "EquilibratedSolves", "DesignPattern", "reduced_size", "independent_blocks",
+           "schur_kernels", "MAX_ELIMINATED_SIZE"]
 
 #: Largest parameter block put in the eliminated set E (its N_EE block is inverted explicitly).
 MAX_ELIMINATED_SIZE = 6
 #: Numbers in one chunk of rows of T S⁻¹ (:meth:`SchurNormalEquations.hat_diagonal`): 16 MB.
 CHUNK = 2 ** 21
+
+
+@lru_cache(maxsize=None)
+def schur_kernels():
+    """The module that forms S: :mod:`adjust.engine.schur_compiled` (numba, the ``fast`` extra) when installed,
+    else :mod:`adjust.engine.schur_numpy` (the same functions, heavier on memory)."""
+    if has_extra("fast"):
+        from adjust.engine import schur_compiled   # compiles, or loads the cached kernels, on first use
+        return schur_compiled
+    from adjust.engine import schur_numpy
+    return schur_numpy
 
 
 def independent_blocks(pairs, sizes, candidates):
@@ -259,9 +272,11 @@ class SchurNormalEquations(EquilibratedSolves):
     block is, but the figure is an estimate of κ(N), not κ(N) itself.
     """
 
-    def __init__(self, design, labels, blocks, eliminate=None):
-        from adjust.engine import schur_compiled   # imports numba; compiles, or loads the cached kernels, on first use
+    #: the linear solver, as the ``made_by`` record of an output names it (:mod:`adjust.about`)
+    kind = "schur"
 
+    def __init__(self, design, labels, blocks, eliminate=None):
+        kernels = schur_kernels()
         design = sp.csr_matrix(design)
         self.labels = list(labels)
         self.design = design
@@ -301,7 +316,7 @@ class SchurNormalEquations(EquilibratedSolves):
         self._w = (self._inverse_ee @ normal[e_cols][:, c_cols].tocsr()).tocsr()   # W = N_EE⁻¹ N_EC
 
         schur = self._reduced_camera_system()
-        norm = schur_compiled.symmetric_one_norm(schur) if c_cols.size else 1.0
+        norm = kernels.symmetric_one_norm(schur) if c_cols.size else 1.0
         try:   # factorised in place (S is |C|² numbers); rebuilt only to diagnose a singular one
             with blas_threads(c_cols.size):
                 self._factor = cho_factor(schur, lower=True, overwrite_a=True, check_finite=False)
@@ -314,11 +329,9 @@ class SchurNormalEquations(EquilibratedSolves):
         self.condition_number = max(1.0 / rcond, worst)
 
     def _reduced_camera_system(self):
-        """The lower triangle of S = N_CC − N_CE W (dense, Fortran order), by :mod:`adjust.engine.schur_compiled`."""
-        from adjust.engine import schur_compiled
-
+        """The lower triangle of S = N_CC − N_CE W (dense, Fortran order), by :func:`schur_kernels`."""
         e_cols, c_cols = self._e_cols, self._c_cols
-        return schur_compiled.reduced_camera_system(self._normal[c_cols][:, c_cols].tocsr(),
+        return schur_kernels().reduced_camera_system(self._normal[c_cols][:, c_cols].tocsr(),
                                                     self._normal[e_cols][:, c_cols].tocsr(), self._w)
 
     @cached_property

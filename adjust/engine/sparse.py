@@ -125,6 +125,9 @@ class SparseNormalEquations(EquilibratedSolves):
     singular matrix is handed to the Schur path, which names the parameters it leaves undetermined.
     """
 
+    #: the linear solver, as the ``made_by`` record of an output names it (CHOLMOD and chompack: GPL-3.0-or-later)
+    kind = "sparse"
+
     def __init__(self, design, labels, blocks, eliminate=None, covariances=False):
         design = sp.csr_matrix(design)
         design.sort_indices()

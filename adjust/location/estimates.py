@@ -135,9 +135,11 @@ def _named(name, record):
     return {"name": name or None, **record}
 
 
-def result_document(result, problem, *, method, model, stations, cameras, landmarks, observations,
+def result_document(result, problem, *, made_by, method, model, stations, cameras, landmarks, observations,
                     warnings=None, initial=None):
     """The keys a Solution's and a BatchResult's JSON share, from ``title`` to ``initial``, in order.
+
+    ``made_by`` is the record of the program, the date and the solver (:func:`adjust.about.made_by`).
 
     ``result`` gives ``converged``, ``iterations``, ``message``, ``redundancy``, ``sigma0_prior`` and
     ``sigma0_post``; ``stations``, ``cameras`` and ``landmarks`` are records by id, ``observations`` the
@@ -146,7 +148,7 @@ def result_document(result, problem, *, method, model, stations, cameras, landma
     """
     photo_names = {p.id: p.name for p in problem.photos}
     out = {"title": problem.title, "source": problem.source, "source_sha256": problem.source_sha256 or None,
-           "method": method, "model": model,
+           "made_by": made_by, "method": method, "model": model,
            "converged": result.converged, "iterations": result.iterations, "message": result.message,
            "redundancy": result.redundancy, "sigma0_prior": result.sigma0_prior, "sigma0_post": result.sigma0_post,
            "stations": {sid: _named(getattr(problem.stations.get(sid), "name", ""), s.to_dict()) for sid, s in stations.items()},

@@ -12,6 +12,7 @@ from functools import cached_property
 
 import numpy as np
 
+import adjust.about as about
 from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction, stated_scale
 from adjust.location.estimates import (CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row,
                                        result_document)
@@ -152,7 +153,7 @@ class Solution:
     def __init__(self, *, problem, method, model, converged, iterations, message, redundancy,
                  sigma0_prior, sigma0_post, stations, cameras, landmark_estimates, observations,
                  initial=None, closed_form=None, adjustment=None, warnings=(), diagnostics=None,
-                 variance_components=None, robust=None, instruments=None):
+                 variance_components=None, robust=None, instruments=None, made_by=None):
         self.__dict__.update(
             problem=problem, title=problem.title, method=method, model=model, converged=converged,
             iterations=iterations, message=message, redundancy=redundancy, sigma0_prior=sigma0_prior,
@@ -178,7 +179,11 @@ class Solution:
             #: ``{instrument: {"scale": {...}, "constant": {...}}}`` of the distance instruments (empty: none)
             instruments=instruments or {},
             #: one line per condition the user should know of (weak geometry, mirrored image, …)
-            warnings=list(warnings))
+            warnings=list(warnings),
+            #: program, version, date of the solve, backend and linear solver (:func:`adjust.about.made_by`)
+            made_by=made_by if made_by is not None else about.made_by(
+                {"backend": getattr(adjustment, "backend", "closed form"),
+                 "linear_solver": getattr(adjustment, "linear_solver", None)}, about.run_date()))
 
     def __setattr__(self, name, value):
         raise AttributeError(f"a Solution is immutable: cannot set {name!r}")
@@ -357,8 +362,8 @@ class Solution:
     # ----------------------------------------------------------------- output
     def to_dict(self):
         """The JSON document written by ``adjust solve --json``."""
-        out = result_document(self, self.problem, method=self.method, model=self.model, stations=self.stations,
-                              cameras=self.cameras, landmarks=self.landmark_estimates,
+        out = result_document(self, self.problem, made_by=self.made_by, method=self.method, model=self.model,
+                              stations=self.stations, cameras=self.cameras, landmarks=self.landmark_estimates,
                               observations=self.observations, warnings=self.warnings, initial=self.initial)
         if self.closed_form is not None:
             out["closed_form"] = self.closed_form

@@ -16,7 +16,8 @@ from functools import partial
 import numpy as np
 
 from adjust.engine.threads import blas_threads
-from adjust.errors import ProblemError, SolveError
+from adjust.about import has_extra
+from adjust.errors import ProblemError, SolveError, missing_extra
 from adjust.kernels import gauss_newton as stack_numpy
 from adjust.kernels import initial as stack_initial
 from adjust.kernels.gauss_newton import PhotoStack
@@ -24,7 +25,8 @@ from adjust.kernels.initial import fit_cameras
 from adjust.location.initial import initial_station, start_camera
 from adjust.models.photo1d import camera_faults
 
-__all__ = ["stack_shape", "pack_stack", "prepare_stack", "solve_stacked", "kernel_engine", "ENGINES", "CHUNK"]
+__all__ = ["stack_shape", "pack_stack", "prepare_stack", "solve_stacked", "kernel_engine", "default_engine",
+           "engine_name", "ENGINES", "CHUNK"]
 
 
 #: The implementations of the stacked solver: machine code (numba), or numpy vectorised over the problems.
@@ -47,13 +49,30 @@ def stack_shape(problem):
     return len(photo.landmarks), photo.camera
 
 
-def kernel_engine(name, threads=1):
-    """(initial_values, solve_stack) of the engine ``name``, as functions of the arrays and the options."""
+def default_engine():
+    """The engine ``engine=None`` means: "compiled" when numba (the ``fast`` extra) is installed, else "numpy"."""
+    return "compiled" if has_extra("fast") else "numpy"
+
+
+def engine_name(name=None, threads=1):
+    """The engine that runs for ``engine=name``: ``name``, or for None :func:`default_engine` (the compiled
+    one when ``threads`` are asked: they are its)."""
+    if name is None:
+        return "compiled" if threads != 1 else default_engine()
+    return name
+
+
+def kernel_engine(name=None, threads=1):
+    """(initial_values, solve_stack) of the engine ``name`` (None: :func:`default_engine`), as functions of the
+    arrays and the options."""
+    name = engine_name(name, threads)
     if name not in ENGINES:
         raise ProblemError(f"engine must be one of {', '.join(ENGINES)}, got {name!r}")
     if isinstance(threads, bool) or not (isinstance(threads, (int, np.integer)) and threads >= 1):
         raise ProblemError(f"threads must be a positive integer, got {threads!r}")
     if name == "compiled":
+        if not has_extra("fast"):
+            raise missing_extra("the compiled engine", "fast")
         from adjust.kernels import compiled   # imports numba; compiles, or loads the cached kernels, on first use
         return (partial(compiled.initial_values, threads=threads),
                 partial(compiled.solve_stack, threads=threads))
@@ -67,7 +86,7 @@ def _packed(arrays, shape):
     return np.concatenate(arrays).reshape(shape)
 
 
-def pack_stack(problems, camera, engine="compiled", threads=1):
+def pack_stack(problems, camera, engine=None, threads=1):
     """The :class:`PhotoStack` of problems of one shape, and the sources of their starts."""
     photos = [p.photos[0] for p in problems]
     count, zero = len(problems), np.zeros((2, 2))
@@ -106,7 +125,7 @@ def pack_stack(problems, camera, engine="compiled", threads=1):
 
 
 def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, focal=None, principal_point=None,
-                  engine="compiled", threads=1):
+                  engine=None, threads=1):
     """A :class:`PhotoStack` with the single path's initial values, from arrays.
 
     Parameters
@@ -118,7 +137,8 @@ def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, foc
         over five-subsets (compiled engine), or the first five landmarks only (numpy engine).
     focal, principal_point : (B,), optional
         c and u0 of calibrated photos (None: projective, c and u0 estimated).
-    engine : {"compiled", "numpy"}
+    engine : {"compiled", "numpy"}, optional
+        None (default): :func:`default_engine`.
     threads : int
         As for :func:`solve_many`.
 
@@ -140,7 +160,7 @@ def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, foc
     return stack, accepted
 
 
-def solve_stacked(problems, engine="compiled", threads=1, **options):
+def solve_stacked(problems, engine=None, threads=1, **options):
     """Solve the problems of the common shape in stacks; yields (indices, stack, solved, starts) per chunk.
 
     ``indices`` are positions in ``problems`` (a list); problems of another shape are left out (see

@@ -269,7 +269,8 @@ def to_geojson(solution, frame=None):
                                   if name in present[properties["kind"]]}}
                   for kind, positions, properties in found]
     return {"type": "FeatureCollection", "name": LAYER, "title": solution.title or solution.problem.source,
-            "features": collection}
+            "source": solution.problem.source, "source_sha256": solution.problem.source_sha256 or None,
+            "made_by": solution.made_by, "features": collection}
 
 
 def geojson_text(solution):

@@ -16,6 +16,7 @@ from __future__ import annotations
 import html
 from xml.sax.saxutils import escape, quoteattr
 
+from adjust.about import made_by_text
 from adjust.output.geojson import features
 from adjust.problem.text import xml_safe
 
@@ -130,8 +131,15 @@ def to_kml(solution):
             folders.append(f"<Folder><name>{title}</name>\n" + "\n".join(placemarks) + "\n</Folder>")
     styles = "".join(f'<Style id="{kind}">{style}</Style>' for kind, style in _STYLES.items())
     title = _xml(solution.title or solution.problem.source)
+    made = solution.made_by
+    record = {"source": solution.problem.source, "source_sha256": solution.problem.source_sha256,
+              **{f"made_by_{key}": made[key] for key in ("program", "date", "backend", "linear_solver")}}
+    data = "".join(f'<Data name="{key}"><value>{_xml(str(value))}</value></Data>'
+                   for key, value in record.items() if value)
+    description = _xml(f"made by {made_by_text(made, solution.problem.source_sha256)}")
     return ('<?xml version="1.0" encoding="UTF-8"?>\n<kml xmlns="http://www.opengis.net/kml/2.2"><Document>'
-            f"<name>{title}</name>{styles}\n" + "\n".join(folders) + "\n</Document></kml>\n")
+            f"<name>{title}</name><description>{description}</description>{styles}"
+            f"<ExtendedData>{data}</ExtendedData>\n" + "\n".join(folders) + "\n</Document></kml>\n")
 
 
 def write_kml(path, solution):

@@ -363,8 +363,12 @@ def _residual_bars(ax, rows, name, label, scaled):
     ax.legend(fontsize=7)
 
 
-def save_figure(figure, path, dpi=150, close=False):
-    """Save a figure atomically as .png, .svg or .pdf (the suffix chooses); ``close`` frees it after."""
+def save_figure(figure, path, dpi=150, close=False, made_by=None):
+    """Save a figure atomically as .png, .svg or .pdf (the suffix chooses); ``close`` frees it after.
+
+    ``made_by``: the line of :func:`adjust.about.made_by_text`, written into the file's metadata (PNG
+    ``Software`` and ``Description``, SVG ``Creator`` and ``Description``, PDF ``Creator`` and ``Subject``).
+    """
     from pathlib import Path
 
     from adjust.errors import ProblemError
@@ -375,8 +379,14 @@ def save_figure(figure, path, dpi=150, close=False):
         if kind not in FIGURE_SUFFIXES:
             raise ProblemError(f"{path}: the plot must be .png, .svg or .pdf")
         # the equal-aspect map leaves margins: bbox "tight"
-        write_file(path, lambda tmp: figure.savefig(tmp, dpi=dpi, bbox_inches="tight", format=kind[1:]),
-                   suffix=kind)
+        metadata = None
+        if made_by is not None:
+            program = made_by.split(",", 1)[0]
+            metadata = {".png": {"Software": program, "Description": made_by},
+                        ".svg": {"Creator": program, "Description": made_by},
+                        ".pdf": {"Creator": program, "Subject": made_by}}[kind]
+        write_file(path, lambda tmp: figure.savefig(tmp, dpi=dpi, bbox_inches="tight", format=kind[1:],
+                                                    metadata=metadata), suffix=kind)
     finally:
         if close:
             import matplotlib.pyplot as plt

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from adjust.about import made_by_text
 from adjust.output.answer import answer, answer_pairs
 from adjust.problem.text import visible
 
@@ -101,6 +102,7 @@ def _header(solution):
              ("method", "Gauss-Markov adjustment" if solution.method == "adjustment"
               else "closed form (intersection of two Chasles conics)"),
              ("model", model_description(solution))]
+    pairs.append(("made by", made_by_text(solution.made_by, problem.source_sha256)))
     if solution.adjustment is not None:
         engine = solution.adjustment.adjustment
         pairs.append(("size", f"n = {engine.n_observations} observations (map coordinates with a σ included), "

@@ -26,7 +26,8 @@ from pathlib import Path
 
 import numpy as np
 
-from adjust.errors import ProblemError, install_hint
+from adjust.about import install_hint
+from adjust.errors import ProblemError
 from adjust.problem.inputs import regular_file
 
 __all__ = ["Terrain", "PlaneSurface", "read_dem", "apply_dem", "DEM_SIGMA_M", "MAX_PIXELS", "RASTER_SUFFIXES"]

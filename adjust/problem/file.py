@@ -280,8 +280,7 @@ def load(path):
         raise ProblemError(f"{name}: no such file") from None
     except OSError as exc:
         raise ProblemError(f"{name}: cannot read ({exc.strerror})") from None
-    problem = loads(text, name, "json" if path.suffix.lower() == ".json" else "toml", base=path.parent)
-    return replace(problem, source_sha256=hashlib.sha256(text).hexdigest())
+    return loads(text, name, "json" if path.suffix.lower() == ".json" else "toml", base=path.parent)
 
 
 def loads(text, source="<problem>", kind="toml", base=None, files=True):
@@ -289,9 +288,12 @@ def loads(text, source="<problem>", kind="toml", base=None, files=True):
 
     ``kind`` is "toml" or "json"; ``source`` names the problem in messages; ``base`` and ``files`` as
     in :func:`from_dict`.  ``adjust serve`` parses the page's problem with it (``files=False``), so the
-    page and ``adjust solve`` read the same text the same way.
+    page and ``adjust solve`` read the same text the same way.  ``source_sha256`` is the SHA-256 of the
+    text's bytes (a str as UTF-8): of the file, or of the page's problem file as its export writes it.
     """
-    return from_dict(parse(text, source, kind), source=source, base=base, files=files)
+    problem = from_dict(parse(text, source, kind), source=source, base=base, files=files)
+    data = text if isinstance(text, bytes) else text.encode("utf-8", "surrogatepass")
+    return replace(problem, source_sha256=hashlib.sha256(data).hexdigest())
 
 
 def parse(text, source="<problem>", kind="toml"):

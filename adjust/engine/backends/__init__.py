@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from adjust.engine.backends.gauss_newton import gauss_newton
 from adjust.engine.backends.run import SolverRun
-from adjust.errors import ProblemError
+from adjust.errors import ProblemError, missing_extra
 
 __all__ = ["SolverRun", "get_backend", "BACKENDS"]
 
@@ -34,8 +34,7 @@ def _ceres(adjustment, **options):
     except ImportError as exc:
         if exc.name != "pyceres":
             raise
-        raise ProblemError("the ceres backend needs pyceres, which is not installed "
-                           "(pip install pyceres)") from None
+        raise missing_extra("the ceres backend", "ceres") from None
     return ceres(adjustment, **options)
 
 

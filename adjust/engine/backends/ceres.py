@@ -228,7 +228,8 @@ def ceres(adjustment, *, max_iterations=200, losses=None, linear_solver="SPARSE_
         raise error
     iterations = summary.num_successful_steps + summary.num_unsuccessful_steps
     solver = summary.linear_solver_type_used.name
-    return SolverRun(x, iterations, True, f"converged (Ceres, {solver}: {summary.message})", tuple(history.costs))
+    return SolverRun(x, iterations, True, f"converged (Ceres, {solver}: {summary.message})", tuple(history.costs),
+                     backend=f"ceres ({solver})")
 
 
 def ceres_covariance(adjustment, x, blocks):

@@ -14,7 +14,8 @@ class SolverRun:
     """The estimate of one backend run and how it was reached.
 
     x : the estimate, in the adjustment's parameter order; iterations : steps taken; converged : whether a
-    stopping rule was met; message : which one; cost_history : vᵀPv/2 at the start and after each step.
+    stopping rule was met; message : which one; cost_history : vᵀPv/2 at the start and after each step;
+    backend : which backend ran, and with which linear solver if it brings its own (Ceres).
     """
 
     x: np.ndarray
@@ -22,3 +23,4 @@ class SolverRun:
     converged: bool
     message: str
     cost_history: tuple
+    backend: str = "gauss-newton"
