@@ -274,7 +274,7 @@ def test_a_dash_reads_the_problem_from_stdin_and_writes_one_output_to_stdout(tmp
     assert run.returncode == 0, run.stderr
     piped = json.loads(run.stdout)                       # the JSON alone: no report around it
     assert piped["source"] == "<stdin>" and piped["stations"] == from_file["stations"]
-    assert piped["source_sha256"] is None and from_file["source_sha256"]
+    assert piped["source_sha256"] == from_file["source_sha256"]       # the same bytes, from a pipe or a file
     as_json = subprocess.run([sys.executable, "-m", "adjust", "solve", "-"], cwd=tmp_path,
                              input=json.dumps({"landmarks": [{"id": k, "xy": v["given"]} for k, v in
                                                              from_file["landmarks"].items()],
