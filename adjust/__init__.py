@@ -6,8 +6,11 @@ landmarks identified in the photo and on a map, and say how good that point is::
     >>> import adjust
     >>> problem = adjust.load("examples/barcelona_port.toml")
     >>> solution = adjust.solve(problem)                     # Gauss-Markov adjustment
-    >>> solution.stations["mirador"].xy                      # doctest: +SKIP
-    >>> print(solution.summary())                            # doctest: +SKIP
+    >>> solution.stations["mirador"].xy.round(1)
+    array([-3932.1, -1852.2])
+    >>> print(solution.summary())                            # doctest: +ELLIPSIS
+    adjust — Example 1: port of Barcelona from the Mirador de l'Alcalde
+    ...
 
 The engine (:class:`Adjustment`) is general: parameter blocks
 (:class:`ParameterBlock`), observation groups of any :class:`Model`, full
@@ -63,15 +66,17 @@ def __dir__():
     return sorted(set(globals()) | set(__all__) | set(_SUBPACKAGES))
 
 
-if TYPE_CHECKING:   # what static checkers and IDEs see
-    from adjust.batch.design import SubsetRanking, rank_subsets
-    from adjust.batch.many import BatchResult, solve_many
-    from adjust.engine.adjustment import Adjustment
-    from adjust.engine.model import Identity, Model, ObservationGroup, join_groups, numerical_jacobian
-    from adjust.engine.parameters import ParameterBlock
-    from adjust.engine.result import AdjustmentResult
-    from adjust.errors import (AdjustError, ConvergenceError, JacobianError, ProblemError,
-                               SingularConfigurationError, SolveError)
-    from adjust.location.solution import Solution
-    from adjust.location.solver import build_adjustment, solve
-    from adjust.problem.file import Problem, from_dict, load
+if TYPE_CHECKING:   # what static checkers and IDEs see (``X as X``: re-exported, PEP 484)
+    from adjust.batch.design import SubsetRanking as SubsetRanking, rank_subsets as rank_subsets
+    from adjust.batch.many import BatchResult as BatchResult, solve_many as solve_many
+    from adjust.engine.adjustment import Adjustment as Adjustment
+    from adjust.engine.model import (Identity as Identity, Model as Model, ObservationGroup as ObservationGroup,
+        join_groups as join_groups, numerical_jacobian as numerical_jacobian)
+    from adjust.engine.parameters import ParameterBlock as ParameterBlock
+    from adjust.engine.result import AdjustmentResult as AdjustmentResult
+    from adjust.errors import (AdjustError as AdjustError, ConvergenceError as ConvergenceError,
+        JacobianError as JacobianError, ProblemError as ProblemError,
+        SingularConfigurationError as SingularConfigurationError, SolveError as SolveError)
+    from adjust.location.solution import Solution as Solution
+    from adjust.location.solver import build_adjustment as build_adjustment, solve as solve
+    from adjust.problem.file import Problem as Problem, from_dict as from_dict, load as load

@@ -19,20 +19,60 @@ def missing_extra(feature, extra):
 
 
 class AdjustError(Exception):
-    """Base class of all errors raised by `adjust`."""
+    """Base class of all errors raised by `adjust`.
+
+    Examples
+    --------
+    >>> import adjust
+    >>> issubclass(adjust.ProblemError, adjust.AdjustError) and issubclass(adjust.SolveError, adjust.AdjustError)
+    True
+    """
 
 
 class ProblemError(AdjustError, ValueError):
-    """The problem file or problem description is invalid (exit status 2)."""
+    """The problem file or problem description is invalid (exit status 2).
+
+    Examples
+    --------
+    >>> import adjust
+    >>> try:
+    ...     adjust.from_dict({"landmarks": []})
+    ... except adjust.ProblemError as error:
+    ...     print(error)
+    <problem>: problem: missing field 'photos' (or survey observations: ...)
+    """
 
 
 class SolveError(AdjustError):
-    """A well-formed problem that cannot be solved (exit status 3)."""
+    """A well-formed problem that cannot be solved (exit status 3).
+
+    Examples
+    --------
+    >>> import adjust
+    >>> issubclass(adjust.SingularConfigurationError, adjust.SolveError)
+    True
+    """
 
 
 class SingularConfigurationError(SolveError):
     """The geometry does not determine the parameters (singular normal matrix,
-    degenerate landmark configuration)."""
+    degenerate landmark configuration).
+
+    Examples
+    --------
+    Five landmarks on one line do not fix the station of a projective photo:
+
+    >>> import adjust
+    >>> problem = adjust.from_dict({"landmarks": [{"id": c, "xy": [float(i), 0.0], "sigma": 1.0}
+    ...                                           for i, c in enumerate("ABCDE")],
+    ...                             "photos": [{"id": "p", "station": "s", "sigma": 1.0,
+    ...                                         "u": {c: float(i) for i, c in enumerate("ABCDE")}}]})
+    >>> try:
+    ...     adjust.solve(problem)
+    ... except adjust.SingularConfigurationError as error:
+    ...     print(error)
+    <problem>: photo 'p': all its landmarks (A, B, C, D, E) are on one line: ...
+    """
 
 
 class ConvergenceError(SolveError):
@@ -40,6 +80,15 @@ class ConvergenceError(SolveError):
 
     ``blocks`` names the parameter blocks that carried the last step and ``problems`` the
     (group, reason) pairs whose model rejects the values reached, when the backend found them.
+
+    Examples
+    --------
+    >>> import adjust
+    >>> try:
+    ...     adjust.solve("examples/tilted_mountains.toml", max_iterations=1)
+    ... except adjust.ConvergenceError as error:
+    ...     print(str(error)[:30])
+    no convergence in 1 iterations
     """
 
     blocks = ()
@@ -47,7 +96,27 @@ class ConvergenceError(SolveError):
 
 
 class JacobianError(AdjustError):
-    """A model's analytic Jacobian disagrees with finite differences (``check_jacobian=True``)."""
+    """A model's analytic Jacobian disagrees with finite differences (``check_jacobian=True``).
+
+    Examples
+    --------
+    A model whose Jacobian has the wrong sign is caught before it can mislead the iteration:
+
+    >>> import numpy as np
+    >>> from adjust import Adjustment, JacobianError, Model, ObservationGroup, ParameterBlock
+    >>> class Wrong(Model):
+    ...     def predict(self, x):
+    ...         return 2.0 * x
+    ...     def jacobian(self, x):
+    ...         return [np.array([[-2.0]])]
+    >>> block = ParameterBlock("x", np.array([1.0]), ("value",))
+    >>> group = ObservationGroup("obs", Wrong(), ("x",), np.array([4.0]), np.array([1.0]), ("obs",))
+    >>> try:
+    ...     Adjustment([block], [group]).solve(check_jacobian=True)
+    ... except JacobianError as error:
+    ...     print(str(error)[:40])
+    group obs: ∂f/∂x[0, 0] is -2 analyticall
+    """
 
 
 def exit_status(exc):

@@ -8,6 +8,12 @@ import pytest
 # otherwise), set before numpy is first imported by a test module.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
+# Every output records the date of its run (adjust.about.run_date), to the second: two solves compared whole
+# would differ when a second ticks between them. SOURCE_DATE_EPOCH (the reproducible-builds convention the
+# program honours) fixes it for the session and its child processes; tests/test_about.py checks the date
+# without it.
+os.environ.setdefault("SOURCE_DATE_EPOCH", "1766448000")
+
 
 @pytest.fixture
 def repo_root():

@@ -64,10 +64,23 @@ def package_sources():
     return sources
 
 
+def _typing_only(tree):
+    """The import nodes under ``if TYPE_CHECKING:``: read by type checkers, never run."""
+    return {id(child) for node in ast.walk(tree) if isinstance(node, ast.If)
+            and isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING"
+            for statement in node.body for child in ast.walk(statement)}
+
+
 def _imports(module, source, is_package):
-    """(line, imported module, imported names) for each import of ``adjust`` modules in ``source``."""
+    """(line, imported module, imported names, typing only) for each import of ``adjust`` modules in ``source``.
+
+    An import under ``if TYPE_CHECKING:`` still obeys the layers (a type is a dependency of meaning) but is no
+    edge of the import graph (it never runs, so it cannot close an import cycle).
+    """
     out = []
-    for node in ast.walk(ast.parse(source)):
+    tree = ast.parse(source)
+    typing_only = _typing_only(tree)
+    for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom):
             if node.level:
                 base = module.split(".") if is_package else module.split(".")[:-1]
@@ -76,11 +89,11 @@ def _imports(module, source, is_package):
             else:
                 target = node.module or ""
             if target == "adjust" or target.startswith("adjust."):
-                out.append((node.lineno, target, [a.name for a in node.names]))
+                out.append((node.lineno, target, [a.name for a in node.names], id(node) in typing_only))
         elif isinstance(node, ast.Import):
             for alias in node.names:
                 if alias.name == "adjust" or alias.name.startswith("adjust."):
-                    out.append((node.lineno, alias.name, []))
+                    out.append((node.lineno, alias.name, [], id(node) in typing_only))
     return out
 
 
@@ -92,11 +105,11 @@ def violations(sources, packages=()):
     found, graph = [], {m: set() for m in sources}
     for module, source in sources.items():
         own = layer_of(module)
-        for line, target, names in _imports(module, source, module in packages):
+        for line, target, names, typing_only in _imports(module, source, module in packages):
             submodules = [f"{target}.{n}" for n in names if f"{target}.{n}" in sources]
             targets = submodules or [target]
             for name in targets:
-                if name in sources and name != module:
+                if name in sources and name != module and not typing_only:
                     graph[module].add(name)
                 there = layer_of(name)
                 if own is not None and there is not None and there > own:
@@ -171,6 +184,14 @@ def test_the_package_keeps_its_layers():
     assert violations(sources, _packages()) == []
 
 
+def test_a_typing_only_import_closes_no_cycle_but_a_runtime_one_does():
+    sources = {"adjust.engine.a": "from adjust.engine import b\n",
+               "adjust.engine.b": "from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from adjust.engine import a\n"}
+    assert violations(sources) == []
+    sources["adjust.engine.b"] = "def f():\n    from adjust.engine import a\n"
+    assert violations(sources) == ["import cycle: adjust.engine.a → adjust.engine.b"]
+
+
 def test_every_module_has_a_layer():
     assert [m for m in package_sources() if layer_of(m) is None] == []
 
@@ -181,6 +202,8 @@ def test_every_module_has_a_layer():
     ("from adjust.engine.linalg import _private\n", "imports the private name _private"),
     ("from adjust.engine import linalg\nx = linalg._hidden\n", "reads the private name linalg._hidden"),
     ("from ..location.solver import solve\n", "imports adjust.location.solver, a layer above it"),
+    ("from typing import TYPE_CHECKING\nif TYPE_CHECKING:\n    from adjust.location.solution import Solution\n",
+     "imports adjust.location.solution, a layer above it"),
 ])
 def test_the_checker_finds_a_forbidden_import(source, expected):
     """A module of the engine that imports upward or privately is caught (the rules can fail)."""

@@ -1,7 +1,8 @@
 """adjust batch on Dask: results equal a sequential run byte for byte; a killed run resumes.
 
 One local cluster of two worker processes is shared by the module (≈ 3 s to start).  Every result records the
-date of its run (``made_by``); SOURCE_DATE_EPOCH fixes it, as a user comparing runs byte for byte would.
+date of its run (``made_by``); SOURCE_DATE_EPOCH fixes it (tests/conftest.py), as a user comparing runs byte
+for byte would set it.
 """
 
 import io
@@ -34,16 +35,8 @@ def _outputs(folder):
     return {p.name: p.read_text() for p in sorted(folder.iterdir())}
 
 
-@pytest.fixture(scope="module", autouse=True)
-def fixed_date():
-    """SOURCE_DATE_EPOCH for the module, set before its cluster starts (the worker processes inherit it)."""
-    with pytest.MonkeyPatch.context() as patch:
-        patch.setenv("SOURCE_DATE_EPOCH", "1766448000")
-        yield
-
-
 @pytest.fixture(scope="module")
-def client(fixed_date):
+def client():
     with cluster(workers=2) as c:
         yield c
 

@@ -1,6 +1,5 @@
 """The result object: named access, to_dict (the JSON), summary, warnings."""
 
-import os
 import json
 
 import numpy as np
@@ -136,9 +135,8 @@ def test_a_solution_pickles_deep_copies_and_comes_back_from_a_process_pool(repo_
         assert copy.deepcopy(solution).to_dict() == solution.to_dict()
         assert pickle.loads(pickle.dumps(solution)).answer == solution.answer
     (tmp_path / "pool.py").write_text(POOL_SCRIPT)
-    # the same date in both processes (made_by records the second of each solve)
     run = subprocess.run([sys.executable, str(tmp_path / "pool.py"), *paths], capture_output=True, text=True,
-                         timeout=300, cwd=tmp_path, env={**os.environ, "SOURCE_DATE_EPOCH": "1766448000"})
+                         timeout=300, cwd=tmp_path)      # SOURCE_DATE_EPOCH (tests/conftest.py): one date in both
     assert run.returncode == 0 and run.stdout.strip() == "returned 3", run.stderr[-2000:]
     parameters = adjust.solve(adjust.load(paths[0])).cameras["photo1"].parameters
     with pytest.raises(TypeError):

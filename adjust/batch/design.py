@@ -28,15 +28,25 @@ a perfect alignment) and the angle between the two groups.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from functools import partial
 from itertools import combinations
 from math import comb
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
 import adjust.about as about
 from adjust.errors import ProblemError
 from adjust.location.initial import initial_camera
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+
+    from adjust.problem.file import Problem
+
+    #: ``map``, or a mapper that sends the chunks to a cluster (:func:`adjust.batch.distributed.cluster_map`)
+    Mapper = Callable[[Callable[[Any], Any], Iterable[Any]], Iterator[Any]]
 from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse
 from adjust.models.photo1d import jacobian_terms
 
@@ -61,7 +71,8 @@ def _all_subsets(n, k):
                        count=comb(n, k) * k).reshape(-1, k)
 
 
-def rank_subsets(problem, choose, objective="trace", station=None, mapper=None):
+def rank_subsets(problem: Problem, choose: int, objective: Literal["trace", "max-axis", "area"] = "trace",
+                 station: ArrayLike | None = None, mapper: Mapper | None = None) -> SubsetRanking:
     """Rank all ``choose``-subsets of the photo's landmarks by the predicted station covariance.
 
     Parameters
@@ -89,6 +100,13 @@ def rank_subsets(problem, choose, objective="trace", station=None, mapper=None):
         A problem or a K this cannot rank.
     SolveError
         No approximate station (the adjustment of all candidates fails).
+
+    Examples
+    --------
+    >>> import adjust
+    >>> ranking = adjust.rank_subsets(adjust.load("examples/design_candidates.toml"), 5)
+    >>> ranking.ids(0), ranking.unit
+    (['T02', 'T07', 'T10', 'T19', 'T24'], 'm²')
     """
     if objective not in OBJECTIVES:
         raise ProblemError(f"unknown objective {objective!r}; choose one of {', '.join(OBJECTIVES)}")
@@ -201,24 +219,35 @@ class SubsetRanking:
         Σ_XX, a priori [m²].
     source, source_sha256, made_by
         The input's path and SHA-256, and :func:`adjust.about.made_by` of the ranking.
+
+    Examples
+    --------
+    >>> import adjust
+    >>> ranking = adjust.rank_subsets(adjust.load("examples/design_candidates.toml"), 5, "area")
+    >>> len(ranking.values), ranking.objective
+    (142506, 'area')
+    >>> ranking.to_dict(top=1)["subsets"][0]["landmarks"] == ranking.ids(0)
+    True
     """
 
-    def __init__(self, landmarks, station, camera, points, objective, subsets, values, covariances, *,
-                 source=None, source_sha256="", made_by=None):
+    def __init__(self, landmarks: Sequence[str], station: NDArray[np.float64], camera: tuple[float, float, float],
+                 points: NDArray[np.float64], objective: str, subsets: NDArray[np.intp], values: NDArray[np.float64],
+                 covariances: NDArray[np.float64], *, source: str | None = None, source_sha256: str = "",
+                 made_by: dict[str, Any] | None = None) -> None:
         self.landmarks, self.station, self.camera, self._points = tuple(landmarks), station, camera, points
         self.objective, self.subsets, self.values, self.covariances = objective, subsets, values, covariances
         #: the input (its path as given, the SHA-256 of its bytes) and the program that ranked it
         self.source, self.source_sha256, self.made_by = source, source_sha256, made_by
 
     @property
-    def unit(self):
+    def unit(self) -> str:
         return OBJECTIVES[self.objective][1]
 
-    def ids(self, rank):
+    def ids(self, rank: int) -> list[str]:
         """Landmark ids of the subset at ``rank`` (0 = best)."""
         return [self.landmarks[i] for i in self.subsets[rank]]
 
-    def alignments(self, rank):
+    def alignments(self, rank: int) -> dict[str, Any] | None:
         """How close the subset at ``rank`` comes to the article's two alignments through the station.
 
         The bearings φ_i = θ_i − κ from the station are sorted and split into two
@@ -240,7 +269,7 @@ class SubsetRanking:
                 "spread_deg": [float(np.degrees(phi[j - 1] - phi[0])), float(np.degrees(phi[-1] - phi[j]))],
                 "separation_deg": float(np.degrees(np.mean(phi[j:]) - np.mean(phi[:j])))}
 
-    def rule_of_thumb(self, tolerance_deg=RULE_TOLERANCE_DEG):
+    def rule_of_thumb(self, tolerance_deg: float = RULE_TOLERANCE_DEG) -> dict[str, Any] | None:
         """The best subset forming two alignments through the station within ``tolerance_deg``, or None.
 
         ``{"tolerance_deg", "rank", "landmarks", "objective", "alignments"}``: how the article's rule fares
@@ -257,7 +286,7 @@ class SubsetRanking:
         return {"tolerance_deg": tolerance_deg, "rank": rank + 1, "landmarks": self.ids(rank),
                 "objective": float(self.values[rank]), "alignments": self.alignments(rank)}
 
-    def summary(self, top=10):
+    def summary(self, top: int = 10) -> str:
         """The best ``top`` subsets as text, with the alignments and the rule of thumb."""
         lines = [f"{len(self.values):,} subsets of {self.subsets.shape[1]} of {len(self.landmarks)} candidates, "
                  f"ranked by {self.objective} of the station's a-priori covariance [{self.unit}] at "
@@ -285,7 +314,7 @@ class SubsetRanking:
                      f"{a['spread_deg'][1]:.1f}°; {a['separation_deg']:.1f}°")
         return text
 
-    def to_dict(self, top=None):
+    def to_dict(self, top: int | None = None) -> dict[str, Any]:
         """``{"subsets": [{"landmarks": [ids…], "objective": value, …}, …]}``, best first (``top`` of them)."""
         count = len(self.values) if top is None else min(top, len(self.values))
         rows = []

@@ -33,6 +33,8 @@ problem with :func:`adjust.solve`).
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Iterable
+from typing import TYPE_CHECKING, Any, Literal, overload
 
 import numpy as np
 
@@ -47,10 +49,30 @@ from adjust.location.solver import solve
 from adjust.location.stack import ENGINES, engine_name, kernel_engine, prepare_stack, solve_stacked, stack_shape
 from adjust.output.files import json_list
 
+if TYPE_CHECKING:
+    from numpy.typing import NDArray
+
+    from adjust.location.solution import Solution
+    from adjust.problem.file import Problem
+
 __all__ = ["solve_many", "prepare_stack", "noisy_copies", "BatchResult", "StackedResult", "SingleResult", "ENGINES"]
 
 
-def solve_many(problems, *, confidence=0.95, errors="raise", engine=None, threads=1, **options):
+@overload
+def solve_many(problems: Iterable[Problem], *, confidence: float = 0.95, errors: Literal["raise"] = "raise",
+               engine: Literal["compiled", "numpy"] | None = None, threads: int = 1,
+               **options: Any) -> list[BatchResult]: ...
+
+
+@overload
+def solve_many(problems: Iterable[Problem], *, confidence: float = 0.95, errors: Literal["return"],
+               engine: Literal["compiled", "numpy"] | None = None, threads: int = 1,
+               **options: Any) -> list[BatchResult | SolveError]: ...
+
+
+def solve_many(problems: Iterable[Problem], *, confidence: float = 0.95, errors: Literal["raise", "return"] = "raise",
+               engine: Literal["compiled", "numpy"] | None = None, threads: int = 1,
+               **options: Any) -> list[BatchResult] | list[BatchResult | SolveError]:
     """Solve many problems; the list of :class:`BatchResult`, in the order given.
 
     Parameters
@@ -75,6 +97,14 @@ def solve_many(problems, *, confidence=0.95, errors="raise", engine=None, thread
     model, start and stopping rule) to the rounding of the reduced normal
     equations; ``tests/test_batch.py`` checks the station to 1e-9 and the
     covariances to 1e-7, relative.
+
+    Examples
+    --------
+    >>> import adjust
+    >>> problem = adjust.load("examples/barcelona_port.toml")
+    >>> results = adjust.solve_many([problem, problem])
+    >>> results[0].xy.round(1), results[0].redundancy
+    (array([-3932.1, -1852.2]), 0)
     """
     if errors not in ("raise", "return"):
         raise ProblemError(f"errors must be 'raise' or 'return', got {errors!r}")
@@ -85,7 +115,7 @@ def solve_many(problems, *, confidence=0.95, errors="raise", engine=None, thread
         raise ProblemError(f"solve_many takes max_iterations, xtol and ftol, not {', '.join(unknown)}")
     kernel_engine(engine, threads)     # validates both before any work
     problems = list(problems)
-    results = [None] * len(problems)
+    results: list[Any] = [None] * len(problems)      # each place filled below
     single = [i for i, problem in enumerate(problems) if stack_shape(problem) is None]
     made_by = about.made_by({"backend": f"stacked gauss-newton ({engine_name(engine, threads)} kernels)",
                              "linear_solver": "stacked (landmarks eliminated in closed form)"}, about.run_date())
@@ -158,102 +188,111 @@ class BatchResult(ABC):
     v = f(x̂) − u), ``redundancy_numbers``, ``converged``, ``iterations``, ``message``, ``start``,
     ``solved_by``, ``stations`` and ``landmark_estimates`` (typed, by id), :meth:`station`, and
     :meth:`to_dict` the single path's JSON keys for these fields.
+
+    Examples
+    --------
+    >>> import adjust
+    >>> (result,) = adjust.solve_many([adjust.load("examples/barcelona_port.toml")])
+    >>> result.station_id, result.solved_by in ("batch", "single")
+    ('mirador', True)
+    >>> sorted(result.to_dict())[:3]
+    ['converged', 'initial', 'iterations']
     """
 
-    problem = None
-    solved_by = None            # "batch" (the stacked kernel) or "single" (adjust.solve)
+    problem: Problem
+    solved_by: str | None = None            # "batch" (the stacked kernel) or "single" (adjust.solve)
 
     @classmethod
-    def from_solution(cls, solution):
+    def from_solution(cls, solution: Solution) -> BatchResult:
         """Wrap a :class:`~adjust.location.solution.Solution` of the single path (an odd-shaped problem)."""
         return SingleResult(solution)
 
     @property
-    def station_id(self):
+    def station_id(self) -> str:
         return self.problem.photos[0].station if self.problem.photos else next(iter(self.stations))
 
     @property
-    def sigma0_prior(self):
+    def sigma0_prior(self) -> float:
         """σ0, the a-priori standard deviation of unit weight."""
         return self.problem.sigma0
 
     @property
-    def sigma0_post(self):
+    def sigma0_post(self) -> float | None:
         """σ̂0, None when r = 0."""
         factor = self.variance_factor
         return None if factor is None else float(np.sqrt(factor))
 
     @property
     @abstractmethod
-    def xy(self):
+    def xy(self) -> NDArray[np.float64]:
         """Adjusted station [m]."""
 
     @property
     @abstractmethod
-    def covariance(self):
+    def covariance(self) -> NDArray[np.float64]:
         """Σ_xx of the station, a priori [m²]."""
 
     @property
     @abstractmethod
-    def covariance_posterior(self):
+    def covariance_posterior(self) -> NDArray[np.float64] | None:
         """Σ̂_xx = σ̂0² Q_xx of the station, None when r = 0."""
 
     @property
     @abstractmethod
-    def redundancy(self):
+    def redundancy(self) -> int:
         """r = n − u."""
 
     @property
     @abstractmethod
-    def variance_factor(self):
+    def variance_factor(self) -> float | None:
         """σ̂0² = vᵀPv / r, None when r = 0."""
 
     @property
     @abstractmethod
-    def residuals(self):
+    def residuals(self) -> NDArray[np.float64]:
         """v = f(x̂) − u of the image coordinates, in the photo's order."""
 
     @property
     @abstractmethod
-    def redundancy_numbers(self):
+    def redundancy_numbers(self) -> NDArray[np.float64]:
         """r_i of the image coordinates, in the photo's order."""
 
     @property
     @abstractmethod
-    def converged(self):
+    def converged(self) -> bool:
         """Whether the iteration met its stopping rule."""
 
     @property
     @abstractmethod
-    def iterations(self):
+    def iterations(self) -> int:
         """Gauss-Newton iterations."""
 
     @property
     @abstractmethod
-    def message(self):
+    def message(self) -> str:
         """How the iteration ended."""
 
     @property
     @abstractmethod
-    def start(self):
+    def start(self) -> tuple[NDArray[np.float64], str]:
         """(initial station, its source): the ``to_dict()["initial"]`` entry, e.g. ``"chasles (photo p)"``."""
 
     @property
     @abstractmethod
-    def stations(self):
+    def stations(self) -> dict[str, StationEstimate]:
         """``{station id: StationEstimate}``."""
 
     @property
     @abstractmethod
-    def landmark_estimates(self):
+    def landmark_estimates(self) -> dict[str, LandmarkEstimate]:
         """``{landmark id: LandmarkEstimate}``: the adjusted landmarks."""
 
     @abstractmethod
-    def station(self):
+    def station(self) -> StationEstimate:
         """The :class:`~adjust.location.solution.StationEstimate` (ellipses, pedal curve)."""
 
     @abstractmethod
-    def to_dict(self):
+    def to_dict(self) -> dict[str, Any]:
         """The single path's JSON keys for the fields held (no tests, warnings, report)."""
 
     def __repr__(self):

@@ -193,7 +193,7 @@ class MonteCarlo:
     stations: np.ndarray          #: (N, 2) the runs' stations, NaN where a run failed
     variance_ratios: np.ndarray   #: (N,) σ̂0²/σ0², NaN where a run failed or r = 0
     source_sha256: str = ""       #: of the input's bytes (empty: not read from a file)
-    made_by: dict = None          #: program, version, date, solver (:func:`adjust.about.made_by`)
+    made_by: dict | None = None   #: program, version, date, solver (:func:`adjust.about.made_by`)
 
     @property
     def solved(self):

@@ -22,7 +22,9 @@ ch. 4 (Gauss-Markov model) and 9.2 (stochastic unknowns).
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import replace
+from typing import TYPE_CHECKING, Any, Literal, TypeAlias
 
 import numpy as np
 
@@ -34,6 +36,18 @@ from adjust.engine.linalg import NormalEquations
 from adjust.engine.parameters import STOCHASTIC
 from adjust.engine.stacks import GroupStack, stack_groups
 from adjust.engine.threads import blas_threads
+
+if TYPE_CHECKING:
+    import scipy.sparse
+    from numpy.typing import ArrayLike, NDArray
+
+    from adjust.engine.parameters import JointPrior, ParameterBlock
+    from adjust.engine.result import AdjustmentResult
+    from adjust.engine.schur import SchurNormalEquations
+    from adjust.engine.sparse import SparseNormalEquations
+
+    #: a whitened design matrix: dense, or sparse on the sparse paths
+    Design: TypeAlias = NDArray[np.float64] | scipy.sparse.csr_matrix
 
 __all__ = ["Adjustment", "LINEAR_SOLVERS", "SPARSE_THRESHOLD", "SPARSE_CHOLESKY_SIZE"]
 
@@ -68,8 +82,8 @@ class Adjustment:
         reduced by the Schur complement on uncoupled blocks
         (:class:`~adjust.engine.schur.SchurNormalEquations`), or a supernodal
         sparse Cholesky of the whole normal matrix
-        (:class:`~adjust.engine.sparse.SparseNormalEquations`, with the optional
-        chompack; the Schur path without it).  ``"auto"`` takes a sparse path above
+        (:class:`~adjust.engine.sparse.SparseNormalEquations`: the ``sparse`` extra, chompack and CHOLMOD;
+        ``"sparse"`` without it is an error, ``"auto"`` takes the Schur path).  ``"auto"`` takes a sparse path above
         :data:`SPARSE_THRESHOLD` parameters, the whole-matrix one when the reduced
         system would have :data:`SPARSE_CHOLESKY_SIZE` unknowns or more.
     eliminate : sequence of str, optional
@@ -84,10 +98,25 @@ class Adjustment:
     -----
     The caller's blocks and groups are not modified; :meth:`solve` returns a new
     :class:`~adjust.engine.result.AdjustmentResult`.
+
+    Examples
+    --------
+    One unknown x measured twice, 1 and 3 with σ = 1: x̂ = 2, σ_x = 1/√2, σ̂0² = 2.
+
+    >>> import numpy as np
+    >>> from adjust import Adjustment, Identity, ObservationGroup, ParameterBlock
+    >>> x = ParameterBlock("x", np.array([0.0]), ("value",))
+    >>> groups = [ObservationGroup(name, Identity(1), ("x",), np.array([value]), np.array([[1.0]]), (name,))
+    ...           for name, value in (("first", 1.0), ("second", 3.0))]
+    >>> result = Adjustment([x], groups).solve()
+    >>> float(result.value("x")[0]), round(float(result.covariance("x")[0, 0]), 12), result.variance_factor
+    (2.0, 0.5, 2.0)
     """
 
-    def __init__(self, blocks, groups, sigma0=1.0, linear_solver="auto", eliminate=None, joint_priors=()):
-        self.blocks = {}
+    def __init__(self, blocks: Sequence[ParameterBlock], groups: Sequence[ObservationGroup], sigma0: float = 1.0,
+                 linear_solver: Literal["auto", "dense", "schur", "sparse"] = "auto",
+                 eliminate: Sequence[str] | None = None, joint_priors: Sequence[JointPrior] = ()) -> None:
+        self.blocks: dict[str, ParameterBlock] = {}
         for block in blocks:
             if block.name in self.blocks:
                 raise ProblemError(f"parameter block {block.name!r} defined twice")
@@ -108,7 +137,7 @@ class Adjustment:
                     raise ProblemError(f"group {group.name!r} refers to unknown parameter block {name!r}")
         # stochastic blocks become pseudo-observation groups, one per block or per joint prior
         self.joint_priors = list(joint_priors)
-        covered = {}
+        covered: dict[str, str] = {}
         for prior in self.joint_priors:
             for name in prior.blocks:
                 if name not in self.blocks or self.blocks[name].status != STOCHASTIC:
@@ -133,7 +162,8 @@ class Adjustment:
             if b.status == STOCHASTIC and b.name not in covered:
                 self.prior_groups.append(ObservationGroup(
                     name=f"prior:{b.name}", model=Identity(b.size), blocks=(b.name,), values=b.value,
-                    covariance=b.prior_covariance, labels=tuple(f"{b.name}.{label}" for label in b.labels)))
+                    covariance=b.prior_covariance,  # type: ignore[arg-type]  # a stochastic block has one
+                    labels=tuple(f"{b.name}.{label}" for label in b.labels)))
                 self.prior_rows[b.name] = (f"prior:{b.name}", slice(0, b.size))
         # columns of the design matrix: one per component of every estimated block
         self.columns = {}
@@ -159,9 +189,9 @@ class Adjustment:
         factors = {g.name: self._factor(g) for g in self.all_groups}
         self._diagonal = {name: f for name, f in factors.items() if f.ndim == 1}
         self._cholesky = {name: f for name, f in factors.items() if f.ndim == 2}
-        self._inverse_cholesky = {}  # group name → L_g⁻¹ of a correlated group, made on first use
-        self._row_patterns = {}     # group name → (rows, local columns) of its Jacobian entries (see _row_pattern)
-        self._layouts = {}          # group name → (its columns, the first local column of each block it touches)
+        self._inverse_cholesky: dict[str, NDArray[np.float64]] = {}  # group name → L_g⁻¹ of a correlated group, made on first use
+        self._row_patterns: dict[str, Any] = {}     # group name → (rows, local columns) of its Jacobian entries (see _row_pattern)
+        self._layouts: dict[str, Any] = {}          # group name → (its columns, the first local column of each block it touches)
         for factor in factors.values():
             factor.flags.writeable = False          # handed out by cholesky(): shared, not to be changed
         # the pseudo-observations of single stochastic blocks with a diagonal Σ (each landmark's σ): their
@@ -192,7 +222,7 @@ class Adjustment:
         self.sparse = linear_solver in ("schur", "sparse") or (linear_solver == "auto"
                                                                and self.n_parameters > SPARSE_THRESHOLD)
 
-    def cholesky(self, group):
+    def cholesky(self, group: str) -> NDArray[np.float64]:
         """L_g, the lower Cholesky factor of a group's covariance Σ_g = L_g L_gᵀ (its whitening factor; read-only).
 
         An m × m matrix, made on each call for a diagonal Σ_g (see :meth:`diagonal_factor`)."""
@@ -202,7 +232,7 @@ class Adjustment:
             return chol
         return self._cholesky[group]
 
-    def inverse_cholesky(self, group):
+    def inverse_cholesky(self, group: str) -> NDArray[np.float64]:
         """L_g⁻¹, the whitening matrix of a group (read-only; an m × m matrix, made on each call for a diagonal Σ_g)."""
         if group in self._diagonal:
             inverse = np.diag(1.0 / self._diagonal[group])
@@ -215,18 +245,19 @@ class Adjustment:
             self._inverse_cholesky[group] = inverse
         return self._inverse_cholesky[group]
 
-    def diagonal_factor(self, group):
+    def diagonal_factor(self, group: str) -> NDArray[np.float64] | None:
         """The diagonal of L_g when Σ_g is diagonal (the common ``sigma = …``), else None (read-only)."""
         return self._diagonal.get(group)
 
-    def whiten(self, group, values):
+    def whiten(self, group: str, values: NDArray[np.float64]) -> NDArray[np.float64]:
         """L_g⁻¹ values for a group's Cholesky factor L_g (a vector or a matrix of its rows)."""
         diagonal = self._diagonal.get(group)
         if diagonal is not None:
             return values / (diagonal if values.ndim == 1 else diagonal[:, None])
         return self.inverse_cholesky(group) @ values
 
-    def normal_equations(self, design, covariances=False):
+    def normal_equations(self, design: Design, covariances: bool = False
+                         ) -> NormalEquations | SchurNormalEquations | SparseNormalEquations:
         """Factorised normal equations of a whitened design matrix from :meth:`linearize`.
 
         ``covariances``: blocks of the cofactor matrix will be asked (the statistics at a solution); the
@@ -244,7 +275,7 @@ class Adjustment:
             return SchurNormalEquations(design, self.parameter_labels, blocks, self.eliminate)
         return NormalEquations(design, self.parameter_labels)
 
-    def group_columns(self, group):
+    def group_columns(self, group: ObservationGroup) -> NDArray[np.intp]:
         """Indices of the design-matrix columns a group touches (its estimated blocks, in order)."""
         return np.concatenate([np.arange(self.columns[b].start, self.columns[b].stop)
                                for b in dict.fromkeys(group.blocks) if b in self.columns]
@@ -270,23 +301,23 @@ class Adjustment:
         return self.n_observations - self.n_parameters
 
     @property
-    def parameter_labels(self):
+    def parameter_labels(self) -> list[str]:
         """Label ``block.component`` of every column of the design matrix."""
         return [f"{name}.{label}" for name in self.columns for label in self.blocks[name].labels]
 
-    def start_vector(self):
+    def start_vector(self) -> NDArray[np.float64]:
         """Initial values of the estimated parameters, as one vector."""
         x = np.empty(self.n_parameters)
         for name, cols in self.columns.items():
             x[cols] = self.blocks[name].start
         return x
 
-    def block_values(self, x):
+    def block_values(self, x: NDArray[np.float64]) -> dict[str, NDArray[np.float64]]:
         """Map a parameter vector back to ``{block name: value}`` (fixed blocks included)."""
         return {name: (x[self.columns[name]] if name in self.columns else block.value)
                 for name, block in self.blocks.items()}
 
-    def domain_problems(self, x, limit=6):
+    def domain_problems(self, x: NDArray[np.float64], limit: int = 6) -> list[tuple[str, str]]:
         """``[(group name, reason), …]``: the groups whose model rejects its block values at x
         (:meth:`~adjust.engine.model.Model.check`; e.g. a landmark behind a camera), at most ``limit``."""
         values = self.block_values(x)
@@ -299,7 +330,7 @@ class Adjustment:
                     return out
         return out
 
-    def linearize(self, x):
+    def linearize(self, x: NDArray[np.float64]) -> tuple[NDArray[np.float64], Design]:
         """Whitened misclosures ẽ and design matrix Ã at x.
 
         Returns
@@ -320,9 +351,9 @@ class Adjustment:
         for stack in self._stacks:                                    # (global rows, columns, values)
             misclosure[stack.rows], entries = stack.linearize(stacked)
             parts.append((0, np.arange(self.n_parameters), entries))
-        rows, columns, observed, scale = self._prior_index            # l + v = x, Ã = L⁻¹ on the block
-        misclosure[rows] = (observed - x[columns]) / scale
-        parts.append((0, columns, (rows, np.arange(rows.size), 1.0 / scale)))
+        prior_rows, columns, observed, scale = self._prior_index      # l + v = x, Ã = L⁻¹ on the block
+        misclosure[prior_rows] = (observed - x[columns]) / scale
+        parts.append((0, columns, (prior_rows, np.arange(prior_rows.size), 1.0 / scale)))
         if self.sparse:   # exact zeros dropped: they decide which blocks the Schur path may eliminate
             import scipy.sparse as sp
 
@@ -334,8 +365,8 @@ class Adjustment:
                     r, c = np.nonzero(block)
                     data = block[r, c]
                 triplets.append((start + r, columns[c], data))
-            rows, cols, data = (np.concatenate(t) for t in zip(*triplets))
-            design = sp.csr_matrix((data, (rows, cols)), shape=(self.n_observations, self.n_parameters))
+            all_rows, cols, data = (np.concatenate(t) for t in zip(*triplets))
+            design = sp.csr_matrix((data, (all_rows, cols)), shape=(self.n_observations, self.n_parameters))
             design.eliminate_zeros()
             return misclosure, design
         design = np.zeros((self.n_observations, self.n_parameters))
@@ -392,7 +423,7 @@ class Adjustment:
                 cols_out.append(np.tile(np.arange(starts[name], starts[name] + k), rows.size))
         return np.concatenate(rows_out), np.concatenate(cols_out)
 
-    def cost(self, x):
+    def cost(self, x: NDArray[np.float64]) -> float:
         """Weighted sum of squares ẽᵀẽ = (l − f)ᵀ Σ⁻¹ (l − f) (no Jacobian)."""
         values = self.block_values(x) if self._unstacked else None
         rows, columns, observed, scale = self._prior_index
@@ -407,12 +438,14 @@ class Adjustment:
             if group.name in squares:
                 total += squares[group.name]
                 continue
+            assert values is not None        # a group outside the stacks: the blocks' values were made above
             predicted = group.model.predict(*(values[b] for b in group.blocks))
             e = self.whiten(group.name, group.model.residual(group.values, predicted))
             total += float(e @ e)
         return total
 
-    def rescaled(self, factors=None, start=None):
+    def rescaled(self, factors: Mapping[str, float | ArrayLike] | None = None,
+                 start: Mapping[str, ArrayLike] | None = None) -> Adjustment:
         """A copy with rescaled covariances and/or other initial values.
 
         Parameters
@@ -444,7 +477,7 @@ class Adjustment:
         return Adjustment(blocks, groups, sigma0=self.sigma0, linear_solver=self.linear_solver,
                           eliminate=self.eliminate, joint_priors=joint)
 
-    def reobserved(self, values, start=None):
+    def reobserved(self, values: Mapping[str, ArrayLike], start: Mapping[str, ArrayLike] | None = None) -> Adjustment:
         """A copy observing other values: the same models, weights and priors (a what-if).
 
         Parameters
@@ -463,7 +496,7 @@ class Adjustment:
                           eliminate=self.eliminate, joint_priors=self.joint_priors)
         return copy.rescaled(start=start) if start else copy
 
-    def check_jacobians(self, rtol=1e-5, step=1e-6):
+    def check_jacobians(self, rtol: float = 1e-5, step: float = 1e-6) -> None:
         """Compare every model's analytic Jacobian with central differences at the start values.
 
         The step for a component x is ``step·max(1, |x|)``, so the truncation
@@ -495,7 +528,7 @@ class Adjustment:
                         f"group {group.name}: ∂f/∂{name}[{worst[0]}, {worst[1]}] is {a[worst]:.6g} analytically "
                         f"but {n[worst]:.6g} by central differences (error {error:.1e} of the largest entry)")
 
-    def solve(self, backend="gauss-newton", check_jacobian=False, **options):
+    def solve(self, backend: str = "gauss-newton", check_jacobian: bool = False, **options: Any) -> AdjustmentResult:
         """Iterate to the least-squares solution and compute its statistics.
 
         Parameters

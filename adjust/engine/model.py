@@ -12,12 +12,21 @@ correlated block).
 
 from __future__ import annotations
 
+from collections.abc import Hashable, Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING, TypeAlias
 
 import numpy as np
 
 from adjust.errors import ProblemError
 from adjust.engine.covariance import as_covariance, variances
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike, NDArray
+
+    Array: TypeAlias = NDArray[np.float64]
+    #: per block, the rows its derivative may touch (None: all) and ∂f/∂x_b on them
+    RowJacobians: TypeAlias = list[tuple[NDArray[np.intp] | None, Array]]
 
 __all__ = ["Model", "ObservationGroup", "dense_jacobian", "Identity", "Selection", "JoinedModel", "join_groups", "numerical_jacobian"]
 
@@ -29,28 +38,44 @@ class Model:
     returning both (then the other two follow from it); all take the values of
     the blocks the model touches, in the order of the group's ``blocks``, each a
     1-D array.  Vectorised over the model's observations.
+
+    Examples
+    --------
+    A distance from a point (x, y) to the origin, with its Jacobian:
+
+    >>> import numpy as np
+    >>> from adjust import Model, numerical_jacobian
+    >>> class Range(Model):
+    ...     def predict(self, point):
+    ...         return np.array([np.hypot(*point)])
+    ...     def jacobian(self, point):
+    ...         return [np.array([point / np.hypot(*point)])]
+    >>> Range().predict(np.array([3.0, 4.0]))
+    array([5.])
+    >>> np.allclose(Range().jacobian(np.array([3.0, 4.0]))[0], numerical_jacobian(Range(), [[3.0, 4.0]])[0])
+    True
     """
 
     #: short description used in reports
     kind = "model"
 
-    def predict(self, *blocks):
+    def predict(self, *blocks: Array) -> Array:
         """Predicted observations f(x), shape (m,)."""
         if type(self).evaluate is Model.evaluate:
             raise NotImplementedError(f"{type(self).__name__}: implement predict and jacobian, or evaluate")
         return self.evaluate(*blocks)[0]
 
-    def jacobian(self, *blocks):
+    def jacobian(self, *blocks: Array) -> list[Array]:
         """List of ∂f/∂x_b, one array of shape (m, k_b) per block."""
         if type(self).evaluate is Model.evaluate:
             raise NotImplementedError(f"{type(self).__name__}: implement predict and jacobian, or evaluate")
         return self.evaluate(*blocks)[1]
 
-    def evaluate(self, *blocks):
+    def evaluate(self, *blocks: Array) -> tuple[Array, list[Array]]:
         """Prediction and Jacobian together; implement this instead of both to share work."""
         return self.predict(*blocks), self.jacobian(*blocks)
 
-    def evaluate_rows(self, *blocks):
+    def evaluate_rows(self, *blocks: Array) -> tuple[Array, RowJacobians]:
         """Prediction and, per block, ``(rows, jacobian)``: the observations whose derivative with respect
         to the block may be non-zero (None: all of them) and ∂f/∂x_b on those rows, (len(rows), k_b).
 
@@ -61,12 +86,12 @@ class Model:
         predicted, jacobians = self.evaluate(*blocks)
         return predicted, [(None, jacobian) for jacobian in jacobians]
 
-    def stack_key(self):
+    def stack_key(self) -> Hashable | None:
         """What makes models evaluable together by :meth:`evaluate_stack`: models of one class with equal
         keys compute the same function of the same block sizes.  None (the default): not stacked."""
         return None
 
-    def evaluate_stack(self, *blocks):
+    def evaluate_stack(self, *blocks: Array) -> tuple[Array, RowJacobians]:
         """:meth:`evaluate_rows` of B groups at once, each block a stack (B, k_b) of the groups' values.
 
         Returns the predictions (B, m) and, per block, ``(rows, jacobians)`` with jacobians
@@ -79,15 +104,15 @@ class Model:
         return predicted, [(rows, np.stack([r[1][b][1] for r in results]))
                            for b, (rows, _) in enumerate(results[0][1])]
 
-    def predict_stack(self, *blocks):
+    def predict_stack(self, *blocks: Array) -> Array:
         """:meth:`predict` of B groups at once (see :meth:`evaluate_stack`): predictions (B, m)."""
         return self.evaluate_stack(*blocks)[0]
 
-    def residual(self, observed, predicted):
+    def residual(self, observed: Array, predicted: Array) -> Array:
         """Misclosure l − f(x).  Override for observations on a circle (angles)."""
         return observed - predicted
 
-    def check(self, *blocks):
+    def check(self, *blocks: Array) -> list[tuple[int | None, str]]:
         """Why these block values describe no physical state, though the equations hold for them.
 
         A list of ``(observation index or None, reason)``, empty when the values are valid (the
@@ -106,11 +131,19 @@ def dense_jacobian(rows, jacobian, size):
     return full
 
 
-def numerical_jacobian(model, blocks, step=1e-6):
+def numerical_jacobian(model: Model, blocks: Sequence[ArrayLike], step: float = 1e-6) -> list[Array]:
     """Central finite-difference Jacobian of ``model.predict`` (for tests and checks).
 
     The step for a component of value ``x`` is ``step·max(1, |x|)``; the
     truncation error is O(step²·f''').
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from adjust import Identity, numerical_jacobian
+    >>> numerical_jacobian(Identity(2), [np.array([1.0, 2.0])])[0]
+    array([[1., 0.],
+           [0., 1.]])
     """
     blocks = [np.array(b, dtype=float) for b in blocks]
     jacobians = []
@@ -146,6 +179,16 @@ class ObservationGroup:
         :mod:`adjust.engine.covariance`).
     labels : tuple of str
         One label per observation, for reports.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from adjust import Identity, ObservationGroup
+    >>> sigma = np.array([0.03, 0.04])                     # a vector: the variances of uncorrelated observations
+    >>> group = ObservationGroup("gnss", Identity(2), ("station",), np.array([10.0, 20.0]), sigma ** 2,
+    ...                          ("gnss.x", "gnss.y"))
+    >>> group.size, group.variances
+    (2, array([0.0009, 0.0016]))
     """
 
     name: str
@@ -171,7 +214,7 @@ class ObservationGroup:
         return self.values.size
 
     @property
-    def variances(self):
+    def variances(self) -> Array:
         """σ_i², the diagonal of Σ_ll."""
         return variances(self.covariance)
 
@@ -182,20 +225,30 @@ class Identity(Model):
     With one block this is the pseudo-observation of a stochastic block; with
     several it carries a *joint* prior (landmarks from one earlier survey,
     correlated with each other).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from adjust import Identity
+    >>> model = Identity([2, 1])
+    >>> model.predict(np.array([1.0, 2.0]), np.array([3.0]))
+    array([1., 2., 3.])
+    >>> [j.shape for j in model.jacobian(np.array([1.0, 2.0]), np.array([3.0]))]
+    [(3, 2), (3, 1)]
     """
 
     kind = "parameter"
 
-    def __init__(self, sizes):
+    def __init__(self, sizes: int | Sequence[int]) -> None:
         self.sizes = [int(k) for k in np.atleast_1d(sizes)]
         eye = np.eye(sum(self.sizes))
         bounds = np.cumsum([0] + self.sizes)
         self._jacobians = [eye[:, a:b] for a, b in zip(bounds[:-1], bounds[1:])]
 
-    def predict(self, *blocks):
+    def predict(self, *blocks: Array) -> Array:
         return np.concatenate(blocks)
 
-    def jacobian(self, *blocks):
+    def jacobian(self, *blocks: Array) -> list[Array]:
         return self._jacobians
 
 
@@ -243,7 +296,7 @@ class JoinedModel(Model):
                                for (model, _, _), a, b in zip(self.parts, self._bounds[:-1], self._bounds[1:])])
 
 
-def join_groups(name, groups, covariance):
+def join_groups(name: str, groups: Sequence[ObservationGroup], covariance: ArrayLike) -> ObservationGroup:
     """One group from several, with a full covariance across all their observations.
 
     The engine whitens each group with the Cholesky factor of its own
@@ -259,11 +312,24 @@ def join_groups(name, groups, covariance):
     covariance : array_like (m, m)
         Covariance of the concatenated observations, in the order of
         ``groups``; its diagonal blocks replace the groups' own.
+
+    Examples
+    --------
+    Two GNSS fixes of one point whose errors correlate (ρ = 0.5 between the two x and the two y):
+
+    >>> import numpy as np
+    >>> from adjust import Identity, ObservationGroup, join_groups
+    >>> a, b = (ObservationGroup(n, Identity(2), ("p",), np.array(v), np.array([1.0, 1.0]), (f"{n}.x", f"{n}.y"))
+    ...         for n, v in (("a", [0.0, 0.0]), ("b", [1.0, 1.0])))
+    >>> covariance = np.eye(4) + 0.5 * (np.eye(4, k=2) + np.eye(4, k=-2))
+    >>> joined = join_groups("fixes", [a, b], covariance)
+    >>> joined.size, joined.blocks, joined.labels
+    (4, ('p',), ('a/a.x', 'a/a.y', 'b/b.x', 'b/b.y'))
     """
     blocks = []
     for group in groups:
         blocks += [b for b in group.blocks if b not in blocks]
     parts = [(g.model, [blocks.index(b) for b in g.blocks], g.size) for g in groups]
     return ObservationGroup(name, JoinedModel(parts, len(blocks)), tuple(blocks),
-                            np.concatenate([g.values for g in groups]), covariance,
+                            np.concatenate([g.values for g in groups]), np.asarray(covariance, dtype=float),
                             tuple(f"{g.name}/{label}" for g in groups for label in g.labels))

@@ -44,6 +44,17 @@ class ParameterBlock:
     status : {"free", "fixed", "stochastic"}
     prior_covariance : array_like, shape (k, k), optional
         A-priori covariance Σ of a stochastic block, in the block's units².
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from adjust import ParameterBlock
+    >>> station = ParameterBlock("station", np.array([100.0, 200.0]), ("x", "y"))
+    >>> station.size, station.estimated
+    (2, True)
+    >>> landmark = ParameterBlock("landmark:A", np.array([5.0, 7.0]), ("x", "y"), "stochastic", np.eye(2) * 4.0)
+    >>> landmark.status, float(landmark.prior_covariance[0, 0])
+    ('stochastic', 4.0)
     """
 
     name: str

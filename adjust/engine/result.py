@@ -26,11 +26,23 @@ and its m × m block H̃_gg is then formed.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from functools import cached_property
+from typing import TYPE_CHECKING, Literal, TypeAlias, overload
 
 import numpy as np
 
 from adjust.engine.threads import blas_threads
+
+if TYPE_CHECKING:
+    from numpy.typing import NDArray
+
+    from adjust.engine.adjustment import Adjustment
+    from adjust.engine.backends.run import SolverRun
+    from adjust.engine.model import ObservationGroup
+
+    Array: TypeAlias = NDArray[np.float64]
+    Indices: TypeAlias = Sequence[int] | NDArray[np.intp]
 
 __all__ = ["AdjustmentResult"]
 
@@ -56,9 +68,19 @@ class AdjustmentResult:
         The backend that ran (``gauss-newton``, ``ceres (…)``).
     linear_solver : str
         The normal equations the statistics were computed with (``dense``, ``schur``, ``sparse``).
+
+    Examples
+    --------
+    >>> import adjust
+    >>> adjustment, _ = adjust.build_adjustment(adjust.load("examples/barcelona_port.toml"))
+    >>> result = adjustment.solve()
+    >>> result.value("station:mirador").round(1), result.redundancy, result.variance_factor
+    (array([-3932.1, -1852.2]), 0, None)
+    >>> result.covariance("station:mirador").shape
+    (2, 2)
     """
 
-    def __init__(self, adjustment, solution):
+    def __init__(self, adjustment: Adjustment, solution: SolverRun) -> None:
         self.adjustment = adjustment
         self.x = np.array(solution.x)
         self.converged = solution.converged
@@ -74,50 +96,56 @@ class AdjustmentResult:
 
     # ----------------------------------------------------------- parameters
     @cached_property
-    def values(self):
+    def values(self) -> dict[str, Array]:
         """Estimated value of every block (fixed blocks at their value), by name."""
         return self.adjustment.block_values(self.x)
 
-    def value(self, block):
+    def value(self, block: str) -> Array:
         """Estimate of one block."""
         return self.values[block]
 
     @cached_property
-    def covariance_prior(self):
+    def covariance_prior(self) -> Array:
         """Σ_xx = σ0² Q_xx = (Aᵀ Σ_ll⁻¹ A)⁻¹, all estimated parameters (u × u, dense: small problems)."""
         with blas_threads():
             return self.normal_equations.inverse()
 
     @cached_property
-    def cofactor(self):
+    def cofactor(self) -> Array:
         """Q_xx = N⁻¹ = Σ_xx / σ0²."""
         return self.covariance_prior / self.sigma0_prior ** 2
 
     @cached_property
-    def weighted_sum_of_squares(self):
+    def weighted_sum_of_squares(self) -> float:
         """Ω = vᵀ P v = σ0² · vᵀ Σ_ll⁻¹ v."""
         return self.sigma0_prior ** 2 * float(self.misclosure @ self.misclosure)
 
     @cached_property
-    def variance_factor(self):
+    def variance_factor(self) -> float | None:
         """σ̂0² = vᵀ P v / r, or None when r = 0."""
         if self.redundancy <= 0:
             return None
         return self.weighted_sum_of_squares / self.redundancy
 
     @property
-    def sigma0_post(self):
+    def sigma0_post(self) -> float | None:
         """σ̂0, or None when r = 0."""
         return None if self.variance_factor is None else float(np.sqrt(self.variance_factor))
 
     @cached_property
-    def covariance_posterior(self):
+    def covariance_posterior(self) -> Array | None:
         """Σ̂_xx = σ̂0² Q_xx, or None when r = 0."""
         if self.variance_factor is None:
             return None
         return self.variance_factor * self.cofactor
 
-    def covariance(self, block, other=None, posterior=False):
+    @overload
+    def covariance(self, block: str, other: str | None = None, posterior: Literal[False] = False) -> Array: ...
+
+    @overload
+    def covariance(self, block: str, other: str | None = None, *, posterior: bool) -> Array | None: ...
+
+    def covariance(self, block: str, other: str | None = None, posterior: bool = False) -> Array | None:
         """Covariance sub-matrix of one block (or the cross-covariance of two).
 
         Returns a zero matrix for fixed blocks, None for ``posterior=True``
@@ -138,7 +166,7 @@ class AdjustmentResult:
         return self.variance_factor * covariance / self.sigma0_prior ** 2 if posterior else covariance
 
     @blas_threads()   # small matrices: one BLAS thread (adjust.engine.threads)
-    def block_covariances(self, names, posterior=False):
+    def block_covariances(self, names: Sequence[str], posterior: bool = False) -> dict[str, Array | None]:
         """{block: its covariance} for many blocks, taken together (as :meth:`covariance` takes each)."""
         columns = self.adjustment.columns
         cache = self.__dict__.setdefault("_block_covariances", {})
@@ -150,16 +178,16 @@ class AdjustmentResult:
         return {b: self.covariance(b, posterior=posterior) for b in names}
 
     @blas_threads()   # small matrices: one BLAS thread (adjust.engine.threads)
-    def prior_block(self, rows, cols):
+    def prior_block(self, rows: Indices, cols: Indices) -> Array:
         """Σ_xx[rows, cols] (a priori) for column indices, without the u × u matrix on the sparse path."""
         return self.normal_equations.selected(rows, cols)
 
     # ------------------------------------------------------------ residuals
-    def group(self, name):
+    def group(self, name: str) -> ObservationGroup:
         """The observation group (or pseudo-observation group) called ``name``."""
         return self.adjustment.group_by_name[name]
 
-    def residuals(self, group):
+    def residuals(self, group: str) -> Array:
         """Corrections v = f(x̂) − l of one group (pseudo-observations: ``"prior:<block>"``)."""
         rows = self.adjustment.rows[group]
         factor = self.adjustment.diagonal_factor(group)
@@ -167,11 +195,11 @@ class AdjustmentResult:
             return -(factor * self.misclosure[rows])
         return -(self.adjustment.cholesky(group) @ self.misclosure[rows])
 
-    def adjusted_observations(self, group):
+    def adjusted_observations(self, group: str) -> Array:
         """l̂ = l + v."""
         return self.group(group).values + self.residuals(group)
 
-    def group_design(self, group):
+    def group_design(self, group: str) -> tuple[NDArray[np.intp], Array]:
         """(columns, Ã_g): the columns a group touches and its whitened design rows on them (dense)."""
         adjustment = self.adjustment
         columns = adjustment.group_columns(self.group(group))
@@ -179,7 +207,7 @@ class AdjustmentResult:
         return columns, (design.toarray() if hasattr(design, "toarray") else design)
 
     @blas_threads()   # small matrices: one BLAS thread (adjust.engine.threads)
-    def hat_block(self, group):
+    def hat_block(self, group: str) -> Array:
         """H̃_gg = Ã_g Σ_xx Ã_gᵀ, the group's diagonal block of the whitened hat matrix (computed once per group)."""
         cache = self.__dict__.setdefault("_hat_blocks", {})
         if group not in cache:
@@ -189,7 +217,7 @@ class AdjustmentResult:
         return cache[group]
 
     @cached_property
-    def hat_diagonal(self):
+    def hat_diagonal(self) -> Array:
         """h_i = H̃_ii = (Ã Σ_xx Ãᵀ)_ii for every row (all groups, pseudo-observations included), read-only."""
         diagonal = self.normal_equations.hat_diagonal()
         diagonal.flags.writeable = False
@@ -200,13 +228,13 @@ class AdjustmentResult:
         factor = self.adjustment.diagonal_factor(group)
         return None if factor is None else (factor, self.hat_diagonal[self.adjustment.rows[group]])
 
-    def residual_cofactor(self, group):
+    def residual_cofactor(self, group: str) -> Array:
         """Q_vv of one group (its diagonal block): Q_ll − A Q_xx Aᵀ."""
         chol = self.adjustment.cholesky(group)
         whitened = np.eye(chol.shape[0]) - self.hat_block(group)
         return chol @ whitened @ chol.T / self.sigma0_prior ** 2
 
-    def residual_cofactor_diagonal(self, group):
+    def residual_cofactor_diagonal(self, group: str) -> Array:
         """(Q_vv)_ii of one group, the diagonal of :meth:`residual_cofactor` (O(m) for a diagonal Σ_g)."""
         diagonal = self._diagonal(group)
         if diagonal is None:
@@ -214,7 +242,7 @@ class AdjustmentResult:
         factor, hat = diagonal
         return factor * (1.0 - hat) * factor / self.sigma0_prior ** 2
 
-    def redundancy_numbers(self, group):
+    def redundancy_numbers(self, group: str) -> Array:
         """r_i = (Q_vv P)_ii of one group (in [0, 1] for uncorrelated observations; Σ r_i = r)."""
         diagonal = self._diagonal(group)
         if diagonal is not None:
@@ -224,7 +252,7 @@ class AdjustmentResult:
         # (Q_vv P)_gg = L (I − H̃_gg) L⁻¹, P block-diagonal like Σ_ll
         return np.diag(chol @ reduced @ self.adjustment.inverse_cholesky(group)).copy()
 
-    def weighted_residuals(self, group):
+    def weighted_residuals(self, group: str) -> Array:
         """Σ⁻¹ v of one group (a-priori scale): the numerator of Baarda's w."""
         factor = self.adjustment.diagonal_factor(group)
         if factor is not None:
@@ -232,7 +260,7 @@ class AdjustmentResult:
         inverse = self.adjustment.inverse_cholesky(group)
         return inverse.T @ (inverse @ self.residuals(group))
 
-    def test_weights(self, group):
+    def test_weights(self, group: str) -> Array:
         """M_ii, the diagonal of M = Σ⁻¹ Σ_vv Σ⁻¹ of one group (a-priori scale): the denominator of Baarda's w."""
         diagonal = self._diagonal(group)
         if diagonal is not None:
@@ -242,7 +270,7 @@ class AdjustmentResult:
         reduced = np.eye(inverse.shape[0]) - self.hat_block(group)
         return np.einsum("ki,kl,li->i", inverse, reduced, inverse)
 
-    def controllability(self, group):
+    def controllability(self, group: str) -> Array:
         """c_i = M_ii / (Σ⁻¹)_ii ∈ [0, 1]: the share of an error of observation i its residuals reveal.
 
         Equal to the redundancy number r_i for uncorrelated observations; with
@@ -256,12 +284,12 @@ class AdjustmentResult:
         return self.test_weights(group) / np.einsum("ki,ki->i", inverse, inverse)
 
     @blas_threads()   # small matrices: one BLAS thread (adjust.engine.threads)
-    def influence(self, group, rows):
+    def influence(self, group: str, rows: Indices) -> Array:
         """Σ_xx[rows, g] A_gᵀ Σ_g⁻¹: the shift of the parameters ``rows`` (column indices) per unit error
         of each observation of the group (∂x̂/∂l_g, a-priori scale)."""
         return self.influences([group], rows)[0]
 
-    def influences(self, groups, rows):
+    def influences(self, groups: Sequence[str], rows: Indices) -> list[Array]:
         """:meth:`influence` of several groups at once, from one Σ_xx[rows, :] (all columns) and one
         product with the groups' design rows: a few calls for thousands of small groups, and each
         group's figures the same whichever groups come with it."""
@@ -279,6 +307,6 @@ class AdjustmentResult:
         return out
 
     @property
-    def group_names(self):
+    def group_names(self) -> list[str]:
         """Names of all observation groups, pseudo-observations last."""
         return [g.name for g in self.adjustment.all_groups]

@@ -36,7 +36,7 @@ THREAD_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"
 BLAS_MODULES = ("scipy.linalg", "scipy.special", "cvxopt")
 
 #: The contexts entered in this process, outermost first: [count, limiters, the libraries they cover].
-_ACTIVE = []
+_ACTIVE: list = []
 
 
 def _loaded_blas_modules():

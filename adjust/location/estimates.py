@@ -10,6 +10,7 @@ keys both documents share.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -57,7 +58,7 @@ class CameraEstimate:
 
     station: str
     kind: str
-    parameters: FrozenMapping
+    parameters: Mapping[str, ParameterEstimate]      # a FrozenMapping once made
 
     def __post_init__(self):
         object.__setattr__(self, "parameters", FrozenMapping(dict(self.parameters)))

@@ -7,8 +7,10 @@ None when the redundancy is 0).
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
@@ -23,6 +25,15 @@ from adjust.location.initial import initial_camera
 from adjust.location.survey import instrument_estimates, survey_rows, terrain_rows
 from adjust.output.answer import answer
 from adjust.output.files import json_list
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+
+    from adjust.engine.result import AdjustmentResult
+    from adjust.output.answer import Answer
+    from adjust.problem.file import Problem
+    from adjust.stats.diagnostics import Diagnostics, GlobalTest
+    from adjust.stats.vce import VarianceComponent
 
 __all__ = ["Solution", "StationEstimate"]
 
@@ -117,6 +128,12 @@ class StationEstimate:
         return out
 
 
+def _sigma_post(result, block):
+    """σ̂ of a one-component block (a height), None when r = 0."""
+    covariance = result.covariance(block, posterior=True)
+    return None if covariance is None else float(np.sqrt(covariance[0, 0]))
+
+
 def _camera_warnings(problem, stations, cameras):
     """Mirrored images (c < 0) and landmarks behind the camera, at the solution."""
     warnings = []
@@ -148,12 +165,51 @@ class Solution:
     name (``solution.stations["X"].covariance``, ``solution.cameras["p"].kappa``
     [rad], ``solution.landmark_estimates["A"].xy``), print :meth:`summary`, or
     write :meth:`to_dict` as JSON (``photos`` and ``landmarks`` are its sections).
+
+    Examples
+    --------
+    >>> import adjust
+    >>> solution = adjust.solve(adjust.load("examples/barcelona_port.toml"))
+    >>> station = solution.stations["mirador"]
+    >>> station.xy.round(1), solution.redundancy
+    (array([-3932.1, -1852.2]), 0)
+    >>> solution.to_dict()["made_by"]["linear_solver"]
+    'dense'
     """
 
-    def __init__(self, *, problem, method, model, converged, iterations, message, redundancy,
-                 sigma0_prior, sigma0_post, stations, cameras, landmark_estimates, observations,
-                 initial=None, closed_form=None, adjustment=None, warnings=(), diagnostics=None,
-                 variance_components=None, robust=None, instruments=None, made_by=None):
+    problem: Problem
+    title: str
+    method: str
+    model: str
+    converged: bool
+    iterations: int
+    message: str
+    redundancy: int
+    sigma0_prior: float
+    sigma0_post: float | None
+    stations: dict[str, StationEstimate]
+    cameras: dict[str, CameraEstimate]
+    landmark_estimates: dict[str, LandmarkEstimate]
+    observations: list[dict[str, Any]]
+    initial: dict[str, dict[str, Any]] | None
+    closed_form: dict[str, Any] | None
+    adjustment: AdjustmentResult | None
+    diagnostics: Diagnostics | None
+    variance_components: dict[str, VarianceComponent] | None
+    robust: dict[str, Any] | None
+    instruments: dict[str, Any]
+    warnings: list[str]
+    made_by: dict[str, Any]
+
+    def __init__(self, *, problem: Problem, method: str, model: str, converged: bool, iterations: int, message: str,
+                 redundancy: int, sigma0_prior: float, sigma0_post: float | None,
+                 stations: dict[str, StationEstimate], cameras: dict[str, CameraEstimate],
+                 landmark_estimates: dict[str, LandmarkEstimate], observations: list[dict[str, Any]],
+                 initial: dict[str, dict[str, Any]] | None = None, closed_form: dict[str, Any] | None = None,
+                 adjustment: AdjustmentResult | None = None, warnings: Iterable[str] = (),
+                 diagnostics: Diagnostics | None = None, variance_components: dict[str, VarianceComponent] | None = None,
+                 robust: dict[str, Any] | None = None, instruments: dict[str, Any] | None = None,
+                 made_by: dict[str, Any] | None = None) -> None:
         self.__dict__.update(
             problem=problem, title=problem.title, method=method, model=model, converged=converged,
             iterations=iterations, message=message, redundancy=redundancy, sigma0_prior=sigma0_prior,
@@ -192,24 +248,27 @@ class Solution:
         raise AttributeError(f"a Solution is immutable: cannot delete {name!r}")
 
     @property
-    def global_test(self):
+    def global_test(self) -> GlobalTest | None:
         """The global test of the variance factor, or None (r = 0, closed form)."""
         return None if self.diagnostics is None else self.diagnostics.global_test
 
     @cached_property
-    def photos(self):
+    def photos(self) -> dict[str, dict[str, Any]]:
         """The JSON's ``photos``: ``{photo id: {"station", "camera", "parameters": {...}}}`` (angles in degrees)."""
         return {pid: camera.to_dict() for pid, camera in self.cameras.items()}
 
     @cached_property
-    def landmarks(self):
+    def landmarks(self) -> dict[str, dict[str, Any]]:
         """The JSON's ``landmarks``: ``{landmark id: {"xy", "given", "status", "cov", "cov_post", …}}``."""
         return {lid: landmark.to_dict() for lid, landmark in self.landmark_estimates.items()}
 
     # ---------------------------------------------------------------- builders
     @classmethod
-    def from_adjustment(cls, problem, result, model, initial, *, diagnostics=None, confidence=0.95,
-                        variance_components=None, robust=None, warnings=(), checks=None):
+    def from_adjustment(cls, problem: Problem, result: AdjustmentResult, model: str,
+                        initial: dict[str, dict[str, Any]], *, diagnostics: Diagnostics | None = None,
+                        confidence: float = 0.95, variance_components: dict[str, VarianceComponent] | None = None,
+                        robust: dict[str, Any] | None = None, warnings: Iterable[str] = (),
+                        checks: Callable[[dict[str, StationEstimate]], list[str]] | None = None) -> Solution:
         """Collect a solved adjustment of a photo-location problem (and its tests).
 
         ``warnings`` are the problem's; ``checks(stations)``, given the station estimates, returns the
@@ -240,8 +299,7 @@ class Solution:
             if f"{name}:z" in result.adjustment.blocks:
                 z = float(result.value(f"{name}:z")[0])
                 sigma_z = float(np.sqrt(result.covariance(f"{name}:z")[0, 0]))
-                sigma_z_post = (float(np.sqrt(result.covariance(f"{name}:z", posterior=True)[0, 0]))
-                                if post else None)
+                sigma_z_post = _sigma_post(result, f"{name}:z")
             stations[sid] = StationEstimate(sid, result.value(name).copy(), result.covariance(name),
                                             result.covariance(name, posterior=True) if post else None,
                                             confidence, result.redundancy if post else None, z, sigma_z,
@@ -274,13 +332,12 @@ class Solution:
         for lid, landmark in problem.landmarks.items():
             name = f"landmark:{lid}"
             status = result.adjustment.blocks[name].status
-            heights = {}
+            heights: dict[str, Any] = {}
             if f"{name}:z" in result.adjustment.blocks:
                 heights = {"z": float(result.value(f"{name}:z")[0]), "given_z": landmark.z,
                            "sigma_z": float(np.sqrt(result.covariance(f"{name}:z")[0, 0])),
-                           "sigma_z_post": (float(np.sqrt(result.covariance(f"{name}:z", posterior=True)[0, 0]))
-                                            if post else None)}
-            fit = {}
+                           "sigma_z_post": _sigma_post(result, f"{name}:z")}
+            fit: dict[str, Any] = {}
             if status == "stochastic":
                 group, rows = result.adjustment.prior_rows[name]
                 fit = {"residual": result.residuals(group)[rows],
@@ -316,7 +373,7 @@ class Solution:
         if problem.survey:
             observations += survey_rows(problem, result, test_fields)
         observations += terrain_rows(problem, result, test_fields)
-        warnings = list(warnings) + _camera_warnings(problem, stations, cameras)
+        warnings = [*warnings, *_camera_warnings(problem, stations, cameras)]
         warnings += checks(stations) if checks is not None else []
         return cls(problem=problem, method="adjustment", model=model, converged=result.converged,
                    iterations=result.iterations, message=result.message, redundancy=result.redundancy,
@@ -327,7 +384,10 @@ class Solution:
                    instruments=instrument_estimates(problem, result))
 
     @classmethod
-    def from_closed_form(cls, problem, chasles, propagation, camera, *, confidence=0.95, warnings=(), checks=None):
+    def from_closed_form(cls, problem: Problem, chasles: Any, propagation: dict[str, Any],
+                         camera: tuple[float, float, float], *, confidence: float = 0.95,
+                         warnings: Iterable[str] = (),
+                         checks: Callable[[dict[str, StationEstimate]], list[str]] | None = None) -> Solution:
         """Collect the article's closed form (one projective photo, five landmarks); ``checks`` as in
         :meth:`from_adjustment`."""
         photo = problem.photos[0]
@@ -351,7 +411,7 @@ class Solution:
                        "terms": ["x^2", "y^2", "xy", "x", "y", "1"]},
             "h": propagation["h"], "j": propagation["j"], "k": propagation["k"],
             "M": json_list(propagation["M"]), "det_M": propagation["det_M"]}
-        warnings = list(warnings) + _camera_warnings(problem, stations, cameras)
+        warnings = [*warnings, *_camera_warnings(problem, stations, cameras)]
         warnings += checks(stations) if checks is not None else []
         return cls(problem=problem, method="closed-form", model="chasles", converged=True, iterations=0,
                    message="closed form (intersection of two Chasles conics)", redundancy=0,
@@ -360,7 +420,7 @@ class Solution:
                    initial=None, closed_form=closed_form, warnings=warnings)
 
     # ----------------------------------------------------------------- output
-    def to_dict(self):
+    def to_dict(self) -> dict[str, Any]:
         """The JSON document written by ``adjust solve --json``."""
         out = result_document(self, self.problem, made_by=self.made_by, method=self.method, model=self.model,
                               stations=self.stations, cameras=self.cameras, landmarks=self.landmark_estimates,
@@ -388,20 +448,20 @@ class Solution:
         return out
 
     @cached_property
-    def gps_checks(self):
+    def gps_checks(self) -> dict[str, Any]:
         """``{station: {...}}``: the distance to the photos' EXIF GPS and its tests
         (:func:`adjust.location.exif_check.gps_checks`)."""
         return gps_checks(self)
 
     @cached_property
-    def caveats(self):
+    def caveats(self) -> dict[str, list[str]]:
         """``{station id: [sentence, …]}``: why a station's stated region may not hold the truth
         (:func:`adjust.location.caveats.caveats`; an empty list when there is no such reason)."""
         from adjust.location.caveats import caveats
         return caveats(self)
 
     @cached_property
-    def defaults(self):
+    def defaults(self) -> list[str]:
         """The σ the problem left out and got by default (:mod:`adjust.problem.defaults`), one sentence each."""
         out = [f"photo {p.id}: image σ {p.sigma_default}" for p in self.problem.photos if p.sigma_default]
         from adjust.problem.exif import PRINCIPAL_POINT_SIGMA
@@ -422,11 +482,11 @@ class Solution:
         return out
 
     @cached_property
-    def answer(self):
+    def answer(self) -> Answer:
         """Where, how sure, which way the camera looked, map links (:func:`adjust.output.answer.answer`)."""
         return answer(self)
 
-    def plot(self, ax=None, **options):
+    def plot(self, ax: Axes | None = None, **options: Any) -> Axes:
         """The map (landmarks, rays, station ellipse and glòbul, Chasles conics); returns the Axes.
 
         See :func:`adjust.output.plot.plot_solution` for the options.
@@ -434,7 +494,7 @@ class Solution:
         from adjust.output.plot import plot_solution
         return plot_solution(self, ax=ax, **options)
 
-    def summary(self, format="text"):
+    def summary(self, format: Literal["text", "markdown", "html"] = "text") -> str:
         """The report: ``format`` "text" (what ``adjust solve`` prints), "markdown" (GitHub tables) or "html"
         (a self-contained page with the map, :func:`adjust.output.report.render_document`)."""
         from adjust.output.report import render_document, render_markdown, render_text

@@ -25,6 +25,8 @@ from __future__ import annotations
 
 import os
 
+from typing import Any, Literal
+
 import numpy as np
 
 from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance
@@ -104,7 +106,9 @@ def without_unused_landmarks(problem):
                   f"{'are' if len(unused) > 1 else 'is'} left out of the adjustment: {named}"]
 
 
-def build_adjustment(problem, model="collinearity", linear_solver="auto", given_starts=True):
+def build_adjustment(problem: Problem, model: Literal["collinearity", "cross-ratio"] = "collinearity",
+                     linear_solver: Literal["auto", "dense", "schur", "sparse"] = "auto",
+                     given_starts: bool = True) -> tuple[Adjustment, dict[str, dict[str, Any]]]:
     """The :class:`~adjust.engine.adjustment.Adjustment` of a problem, with initial values.
 
     On the sparse path (``linear_solver``, see :class:`~adjust.engine.adjustment.Adjustment`)
@@ -117,6 +121,15 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto", given_
     adjustment : Adjustment
     initial : dict
         ``{station id: {"xy": [...], "source": "..."}}``.
+
+    Examples
+    --------
+    >>> import adjust
+    >>> adjustment, initial = adjust.build_adjustment(adjust.load("examples/barcelona_port.toml"))
+    >>> adjustment.n_parameters, adjustment.n_observations, adjustment.redundancy
+    (15, 15, 0)
+    >>> initial["mirador"]["source"]
+    'chasles (photo photo1)'
     """
     if model not in MODELS:
         raise ProblemError(f"unknown model {model!r}; choose one of {', '.join(MODELS)}")
@@ -171,8 +184,8 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto", given_
             groups += frame_groups
         elif model == "collinearity":
             kappa, c, u0 = start_camera(photo, points, np.array(initial[photo.station]["xy"]))
-            blocks.append(ParameterBlock(f"photo:{photo.id}:orientation", [kappa], ("kappa",)))
-            blocks.append(ParameterBlock(f"photo:{photo.id}:interior", [c, u0],
+            blocks.append(ParameterBlock(f"photo:{photo.id}:orientation", np.array([kappa]), ("kappa",)))
+            blocks.append(ParameterBlock(f"photo:{photo.id}:interior", np.array([c, u0]),
                                          ("principal_distance", "principal_point"), *photo.interior_status))
             groups.append(ObservationGroup(
                 f"photo:{photo.id}", HorizontalPhoto(len(points)),
@@ -190,11 +203,11 @@ def build_adjustment(problem, model="collinearity", linear_solver="auto", given_
         extra_blocks, extra_groups = survey_groups(problem, start)
         blocks += extra_blocks
         groups += extra_groups
-    landmark_blocks = [b.name for b in blocks if b.name.startswith("landmark:")]
+    eliminated = [b.name for b in blocks if b.name.startswith("landmark:")]
     joint = [JointPrior(c.name, tuple(f"landmark:{k}" for k in c.ids), c.covariance)
              for c in problem.landmark_covariances]
     return Adjustment(blocks, groups, sigma0=problem.sigma0, linear_solver=linear_solver,
-                      eliminate=landmark_blocks, joint_priors=joint), initial
+                      eliminate=eliminated, joint_priors=joint), initial
 
 
 def terrain_groups(problem):
@@ -349,8 +362,12 @@ def _closed_form_takes(problem, linear_solver, options):
                            f"{'applies' if len(given) == 1 else 'apply'} to method 'adjustment' only")
 
 
-def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alpha0=0.001, beta0=0.80,
-          confidence=0.95, vce=False, robust=None, linear_solver="auto", max_sight=MAX_SIGHT, **options):
+def solve(problem: Problem | str | os.PathLike[str], method: Literal["adjustment", "closed-form"] = "adjustment",
+          model: Literal["collinearity", "cross-ratio"] = "collinearity", *, alpha: float = 0.05,
+          alpha0: float = 0.001, beta0: float = 0.80, confidence: float = 0.95, vce: bool = False,
+          robust: Literal["huber", "tukey"] | None = None,
+          linear_solver: Literal["auto", "dense", "schur", "sparse"] = "auto", max_sight: float = MAX_SIGHT,
+          **options: Any) -> Solution:
     """Locate the station(s) of a problem.
 
     Parameters
@@ -391,6 +408,16 @@ def solve(problem, method="adjustment", model="collinearity", *, alpha=0.05, alp
         ``lonlat`` that are evidently ``[lat, lon]`` (see :func:`_check_lonlat_order`).
     SolveError
         A configuration that cannot be solved, with its reason (exit status 3).
+
+    Examples
+    --------
+    >>> import adjust
+    >>> solution = adjust.solve("examples/barcelona_port.toml")
+    >>> solution.stations["mirador"].xy.round(1)
+    array([-3932.1, -1852.2])
+    >>> closed = adjust.solve("examples/barcelona_port.toml", method="closed-form")   # the article's closed form
+    >>> closed.stations["mirador"].xy.round(1)
+    array([-3932.1, -1852.2])
     """
     problem = _as_problem(problem)
     if isinstance(max_sight, bool) or not (isinstance(max_sight, (int, float)) and 0 < max_sight < np.inf):

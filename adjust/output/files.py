@@ -55,7 +55,7 @@ class FrozenMapping(Mapping):
     def __eq__(self, other):
         return dict(self._items) == dict(other) if isinstance(other, Mapping) else NotImplemented
 
-    __hash__ = None
+    __hash__ = None  # type: ignore[assignment]  # unhashable, as a dict
 
     def __reduce__(self):
         return FrozenMapping, (self._items,)

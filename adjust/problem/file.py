@@ -45,8 +45,12 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import tomllib
+import os
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -58,10 +62,8 @@ from adjust.problem.survey import SECTIONS, parse_instruments, parse_survey
 from adjust.problem.inputs import regular_file
 from adjust.problem.text import refusal
 
-try:
-    import tomllib
-except ModuleNotFoundError:  # pragma: no cover - Python < 3.11
-    import tomli as tomllib
+if TYPE_CHECKING:
+    from adjust.problem.dem import PlaneSurface
 
 __all__ = ["Landmark", "LandmarkCovariance", "Photo", "Station", "Problem", "load", "loads", "parse", "from_dict",
            "CAMERAS",
@@ -225,7 +227,17 @@ class Station:
 
 @dataclass(frozen=True)
 class Problem:
-    """A validated photo-location problem."""
+    """A validated photo-location problem.
+
+    Examples
+    --------
+    >>> import adjust
+    >>> problem = adjust.load("examples/barcelona_port.toml")
+    >>> problem.title
+    "Example 1: port of Barcelona from the Mirador de l'Alcalde"
+    >>> [photo.id for photo in problem.photos_of("mirador")]
+    ['photo1']
+    """
 
     landmarks: dict
     photos: tuple
@@ -241,46 +253,53 @@ class Problem:
     #: joint covariances of correlated landmarks (their ``Landmark.covariance`` is the marginal 2×2 block)
     landmark_covariances: tuple = ()
     #: :class:`~adjust.problem.crs.Georeference` of a problem given with ``crs`` or ``lonlat`` (None: a plane)
-    georeference: object = None
+    georeference: Any = None
     #: distance instruments ``{id: Instrument}`` (:mod:`adjust.problem.survey`)
     instruments: dict = field(default_factory=dict)
     #: "inner": a survey network without datum solved in the inner-constraint datum (:mod:`adjust.engine.datum`)
     datum: str | None = None
     #: the DEM the file names (``dem = …``; :class:`adjust.problem.dem.Terrain`), None without one
-    terrain: object = None
+    terrain: Any = None
     #: the landmarks whose height came from that DEM (ids, in file order)
     terrain_heights: tuple = ()
 
     @property
-    def surface(self):
+    def surface(self) -> PlaneSurface | None:
         """The DEM as a function of the problem's plane (:class:`adjust.problem.dem.PlaneSurface`); None without."""
         if self.terrain is None:
             return None
         from adjust.problem.dem import PlaneSurface
         return PlaneSurface(self.terrain, self.georeference)
 
-    def photos_of(self, station):
+    def photos_of(self, station: str) -> list[Photo]:
         """Photos taken from ``station``."""
         return [p for p in self.photos if p.station == station]
 
 
-def load(path):
+def load(path: str | os.PathLike[str]) -> Problem:
     """Read and validate a problem file (``.toml`` or ``.json``).
 
     Raises
     ------
     ProblemError
         With a one-line message naming the file and the field.
+
+    Examples
+    --------
+    >>> import adjust
+    >>> problem = adjust.load("examples/barcelona_port.toml")
+    >>> len(problem.landmarks), [photo.id for photo in problem.photos], list(problem.stations)
+    (5, ['photo1'], ['mirador'])
     """
-    path = regular_file(path)
-    name = str(path)
+    file: Path = regular_file(path)
+    name = str(file)
     try:
-        text = path.read_bytes()
+        text = file.read_bytes()
     except FileNotFoundError:
         raise ProblemError(f"{name}: no such file") from None
     except OSError as exc:
         raise ProblemError(f"{name}: cannot read ({exc.strerror})") from None
-    return loads(text, name, "json" if path.suffix.lower() == ".json" else "toml", base=path.parent)
+    return loads(text, name, "json" if file.suffix.lower() == ".json" else "toml", base=file.parent)
 
 
 def loads(text, source="<problem>", kind="toml", base=None, files=True):
@@ -464,11 +483,22 @@ def _show(value):
     return text if len(text) <= 40 else text[:37] + "..."
 
 
-def from_dict(data, source="<problem>", base=None, files=True):
+def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os.PathLike[str] | None = None,
+              files: bool = True) -> Problem:
     """Validate a problem given as a mapping (the parsed file); see the module docstring.
 
     ``base`` is the folder a photo's ``exif`` path is relative to (default: the working directory);
     with ``files=False`` a problem that names a file (``exif``) is refused.
+
+    Examples
+    --------
+    >>> import adjust
+    >>> problem = adjust.from_dict({"landmarks": [{"id": c, "xy": [100.0 * i, 500.0 + 40 * i * i], "sigma": 1.0}
+    ...                                           for i, c in enumerate("ABCDE")],
+    ...                             "photos": [{"id": "p", "station": "s", "sigma": 0.5,
+    ...                                         "u": {c: 100.0 * i for i, c in enumerate("ABCDE")}}]})
+    >>> problem.photos[0].camera, problem.source
+    ('projective', '<problem>')
     """
     rd = Reader(source)
     data = _plain(rd, data, "problem", 0)
@@ -579,7 +609,7 @@ def from_dict(data, source="<problem>", base=None, files=True):
     for section in SECTIONS:
         if section in data and not isinstance(data[section], list):
             rd.fail(section, f"expected an array of tables [[{section}]]")
-    seen = set()
+    seen: set[str] = set()
     for i, entry in enumerate(data.get("photos", [])):
         photo = _photo(rd, entry, f"photos[{i}]", landmarks, seen)
         photos.append(photo if i not in exif else replace(photo, exif=exif[i]))
