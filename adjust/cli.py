@@ -11,6 +11,7 @@ output path), 3 when the problem cannot be solved
 from __future__ import annotations
 
 import argparse
+import logging
 import os
 import sys
 import time
@@ -35,10 +36,30 @@ from adjust.models.stereo import STRATEGIES, precision_table
 
 __all__ = ["main"]
 
+log = logging.getLogger(__name__)
+
 
 class _Parser(argparse.ArgumentParser):
     def error(self, message):
         self.exit(2, f"adjust: error: {message}\n")
+
+
+class _Formatter(argparse.HelpFormatter):
+    """argparse's help, with a text of several lines (the exit statuses) kept as written."""
+
+    def _fill_text(self, text, width, indent):
+        if "\n" in text:
+            return "".join(indent + line for line in text.splitlines(keepends=True))
+        return super()._fill_text(text, width, indent)
+
+
+class _Subparser(_Parser):
+    """A command's parser: its ``--help`` ends with the exit statuses too."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("epilog", EXIT_STATUSES)
+        kwargs.setdefault("formatter_class", _Formatter)
+        super().__init__(*args, **kwargs)
 
 
 #: the exit statuses of every command, as ``adjust --help`` lists them (docs/usage.md)
@@ -52,11 +73,52 @@ EXIT_STATUSES = """exit status:
 errors are one line on stderr; "python -m adjust" is the same command"""
 
 
+def _quiet(parser, what):
+    parser.add_argument("-q", "--quiet", action="store_true", help=f"do not print {what}")
+
+
+def _verbose(parser):
+    parser.add_argument("-v", "--verbose", action="store_true",
+                        help="say on stderr what runs and how long it takes (which solver, files read and written)")
+
+
+def _log_level(args):
+    """What of the ``adjust`` loggers reaches stderr: nothing with --quiet; with --verbose every detail (DEBUG);
+    else the notes (INFO: compiling the kernels, starting a cluster) when stderr is a terminal."""
+    if getattr(args, "quiet", False):
+        return None
+    if getattr(args, "verbose", False) and args.command != "serve":     # serve's --verbose logs its requests
+        return logging.DEBUG
+    return logging.INFO if sys.stderr.isatty() else None
+
+
+@contextmanager
+def _logging_to_stderr(level):
+    """The ``adjust`` loggers' records at ``level`` and above as ``adjust: …`` lines on stderr, for one command."""
+    if level is None:
+        yield
+        return
+    logger = logging.getLogger("adjust")
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("adjust: %(message)s"))
+    handler.setLevel(level)
+    old_level, old_propagate = logger.level, logger.propagate
+    logger.addHandler(handler)
+    logger.setLevel(level)
+    logger.propagate = False
+    try:
+        yield
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(old_level)
+        logger.propagate = old_propagate
+
+
 def _parser():
     parser = _Parser(prog="adjust", description="Least-squares location of the station of a photograph.",
-                     epilog=EXIT_STATUSES, formatter_class=argparse.RawDescriptionHelpFormatter)
+                     epilog=EXIT_STATUSES, formatter_class=_Formatter)
     parser.add_argument("--version", action="version", version=f"adjust {__version__}")
-    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Subparser)
     p = commands.add_parser("solve", help="locate the station(s) of a problem file",
                             description="Solve a problem file (TOML or JSON) and print a report.")
     p.add_argument("file", help="problem file (.toml or .json; - reads it from the standard input)")
@@ -84,6 +146,7 @@ def _parser():
     p.add_argument("--max-sight", type=float, default=100.0, metavar="KM",
                    help="warn when a station lies farther than this from its nearest landmark (100 km)")
     p.add_argument("-q", "--quiet", action="store_true", help="do not print the report (nor the progress line)")
+    _verbose(p)
     p.add_argument("--format", choices=("text", "markdown", "html", "json"), default="text",
                    help="what is printed: the text report (default), the report as Markdown, as a self-contained "
                         "HTML page with the map, or the JSON document")
@@ -117,6 +180,8 @@ def _parser():
     d.add_argument("--top", type=int, default=10, help="subsets printed and written (10; 0 = all)")
     d.add_argument("--json", metavar="OUT", help="write the ranking as JSON (atomically)")
     d.add_argument("--scheduler", metavar="ADDRESS", help="rank the chunks of subsets on this Dask cluster")
+    _quiet(d, "the ranking")
+    _verbose(d)
     m = commands.add_parser("simulate", help="Monte Carlo check of the predicted covariance and σ̂0²",
                             description="Perturb the adjusted observations by their stated covariances, solve "
                                         "every run, and test the empirical station covariance and σ̂0² against "
@@ -127,6 +192,8 @@ def _parser():
     m.add_argument("--alpha", type=float, default=0.01, help="family-wise significance level of the tests (0.01)")
     m.add_argument("--json", metavar="OUT", help="write the comparison as JSON (atomically)")
     m.add_argument("--scheduler", metavar="ADDRESS", help="solve the chunks of runs on this Dask cluster")
+    _quiet(m, "the comparison (nor the progress bar)")
+    _verbose(m)
     b = commands.add_parser("batch", help="solve many problem files on a Dask cluster",
                             description="Solve problem files in chunks on Dask, one JSON result per input in "
                                         "OUT (written atomically; a rerun skips the finished ones).  Exit 0 when "
@@ -140,6 +207,8 @@ def _parser():
     where.add_argument("--scheduler", metavar="ADDRESS", help="an existing Dask cluster (tcp://host:port)")
     b.add_argument("--files-per-task", type=int, default=100, help="files solved together in one task (100)")
     b.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    _quiet(b, "the progress bar, the notes nor the summary line")
+    _verbose(b)
     k = commands.add_parser("pick", help="click the landmarks' verticals on a photo and write its u table",
                             description="Open the photo in a window: click two points of the horizon (it is "
                                         "levelled), then each landmark's vertical; u undoes, Enter or q "
@@ -207,29 +276,32 @@ def _simulate(args):
     check_outputs([("--json", args.json, None)], inputs=[args.file])
     problem = load(args.file)
     progress = None
-    if sys.stderr.isatty():
+    if sys.stderr.isatty() and not args.quiet:
         from adjust.batch.distributed import ProgressBar
         progress = ProgressBar(unit="runs")
     with _mapper(args.scheduler) as mapper:
         result = simulate(problem, args.runs, seed=args.seed, alpha=args.alpha, mapper=mapper, progress=progress)
     _json_output(args.json, result.to_dict())
-    sys.stdout.write(result.summary())
+    if not args.quiet:
+        sys.stdout.write(result.summary())
 
 
 def _batch(args):
     from adjust.batch.distributed import ProgressBar, batch_files, cluster
     if args.workers is not None and args.workers < 0:
         raise ProblemError(f"--workers: must be 0 (this process) or positive, got {args.workers}")
-    progress = None if args.no_progress or not sys.stderr.isatty() else ProgressBar()
+    progress = None if args.no_progress or args.quiet or not sys.stderr.isatty() else ProgressBar()
     workers = args.workers
     if workers is None and args.scheduler is None and not has_extra("batch"):
         workers = 0     # no Dask (the batch extra): the whole batch in this process, said once
-        print(f"adjust: batch: solving in this process (for a cluster of workers: {install_hint('batch')})",
-              file=sys.stderr)
+        if not args.quiet:
+            print(f"adjust: batch: solving in this process (for a cluster of workers: {install_hint('batch')})",
+                  file=sys.stderr)
     connect = None if workers == 0 else lambda: cluster(workers=workers, scheduler=args.scheduler)
     summary = batch_files(args.files, args.out, connect=connect, files_per_task=args.files_per_task,
                           progress=progress)
-    print(f"adjust: batch: {summary}", file=sys.stderr)
+    if not args.quiet:
+        print(f"adjust: batch: {summary}", file=sys.stderr)
     return summary.status
 
 
@@ -267,7 +339,8 @@ def _design(args):
         ranking = rank_subsets(load(args.file), args.choose, args.objective, mapper=mapper)
     top = None if args.top == 0 else args.top
     _json_output(args.json, ranking.to_dict(top))
-    sys.stdout.write(ranking.summary(len(ranking.values) if top is None else top))
+    if not args.quiet:
+        sys.stdout.write(ranking.summary(len(ranking.values) if top is None else top))
 
 
 def _numbers(text, option):
@@ -485,6 +558,11 @@ def _main(argv):
         print("adjust: error: standard output is closed: nowhere to print the report (give --quiet, or redirect "
               "it)", file=sys.stderr)
         return 2
+    with _logging_to_stderr(_log_level(args)):
+        return _command(args)
+
+
+def _command(args):
     try:
         if args.command == "stereo-precision":
             _stereo_precision(args)
@@ -514,7 +592,11 @@ def _main(argv):
                        (("--json", args.json, None), ("--plot", args.plot, FIGURE_SUFFIXES),
                         ("--plot-residuals", args.plot_residuals, FIGURE_SUFFIXES), ("--geojson", args.geojson, None),
                         ("--kml", args.kml, None))], inputs=[] if args.file == "-" else [args.file])
+        started = time.perf_counter()
         problem = _read_stdin() if args.file == "-" else load(args.file)
+        log.debug(f"read {problem.source}: {len(problem.photos)} photo(s), {len(problem.landmarks)} landmark(s), "
+                  f"{sum(len(o.values) for o in problem.survey)} survey observation(s) "
+                  f"({time.perf_counter() - started:.3f} s); SHA-256 {problem.source_sha256}")
         for option in ("geojson", "kml"):
             if getattr(args, option):   # before solving: no output is written for a problem that cannot be exported
                 from adjust.output.geojson import require_georeference
@@ -529,6 +611,11 @@ def _main(argv):
         finally:
             if line is not None:
                 line.close()
+        made = solution.made_by
+        log.debug(f"solved by {made['backend']}"
+                  + (f", linear solver {made['linear_solver']}" if made["linear_solver"] else "")
+                  + f": {solution.iterations} iteration(s), {solution.message} "
+                    f"({time.perf_counter() - started:.3f} s since start)")
         with staged():                 # every output or none: a failure half-way replaces nothing
             if args.json and to_stdout != "--json":
                 try:
@@ -536,6 +623,10 @@ def _main(argv):
                 except OSError as exc:
                     raise ProblemError(f"{args.json}: cannot write output ({exc.strerror})") from None
             _solution_outputs(args, solution)
+        written = [p for o, p in (("--json", args.json), ("--plot", args.plot), ("--plot-residuals",
+                   args.plot_residuals), ("--geojson", args.geojson), ("--kml", args.kml)) if p and o != to_stdout]
+        if written:
+            log.debug(f"wrote {', '.join(written)} ({time.perf_counter() - started:.3f} s since start)")
         for warning in solution.warnings:
             print(f"adjust: warning: {warning}", file=sys.stderr)
         if to_stdout is not None:      # the one output given as -, instead of the report

@@ -329,3 +329,19 @@ def test_a_format_beside_an_output_to_stdout_is_refused(tmp_path, repo_root):
                           "--json", "-", "--format", "markdown"], cwd=tmp_path, capture_output=True, text=True)
     assert run.returncode == 2 and run.stdout == ""
     assert "--format markdown: the standard output holds the --json output (-)" in run.stderr
+
+
+@pytest.mark.parametrize("name, text", [("empty.toml", ""), ("comments.toml", "# nothing yet\n"), ("empty.json", "{}")])
+def test_an_empty_problem_file_says_so(tmp_path, capsys, name, text):
+    (tmp_path / name).write_text(text, encoding="utf-8")
+    assert main(["solve", str(tmp_path / name)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"{name}: holds no problem (an empty file, only comments, or {{}})" in err
+
+
+@pytest.mark.parametrize("command", ["solve", "batch", "simulate", "design", "stereo-precision", "pick", "serve",
+                                     "exif"])
+def test_each_command_s_help_lists_the_exit_statuses(command, capsys):
+    assert main([command, "--help"]) == 0
+    out = capsys.readouterr().out
+    assert "exit status:\n  0    done" in out and "  3    well-formed but not solvable" in out

@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import logging
 import os
 import sys
 import time
@@ -41,6 +42,8 @@ from adjust.problem.inputs import regular_file
 __all__ = ["batch_files", "solve_files", "output_names", "cluster", "cluster_map", "BatchSummary",
            "FILES_PER_TASK"]
 
+log = logging.getLogger(__name__)
+
 #: Files per task: enough for the stacked solver to pay (its overhead is per stack), few enough that
 #: two workers share the work evenly and a killed run loses little.
 FILES_PER_TASK = 100
@@ -54,8 +57,6 @@ def cluster(workers=None, scheduler=None):
     dashboard; both are closed on exit.  Worker processes inherit ``OPENBLAS_NUM_THREADS=1`` (set here
     unless given): the solver's matrices are tiny and a second BLAS thread only waits for a busy core.
     """
-    import logging
-
     if not has_extra("batch"):
         raise missing_extra("a Dask cluster (workers, --scheduler)", "batch")
     from distributed import Client, LocalCluster
@@ -72,7 +73,10 @@ def cluster(workers=None, scheduler=None):
         return
     for name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
         os.environ.setdefault(name, "1")
-    local = LocalCluster(n_workers=workers or os.cpu_count() or 1, threads_per_worker=1, processes=True,
+    count = workers or os.cpu_count() or 1
+    log.info(f"starting a local Dask cluster of {count} worker process(es) (a few seconds; the first time after "
+             f"installing, longer)")
+    local = LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
                          dashboard_address=None, silence_logs=logging.ERROR)
     try:
         with Client(local) as client:

@@ -48,6 +48,7 @@ from scipy.sparse.linalg import LinearOperator, eigsh
 
 from adjust.engine.dense import rcond_spd
 from adjust.engine.linalg import CONDITION_LIMIT, column_norms, diagnose, singular_error, weakest_labels
+from adjust.engine.numba_cache import announce_compilation
 from adjust.engine.threads import blas_threads
 from adjust.about import has_extra
 
@@ -65,6 +66,7 @@ def schur_kernels():
     """The module that forms S: :mod:`adjust.engine.schur_compiled` (numba, the ``fast`` extra) when installed,
     else :mod:`adjust.engine.schur_numpy` (the same functions, heavier on memory)."""
     if has_extra("fast"):
+        announce_compilation("adjust.engine.schur_compiled", "the numba kernels of the Schur path")
         from adjust.engine import schur_compiled   # compiles, or loads the cached kernels, on first use
         return schur_compiled
     from adjust.engine import schur_numpy

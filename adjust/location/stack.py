@@ -15,6 +15,7 @@ from functools import partial
 
 import numpy as np
 
+from adjust.engine.numba_cache import announce_compilation
 from adjust.engine.threads import blas_threads
 from adjust.about import has_extra
 from adjust.errors import ProblemError, SolveError, missing_extra
@@ -73,6 +74,7 @@ def kernel_engine(name=None, threads=1):
     if name == "compiled":
         if not has_extra("fast"):
             raise missing_extra("the compiled engine", "fast")
+        announce_compilation("adjust.kernels.compiled", "the numba kernels of the stacked solver")
         from adjust.kernels import compiled   # imports numba; compiles, or loads the cached kernels, on first use
         return (partial(compiled.initial_values, threads=threads),
                 partial(compiled.solve_stack, threads=threads))

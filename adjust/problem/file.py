@@ -501,6 +501,9 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
     ('projective', '<problem>')
     """
     rd = Reader(source)
+    if isinstance(data, Mapping) and not data:
+        raise ProblemError(f"{source}: holds no problem (an empty file, only comments, or {{}}): a problem file gives "
+                           f"[[landmarks]] and [[photos]] or survey observations (docs/usage.md)")
     data = _plain(rd, data, "problem", 0)
     rd.table(data, "problem")
     georeference = None
