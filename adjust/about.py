@@ -24,8 +24,9 @@ EXTRAS = {"ceres": "pyceres", "fast": "numba", "batch": "distributed", "dem": "r
 
 
 def install_hint(extra):
-    """``pip install 'adjust-engine[dem]'``: the command that installs an optional part (an extra)."""
-    return f"pip install '{DISTRIBUTION}[{extra}]'"
+    """``pip install 'adjust-engine[dem]' (from a clone: pip install '.[dem]')``: the commands that install an
+    optional part (an extra), from the package index or from a clone of the repository."""
+    return f"pip install '{DISTRIBUTION}[{extra}]' (from a clone: pip install '.[{extra}]')"
 
 
 def has_extra(extra):

@@ -295,7 +295,7 @@ def _batch(args):
     if workers is None and args.scheduler is None and not has_extra("batch"):
         workers = 0     # no Dask (the batch extra): the whole batch in this process, said once
         if not args.quiet:
-            print(f"adjust: batch: solving in this process (for a cluster of workers: {install_hint('batch')})",
+            print(f"adjust: batch: solving in this process; for a cluster of workers: {install_hint('batch')}",
                   file=sys.stderr)
     connect = None if workers == 0 else lambda: cluster(workers=workers, scheduler=args.scheduler)
     summary = batch_files(args.files, args.out, connect=connect, files_per_task=args.files_per_task,

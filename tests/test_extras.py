@@ -46,8 +46,8 @@ def test_every_extra_is_installed_for_the_test_suite():
 def test_the_message_names_the_extra_and_its_install_command():
     error = missing_extra("the ceres backend", "ceres")
     assert str(error) == ("the ceres backend needs pyceres, which is not installed: "
-                          "pip install 'adjust-engine[ceres]'")
-    assert install_hint("fast") == "pip install 'adjust-engine[fast]'"
+                          "pip install 'adjust-engine[ceres]' (from a clone: pip install '.[ceres]')")
+    assert install_hint("fast") == "pip install 'adjust-engine[fast]' (from a clone: pip install '.[fast]')"
 
 
 @pytest.mark.parametrize("example", ["barcelona_port.toml", "nurnberg/nurnberg.toml"])
@@ -98,7 +98,7 @@ print(json.dumps({"kernels": schur_kernels().__name__, "engine": default_engine(
 def test_without_dask_a_batch_runs_in_this_process_and_says_so(repo_root, tmp_path):
     status, err, _ = _core(tmp_path, "batch", str(repo_root / "examples/barcelona_port.toml"), "--out", "results")
     assert status == 0, err
-    assert f"solving in this process (for a cluster of workers: {install_hint('batch')})" in err
+    assert f"solving in this process; for a cluster of workers: {install_hint('batch')}" in err
     assert json.loads((tmp_path / "results" / "barcelona_port.json").read_text())["stations"]
     status, err, _ = _core(tmp_path, "batch", str(repo_root / "examples/barcelona_port.toml"), "--out", "again",
                            "--workers", "2")

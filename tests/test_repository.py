@@ -53,7 +53,7 @@ def test_the_distribution_name_is_the_one_the_messages_give():
 
     from adjust.about import DISTRIBUTION, install_hint
     assert tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))["project"]["name"] == DISTRIBUTION
-    assert install_hint("dem") == "pip install 'adjust-engine[dem]'"
+    assert install_hint("dem") == "pip install 'adjust-engine[dem]' (from a clone: pip install '.[dem]')"
 
 
 def test_the_version_and_the_extras_are_those_of_the_metadata():
