@@ -51,10 +51,9 @@ import numpy as np
 
 from adjust.engine import termination
 from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse
-from adjust.engine.termination import MESSAGES
 from adjust.models.photo1d import image_coordinates, jacobian_terms
 
-__all__ = ["PhotoStack", "StackSolution", "solve_stack", "spd_inverse", "MESSAGES"]
+__all__ = ["PhotoStack", "StackSolution", "solve_stack"]
 
 #: Borderline conditions are left to the single-problem path (see the module docstring).
 BATCH_CONDITION_LIMIT = CONDITION_LIMIT / 1e4
@@ -200,7 +199,7 @@ def _step(s, lin):
 
 def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL, ftol=termination.FTOL):
     """Iterate every problem of ``s`` to its least-squares solution; returns a :class:`StackSolution`."""
-    count = s.u.shape[0]
+    count, n = s.u.shape
     k = s.n_core
     station, kappa = s.station.astype(float).copy(), s.kappa.astype(float).copy()
     interior, landmarks = s.interior.astype(float).copy(), s.landmarks.astype(float).copy()
@@ -232,7 +231,7 @@ def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=terminatio
                                   - z_diag[..., None] * lin["sigma_g"] ** 2)
             ratio = np.max(np.abs(step) / sigma_core, axis=1)
             landmark_ratio = np.where(s.stochastic[active][..., None], np.abs(d_landmarks) / landmark_sd, 0.0)
-            ratio = np.maximum(ratio, landmark_ratio.reshape(len(active), -1).max(axis=1, initial=0.0))
+            ratio = np.maximum(ratio, landmark_ratio.reshape(len(active), 2 * n).max(axis=1, initial=0.0))
             ratio = ratio / relax[active]      # of the full Gauss-Newton step, as the single path's
             bad = ~np.isfinite(ratio) | ~(lin["condition"] / BATCH_CONDITION_LIMIT < 1)
             # line search: the largest 2⁻ʰ step that does not increase the cost, problem by problem
@@ -270,7 +269,7 @@ def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=terminatio
             resolution = np.maximum(
                 (spacing * np.abs(core) / sigma_core[move]).max(axis=1),
                 np.where(s.stochastic[m][..., None], spacing * np.abs(landmarks[m]) / landmark_sd[move], 0.0)
-                .reshape(len(m), -1).max(axis=1, initial=0.0))
+                .reshape(len(m), 2 * n).max(axis=1, initial=0.0))   # n explicit: m may be empty
             done = termination.termination_status(ratio[move], resolution, previous, cost[m], xtol, ftol)
             status[m[done > 0]] = done[done > 0]
             active = m[done == 0]
