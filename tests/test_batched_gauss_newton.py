@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from adjust.kernels.gauss_newton import spd_inverse
+from adjust.engine.linalg import spd_inverse
 
 
 @pytest.mark.parametrize("k", [1, 2, 3, 5, 8, 11])

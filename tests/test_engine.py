@@ -322,3 +322,19 @@ def test_a_non_finite_normal_matrix_is_a_singular_configuration_naming_its_param
     design[2, 1] = np.nan
     with pytest.raises(SingularConfigurationError, match=r"do not determine b.*not finite"):
         NormalEquations(design, ["a", "b", "c"])
+
+
+def test_a_selection_predicts_and_differentiates_the_chosen_rows_of_its_model():
+    """Selection (a frame photo's principal point prior: rows 1, 2 of its interior block; the stereo example's x₂
+    without y₂) is its model's rows, values and Jacobians alike, checked against central differences."""
+    from adjust.engine.model import Identity, Selection, numerical_jacobian
+    points = np.array([[0.0, 0.0], [3.0, 4.0], [6.0, 8.0]])
+    circle, block = Circle(points), [np.array([1.0, 1.0]), np.array([2.0])]
+    chosen = Selection(circle, [2, 0])
+    np.testing.assert_array_equal(chosen.predict(*block), circle.predict(*block)[[2, 0]])
+    for analytic, numeric in zip(chosen.jacobian(*block), numerical_jacobian(chosen, block)):
+        np.testing.assert_allclose(analytic, numeric, rtol=1e-7, atol=1e-9)
+    prior = Selection(Identity(3), [1, 2])
+    assert prior.predict(np.array([1500.0, 320.0, 240.0])).tolist() == [320.0, 240.0]
+    assert prior.jacobian(np.zeros(3))[0].tolist() == [[0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    assert prior.kind == Identity(3).kind

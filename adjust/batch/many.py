@@ -42,7 +42,7 @@ import adjust.about as about
 from adjust.engine.covariance import correlated
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC
 from adjust.errors import ProblemError, SolveError
-from adjust.kernels.gauss_newton import MESSAGES
+from adjust.engine.termination import MESSAGES
 from adjust.location.estimates import CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row, result_document
 from adjust.location.solution import StationEstimate
 from adjust.location.solver import solve

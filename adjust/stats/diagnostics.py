@@ -298,10 +298,6 @@ class Diagnostics:
         """The observation data snooping flags, or None."""
         return next((tst for tst in self.observations if tst.flagged), None)
 
-    def for_group(self, group):
-        """The tests of one group, in its order."""
-        return [tst for tst in self.observations if tst.group == group]
-
     def to_dict(self):
         """Summary figures of the testing (the per-observation figures go with each observation)."""
         flagged = self.flagged
