@@ -99,6 +99,10 @@ def test_without_dask_a_batch_runs_in_this_process_and_says_so(repo_root, tmp_pa
     status, err, _ = _core(tmp_path, "batch", str(repo_root / "examples/barcelona_port.toml"), "--out", "results")
     assert status == 0, err
     assert f"solving in this process; for a cluster of workers: {install_hint('batch')}" in err
+    status, err, _ = _core(tmp_path, "batch", str(repo_root / "examples/barcelona_port.toml"), "--out", "noted",
+                           "--workers", "0", "-v")
+    assert status == 0 and err.count(f"numba is not installed: the stacked kernels run in numpy, 4–5 times slower; "
+                                     f"{install_hint('fast')}") == 1, err
     assert json.loads((tmp_path / "results" / "barcelona_port.json").read_text())["stations"]
     status, err, _ = _core(tmp_path, "batch", str(repo_root / "examples/barcelona_port.toml"), "--out", "again",
                            "--workers", "2")

@@ -11,13 +11,14 @@ solve.  :func:`adjust.batch.many.solve_many` and the multi-station starts of
 
 from __future__ import annotations
 
-from functools import partial
+import logging
+from functools import lru_cache, partial
 
 import numpy as np
 
 from adjust.engine.numba_cache import announce_compilation
 from adjust.engine.threads import blas_threads
-from adjust.about import has_extra
+from adjust.about import has_extra, install_hint
 from adjust.errors import ProblemError, SolveError, missing_extra
 from adjust.kernels import gauss_newton as stack_numpy
 from adjust.kernels import initial as stack_initial
@@ -29,6 +30,8 @@ from adjust.models.photo1d import camera_faults
 __all__ = ["stack_shape", "pack_stack", "prepare_stack", "solve_stacked", "kernel_engine", "default_engine",
            "engine_name", "ENGINES", "CHUNK"]
 
+
+log = logging.getLogger(__name__)
 
 #: The implementations of the stacked solver: machine code (numba), or numpy vectorised over the problems.
 ENGINES = ("compiled", "numpy")
@@ -51,8 +54,17 @@ def stack_shape(problem):
 
 
 def default_engine():
-    """The engine ``engine=None`` means: "compiled" when numba (the ``fast`` extra) is installed, else "numpy"."""
-    return "compiled" if has_extra("fast") else "numpy"
+    """The engine ``engine=None`` means: "compiled" when numba (the ``fast`` extra) is installed, else "numpy"
+    (said once per process, as a note: the numpy kernels are 4–5 times slower)."""
+    if has_extra("fast"):
+        return "compiled"
+    _note_numpy_kernels()
+    return "numpy"
+
+
+@lru_cache(maxsize=1)
+def _note_numpy_kernels():
+    log.info(f"numba is not installed: the stacked kernels run in numpy, 4–5 times slower; {install_hint('fast')}")
 
 
 def engine_name(name=None, threads=1):
