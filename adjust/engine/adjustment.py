@@ -520,7 +520,7 @@ class Adjustment:
                                         f"{a.shape}, expected {n.shape}")
                 if not n.size:
                     continue
-                scale = max(float(np.max(np.abs(n))), np.finfo(float).tiny)
+                scale = max(float(np.max(np.abs(n))), float(np.finfo(float).tiny))
                 worst = np.unravel_index(np.argmax(np.abs(a - n)), n.shape)
                 error = float(abs(a[worst] - n[worst])) / scale
                 if not error <= rtol:
