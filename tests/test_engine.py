@@ -338,3 +338,16 @@ def test_a_selection_predicts_and_differentiates_the_chosen_rows_of_its_model():
     assert prior.predict(np.array([1500.0, 320.0, 240.0])).tolist() == [320.0, 240.0]
     assert prior.jacobian(np.zeros(3))[0].tolist() == [[0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
     assert prior.kind == Identity(3).kind
+
+
+def test_a_misspelt_solver_option_is_refused_by_name(repo_root):
+    """Once a TypeError naming an internal function (gauss_newton() got an unexpected keyword argument)."""
+    import adjust
+    problem = adjust.load(repo_root / "examples/barcelona_port.toml")
+    with pytest.raises(ProblemError, match="the gauss-newton backend takes max_iterations, xtol, ftol, progress; "
+                                           "not max_iteratons$"):
+        adjust.solve(problem, max_iteratons=3)
+    adjustment, _ = adjust.build_adjustment(problem)
+    with pytest.raises(ProblemError, match="not tolerance$"):
+        adjustment.solve(tolerance=1e-9)
+    assert adjustment.solve(max_iterations=5, xtol=1e-10).converged

@@ -553,11 +553,13 @@ class Adjustment:
         ConvergenceError
             If the iteration does not converge.
         """
-        from adjust.engine.backends import get_backend
+        from adjust.engine.backends import check_options, get_backend
         from adjust.engine.result import AdjustmentResult
 
+        solver = get_backend(backend)
+        check_options(backend, options)
         if check_jacobian:
             self.check_jacobians()
         with blas_threads():       # small matrices: one BLAS thread (large factorisations take them all)
-            solution = get_backend(backend)(self, **options)
+            solution = solver(self, **options)
         return AdjustmentResult(self, solution)

@@ -124,6 +124,8 @@ def build_adjustment(problem: Problem, model: Literal["collinearity", "cross-rat
 
     Examples
     --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
     >>> import adjust
     >>> adjustment, initial = adjust.build_adjustment(adjust.load("examples/barcelona_port.toml"))
     >>> adjustment.n_parameters, adjustment.n_observations, adjustment.redundancy
@@ -395,7 +397,10 @@ def solve(problem: Problem | str | os.PathLike[str], method: Literal["adjustment
     max_sight : float
         A station farther than this [m] from its nearest landmark gets a warning (default 100 km).
     **options
-        Passed to the solver backend (``max_iterations``, ``xtol``, ``ftol``).
+        Passed to the solver backend: ``backend`` ("gauss-newton", the default, or "ceres", the ``ceres``
+        extra), and its options: ``max_iterations``, ``xtol``, ``ftol``, ``progress`` (a callable of the
+        iteration, the cost and the step); Ceres takes ``max_iterations``, ``losses``, ``linear_solver`` and its
+        tolerances. Another name is refused (ProblemError).
 
     Returns
     -------
@@ -411,6 +416,8 @@ def solve(problem: Problem | str | os.PathLike[str], method: Literal["adjustment
 
     Examples
     --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
     >>> import adjust
     >>> solution = adjust.solve("examples/barcelona_port.toml")
     >>> solution.stations["mirador"].xy.round(1)

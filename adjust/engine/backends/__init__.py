@@ -13,11 +13,11 @@ figures.
 
 from __future__ import annotations
 
-from adjust.engine.backends.gauss_newton import gauss_newton
+from adjust.engine.backends.gauss_newton import OPTIONS, gauss_newton
 from adjust.engine.backends.run import SolverRun
 from adjust.errors import ProblemError, missing_extra
 
-__all__ = ["SolverRun", "get_backend", "BACKENDS"]
+__all__ = ["SolverRun", "get_backend", "check_options", "BACKENDS"]
 
 
 def get_backend(name):
@@ -39,3 +39,14 @@ def _ceres(adjustment, **options):
 
 
 BACKENDS = {"gauss-newton": gauss_newton, "ceres": _ceres}
+
+
+def check_options(name, options):
+    """Refuse an option the backend ``name`` does not take, naming it and those it takes (ProblemError, exit 2).
+
+    The Ceres backend checks its own (its tolerances are Ceres' ``SolverOptions`` names).
+    """
+    if name == "gauss-newton":
+        unknown = sorted(set(options) - set(OPTIONS))
+        if unknown:
+            raise ProblemError(f"the gauss-newton backend takes {', '.join(OPTIONS)}; not {', '.join(unknown)}")

@@ -29,6 +29,10 @@ from adjust.engine.backends.run import SolverRun
 __all__ = ["gauss_newton"]
 
 
+#: the options :func:`gauss_newton` takes (a misspelt one is refused by name, not by a TypeError)
+OPTIONS = ("max_iterations", "xtol", "ftol", "progress")
+
+
 def gauss_newton(adjustment, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL,
                  ftol=termination.FTOL, progress=None):
     """Solve ``adjustment`` by Gauss-Newton; returns a :class:`~adjust.engine.backends.run.SolverRun`.
