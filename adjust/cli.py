@@ -30,6 +30,7 @@ from adjust.errors import ProblemError, SolveError, exit_status, one_line
 from adjust.output.files import FIGURE_SUFFIXES, check_output, check_outputs, json_text, staged, write_json
 from adjust.problem.text import visible
 from adjust.location.solver import METHODS, MODELS, solve
+from adjust.location.stack import kernel_engine
 from adjust.problem.file import load
 from adjust.stats.robust import ESTIMATORS
 from adjust.models.stereo import STRATEGIES, precision_table
@@ -271,17 +272,42 @@ def _mapper(scheduler):
         yield cluster_map(client)
 
 
+def _log_read(problem, started):
+    """-v: what was read, its SHA-256 and the time it took."""
+    log.debug(f"read {problem.source}: {len(problem.photos)} photo(s), {len(problem.landmarks)} landmark(s), "
+              f"{sum(len(o.values) for o in problem.survey)} survey observation(s) "
+              f"({time.perf_counter() - started:.3f} s); SHA-256 {problem.source_sha256}")
+
+
+def _log_made(what, made, started):
+    """-v: which backend and linear solver made a result (its ``made_by``), and the time since the start."""
+    log.debug(f"{what} by {made['backend']}" + (f", linear solver {made['linear_solver']}" if made["linear_solver"]
+                                                else "") + f" ({time.perf_counter() - started:.3f} s since start)")
+
+
+def _log_wrote(paths, started):
+    """-v: the files written, and the time since the start."""
+    written = [str(p) for p in paths if p]
+    if written:
+        log.debug(f"wrote {', '.join(written)} ({time.perf_counter() - started:.3f} s since start)")
+
+
 def _simulate(args):
     from adjust.batch.simulate import simulate
     check_outputs([("--json", args.json, None)], inputs=[args.file])
+    started = time.perf_counter()
     problem = load(args.file)
+    _log_read(problem, started)
+    kernel_engine()          # its notes (numba compiling, or missing) before the progress bar starts
     progress = None
     if sys.stderr.isatty() and not args.quiet:
         from adjust.batch.distributed import ProgressBar
         progress = ProgressBar(unit="runs")
     with _mapper(args.scheduler) as mapper:
         result = simulate(problem, args.runs, seed=args.seed, alpha=args.alpha, mapper=mapper, progress=progress)
+    _log_made(f"{args.runs} runs, {int(result.solved.sum())} solved,", result.made_by, started)
     _json_output(args.json, result.to_dict())
+    _log_wrote([args.json], started)
     if not args.quiet:
         sys.stdout.write(result.summary())
 
@@ -290,6 +316,8 @@ def _batch(args):
     from adjust.batch.distributed import ProgressBar, batch_files, cluster
     if args.workers is not None and args.workers < 0:
         raise ProblemError(f"--workers: must be 0 (this process) or positive, got {args.workers}")
+    started = time.perf_counter()
+    kernel_engine()          # its notes (numba compiling, or missing) before the progress bar starts
     progress = None if args.no_progress or args.quiet or not sys.stderr.isatty() else ProgressBar()
     workers = args.workers
     if workers is None and args.scheduler is None and not has_extra("batch"):
@@ -300,6 +328,10 @@ def _batch(args):
     connect = None if workers == 0 else lambda: cluster(workers=workers, scheduler=args.scheduler)
     summary = batch_files(args.files, args.out, connect=connect, files_per_task=args.files_per_task,
                           progress=progress)
+    log.debug(f"batch of {len(args.files)} file(s) in {args.out}, by "
+              + ("this process" if workers == 0 else f"the Dask cluster at {args.scheduler}" if args.scheduler
+                 else "a local Dask cluster") + f" ({time.perf_counter() - started:.3f} s since start)"
+              + ("; the inputs not solved have a NAME.error.json" if summary.status else ""))
     if not args.quiet:
         print(f"adjust: batch: {summary}", file=sys.stderr)
     return summary.status
@@ -335,10 +367,15 @@ def _design(args):
     if args.top < 0:
         raise ProblemError(f"--top: must be 0 (all) or positive, got {args.top}")
     check_outputs([("--json", args.json, None)], inputs=[args.file])
+    started = time.perf_counter()
+    problem = load(args.file)
+    _log_read(problem, started)
     with _mapper(args.scheduler) as mapper:
-        ranking = rank_subsets(load(args.file), args.choose, args.objective, mapper=mapper)
+        ranking = rank_subsets(problem, args.choose, args.objective, mapper=mapper)
+    _log_made(f"{len(ranking.values):,} subsets ranked", ranking.made_by, started)
     top = None if args.top == 0 else args.top
     _json_output(args.json, ranking.to_dict(top))
+    _log_wrote([args.json], started)
     if not args.quiet:
         sys.stdout.write(ranking.summary(len(ranking.values) if top is None else top))
 
@@ -594,9 +631,7 @@ def _command(args):
                         ("--kml", args.kml, None))], inputs=[] if args.file == "-" else [args.file])
         started = time.perf_counter()
         problem = _read_stdin() if args.file == "-" else load(args.file)
-        log.debug(f"read {problem.source}: {len(problem.photos)} photo(s), {len(problem.landmarks)} landmark(s), "
-                  f"{sum(len(o.values) for o in problem.survey)} survey observation(s) "
-                  f"({time.perf_counter() - started:.3f} s); SHA-256 {problem.source_sha256}")
+        _log_read(problem, started)
         for option in ("geojson", "kml"):
             if getattr(args, option):   # before solving: no output is written for a problem that cannot be exported
                 from adjust.output.geojson import require_georeference
@@ -611,11 +646,7 @@ def _command(args):
         finally:
             if line is not None:
                 line.close()
-        made = solution.made_by
-        log.debug(f"solved by {made['backend']}"
-                  + (f", linear solver {made['linear_solver']}" if made["linear_solver"] else "")
-                  + f": {solution.iterations} iteration(s), {solution.message} "
-                    f"({time.perf_counter() - started:.3f} s since start)")
+        _log_made(f"solved in {solution.iterations} iteration(s) ({solution.message})", solution.made_by, started)
         with staged():                 # every output or none: a failure half-way replaces nothing
             if args.json and to_stdout != "--json":
                 try:
@@ -623,10 +654,9 @@ def _command(args):
                 except OSError as exc:
                     raise ProblemError(f"{args.json}: cannot write output ({exc.strerror})") from None
             _solution_outputs(args, solution)
-        written = [p for o, p in (("--json", args.json), ("--plot", args.plot), ("--plot-residuals",
-                   args.plot_residuals), ("--geojson", args.geojson), ("--kml", args.kml)) if p and o != to_stdout]
-        if written:
-            log.debug(f"wrote {', '.join(written)} ({time.perf_counter() - started:.3f} s since start)")
+        _log_wrote([p for o, p in (("--json", args.json), ("--plot", args.plot), ("--plot-residuals",
+                    args.plot_residuals), ("--geojson", args.geojson), ("--kml", args.kml)) if o != to_stdout],
+                   started)
         for warning in solution.warnings:
             print(f"adjust: warning: {warning}", file=sys.stderr)
         if to_stdout is not None:      # the one output given as -, instead of the report

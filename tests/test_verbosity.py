@@ -24,8 +24,24 @@ def test_verbose_says_what_was_read_which_solver_ran_and_what_was_written(port, 
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 3 and all(line.startswith("adjust: ") for line in err)
     assert err[0].startswith(f"adjust: read {port}: 1 photo(s), 5 landmark(s), 0 survey observation(s) (")
-    assert err[1].startswith("adjust: solved by gauss-newton, linear solver dense: 1 iteration(s), converged")
+    assert err[1].startswith("adjust: solved in 1 iteration(s) (converged (parameter change below xtol·σ)) by "
+                             "gauss-newton, linear solver dense (")
     assert err[2].startswith(f"adjust: wrote {out} (")
+
+
+def test_verbose_simulate_design_and_batch_say_what_they_read_ran_and_wrote(repo_root, port, tmp_path, capsys):
+    design = str(repo_root / "examples/design_candidates.toml")
+    assert main(["simulate", port, "--runs", "20", "-v", "--json", str(tmp_path / "s.json")]) == 0
+    err = capsys.readouterr().err
+    assert f"adjust: read {port}: 1 photo(s)" in err and "adjust: 20 runs, 20 solved, by stacked gauss-newton (" in err
+    assert f"adjust: wrote {tmp_path / 's.json'} (" in err
+    assert main(["design", design, "--choose", "5", "-v", "--json", str(tmp_path / "d.json")]) == 0
+    err = capsys.readouterr().err
+    assert f"adjust: read {design}: 1 photo(s), 30 landmark(s)" in err
+    assert "adjust: 142,506 subsets ranked by linearised at the station (no iteration)" in err
+    assert f"adjust: wrote {tmp_path / 'd.json'} (" in err
+    assert main(["batch", port, "--out", str(tmp_path / "b"), "--workers", "0", "-v"]) == 0
+    assert f"adjust: batch of 1 file(s) in {tmp_path / 'b'}, by this process (" in capsys.readouterr().err
 
 
 def test_without_verbose_nothing_but_errors_and_warnings_reach_a_pipe(port, tmp_path, capsys):
