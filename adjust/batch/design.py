@@ -103,6 +103,8 @@ def rank_subsets(problem: Problem, choose: int, objective: Literal["trace", "max
 
     Examples
     --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
     >>> import adjust
     >>> ranking = adjust.rank_subsets(adjust.load("examples/design_candidates.toml"), 5)
     >>> ranking.ids(0), ranking.unit
@@ -123,11 +125,12 @@ def rank_subsets(problem: Problem, choose: int, objective: Literal["trace", "max
         raise ProblemError(f"choose={choose} of {n}: {comb(n, choose):,} subsets, more than the "
                            f"{MAX_SUBSETS:,} ranked at once")
     points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
+    given = problem.stations[photo.station].xy0
     if station is not None:
         xy = np.asarray(station, dtype=float)
         camera = initial_camera(photo, points, xy)
-    elif problem.stations[photo.station].xy0 is not None:
-        xy = problem.stations[photo.station].xy0
+    elif given is not None:
+        xy = given
         camera = initial_camera(photo, points, xy)
     else:
         from adjust.location.solver import solve
@@ -222,6 +225,8 @@ class SubsetRanking:
 
     Examples
     --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
     >>> import adjust
     >>> ranking = adjust.rank_subsets(adjust.load("examples/design_candidates.toml"), 5, "area")
     >>> len(ranking.values), ranking.objective

@@ -28,6 +28,7 @@ from adjust.output.files import json_list
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
+    from numpy.typing import NDArray
 
     from adjust.engine.result import AdjustmentResult
     from adjust.output.answer import Answer
@@ -43,9 +44,9 @@ class StationEstimate:
     """Adjusted position of a station [m] with its covariances [m²]."""
 
     id: str
-    xy: np.ndarray
-    covariance: np.ndarray
-    covariance_posterior: np.ndarray | None
+    xy: NDArray[np.float64]
+    covariance: NDArray[np.float64]
+    covariance_posterior: NDArray[np.float64] | None
     #: probability of the confidence ellipses ``ellipse_conf`` and ``ellipse_conf_post``
     confidence: float = 0.95
     #: degrees of freedom of the a-posteriori covariance (the redundancy r)
@@ -168,6 +169,8 @@ class Solution:
 
     Examples
     --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
     >>> import adjust
     >>> solution = adjust.solve(adjust.load("examples/barcelona_port.toml"))
     >>> station = solution.stations["mirador"]
@@ -399,7 +402,7 @@ class Solution:
             "principal_distance": ParameterEstimate(float(c), None, None, "free"),
             "principal_point": ParameterEstimate(float(u0), None, None, "free")})}
         landmarks = {lid: LandmarkEstimate(l.xy, l.xy, "fixed" if l.fixed else "stochastic",
-                                           np.zeros((2, 2)) if l.fixed else l.covariance, None)
+                                           np.zeros((2, 2)) if l.covariance is None else l.covariance, None)
                      for lid, l in problem.landmarks.items()}
         sigmas = np.sqrt(photo.variances)
         observations = [image_row(photo.id, k, u, s, 0.0, 0.0, with_axis=False)
@@ -468,7 +471,7 @@ class Solution:
         out += [f"photo {p.id}: principal point at the image centre ({p.principal_point:g}, {p.principal_point_v:g}) "
                 f"± {np.sqrt(p.principal_point_covariance[0, 0]):.3g} px ({100 * PRINCIPAL_POINT_SIGMA:g} % of the "
                 f"width: an uncropped photo), c estimated" for p in self.problem.photos
-                if p.exif is not None and p.exif.centred]
+                if p.exif is not None and p.exif.centred and p.principal_point_covariance is not None]
         ids = [k for k, lm in self.problem.landmarks.items() if lm.sigma_default]
         if ids:
             from adjust.problem.defaults import MAP_SIGMA_M

@@ -64,6 +64,8 @@ from adjust.problem.text import refusal
 
 if TYPE_CHECKING:
     from adjust.problem.dem import PlaneSurface
+    from adjust.problem.exif import PhotoExif
+    from adjust.problem.survey import Instrument, SurveyObservations
 
 __all__ = ["Landmark", "LandmarkCovariance", "Photo", "Station", "Problem", "load", "loads", "parse", "from_dict",
            "CAMERAS",
@@ -162,7 +164,7 @@ class Photo:
     #: (:data:`adjust.models.tilted.EARTH_CURVATURE`; false: a plane world, as aerial textbook cases)
     earth_curvature: bool = True
     #: the photo's EXIF as the problem uses it (:class:`adjust.problem.exif.PhotoExif`; None: no ``exif``)
-    exif: object = None
+    exif: PhotoExif | None = None
     #: frame photos with c free: the 2 × 2 a-priori covariance of the principal point (u0, v0) =
     #: (``principal_point``, ``principal_point_v``) [units of u²] — a pseudo-observation of the interior
     #: block's u0, v0 — or None (no prior: the principal point free with c, or held with it)
@@ -231,6 +233,8 @@ class Problem:
 
     Examples
     --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
     >>> import adjust
     >>> problem = adjust.load("examples/barcelona_port.toml")
     >>> problem.title
@@ -239,9 +243,9 @@ class Problem:
     ['photo1']
     """
 
-    landmarks: dict
-    photos: tuple
-    stations: dict
+    landmarks: dict[str, Landmark]
+    photos: tuple[Photo, ...]
+    stations: dict[str, Station]
     sigma0: float = 1.0
     title: str = ""
     source: str = "<problem>"
@@ -249,13 +253,13 @@ class Problem:
     #: input a result came from (``source_sha256`` in its JSON; ``adjust batch`` decides "done before" by it)
     source_sha256: str = ""
     #: survey observations (:mod:`adjust.problem.survey`)
-    survey: tuple = ()
+    survey: tuple[SurveyObservations, ...] = ()
     #: joint covariances of correlated landmarks (their ``Landmark.covariance`` is the marginal 2×2 block)
-    landmark_covariances: tuple = ()
+    landmark_covariances: tuple[LandmarkCovariance, ...] = ()
     #: :class:`~adjust.problem.crs.Georeference` of a problem given with ``crs`` or ``lonlat`` (None: a plane)
     georeference: Any = None
     #: distance instruments ``{id: Instrument}`` (:mod:`adjust.problem.survey`)
-    instruments: dict = field(default_factory=dict)
+    instruments: dict[str, Instrument] = field(default_factory=dict)
     #: "inner": a survey network without datum solved in the inner-constraint datum (:mod:`adjust.engine.datum`)
     datum: str | None = None
     #: the DEM the file names (``dem = …``; :class:`adjust.problem.dem.Terrain`), None without one
@@ -286,6 +290,8 @@ def load(path: str | os.PathLike[str]) -> Problem:
 
     Examples
     --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
     >>> import adjust
     >>> problem = adjust.load("examples/barcelona_port.toml")
     >>> len(problem.landmarks), [photo.id for photo in problem.photos], list(problem.stations)
