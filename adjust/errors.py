@@ -83,6 +83,8 @@ class ConvergenceError(SolveError):
 
     Examples
     --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
     >>> import adjust
     >>> try:
     ...     adjust.solve("examples/tilted_mountains.toml", max_iterations=1)
@@ -130,5 +132,8 @@ def one_line(exc, source="the batch"):
     ``source``: the problem file the run read (named in "cannot solve …").
     """
     if isinstance(exc, SolveError):
-        return f"adjust: cannot solve {source}: {exc}"
+        text = str(exc)
+        if text.startswith(f"{source}: "):       # the message names the file already
+            text = text[len(source) + 2:]
+        return f"adjust: cannot solve {source}: {text}"
     return f"adjust: error: {exc}"

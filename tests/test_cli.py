@@ -91,6 +91,7 @@ def test_collinear_landmarks_exit_3(capsys, tmp_path):
         status, out, err = run(capsys, "solve", path, "--method", method)
         assert status == 3, err
         assert err.count("\n") == 1 and "cannot solve" in err
+        assert err.count(str(path)) == 1, err      # the file named once ("cannot solve F: F: …" before)
 
 
 def test_failed_solve_leaves_an_existing_output_untouched(capsys, tmp_path):
