@@ -61,8 +61,10 @@ def test_an_internal_error_on_one_file_is_recorded_and_the_rest_solved(tmp_path,
     (tmp_path / "copy.toml").write_text(hostile[-1].read_text())
     summary = distributed.batch_files([hostile[-1], tmp_path / "copy.toml"], out)
     records = _records(out)
-    assert records["good.error.json"] == {"source": str(hostile[-1]), "status": 1, "error": "RuntimeError",
-                                          "message": "a defect of this program"}
+    record = records["good.error.json"]
+    assert record.pop("made_by")["program"].startswith("adjust-engine ")
+    assert record == {"source": str(hostile[-1]), "source_sha256": None, "status": 1, "error": "RuntimeError",
+                      "message": "a defect of this program"}
     assert "copy.json" in records
     assert summary.status == 1 and summary.internal == 1 and "1 internal errors" in str(summary)
 

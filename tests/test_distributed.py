@@ -70,8 +70,11 @@ def test_bad_and_unsolvable_inputs_get_error_records_and_the_exit_status(repo_ro
     assert status == 3                                              # all read, one not solvable
     record = json.loads((out / "aligned.error.json").read_text())
     assert record["status"] == 3 and issubclass(getattr(adjust.errors, record["error"]), adjust.SolveError)
+    assert record["source_sha256"] == adjust.load(tmp_path / "in" / "aligned.json").source_sha256
+    assert record["made_by"]["program"].startswith("adjust-engine ") and record["made_by"]["backend"] is None
     assert main(["batch", *paths, str(tmp_path / "in" / "bad.json"), "--out", str(out), "--workers", "0"]) == 2
-    assert json.loads((out / "bad.error.json").read_text())["status"] == 2
+    unreadable = json.loads((out / "bad.error.json").read_text())
+    assert unreadable["status"] == 2 and unreadable["source_sha256"] is None and unreadable["made_by"]
     err = capsys.readouterr().err
     assert "3 done before" in err and "Traceback" not in err
     # an input fixed since: its error record goes when it solves

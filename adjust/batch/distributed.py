@@ -14,7 +14,7 @@ Outputs (DIR/NAME with NAME from :func:`output_names`):
   redundancy, σ̂0; not the tests, warnings or report of ``adjust solve --json``);
 * ``NAME.error.json`` — instead, for an input that cannot be read (``"status": 2``, a
   :class:`~adjust.errors.ProblemError`) or solved (``"status": 3``, a :class:`~adjust.errors.SolveError`):
-  ``{"source", "status", "error", "message"}``.  Error records are redone by a rerun (the input may
+  ``{"source", "source_sha256", "made_by", "status", "error", "message"}``.  Error records are redone by a rerun (the input may
   have been fixed) and removed when the input then solves.
 
 Each result is a function of its file alone (the stacked solver works row by row, with an active set),
@@ -32,6 +32,7 @@ import time
 from contextlib import contextmanager
 from pathlib import Path
 
+import adjust.about as about
 from adjust.batch.many import solve_many
 from adjust.about import has_extra
 from adjust.errors import ProblemError, SolveError, missing_extra
@@ -120,9 +121,13 @@ def _solved_before(path, result):
         return False
 
 
-def _error(out, name, source, status, exc):
-    write_json(out / f"{name}.error.json", {"source": source, "status": status, "error": type(exc).__name__,
-                                              "message": str(exc)})
+def _error(out, name, source, status, exc, source_sha256=None):
+    """Write NAME.error.json: the input, the exit status it would have, the error and its message, the SHA-256 of
+    the input when it was read, and the program that tried (``made_by``; no solver ran)."""
+    write_json(out / f"{name}.error.json", {
+        "source": source, "source_sha256": source_sha256,
+        "made_by": about.made_by({"backend": None, "linear_solver": None}, about.run_date()),
+        "status": status, "error": type(exc).__name__, "message": str(exc)})
 
 
 def solve_files(jobs, out):
@@ -155,7 +160,7 @@ def solve_files(jobs, out):
     for (problem, name), result in zip(loaded, results):
         if isinstance(result, BaseException):
             status = 3 if isinstance(result, SolveError) else 2 if isinstance(result, ProblemError) else 1
-            _error(out, name, problem.source, status, result)
+            _error(out, name, problem.source, status, result, problem.source_sha256 or None)
             statuses[name] = status
             continue
         write_json(out / f"{name}.json", result.to_dict())
