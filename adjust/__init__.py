@@ -1,7 +1,8 @@
 """adjust — least-squares adjustment for photogrammetry and surveying.
 
 Locate the point from which a photograph was taken, from five or more
-landmarks identified in the photo and on a map, and say how good that point is::
+landmarks identified in the photo and on a map, and say how good that point is (from the root of a clone
+of the repository: its ``examples/`` folder is not installed)::
 
     >>> import adjust
     >>> problem = adjust.load("examples/barcelona_port.toml")

@@ -100,6 +100,8 @@ def solve_many(problems: Iterable[Problem], *, confidence: float = 0.95, errors:
 
     Examples
     --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
     >>> import adjust
     >>> problem = adjust.load("examples/barcelona_port.toml")
     >>> results = adjust.solve_many([problem, problem])
@@ -191,6 +193,8 @@ class BatchResult(ABC):
 
     Examples
     --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
     >>> import adjust
     >>> (result,) = adjust.solve_many([adjust.load("examples/barcelona_port.toml")])
     >>> result.station_id, result.solved_by in ("batch", "single")

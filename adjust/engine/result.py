@@ -71,6 +71,8 @@ class AdjustmentResult:
 
     Examples
     --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
     >>> import adjust
     >>> adjustment, _ = adjust.build_adjustment(adjust.load("examples/barcelona_port.toml"))
     >>> result = adjustment.solve()
