@@ -9,7 +9,8 @@ import importlib
 import os
 from datetime import datetime, timezone
 
-__all__ = ["DISTRIBUTION", "VERSION", "EXTRAS", "install_hint", "has_extra", "run_date", "made_by", "made_by_text"]
+__all__ = ["DISTRIBUTION", "VERSION", "EXTRAS", "install_hint", "has_extra", "run_date", "made_by", "solver_text",
+           "made_by_text"]
 
 #: The name this program is installed by (``pip install adjust-engine``; "adjust" on the index is another
 #: project's, checked on pypi.org on 2026-12-23); the import name and the command stay ``adjust``.
@@ -70,8 +71,18 @@ def made_by(solver, date):
     return {"program": f"{DISTRIBUTION} {VERSION}", "date": date, **solver}
 
 
+def solver_text(record):
+    """What solved, in words: ``gauss-newton; statistics from the dense normal equations``.
+
+    The backend found the estimate (Ceres names its own linear solver in it); the linear solver is that of the
+    normal equations the covariances and tests came from, whichever backend ran.
+    """
+    backend = record.get("backend") or "no solver"
+    linear = record.get("linear_solver")
+    return backend + (f"; statistics from the {linear} normal equations" if linear else "")
+
+
 def made_by_text(record, source_sha256=""):
     """One line of a ``made_by`` record (and the input's SHA-256) for a report, a KML or a figure's metadata."""
-    solver = record["backend"] + (f", linear solver {record['linear_solver']}" if record.get("linear_solver") else "")
-    return (f"{record['program']}, {record['date']} ({solver})"
+    return (f"{record['program']}, {record['date']} ({solver_text(record)})"
             + (f"; input SHA-256 {source_sha256}" if source_sha256 else ""))

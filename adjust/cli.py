@@ -281,8 +281,7 @@ def _log_read(problem, started):
 
 def _log_made(what, made, started):
     """-v: which backend and linear solver made a result (its ``made_by``), and the time since the start."""
-    log.debug(f"{what} by {made['backend']}" + (f", linear solver {made['linear_solver']}" if made["linear_solver"]
-                                                else "") + f" ({time.perf_counter() - started:.3f} s since start)")
+    log.debug(f"{what} by {about.solver_text(made)} ({time.perf_counter() - started:.3f} s since start)")
 
 
 def _log_wrote(paths, started):

@@ -34,8 +34,12 @@ def test_the_record_and_its_line():
     record = made_by({"backend": "gauss-newton", "linear_solver": "dense"}, "2026-12-23T10:00:00Z")
     assert record == {"program": f"adjust-engine {VERSION}", "date": "2026-12-23T10:00:00Z",
                       "backend": "gauss-newton", "linear_solver": "dense"}
-    assert made_by_text(record, "ab12") == (f"adjust-engine {VERSION}, 2026-12-23T10:00:00Z (gauss-newton, "
-                                            "linear solver dense); input SHA-256 ab12")
+    assert made_by_text(record, "ab12") == (f"adjust-engine {VERSION}, 2026-12-23T10:00:00Z (gauss-newton; "
+                                            "statistics from the dense normal equations); input SHA-256 ab12")
+    ceres = made_by({"backend": "ceres (SPARSE_SCHUR)", "linear_solver": "dense"}, "2026-12-23T10:00:00Z")
+    assert "(ceres (SPARSE_SCHUR); statistics from the dense normal equations)" in made_by_text(ceres)
+    closed = made_by({"backend": "closed form", "linear_solver": None}, "2026-12-23T10:00:00Z")
+    assert made_by_text(closed).endswith("(closed form)")
 
 
 @pytest.fixture
@@ -76,7 +80,7 @@ def test_every_report_names_the_program_the_date_the_solver_and_the_input(port, 
     assert main(["solve", str(path), "--format", fmt]) == 0
     report = capsys.readouterr().out
     assert re.search(rf"made by.{{0,40}}adjust-engine {re.escape(VERSION)}, \d{{4}}-\d\d-\d\dT[\d:]{{8}}Z "
-                     rf"\(gauss-newton, linear solver dense\); input SHA-256 {sha}", report)
+                     rf"\(gauss-newton; statistics from the dense normal equations\); input SHA-256 {sha}", report)
 
 
 @pytest.mark.parametrize("linear_solver", ["dense", "schur", "sparse"])

@@ -25,7 +25,7 @@ def test_verbose_says_what_was_read_which_solver_ran_and_what_was_written(port, 
     assert len(err) == 3 and all(line.startswith("adjust: ") for line in err)
     assert err[0].startswith(f"adjust: read {port}: 1 photo(s), 5 landmark(s), 0 survey observation(s) (")
     assert err[1].startswith("adjust: solved in 1 iteration(s) (converged (parameter change below xtol·σ)) by "
-                             "gauss-newton, linear solver dense (")
+                             "gauss-newton; statistics from the dense normal equations (")
     assert err[2].startswith(f"adjust: wrote {out} (")
 
 
