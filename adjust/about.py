@@ -57,7 +57,7 @@ def run_date():
     return moment.strftime("%Y-%m-%dT%H:%M:%SZ")
 
 
-def made_by(solver, date):
+def made_by(solver, date=None):
     """The ``made_by`` record of an output: program and version, the date of the run, the solver that ran.
 
     Parameters
@@ -65,10 +65,10 @@ def made_by(solver, date):
     solver : dict
         ``{"backend": …, "linear_solver": …}``: the backend and the normal-equation solver that ran (not the
         one asked for: ``auto`` is resolved), whose licence applies to the run.
-    date : str
-        :func:`run_date` of the solve.
+    date : str, optional
+        The date of the run (default: :func:`run_date`, now).
     """
-    return {"program": f"{DISTRIBUTION} {VERSION}", "date": date, **solver}
+    return {"program": f"{DISTRIBUTION} {VERSION}", "date": date or run_date(), **solver}
 
 
 def solver_text(record):

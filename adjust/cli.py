@@ -25,7 +25,6 @@ from adjust.engine.backends import BACKENDS
 from adjust.engine.adjustment import LINEAR_SOLVERS, SPARSE_THRESHOLD
 from adjust.batch.design import OBJECTIVES, rank_subsets
 import adjust.about as about
-from adjust.about import has_extra, install_hint, made_by_text
 from adjust.errors import ProblemError, SolveError, exit_status, one_line
 from adjust.output.files import FIGURE_SUFFIXES, check_output, check_outputs, json_text, staged, write_json
 from adjust.problem.text import visible
@@ -319,10 +318,10 @@ def _batch(args):
     kernel_engine()          # its notes (numba compiling, or missing) before the progress bar starts
     progress = None if args.no_progress or args.quiet or not sys.stderr.isatty() else ProgressBar()
     workers = args.workers
-    if workers is None and args.scheduler is None and not has_extra("batch"):
+    if workers is None and args.scheduler is None and not about.has_extra("batch"):
         workers = 0     # no Dask (the batch extra): the whole batch in this process, said once
         if not args.quiet:
-            print(f"adjust: batch: solving in this process; for a cluster of workers: {install_hint('batch')}",
+            print(f"adjust: batch: solving in this process; for a cluster of workers: {about.install_hint('batch')}",
                   file=sys.stderr)
     connect = None if workers == 0 else lambda: cluster(workers=workers, scheduler=args.scheduler)
     summary = batch_files(args.files, args.out, connect=connect, files_per_task=args.files_per_task,
@@ -422,7 +421,7 @@ def _stereo_precision(args):
                      f"{row['flying_height_m']:11.0f} {row['sigma_x_m']:8.2f} {row['sigma_y_m']:8.2f} "
                      f"{row['sigma_z_m']:8.2f}".replace("       nan", "         —"))
     made_by = about.made_by({"backend": f"the normal case's formulas (strategy {args.strategy})",
-                             "linear_solver": None}, about.run_date())
+                             "linear_solver": None})
     lines.append(f"made by {about.made_by_text(made_by)}")
     try:
         with staged():
@@ -469,11 +468,11 @@ def _solution_outputs(args, solution):
 
     def plot(out, s):
         from adjust.output.plot import save_figure
-        save_figure(s.plot().figure, out, close=True, made_by=made_by_text(s.made_by, s.problem.source_sha256))
+        save_figure(s.plot().figure, out, close=True, made_by=about.made_by_text(s.made_by, s.problem.source_sha256))
 
     def residuals(out, s):
         from adjust.output.plot import plot_residuals, save_figure
-        save_figure(plot_residuals(s), out, close=True, made_by=made_by_text(s.made_by, s.problem.source_sha256))
+        save_figure(plot_residuals(s), out, close=True, made_by=about.made_by_text(s.made_by, s.problem.source_sha256))
 
     for option, path, write in (("--geojson", args.geojson, geojson), ("--kml", args.kml, kml),
                                 ("--plot", args.plot, plot), ("--plot-residuals", args.plot_residuals, residuals)):

@@ -153,8 +153,7 @@ def rank_subsets(problem: Problem, choose: int, objective: Literal["trace", "max
                          subsets[order], values[order], station_covariance[order], source=problem.source,
                          source_sha256=problem.source_sha256,
                          made_by=about.made_by({"backend": "linearised at the station (no iteration)",
-                                                "linear_solver": "2 × 2 reduced (one per subset)"},
-                                               about.run_date()))
+                                                "linear_solver": "2 × 2 reduced (one per subset)"}))
 
 
 def _bearings(points, station, kappa):

@@ -126,7 +126,7 @@ def _error(out, name, source, status, exc, source_sha256=None):
     the input when it was read, and the program that tried (``made_by``; no solver ran)."""
     write_json(out / f"{name}.error.json", {
         "source": source, "source_sha256": source_sha256,
-        "made_by": about.made_by({"backend": None, "linear_solver": None}, about.run_date()),
+        "made_by": about.made_by({"backend": None, "linear_solver": None}),
         "status": status, "error": type(exc).__name__, "message": str(exc)})
 
 

@@ -46,7 +46,7 @@ from adjust.engine.termination import MESSAGES
 from adjust.location.estimates import CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row, result_document
 from adjust.location.solution import StationEstimate
 from adjust.location.solver import solve
-from adjust.location.stack import ENGINES, engine_name, kernel_engine, prepare_stack, solve_stacked, stack_shape
+from adjust.location.stack import ENGINES, kernel_engine, prepare_stack, solve_stacked, stack_shape, stacked_solver
 from adjust.output.files import json_list
 
 if TYPE_CHECKING:
@@ -119,8 +119,7 @@ def solve_many(problems: Iterable[Problem], *, confidence: float = 0.95, errors:
     problems = list(problems)
     results: list[Any] = [None] * len(problems)      # each place filled below
     single = [i for i, problem in enumerate(problems) if stack_shape(problem) is None]
-    made_by = about.made_by({"backend": f"stacked gauss-newton ({engine_name(engine, threads)} kernels)",
-                             "linear_solver": "stacked (landmarks eliminated in closed form)"}, about.run_date())
+    made_by = about.made_by(stacked_solver(engine, threads))
     for chunk, stack, solved, starts in solve_stacked(problems, engine, threads, **options):
         store = _Store(stack, solved, starts, made_by)
         for row, i in enumerate(chunk):

@@ -42,7 +42,7 @@ from scipy import stats
 
 import adjust.about as about
 from adjust.batch.many import noisy_copies, solve_many
-from adjust.location.stack import engine_name
+from adjust.location.stack import stacked_solver
 from adjust.errors import ProblemError, SolveError
 
 __all__ = ["simulate", "perturbed_copies", "solve_runs", "covariance_tests", "variance_factor_tests",
@@ -129,9 +129,7 @@ def simulate(problem, runs, seed=0, alpha=0.01, mapper=None, progress=None):
     ratio = np.concatenate([p[1] for p in parts])
     return MonteCarlo(problem.source, runs, seed, alpha, predicted.station_id, predicted.xy.copy(),
                       predicted.covariance.copy(), predicted.redundancy, xy, ratio, problem.source_sha256,
-                      about.made_by({"backend": f"stacked gauss-newton ({engine_name()} kernels)",
-                                     "linear_solver": "stacked (landmarks eliminated in closed form)"},
-                                    about.run_date()))
+                      about.made_by(stacked_solver()))
 
 
 def covariance_tests(samples, truth, predicted, alpha):

@@ -242,7 +242,7 @@ class Solution:
             #: program, version, date of the solve, backend and linear solver (:func:`adjust.about.made_by`)
             made_by=made_by if made_by is not None else about.made_by(
                 {"backend": getattr(adjustment, "backend", "closed form"),
-                 "linear_solver": getattr(adjustment, "linear_solver", None)}, about.run_date()))
+                 "linear_solver": getattr(adjustment, "linear_solver", None)}))
 
     def __setattr__(self, name, value):
         raise AttributeError(f"a Solution is immutable: cannot set {name!r}")

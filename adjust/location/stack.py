@@ -28,7 +28,7 @@ from adjust.location.initial import initial_station, start_camera
 from adjust.models.photo1d import camera_faults
 
 __all__ = ["stack_shape", "pack_stack", "prepare_stack", "solve_stacked", "kernel_engine", "default_engine",
-           "engine_name", "ENGINES", "CHUNK"]
+           "engine_name", "stacked_solver", "ENGINES", "CHUNK"]
 
 
 log = logging.getLogger(__name__)
@@ -73,6 +73,12 @@ def engine_name(name=None, threads=1):
     if name is None:
         return "compiled" if threads != 1 else default_engine()
     return name
+
+
+def stacked_solver(name=None, threads=1):
+    """The ``made_by`` solver of results of the stacked kernels (:func:`adjust.about.made_by`)."""
+    return {"backend": f"stacked gauss-newton ({engine_name(name, threads)} kernels)",
+            "linear_solver": "stacked (landmarks eliminated in closed form)"}
 
 
 def kernel_engine(name=None, threads=1):
