@@ -47,13 +47,16 @@ def run_date():
     """The date and time of this run, UTC, to the second (ISO 8601, ``2026-12-23T21:40:05Z``).
 
     ``SOURCE_DATE_EPOCH`` (seconds since 1970, the reproducible-builds convention) fixes it, so that two
-    runs of the same input write the same bytes.
+    runs of the same input write the same bytes; a value that is no such date (not digits, beyond the year
+    9999) is ignored, as build tools ignore it.
     """
     epoch = os.environ.get("SOURCE_DATE_EPOCH", "").strip()
+    moment = datetime.now(timezone.utc)
     if epoch.isdigit() and len(epoch) <= 12:
-        moment = datetime.fromtimestamp(int(epoch), tz=timezone.utc)
-    else:
-        moment = datetime.now(timezone.utc)
+        try:
+            moment = datetime.fromtimestamp(int(epoch), tz=timezone.utc)
+        except (ValueError, OverflowError, OSError):
+            pass
     return moment.strftime("%Y-%m-%dT%H:%M:%SZ")
 
 

@@ -26,8 +26,9 @@ def test_the_date_is_now_in_utc_or_source_date_epoch(monkeypatch):
     assert before <= datetime.strptime(date, "%Y-%m-%dT%H:%M:%SZ").replace(tzinfo=timezone.utc) <= after
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "1766448000")          # the reproducible-builds convention
     assert run_date() == "2025-12-23T00:00:00Z"
-    monkeypatch.setenv("SOURCE_DATE_EPOCH", "not a number")        # ignored, as a build tool ignores it
-    assert DATE.match(run_date()) and run_date() != "2025-12-23T00:00:00Z"
+    for ignored in ("not a number", "-5", "999999999999"):     # ignored, as a build tool ignores it (the last
+        monkeypatch.setenv("SOURCE_DATE_EPOCH", ignored)      # is the year 33658: once an internal error)
+        assert DATE.match(run_date()) and run_date() != "2025-12-23T00:00:00Z"
 
 
 def test_the_record_and_its_line():
