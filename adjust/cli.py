@@ -120,8 +120,8 @@ def _parser():
     parser.add_argument("--version", action="version", version=f"adjust {__version__}")
     commands = parser.add_subparsers(dest="command", required=True, parser_class=_Subparser)
     p = commands.add_parser("solve", help="locate the station(s) of a problem file",
-                            description="Solve a problem file (TOML or JSON) and print a report.")
-    p.add_argument("file", help="problem file (.toml or .json; - reads it from the standard input)")
+                            description="Solve a problem file (TOML, JSON or GNU Gama's .gkf) and print a report.")
+    p.add_argument("file", help="problem file (.toml, .json or .gkf; - reads TOML or JSON from the standard input)")
     p.add_argument("--method", choices=METHODS, default="adjustment",
                    help="Gauss-Markov adjustment (default) or the article's closed form")
     p.add_argument("--model", choices=MODELS, default="collinearity",
@@ -199,7 +199,7 @@ def _parser():
                                         "OUT (written atomically; a rerun skips the finished ones).  Exit 0 when "
                                         "all are solved, 2 when some could not be read, else 3 when some could "
                                         "not be solved (see OUT/*.error.json).")
-    b.add_argument("files", nargs="+", help="problem files (.toml or .json)")
+    b.add_argument("files", nargs="+", help="problem files (.toml, .json or .gkf)")
     b.add_argument("--out", required=True, metavar="DIR", help="output folder")
     where = b.add_mutually_exclusive_group()
     where.add_argument("--workers", type=int, metavar="N",

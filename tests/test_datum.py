@@ -106,3 +106,84 @@ def test_inner_constraints_need_a_network_without_datum():
         adjust.solve(adjust.from_dict(data))
     with pytest.raises(adjust.ProblemError, match="datum: expected 'inner'"):
         adjust.from_dict({**data, "datum": "free"})
+
+
+def test_datum_points_take_the_minimum_norm_over_those_points_only():
+    from adjust.engine.datum import plane_motions
+    from adjust.location.survey import network_blocks
+    rng = np.random.default_rng(7)          # a start 5 cm off, so that the choice of datum points shows
+    start = {k: v + rng.normal(0, 0.05, 2) for k, v in _gama_start().items()}
+    subset = ["20", "75", "1059"]
+    everyone = adjust.solve(adjust.from_dict(_hoepke(start)))
+    chosen = adjust.solve(adjust.from_dict({**_hoepke(start), "datum_points": subset}))
+    # the same network: residuals, σ̂0 and r do not depend on the datum
+    assert chosen.redundancy == everyone.redundancy
+    assert chosen.sigma0_post == pytest.approx(everyone.sigma0_post, rel=1e-9)
+    # an independent path at our solution x̂: the free network's N = ÃᵀÃ, its pseudo-inverse N⁺ (the datum of
+    # all points, a network of points only), and the S-transformation to the subset's datum (Baarda 1973),
+    # S = I − G (CᵀG)⁻¹ Cᵀ with G the motions at x̂ and C = G on the subset's coordinates
+    adjustment, _ = adjust.build_adjustment(chosen.problem)
+    adjustment = adjustment.rescaled(start={f"station:{k}": chosen.stations[k].xy for k in start})
+    x = adjustment.start_vector()
+    motions, free = plane_motions(adjustment, x, network_blocks(adjustment))
+    assert free == ["rotation", "translation in x and y"]
+    conditions = np.zeros_like(motions)
+    for point in subset:
+        conditions[adjustment.columns[f"station:{point}"]] = motions[adjustment.columns[f"station:{point}"]]
+    _, design = adjustment.linearize(x)
+    s = np.eye(len(motions)) - motions @ np.linalg.solve(conditions.T @ motions, conditions.T)
+    expected = s @ np.linalg.pinv(design.T @ design) @ s.T
+    blocks = [f"station:{k}" for k in start]
+    order = np.concatenate([np.arange(len(x))[adjustment.columns[b]] for b in blocks])
+    ours = np.block([[chosen.adjustment.covariance(a, b) for b in blocks] for a in blocks])
+    assert np.allclose(ours, expected[np.ix_(order, order)], rtol=0, atol=1e-9 * np.abs(expected).max())
+    # and the conditions hold: Cᵀ(x̂ − x₀) = 0 over the subset (x₀ the start), not over all points
+    shift = np.concatenate([chosen.stations[k].xy - start[k] for k in start])
+    assert np.abs(conditions[order].T @ shift).max() < 1e-9
+    assert np.abs(motions[order].T @ shift).max() > 1e-3
+    assert any("datum points 20, 75, 1059" in w for w in chosen.warnings)
+
+
+def test_datum_points_that_leave_a_motion_free_are_refused_naming_them(capsys, tmp_path):
+    from adjust.cli import main
+    data = {**_hoepke(_gama_start()), "datum_points": ["20"]}      # one point: the rotation stays free
+    with pytest.raises(adjust.ProblemError, match=r"the datum points \(20\) do not fix the network's rotation"):
+        adjust.solve(adjust.from_dict(data))
+    import tomli_w
+    path = tmp_path / "one.toml"
+    path.write_text(tomli_w.dumps(data))
+    assert main(["solve", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "datum points (20)" in err[0]
+
+
+@pytest.mark.parametrize("value, message", [
+    (["20", "nowhere"], "datum_points[1]: no point 'nowhere'"),
+    (["20", "20"], "datum_points[1]: '20' is named twice"),
+    ([], "expected a non-empty list of point ids"),
+    ("20", "expected a non-empty list of point ids"),
+])
+def test_datum_points_are_checked_when_read(value, message):
+    with pytest.raises(adjust.ProblemError, match=re_escape(message)):
+        adjust.from_dict({**_hoepke(_gama_start()), "datum_points": value})
+    with pytest.raises(adjust.ProblemError, match="datum_points: needs datum = 'inner'"):
+        data = _hoepke(_gama_start())
+        del data["datum"]
+        adjust.from_dict({**data, "datum_points": ["20"]})
+
+
+def re_escape(text):
+    import re
+    return re.escape(text)
+
+
+def test_datum_points_in_a_network_with_a_datum_are_adjusted_as_the_others():
+    # GNU Gama's rule for constrained points in a network that is not free
+    data = {"datum": "inner", "datum_points": ["B"], "landmarks": [{"id": "A", "xy": [0.0, 0.0], "fixed": True}],
+            "stations": [{"id": "B", "xy0": [100.0, 1.0]}],
+            "distances": [{"from": "A", "to": "B", "value": 100.0, "sigma": 0.01}],
+            "azimuths": [{"from": "A", "to": "B", "value": 89.4, "sigma": 0.01}]}
+    solution = adjust.solve(adjust.from_dict(data))
+    assert any(w.startswith("datum_points ignored: the network has a datum of its own") for w in solution.warnings)
+    plain = {k: v for k, v in data.items() if k not in ("datum", "datum_points")}
+    assert np.allclose(solution.stations["B"].xy, adjust.solve(adjust.from_dict(plain)).stations["B"].xy, atol=1e-12)

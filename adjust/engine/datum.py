@@ -29,14 +29,18 @@ from functools import cached_property
 
 import numpy as np
 
-from adjust.errors import SingularConfigurationError
+from adjust.errors import ProblemError, SingularConfigurationError
 from adjust.engine.model import Model, ObservationGroup
 from adjust.engine.result import AdjustmentResult
 
-__all__ = ["NetworkBlocks", "plane_motions", "DatumConditions", "InnerConstraintResult", "solve_inner_constraints",
+__all__ = ["DatumChoiceError", "NetworkBlocks", "plane_motions", "DatumConditions", "InnerConstraintResult", "solve_inner_constraints",
            "DATUM_MOTIONS"]
 
 DATUM_GROUP = "datum:inner"
+
+
+class DatumChoiceError(ProblemError):
+    """The chosen datum points do not remove the network's defect (an input error: exit 2)."""
 
 #: the motions of a plane network that observations may leave free (its datum defect)
 DATUM_MOTIONS = ("translation in x", "translation in y", "rotation", "scale")
@@ -52,12 +56,15 @@ class NetworkBlocks:
 
     points : 2-D positions (x, y) [m], translated, rotated and scaled about their centroid;
     orientations : 1-D orientation unknowns of direction sets [rad], turned by −ω with a rotation ω
-    (bearings are clockwise); scales : 1-D instrument scale factors m, which absorb a change of scale.
+    (bearings are clockwise); scales : 1-D instrument scale factors m, which absorb a change of scale;
+    constrained : the points whose minimum norm Σ dx² + dy² is the datum (None: all points).
     """
 
     points: tuple = ()
     orientations: tuple = ()
     scales: tuple = ()
+    #: the points of the inner constraints (GNU Gama's "constrained" points); None: all of ``points``
+    constrained: tuple | None = None
 
 
 def plane_motions(adjustment, x, network):
@@ -160,15 +167,25 @@ class InnerConstraintResult(AdjustmentResult):
 
 
 def _conditions(adjustment, x, network):
-    """G (all parameters) and C (G on the point coordinates only) at x, and the condition group at x."""
-    motions, _ = plane_motions(adjustment, x, network)
+    """G (all parameters) and C (G on the constrained points' coordinates only) at x, and the condition group.
+
+    The conditions remove the defect only if CᵀG (k × k) is regular: the constrained points must see every
+    free motion (two points for a rotation, one for a translation).
+    """
+    motions, free = plane_motions(adjustment, x, network)
     if motions.shape[1] == 0:
         raise SingularConfigurationError("datum = 'inner' is for a network without datum, but this one has one "
                                          "(held or stochastic points): remove the datum line")
-    points = [n for n in network.points if n in adjustment.columns]
+    points = [n for n in network.points if n in adjustment.columns
+              and (network.constrained is None or n in network.constrained)]
     conditions = np.zeros_like(motions)
     for n in points:
         conditions[adjustment.columns[n]] = motions[adjustment.columns[n]]
+    singular = np.linalg.svd(conditions.T @ motions, compute_uv=False)
+    if singular.min() <= DATUM_NULL * max(singular.max(), 1.0):
+        names = ", ".join(n.split(":", 1)[-1] for n in points) or "none"
+        raise DatumChoiceError(f"the datum points ({names}) do not fix the network's {', '.join(free)}: "
+                               f"name points that the observations tie to every free motion (two or more)")
     values = adjustment.block_values(x)
     matrices = [conditions[adjustment.columns[n]].T for n in points]
     target = np.zeros(motions.shape[1])

@@ -47,7 +47,8 @@ from adjust.stats.robust import ESTIMATORS, robust_adjustment
 from adjust.location.solution import Solution
 from adjust.location.stack import solve_stacked, stack_shape
 from adjust.problem.file import Problem, load
-from adjust.location.survey import datum_reason, network_blocks, survey_groups
+from adjust.models.approximate import approximate_points
+from adjust.location.survey import datum_defect, datum_reason, network_blocks, survey_groups
 from adjust.stats.vce import NotEstimableError, estimate_variance_components
 
 __all__ = ["solve", "build_adjustment", "unused_landmarks", "without_unused_landmarks", "variance_component_groups", "landmark_covariance_matrix", "METHODS",
@@ -152,6 +153,8 @@ def build_adjustment(problem: Problem, model: Literal["collinearity", "cross-rat
     refine = sum(1 for sid in problem.stations if problem.photos_of(sid)) > 1
     refined = _own_resections(problem) if refine else {}
     frames = frame_starts(problem, given_starts)
+    survey_starts = _survey_starts(problem, [sid for sid in problem.stations
+                                             if not problem.photos_of(sid) and sid in surveyed])
     for sid in problem.stations:
         if not problem.photos_of(sid) and sid not in surveyed:
             continue
@@ -164,7 +167,7 @@ def build_adjustment(problem: Problem, model: Literal["collinearity", "cross-rat
         elif problem.photos_of(sid):
             xy, source = initial_station(problem, sid)
         else:
-            xy, source = _survey_start(problem, sid)
+            xy, source = survey_starts[sid]
         if len(framed) < len(problem.photos_of(sid)):
             check_station(problem, sid, xy)  # a start on a landmark would divide by zero (a 1-D photo)
         initial[sid] = {"xy": [float(v) for v in xy], "source": source}
@@ -291,9 +294,9 @@ def landmark_covariance_matrix(problem, ids):
     return cov
 
 
-def _survey_start(problem, sid):
-    """Start of a station seen by no photo: its xy0, the mean of its observed positions, or of the
-    landmarks plus the coordinate differences (baselines) that join it to them."""
+def _direct_start(problem, sid):
+    """Start of a station seen by no photo from what names it directly: its xy0, the mean of its observed
+    positions, or of the landmarks plus the coordinate differences (baselines) that join it to them; None."""
     station = problem.stations[sid]
     if station.xy0 is not None:
         return station.xy0.copy(), "xy0"
@@ -305,8 +308,33 @@ def _survey_start(problem, sid):
     baselines += [problem.landmarks[b].xy - d for (a, b), d in ends if a == sid and b in problem.landmarks]
     if baselines:
         return np.mean(baselines, axis=0), "coordinate difference"
-    raise SolveError(f"station {sid!r}: no initial value (no photo, no [[positions]] fix, no baseline from a "
-                     f"landmark); give [[stations]] xy0")
+    return None
+
+
+def _survey_starts(problem, sids):
+    """``{station: (xy, source)}`` of the stations no photo sees: :func:`_direct_start`, else approximate
+    coordinates from the observations (:func:`adjust.models.approximate.approximate_points`)."""
+    starts = {sid: _direct_start(problem, sid) for sid in sids}
+    missing = [sid for sid, start in starts.items() if start is None]
+    if missing:
+        known = {k: lm.xy for k, lm in problem.landmarks.items()}
+        known.update({sid: start[0] for sid, start in starts.items() if start is not None})
+        survey = problem.survey
+        found, unresolved = approximate_points(
+            known, missing,
+            direction_sets=[(s.station, {pts[1]: v for pts, v in zip(s.points, s.values)})
+                            for s in survey if s.kind == "direction"],
+            angles=[(*s.points[0], float(s.values[0])) for s in survey if s.kind == "angle"],
+            azimuths=[(*s.points[0], float(s.values[0])) for s in survey if s.kind == "azimuth"],
+            distances=[(*s.points[0], float(s.values[0])) for s in survey if s.kind == "distance"])
+        if unresolved:
+            named = ", ".join(repr(p) for p in unresolved[:NAMED_UNUSED]) + (", …" if len(unresolved) > NAMED_UNUSED
+                                                                          else "")
+            raise SolveError(f"no initial value for station{'s' if len(unresolved) > 1 else ''} {named}: no photo, "
+                             f"no [[positions]] fix or baseline, and the observations make no polar point, "
+                             f"intersection, resection or arc intersection of it; give [[stations]] xy0")
+        starts.update({sid: (xy, f"approximate coordinates ({how})") for sid, (xy, how) in found.items()})
+    return starts
 
 
 def _station_heights(problem, initial, frames):
@@ -516,6 +544,7 @@ def _solve(problem, method, model, alpha, alpha0, beta0, confidence, vce, robust
     if method == "closed-form":
         _closed_form_takes(problem, linear_solver, options)
     problem, warnings = without_unused_landmarks(problem)
+    warnings = list(problem.notes) + warnings
     warnings += check_problem(problem)
     if problem.terrain is not None and not any(p.camera == "frame" for p in problem.photos):
         warnings.append(f"{problem.source}: dem {problem.terrain.path} changes no estimate: only frame photos "
@@ -555,9 +584,11 @@ def _solve(problem, method, model, alpha, alpha0, beta0, confidence, vce, robust
     def checks(stations):
         notes = []
         if problem.datum == "inner":
-            notes.append("datum = 'inner': the coordinates and their covariances refer to the centroid, "
-                         "mean orientation (and scale) of the start values xy0 (a free network: only "
-                         "distances, angles and residuals are independent of that choice)")
+            over = (f"the datum points {', '.join(problem.datum_points)}" if problem.datum_points
+                    else "the start values xy0")
+            notes.append(f"datum = 'inner': the coordinates and their covariances refer to the centroid, "
+                         f"mean orientation (and scale) of {over} (a free network: only "
+                         f"distances, angles and residuals are independent of that choice)")
         notes += check_solution(problem, stations, normal.condition_number, weakest, max_sight)
         return notes + _component_warnings(components)
 
@@ -605,7 +636,14 @@ def _adjust(problem, adjustment, initial, vce, robust, model, warnings, options)
             robust_info = {"estimator": robust, "iterations": iterations, "weights": weights, "scale": scale,
                            "rejected": rejected}
         elif problem.datum == "inner":
-            result = solve_inner_constraints(adjustment, network_blocks(adjustment), **options)
+            network = network_blocks(adjustment, problem)
+            if problem.datum_points and not datum_defect(adjustment, network):
+                warnings = warnings + ["datum_points ignored: the network has a datum of its own (held or "
+                                       "stochastic points), so they are adjusted as the other points (as GNU Gama "
+                                       "treats its constrained points in a network that is not free)"]
+                result = adjustment.solve(**options)
+            else:
+                result = solve_inner_constraints(adjustment, network, **options)
         else:
             result = adjustment.solve(**options)
     except NotEstimableError as exc:   # vce on a problem without the redundancy for it

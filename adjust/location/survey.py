@@ -16,7 +16,8 @@ from adjust.engine.parameters import FIXED, ParameterBlock
 from adjust.models.survey import Angles, Azimuths, CoordinateDifferences, Directions, Distances, bearing
 from adjust.problem.survey import INSTRUMENT_PARAMETERS, UNITS
 
-__all__ = ["survey_groups", "survey_rows", "terrain_rows", "instrument_estimates", "network_blocks", "datum_reason"]
+__all__ = ["survey_groups", "survey_rows", "terrain_rows", "instrument_estimates", "network_blocks", "datum_defect",
+           "datum_reason"]
 
 
 def _block(problem, point):
@@ -121,23 +122,32 @@ def instrument_estimates(problem, result):
     return out
 
 
-def network_blocks(adjustment):
+def network_blocks(adjustment, problem=None):
     """The :class:`~adjust.engine.datum.NetworkBlocks` of a location adjustment, from its block names.
 
     Points are the 2-D ``station:`` and ``landmark:`` blocks, orientations the ``orientation:`` blocks of the
     direction sets, scales the ``instrument:…:scale`` blocks (the names :func:`survey_groups` and
-    :func:`adjust.location.solver.build_adjustment` give them).
+    :func:`adjust.location.solver.build_adjustment` give them); the constrained points those of the
+    problem's ``datum_points`` (all points without them, or without a problem).
     """
     names = list(adjustment.columns)
+    chosen = None if problem is None or not problem.datum_points else \
+        tuple(_block(problem, p) for p in problem.datum_points)
     return NetworkBlocks(
         points=tuple(n for n in names if n.startswith(("station:", "landmark:")) and adjustment.blocks[n].size == 2),
         orientations=tuple(n for n in names if n.startswith("orientation:")),
-        scales=tuple(n for n in names if n.startswith("instrument:") and n.endswith(":scale")))
+        scales=tuple(n for n in names if n.startswith("instrument:") and n.endswith(":scale")),
+        constrained=chosen)
+
+
+def datum_defect(adjustment, network):
+    """The motions (names) the network's observations and held points leave free; empty if it has a datum."""
+    return plane_motions(adjustment, adjustment.start_vector(), network)[1]
 
 
 def datum_reason(adjustment):
     """The sentence for a singular network without a datum (None if it has one): what is free, and the remedies."""
-    _, defect = plane_motions(adjustment, adjustment.start_vector(), network_blocks(adjustment))
+    defect = datum_defect(adjustment, network_blocks(adjustment))
     if not defect:
         return None
     scale = "; a distance fixes the scale" if "scale" in defect else ""

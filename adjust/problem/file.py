@@ -5,6 +5,7 @@ A problem file (TOML, or JSON of the same structure) holds::
     title = "…"                       # optional
     sigma0 = 1.0                      # optional a-priori σ0
     datum = "inner"                   # optional: a free survey network in the inner-constraint datum
+    datum_points = ["A", "B"]         # optional with it: the points whose minimum norm fixes it (default all)
     [[landmarks]]                     # map points, metres, x east, y north (a survey network may have none)
     id = "A"
     xy = [-2691.0, -1631.0]
@@ -262,6 +263,10 @@ class Problem:
     instruments: dict[str, Instrument] = field(default_factory=dict)
     #: "inner": a survey network without datum solved in the inner-constraint datum (:mod:`adjust.engine.datum`)
     datum: str | None = None
+    #: what reading the file dropped, one line each (a ``.gkf``'s observations of unused points, as Gama drops them)
+    notes: tuple = ()
+    #: the points (ids) of the inner constraints — Gama's constrained points; empty: every adjusted point
+    datum_points: tuple = ()
     #: the DEM the file names (``dem = …``; :class:`adjust.problem.dem.Terrain`), None without one
     terrain: Any = None
     #: the landmarks whose height came from that DEM (ids, in file order)
@@ -281,7 +286,7 @@ class Problem:
 
 
 def load(path: str | os.PathLike[str]) -> Problem:
-    """Read and validate a problem file (``.toml`` or ``.json``).
+    """Read and validate a problem file (``.toml``, ``.json``, or GNU Gama's ``.gkf``: :mod:`adjust.problem.gama`).
 
     Raises
     ------
@@ -305,18 +310,26 @@ def load(path: str | os.PathLike[str]) -> Problem:
         raise ProblemError(f"{name}: no such file") from None
     except OSError as exc:
         raise ProblemError(f"{name}: cannot read ({exc.strerror})") from None
-    return loads(text, name, "json" if file.suffix.lower() == ".json" else "toml", base=file.parent)
+    kind = {".json": "json", ".gkf": "gkf"}.get(file.suffix.lower(), "toml")
+    return loads(text, name, kind, base=file.parent)
 
 
 def loads(text, source="<problem>", kind="toml", base=None, files=True):
     """Read and validate a problem file's text (bytes or str), as :func:`load` does with a file's.
 
-    ``kind`` is "toml" or "json"; ``source`` names the problem in messages; ``base`` and ``files`` as
+    ``kind`` is "toml", "json" or "gkf"; ``source`` names the problem in messages; ``base`` and ``files`` as
     in :func:`from_dict`.  ``adjust serve`` parses the page's problem with it (``files=False``), so the
     page and ``adjust solve`` read the same text the same way.  ``source_sha256`` is the SHA-256 of the
     text's bytes (a str as UTF-8): of the file, or of the page's problem file as its export writes it.
     """
-    problem = from_dict(parse(text, source, kind), source=source, base=base, files=files)
+    notes = []
+    if kind == "gkf":
+        from adjust.problem.gama import gkf_to_dict
+
+        mapping, notes = gkf_to_dict(text, source)
+    else:
+        mapping = parse(text, source, kind)
+    problem = replace(from_dict(mapping, source=source, base=base, files=files), notes=tuple(notes))
     data = text if isinstance(text, bytes) else text.encode("utf-8", "surrogatepass")
     return replace(problem, source_sha256=hashlib.sha256(data).hexdigest())
 
@@ -527,7 +540,7 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
     surveyed = any(k in data for k in SECTIONS)
     # a survey network may consist of stations only (a free network, or one held by [[positions]])
     rd.keys(data, "problem", required=() if surveyed else ("landmarks",),
-            optional=("landmarks", "title", "sigma0", "stations", "photos", "instruments", "datum",
+            optional=("landmarks", "title", "sigma0", "stations", "photos", "instruments", "datum", "datum_points",
                       "landmark_covariance") + SECTIONS)
     if "photos" not in data and not any(k in data for k in SECTIONS):
         rd.fail("problem", "missing field 'photos' (or survey observations: " + ", ".join(SECTIONS) + ")")
@@ -630,6 +643,7 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
     datum = data.get("datum")
     if datum is not None and datum != "inner":
         rd.fail("datum", f"expected 'inner' (inner constraints: a free network), got {_show(datum)}")
+    datum_points = _datum_points(rd, data, datum, set(stations) | set(landmarks))
     instruments = parse_instruments(rd, data)
     survey = parse_survey(rd, data, set(stations) | set(landmarks), instruments)
     used = {photo.station for photo in photos} | {p for s in survey for pts in s.points for p in pts}
@@ -641,9 +655,26 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
     problem = Problem(landmarks=landmarks, photos=tuple(photos), stations=stations,
                       sigma0=sigma0, title=title, source=source, survey=survey,
                       landmark_covariances=landmark_covariances, georeference=georeference,
-                      instruments=instruments, datum=datum, terrain=terrain, terrain_heights=terrain_heights)
+                      instruments=instruments, datum=datum, datum_points=datum_points, terrain=terrain, terrain_heights=terrain_heights)
     _check_counts(rd, problem)
     return problem
+
+
+def _datum_points(rd, data, datum, points):
+    """The ids of ``datum_points`` (needs ``datum = "inner"``), each a point of the problem, none twice."""
+    if "datum_points" not in data:
+        return ()
+    if datum != "inner":
+        rd.fail("datum_points", "needs datum = 'inner' (the points whose minimum norm is the datum)")
+    value = data["datum_points"]
+    if not isinstance(value, list) or not value or not all(isinstance(v, str) for v in value):
+        rd.fail("datum_points", f"expected a non-empty list of point ids, got {_show(value)}")
+    for i, ident in enumerate(value):
+        if ident not in points:
+            rd.fail(f"datum_points[{i}]", f"no point {ident!r} in the problem")
+        if ident in value[:i]:
+            rd.fail(f"datum_points[{i}]", f"{ident!r} is named twice")
+    return tuple(value)
 
 
 def _list_or_empty(value):

@@ -1,0 +1,430 @@
+"""GNU Gama's network files (``.gkf``, the XML input of gama-local) read into the problem format.
+
+:func:`gkf_to_dict` turns the XML into the mapping of a problem file (the TOML schema of
+:mod:`adjust.problem.file` and :mod:`adjust.problem.survey`), which :func:`adjust.problem.file.from_dict`
+then validates like any other; so a ``.gkf`` and the TOML it converts to give the same problem.
+Gama's conventions (its manual, "gama-local input data format", GNU Gama 2.x), converted here and only here:
+
+* **axes** ``axes-xy``: ``ne`` (default; x north, y east), ``sw``, ``es``, ``wn`` (left-handed) and ``en``,
+  ``nw``, ``se``, ``ws`` (right-handed) name where x and y point; coordinates become east, north
+  (``AXES``) and their covariances Σ_EN = T Σ_xy Tᵀ;
+* **angles** ``angles="left-handed"`` (default): directions, angles and azimuths grow clockwise, as ours;
+  ``right-handed``: counter-clockwise, so each value v becomes −v (mod 400 gon); azimuths are from north;
+* **units**: angles in gon with σ in cc (1e-4 gon), or a ``d-m-s`` string (degrees) with σ in
+  arcseconds; distances in m with σ in mm; observed coordinates in m with covariances in mm²;
+* **σ**: an observation's ``stdev``, else its ``<obs>``'s ``<cov-mat>`` (upper band by rows), else the
+  default of ``<points-observations>`` (``distance-stdev = "a b c"``: σ = a + b·D^c mm, D in km);
+  ``sigma-apr`` is only Gama's unit of weight (p = σ_apr²/σ²), so σ̂0 here is Gama's σ̂0 / σ_apr;
+* **points**: a point to adjust without x, y gets approximate coordinates from the observations
+  (:mod:`adjust.models.approximate`); ``fix`` holds coordinates (upper and lower case alike); ``adj`` estimates them, upper case
+  marking Gama's *constrained* points, whose minimum norm is the datum of a free network
+  (``datum = "inner"`` with ``datum_points``); a point with neither is unused, and observations that reach
+  it are dropped with a note, as Gama does.
+
+Messages name an element by its XPath (``points-observations/obs[3]/direction[2]``: the second
+direction of the third ``<obs>``).  What the problem format cannot hold yet is refused, naming the element: heights and 3-D observations
+(``<s-distance>``, ``<z-angle>``, ``<height-differences>``, ``<vectors>``, z coordinates to adjust), a
+covariance that correlates observations of different kinds
+or of different points, and a direction repeated in one set.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import xml.etree.ElementTree as ElementTree
+
+import numpy as np
+
+from adjust.errors import ProblemError
+
+__all__ = ["gkf_to_dict", "AXES"]
+
+#: (E, N) = T (x, y) for each of Gama's axes-xy values
+AXES = {
+    "ne": ((0, 1), (1, 0)), "en": ((1, 0), (0, 1)),
+    "sw": ((0, -1), (-1, 0)), "ws": ((-1, 0), (0, -1)),
+    "es": ((1, 0), (0, -1)), "se": ((0, 1), (-1, 0)),
+    "wn": ((-1, 0), (0, 1)), "nw": ((0, -1), (1, 0)),
+}
+_DMS = re.compile(r"^([+-]?)(\d+)-(\d+)-(\d+(?:\.\d*)?)$")
+_ANGULAR = ("direction", "angle", "azimuth")
+_UNSUPPORTED = {"s-distance": "slope distances", "z-angle": "zenith angles", "dh": "height differences",
+                "height-differences": "height differences", "vectors": "3-D vectors"}
+
+
+def _local(tag):
+    return tag.rsplit("}", 1)[-1]
+
+
+class _Gkf:
+    """One file's conversion: its conventions, points and the sections of the problem mapping."""
+
+    def __init__(self, source):
+        self.source = source
+        self.notes = []
+        self.sections = {k: [] for k in ("landmarks", "stations", "directions", "angles", "azimuths",
+                                         "distances", "positions")}
+
+    def fail(self, where, message):
+        raise ProblemError(f"{self.source}: {where}: {message}")
+
+    def number(self, element, name, where):
+        text = element.get(name)
+        try:
+            value = float(text)
+        except (TypeError, ValueError):
+            self.fail(where, f"{name} = {text!r} is not a number")
+        if not math.isfinite(value):
+            self.fail(where, f"{name} = {text!r} is not a finite number")
+        return value
+
+    def angle(self, element, where):
+        """(value, unit): a gon value as given, or a d-m-s string in degrees."""
+        text = (element.get("val") or "").strip()
+        match = _DMS.match(text)
+        if match:
+            sign, d, m, s = match.groups()
+            if int(m) >= 60 or float(s) >= 60:
+                self.fail(where, f"val = {text!r}: minutes and seconds must be below 60")
+            value = int(d) + int(m) / 60 + float(s) / 3600
+            return (-value if sign == "-" else value), "deg"
+        return self.number(element, "val", where), "gon"
+
+    def read(self, root):
+        if _local(root.tag) != "gama-local":
+            self.fail(_local(root.tag), "not a gama-local file (its root element must be <gama-local>)")
+        networks = [e for e in root if _local(e.tag) == "network"]
+        if len(networks) != 1:
+            self.fail("gama-local", f"expected one <network>, found {len(networks)}")
+        network = networks[0]
+        axes = network.get("axes-xy", "ne")
+        if axes not in AXES:
+            self.fail("network", f"axes-xy = {axes!r}: expected one of {', '.join(AXES)}")
+        self.transform = np.array(AXES[axes], dtype=float)
+        handed = network.get("angles", "left-handed")
+        if handed not in ("left-handed", "right-handed"):
+            self.fail("network", f"angles = {handed!r}: expected 'left-handed' or 'right-handed'")
+        self.sign = 1.0 if handed == "left-handed" else -1.0
+        descriptions = [" ".join((e.text or "").split()) for e in network if _local(e.tag) == "description"]
+        self.title = (descriptions[0][:200] if descriptions and descriptions[0] else None)
+        self.points = {}
+        blocks = [e for e in network if _local(e.tag) == "points-observations"]
+        if not blocks:
+            self.fail("network", "no <points-observations>")
+        for block in blocks:
+            self.defaults(block)
+            for element in block:
+                if _local(element.tag) == "point":
+                    self.point(element)
+                elif _local(element.tag) == "coordinates":     # its points may be declared (adj, fix) there
+                    for item in element:
+                        if _local(item.tag) == "point" and (item.get("adj") or item.get("fix")):
+                            self.point(item)
+        self.constrained = [p for p, info in self.points.items() if info["role"] == "constrained"]
+        for block in blocks:
+            self.defaults(block)
+            for element, where in _paths(block, "points-observations"):
+                tag = _local(element.tag)
+                if tag == "obs":
+                    self.cluster(element, where)
+                elif tag == "coordinates":
+                    self.coordinates(element, where)
+                elif tag in _UNSUPPORTED:
+                    self.fail(where, f"{_UNSUPPORTED[tag]} are not supported yet (2-D networks only)")
+                elif tag != "point":
+                    self.fail(where, f"unknown element <{tag}>")
+        return self.mapping()
+
+    def defaults(self, block):
+        self.default = {}
+        for name, kind in (("direction-stdev", "direction"), ("angle-stdev", "angle"),
+                           ("azimuth-stdev", "azimuth")):
+            if block.get(name) is not None:
+                self.default[kind] = self.number(block, name, f"points-observations.{name}")
+        if block.get("distance-stdev") is not None:
+            parts = block.get("distance-stdev").split()
+            try:
+                abc = [float(p) for p in parts] + [0.0, 1.0][len(parts) - 1:]
+            except ValueError:
+                abc = []
+            if not 1 <= len(parts) <= 3 or len(abc) != 3 or not all(map(math.isfinite, abc)):
+                self.fail("points-observations.distance-stdev",
+                          f"expected 'a [b [c]]' (σ = a + b·D^c mm, D in km), got {block.get('distance-stdev')!r}")
+            self.default["distance"] = tuple(abc)
+        if block.get("zenith-angle-stdev") is not None:
+            self.default["z-angle"] = self.number(block, "zenith-angle-stdev", "points-observations")
+
+    def point(self, element):
+        ident = element.get("id")
+        where = f"point {ident!r}"
+        if not ident:
+            self.fail("point", "missing attribute 'id'")
+        fix, adj = element.get("fix", ""), element.get("adj", "")
+        for name, value in (("fix", fix), ("adj", adj)):
+            if value not in ("", "xy", "XY", "z", "Z", "xyz", "XYZ", "xyZ", "XYz"):
+                self.fail(where, f"{name} = {value!r}: expected xy, XY, z, Z, xyz, XYZ, xyZ or XYz")
+        if "z" in adj.lower() and "z" not in fix.lower():
+            self.fail(where, f"adj = {adj!r}: heights to adjust are not supported yet (2-D networks only)")
+        xy = None
+        if element.get("x") is not None or element.get("y") is not None:
+            gx, gy = self.number(element, "x", where), self.number(element, "y", where)
+            xy = [float(v) for v in self.transform @ [gx, gy]]
+        info = self.points.setdefault(ident, {"xy": None, "role": "unused"})
+        if xy is not None:
+            info["xy"] = xy
+        if "xy" in fix.lower():
+            info["role"] = "fixed"
+        elif adj:
+            if "xy" in adj.lower():
+                info["role"] = "constrained" if "XY" in adj else "free"
+        if info["role"] == "fixed" and info["xy"] is None:
+            self.fail(where, "fix = 'xy' without coordinates x, y")
+
+    def used(self, where, *points):
+        """Whether the points are in the adjustment; a note names an observation of an unused point."""
+        missing = [p for p in points if self.points.get(p, {}).get("role", "unused") == "unused"]
+        if missing:
+            self.notes.append(f"{where}: dropped (point {missing[0]!r} is neither fixed nor adjusted), as GNU Gama "
+                              f"drops it")
+        return not missing
+
+    def sigma(self, element, kind, where, value=None, unit="gon"):
+        """σ in the unit the problem file gives it: gon, deg or m."""
+        if element.get("stdev") is not None:
+            raw = self.number(element, "stdev", where)
+        elif kind == "distance" and kind in self.default:
+            a, b, c = self.default[kind]
+            raw = a + b * (value / 1000.0) ** c
+        elif kind in self.default:
+            raw = self.default[kind]
+        else:
+            return None
+        if raw <= 0:
+            self.fail(where, f"stdev {raw:g} is not positive")
+        return raw * _scale(kind, unit)
+
+    def cluster(self, element, where):
+        station = element.get("from")
+        rows, matrix = [], None
+        for obs, here in _paths(element, where):
+            tag = _local(obs.tag)
+            if tag == "cov-mat":
+                matrix = self.band_matrix(obs, here)
+            elif tag in _UNSUPPORTED:
+                self.fail(here, f"{_UNSUPPORTED[tag]} are not supported yet (2-D networks only)")
+            elif tag in ("direction", "distance", "angle", "azimuth"):
+                rows.append((tag, obs, here))
+            else:
+                self.fail(here, f"unknown element <{tag}>")
+        variances = self.cluster_covariance(rows, matrix, where)
+        directions = [(obs, here, variances[i]) for i, (tag, obs, here) in enumerate(rows) if tag == "direction"]
+        if directions:
+            self.direction_set(station, directions, where)
+        for i, (tag, obs, here) in enumerate(rows):
+            if tag == "direction":
+                continue
+            start = obs.get("from", station)
+            if not start:
+                self.fail(here, "no standpoint: give from in <obs> or in the observation")
+            if tag == "angle":
+                ends = [obs.get("bs"), obs.get("fs")]
+                if not all(ends):
+                    self.fail(here, "an angle needs bs and fs")
+                if not self.used(here, start, *ends):
+                    continue
+                value, unit = self.angle(obs, here)
+                entry = {"at": start, "from": ends[0], "to": ends[1], "value": _turn(self.sign * value, unit),
+                         "unit": unit}
+            else:
+                target = obs.get("to")
+                if not target:
+                    self.fail(here, f"a {tag} needs to")
+                if not self.used(here, start, target):
+                    continue
+                if tag == "distance":
+                    value, unit = self.number(obs, "val", here), "m"
+                    entry = {"from": start, "to": target, "value": value}
+                else:
+                    value, unit = self.angle(obs, here)
+                    entry = {"from": start, "to": target, "value": _turn(self.sign * value, unit), "unit": unit}
+            sigma = self.sigma(obs, tag, here, value, unit) if variances[i] is None \
+                else math.sqrt(variances[i]) * _scale(tag, unit)
+            if sigma is None:
+                self.fail(here, f"no standard deviation (stdev, a <cov-mat> or {tag}-stdev)")
+            entry["sigma"] = sigma
+            self.sections[tag + "s"].append(entry)
+
+    def direction_set(self, station, directions, where):
+        if not station:
+            self.fail(where, "directions need the standpoint in <obs from=…>")
+        kept = [(obs, here, var) for obs, here, var in directions if self.used(here, station, obs.get("to") or "")]
+        if not self.used(where, station) or not kept:
+            return
+        if len(kept) == 1:
+            self.notes.append(f"{where}: a set of one direction dropped (its orientation takes it whole: no "
+                              f"redundancy)")
+            return
+        targets = [obs.get("to") for obs, _, _ in kept]
+        for (obs, here, _), target in zip(kept, targets):
+            if not target:
+                self.fail(here, "a direction needs to")
+        repeated = [t for i, t in enumerate(targets) if t in targets[:i]]
+        if repeated:
+            self.fail(where, f"direction to {repeated[0]!r} twice in one set (not supported yet)")
+        values, sigmas = {}, []
+        for obs, here, var in kept:
+            value, unit = self.angle(obs, here)
+            values[obs.get("to")] = _turn(self.sign * (value if unit == "gon" else value * 400 / 360), "gon")
+            sigma = math.sqrt(var) * _scale("direction", unit) if var is not None \
+                else self.sigma(obs, "direction", here, unit=unit)
+            if sigma is None:
+                self.fail(here, "no standard deviation (stdev, a <cov-mat> or direction-stdev)")
+            sigmas.append(sigma * (1.0 if unit == "gon" else 400 / 360))
+        entry = {"station": station, "set": f"{where.rsplit('/', 1)[-1]}", "unit": "gon", "values": values}
+        if self.set_covariance is not None and len(kept) == len(directions):
+            entry["cov"] = self.set_covariance.tolist()
+        elif len(set(sigmas)) == 1:
+            entry["sigma"] = sigmas[0]
+        else:
+            entry["cov"] = np.diag(np.square(sigmas)).tolist()
+        self.sections["directions"].append(entry)
+
+    def cluster_covariance(self, rows, matrix, where):
+        """The variances (Gama's units) of a cluster's observations from its <cov-mat> (None each without one).
+
+        Correlations are kept among the directions of the set (``self.set_covariance``, in gon²); any other
+        correlation is refused.
+        """
+        self.set_covariance = None
+        if matrix is None:
+            return [None] * len(rows)
+        if len(matrix) != len(rows):
+            self.fail(where, f"<cov-mat> has dimension {len(matrix)} for {len(rows)} observations")
+        kinds = [tag for tag, _, _ in rows]
+        for i in range(len(rows)):
+            for j in range(i + 1, len(rows)):
+                if matrix[i, j] != 0 and not (kinds[i] == kinds[j] == "direction"):
+                    self.fail(where, f"<cov-mat> correlates {_article(kinds[i])} with {_article(kinds[j])} "
+                                     f"(correlated clusters are not supported yet beyond one set of directions)")
+        index = [i for i, k in enumerate(kinds) if k == "direction"]
+        if index and np.any(matrix[np.ix_(index, index)] - np.diag(np.diag(matrix)[index])):
+            units = {self.angle(rows[i][1], rows[i][2])[1] for i in index}
+            factor = 1e-4 if units == {"gon"} else None
+            if factor is None:
+                self.fail(where, "correlated directions must all be in gon")
+            self.set_covariance = matrix[np.ix_(index, index)] * factor ** 2
+        return [float(matrix[i, i]) for i in range(len(rows))]
+
+    def band_matrix(self, element, where):
+        try:
+            dim, band = int(element.get("dim", "")), int(element.get("band", ""))
+            values = [float(v) for v in (element.text or "").split()]
+        except ValueError:
+            self.fail(where, "dim and band must be integers and the entries numbers")
+        if dim < 1 or not 0 <= band < dim:
+            self.fail(where, f"dim = {dim}, band = {band}: expected dim ≥ 1 and 0 ≤ band < dim")
+        expected = sum(min(band + 1, dim - i) for i in range(dim))
+        if len(values) != expected or not all(map(math.isfinite, values)):
+            self.fail(where, f"expected {expected} finite numbers for dim = {dim}, band = {band}, got {len(values)}")
+        matrix = np.zeros((dim, dim))
+        it = iter(values)
+        for i in range(dim):
+            for j in range(i, min(dim, i + band + 1)):
+                matrix[i, j] = matrix[j, i] = next(it)
+        return matrix
+
+    def coordinates(self, element, where):
+        points, matrix = [], None
+        for item, here in _paths(element, where):
+            tag = _local(item.tag)
+            if tag == "point":
+                ident = item.get("id")
+                if not ident or item.get("x") is None or item.get("y") is None:
+                    self.fail(here, "an observed point needs id, x and y (2-D networks only)")
+                points.append((ident, self.number(item, "x", where), self.number(item, "y", where)))
+            elif tag == "cov-mat":
+                matrix = self.band_matrix(item, f"{where}/cov-mat")
+            else:
+                self.fail(here, f"unknown element <{tag}>")
+        if matrix is None or len(matrix) != 2 * len(points):
+            self.fail(where, f"observed coordinates need a <cov-mat> of dimension {2 * len(points)}")
+        for i, (ident, gx, gy) in enumerate(points):
+            block = matrix[2 * i:2 * i + 2, 2 * i:2 * i + 2]
+            others = np.delete(matrix[2 * i:2 * i + 2], [2 * i, 2 * i + 1], axis=1)
+            if np.any(others):
+                self.fail(where, f"<cov-mat> correlates the observed coordinates of {ident!r} with another point's "
+                                 f"(not supported yet)")
+            if not self.used(f"{where}/point {ident!r}", ident):
+                continue
+            cov = self.transform @ block @ self.transform.T * 1e-6
+            self.sections["positions"].append({"point": ident, "xy": [float(v) for v in self.transform @ [gx, gy]],
+                                               "cov": cov.tolist()})
+
+    def mapping(self):
+        data = {}
+        if self.title:
+            data["title"] = self.title
+        for ident, info in self.points.items():
+            if info["role"] == "fixed":
+                self.sections["landmarks"].append({"id": ident, "xy": info["xy"], "fixed": True})
+            elif info["role"] in ("free", "constrained"):
+                self.sections["stations"].append({"id": ident, **({"xy0": info["xy"]} if info["xy"] else {})})
+        if self.constrained:
+            data["datum"] = "inner"
+            data["datum_points"] = self.constrained
+        data.update({k: v for k, v in self.sections.items() if v})
+        if not self.sections["landmarks"] and not any(k in data for k in ("directions", "angles", "azimuths",
+                                                                          "distances", "positions")):
+            data["landmarks"] = []       # a file of points only: from_dict names what is missing
+        return data
+
+
+def _scale(kind, unit):
+    """The factor from Gama's σ unit to the problem file's: cc → gon, arcsecond → degree, mm → m."""
+    if kind == "distance":
+        return 1e-3
+    return 1e-4 if unit == "gon" else 1 / 3600
+
+
+def _turn(value, unit):
+    """An angle reduced to [0, full turn)."""
+    full = 400.0 if unit == "gon" else 360.0
+    return float(np.mod(value, full))
+
+
+def gkf_to_dict(text, source="<gkf>"):
+    """The problem mapping of a gama-local XML file (bytes or str), and notes on what was dropped.
+
+    Returns
+    -------
+    data : dict
+        The mapping :func:`adjust.problem.file.from_dict` validates.
+    notes : list of str
+        One line per observation dropped as GNU Gama drops it (to an unused point, a set of one direction).
+
+    Raises
+    ------
+    ProblemError
+        Not XML, not gama-local, or something the problem format cannot hold yet, naming the element.
+    """
+    try:
+        root = ElementTree.fromstring(text)
+    except ElementTree.ParseError as exc:
+        raise ProblemError(f"{source}: invalid XML: {exc}") from None
+    reader = _Gkf(source)
+    return reader.read(root), reader.notes
+
+
+def _paths(parent, where):
+    """(child, its XPath below ``where``: "obs[2]" the second <obs>, counted from 1 per tag) of each child."""
+    seen = {}
+    for child in parent:
+        tag = _local(child.tag)
+        seen[tag] = seen.get(tag, 0) + 1
+        yield child, f"{where}/{tag}[{seen[tag]}]"
+
+
+def _article(kind):
+    """'a distance', 'an angle', 'an azimuth'."""
+    return f"{'an' if kind[0] in 'aeiou' else 'a'} {kind}"

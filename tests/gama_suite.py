@@ -1,0 +1,407 @@
+"""GNU Gama's own test suite (``tests/data/gama-local/``, see tests/data/README.md) against this program.
+
+Each network's ``.gkf`` is read by :mod:`adjust.problem.gama`; Gama's adjustment of it (``.xml``) gives the
+printed numbers.  Two comparisons per network:
+
+* **one step from Gama's point** (:func:`one_step`): Gama stops iterating when its step is below ``tol-abs``, so
+  its printed result is one Gauss-Newton step from its printed ``<approximate>`` coordinates.  The same step
+  here — our reader's observations and weights, our models and their Jacobians, Gama's constrained-point datum
+  as a bordered system — must give Gama's adjusted coordinates, σ̂0 and covariance to the digits it prints,
+  within what the rounding of its printed start (6 decimals) can change (:func:`compare_one_step`);
+* **our own adjustment** (``adjust.solve`` of the ``.gkf``, our approximate coordinates, iterated to
+  convergence): how far its coordinates are from Gama's (:func:`compare_solution`), which Gama's early stop
+  explains (the second-order remainder of its last step).
+
+``python tests/gama_suite.py`` prints the table of docs/validation.md.
+"""
+
+from __future__ import annotations
+
+import sys
+import xml.etree.ElementTree as ElementTree
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+import adjust
+from adjust.engine.datum import plane_motions
+from adjust.errors import ProblemError, SolveError
+from adjust.location.survey import network_blocks
+from adjust.problem.gama import AXES
+
+DATA = Path(__file__).parent / "data" / "gama-local"
+#: Gama prints its approximate coordinates to 6 decimals: each is within this of the one it used [m]
+PRINTED_START = 5e-7
+RIGHT_HANDED = ("en", "nw", "se", "ws")
+EPS = np.finfo(float).eps
+
+
+def half_unit(printed):
+    """Half a unit of the last digit of a printed number ("4.2293878e+02" → 5e-6; "319.959736" → 5e-7)."""
+    mantissa, _, exponent = printed.strip().lower().partition("e")
+    decimals = len(mantissa.partition(".")[2])
+    return 0.5 * 10.0 ** (int(exponent or 0) - decimals)
+
+
+def networks():
+    """The names (paths below DATA without ``.gkf``) of every network of the suite, sorted."""
+    return sorted(str(p.relative_to(DATA).with_suffix("")) for p in DATA.rglob("*.gkf"))
+
+
+@dataclass(frozen=True)
+class GamaResult:
+    """What Gama printed: points in its axes [m], the covariance [mm²] with its printed strings, σ0, r."""
+
+    axes: str
+    adjusted: dict          # {id: (x, y)} as printed strings, in <adjusted> order
+    approximate: dict       # {id: (x, y)} as printed strings
+    covariance: np.ndarray  # the printed band, full, over x, y of each adjusted point then the orientations
+    covariance_text: list   # the printed strings, in the same full layout (None outside the band)
+    sigma_apriori: str
+    sigma_aposteriori: str
+    used: str               # "aposteriori" or "apriori": the σ0 of the printed covariance
+    dof: int
+    heights: bool           # whether Gama adjusted any height
+
+
+def _text(element, path):
+    found = element.find(path)
+    return None if found is None else (found.text or "").strip()
+
+
+def read_result(path):
+    """:class:`GamaResult` of Gama's XML output."""
+    root = ElementTree.parse(path).getroot()
+    for element in root.iter():
+        element.tag = element.tag.rsplit("}", 1)[-1]
+    general = root.find("network-general-parameters")
+
+    def points(section):
+        out = {}
+        for point in root.findall(f"coordinates/{section}/point"):
+            values = {child.tag.lower(): (child.text or "").strip() for child in point}
+            if "x" in values:
+                out[values["id"]] = (values["x"], values["y"])
+        return out
+
+    heights = any(child.tag.lower() == "z" for point in root.findall("coordinates/adjusted/point") for child in point)
+    cov = root.find("coordinates/cov-mat")
+    dim, band = int(_text(cov, "dim")), int(_text(cov, "band"))
+    numbers = [f.text.strip() for f in cov.findall("flt")]
+    matrix, text = np.zeros((dim, dim)), [[None] * dim for _ in range(dim)]
+    it = iter(numbers)
+    for i in range(dim):
+        for j in range(i, min(dim, i + band + 1)):
+            value = next(it)
+            matrix[i, j] = matrix[j, i] = float(value)
+            text[i][j] = text[j][i] = value
+    return GamaResult(general.get("axes-xy", "ne"), points("adjusted"), points("approximate"), matrix, text,
+                      _text(root, "network-processing-summary/standard-deviation/apriori"),
+                      _text(root, "network-processing-summary/standard-deviation/aposteriori"),
+                      _text(root, "network-processing-summary/standard-deviation/used"),
+                      int(_text(root, "network-processing-summary/project-equations/degrees-of-freedom")), heights)
+
+
+def load(name):
+    """Our problem of a network (ProblemError when the reader refuses it)."""
+    return adjust.load(DATA / f"{name}.gkf")
+
+
+def to_gama(gama, xy):
+    """Our east, north [m] in Gama's axes: (x, y) = Tᵀ (E, N)."""
+    return np.asarray(AXES[gama.axes], dtype=float).T @ np.asarray(xy, dtype=float)
+
+
+def to_gama_covariance(gama, cov):
+    """An east-north covariance of m points (2m × 2m, [m²]) as Gama prints it [mm²]: in its axes, and for
+    right-handed axes with x–y covariances of the opposite sign (Gama prints them in its internal
+    left-handed system)."""
+    m = len(cov) // 2
+    t = np.kron(np.eye(m), np.asarray(AXES[gama.axes], dtype=float))    # (E, N) of each point = t (x, y)
+    out = t.T @ np.asarray(cov) @ t * 1e6
+    return out * (np.kron(np.ones((m, m)), [[1, -1], [-1, 1]]) if gama.axes in RIGHT_HANDED else 1)
+
+
+@dataclass(frozen=True)
+class OneStep:
+    """One Gauss-Newton step from a start: coordinates in Gama's axes [m], σ̂0/σ0, the covariance as Gama prints
+    it [mm²] (x, y of the adjusted points in its order), r, and κ of the system solved."""
+
+    coordinates: np.ndarray  # (m, 2)
+    ratio: float
+    covariance: np.ndarray   # (2m, 2m)
+    redundancy: int
+    condition: float
+    step: float              # the largest coordinate change [m]
+
+
+def _with_gama_start(problem, gama):
+    start = {p: from_gama(gama, xy) for p, xy in gama.approximate.items() if p in problem.stations}
+    return replace(problem, stations={sid: replace(st, xy0=start.get(sid, st.xy0)) for sid, st in
+                                      problem.stations.items()})
+
+
+def from_gama(gama, printed):
+    """Gama's printed (x, y) as our east, north [m]."""
+    return np.asarray(AXES[gama.axes], dtype=float) @ np.array([float(v) for v in printed])
+
+
+class Linearised:
+    """A network's adjustment at Gama's printed start, and the one step from any start near it.
+
+    The datum of a network with constrained points (``datum_points``) is Gama's: the step δ that minimises
+    Σ δx² + δy² over them, i.e. the bordered system [[N, C], [Cᵀ, 0]] (C the datum motions on those points),
+    whose inverse's upper-left block is the cofactor matrix in that datum.
+    """
+
+    def __init__(self, problem, gama, ours=False):
+        self.problem, self.gama = (problem if ours else _with_gama_start(problem, gama)), gama
+        self.adjustment, _ = adjust.build_adjustment(self.problem)
+        self.x0 = self.adjustment.start_vector()
+        u = self.adjustment.n_parameters
+        self.blocks = [f"station:{p}" for p in gama.adjusted]
+        self.cols = np.concatenate([np.arange(u)[self.adjustment.columns[b]] for b in self.blocks])
+
+    def step(self, x0):
+        adjustment, gama = self.adjustment, self.gama
+        misclosure, design = adjustment.linearize(x0)
+        normal, right = design.T @ design, design.T @ misclosure
+        u = adjustment.n_parameters
+        motions = np.zeros((u, 0))
+        if self.problem.datum == "inner":
+            network = network_blocks(adjustment, self.problem)
+            motions, _ = plane_motions(adjustment, x0, network)
+        k = motions.shape[1]
+        if k:
+            conditions = np.zeros_like(motions)
+            for block in network.points:
+                if network.constrained is None or block in network.constrained:
+                    conditions[adjustment.columns[block]] = motions[adjustment.columns[block]]
+            system = np.block([[normal, conditions], [conditions.T, np.zeros((k, k))]])
+            inverse = np.linalg.inv(system)
+            delta = (inverse @ np.concatenate([right, np.zeros(k)]))[:u]
+            cofactor = inverse[:u, :u]
+        else:
+            system = normal
+            delta = np.linalg.solve(normal, right)
+            cofactor = np.linalg.inv(normal)
+        residual = design @ delta - misclosure
+        redundancy = adjustment.redundancy + k
+        self.gain = float(np.linalg.norm(cofactor @ design.T, 2))    # ‖Q Ãᵀ‖₂: whitened misclosures → step
+        ratio = float(np.sqrt(residual @ residual / redundancy)) if redundancy else np.nan
+        values = adjustment.block_values(x0 + delta)
+        coordinates = np.array([to_gama(gama, values[b]) for b in self.blocks])
+        # Gama's printed covariance is σ̂0² Q with "aposteriori" — also when r = 0, where it prints σ̂0 = 0
+        scale = (ratio ** 2 if redundancy else 0.0) if gama.used == "aposteriori" else 1.0
+        cov = to_gama_covariance(gama, scale * cofactor[np.ix_(self.cols, self.cols)])
+        return OneStep(coordinates, ratio, cov, redundancy, float(np.sqrt(np.linalg.cond(system))),
+                       float(np.abs(delta[self.cols]).max()))
+
+    def sensitivity(self, h=1e-4):
+        """|∂y/∂x0| summed over the start's coordinates (central differences, step h [m]) for y = the
+        coordinates, σ̂0/σ0 and the covariance: what a start wrong by δ in each coordinate can change, per δ."""
+        out = None
+        for col in self.cols:
+            plus, minus = self.x0.copy(), self.x0.copy()
+            plus[col] += h
+            minus[col] -= h
+            a, b = self.step(plus), self.step(minus)
+            parts = [np.abs(a.coordinates - b.coordinates) / (2 * h), abs(a.ratio - b.ratio) / (2 * h),
+                     np.abs(a.covariance - b.covariance) / (2 * h)]
+            out = parts if out is None else [o + p for o, p in zip(out, parts)]
+        return out
+
+
+def one_step(problem, gama):
+    """:class:`OneStep` from Gama's printed start."""
+    return Linearised(problem, gama).step(Linearised(problem, gama).x0)
+
+
+@dataclass(frozen=True)
+class Agreement:
+    """The largest differences from Gama's printed numbers over their bounds (≤ 1: agrees), and r."""
+
+    coordinates: float       # max |Δx| / bound
+    ratio: float             # |Δ(σ̂0/σ0)| / bound (0 when r = 0: Gama prints no σ̂0)
+    covariance: float        # max |ΔΣ_ij| / bound
+    dof: tuple               # (ours, Gama's)
+    largest: float           # max |Δx| [m]
+
+    @property
+    def agrees(self):
+        return max(self.coordinates, self.ratio, self.covariance) <= 1 and self.dof[0] == self.dof[1]
+
+
+def compare_one_step(problem, gama):
+    """:class:`Agreement` of one step from Gama's printed start with Gama's printed result.
+
+    Each bound is derived from the problem: Gama's printed start is within δ = 5e-7 m of the one it used in
+    each coordinate, which moves a result y by at most Σ_j |∂y/∂x0_j| δ (:meth:`Linearised.sensitivity`);
+    added: half a unit of Gama's last printed digit, and the round-off of two float64 solves,
+    16 ε (κ |step| + max |x|) (norm-wise) for coordinates and 16 ε κ² relative for σ̂0 and the covariance.
+    """
+    linear = Linearised(problem, gama)
+    ours = linear.step(linear.x0)
+    d_coordinates, d_ratio, d_cov = linear.sensitivity()
+    printed = np.array([[float(v) for v in gama.adjusted[p]] for p in gama.adjusted])
+    bound = PRINTED_START * d_coordinates + 16 * EPS * (ours.condition * ours.step + np.abs(printed).max()) + \
+        np.array([[half_unit(v) for v in gama.adjusted[p]] for p in gama.adjusted])
+    coordinates = np.abs(ours.coordinates - printed)
+    roundoff = 16 * EPS * ours.condition ** 2
+    ratio = 0.0
+    if ours.redundancy:
+        printed_ratio = float(gama.sigma_aposteriori) / float(gama.sigma_apriori)
+        ratio_bound = half_unit(gama.sigma_aposteriori) / float(gama.sigma_apriori) + PRINTED_START * d_ratio + \
+            roundoff * printed_ratio
+        ratio = abs(ours.ratio - printed_ratio) / ratio_bound
+    n = len(ours.covariance)
+    diagonal = np.sqrt(np.abs(np.diag(gama.covariance)[:n]))
+    worst_cov = 0.0
+    for i in range(n):
+        for j in range(n):
+            if gama.covariance_text[i][j] is None:
+                continue
+            cov_bound = half_unit(gama.covariance_text[i][j]) + PRINTED_START * d_cov[i, j] + \
+                roundoff * diagonal[i] * diagonal[j]
+            worst_cov = max(worst_cov, abs(ours.covariance[i, j] - gama.covariance[i, j]) / cov_bound)
+    return Agreement(float((coordinates / bound).max()), ratio, worst_cov, (ours.redundancy, gama.dof),
+                     float(coordinates.max()))
+
+
+@dataclass(frozen=True)
+class Converged:
+    """Our own adjustment (``adjust.solve``) against Gama's printed one, each difference over its bound."""
+
+    largest: float           # max |Δx| [m]
+    coordinates: float       # max |Δx| / bound
+    ratio: float             # |Δ(σ̂0/σ0)| / bound
+    covariance: float        # max |ΔΣ_ij| / bound
+    last_step: float         # Gama's own last step, max |x_adjusted − x_approximate| [m]
+    source: str              # how our start of the new points was made
+
+    @property
+    def agrees(self):
+        return max(self.coordinates, self.ratio, self.covariance) <= 1
+
+
+def compare_solution(problem, gama):
+    """:class:`Converged` of ``adjust.solve`` of the network with Gama's printed result.
+
+    Gama's result is F(x_G), one Gauss-Newton step F from its start x_G; ours is x̂ = F(x̂) (to our stopping
+    rule: one more step, ``step``, from it).  So |F(x_G) − x̂| ≤ Σ_j |∂F/∂x_j| Δ + ‖Q Ãᵀ‖₂ ‖h‖ + step, with
+    Δ = max |x_G − x̂| over the coordinates, ∂F/∂x at x̂ (:meth:`Linearised.sensitivity`: not zero when the
+    residuals are not, F' = −Q Σ p_i v_i ∇²f_i), and h the whitened second-order remainders over Δ: Δ²/s²
+    for an angle, direction or azimuth, Δ²/(2s) for a distance, s the shortest line at a new point
+    (tests/test_textbook.py).  σ̂0/σ0 and Gama's covariance likewise, by their sensitivities times Δ (plus
+    ‖h‖/√r for σ̂0: Gama's residuals are its linearised step's; twice that, relative, for σ̂0² Q).  Each adds half a unit of Gama's printed
+    digit and the round-off of two float64 solves.
+    """
+    solution = adjust.solve(problem)
+    ours = np.array([to_gama(gama, solution.stations[p].xy) for p in gama.adjusted])
+    printed = np.array([[float(v) for v in gama.adjusted[p]] for p in gama.adjusted])
+    approximate = np.array([[float(v) for v in gama.approximate[p]] for p in gama.adjusted])
+    delta = float(np.max(np.abs(ours - approximate)))
+    at_ours = Linearised(replace(problem, stations={sid: replace(st, xy0=solution.stations[sid].xy)
+                                                    if sid in solution.stations else st
+                                                    for sid, st in problem.stations.items()}), gama, ours=True)
+    step = at_ours.step(at_ours.x0)
+    d_coordinates, d_ratio, d_cov = at_ours.sensitivity()
+    known = {**{k: to_gama(gama, lm.xy) for k, lm in problem.landmarks.items()},
+             **{p: xy for p, xy in zip(gama.adjusted, ours)}}
+    shortest = min(np.linalg.norm(known[a] - known[b]) for a in gama.adjusted for b in known if a != b)
+    reach = delta * np.sqrt(2)          # the largest point displacement
+    remainders = np.array([(reach ** 2 / (2 * shortest) if s.kind == "distance" else
+                            0.0 if s.kind in ("position", "coordinate difference") else reach ** 2 / shortest ** 2)
+                           / np.sqrt(s.covariance[i, i]) for s in problem.survey for i in range(len(s.values))])
+    roundoff = 16 * EPS * step.condition ** 2
+    bound = d_coordinates * delta + at_ours.gain * np.linalg.norm(remainders) + step.step + \
+        16 * EPS * (step.condition * delta + np.abs(printed).max()) + \
+        np.array([[half_unit(v) for v in gama.adjusted[p]] for p in gama.adjusted])
+    difference = np.abs(ours - printed)
+    ratio, linearised = 0.0, 0.0
+    if step.redundancy:
+        printed_ratio = float(gama.sigma_aposteriori) / float(gama.sigma_apriori)
+        linearised = np.linalg.norm(remainders) / np.sqrt(step.redundancy)
+        ratio_bound = half_unit(gama.sigma_aposteriori) / float(gama.sigma_apriori) + d_ratio * delta + \
+            linearised + roundoff * printed_ratio
+        ratio = abs(solution.sigma0_post / solution.sigma0_prior - printed_ratio) / ratio_bound
+        linearised = 2 * linearised / printed_ratio if gama.used == "aposteriori" else 0.0   # in σ̂0², relative
+    blocks = [f"station:{p}" for p in gama.adjusted]
+    posterior = gama.used == "aposteriori"
+    result = solution.adjustment
+    if posterior and not step.redundancy:
+        cov = np.zeros((2 * len(blocks),) * 2)          # Gama prints σ̂0² Q with σ̂0 = 0
+    else:
+        cov = np.block([[result.covariance(a, b, posterior=posterior) for b in blocks] for a in blocks])
+    cov = to_gama_covariance(gama, cov)
+    n = len(cov)
+    diagonal = np.sqrt(np.abs(np.diag(gama.covariance)[:n]))
+    worst_cov = 0.0
+    for i in range(n):
+        for j in range(n):
+            if gama.covariance_text[i][j] is not None:
+                cov_bound = half_unit(gama.covariance_text[i][j]) + d_cov[i, j] * delta * (1 + reach / shortest) + \
+                    (linearised + roundoff) * diagonal[i] * diagonal[j]
+                worst_cov = max(worst_cov, abs(cov[i, j] - gama.covariance[i, j]) / cov_bound)
+    sources = sorted({info["source"] for sid, info in (solution.initial or {}).items() if sid in gama.adjusted})
+    return Converged(float(difference.max()), float((difference / bound).max()), float(ratio), worst_cov,
+                     float(np.max(np.abs(printed - approximate))), ", ".join(sources))
+
+
+#: networks whose file differs from another's only in form (no axes-xy: the default "ne", a rotation by 180°
+#: of "sw" that leaves every number in Gama's axes as it was; other <parameters>; a DOCTYPE), compared with
+#: that one's result
+SAME_AS = {"gama-local-nop": "gama-local", "gama-local-par": "gama-local", "gama-local-deprecated": "gama-local"}
+
+
+def input_axes(name):
+    """The axes-xy of a network file (Gama's default "ne" when it names none)."""
+    root = ElementTree.parse(DATA / f"{name}.gkf").getroot()
+    network = next(e for e in root if e.tag.rsplit("}", 1)[-1] == "network")
+    return network.get("axes-xy", "ne")
+
+
+def status(name):
+    """("refused", message) | ("no result", "") | ("compared", (Agreement, comparison)) of one network."""
+    try:
+        problem = load(name)
+    except ProblemError as exc:
+        return "refused", str(exc).split(": ", 1)[-1]
+    xml = DATA / f"{SAME_AS.get(name, name)}.xml"
+    if not xml.exists():
+        return "no result", ""
+    gama = replace(read_result(xml), axes=input_axes(name))
+    try:
+        solved = compare_solution(problem, gama)
+    except SolveError as exc:
+        solved = str(exc)
+    return "compared", (compare_one_step(problem, gama), solved)
+
+
+def table():
+    """The markdown table of docs/validation.md, one row per network."""
+    lines = ["| network | one step from Gama's start: max Δ coordinate [m] (/ its bound), Δ(σ̂0/σ0) / bound, "
+             "max ΔΣ / bound, r (ours, Gama's) | our converged adjustment: max Δ coordinate [m] (/ its bound), "
+             "Δ(σ̂0/σ0) / bound, max ΔΣ / bound; Gama's last step [m] |",
+             "|---|---|---|"]
+    for name in networks():
+        kind, detail = status(name)
+        if kind == "refused":
+            lines.append(f"| `{name}` | refused: {detail} | |")
+        elif kind == "no result":
+            lines.append(f"| `{name}` | read and solved; Gama's suite holds no result to compare | |")
+        else:
+            a, solved = detail
+            ours = f"cannot solve: {solved}" if isinstance(solved, str) else \
+                (f"{solved.largest:.1e} m ({solved.coordinates:.2f}), {solved.ratio:.2f}, {solved.covariance:.2f}; "
+                 f"{solved.last_step:.1e} m{'' if solved.agrees else ' **differs**'}")
+            same = f" (with `{SAME_AS[name]}`'s result)" if name in SAME_AS else ""
+            lines.append(f"| `{name}`{same} | {a.largest:.1e} m ({a.coordinates:.2f}), {a.ratio:.2f}, "
+                         f"{a.covariance:.2f}, r = {a.dof[0]}, {a.dof[1]}"
+                         f"{'' if a.agrees else ' **differs**'} | {ours} |")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    sys.stdout.write(table() + "\n")

@@ -1,0 +1,189 @@
+"""GNU Gama's network files (adjust/problem/gama.py): each convention on its own, and hostile files.
+
+Gama's own suite (tests/test_gama_suite.py) checks the whole against Gama's printed results; these tests
+take one convention at a time, comparing a file with another that says the same thing differently.
+"""
+
+import re
+
+import numpy as np
+import pytest
+
+import adjust
+from adjust.cli import main
+from adjust.errors import ProblemError
+from adjust.problem.gama import gkf_to_dict
+from gama_suite import DATA
+
+GROSSMANN = (DATA / "krumm/2D/Grossmann_Direction_fix.gkf").read_text()
+
+
+def solve_text(text, tmp_path, name="net.gkf"):
+    path = tmp_path / name
+    path.write_text(text)
+    return adjust.solve(adjust.load(path))
+
+
+def test_the_grossmann_file_is_the_example_in_the_toml_format(repo_root, tmp_path):
+    ours = adjust.solve(adjust.load(repo_root / "examples/directions_grossmann.toml"))
+    gkf = solve_text(GROSSMANN, tmp_path)
+    assert np.allclose(gkf.stations["P"].xy, ours.stations["P"].xy, rtol=0, atol=1e-9)
+    assert gkf.sigma0_post == pytest.approx(ours.sigma0_post, rel=1e-12)
+    assert gkf.redundancy == ours.redundancy == 8
+
+
+def _swap_xy(text):
+    """The same network with x and y exchanged (x north, y east: axes-xy "ne" instead of "en")."""
+    text = re.sub(r"x='([^']*)' y='([^']*)'", r"y='\1' x='\2'", text)
+    return text.replace('axes-xy="en"', 'axes-xy="ne"')
+
+
+def test_axes_ne_and_en_are_one_network(tmp_path):
+    en, ne = solve_text(GROSSMANN, tmp_path), solve_text(_swap_xy(GROSSMANN), tmp_path, "ne.gkf")
+    assert adjust.load(tmp_path / "ne.gkf").landmarks["A"].xy.tolist() == [9498.26, 78594.91]   # east, north
+    assert np.allclose(ne.stations["P"].xy, en.stations["P"].xy, rtol=0, atol=1e-9)
+
+
+def test_a_rotation_of_the_axes_rotates_the_coordinates_only(tmp_path):
+    # "ws" (x west, y south) is "en" turned by 180°: Gama's numbers negated, the same directions
+    text = re.sub(r"([xy])='([0-9.]+)'", lambda m: f"{m.group(1)}='-{m.group(2)}'", GROSSMANN)
+    ws = solve_text(text.replace('axes-xy="en"', 'axes-xy="ws"'), tmp_path, "ws.gkf")
+    assert np.allclose(ws.stations["P"].xy, solve_text(GROSSMANN, tmp_path).stations["P"].xy, rtol=0, atol=1e-9)
+
+
+def test_right_handed_angles_are_counter_clockwise(tmp_path):
+    def negate(match):
+        return f'val="{(400 - float(match.group(1))) % 400:.4f}"'
+    text = re.sub(r'val="([0-9.]+)"', negate, GROSSMANN).replace('angles="left-handed"', 'angles="right-handed"')
+    right = solve_text(text, tmp_path, "right.gkf")
+    left = solve_text(GROSSMANN, tmp_path)
+    assert np.allclose(right.stations["P"].xy, left.stations["P"].xy, rtol=0, atol=1e-9)
+    assert right.sigma0_post == pytest.approx(left.sigma0_post, rel=1e-9)
+
+
+POINTS = """
+  <point id="A" x="0" y="0" fix="xy"/> <point id="B" x="1000" y="0" fix="xy"/>
+  <point id="C" x="0" y="1000" fix="xy"/> <point id="P" x="400" y="300" adj="xy"/>"""
+
+
+def _network(observations, points=POINTS, attributes=""):
+    return f"""<?xml version="1.0"?>
+<gama-local xmlns="http://www.gnu.org/software/gama/gama-local"><network axes-xy="en">
+<points-observations {attributes}>{points}
+{observations}
+</points-observations></network></gama-local>"""
+
+
+def test_degrees_minutes_seconds_with_arcsecond_sigma():
+    data, _ = gkf_to_dict(_network('<obs from="P"><angle bs="A" fs="B" val="57-32-28.428" stdev="3.24"/>'
+                                   '<angle bs="A" fs="C" val="-0-30-0" stdev="1"/></obs>'))
+    first, second = data["angles"]
+    assert first["unit"] == "deg" and first["value"] == pytest.approx(57 + 32 / 60 + 28.428 / 3600, abs=1e-13)
+    assert first["sigma"] == pytest.approx(3.24 / 3600, rel=1e-15)
+    assert second["value"] == pytest.approx(359.5, abs=1e-12)         # a leading sign, the turn made positive
+    with pytest.raises(ProblemError, match="minutes and seconds must be below 60"):
+        gkf_to_dict(_network('<obs from="P"><angle bs="A" fs="B" val="57-61-0"/></obs>'))
+
+
+def test_gon_values_with_cc_sigma_and_the_default_direction_sigma():
+    data, _ = gkf_to_dict(_network('<obs from="P"><direction to="A" val="0"/><direction to="B" val="100.5"/></obs>',
+                                   attributes='direction-stdev="10"'))
+    (directions,) = data["directions"]
+    assert directions["unit"] == "gon" and directions["values"] == {"A": 0.0, "B": 100.5}
+    assert directions["sigma"] == pytest.approx(10e-4, rel=1e-15)
+
+
+def test_the_distance_sigma_model_a_plus_b_d_to_the_c():
+    # σ = a + b·D^c [mm], D in km (Gama's manual, "Points and observations")
+    data, _ = gkf_to_dict(_network('<obs><distance from="A" to="P" val="2500"/></obs>',
+                                   attributes='distance-stdev="5 3 2"'))
+    assert data["distances"][0]["sigma"] == pytest.approx((5 + 3 * 2.5 ** 2) * 1e-3, rel=1e-14)
+    data, _ = gkf_to_dict(_network('<obs><distance from="A" to="P" val="2500"/></obs>',
+                                   attributes='distance-stdev="5"'))
+    assert data["distances"][0]["sigma"] == pytest.approx(5e-3, rel=1e-15)       # b = 0: a alone
+    with pytest.raises(ProblemError, match="distance-stdev"):
+        gkf_to_dict(_network("", attributes='distance-stdev="5 x"'))
+
+
+def test_a_band_covariance_as_in_gamas_manual():
+    # the manual's example: dim 6, band 2, upper band by rows
+    text = _network("""<obs from="P">
+      <direction to="A" val="0"/> <direction to="B" val="100"/> <direction to="C" val="350"/>
+      <cov-mat dim="3" band="1"> 100 20 110 30 120 </cov-mat></obs>""")
+    (directions,) = gkf_to_dict(text)[0]["directions"]
+    assert np.allclose(np.array(directions["cov"]) / 1e-8, [[100, 20, 0], [20, 110, 30], [0, 30, 120]], rtol=1e-14)
+    with pytest.raises(ProblemError, match="expected 5 finite numbers"):
+        gkf_to_dict(text.replace("100 20 110 30 120", "100 20 110 30"))
+
+
+def test_observations_of_unused_points_are_dropped_with_a_note(tmp_path):
+    text = _network('<obs from="P"><direction to="A" val="0" stdev="10"/><direction to="B" val="160.3" stdev="10"/>'
+                    '<direction to="C" val="356.1" stdev="10"/><direction to="Q" val="50" stdev="10"/></obs>'
+                    '<obs><distance from="P" to="Q" val="10" stdev="5"/><distance from="P" to="A" val="500" '
+                    'stdev="5"/></obs>',
+                    points=POINTS + '<point id="Q" x="5" y="5"/>')
+    solution = solve_text(text, tmp_path)
+    notes = [w for w in solution.warnings if "neither fixed nor adjusted" in w]
+    assert len(notes) == 2 and all("'Q'" in n for n in notes)
+    assert solution.redundancy == 3 + 1 - 3       # 3 directions and a distance, x, y and an orientation
+
+
+def test_a_set_of_one_direction_is_dropped_with_a_note():
+    data, notes = gkf_to_dict(_network('<obs from="P"><direction to="A" val="0" stdev="10"/></obs>'
+                                       '<obs><distance from="P" to="A" val="500" stdev="5"/></obs>'))
+    assert "directions" not in data and notes == ["points-observations/obs[1]: a set of one direction dropped "
+                                                  "(its orientation takes it whole: no redundancy)"]
+
+
+def test_a_point_to_adjust_without_coordinates_gets_them_from_the_observations(tmp_path):
+    text = GROSSMANN.replace("<point id='P' x='8401.88' y='76607.85' adj='xy' />", "<point id='P' adj='xy' />")
+    solution = solve_text(text, tmp_path)
+    assert np.allclose(solution.stations["P"].xy, solve_text(GROSSMANN, tmp_path, "b.gkf").stations["P"].xy, atol=1e-9)
+    assert solution.initial["P"]["source"].startswith("approximate coordinates")
+
+
+@pytest.mark.parametrize("text, message", [
+    ("not xml at all", "invalid XML"),
+    ("<gama-local-adjustment/>", "not a gama-local file"),
+    ("<gama-local><network axes-xy='up'/></gama-local>", "axes-xy = 'up'"),
+    ("<gama-local><network angles='sideways'><points-observations/></network></gama-local>", "angles = 'sideways'"),
+    ("<gama-local><network/></gama-local>", "no <points-observations>"),
+    ("<gama-local><network><points-observations><point x='1' y='2'/></points-observations></network></gama-local>",
+     "missing attribute 'id'"),
+    ("<gama-local><network><points-observations><point id='A' x='1e999' y='2' fix='xy'/>"
+     "</points-observations></network></gama-local>", "not a finite number"),
+    ("<gama-local><network><points-observations><point id='A' fix='xy'/></points-observations></network>"
+     "</gama-local>", "without coordinates"),
+    ("<gama-local><network><points-observations><point id='A' x='1' y='1' fix='ab'/></points-observations>"
+     "</network></gama-local>", "fix = 'ab'"),
+    ("<gama-local><network><points-observations><level/></points-observations></network></gama-local>",
+     "unknown element <level>"),
+    ("<gama-local><network><points-observations><height-differences/></points-observations></network>"
+     "</gama-local>", "height differences are not supported yet"),
+])
+def test_hostile_files_are_refused_naming_what(text, message):
+    with pytest.raises(ProblemError, match=re.escape(message)):
+        gkf_to_dict(text, "net.gkf")
+
+
+def test_entity_expansion_is_refused():
+    # the "billion laughs": expat (≥ 2.4.1, every Python this project supports) stops the amplification
+    entities = '<!ENTITY a "aaaaaaaaaa">' + "".join(
+        f'<!ENTITY {chr(98 + i)} "{("&" + chr(97 + i) + ";") * 10}">' for i in range(8))
+    text = f'<?xml version="1.0"?><!DOCTYPE gama-local [{entities}]><gama-local><network>' \
+           f'<description>&i;</description></network></gama-local>'
+    with pytest.raises(ProblemError, match="invalid XML"):
+        gkf_to_dict(text, "bomb.gkf")
+
+
+def test_the_command_line_solves_a_gkf_and_refuses_a_broken_one(capsys, tmp_path):
+    good = tmp_path / "grossmann.gkf"
+    good.write_text(GROSSMANN)
+    assert main(["solve", str(good), "--json", str(tmp_path / "out.json")]) == 0
+    bad = tmp_path / "bad.gkf"
+    bad.write_text(GROSSMANN.replace("val=\"52.0596\"", "val=\"fifty\""))
+    capsys.readouterr()
+    assert main(["solve", str(bad)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "bad.gkf" in err[0] and "val = 'fifty' is not a number" in err[0]
+    assert not (tmp_path / "out2.json").exists()

@@ -1,0 +1,73 @@
+"""GNU Gama's test suite, network by network: read, adjusted, compared with Gama's printed results.
+
+The comparisons and their bounds are in tests/gama_suite.py; the table of docs/validation.md is its output
+(``python tests/gama_suite.py``).  Every network of the suite is either compared (and agrees), read without a
+result of Gama's to compare, or refused for a reason named here: a network newly read, or refused for
+another reason, fails until this file says so.
+"""
+
+import pytest
+
+import gama_suite as suite
+
+#: the networks the reader refuses, with the reason (what the problem format cannot hold yet; issue 22)
+REFUSED = {
+    **{name: "heights to adjust are not supported yet" for name in (
+        "bug/2019-08-06-integer-coordinates", "bug/extern-tst-tetrahedron-3-gon", "bug/tst-tetrahedron-1",
+        "bug/tst-tetrahedron-2", "bug/tst-tetrahedron-3-deg", "bug/tst-tetrahedron-3-gon", "ctu/2019-prager",
+        "ctu/2019-zeman", "ctu/2020-barta-phase_0-1TK", "ctu/2020-barta-phase_0-2TK", "ctu/2020-barta-phase_1-1TK",
+        "ctu/2020-barta-phase_1-2TK", "cube-1", "krumm/1D/Baumann_Height_fix", "krumm/1D/Ghilani12_6_Height_fix",
+        "krumm/1D/Krumm_Height_dyn", "krumm/1D/Krumm_Height_fix", "krumm/1D/Niemeier_Height_fix1",
+        "krumm/1D/Niemeier_Height_free", "krumm/3D/Baumann23_3_4_fix", "krumm/3D/Caspary",
+        "krumm/3D/Ghilani_GNSS_Baselines", "krumm/3D/Wolf_3D_DistanceVerticalAngle_fix", "krumm/3D/Wolf_3D_Distance_fix",
+        "krumm/3D/Wolf_SpatialPolygonTraverse_fix", "local_3d", "mikhail-7.4", "mikhail-7.4-cov", "minimal",
+        "removed/2.16/zoltan-test_3d_dms", "removed/2.16/zoltan-test_3d_gon", "sim/from-to-dh", "stroner-levelling-a",
+        "stroner-levelling-b", "tetrahedron")},
+    "extern-seq-dsuloha-d": "correlates the observed coordinates of '403' with another point's",
+    "seq-dsuloha-d": "correlates the observed coordinates of '403' with another point's",
+    "jezerka-ang": "correlates an angle with an angle",
+    "scale-cov-dms": "correlates a direction with a distance",
+    "scale-cov-gon": "correlates a direction with a distance",
+    "zoltan-test_2d_dms": "direction to '04-1125' twice in one set",
+    "zoltan-test_2d_gon": "direction to '04-1125' twice in one set",
+}
+#: read, but the suite holds no adjustment of Gama's to compare them with
+WITHOUT_RESULT = ("fixed-constrained", "skorepa-dusek")
+
+
+def test_the_suite_is_all_here():
+    names = suite.networks()
+    assert len(names) == 88
+    assert set(REFUSED) <= set(names) and set(WITHOUT_RESULT) <= set(names)
+
+
+@pytest.mark.parametrize("name", suite.networks())
+def test_each_network_is_reproduced_or_refused_for_its_reason(name):
+    kind, detail = suite.status(name)
+    if name in REFUSED:
+        assert kind == "refused" and REFUSED[name] in detail, detail
+        return
+    if name in WITHOUT_RESULT:
+        assert kind == "no result"
+        suite.adjust.solve(suite.load(name))          # read and solved all the same
+        return
+    assert kind == "compared", detail
+    one_step, converged = detail
+    assert not isinstance(converged, str), converged      # our own approximate coordinates and adjustment
+    assert one_step.agrees, one_step                       # Gama's printed digits from its own start
+    assert converged.agrees, converged                     # our converged adjustment, within Gama's early stop
+
+
+def test_right_handed_axes_flip_the_printed_xy_covariance():
+    # Gama prints covariances in its internal left-handed axes: for axes-xy = "en" the x–y covariance
+    # has the opposite sign of the east–north one (tests/test_textbook.py fixes the sign independently)
+    gama = suite.GamaResult("en", {}, {}, None, None, "1", "1", "apriori", 0, False)
+    printed = suite.to_gama_covariance(gama, [[4e-6, 1e-6], [1e-6, 9e-6]])
+    assert printed.tolist() == [[4.0, -1.0], [-1.0, 9.0]]
+    gama = replace_axes(gama, "sw")          # x south, y west: x = −N, y = −E, nothing changes sign
+    assert suite.to_gama_covariance(gama, [[4e-6, 1e-6], [1e-6, 9e-6]]).tolist() == [[9.0, 1.0], [1.0, 4.0]]
+
+
+def replace_axes(gama, axes):
+    from dataclasses import replace
+    return replace(gama, axes=axes)
