@@ -54,9 +54,9 @@ class GamaResult:
     """What Gama printed: points in its axes [m], the covariance [mm²] with its printed strings, σ0, r."""
 
     axes: str
-    adjusted: dict          # {id: (x, y)} as printed strings, in <adjusted> order
-    approximate: dict       # {id: (x, y)} as printed strings
-    covariance: np.ndarray  # the printed band, full, over x, y of each adjusted point then the orientations
+    adjusted: dict          # {id: {"x": …, "y": …, "z": …}} the adjusted components as printed, in <adjusted> order
+    approximate: dict       # {id: {component: printed}} likewise
+    covariance: np.ndarray  # the printed band, full, over x, y, z of each adjusted point then the orientations
     covariance_text: list   # the printed strings, in the same full layout (None outside the band)
     sigma_apriori: str
     sigma_aposteriori: str
@@ -79,10 +79,9 @@ def read_result(path):
 
     def points(section):
         out = {}
-        for point in root.findall(f"coordinates/{section}/point"):
+        for point in root.findall(f"coordinates/{section}/point"):     # X, Y, Z: constrained coordinates
             values = {child.tag.lower(): (child.text or "").strip() for child in point}
-            if "x" in values:
-                out[values["id"]] = (values["x"], values["y"])
+            out[values.pop("id")] = {c: values[c] for c in ("x", "y", "z") if c in values}
         return out
 
     heights = any(child.tag.lower() == "z" for point in root.findall("coordinates/adjusted/point") for child in point)
@@ -113,14 +112,47 @@ def to_gama(gama, xy):
     return np.asarray(AXES[gama.axes], dtype=float).T @ np.asarray(xy, dtype=float)
 
 
-def to_gama_covariance(gama, cov):
-    """An east-north covariance of m points (2m × 2m, [m²]) as Gama prints it [mm²]: in its axes, and for
-    right-handed axes with x–y covariances of the opposite sign (Gama prints them in its internal
-    left-handed system)."""
-    m = len(cov) // 2
-    t = np.kron(np.eye(m), np.asarray(AXES[gama.axes], dtype=float))    # (E, N) of each point = t (x, y)
-    out = t.T @ np.asarray(cov) @ t * 1e6
-    return out * (np.kron(np.ones((m, m)), [[1, -1], [-1, 1]]) if gama.axes in RIGHT_HANDED else 1)
+def layout(gama):
+    """The adjusted coordinates in Gama's order: (point, "xy" | "z") per point, x, y before z."""
+    return [(p, part) for p, values in gama.adjusted.items() for part in ("xy", "z")
+            if (part == "xy" and "x" in values) or (part == "z" and "z" in values)]
+
+
+def printed(gama, section="adjusted"):
+    """Gama's printed adjusted (or approximate) coordinates [m] as strings, flat in :func:`layout`'s order."""
+    points = getattr(gama, section)
+    return [points[p][c] for p, part in layout(gama) for c in (("x", "y") if part == "xy" else ("z",))]
+
+
+def block_of(adjustment, point, part):
+    """Our parameter block of a point's plane position ("xy") or height ("z")."""
+    names = [f"station:{point}"] if part == "xy" else [f"station:{point}:z", f"landmark:{point}:z"]
+    return next(n for n in names if n in adjustment.columns)
+
+
+def to_gama_values(gama, values):
+    """Our ``{block: value}`` of the adjusted coordinates, flat in Gama's axes and :func:`layout`'s order [m]."""
+    return np.concatenate([to_gama(gama, values[block]) if part == "xy" else np.atleast_1d(values[block])
+                           for (_, part), block in zip(layout(gama), values)])
+
+
+def to_gama_covariance(gama, cov, parts=None):
+    """A covariance in our axes [m²] as Gama prints it [mm²]: in its axes, and for right-handed axes with the
+    covariances of y of the opposite sign (Gama prints them in its internal left-handed system, y = −y_printed).
+
+    ``parts`` the layout of ``cov``: "xy" (east, north of a point) or "z" each; all "xy" when not given."""
+    parts = parts or ["xy"] * (len(cov) // 2)
+    axes = np.asarray(AXES[gama.axes], dtype=float)
+    size = [2 if part == "xy" else 1 for part in parts]
+    t, sign = np.zeros((sum(size), sum(size))), np.ones(sum(size))
+    for k, part in enumerate(parts):
+        at = sum(size[:k])
+        if part == "xy":
+            t[at:at + 2, at:at + 2] = axes        # (E, N) of the point = axes (x, y)
+            sign[at + 1] = -1.0 if gama.axes in RIGHT_HANDED else 1.0
+        else:
+            t[at, at] = 1.0
+    return t.T @ np.asarray(cov) @ t * 1e6 * np.outer(sign, sign)
 
 
 @dataclass(frozen=True)
@@ -128,16 +160,17 @@ class OneStep:
     """One Gauss-Newton step from a start: coordinates in Gama's axes [m], σ̂0/σ0, the covariance as Gama prints
     it [mm²] (x, y of the adjusted points in its order), r, and κ of the system solved."""
 
-    coordinates: np.ndarray  # (m, 2)
+    coordinates: np.ndarray  # flat, in :func:`layout`'s order
     ratio: float
-    covariance: np.ndarray   # (2m, 2m)
+    covariance: np.ndarray   # over the coordinates, in their order
     redundancy: int
     condition: float
     step: float              # the largest coordinate change [m]
 
 
 def _with_gama_start(problem, gama):
-    start = {p: from_gama(gama, xy) for p, xy in gama.approximate.items() if p in problem.stations}
+    start = {p: from_gama(gama, (v["x"], v["y"])) for p, v in gama.approximate.items()
+             if p in problem.stations and "x" in v}
     return replace(problem, stations={sid: replace(st, xy0=start.get(sid, st.xy0)) for sid, st in
                                       problem.stations.items()})
 
@@ -145,6 +178,16 @@ def _with_gama_start(problem, gama):
 def from_gama(gama, printed):
     """Gama's printed (x, y) as our east, north [m]."""
     return np.asarray(AXES[gama.axes], dtype=float) @ np.array([float(v) for v in printed])
+
+
+def gama_start(gama, adjustment, x0):
+    """``x0`` with the adjusted coordinates at Gama's printed approximate ones."""
+    x0 = x0.copy()
+    for p, part in layout(gama):
+        values = gama.approximate[p]
+        x0[adjustment.columns[block_of(adjustment, p, part)]] = \
+            from_gama(gama, (values["x"], values["y"])) if part == "xy" else float(values["z"])
+    return x0
 
 
 class Linearised:
@@ -159,8 +202,11 @@ class Linearised:
         self.problem, self.gama = (problem if ours else _with_gama_start(problem, gama)), gama
         self.adjustment, _ = adjust.build_adjustment(self.problem)
         self.x0 = self.adjustment.start_vector()
+        if not ours:
+            self.x0 = gama_start(gama, self.adjustment, self.x0)
         u = self.adjustment.n_parameters
-        self.blocks = [f"station:{p}" for p in gama.adjusted]
+        self.parts = [part for _, part in layout(gama)]
+        self.blocks = [block_of(self.adjustment, p, part) for p, part in layout(gama)]
         self.cols = np.concatenate([np.arange(u)[self.adjustment.columns[b]] for b in self.blocks])
 
     def step(self, x0):
@@ -175,7 +221,7 @@ class Linearised:
         k = motions.shape[1]
         if k:
             conditions = np.zeros_like(motions)
-            for block in network.points:
+            for block in (*network.points, *network.heights):
                 if network.constrained is None or block in network.constrained:
                     conditions[adjustment.columns[block]] = motions[adjustment.columns[block]]
             system = np.block([[normal, conditions], [conditions.T, np.zeros((k, k))]])
@@ -191,10 +237,10 @@ class Linearised:
         self.gain = float(np.linalg.norm(cofactor @ design.T, 2))    # ‖Q Ãᵀ‖₂: whitened misclosures → step
         ratio = float(np.sqrt(residual @ residual / redundancy)) if redundancy else np.nan
         values = adjustment.block_values(x0 + delta)
-        coordinates = np.array([to_gama(gama, values[b]) for b in self.blocks])
+        coordinates = to_gama_values(gama, {b: values[b] for b in self.blocks})
         # Gama's printed covariance is σ̂0² Q with "aposteriori" — also when r = 0, where it prints σ̂0 = 0
         scale = (ratio ** 2 if redundancy else 0.0) if gama.used == "aposteriori" else 1.0
-        cov = to_gama_covariance(gama, scale * cofactor[np.ix_(self.cols, self.cols)])
+        cov = to_gama_covariance(gama, scale * cofactor[np.ix_(self.cols, self.cols)], self.parts)
         return OneStep(coordinates, ratio, cov, redundancy, float(np.sqrt(np.linalg.cond(system))),
                        float(np.abs(delta[self.cols]).max()))
 
@@ -244,10 +290,11 @@ def compare_one_step(problem, gama):
     linear = Linearised(problem, gama)
     ours = linear.step(linear.x0)
     d_coordinates, d_ratio, d_cov = linear.sensitivity()
-    printed = np.array([[float(v) for v in gama.adjusted[p]] for p in gama.adjusted])
-    bound = PRINTED_START * d_coordinates + 16 * EPS * (ours.condition * ours.step + np.abs(printed).max()) + \
-        np.array([[half_unit(v) for v in gama.adjusted[p]] for p in gama.adjusted])
-    coordinates = np.abs(ours.coordinates - printed)
+    text = printed(gama)
+    values = np.array([float(v) for v in text])
+    bound = PRINTED_START * d_coordinates + 16 * EPS * (ours.condition * ours.step + np.abs(values).max()) + \
+        np.array([half_unit(v) for v in text])
+    coordinates = np.abs(ours.coordinates - values)
     roundoff = 16 * EPS * ours.condition ** 2
     ratio = 0.0
     if ours.redundancy:
@@ -298,27 +345,31 @@ def compare_solution(problem, gama):
     digit and the round-off of two float64 solves.
     """
     solution = adjust.solve(problem)
-    ours = np.array([to_gama(gama, solution.stations[p].xy) for p in gama.adjusted])
-    printed = np.array([[float(v) for v in gama.adjusted[p]] for p in gama.adjusted])
-    approximate = np.array([[float(v) for v in gama.approximate[p]] for p in gama.adjusted])
+    result = solution.adjustment
+    blocks = [block_of(result.adjustment, p, part) for p, part in layout(gama)]
+    parts = [part for _, part in layout(gama)]
+    ours = to_gama_values(gama, {b: result.value(b) for b in blocks})
+    text = printed(gama)
+    values = np.array([float(v) for v in text])
+    approximate = np.array([float(v) for v in printed(gama, "approximate")])
     delta = float(np.max(np.abs(ours - approximate)))
-    at_ours = Linearised(replace(problem, stations={sid: replace(st, xy0=solution.stations[sid].xy)
-                                                    if sid in solution.stations else st
-                                                    for sid, st in problem.stations.items()}), gama, ours=True)
+    at_ours = Linearised(problem, gama, ours=True)
+    at_ours.x0 = np.concatenate([np.atleast_1d(result.value(name)) for name in at_ours.adjustment.columns])
     step = at_ours.step(at_ours.x0)
     d_coordinates, d_ratio, d_cov = at_ours.sensitivity()
     known = {**{k: to_gama(gama, lm.xy) for k, lm in problem.landmarks.items()},
-             **{p: xy for p, xy in zip(gama.adjusted, ours)}}
-    shortest = min(np.linalg.norm(known[a] - known[b]) for a in gama.adjusted for b in known if a != b)
+             **{p: to_gama(gama, result.value(b)) for (p, part), b in zip(layout(gama), blocks) if part == "xy"}}
+    new = [p for p, part in layout(gama) if part == "xy"]
+    shortest = min((np.linalg.norm(known[a] - known[b]) for a in new for b in known if a != b), default=np.inf)
     reach = delta * np.sqrt(2)          # the largest point displacement
     remainders = np.array([(reach ** 2 / (2 * shortest) if s.kind == "distance" else
-                            0.0 if s.kind in ("position", "coordinate difference") else reach ** 2 / shortest ** 2)
+                            0.0 if s.kind in ("position", "coordinate difference", "height difference") else
+                            reach ** 2 / shortest ** 2)
                            / np.sqrt(s.covariance[i, i]) for s in problem.survey for i in range(len(s.values))])
     roundoff = 16 * EPS * step.condition ** 2
     bound = d_coordinates * delta + at_ours.gain * np.linalg.norm(remainders) + step.step + \
-        16 * EPS * (step.condition * delta + np.abs(printed).max()) + \
-        np.array([[half_unit(v) for v in gama.adjusted[p]] for p in gama.adjusted])
-    difference = np.abs(ours - printed)
+        16 * EPS * (step.condition * delta + np.abs(values).max()) + np.array([half_unit(v) for v in text])
+    difference = np.abs(ours - values)
     ratio, linearised = 0.0, 0.0
     if step.redundancy:
         printed_ratio = float(gama.sigma_aposteriori) / float(gama.sigma_apriori)
@@ -327,14 +378,12 @@ def compare_solution(problem, gama):
             linearised + roundoff * printed_ratio
         ratio = abs(solution.sigma0_post / solution.sigma0_prior - printed_ratio) / ratio_bound
         linearised = 2 * linearised / printed_ratio if gama.used == "aposteriori" else 0.0   # in σ̂0², relative
-    blocks = [f"station:{p}" for p in gama.adjusted]
     posterior = gama.used == "aposteriori"
-    result = solution.adjustment
     if posterior and not step.redundancy:
-        cov = np.zeros((2 * len(blocks),) * 2)          # Gama prints σ̂0² Q with σ̂0 = 0
+        cov = np.zeros((len(values),) * 2)          # Gama prints σ̂0² Q with σ̂0 = 0
     else:
         cov = np.block([[result.covariance(a, b, posterior=posterior) for b in blocks] for a in blocks])
-    cov = to_gama_covariance(gama, cov)
+    cov = to_gama_covariance(gama, cov, parts)
     n = len(cov)
     diagonal = np.sqrt(np.abs(np.diag(gama.covariance)[:n]))
     worst_cov = 0.0
@@ -346,7 +395,7 @@ def compare_solution(problem, gama):
                 worst_cov = max(worst_cov, abs(cov[i, j] - gama.covariance[i, j]) / cov_bound)
     sources = sorted({info["source"] for sid, info in (solution.initial or {}).items() if sid in gama.adjusted})
     return Converged(float(difference.max()), float((difference / bound).max()), float(ratio), worst_cov,
-                     float(np.max(np.abs(printed - approximate))), ", ".join(sources))
+                     float(np.max(np.abs(values - approximate))), ", ".join(sources))
 
 
 #: networks whose file differs from another's only in form (no axes-xy: the default "ne", a rotation by 180°

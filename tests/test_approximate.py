@@ -6,7 +6,7 @@ Noise-free observations of a made-up network: each construction must return the 
 import numpy as np
 import pytest
 
-from adjust.models.approximate import MIN_INTERSECTION, approximate_points
+from adjust.models.approximate import MIN_INTERSECTION, approximate_heights, approximate_points
 from adjust.models.survey import wrap
 
 KNOWN = {"A": (1000.0, 2000.0), "B": (2500.0, 1500.0), "C": (1800.0, 300.0)}
@@ -115,3 +115,15 @@ def test_rays_meeting_below_the_minimum_angle_make_no_intersection(share):
     assert (found == {}) == (share < 1)
     if found:
         assert np.allclose(found["P"][0], [0.0, 10.0 / np.tan(theta)], rtol=1e-12)
+
+
+def test_heights_follow_levelled_lines_from_the_known_ones():
+    lines = [("BM", "A", 1.5), ("B", "A", 0.25), ("C", "D", 2.0)]
+    found, missing = approximate_heights({"BM": 100.0}, ["A", "B", "C", "D"], lines)
+    assert found == {"A": 101.5, "B": 101.25}          # B − A = −0.25 inverted along the line B→A
+    assert missing == ["C", "D"]                         # no line joins them to a known height
+
+
+def test_a_free_levelling_network_starts_at_zero_from_its_first_point():
+    found, missing = approximate_heights({}, ["A", "B", "C"], [("A", "B", 1.0), ("B", "C", -3.0)])
+    assert found == {"A": 0.0, "B": 1.0, "C": -2.0} and missing == []

@@ -98,7 +98,8 @@ def test_every_example_has_a_case():
 def test_ceres_agrees_with_gauss_newton_on_the_example(path, model):
     adjustment, gn, ce = _both(path, model)
     assert ce.converged and "Ceres" in ce.message
-    stations = [name for name in adjustment.columns if name.startswith("station:") and ":z" not in name]
+    stations = [name for name in adjustment.columns if name.startswith("station:") and ":z" not in name] or \
+        [name for name in adjustment.columns if name.startswith("station:")]    # a levelling network: heights
     assert stations
     for name in stations:
         # 1e-8 relative (issue 5) where the station is far from its frame's origin (|x| ≥ σ); nearer, the

@@ -10,6 +10,7 @@ import pytest
 import adjust
 from helpers import finite_json
 from adjust.cli import main
+from adjust.location.survey import in_plane
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = (sorted(ROOT.glob("examples/*.toml")) + sorted(ROOT.glob("examples/city_archive/*.toml"))
@@ -25,8 +26,9 @@ def _geographic(path):
 def test_every_output_option_of_an_example(capsys, tmp_path, path):
     """Was: --plot-residuals of the four survey examples raised ValueError (no photo to draw)."""
     out = {name: tmp_path / name for name in ("out.json", "map.png", "residuals.svg", "g.geojson", "g.kml")}
-    argv = ["solve", str(path), "--format", "markdown", "--json", str(out["out.json"]), "--plot", str(out["map.png"]),
-            "--plot-residuals", str(out["residuals.svg"])]
+    mapped = in_plane(adjust.load(path))          # a levelling network has no map
+    argv = ["solve", str(path), "--format", "markdown", "--json", str(out["out.json"]),
+            "--plot-residuals", str(out["residuals.svg"])] + (["--plot", str(out["map.png"])] if mapped else [])
     if _geographic(path):
         argv += ["--geojson", str(out["g.geojson"]), "--kml", str(out["g.kml"])]
     status = main(argv)
@@ -35,11 +37,25 @@ def test_every_output_option_of_an_example(capsys, tmp_path, path):
     assert "Traceback" not in captured.err and "internal error" not in captured.err
     document = json.loads(out["out.json"].read_text())
     assert finite_json(document) and document["converged"] is True
-    for name in ("map.png", "residuals.svg") + (("g.geojson", "g.kml") if _geographic(path) else ()):
+    for name in ("map.png",) * mapped + ("residuals.svg",) + (("g.geojson", "g.kml") if _geographic(path) else ()):
         assert out[name].stat().st_size > 0, name
     if _geographic(path):
         assert json.loads(out["g.geojson"].read_text())["type"] == "FeatureCollection"
     assert captured.out.startswith("#") or captured.out.startswith("**")   # the Markdown report
+
+
+def test_a_levelling_network_asked_for_a_map_exits_2_before_writing_anything(capsys, tmp_path):
+    out = tmp_path / "out.json"
+    assert main(["solve", str(ROOT / "examples/levelling_ghilani_12_6.toml"), "--json", str(out),
+                 "--plot", str(tmp_path / "map.png")]) == 2
+    err = capsys.readouterr().err
+    assert "--plot" in err and "levelling network" in err and len(err.strip().splitlines()) == 1
+    assert not out.exists() and not (tmp_path / "map.png").exists()
+    # the HTML report has no map section then, and the API says why
+    solution = adjust.solve(adjust.load(ROOT / "examples/levelling_ghilani_12_6.toml"))
+    assert "<h2>Map</h2>" not in solution.summary("html") and not solution.in_plane
+    with pytest.raises(adjust.ProblemError, match="no map to draw"):
+        solution.plot()
 
 
 @pytest.mark.parametrize("path", [p for p in EXAMPLES if adjust.load(p).datum == "inner"], ids=lambda p: p.name)

@@ -158,8 +158,8 @@ def test_a_point_to_adjust_without_coordinates_gets_them_from_the_observations(t
      "</network></gama-local>", "fix = 'ab'"),
     ("<gama-local><network><points-observations><level/></points-observations></network></gama-local>",
      "unknown element <level>"),
-    ("<gama-local><network><points-observations><height-differences/></points-observations></network>"
-     "</gama-local>", "height differences are not supported yet"),
+    ("<gama-local><network><points-observations><obs><s-distance from='A' to='B' val='1'/></obs>"
+     "</points-observations></network></gama-local>", "slope distances are not supported yet"),
 ])
 def test_hostile_files_are_refused_naming_what(text, message):
     with pytest.raises(ProblemError, match=re.escape(message)):

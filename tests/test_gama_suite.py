@@ -12,17 +12,19 @@ import gama_suite as suite
 
 #: the networks the reader refuses, with the reason (what the problem format cannot hold yet; issue 22)
 REFUSED = {
-    **{name: "heights to adjust are not supported yet" for name in (
-        "bug/2019-08-06-integer-coordinates", "bug/extern-tst-tetrahedron-3-gon", "bug/tst-tetrahedron-1",
-        "bug/tst-tetrahedron-2", "bug/tst-tetrahedron-3-deg", "bug/tst-tetrahedron-3-gon", "ctu/2019-prager",
-        "ctu/2019-zeman", "ctu/2020-barta-phase_0-1TK", "ctu/2020-barta-phase_0-2TK", "ctu/2020-barta-phase_1-1TK",
-        "ctu/2020-barta-phase_1-2TK", "cube-1", "krumm/1D/Baumann_Height_fix", "krumm/1D/Ghilani12_6_Height_fix",
-        "krumm/1D/Krumm_Height_dyn", "krumm/1D/Krumm_Height_fix", "krumm/1D/Niemeier_Height_fix1",
-        "krumm/1D/Niemeier_Height_free", "krumm/3D/Baumann23_3_4_fix", "krumm/3D/Caspary",
-        "krumm/3D/Ghilani_GNSS_Baselines", "krumm/3D/Wolf_3D_DistanceVerticalAngle_fix", "krumm/3D/Wolf_3D_Distance_fix",
-        "krumm/3D/Wolf_SpatialPolygonTraverse_fix", "local_3d", "mikhail-7.4", "mikhail-7.4-cov", "minimal",
-        "removed/2.16/zoltan-test_3d_dms", "removed/2.16/zoltan-test_3d_gon", "sim/from-to-dh", "stroner-levelling-a",
-        "stroner-levelling-b", "tetrahedron")},
+    **{name: "slope distances are not supported yet" for name in (
+        "ctu/2019-prager", "ctu/2020-barta-phase_0-1TK", "ctu/2020-barta-phase_0-2TK", "ctu/2020-barta-phase_1-1TK",
+        "ctu/2020-barta-phase_1-2TK", "krumm/3D/Baumann23_3_4_fix", "krumm/3D/Caspary",
+        "krumm/3D/Wolf_3D_DistanceVerticalAngle_fix", "krumm/3D/Wolf_3D_Distance_fix",
+        "krumm/3D/Wolf_SpatialPolygonTraverse_fix", "local_3d")},
+    **{name: "3-D vectors are not supported yet" for name in (
+        "bug/2019-08-06-integer-coordinates", "cube-1", "krumm/3D/Ghilani_GNSS_Baselines", "tetrahedron")},
+    **{name: "a held position with a height to adjust is not supported yet" for name in (
+        "bug/extern-tst-tetrahedron-3-gon", "bug/tst-tetrahedron-1", "bug/tst-tetrahedron-2",
+        "bug/tst-tetrahedron-3-deg", "bug/tst-tetrahedron-3-gon", "ctu/2019-zeman", "removed/2.16/zoltan-test_3d_dms",
+        "removed/2.16/zoltan-test_3d_gon")},
+    "sim/from-to-dh": "zenith angles are not supported yet",
+    "krumm/1D/Krumm_Height_dyn": "correlates the observed coordinates of '2' with another point's",
     "extern-seq-dsuloha-d": "correlates the observed coordinates of '403' with another point's",
     "seq-dsuloha-d": "correlates the observed coordinates of '403' with another point's",
     "jezerka-ang": "correlates an angle with an angle",
@@ -71,3 +73,11 @@ def test_right_handed_axes_flip_the_printed_xy_covariance():
 def replace_axes(gama, axes):
     from dataclasses import replace
     return replace(gama, axes=axes)
+
+
+def test_heights_keep_their_sign_in_right_handed_axes():
+    # only y changes sign in Gama's internal left-handed system: x–z keeps its sign, y–z flips
+    gama = suite.GamaResult("en", {}, {}, None, None, "1", "1", "apriori", 0, True)
+    cov = [[4e-6, 1e-6, 2e-6], [1e-6, 9e-6, 3e-6], [2e-6, 3e-6, 16e-6]]    # E, N, z
+    printed = suite.to_gama_covariance(gama, cov, ["xy", "z"])          # x = E, y = N for "en"
+    assert printed.tolist() == [[4.0, -1.0, 2.0], [-1.0, 9.0, -3.0], [2.0, -3.0, 16.0]]

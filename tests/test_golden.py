@@ -34,7 +34,8 @@ def numbers(solution):
     return {"iterations": solution.iterations, "message": solution.message, "converged": solution.converged,
             "redundancy": solution.redundancy, "sigma0_post": solution.sigma0_post,
             "stations": {sid: {"xy": s.xy.tolist(), "cov": s.covariance.tolist()}
-                         for sid, s in solution.stations.items()}}
+                         for sid, s in solution.stations.items()},
+            "heights": {pid: {"z": h.z, "sigma": h.sigma} for pid, h in solution.heights.items()}}
 
 
 def solved(example):
@@ -62,6 +63,11 @@ def test_an_example_keeps_its_numbers(golden, example):
         moved = np.abs(np.array(now["stations"][sid]["xy"]) - xy)
         assert np.all(moved <= 1e-10 * sigma + 64 * EPS * np.abs(xy)), (sid, moved / sigma)
         np.testing.assert_allclose(now["stations"][sid]["cov"], cov, rtol=1e-9, atol=1e-9 * np.abs(cov).max())
+    assert sorted(now["heights"]) == sorted(then.get("heights", {}))     # a levelling network's points
+    for pid, height in then.get("heights", {}).items():
+        sigma = height["sigma"] or 1.0                      # a held height: σ 0, and it does not move
+        assert abs(now["heights"][pid]["z"] - height["z"]) <= 1e-10 * sigma + 64 * EPS * abs(height["z"]), pid
+        assert now["heights"][pid]["sigma"] == pytest.approx(height["sigma"], rel=1e-9, abs=1e-15)
     if then["sigma0_post"] is None:
         assert now["sigma0_post"] is None
     else:

@@ -5,7 +5,8 @@ import pytest
 
 from adjust import Adjustment, Identity, ObservationGroup, ParameterBlock
 from adjust.engine.model import numerical_jacobian
-from adjust.models.survey import Angles, Azimuths, CoordinateDifferences, Directions, Distances, bearing, wrap
+from adjust.models.survey import (Angles, Azimuths, CoordinateDifferences, Directions, Distances, HeightDifferences,
+                                  bearing, wrap)
 
 POINTS = [np.array([0.0, 0.0]), np.array([1200.0, 300.0]), np.array([-400.0, 900.0]), np.array([300.0, -700.0])]
 FD_RTOL = 1e-6  # central differences, h = 1e-6·max(1, |x|): error ≪ 1e-6 of the largest entry
@@ -32,6 +33,13 @@ def test_bearing_is_clockwise_from_north():
 ])
 def test_jacobians_match_finite_differences(model, extra):
     _check(model, extra + POINTS)
+
+
+def test_height_differences_are_z_b_minus_z_a_with_their_jacobian():
+    heights = [np.array([100.0]), np.array([101.25]), np.array([99.5])]
+    model = HeightDifferences([(0, 1), (1, 2), (2, 0)], 3)
+    assert np.allclose(model.predict(*heights), [1.25, -1.75, 0.5])
+    _check(model, heights)
 
 
 def test_angle_is_the_difference_of_directions_clockwise():

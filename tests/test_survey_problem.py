@@ -289,3 +289,12 @@ def test_a_survey_network_needs_no_landmarks():
                          {"point": "C", "xy": NETWORK["C"], "sigma": 0.01}]
     solution = adjust.solve(adjust.from_dict(data))
     assert solution.redundancy == len(LINES) + 4 - 10 and not solution.landmarks
+
+
+def test_residuals_far_above_rounding_are_studentized():
+    # the rounding floor of vᵀPv ((16 ε)² ‖L⁻¹ l‖², engine.result) is ~1e-18 here: a noise of 1e-6 of
+    # the σ (vᵀPv ~ 1e-12) is data, not rounding, and gets its τ
+    data, _ = _resection(noise=1e-3)
+    solution = adjust.solve(adjust.from_dict(data))
+    assert solution.adjustment.rounding_floor < 1e-15 < solution.adjustment.weighted_sum_of_squares
+    assert all(o["studentized"] is not None for o in solution.to_dict()["observations"] if not o["uncontrolled"])

@@ -43,7 +43,7 @@ class DatumChoiceError(ProblemError):
     """The chosen datum points do not remove the network's defect (an input error: exit 2)."""
 
 #: the motions of a plane network that observations may leave free (its datum defect)
-DATUM_MOTIONS = ("translation in x", "translation in y", "rotation", "scale")
+DATUM_MOTIONS = ("translation in x", "translation in y", "rotation", "scale", "translation in z")
 #: a singular value of A·G below this share of ‖A‖₂ counts as a motion the observations do not see
 DATUM_NULL = 1e-9
 #: a motion whose share in the null space is below this does not count as free
@@ -57,12 +57,15 @@ class NetworkBlocks:
     points : 2-D positions (x, y) [m], translated, rotated and scaled about their centroid;
     orientations : 1-D orientation unknowns of direction sets [rad], turned by −ω with a rotation ω
     (bearings are clockwise); scales : 1-D instrument scale factors m, which absorb a change of scale;
-    constrained : the points whose minimum norm Σ dx² + dy² is the datum (None: all points).
+    heights : 1-D heights z [m], moved by a translation in z;
+    constrained : the point and height blocks whose minimum norm Σ dx² + dy² (+ dz²) is the datum (None: all).
     """
 
     points: tuple = ()
     orientations: tuple = ()
     scales: tuple = ()
+    #: 1-D height blocks z [m], moved by a translation in z (a levelling network's one defect)
+    heights: tuple = ()
     #: the points of the inner constraints (GNU Gama's "constrained" points); None: all of ``points``
     constrained: tuple | None = None
 
@@ -87,21 +90,27 @@ def plane_motions(adjustment, x, network):
     network : NetworkBlocks
         Which blocks are points, orientations and scales.
 
+    Heights (``network.heights``) add a translation in z, which a levelling network without a held or
+    stochastic height leaves free; it is disjoint from the plane motions (other blocks).
+
     Returns
     -------
     G : ndarray (u, k)
         Orthonormal basis of the undetermined motions (k = 0: the network has a datum).
     free : list of str
-        "rotation" and "scale" if the null space reaches them, then one "translation" per remaining
-        dimension ("translation in x and y" for two).
+        "rotation", "scale" and "translation in z" if the null space reaches them, then one "translation"
+        per remaining dimension of the plane ("translation in x and y" for two).
     """
     _, design = adjustment.linearize(x)
     values = adjustment.block_values(x)
     points = [n for n in network.points if n in adjustment.columns]
-    if not points:
+    heights = [n for n in network.heights if n in adjustment.columns]
+    if not points and not heights:
         return np.zeros((adjustment.n_parameters, 0)), []
-    centre = np.mean([values[n] for n in points], axis=0)
+    centre = np.mean([values[n] for n in points], axis=0) if points else np.zeros(2)
     motions = np.zeros((adjustment.n_parameters, len(DATUM_MOTIONS)))
+    for n in heights:
+        motions[adjustment.columns[n], 4] = 1.0
     for n in points:
         cols = adjustment.columns[n]
         dx, dy = values[n] - centre
@@ -123,7 +132,7 @@ def plane_motions(adjustment, x, network):
     null = rows[singular <= DATUM_NULL * np.linalg.norm(design, 2)]
     if not len(null):
         return np.zeros((adjustment.n_parameters, 0)), []
-    free = [m for m in ("rotation", "scale")
+    free = [m for m in ("rotation", "scale", "translation in z")
             if m in names and np.linalg.norm(null[:, names.index(m)]) > MOTION_SHARE]
     translations = len(null) - len(free)
     free += {0: [], 1: ["translation in one direction"], 2: ["translation in x and y"]}[translations]
@@ -150,9 +159,11 @@ class DatumConditions(Model):
 class InnerConstraintResult(AdjustmentResult):
     """An :class:`~adjust.engine.result.AdjustmentResult` whose parameter covariances are S M⁻¹ Sᵀ."""
 
-    def __init__(self, adjustment, solution, motions, conditions):
+    def __init__(self, adjustment, solution, motions, conditions, free=()):
         super().__init__(adjustment, solution)
         self.motions, self.conditions = motions, conditions
+        #: the motions the observations left free, which the conditions fix (:func:`plane_motions`)
+        self.free = tuple(free)
 
     @cached_property
     def covariance_inner(self):
@@ -176,14 +187,14 @@ def _conditions(adjustment, x, network):
     if motions.shape[1] == 0:
         raise SingularConfigurationError("datum = 'inner' is for a network without datum, but this one has one "
                                          "(held or stochastic points): remove the datum line")
-    points = [n for n in network.points if n in adjustment.columns
+    points = [n for n in network.points + network.heights if n in adjustment.columns
               and (network.constrained is None or n in network.constrained)]
     conditions = np.zeros_like(motions)
     for n in points:
         conditions[adjustment.columns[n]] = motions[adjustment.columns[n]]
     singular = np.linalg.svd(conditions.T @ motions, compute_uv=False)
     if singular.min() <= DATUM_NULL * max(singular.max(), 1.0):
-        names = ", ".join(n.split(":", 1)[-1] for n in points) or "none"
+        names = ", ".join(dict.fromkeys(n.split(":")[1] for n in points)) or "none"
         raise DatumChoiceError(f"the datum points ({names}) do not fix the network's {', '.join(free)}: "
                                f"name points that the observations tie to every free motion (two or more)")
     values = adjustment.block_values(x)
@@ -194,7 +205,7 @@ def _conditions(adjustment, x, network):
     sigma = 1.0 / np.linalg.norm(design, 2)
     group = ObservationGroup(DATUM_GROUP, DatumConditions(matrices, [values[n] for n in points]), tuple(points), target,
                              sigma ** 2 * np.eye(len(target)), tuple(f"c{i}" for i in range(len(target))))
-    return motions, conditions, group
+    return motions, conditions, group, free
 
 
 def solve_inner_constraints(adjustment, network, backend="gauss-newton", **options):
@@ -212,14 +223,14 @@ def solve_inner_constraints(adjustment, network, backend="gauss-newton", **optio
     from adjust.engine.adjustment import Adjustment
 
     x0 = adjustment.start_vector()
-    _, _, group = _conditions(adjustment, x0, network)
+    _, _, group, _ = _conditions(adjustment, x0, network)
     first = Adjustment(list(adjustment.blocks.values()), adjustment.groups + [group],
                        sigma0=adjustment.sigma0).solve(backend, **options)
     # again from the solution, the conditions linearised there (they hold: the estimate does not move)
     start = {name: first.value(name) for name in first.adjustment.columns}
     at_solution = adjustment.rescaled(start=start)
     x1 = at_solution.start_vector()
-    motions, conditions, group = _conditions(at_solution, x1, network)
+    motions, conditions, group, free = _conditions(at_solution, x1, network)
     final = Adjustment(list(at_solution.blocks.values()), at_solution.groups + [group], sigma0=adjustment.sigma0)
     from adjust.engine.backends import get_backend
-    return InnerConstraintResult(final, get_backend(backend)(final, **options), motions, conditions)
+    return InnerConstraintResult(final, get_backend(backend)(final, **options), motions, conditions, free)

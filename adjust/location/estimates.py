@@ -17,7 +17,8 @@ import numpy as np
 
 from adjust.output.files import FrozenMapping, json_list, wrapped_degrees
 
-__all__ = ["ParameterEstimate", "CameraEstimate", "LandmarkEstimate", "image_row", "result_document"]
+__all__ = ["ParameterEstimate", "CameraEstimate", "LandmarkEstimate", "HeightEstimate", "image_row",
+           "result_document", "named_record"]
 
 
 @dataclass(frozen=True)
@@ -40,6 +41,22 @@ class ParameterEstimate:
                 "sigma": None if self.sigma is None else float(convert(self.sigma)),
                 "sigma_post": None if self.sigma_post is None else float(convert(self.sigma_post)),
                 "status": self.status}
+
+
+@dataclass(frozen=True)
+class HeightEstimate:
+    """The height of a point seen only in height (a levelling point): z [m], its σ a priori and a posteriori
+    (None: r = 0), and its status ("free", "fixed", "stochastic")."""
+
+    id: str
+    z: float
+    sigma: float
+    sigma_post: float | None
+    status: str
+
+    def to_dict(self):
+        return {"z": float(self.z), "sigma_z": float(self.sigma),
+                "sigma_z_post": None if self.sigma_post is None else float(self.sigma_post), "status": self.status}
 
 
 def _label(name, parameter):
@@ -131,7 +148,7 @@ def image_row(photo, landmark, value, sigma, residual, redundancy_number, axis="
     return row
 
 
-def _named(name, record):
+def named_record(name, record):
     """``record`` with the file's ``name`` first (null when the file gives none)."""
     return {"name": name or None, **record}
 
@@ -152,9 +169,9 @@ def result_document(result, problem, *, made_by, method, model, stations, camera
            "made_by": made_by, "method": method, "model": model,
            "converged": result.converged, "iterations": result.iterations, "message": result.message,
            "redundancy": result.redundancy, "sigma0_prior": result.sigma0_prior, "sigma0_post": result.sigma0_post,
-           "stations": {sid: _named(getattr(problem.stations.get(sid), "name", ""), s.to_dict()) for sid, s in stations.items()},
-           "photos": {pid: _named(photo_names.get(pid), c.to_dict()) for pid, c in cameras.items()},
-           "landmarks": {lid: _named(getattr(problem.landmarks.get(lid), "name", ""), lm.to_dict()) for lid, lm in landmarks.items()},
+           "stations": {sid: named_record(getattr(problem.stations.get(sid), "name", ""), s.to_dict()) for sid, s in stations.items()},
+           "photos": {pid: named_record(photo_names.get(pid), c.to_dict()) for pid, c in cameras.items()},
+           "landmarks": {lid: named_record(getattr(problem.landmarks.get(lid), "name", ""), lm.to_dict()) for lid, lm in landmarks.items()},
            "observations": list(observations)}
     if warnings is not None:
         out["warnings"] = warnings

@@ -15,14 +15,15 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 import adjust.about as about
+from adjust.errors import ProblemError
 from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction, stated_scale
-from adjust.location.estimates import (CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row,
-                                       result_document)
+from adjust.location.estimates import (CameraEstimate, HeightEstimate, LandmarkEstimate, ParameterEstimate,
+                                       image_row, named_record, result_document)
 from adjust.location.caveats import camera_faults
 from adjust.location.exif_check import gps_checks
 from adjust.location.frame_photos import frame_parameters
 from adjust.location.initial import initial_camera
-from adjust.location.survey import instrument_estimates, survey_rows, terrain_rows
+from adjust.location.survey import in_plane, instrument_estimates, survey_rows, terrain_rows
 from adjust.output.answer import answer
 from adjust.output.files import json_list
 
@@ -201,6 +202,7 @@ class Solution:
     variance_components: dict[str, VarianceComponent] | None
     robust: dict[str, Any] | None
     instruments: dict[str, Any]
+    heights: dict[str, HeightEstimate]
     warnings: list[str]
     made_by: dict[str, Any]
 
@@ -212,7 +214,7 @@ class Solution:
                  adjustment: AdjustmentResult | None = None, warnings: Iterable[str] = (),
                  diagnostics: Diagnostics | None = None, variance_components: dict[str, VarianceComponent] | None = None,
                  robust: dict[str, Any] | None = None, instruments: dict[str, Any] | None = None,
-                 made_by: dict[str, Any] | None = None) -> None:
+                 made_by: dict[str, Any] | None = None, heights: dict[str, HeightEstimate] | None = None) -> None:
         self.__dict__.update(
             problem=problem, title=problem.title, method=method, model=model, converged=converged,
             iterations=iterations, message=message, redundancy=redundancy, sigma0_prior=sigma0_prior,
@@ -237,6 +239,8 @@ class Solution:
             robust=robust,
             #: ``{instrument: {"scale": {...}, "constant": {...}}}`` of the distance instruments (empty: none)
             instruments=instruments or {},
+            #: ``{point id: HeightEstimate}`` of the points seen only in height (levelling); empty: none
+            heights=heights or {},
             #: one line per condition the user should know of (weak geometry, mirrored image, …)
             warnings=list(warnings),
             #: program, version, date of the solve, backend and linear solver (:func:`adjust.about.made_by`)
@@ -384,7 +388,7 @@ class Solution:
                    cameras=cameras, landmark_estimates=landmarks, observations=observations, initial=initial,
                    adjustment=result, warnings=warnings, diagnostics=diagnostics,
                    variance_components=variance_components, robust=robust,
-                   instruments=instrument_estimates(problem, result))
+                   instruments=instrument_estimates(problem, result), heights=_heights(problem, result, initial))
 
     @classmethod
     def from_closed_form(cls, problem: Problem, chasles: Any, propagation: dict[str, Any],
@@ -438,6 +442,9 @@ class Solution:
             out["variance_components"] = {name: c.to_dict() for name, c in self.variance_components.items()}
         if self.instruments:
             out["instruments"] = self.instruments
+        if self.heights:
+            out["heights"] = {pid: named_record(getattr(self.problem.stations.get(pid), "name", ""), h.to_dict())
+                              for pid, h in self.heights.items()}
         if self.robust is not None:
             out["robust"] = {key: self.robust[key] for key in ("estimator", "iterations", "scale", "rejected")}
         if self.problem.georeference is not None:
@@ -492,10 +499,19 @@ class Solution:
     def plot(self, ax: Axes | None = None, **options: Any) -> Axes:
         """The map (landmarks, rays, station ellipse and glòbul, Chasles conics); returns the Axes.
 
-        See :func:`adjust.output.plot.plot_solution` for the options.
+        See :func:`adjust.output.plot.plot_solution` for the options.  A levelling network has no map
+        (:attr:`in_plane` False): ProblemError.
         """
+        if not self.in_plane:
+            raise ProblemError(f"{self.problem.source}: no map to draw: a levelling network has no plane positions "
+                               f"(its heights are in the report and the JSON)")
         from adjust.output.plot import plot_solution
         return plot_solution(self, ax=ax, **options)
+
+    @property
+    def in_plane(self) -> bool:
+        """Whether the problem has anything in the plane to draw (False: a levelling network)."""
+        return in_plane(self.problem)
 
     def summary(self, format: Literal["text", "markdown", "html"] = "text") -> str:
         """The report: ``format`` "text" (what ``adjust solve`` prints), "markdown" (GitHub tables) or "html"
@@ -516,3 +532,16 @@ class Solution:
         stations = ", ".join(f"{sid}=({s.xy[0]:.2f}, {s.xy[1]:.2f})" for sid, s in self.stations.items())
         return (f"<Solution {self.method} ({model_description(self)}): {stations}; r={self.redundancy}"
                 f"{'' if self.converged else ', NOT converged'}>")
+
+
+def _heights(problem, result, initial):
+    """``{point id: HeightEstimate}`` of the stations seen only in height (no x, y block, not in ``initial``)."""
+    post = result.variance_factor is not None
+    out = {}
+    for sid in problem.stations:
+        block = f"station:{sid}:z"
+        if sid in initial or block not in result.adjustment.blocks:
+            continue
+        out[sid] = HeightEstimate(sid, float(result.value(block)[0]), float(np.sqrt(result.covariance(block)[0, 0])),
+                                  _sigma_post(result, block) if post else None, result.adjustment.blocks[block].status)
+    return out

@@ -34,7 +34,7 @@ from adjust.models.cross_ratio import image_cross_ratios
 
 from adjust.location.caveats import camera_faults
 from adjust.location.configuration import MAX_SIGHT, WEAK_CONDITION, check_problem, check_solution, check_station, explain_singularity
-from adjust.engine.datum import solve_inner_constraints
+from adjust.engine.datum import InnerConstraintResult, solve_inner_constraints
 from adjust.stats.diagnostics import Diagnostics
 from adjust.engine.adjustment import Adjustment
 from adjust.location.frame_photos import behind_in_result, frame_photo, frame_starts, height_blocks, require_in_front
@@ -47,8 +47,9 @@ from adjust.stats.robust import ESTIMATORS, robust_adjustment
 from adjust.location.solution import Solution
 from adjust.location.stack import solve_stacked, stack_shape
 from adjust.problem.file import Problem, load
-from adjust.models.approximate import approximate_points
-from adjust.location.survey import datum_defect, datum_reason, network_blocks, survey_groups
+from adjust.models.approximate import approximate_heights, approximate_points
+from adjust.location.survey import (datum_defect, datum_reason, height_points, network_blocks, planar_points,
+                                    survey_groups)
 from adjust.stats.vce import NotEstimableError, estimate_variance_components
 
 __all__ = ["solve", "build_adjustment", "unused_landmarks", "without_unused_landmarks", "variance_component_groups", "landmark_covariance_matrix", "METHODS",
@@ -147,7 +148,7 @@ def build_adjustment(problem: Problem, model: Literal["collinearity", "cross-rat
             _require_distinct_image_coordinates(problem, photo, "the cross-ratio model")
     problem = without_unused_landmarks(problem)[0]
     blocks, initial = [], {}
-    surveyed = {p for s in problem.survey for pts in s.points for p in pts}
+    surveyed = planar_points(problem)
     # with several stations, each closed-form start (a minimal five, noisy) is first adjusted from its
     # own photos alone: the joint adjustment then starts from locally consistent stations
     refine = sum(1 for sid in problem.stations if problem.photos_of(sid)) > 1
@@ -175,7 +176,7 @@ def build_adjustment(problem: Problem, model: Literal["collinearity", "cross-rat
     for lid, landmark in problem.landmarks.items():
         blocks.append(ParameterBlock(f"landmark:{lid}", landmark.xy, ("x", "y"),
                                      FIXED if landmark.fixed else STOCHASTIC, landmark.covariance))
-    heights = _station_heights(problem, initial, frames)
+    heights = {**_levelled_heights(problem), **_station_heights(problem, initial, frames)}
     if heights or any(lm.z is not None for lm in problem.landmarks.values()):
         blocks += height_blocks(problem, heights)
     groups = []
@@ -335,6 +336,31 @@ def _survey_starts(problem, sids):
                              f"intersection, resection or arc intersection of it; give [[stations]] xy0")
         starts.update({sid: (xy, f"approximate coordinates ({how})") for sid, (xy, how) in found.items()})
     return starts
+
+
+def _levelled_heights(problem):
+    """``{station: (z, fixed)}`` for the stations whose heights survey observations see: the given z (held,
+    or stochastic with ``sigma_z``), else z0, else a height along the levelled lines
+    (:func:`adjust.models.approximate.approximate_heights`)."""
+    levelled = [sid for sid in problem.stations if sid in height_points(problem)]
+    heights = {sid: (problem.stations[sid].z, problem.stations[sid].z_variance is None) for sid in levelled
+               if problem.stations[sid].z is not None}
+    heights.update({sid: (problem.stations[sid].z0, False) for sid in levelled
+                    if sid not in heights and problem.stations[sid].z0 is not None})
+    missing = [sid for sid in levelled if sid not in heights]
+    if missing:
+        known = {k: lm.z for k, lm in problem.landmarks.items() if lm.z is not None}
+        known.update({sid: z for sid, (z, _) in heights.items()})
+        lines = [(*s.points[i], float(s.values[i])) for s in problem.survey if s.kind == "height difference"
+                 for i in range(len(s.values))]
+        found, unresolved = approximate_heights(known, missing, lines)
+        if unresolved:
+            named = ", ".join(repr(p) for p in unresolved[:NAMED_UNUSED]) + (", …" if len(unresolved) > NAMED_UNUSED
+                                                                          else "")
+            raise SolveError(f"no initial height for {named}: no z or z0, and no levelled line joins it to a "
+                             f"known height; give [[stations]] z0")
+        heights.update({sid: (z, False) for sid, z in found.items()})
+    return heights
 
 
 def _station_heights(problem, initial, frames):
@@ -583,12 +609,13 @@ def _solve(problem, method, model, alpha, alpha0, beta0, confidence, vce, robust
 
     def checks(stations):
         notes = []
-        if problem.datum == "inner":
+        if isinstance(result, InnerConstraintResult):
             over = (f"the datum points {', '.join(problem.datum_points)}" if problem.datum_points
-                    else "the start values xy0")
-            notes.append(f"datum = 'inner': the coordinates and their covariances refer to the centroid, "
-                         f"mean orientation (and scale) of {over} (a free network: only "
-                         f"distances, angles and residuals are independent of that choice)")
+                    else "the start values")
+            notes.append(f"datum = 'inner': what the observations leave free ({', '.join(result.free)}) is "
+                         f"fixed by the least change (minimum norm) over {over}: the coordinates and their covariances refer to "
+                         f"that choice (a free network: only distances, angles, height differences and "
+                         f"residuals are independent of it)")
         notes += check_solution(problem, stations, normal.condition_number, weakest, max_sight)
         return notes + _component_warnings(components)
 

@@ -13,15 +13,36 @@ import numpy as np
 from adjust.engine.datum import NetworkBlocks, plane_motions
 from adjust.engine.model import Identity, ObservationGroup
 from adjust.engine.parameters import FIXED, ParameterBlock
-from adjust.models.survey import Angles, Azimuths, CoordinateDifferences, Directions, Distances, bearing
-from adjust.problem.survey import INSTRUMENT_PARAMETERS, UNITS
+from adjust.models.survey import (Angles, Azimuths, CoordinateDifferences, Directions, Distances, HeightDifferences,
+                                  bearing)
+from adjust.problem.survey import HEIGHT_KINDS, INSTRUMENT_PARAMETERS, UNITS
 
-__all__ = ["survey_groups", "survey_rows", "terrain_rows", "instrument_estimates", "network_blocks", "datum_defect",
+__all__ = ["planar_points", "height_points", "in_plane", "survey_groups", "survey_rows", "terrain_rows", "instrument_estimates", "network_blocks", "datum_defect",
            "datum_reason"]
 
 
 def _block(problem, point):
     return f"landmark:{point}" if point in problem.landmarks else f"station:{point}"
+
+
+def planar_points(problem):
+    """The ids of the points that survey observations see in the plane (their x, y)."""
+    return {p for s in problem.survey if s.kind not in HEIGHT_KINDS for pts in s.points for p in pts}
+
+
+def in_plane(problem):
+    """Whether the problem has anything in the plane (landmarks, photos, points seen in x, y): False for a
+    levelling network, which has no map."""
+    return bool(problem.landmarks or problem.photos or planar_points(problem))
+
+
+def height_points(problem):
+    """The ids of the points whose heights survey observations see (levelling), and of the stations that are
+    only an observed height (z with ``sigma_z``, no photo, nothing seen in the plane)."""
+    planar = planar_points(problem)
+    return {p for s in problem.survey if s.kind in HEIGHT_KINDS for pts in s.points for p in pts} | \
+        {sid for sid, st in problem.stations.items()
+         if st.z_variance is not None and not problem.photos_of(sid) and sid not in planar}
 
 
 def survey_groups(problem, start):
@@ -38,9 +59,10 @@ def survey_groups(problem, start):
             blocks.append(ParameterBlock(f"instrument:{instrument.id}:{p}", [instrument.values[p]], (p,),
                                          instrument.status(p), None if sigma is None else np.array([[sigma ** 2]])))
     for obs in problem.survey:
-        names = list(dict.fromkeys(_block(problem, p) for pts in obs.points for p in pts))
+        height = ":z" if obs.kind in HEIGHT_KINDS else ""
+        names = list(dict.fromkeys(_block(problem, p) + height for pts in obs.points for p in pts))
         index = {n: i for i, n in enumerate(names)}
-        pairs = [[index[_block(problem, p)] for p in pts] for pts in obs.points]
+        pairs = [[index[_block(problem, p) + height] for p in pts] for pts in obs.points]
         labels = tuple("→".join(pts) for pts in obs.points)
         if obs.kind == "direction":
             p = np.array([start[n] for n in names])
@@ -56,6 +78,8 @@ def survey_groups(problem, start):
             instrument = obs.instrument or "none"
             model = Distances(pairs, len(names))
             block_names = (f"instrument:{instrument}:scale", f"instrument:{instrument}:constant", *names)
+        elif obs.kind == "height difference":
+            model, block_names = HeightDifferences(pairs, len(names)), tuple(names)
         elif obs.kind == "coordinate difference":
             model, block_names, labels = CoordinateDifferences(pairs, len(names)), tuple(names), ("Δx", "Δy")
         else:
@@ -125,18 +149,20 @@ def instrument_estimates(problem, result):
 def network_blocks(adjustment, problem=None):
     """The :class:`~adjust.engine.datum.NetworkBlocks` of a location adjustment, from its block names.
 
-    Points are the 2-D ``station:`` and ``landmark:`` blocks, orientations the ``orientation:`` blocks of the
-    direction sets, scales the ``instrument:…:scale`` blocks (the names :func:`survey_groups` and
-    :func:`adjust.location.solver.build_adjustment` give them); the constrained points those of the
-    problem's ``datum_points`` (all points without them, or without a problem).
+    Points are the 2-D ``station:`` and ``landmark:`` blocks, heights their ``…:z`` blocks, orientations the
+    ``orientation:`` blocks of the direction sets, scales the ``instrument:…:scale`` blocks (the names
+    :func:`survey_groups` and :func:`adjust.location.solver.build_adjustment` give them); the constrained
+    points those of the problem's ``datum_points``, in the plane and in height (all points without them,
+    or without a problem).
     """
     names = list(adjustment.columns)
     chosen = None if problem is None or not problem.datum_points else \
-        tuple(_block(problem, p) for p in problem.datum_points)
+        tuple(b for p in problem.datum_points for b in (_block(problem, p), _block(problem, p) + ":z"))
     return NetworkBlocks(
         points=tuple(n for n in names if n.startswith(("station:", "landmark:")) and adjustment.blocks[n].size == 2),
         orientations=tuple(n for n in names if n.startswith("orientation:")),
         scales=tuple(n for n in names if n.startswith("instrument:") and n.endswith(":scale")),
+        heights=tuple(n for n in names if n.startswith(("station:", "landmark:")) and n.endswith(":z")),
         constrained=chosen)
 
 
@@ -150,7 +176,14 @@ def datum_reason(adjustment):
     defect = datum_defect(adjustment, network_blocks(adjustment))
     if not defect:
         return None
-    scale = "; a distance fixes the scale" if "scale" in defect else ""
-    return (f"the network has no datum: nothing fixes its {', '.join(defect)}; hold points "
-            f"([[landmarks]] with fixed = true: two points, or one and an azimuth to another) or give some of "
-            f"them a position with a σ ([[positions]], or [[landmarks]] with sigma / cov){scale}")
+    plane = [m for m in defect if m != "translation in z"]
+    remedies = []
+    if plane:
+        scale = "; a distance fixes the scale" if "scale" in defect else ""
+        remedies.append(f"hold points ([[landmarks]] with fixed = true: two points, or one and an azimuth to "
+                        f"another) or give some of them a position with a σ ([[positions]], or [[landmarks]] "
+                        f"with sigma / cov){scale}")
+    if "translation in z" in defect:
+        remedies.append("hold a height (a station's z, a landmark's z) or give one a σ (sigma_z)")
+    return (f"the network has no datum: nothing fixes its {', '.join(defect)}; {'; '.join(remedies)}; or "
+            f"datum = \"inner\" for a free network")

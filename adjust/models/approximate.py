@@ -13,6 +13,8 @@ point is
 4. an **arc intersection** of two distances from known points, the ambiguity resolved by a third
    observation (a distance, a ray, or the sense of a direction set at the point).
 
+Heights follow levelled height differences from the known heights (:func:`approximate_heights`).
+
 Points these constructions cannot reach from the known ones (a chain of triangles hanging from a base of
 new points) are built in a local frame from two of them and moved onto the known points it reaches by a
 similarity transformation.
@@ -31,7 +33,7 @@ import numpy as np
 from adjust.models.resection import three_ray_resection
 from adjust.models.survey import wrap
 
-__all__ = ["approximate_points", "MIN_INTERSECTION", "MAX_RESECTION_TRIPLES", "MAX_LOCAL_FRAMES"]
+__all__ = ["approximate_points", "approximate_heights", "MIN_INTERSECTION", "MAX_RESECTION_TRIPLES", "MAX_LOCAL_FRAMES"]
 
 #: rays meeting at less than this angle [rad] (5 gon) do not make an intersection
 MIN_INTERSECTION = np.pi / 40
@@ -301,3 +303,44 @@ def _arc_score(points, xy, p, reach, rays, sets, used):
             if seen:
                 terms.append(_set_misfit({**points, p: xy}, points[station], values, seen + [p]))
     return max(terms) if terms else None
+
+
+def approximate_heights(known, unknown, height_differences):
+    """Heights of the ``unknown`` points from the ``known`` ones along levelled height differences.
+
+    Parameters
+    ----------
+    known : dict
+        ``{id: z}`` [m].
+    unknown : iterable of str
+    height_differences : sequence of (a, b, Δh)
+        z_b − z_a [m].
+
+    Returns
+    -------
+    found : dict
+        ``{id: z}``, each the first line that reaches it (breadth first from the known points).  With no known
+        height at all (a free levelling network), the first unknown point starts at z = 0 and the others
+        follow from it.
+    missing : list of str
+        The points no chain of height differences joins to a known height.
+    """
+    heights = {k: float(v) for k, v in known.items()}
+    todo = [p for p in unknown if p not in heights]
+    found = {}
+    if not heights and todo:
+        heights[todo[0]] = found[todo[0]] = 0.0
+        todo = todo[1:]
+    while todo:
+        new = {}
+        for a, b, dh in height_differences:
+            if a in heights and b in todo and b not in new:
+                new[b] = heights[a] + dh
+            elif b in heights and a in todo and a not in new:
+                new[a] = heights[b] - dh
+        if not new:
+            break
+        heights.update(new)
+        found.update(new)
+        todo = [p for p in todo if p not in new]
+    return found, todo

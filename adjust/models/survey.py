@@ -16,7 +16,8 @@ hold a whole set of observations of the same kind.
 * :class:`Azimuths` — t_AB (e.g. from a sun observation or a gyro);
 * :class:`Distances` — d = m·|B − A| + k with blocks for the scale m and the
   additive constant k of the instrument (fixed at 1 and 0 for plain distances);
-* :class:`CoordinateDifferences` — (Δx, Δy) = B − A (a GNSS baseline in the plane).
+* :class:`CoordinateDifferences` — (Δx, Δy) = B − A (a GNSS baseline in the plane);
+* :class:`HeightDifferences` — Δh = z_B − z_A (levelling), on the points' height blocks.
 
 An observed position (a GNSS fix of a station or a landmark, with a full
 covariance) is :class:`adjust.Identity` on the point's block.
@@ -29,7 +30,8 @@ import numpy as np
 from adjust.engine.model import Model
 from adjust.errors import ProblemError
 
-__all__ = ["Directions", "Angles", "Azimuths", "Distances", "CoordinateDifferences", "wrap", "bearing"]
+__all__ = ["Directions", "Angles", "Azimuths", "Distances", "CoordinateDifferences", "HeightDifferences", "wrap",
+           "bearing"]
 
 
 def wrap(angle):
@@ -159,3 +161,22 @@ class CoordinateDifferences(_PointModel):
             blocks[b][2 * row:2 * row + 2] += np.eye(2)
             blocks[a][2 * row:2 * row + 2] -= np.eye(2)
         return d.ravel(), blocks
+
+
+class HeightDifferences(_PointModel):
+    """Levelled height differences Δh = z_B − z_A of the pairs (A, B), on 1-D height blocks z [m].
+
+    (Orthometric or normal heights as the levelling gives them; no curvature or refraction term: a levelling
+    line's sights are short and balanced.)
+    """
+
+    kind = "height difference"
+
+    def evaluate(self, *heights):
+        z = np.concatenate(heights)
+        m = len(self.pairs)
+        blocks = [np.zeros((m, 1)) for _ in range(self.n_points)]
+        for row, (a, b) in enumerate(self.pairs):
+            blocks[b][row, 0] += 1.0
+            blocks[a][row, 0] -= 1.0
+        return z[self.pairs[:, 1]] - z[self.pairs[:, 0]], blocks

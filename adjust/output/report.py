@@ -185,6 +185,18 @@ def _stations(solution):
                    table=table, notes=notes)
 
 
+def _heights(solution):
+    """The points seen only in height (levelling): z, σ a priori and a posteriori, status."""
+    heights = getattr(solution, "heights", {})
+    if not heights:
+        return Section("Heights [m]")
+    table = Table([("id", False), ("z", True), ("σz", True), ("σz post", True), ("status", False)])
+    for pid, h in heights.items():
+        table.rows.append([pid, f"{h.z:.4f}", f"{h.sigma:.4f}", "—" if h.sigma_post is None else f"{h.sigma_post:.4f}",
+                           h.status])
+    return Section("Heights [m]", "points seen only in height; σ a priori σ0²·Q, a posteriori σ̂0²·Q", table=table)
+
+
 def _georeference(solution):
     """Where the plane is on the Earth, and each station in the input CRS (adjust.problem.crs)."""
     if solution.problem.georeference is None:
@@ -339,8 +351,8 @@ def _answer(solution):
 def sections(solution):
     """The report's non-empty sections, in order: the answer, header, parameters, observations, landmarks,
     warnings."""
-    parts = [_answer(solution), _header(solution), _variance_components(solution), _stations(solution), _georeference(solution),
-             _photos(solution), _exif(solution), _instruments(solution), _observations(solution), _landmarks(solution),
+    parts = [_answer(solution), _header(solution), _variance_components(solution), _stations(solution),
+             _heights(solution), _georeference(solution), _photos(solution), _exif(solution), _instruments(solution), _observations(solution), _landmarks(solution),
              _closed_form(solution), Section("Warnings", notes=[f"WARNING: {w}" for w in solution.warnings])]
     return [s for s in parts if s.pairs or s.notes or (s.table is not None and s.table.rows)]
 
@@ -517,7 +529,7 @@ def render_document(solution, figure=True):
     """
     import base64
     body = render_html(solution, full=True)
-    if figure:
+    if figure and solution.in_plane:
         svg = base64.b64encode(map_figure_svg(solution).encode("utf-8")).decode("ascii")
         body = body.removesuffix("</div>") + (
             "<h2>Map</h2><figure><img alt='map: landmarks, rays, station and its ellipses' "

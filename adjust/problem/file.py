@@ -537,13 +537,16 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
     if "dem" in data:
         from adjust.problem.dem import apply_dem
         data, terrain, terrain_heights = apply_dem(rd, data, georeference, folder)   # landmarks without z: the DEM's
-    surveyed = any(k in data for k in SECTIONS)
+    # observed heights of stations (z with sigma_z) are observations too: a levelling network may be only those
+    surveyed = any(k in data for k in SECTIONS) or any(
+        isinstance(e, Mapping) and "sigma_z" in e for e in _list_or_empty(data.get("stations")))
     # a survey network may consist of stations only (a free network, or one held by [[positions]])
     rd.keys(data, "problem", required=() if surveyed else ("landmarks",),
             optional=("landmarks", "title", "sigma0", "stations", "photos", "instruments", "datum", "datum_points",
                       "landmark_covariance") + SECTIONS)
-    if "photos" not in data and not any(k in data for k in SECTIONS):
-        rd.fail("problem", "missing field 'photos' (or survey observations: " + ", ".join(SECTIONS) + ")")
+    if "photos" not in data and not surveyed:
+        rd.fail("problem", "missing field 'photos' (or survey observations: " + ", ".join(SECTIONS) +
+                ", or stations' observed heights z with sigma_z)")
     title = rd.text(data["title"], "title") if "title" in data else ""
     sigma0 = rd.number(data["sigma0"], "sigma0", positive=True) if "sigma0" in data else 1.0
 
@@ -646,7 +649,8 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
     datum_points = _datum_points(rd, data, datum, set(stations) | set(landmarks))
     instruments = parse_instruments(rd, data)
     survey = parse_survey(rd, data, set(stations) | set(landmarks), instruments)
-    used = {photo.station for photo in photos} | {p for s in survey for pts in s.points for p in pts}
+    used = {photo.station for photo in photos} | {p for s in survey for pts in s.points for p in pts} | \
+        {sid for sid, st in stations.items() if st.z_variance is not None and st.xy0 is None}   # observed heights
     for i, ident in enumerate(stations):
         if ident not in used:
             named = sorted({photo.station for photo in photos})

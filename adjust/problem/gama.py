@@ -21,11 +21,16 @@ Gama's conventions (its manual, "gama-local input data format", GNU Gama 2.x), c
   (``datum = "inner"`` with ``datum_points``); a point with neither is unused, and observations that reach
   it are dropped with a note, as Gama does.
 
-Messages name an element by its XPath (``points-observations/obs[3]/direction[2]``: the second
-direction of the third ``<obs>``).  What the problem format cannot hold yet is refused, naming the element: heights and 3-D observations
-(``<s-distance>``, ``<z-angle>``, ``<height-differences>``, ``<vectors>``, z coordinates to adjust), a
-covariance that correlates observations of different kinds
-or of different points, and a direction repeated in one set.
+Heights: ``<height-differences>`` (σ in mm, or m0·√D from ``dist`` in km, m0 = ``sigma-apr``) become
+``[[height_differences]]``; a point's z is held (``fix`` z: a station's or landmark's ``z``), adjusted
+(``adj`` z: a station's ``z0``) or observed in ``<coordinates>`` (a ``z`` with ``sigma_z``); a point seen
+only in height is a station without x, y.
+
+Messages name an element by its XPath (``points-observations/obs[3]/direction[2]``: the second direction of
+the third ``<obs>``).  What the problem format cannot hold yet is refused, naming the element: 3-D
+observations (``<s-distance>``, ``<z-angle>``, ``<vectors>``), a held position with a height to adjust, a
+covariance that correlates observations of different kinds or of different points, and a direction repeated
+in one set.
 """
 
 from __future__ import annotations
@@ -49,8 +54,7 @@ AXES = {
 }
 _DMS = re.compile(r"^([+-]?)(\d+)-(\d+)-(\d+(?:\.\d*)?)$")
 _ANGULAR = ("direction", "angle", "azimuth")
-_UNSUPPORTED = {"s-distance": "slope distances", "z-angle": "zenith angles", "dh": "height differences",
-                "height-differences": "height differences", "vectors": "3-D vectors"}
+_UNSUPPORTED = {"s-distance": "slope distances", "z-angle": "zenith angles", "vectors": "3-D vectors"}
 
 
 def _local(tag):
@@ -64,7 +68,7 @@ class _Gkf:
         self.source = source
         self.notes = []
         self.sections = {k: [] for k in ("landmarks", "stations", "directions", "angles", "azimuths",
-                                         "distances", "positions")}
+                                         "distances", "positions", "height_differences")}
 
     def fail(self, where, message):
         raise ProblemError(f"{self.source}: {where}: {message}")
@@ -106,6 +110,10 @@ class _Gkf:
         if handed not in ("left-handed", "right-handed"):
             self.fail("network", f"angles = {handed!r}: expected 'left-handed' or 'right-handed'")
         self.sign = 1.0 if handed == "left-handed" else -1.0
+        self.sigma_apriori = 10.0                          # Gama's default sigma-apr [mm]
+        for parameters in (e for e in network if _local(e.tag) == "parameters"):
+            if parameters.get("sigma-apr") is not None:
+                self.sigma_apriori = self.number(parameters, "sigma-apr", "parameters")
         descriptions = [" ".join((e.text or "").split()) for e in network if _local(e.tag) == "description"]
         self.title = (descriptions[0][:200] if descriptions and descriptions[0] else None)
         self.points = {}
@@ -121,7 +129,6 @@ class _Gkf:
                     for item in element:
                         if _local(item.tag) == "point" and (item.get("adj") or item.get("fix")):
                             self.point(item)
-        self.constrained = [p for p, info in self.points.items() if info["role"] == "constrained"]
         for block in blocks:
             self.defaults(block)
             for element, where in _paths(block, "points-observations"):
@@ -130,8 +137,10 @@ class _Gkf:
                     self.cluster(element, where)
                 elif tag == "coordinates":
                     self.coordinates(element, where)
+                elif tag == "height-differences":
+                    self.height_differences(element, where)
                 elif tag in _UNSUPPORTED:
-                    self.fail(where, f"{_UNSUPPORTED[tag]} are not supported yet (2-D networks only)")
+                    self.fail(where, f"{_UNSUPPORTED[tag]} are not supported yet (2-D and levelling networks only)")
                 elif tag != "point":
                     self.fail(where, f"unknown element <{tag}>")
         return self.mapping()
@@ -164,29 +173,34 @@ class _Gkf:
         for name, value in (("fix", fix), ("adj", adj)):
             if value not in ("", "xy", "XY", "z", "Z", "xyz", "XYZ", "xyZ", "XYz"):
                 self.fail(where, f"{name} = {value!r}: expected xy, XY, z, Z, xyz, XYZ, xyZ or XYz")
-        if "z" in adj.lower() and "z" not in fix.lower():
-            self.fail(where, f"adj = {adj!r}: heights to adjust are not supported yet (2-D networks only)")
-        xy = None
+        info = self.points.setdefault(ident, {"xy": None, "role": "unused", "z": None, "z_role": "unused"})
         if element.get("x") is not None or element.get("y") is not None:
             gx, gy = self.number(element, "x", where), self.number(element, "y", where)
-            xy = [float(v) for v in self.transform @ [gx, gy]]
-        info = self.points.setdefault(ident, {"xy": None, "role": "unused"})
-        if xy is not None:
-            info["xy"] = xy
-        if "xy" in fix.lower():
-            info["role"] = "fixed"
-        elif adj:
-            if "xy" in adj.lower():
-                info["role"] = "constrained" if "XY" in adj else "free"
+            info["xy"] = [float(v) for v in self.transform @ [gx, gy]]
+        if element.get("z") is not None:
+            info["z"] = self.number(element, "z", where)
+        for key, part in (("role", "xy"), ("z_role", "z")):       # fix takes precedence over adj (Gama's rule)
+            if part in fix.lower():
+                info[key] = "fixed"
+            elif part in adj.lower():
+                info[key] = "constrained" if part.upper() in adj else "free"
         if info["role"] == "fixed" and info["xy"] is None:
             self.fail(where, "fix = 'xy' without coordinates x, y")
+        if info["z_role"] == "fixed" and info["z"] is None:
+            self.fail(where, "fix = 'z' without a height z")
+        if info["role"] == "fixed" and info["z_role"] in ("free", "constrained"):
+            self.fail(where, f"fix = {fix!r} with adj = {adj!r}: a held position with a height to adjust is not "
+                             f"supported yet")
 
-    def used(self, where, *points):
-        """Whether the points are in the adjustment; a note names an observation of an unused point."""
-        missing = [p for p in points if self.points.get(p, {}).get("role", "unused") == "unused"]
+    def used(self, where, *points, height=False):
+        """Whether the points are in the adjustment (their heights, for ``height``); a note names an observation
+        of an unused point."""
+        role = "z_role" if height else "role"
+        missing = [p for p in points if self.points.get(p, {}).get(role, "unused") == "unused"]
         if missing:
-            self.notes.append(f"{where}: dropped (point {missing[0]!r} is neither fixed nor adjusted), as GNU Gama "
-                              f"drops it")
+            what = "its height is" if height else "it is"
+            self.notes.append(f"{where}: dropped (point {missing[0]!r}: {what} neither fixed nor adjusted), as "
+                              f"GNU Gama drops it")
         return not missing
 
     def sigma(self, element, kind, where, value=None, unit="gon"):
@@ -204,6 +218,41 @@ class _Gkf:
             self.fail(where, f"stdev {raw:g} is not positive")
         return raw * _scale(kind, unit)
 
+    def height_differences(self, element, where):
+        rows, matrix = [], None
+        for obs, here in _paths(element, where):
+            tag = _local(obs.tag)
+            if tag == "cov-mat":
+                matrix = self.band_matrix(obs, here)
+            elif tag == "dh":
+                rows.append((obs, here))
+            else:
+                self.fail(here, f"unknown element <{tag}>")
+        if matrix is not None:
+            if len(matrix) != len(rows):
+                self.fail(where, f"<cov-mat> has dimension {len(matrix)} for {len(rows)} height differences")
+            if np.any(matrix - np.diag(np.diag(matrix))):
+                self.fail(where, "<cov-mat> correlates height differences (correlated clusters are not supported "
+                                 "yet)")
+        for i, (obs, here) in enumerate(rows):
+            ends = [obs.get("from"), obs.get("to")]
+            if not all(ends):
+                self.fail(here, "a height difference needs from and to")
+            value = self.number(obs, "val", here)
+            if obs.get("stdev") is not None:
+                sigma = self.number(obs, "stdev", here)
+            elif matrix is not None:
+                sigma = math.sqrt(matrix[i, i])
+            elif obs.get("dist") is not None:           # m_dh = m0 √D, D in km (Gama's manual, "Height differences")
+                sigma = self.sigma_apriori * math.sqrt(self.number(obs, "dist", here))
+            else:
+                self.fail(here, "no standard deviation (stdev, dist or a <cov-mat>)")
+            if not sigma > 0:
+                self.fail(here, f"standard deviation {sigma:g} is not positive")
+            if self.used(here, *ends, height=True):
+                self.sections["height_differences"].append({"from": ends[0], "to": ends[1], "value": value,
+                                                            "sigma": sigma * 1e-3})
+
     def cluster(self, element, where):
         station = element.get("from")
         rows, matrix = [], None
@@ -212,7 +261,7 @@ class _Gkf:
             if tag == "cov-mat":
                 matrix = self.band_matrix(obs, here)
             elif tag in _UNSUPPORTED:
-                self.fail(here, f"{_UNSUPPORTED[tag]} are not supported yet (2-D networks only)")
+                self.fail(here, f"{_UNSUPPORTED[tag]} are not supported yet (2-D and levelling networks only)")
             elif tag in ("direction", "distance", "angle", "azimuth"):
                 rows.append((tag, obs, here))
             else:
@@ -335,47 +384,75 @@ class _Gkf:
         return matrix
 
     def coordinates(self, element, where):
+        """Observed coordinates: x, y as [[positions]], z as a height known to a σ; the <cov-mat> runs over the
+        coordinates given, x, y, z of each point in turn."""
         points, matrix = [], None
         for item, here in _paths(element, where):
             tag = _local(item.tag)
             if tag == "point":
                 ident = item.get("id")
-                if not ident or item.get("x") is None or item.get("y") is None:
-                    self.fail(here, "an observed point needs id, x and y (2-D networks only)")
-                points.append((ident, self.number(item, "x", where), self.number(item, "y", where)))
+                planar = item.get("x") is not None or item.get("y") is not None
+                if not ident or (not planar and item.get("z") is None):
+                    self.fail(here, "an observed point needs id and x, y or z")
+                xy = [self.number(item, "x", here), self.number(item, "y", here)] if planar else None
+                z = self.number(item, "z", here) if item.get("z") is not None else None
+                points.append((ident, xy, z))
             elif tag == "cov-mat":
                 matrix = self.band_matrix(item, f"{where}/cov-mat")
             else:
                 self.fail(here, f"unknown element <{tag}>")
-        if matrix is None or len(matrix) != 2 * len(points):
-            self.fail(where, f"observed coordinates need a <cov-mat> of dimension {2 * len(points)}")
-        for i, (ident, gx, gy) in enumerate(points):
-            block = matrix[2 * i:2 * i + 2, 2 * i:2 * i + 2]
-            others = np.delete(matrix[2 * i:2 * i + 2], [2 * i, 2 * i + 1], axis=1)
+        sizes = [2 * (xy is not None) + (z is not None) for _, xy, z in points]
+        if matrix is None or len(matrix) != sum(sizes):
+            self.fail(where, f"observed coordinates need a <cov-mat> of dimension {sum(sizes)}")
+        start = 0
+        for (ident, xy, z), size in zip(points, sizes):
+            rows = slice(start, start + size)
+            block = matrix[rows, rows]
+            others = np.delete(matrix[rows], range(start, start + size), axis=1)
+            start += size
             if np.any(others):
                 self.fail(where, f"<cov-mat> correlates the observed coordinates of {ident!r} with another point's "
                                  f"(not supported yet)")
-            if not self.used(f"{where}/point {ident!r}", ident):
-                continue
-            cov = self.transform @ block @ self.transform.T * 1e-6
-            self.sections["positions"].append({"point": ident, "xy": [float(v) for v in self.transform @ [gx, gy]],
-                                               "cov": cov.tolist()})
+            if xy is not None and z is not None and np.any(block[:2, 2]):
+                self.fail(where, f"<cov-mat> correlates the height of {ident!r} with its x, y (not supported yet)")
+            if xy is not None and self.used(f"{where}/point {ident!r}", ident):
+                cov = self.transform @ block[:2, :2] @ self.transform.T * 1e-6
+                self.sections["positions"].append({"point": ident, "xy": [float(v) for v in self.transform @ xy],
+                                                   "cov": cov.tolist()})
+            if z is not None and self.used(f"{where}/point {ident!r}", ident, height=True):
+                if not block[-1, -1] > 0:
+                    self.fail(where, f"the variance of the observed height of {ident!r} is not positive")
+                self.points[ident]["observed_z"] = (z, float(block[-1, -1]))
 
     def mapping(self):
         data = {}
         if self.title:
             data["title"] = self.title
         for ident, info in self.points.items():
+            height = {}
+            if info["z_role"] == "fixed":
+                height = {"z": info["z"]}
+            elif info["z_role"] != "unused" and info.get("observed_z") is not None:
+                z, variance = info["observed_z"]
+                height = {"z": z, "sigma_z": math.sqrt(variance) * 1e-3}    # an observed height: a z with a σ
+            elif info["z_role"] != "unused" and info["z"] is not None:
+                height = {"z0": info["z"]}
             if info["role"] == "fixed":
-                self.sections["landmarks"].append({"id": ident, "xy": info["xy"], "fixed": True})
+                self.sections["landmarks"].append({"id": ident, "xy": info["xy"], "fixed": True, **height})
             elif info["role"] in ("free", "constrained"):
-                self.sections["stations"].append({"id": ident, **({"xy0": info["xy"]} if info["xy"] else {})})
-        if self.constrained:
+                self.sections["stations"].append({"id": ident, **({"xy0": info["xy"]} if info["xy"] else {}),
+                                                  **height})
+            elif info["z_role"] != "unused":
+                self.sections["stations"].append({"id": ident, **height})
+        constrained = [p for p, info in self.points.items() if "constrained" in (info["role"], info["z_role"])]
+        if constrained:
             data["datum"] = "inner"
-            data["datum_points"] = self.constrained
+            data["datum_points"] = constrained
         data.update({k: v for k, v in self.sections.items() if v})
         if not self.sections["landmarks"] and not any(k in data for k in ("directions", "angles", "azimuths",
-                                                                          "distances", "positions")):
+                                                                          "distances", "positions",
+                                                                          "height_differences")) \
+                and not any("sigma_z" in e for e in self.sections["stations"]):
             data["landmarks"] = []       # a file of points only: from_dict names what is missing
         return data
 

@@ -16,6 +16,7 @@ Sections (all optional; points are stations or landmarks, by id)::
     [[positions]]  point = "S1", xy = [x, y], sigma or cov                  (a GNSS fix)
     [[coordinate_differences]]  from = "A", to = "S1", dxy = [Δx, Δy], sigma or cov
                                                                 (B − A, e.g. a GNSS baseline in the plane)
+    [[height_differences]]  from = "A", to = "B", value, sigma  (levelling: z_B − z_A, metres)
 
     [[instruments]]           # an EDM whose distances share a scale m and an additive constant k
     id = "EDM1"
@@ -40,9 +41,12 @@ import numpy as np
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC
 
 __all__ = ["SurveyObservations", "Instrument", "parse_survey", "parse_instruments", "SECTIONS", "UNITS",
-           "INSTRUMENT_PARAMETERS"]
+           "INSTRUMENT_PARAMETERS", "HEIGHT_KINDS"]
 
-SECTIONS = ("directions", "angles", "azimuths", "distances", "positions", "coordinate_differences")
+SECTIONS = ("directions", "angles", "azimuths", "distances", "positions", "coordinate_differences",
+            "height_differences")
+#: the kinds of observation that see only the points' heights (their points need z, not x, y)
+HEIGHT_KINDS = ("height difference",)
 #: the parameters of a distance instrument, with their default values
 INSTRUMENT_PARAMETERS = {"scale": 1.0, "constant": 0.0}
 #: radians per unit
@@ -150,7 +154,9 @@ def parse_survey(rd, data, known, instruments=None):
         out.append(SurveyObservations("direction", name, tuple((station, t) for t in targets), values, cov, unit,
                                       station))
     for kind, section, fields in (("angle", "angles", ("at", "from", "to")), ("azimuth", "azimuths", ("from", "to")),
-                                  ("distance", "distances", ("from", "to"))):
+                                  ("distance", "distances", ("from", "to")),
+                                  ("height difference", "height_differences", ("from", "to"))):
+        metres = kind in ("distance", "height difference")
         for i, entry in enumerate(data.get(section, [])):
             where = f"{section}[{i}]"
             rd.table(entry, where)
@@ -159,9 +165,9 @@ def parse_survey(rd, data, known, instruments=None):
             points = tuple(_point(rd, entry[f], f"{where}.{f}", known) for f in fields)
             if len(set(points)) < len(points):
                 rd.fail(where, f"the points of a {kind} must differ, got {', '.join(points)}")
-            unit = _unit(rd, entry, where) if kind != "distance" else "m"
-            if kind == "distance" and "unit" in entry:
-                rd.fail(f"{where}.unit", "distances are in metres")
+            unit = "m" if metres else _unit(rd, entry, where)
+            if metres and "unit" in entry:
+                rd.fail(f"{where}.unit", f"{section.replace('_', ' ')} are in metres")
             if "sigma" not in entry:
                 rd.fail(where, "missing field 'sigma'")
             value = rd.number(entry["value"], f"{where}.value", positive=kind == "distance") * UNITS.get(unit, 1.0)

@@ -186,8 +186,9 @@ class Diagnostics:
         result = self.result
         adjustment = result.adjustment
         delta0 = self.noncentrality
-        # τ needs σ̂0 > 0 (exact data give σ̂0 = 0, and τ is then undefined)
-        ratio = None if not result.variance_factor else result.sigma0_prior / np.sqrt(result.variance_factor)
+        # τ needs σ̂0 > 0 (exact data give σ̂0 = 0 up to rounding, and τ is then undefined)
+        exact = not result.variance_factor or result.weighted_sum_of_squares <= result.rounding_floor
+        ratio = None if exact else result.sigma0_prior / np.sqrt(result.variance_factor)
         reliability = {name: np.arange(adjustment.columns[name].start, adjustment.columns[name].stop)
                        for name in self.reliability_blocks}
         priors = {g.name for g in adjustment.prior_groups}
