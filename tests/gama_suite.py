@@ -28,12 +28,11 @@ import adjust
 from adjust.engine.datum import plane_motions
 from adjust.errors import ProblemError, SolveError
 from adjust.location.survey import network_blocks
-from adjust.problem.gama import AXES
+from adjust.problem.gama import AXES, y_sign
 
 DATA = Path(__file__).parent / "data" / "gama-local"
 #: Gama prints its approximate coordinates to 6 decimals: each is within this of the one it used [m]
 PRINTED_START = 5e-7
-RIGHT_HANDED = ("en", "nw", "se", "ws")
 EPS = np.finfo(float).eps
 
 
@@ -63,6 +62,7 @@ class GamaResult:
     used: str               # "aposteriori" or "apriori": the σ0 of the printed covariance
     dof: int
     heights: bool           # whether Gama adjusted any height
+    angles: str = "left-handed"     # the input's handedness of angles (with the axes: Gama's internal y sign)
 
 
 def _text(element, path):
@@ -137,8 +137,9 @@ def to_gama_values(gama, values):
 
 
 def to_gama_covariance(gama, cov, parts=None):
-    """A covariance in our axes [m²] as Gama prints it [mm²]: in its axes, and for right-handed axes with the
-    covariances of y of the opposite sign (Gama prints them in its internal left-handed system, y = −y_printed).
+    """A covariance in our axes [m²] as Gama prints it [mm²]: in its axes, and where its axes and angles differ
+    in handedness with the covariances of y of the opposite sign (Gama prints them in its internal axes, y =
+    −y_printed: :func:`adjust.problem.gama.y_sign`).
 
     ``parts`` the layout of ``cov``: "xy" (east, north of a point) or "z" each; all "xy" when not given."""
     parts = parts or ["xy"] * (len(cov) // 2)
@@ -149,7 +150,7 @@ def to_gama_covariance(gama, cov, parts=None):
         at = sum(size[:k])
         if part == "xy":
             t[at:at + 2, at:at + 2] = axes        # (E, N) of the point = axes (x, y)
-            sign[at + 1] = -1.0 if gama.axes in RIGHT_HANDED else 1.0
+            sign[at + 1] = y_sign(gama.axes, gama.angles)
         else:
             t[at, at] = 1.0
     return t.T @ np.asarray(cov) @ t * 1e6 * np.outer(sign, sign)
@@ -264,6 +265,16 @@ def one_step(problem, gama):
     return Linearised(problem, gama).step(Linearised(problem, gama).x0)
 
 
+def printed_ratio_bound(gama, adjustment, redundancy):
+    """What Gama's printed σ̂0/σ0 may be off by beyond its adjustment's: half a unit of the last digit of both
+    printed σ (σ̂0 and σ_apr, which Gama also rounds), and the σ̂0 that rounding alone leaves — in either
+    program — on exact data, √(floor / r) each (:attr:`adjust.engine.adjustment.Adjustment.rounding_floor`)."""
+    ratio = float(gama.sigma_aposteriori) / float(gama.sigma_apriori)
+    return (half_unit(gama.sigma_aposteriori) / float(gama.sigma_apriori) +
+            ratio * half_unit(gama.sigma_apriori) / float(gama.sigma_apriori) +
+            2 * np.sqrt(adjustment.rounding_floor / redundancy))
+
+
 @dataclass(frozen=True)
 class Agreement:
     """The largest differences from Gama's printed numbers over their bounds (≤ 1: agrees), and r."""
@@ -299,7 +310,7 @@ def compare_one_step(problem, gama):
     ratio = 0.0
     if ours.redundancy:
         printed_ratio = float(gama.sigma_aposteriori) / float(gama.sigma_apriori)
-        ratio_bound = half_unit(gama.sigma_aposteriori) / float(gama.sigma_apriori) + PRINTED_START * d_ratio + \
+        ratio_bound = printed_ratio_bound(gama, linear.adjustment, ours.redundancy) + PRINTED_START * d_ratio + \
             roundoff * printed_ratio
         ratio = abs(ours.ratio - printed_ratio) / ratio_bound
     n = len(ours.covariance)
@@ -332,7 +343,7 @@ class Converged:
         return max(self.coordinates, self.ratio, self.covariance) <= 1
 
 
-def compare_solution(problem, gama):
+def compare_solution(problem, gama, reduced=None):
     """:class:`Converged` of ``adjust.solve`` of the network with Gama's printed result.
 
     Gama's result is F(x_G), one Gauss-Newton step F from its start x_G; ours is x̂ = F(x̂) (to our stopping
@@ -353,7 +364,7 @@ def compare_solution(problem, gama):
     values = np.array([float(v) for v in text])
     approximate = np.array([float(v) for v in printed(gama, "approximate")])
     delta = float(np.max(np.abs(ours - approximate)))
-    at_ours = Linearised(problem, gama, ours=True)
+    at_ours = Linearised(reduced or problem, gama, ours=True)
     at_ours.x0 = np.concatenate([np.atleast_1d(result.value(name)) for name in at_ours.adjustment.columns])
     step = at_ours.step(at_ours.x0)
     d_coordinates, d_ratio, d_cov = at_ours.sensitivity()
@@ -374,16 +385,18 @@ def compare_solution(problem, gama):
     if step.redundancy:
         printed_ratio = float(gama.sigma_aposteriori) / float(gama.sigma_apriori)
         linearised = np.linalg.norm(remainders) / np.sqrt(step.redundancy)
-        ratio_bound = half_unit(gama.sigma_aposteriori) / float(gama.sigma_apriori) + d_ratio * delta + \
+        ratio_bound = printed_ratio_bound(gama, at_ours.adjustment, step.redundancy) + d_ratio * delta + \
             linearised + roundoff * printed_ratio
         ratio = abs(solution.sigma0_post / solution.sigma0_prior - printed_ratio) / ratio_bound
-        linearised = 2 * linearised / printed_ratio if gama.used == "aposteriori" else 0.0   # in σ̂0², relative
+        linearised = 2 * linearised / printed_ratio if gama.used == "aposteriori" and printed_ratio else 0.0  # σ̂0², rel.
     posterior = gama.used == "aposteriori"
-    if posterior and not step.redundancy:
+    if reduced is not None:
+        cov = step.covariance             # Gama's model (the marks' Jacobian) at our solution: Gama's quirk
+    elif posterior and not step.redundancy:
         cov = np.zeros((len(values),) * 2)          # Gama prints σ̂0² Q with σ̂0 = 0
     else:
-        cov = np.block([[result.covariance(a, b, posterior=posterior) for b in blocks] for a in blocks])
-    cov = to_gama_covariance(gama, cov, parts)
+        cov = to_gama_covariance(gama, np.block([[result.covariance(a, b, posterior=posterior) for b in blocks]
+                                                 for a in blocks]), parts)
     n = len(cov)
     diagonal = np.sqrt(np.abs(np.diag(gama.covariance)[:n]))
     worst_cov = 0.0
@@ -405,10 +418,60 @@ SAME_AS = {"gama-local-nop": "gama-local", "gama-local-par": "gama-local", "gama
 
 
 def input_axes(name):
-    """The axes-xy of a network file (Gama's default "ne" when it names none)."""
+    """The axes-xy and angles of a network file (Gama's defaults "ne", "left-handed" where it names none)."""
     root = ElementTree.parse(DATA / f"{name}.gkf").getroot()
     network = next(e for e in root if e.tag.rsplit("}", 1)[-1] == "network")
-    return network.get("axes-xy", "ne")
+    return network.get("axes-xy", "ne"), network.get("angles", "left-handed")
+
+
+#: Gama's XML output tag of each kind of observation it reduces to the marks
+REDUCED = {"slope distance": "slope-distance", "zenith angle": "zenith-angle"}
+
+
+def gama_reduced(problem, xml):
+    """The problem as Gama adjusts it: its slope distances and zenith angles reduced to the marks (Gama's
+    printed ``<obs>`` values, [m] and [gon]) and without instrument and target heights — Gama adds
+    instrument and target heights to the observation (``Observation::reduction``, refined between iterations),
+    not to the model, so its Jacobian is the marks' one (None when the network has no such heights)."""
+    if not any(s.kind in REDUCED and np.any(s.offsets) for s in problem.survey):
+        return None
+    root = ElementTree.parse(xml).getroot()
+    for element in root.iter():
+        element.tag = element.tag.rsplit("}", 1)[-1]
+    printed = {}
+    for tag in REDUCED.values():
+        for obs in root.findall(f"observations/{tag}"):
+            key = (tag, _text(obs, "from"), _text(obs, "to"))
+            printed.setdefault(key, []).append(float(_text(obs, "obs")))
+    survey = []
+    for s in problem.survey:
+        if s.kind not in REDUCED:
+            survey.append(s)
+            continue
+        value = printed[(REDUCED[s.kind], *s.points[0])].pop(0)
+        if s.kind == "zenith angle":
+            value = value * np.pi / 200
+            value = 2 * np.pi - value if value > np.pi else value
+        survey.append(replace(s, values=np.array([value]), mark_heights=None))
+    return replace(problem, survey=tuple(survey))
+
+
+#: networks whose result in the suite was computed from another version of the input: what that input lacks
+#: (kind, from, to, value of an observation the .gkf holds and Gama's result does not count), compared without it
+OTHER_INPUT = {
+    # "<!-- blunder -->" precedes a height difference that Gama's result does not count (3 h-diffs, 40 equations)
+    "bug/tst-tetrahedron-1": ("height difference", "1", "2", 1500.025),
+    "bug/tst-tetrahedron-2": ("height difference", "1", "2", 1500.025),
+}
+
+
+def without(problem, observation):
+    """The problem without the one observation (kind, from, to, value)."""
+    kind, a, b, value = observation
+    kept = tuple(s for s in problem.survey if not (s.kind == kind and s.points == ((a, b),)
+                                                   and np.isclose(s.values[0], value)))
+    assert len(kept) == len(problem.survey) - 1, observation
+    return replace(problem, survey=kept)
 
 
 def status(name):
@@ -420,12 +483,16 @@ def status(name):
     xml = DATA / f"{SAME_AS.get(name, name)}.xml"
     if not xml.exists():
         return "no result", ""
-    gama = replace(read_result(xml), axes=input_axes(name))
+    axes, angles = input_axes(name)
+    gama = replace(read_result(xml), axes=axes, angles=angles)
+    if name in OTHER_INPUT:
+        problem = without(problem, OTHER_INPUT[name])
+    reduced = gama_reduced(problem, xml)
     try:
-        solved = compare_solution(problem, gama)
+        solved = compare_solution(problem, gama, reduced)
     except SolveError as exc:
         solved = str(exc)
-    return "compared", (compare_one_step(problem, gama), solved)
+    return "compared", (compare_one_step(reduced or problem, gama), solved)
 
 
 def table():
@@ -445,7 +512,9 @@ def table():
             ours = f"cannot solve: {solved}" if isinstance(solved, str) else \
                 (f"{solved.largest:.1e} m ({solved.coordinates:.2f}), {solved.ratio:.2f}, {solved.covariance:.2f}; "
                  f"{solved.last_step:.1e} m{'' if solved.agrees else ' **differs**'}")
-            same = f" (with `{SAME_AS[name]}`'s result)" if name in SAME_AS else ""
+            same = f" (with `{SAME_AS[name]}`'s result)" if name in SAME_AS else \
+                f" (without the {OTHER_INPUT[name][0]} {OTHER_INPUT[name][1]} → {OTHER_INPUT[name][2]} of " \
+                f"{OTHER_INPUT[name][3]:g} m, which Gama's result does not count)" if name in OTHER_INPUT else ""
             lines.append(f"| `{name}`{same} | {a.largest:.1e} m ({a.coordinates:.2f}), {a.ratio:.2f}, "
                          f"{a.covariance:.2f}, r = {a.dof[0]}, {a.dof[1]}"
                          f"{'' if a.agrees else ' **differs**'} | {ours} |")

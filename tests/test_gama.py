@@ -158,8 +158,15 @@ def test_a_point_to_adjust_without_coordinates_gets_them_from_the_observations(t
      "</network></gama-local>", "fix = 'ab'"),
     ("<gama-local><network><points-observations><level/></points-observations></network></gama-local>",
      "unknown element <level>"),
-    ("<gama-local><network><points-observations><obs><s-distance from='A' to='B' val='1'/></obs>"
-     "</points-observations></network></gama-local>", "slope distances are not supported yet"),
+    ("<gama-local><network><points-observations><vectors><vec from='A' to='B' dx='1' dy='2' dz='3'/></vectors>"
+     "</points-observations></network></gama-local>", "vectors need a <cov-mat> of dimension 3"),
+    ("<gama-local><network><points-observations><point id='A' x='0' y='0' z='0' fix='xyz'/>"
+     "<point id='B' x='1' y='1' z='1' adj='xyz'/><obs from='A'><z-angle to='B' val='100'/></obs>"
+     "</points-observations></network></gama-local>", "obs[1]/z-angle[1]: no standard deviation (stdev, a "
+     "<cov-mat> or zenith-angle-stdev)"),
+    ("<gama-local><network><points-observations><point id='A' x='0' y='0' z='0' fix='xyz'/>"
+     "<point id='B' x='1' y='1' z='1' adj='xyz'/><obs from='A'><s-distance to='B' val='far' stdev='1'/></obs>"
+     "</points-observations></network></gama-local>", "s-distance[1]: val = 'far' is not a number"),
 ])
 def test_hostile_files_are_refused_naming_what(text, message):
     with pytest.raises(ProblemError, match=re.escape(message)):

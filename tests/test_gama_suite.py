@@ -12,26 +12,17 @@ import gama_suite as suite
 
 #: the networks the reader refuses, with the reason (what the problem format cannot hold yet; issue 22)
 REFUSED = {
-    **{name: "slope distances are not supported yet" for name in (
-        "ctu/2019-prager", "ctu/2020-barta-phase_0-1TK", "ctu/2020-barta-phase_0-2TK", "ctu/2020-barta-phase_1-1TK",
-        "ctu/2020-barta-phase_1-2TK", "krumm/3D/Baumann23_3_4_fix", "krumm/3D/Caspary",
-        "krumm/3D/Wolf_3D_DistanceVerticalAngle_fix", "krumm/3D/Wolf_3D_Distance_fix",
-        "krumm/3D/Wolf_SpatialPolygonTraverse_fix", "local_3d")},
-    **{name: "3-D vectors are not supported yet" for name in (
-        "bug/2019-08-06-integer-coordinates", "cube-1", "krumm/3D/Ghilani_GNSS_Baselines", "tetrahedron")},
-    **{name: "a held position with a height to adjust is not supported yet" for name in (
-        "bug/extern-tst-tetrahedron-3-gon", "bug/tst-tetrahedron-1", "bug/tst-tetrahedron-2",
-        "bug/tst-tetrahedron-3-deg", "bug/tst-tetrahedron-3-gon", "ctu/2019-zeman", "removed/2.16/zoltan-test_3d_dms",
-        "removed/2.16/zoltan-test_3d_gon")},
-    "sim/from-to-dh": "zenith angles are not supported yet",
+    **{name: "direction to '2' twice in one set" for name in (
+        "bug/extern-tst-tetrahedron-3-gon", "bug/tst-tetrahedron-3-deg", "bug/tst-tetrahedron-3-gon")},
+    **{name: "direction to '04-1125' twice in one set" for name in (
+        "removed/2.16/zoltan-test_3d_dms", "removed/2.16/zoltan-test_3d_gon", "zoltan-test_2d_dms",
+        "zoltan-test_2d_gon")},
     "krumm/1D/Krumm_Height_dyn": "correlates the observed coordinates of '2' with another point's",
     "extern-seq-dsuloha-d": "correlates the observed coordinates of '403' with another point's",
     "seq-dsuloha-d": "correlates the observed coordinates of '403' with another point's",
     "jezerka-ang": "correlates an angle with an angle",
     "scale-cov-dms": "correlates a direction with a distance",
     "scale-cov-gon": "correlates a direction with a distance",
-    "zoltan-test_2d_dms": "direction to '04-1125' twice in one set",
-    "zoltan-test_2d_gon": "direction to '04-1125' twice in one set",
 }
 #: read, but the suite holds no adjustment of Gama's to compare them with
 WITHOUT_RESULT = ("fixed-constrained", "skorepa-dusek")

@@ -6,7 +6,7 @@ import pytest
 from adjust import Adjustment, Identity, ObservationGroup, ParameterBlock
 from adjust.engine.model import numerical_jacobian
 from adjust.models.survey import (Angles, Azimuths, CoordinateDifferences, Directions, Distances, HeightDifferences,
-                                  bearing, wrap)
+                                  SlopeDistances, Vectors, ZenithAngles, bearing, wrap)
 
 POINTS = [np.array([0.0, 0.0]), np.array([1200.0, 300.0]), np.array([-400.0, 900.0]), np.array([300.0, -700.0])]
 FD_RTOL = 1e-6  # central differences, h = 1e-6·max(1, |x|): error ≪ 1e-6 of the largest entry
@@ -95,3 +95,31 @@ def test_photo_directions_and_a_gnss_fix_in_one_adjustment():
     assert np.isclose(sum(result.redundancy_numbers(g).sum() for g in result.group_names), 5)
     from adjust.stats.diagnostics import Diagnostics
     assert Diagnostics(result).global_test is not None
+
+
+#: three points in space, each as its plane block and its height block
+SPACE = [np.array([0.0, 0.0]), np.array([100.0]), np.array([300.0, 400.0]), np.array([125.0]),
+         np.array([-200.0, 100.0]), np.array([95.0])]
+PAIRS, OFFSETS = [(0, 1), (1, 2), (2, 0)], [0.1, -1.45, 0.0]       # h_t − h_i of each line [m]
+
+
+def _line(a, b, offset):
+    """The line from mark a + h_i to mark b + h_t, written out: (Δx, Δy, Δz)."""
+    xy = {0: SPACE[0], 1: SPACE[2], 2: SPACE[4]}
+    z = {0: SPACE[1][0], 1: SPACE[3][0], 2: SPACE[5][0]}
+    return np.array([*(xy[b] - xy[a]), z[b] - z[a] + offset])
+
+
+@pytest.mark.parametrize("model", [SlopeDistances(PAIRS, 3, OFFSETS), ZenithAngles(PAIRS, 3, OFFSETS),
+                                   Vectors(PAIRS[:2], 3)])
+def test_space_jacobians_match_finite_differences(model):
+    _check(model, SPACE)
+
+
+def test_lines_in_space_are_the_mark_to_mark_lines_with_the_heights_above_the_marks():
+    lines = [_line(a, b, o) for (a, b), o in zip(PAIRS, OFFSETS)]
+    assert np.allclose(SlopeDistances(PAIRS, 3, OFFSETS).predict(*SPACE), [np.linalg.norm(d) for d in lines])
+    # ζ from the zenith: cos ζ = Δz / s
+    assert np.allclose(ZenithAngles(PAIRS, 3, OFFSETS).predict(*SPACE),
+                       [np.arccos(d[2] / np.linalg.norm(d)) for d in lines])
+    assert np.allclose(Vectors(PAIRS[:2], 3).predict(*SPACE), np.concatenate([_line(a, b, 0.0) for a, b in PAIRS[:2]]))

@@ -22,6 +22,8 @@ ch. 4 (Gauss-Markov model) and 9.2 (stochastic unknowns).
 
 from __future__ import annotations
 
+from functools import cached_property
+
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
 from typing import TYPE_CHECKING, Any, Literal, TypeAlias
@@ -304,6 +306,14 @@ class Adjustment:
     def parameter_labels(self) -> list[str]:
         """Label ``block.component`` of every column of the design matrix."""
         return [f"{name}.{label}" for name in self.columns for label in self.blocks[name].labels]
+
+    @cached_property
+    def rounding_floor(self) -> float:
+        """(16 ε)² Σ_g ‖L_g⁻¹ l_g‖²: the vᵀPv that float64 rounding alone can leave in the residuals of exact
+        data (each whitened misclosure carries an error of a few ε times its whitened observation)."""
+        total = sum(float(np.sum(self.whiten(g.name, np.asarray(g.values, dtype=float)) ** 2))
+                    for g in self.all_groups)
+        return (16 * np.finfo(float).eps) ** 2 * total
 
     def start_vector(self) -> NDArray[np.float64]:
         """Initial values of the estimated parameters, as one vector."""

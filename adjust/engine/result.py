@@ -122,14 +122,10 @@ class AdjustmentResult:
         """Ω = vᵀ P v = σ0² · vᵀ Σ_ll⁻¹ v."""
         return self.sigma0_prior ** 2 * float(self.misclosure @ self.misclosure)
 
-    @cached_property
+    @property
     def rounding_floor(self) -> float:
-        """(16 ε)² Σ_g ‖L_g⁻¹ l_g‖²: the vᵀPv that float64 rounding alone can leave in the residuals of exact
-        data (each whitened misclosure carries an error of a few ε times its whitened observation)."""
-        adjustment = self.adjustment
-        total = sum(float(np.sum(adjustment.whiten(g.name, np.asarray(g.values, dtype=float)) ** 2))
-                    for g in adjustment.all_groups)
-        return (16 * np.finfo(float).eps) ** 2 * total
+        """The vᵀPv rounding alone can leave (:attr:`Adjustment.rounding_floor`)."""
+        return self.adjustment.rounding_floor
 
     @cached_property
     def variance_factor(self) -> float | None:

@@ -64,7 +64,7 @@ def height_blocks(problem, heights):
     blocks = []
     for lid, landmark in problem.landmarks.items():
         if landmark.z is not None:
-            status = FIXED if landmark.z_variance is None else STOCHASTIC
+            status = FREE if landmark.z_free else FIXED if landmark.z_variance is None else STOCHASTIC
             blocks.append(ParameterBlock(f"landmark:{lid}:z", [landmark.z], ("z",), status,
                                          None if status == FIXED else [[landmark.z_variance]]))
     for sid, (z, fixed) in heights.items():

@@ -47,7 +47,7 @@ from adjust.stats.robust import ESTIMATORS, robust_adjustment
 from adjust.location.solution import Solution
 from adjust.location.stack import solve_stacked, stack_shape
 from adjust.problem.file import Problem, load
-from adjust.models.approximate import approximate_heights, approximate_points
+from adjust.models.approximate import approximate_heights, approximate_points, lines_in_space
 from adjust.location.survey import (datum_defect, datum_reason, height_points, network_blocks, planar_points,
                                     survey_groups)
 from adjust.stats.vce import NotEstimableError, estimate_variance_components
@@ -176,7 +176,7 @@ def build_adjustment(problem: Problem, model: Literal["collinearity", "cross-rat
     for lid, landmark in problem.landmarks.items():
         blocks.append(ParameterBlock(f"landmark:{lid}", landmark.xy, ("x", "y"),
                                      FIXED if landmark.fixed else STOCHASTIC, landmark.covariance))
-    heights = {**_levelled_heights(problem), **_station_heights(problem, initial, frames)}
+    heights = {**_levelled_heights(problem, initial), **_station_heights(problem, initial, frames)}
     if heights or any(lm.z is not None for lm in problem.landmarks.values()):
         blocks += height_blocks(problem, heights)
     groups = []
@@ -321,13 +321,15 @@ def _survey_starts(problem, sids):
         known = {k: lm.xy for k, lm in problem.landmarks.items()}
         known.update({sid: start[0] for sid, start in starts.items() if start is not None})
         survey = problem.survey
+        distances = [(*s.points[0], float(s.values[0])) for s in survey if s.kind == "distance"]
         found, unresolved = approximate_points(
             known, missing,
             direction_sets=[(s.station, {pts[1]: v for pts, v in zip(s.points, s.values)})
                             for s in survey if s.kind == "direction"],
             angles=[(*s.points[0], float(s.values[0])) for s in survey if s.kind == "angle"],
             azimuths=[(*s.points[0], float(s.values[0])) for s in survey if s.kind == "azimuth"],
-            distances=[(*s.points[0], float(s.values[0])) for s in survey if s.kind == "distance"])
+            distances=distances + _space_lines(problem)[0],
+            differences=[(*s.points[0], s.values[:2]) for s in survey if s.kind in ("coordinate difference", "vector")])
         if unresolved:
             named = ", ".join(repr(p) for p in unresolved[:NAMED_UNUSED]) + (", …" if len(unresolved) > NAMED_UNUSED
                                                                           else "")
@@ -338,10 +340,21 @@ def _survey_starts(problem, sids):
     return starts
 
 
-def _levelled_heights(problem):
+def _space_lines(problem, positions=None):
+    """Horizontal distances and height differences from the problem's lines in space, for the starts
+    (:func:`adjust.models.approximate.lines_in_space`; ``positions`` the plane starts found so far)."""
+    def lines(kind):
+        return [(*s.points[0], float(s.values[0]), float(s.offsets[0])) for s in problem.survey if s.kind == kind]
+    return lines_in_space(lines("slope distance"), lines("zenith angle"),
+                          [(*s.points[0], float(s.values[0])) for s in problem.survey if s.kind == "distance"],
+                          [(*s.points[0], s.values) for s in problem.survey if s.kind == "vector"], positions)
+
+
+def _levelled_heights(problem, initial=None):
     """``{station: (z, fixed)}`` for the stations whose heights survey observations see: the given z (held,
     or stochastic with ``sigma_z``), else z0, else a height along the levelled lines
-    (:func:`adjust.models.approximate.approximate_heights`)."""
+    (:func:`adjust.models.approximate.approximate_heights`); ``initial`` the plane starts of the stations,
+    for zenith angles on lines without a distance."""
     levelled = [sid for sid in problem.stations if sid in height_points(problem)]
     heights = {sid: (problem.stations[sid].z, problem.stations[sid].z_variance is None) for sid in levelled
                if problem.stations[sid].z is not None}
@@ -353,12 +366,14 @@ def _levelled_heights(problem):
         known.update({sid: z for sid, (z, _) in heights.items()})
         lines = [(*s.points[i], float(s.values[i])) for s in problem.survey if s.kind == "height difference"
                  for i in range(len(s.values))]
-        found, unresolved = approximate_heights(known, missing, lines)
+        positions = {**{k: lm.xy for k, lm in problem.landmarks.items()},
+                     **{sid: start["xy"] for sid, start in (initial or {}).items()}}
+        found, unresolved = approximate_heights(known, missing, lines + _space_lines(problem, positions)[1])
         if unresolved:
             named = ", ".join(repr(p) for p in unresolved[:NAMED_UNUSED]) + (", …" if len(unresolved) > NAMED_UNUSED
                                                                           else "")
-            raise SolveError(f"no initial height for {named}: no z or z0, and no levelled line joins it to a "
-                             f"known height; give [[stations]] z0")
+            raise SolveError(f"no initial height for {named}: no z or z0, and no levelled line, zenith angle or "
+                             f"vector joins it to a known height; give [[stations]] z0")
         heights.update({sid: (z, False) for sid, z in found.items()})
     return heights
 

@@ -14,8 +14,8 @@ from adjust.engine.datum import NetworkBlocks, plane_motions
 from adjust.engine.model import Identity, ObservationGroup
 from adjust.engine.parameters import FIXED, ParameterBlock
 from adjust.models.survey import (Angles, Azimuths, CoordinateDifferences, Directions, Distances, HeightDifferences,
-                                  bearing)
-from adjust.problem.survey import HEIGHT_KINDS, INSTRUMENT_PARAMETERS, UNITS
+                                  SlopeDistances, Vectors, ZenithAngles, bearing)
+from adjust.problem.survey import HEIGHT_KINDS, INSTRUMENT_PARAMETERS, SPACE_KINDS, UNITS
 
 __all__ = ["planar_points", "height_points", "in_plane", "survey_groups", "survey_rows", "terrain_rows", "instrument_estimates", "network_blocks", "datum_defect",
            "datum_reason"]
@@ -37,10 +37,10 @@ def in_plane(problem):
 
 
 def height_points(problem):
-    """The ids of the points whose heights survey observations see (levelling), and of the stations that are
-    only an observed height (z with ``sigma_z``, no photo, nothing seen in the plane)."""
+    """The ids of the points whose heights survey observations see (levelling, lines in space), and of the
+    stations that are only an observed height (z with ``sigma_z``, no photo, nothing seen in the plane)."""
     planar = planar_points(problem)
-    return {p for s in problem.survey if s.kind in HEIGHT_KINDS for pts in s.points for p in pts} | \
+    return {p for s in problem.survey if s.kind in HEIGHT_KINDS + SPACE_KINDS for pts in s.points for p in pts} | \
         {sid for sid, st in problem.stations.items()
          if st.z_variance is not None and not problem.photos_of(sid) and sid not in planar}
 
@@ -59,6 +59,15 @@ def survey_groups(problem, start):
             blocks.append(ParameterBlock(f"instrument:{instrument.id}:{p}", [instrument.values[p]], (p,),
                                          instrument.status(p), None if sigma is None else np.array([[sigma ** 2]])))
     for obs in problem.survey:
+        if obs.kind in SPACE_KINDS:     # each point two blocks, its plane position and its height
+            points = list(dict.fromkeys(p for pts in obs.points for p in pts))
+            names = [n for p in points for n in (_block(problem, p), _block(problem, p) + ":z")]
+            pairs = [[points.index(p) for p in pts] for pts in obs.points]
+            space = {"slope distance": SlopeDistances, "zenith angle": ZenithAngles, "vector": Vectors}[obs.kind]
+            labels = ("Δx", "Δy", "Δz") if obs.kind == "vector" else tuple("→".join(pts) for pts in obs.points)
+            groups.append(ObservationGroup(obs.name, space(pairs, len(points), obs.offsets), tuple(names),
+                                           obs.values, obs.covariance, labels))
+            continue
         height = ":z" if obs.kind in HEIGHT_KINDS else ""
         names = list(dict.fromkeys(_block(problem, p) + height for pts in obs.points for p in pts))
         index = {n: i for i, n in enumerate(names)}
@@ -96,14 +105,16 @@ def survey_rows(problem, result, test_fields):
         residuals = result.residuals(obs.name)
         numbers = result.redundancy_numbers(obs.name)
         sigmas = np.sqrt(result.group(obs.name).variances)
-        paired = obs.kind in ("position", "coordinate difference")      # two rows, x and y, per entry
-        for i, pts in enumerate([obs.points[0]] * 2 if paired else obs.points):
+        axes = {"position": "xy", "coordinate difference": "xy", "vector": "xyz"}.get(obs.kind)   # a row per axis
+        for i, pts in enumerate([obs.points[0]] * len(axes) if axes else obs.points):
             row = {"kind": obs.kind, "points": list(pts), "unit": obs.unit,
                    "value": float(obs.values[i] / factor), "sigma": float(sigmas[i] / factor),
                    "adjusted": float((obs.values[i] + residuals[i]) / factor),
                    "residual": float(residuals[i] / factor), "redundancy_number": float(numbers[i])}
-            if paired:
-                row["axis"] = "xy"[i]
+            if axes:
+                row["axis"] = axes[i]
+            if obs.mark_heights is not None:
+                row["instrument_height"], row["target_height"] = (float(h) for h in obs.mark_heights[i])
             if obs.instrument is not None:
                 row["instrument"] = obs.instrument
             fields = test_fields(obs.name, i)

@@ -33,7 +33,8 @@ import numpy as np
 from adjust.models.resection import three_ray_resection
 from adjust.models.survey import wrap
 
-__all__ = ["approximate_points", "approximate_heights", "MIN_INTERSECTION", "MAX_RESECTION_TRIPLES", "MAX_LOCAL_FRAMES"]
+__all__ = ["approximate_points", "approximate_heights", "lines_in_space", "MIN_INTERSECTION", "MAX_RESECTION_TRIPLES",
+           "MAX_LOCAL_FRAMES"]
 
 #: rays meeting at less than this angle [rad] (5 gon) do not make an intersection
 MIN_INTERSECTION = np.pi / 40
@@ -92,7 +93,7 @@ def _angle_sets(angles):
     return sets
 
 
-def approximate_points(known, unknown, direction_sets=(), angles=(), azimuths=(), distances=()):
+def approximate_points(known, unknown, direction_sets=(), angles=(), azimuths=(), distances=(), differences=()):
     """Coordinates of the ``unknown`` points from the ``known`` ones and the observations.
 
     Parameters
@@ -109,11 +110,14 @@ def approximate_points(known, unknown, direction_sets=(), angles=(), azimuths=()
         Bearings [rad].
     distances : sequence of (a, b, d)
         Horizontal distances [m].
+    differences : sequence of (a, b, (Δx, Δy))
+        Coordinate differences B − A [m] (the plane part of GNSS vectors): B = A + Δ, first of all.
 
     Returns
     -------
     found : dict
-        ``{id: (ndarray (2,), how)}``, how one of "polar point", "intersection", "resection", "arcs".
+        ``{id: (ndarray (2,), how)}``, how one of "coordinate difference", "polar point", "intersection",
+        "resection", "arcs", "local frame and similarity transformation".
     missing : list of str
         The unknown points no construction reached.
     """
@@ -121,14 +125,16 @@ def approximate_points(known, unknown, direction_sets=(), angles=(), azimuths=()
     for station, groups in _angle_sets(list(angles)).items():
         sets += [(station, g) for g in groups]
     observations = (sets, list(azimuths), list(distances))
-    found, todo = _grow(known, unknown, *observations)
+    differences = [(a, b, np.asarray(d, dtype=float)) for a, b, d in differences]
+    found, todo = _grow(known, unknown, *observations, differences)
     if todo:
         for xy_how in _local_frames(known, todo, *observations):
             found.update(xy_how)
             todo = [p for p in todo if p not in found]
             if not todo:
                 break
-            more, todo = _grow({**known, **{p: xy for p, (xy, _) in found.items()}}, todo, *observations)
+            more, todo = _grow({**known, **{p: xy for p, (xy, _) in found.items()}}, todo, *observations,
+                               differences)
             found.update(more)
             if not todo:
                 break
@@ -178,7 +184,7 @@ def _similarity(source, target):
     return apply
 
 
-def _grow(known, unknown, sets, azimuths, distances):
+def _grow(known, unknown, sets, azimuths, distances, differences=()):
     """The constructions repeated from ``known`` until no new point is found: (found, missing)."""
     points = {k: np.asarray(v, dtype=float) for k, v in known.items()}
     todo = [p for p in unknown if p not in points]
@@ -211,6 +217,11 @@ def _grow(known, unknown, sets, azimuths, distances):
                 rays[station] += [(t, wrap(r + o + np.pi)) for t, r in values.items() if t in points and t != s]
         new = {}
         for p in todo:
+            shifted = [points[a] + d for a, b, d in differences if b == p and a in points] + \
+                [points[b] - d for a, b, d in differences if a == p and b in points]
+            if shifted:
+                new[p] = (shifted[0], "coordinate difference")
+                continue
             reach = [(a if b == p else b, d) for a, b, d in distances if p in (a, b) and (a if b == p else b) in points]
             xy = _polar(points, rays[p], reach) if rays[p] else None
             how = "polar point"
@@ -344,3 +355,47 @@ def approximate_heights(known, unknown, height_differences):
         found.update(new)
         todo = [p for p in todo if p not in new]
     return found, todo
+
+
+def lines_in_space(slope_distances=(), zenith_angles=(), distances=(), vectors=(), positions=None):
+    """Horizontal distances and height differences for the starts, from the lines observed in space.
+
+    Parameters
+    ----------
+    slope_distances, zenith_angles : sequence of (a, b, value, offset)
+        s [m] and ζ [rad] of the line A → B, offset h_t − h_i [m] (target over instrument height).
+    distances : sequence of (a, b, d)
+        Horizontal distances [m].
+    vectors : sequence of (a, b, (Δx, Δy, Δz))
+    positions : dict, optional
+        ``{id: (x, y)}`` [m] of points already placed: the horizontal distance of a zenith angle with no
+        distance observed on its line.
+
+    Returns
+    -------
+    distances : list of (a, b, d)
+        d = s sin ζ of each line with a slope distance and a zenith angle (either direction).
+    height_differences : list of (a, b, Δh)
+        z_B − z_A = s cos ζ − offset, or d cot ζ − offset (d observed, from s, or between the ``positions``),
+        and the Δz of the vectors.
+    """
+    slopes = {}
+    for a, b, s, _ in slope_distances:
+        slopes.setdefault(frozenset((a, b)), s)
+    horizontal = {frozenset((a, b)): d for a, b, d in distances}
+    derived, heights = [], []
+    for a, b, zenith, offset in zenith_angles:
+        line = frozenset((a, b))
+        if line in slopes:
+            d = slopes[line] * np.sin(zenith)
+            if line not in horizontal:
+                horizontal[line] = d
+                derived.append((a, b, float(d)))
+            heights.append((a, b, float(slopes[line] * np.cos(zenith) - offset)))
+        elif line in horizontal and np.sin(zenith) > 0:
+            heights.append((a, b, float(horizontal[line] / np.tan(zenith) - offset)))
+        elif positions and a in positions and b in positions and np.sin(zenith) > 0:
+            d = float(np.linalg.norm(np.asarray(positions[b], dtype=float) - np.asarray(positions[a], dtype=float)))
+            heights.append((a, b, d / np.tan(zenith) - offset))
+    heights += [(a, b, float(d[2])) for a, b, d in vectors]
+    return derived, heights

@@ -17,7 +17,10 @@ hold a whole set of observations of the same kind.
 * :class:`Distances` — d = m·|B − A| + k with blocks for the scale m and the
   additive constant k of the instrument (fixed at 1 and 0 for plain distances);
 * :class:`CoordinateDifferences` — (Δx, Δy) = B − A (a GNSS baseline in the plane);
-* :class:`HeightDifferences` — Δh = z_B − z_A (levelling), on the points' height blocks.
+* :class:`HeightDifferences` — Δh = z_B − z_A (levelling), on the points' height blocks;
+* :class:`SlopeDistances`, :class:`ZenithAngles` and :class:`Vectors` — the line from A to B in space
+  (s = |B − A|, ζ from the zenith, (Δx, Δy, Δz) = B − A), on each point's plane and height blocks, with
+  the instrument's and the target's heights above their marks.
 
 An observed position (a GNSS fix of a station or a landmark, with a full
 covariance) is :class:`adjust.Identity` on the point's block.
@@ -30,8 +33,8 @@ import numpy as np
 from adjust.engine.model import Model
 from adjust.errors import ProblemError
 
-__all__ = ["Directions", "Angles", "Azimuths", "Distances", "CoordinateDifferences", "HeightDifferences", "wrap",
-           "bearing"]
+__all__ = ["Directions", "Angles", "Azimuths", "Distances", "CoordinateDifferences", "HeightDifferences",
+           "SlopeDistances", "ZenithAngles", "Vectors", "wrap", "bearing"]
 
 
 def wrap(angle):
@@ -180,3 +183,82 @@ class HeightDifferences(_PointModel):
             blocks[b][row, 0] += 1.0
             blocks[a][row, 0] -= 1.0
         return z[self.pairs[:, 1]] - z[self.pairs[:, 0]], blocks
+
+
+class _SpaceModel(_PointModel):
+    """Observations between points in space: each point is two blocks, its plane position (x, y) and its
+    height z, in the order (xy₀, z₀, xy₁, z₁, …); ``pairs`` index the points.  ``offsets`` (m, one per pair):
+    the target's height above its mark minus the instrument's above its mark, h_t − h_i, so that the line
+    measured runs from A + (0, 0, h_i) to B + (0, 0, h_t).
+    """
+
+    def __init__(self, pairs, n_points, offsets=None):
+        super().__init__(pairs, n_points)
+        self.offsets = np.zeros(len(self.pairs)) if offsets is None else np.asarray(offsets, dtype=float)
+
+    def _lines(self, blocks):
+        """(Δx, Δy) (m, 2) and Δz (m) of each pair's line, offsets included."""
+        xy, z = np.vstack(blocks[0::2]), np.concatenate(blocks[1::2])
+        a, b = self.pairs.T
+        return xy[b] - xy[a], z[b] - z[a] + self.offsets
+
+    def _scatter_space(self, grad_xy, grad_z):
+        """Blocks (m, 2) and (m, 1) per point from ∂f/∂B; ∂f/∂A = −∂f/∂B."""
+        m = len(self.pairs)
+        blocks = []
+        for _ in range(self.n_points):
+            blocks += [np.zeros((m, 2)), np.zeros((m, 1))]
+        for row, (a, b) in enumerate(self.pairs):
+            blocks[2 * b][row] += grad_xy[row]
+            blocks[2 * a][row] -= grad_xy[row]
+            blocks[2 * b + 1][row, 0] += grad_z[row]
+            blocks[2 * a + 1][row, 0] -= grad_z[row]
+        return blocks
+
+
+class SlopeDistances(_SpaceModel):
+    """Slope distances s = √(Δx² + Δy² + Δz²) of the lines (A, B), Δz = z_B − z_A + h_t − h_i [m]."""
+
+    kind = "slope distance"
+
+    def evaluate(self, *blocks):
+        dxy, dz = self._lines(blocks)
+        s = np.sqrt(np.einsum("ij,ij->i", dxy, dxy) + dz ** 2)
+        return s, self._scatter_space(dxy / s[:, None], dz / s)
+
+
+class ZenithAngles(_SpaceModel):
+    """Zenith angles ζ = atan2(d, Δz) in [0, π] of the lines (A, B), d = √(Δx² + Δy²) [rad]: 0 at the zenith.
+
+    ∂ζ/∂(Δx, Δy) = Δz (Δx, Δy) / (d s²), ∂ζ/∂Δz = −d / s² (s² = d² + Δz²).  A local network: no
+    curvature of the Earth and no refraction (as GNU Gama's gama-local).
+    """
+
+    kind = "zenith angle"
+
+    def evaluate(self, *blocks):
+        dxy, dz = self._lines(blocks)
+        d2 = np.einsum("ij,ij->i", dxy, dxy)
+        d, s2 = np.sqrt(d2), d2 + dz ** 2
+        return np.arctan2(d, dz), self._scatter_space(dz[:, None] * dxy / (d * s2)[:, None], -d / s2)
+
+    def residual(self, observed, predicted):
+        return wrap(observed - predicted)
+
+
+class Vectors(_SpaceModel):
+    """3-D coordinate differences (Δx, Δy, Δz) = B − A (a GNSS baseline), interleaved per pair [m]."""
+
+    kind = "vector"
+
+    def evaluate(self, *blocks):
+        dxy, dz = self._lines(blocks)
+        m = len(self.pairs)
+        out = []
+        for _ in range(self.n_points):
+            out += [np.zeros((3 * m, 2)), np.zeros((3 * m, 1))]
+        for row, (a, b) in enumerate(self.pairs):
+            for point, sign in ((b, 1.0), (a, -1.0)):
+                out[2 * point][3 * row:3 * row + 2] += sign * np.eye(2)
+                out[2 * point + 1][3 * row + 2, 0] += sign
+        return np.column_stack([dxy, dz]).ravel(), out

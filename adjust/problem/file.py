@@ -59,7 +59,7 @@ from adjust.errors import ProblemError
 from adjust.engine.covariance import (block as covariance_block, dense, smallest_variance, subset as covariance_subset,
                                       variances)
 from adjust.models.rotation import ANGLE_LABELS, ATTITUDES
-from adjust.problem.survey import SECTIONS, parse_instruments, parse_survey
+from adjust.problem.survey import HEIGHT_KINDS, SECTIONS, SPACE_KINDS, parse_instruments, parse_survey
 from adjust.problem.inputs import regular_file
 from adjust.problem.text import refusal
 
@@ -110,6 +110,8 @@ class Landmark:
     name: str = ""
     #: the file gave no σ: ``covariance`` is the default of a web-map point (:mod:`adjust.problem.defaults`)
     sigma_default: bool = False
+    #: the height is unknown (the file's ``z0``): ``z`` is its start, and it is estimated without a prior
+    z_free: bool = False
 
     @property
     def fixed(self) -> bool:
@@ -557,7 +559,7 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
     for i, entry in enumerate(data.get("landmarks", [])):
         where = f"landmarks[{i}]"
         rd.table(entry, where)
-        rd.keys(entry, where, required=("id", "xy"), optional=("sigma", "cov", "fixed", "name", "z", "sigma_z"))
+        rd.keys(entry, where, required=("id", "xy"), optional=("sigma", "cov", "fixed", "name", "z", "sigma_z", "z0"))
         ident = rd.text(entry["id"], f"{where}.id")
         if ident in landmarks:
             rd.fail(f"{where}.id", f"duplicate landmark id {ident!r}")
@@ -583,15 +585,20 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
             if "sigma" not in entry and not sigma_default:
                 rd.fail(where, "missing field 'sigma_z' (the σ of the height, needed with 'cov')")
             z_variance = covariance[0, 0]
+        z_free = "z0" in entry          # a known position with an unknown height (e.g. a trig-heighted point)
+        if z_free:
+            if "z" in entry or "sigma_z" in entry:
+                rd.fail(f"{where}.z0", "a start of an unknown height: give z0 or z (with sigma_z), not both")
+            z, z_variance = rd.number(entry["z0"], f"{where}.z0"), None
         xy = rd.vector(entry["xy"], f"{where}.xy", 2)
         rd.resolvable(xy, covariance, f"{where}.xy")
-        landmarks[ident] = Landmark(ident, xy, covariance, z, z_variance, rd.name(entry, where), sigma_default)
+        landmarks[ident] = Landmark(ident, xy, covariance, z, z_variance, rd.name(entry, where), sigma_default, z_free)
     landmark_covariances = _landmark_covariances(rd, data, landmarks)
     for block in landmark_covariances:
         for k, ident in enumerate(block.ids):
             marginal = block.covariance[2 * k:2 * k + 2, 2 * k:2 * k + 2].copy()
             old = landmarks[ident]
-            landmarks[ident] = Landmark(ident, old.xy, marginal, old.z, old.z_variance, old.name)
+            landmarks[ident] = Landmark(ident, old.xy, marginal, old.z, old.z_variance, old.name, z_free=old.z_free)
 
     stations = {}
     if "stations" in data and not isinstance(data["stations"], list):
@@ -649,6 +656,13 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
     datum_points = _datum_points(rd, data, datum, set(stations) | set(landmarks))
     instruments = parse_instruments(rd, data)
     survey = parse_survey(rd, data, set(stations) | set(landmarks), instruments)
+    for s in survey:          # a landmark whose height an observation sees needs one
+        if s.kind in HEIGHT_KINDS + SPACE_KINDS:
+            flat = [p for pts in s.points for p in pts if p in landmarks and landmarks[p].z is None]
+            if flat:
+                rd.fail(f"landmarks[{list(landmarks).index(flat[0])}]",
+                        f"landmark {flat[0]!r} has no z, but {s.kind}s see its height: give z (held, or with "
+                        f"sigma_z) or z0 (a start: its height is estimated)")
     used = {photo.station for photo in photos} | {p for s in survey for pts in s.points for p in pts} | \
         {sid for sid, st in stations.items() if st.z_variance is not None and st.xy0 is None}   # observed heights
     for i, ident in enumerate(stations):

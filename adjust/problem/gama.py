@@ -23,14 +23,21 @@ Gama's conventions (its manual, "gama-local input data format", GNU Gama 2.x), c
 
 Heights: ``<height-differences>`` (σ in mm, or m0·√D from ``dist`` in km, m0 = ``sigma-apr``) become
 ``[[height_differences]]``; a point's z is held (``fix`` z: a station's or landmark's ``z``), adjusted
-(``adj`` z: a station's ``z0``) or observed in ``<coordinates>`` (a ``z`` with ``sigma_z``); a point seen
-only in height is a station without x, y.
+(``adj`` z: a station's ``z0``; a held position's ``z0``, levelled from the known heights where the file gives
+none) or observed in ``<coordinates>`` (a ``z`` with ``sigma_z``); a point seen only in height is a station
+without x, y.
+
+Space: ``<s-distance>`` and ``<z-angle>`` (σ by ``stdev``, ``distance-stdev``, ``zenith-angle-stdev``; zenith
+angles are not turned by ``angles``) become ``[[slope_distances]]`` and ``[[zenith_angles]]`` with ``from_dh``
+(or the ``<obs>``'s) and ``to_dh`` as instrument and target heights; ``<vectors>`` become ``[[vectors]]``.
+**Covariances in Gama's internal axes**: where the axes and the angles differ in handedness (:func:`y_sign`),
+Gama negates y internally but not the covariances it reads, so a ``<cov-mat>`` of vectors or observed
+coordinates is in (x, −y, z) there; it is turned with that sign here.  Point ids are trimmed (``to=" 101"``),
+as Gama trims them.
 
 Messages name an element by its XPath (``points-observations/obs[3]/direction[2]``: the second direction of
-the third ``<obs>``).  What the problem format cannot hold yet is refused, naming the element: 3-D
-observations (``<s-distance>``, ``<z-angle>``, ``<vectors>``), a held position with a height to adjust, a
-covariance that correlates observations of different kinds or of different points, and a direction repeated
-in one set.
+the third ``<obs>``).  What the problem format cannot hold yet is refused, naming the element: a covariance
+that correlates observations of different kinds or of different points, and a direction repeated in one set.
 """
 
 from __future__ import annotations
@@ -42,8 +49,9 @@ import xml.etree.ElementTree as ElementTree
 import numpy as np
 
 from adjust.errors import ProblemError
+from adjust.models.approximate import approximate_heights, lines_in_space
 
-__all__ = ["gkf_to_dict", "AXES"]
+__all__ = ["gkf_to_dict", "AXES", "y_sign"]
 
 #: (E, N) = T (x, y) for each of Gama's axes-xy values
 AXES = {
@@ -54,7 +62,9 @@ AXES = {
 }
 _DMS = re.compile(r"^([+-]?)(\d+)-(\d+)-(\d+(?:\.\d*)?)$")
 _ANGULAR = ("direction", "angle", "azimuth")
-_UNSUPPORTED = {"s-distance": "slope distances", "z-angle": "zenith angles", "vectors": "3-D vectors"}
+#: Gama's observation tags in a cluster (<obs>) and the problem file's section of each
+_CLUSTER = {"direction": "directions", "distance": "distances", "angle": "angles", "azimuth": "azimuths",
+            "s-distance": "slope_distances", "z-angle": "zenith_angles"}
 
 
 def _local(tag):
@@ -68,7 +78,8 @@ class _Gkf:
         self.source = source
         self.notes = []
         self.sections = {k: [] for k in ("landmarks", "stations", "directions", "angles", "azimuths",
-                                         "distances", "positions", "height_differences")}
+                                         "distances", "positions", "height_differences", "slope_distances",
+                                         "zenith_angles", "vectors")}
 
     def fail(self, where, message):
         raise ProblemError(f"{self.source}: {where}: {message}")
@@ -98,6 +109,10 @@ class _Gkf:
     def read(self, root):
         if _local(root.tag) != "gama-local":
             self.fail(_local(root.tag), "not a gama-local file (its root element must be <gama-local>)")
+        for element in root.iter():            # Gama trims point ids: to=" 101" is point 101
+            for name in ("id", "from", "to", "bs", "fs"):
+                if element.get(name) is not None:
+                    element.set(name, element.get(name).strip())
         networks = [e for e in root if _local(e.tag) == "network"]
         if len(networks) != 1:
             self.fail("gama-local", f"expected one <network>, found {len(networks)}")
@@ -110,6 +125,7 @@ class _Gkf:
         if handed not in ("left-handed", "right-handed"):
             self.fail("network", f"angles = {handed!r}: expected 'left-handed' or 'right-handed'")
         self.sign = 1.0 if handed == "left-handed" else -1.0
+        self.covariance_transform = self.transform @ np.diag([1.0, y_sign(axes, handed)])
         self.sigma_apriori = 10.0                          # Gama's default sigma-apr [mm]
         for parameters in (e for e in network if _local(e.tag) == "parameters"):
             if parameters.get("sigma-apr") is not None:
@@ -139,8 +155,8 @@ class _Gkf:
                     self.coordinates(element, where)
                 elif tag == "height-differences":
                     self.height_differences(element, where)
-                elif tag in _UNSUPPORTED:
-                    self.fail(where, f"{_UNSUPPORTED[tag]} are not supported yet (2-D and levelling networks only)")
+                elif tag == "vectors":
+                    self.vectors(element, where)
                 elif tag != "point":
                     self.fail(where, f"unknown element <{tag}>")
         return self.mapping()
@@ -188,23 +204,22 @@ class _Gkf:
             self.fail(where, "fix = 'xy' without coordinates x, y")
         if info["z_role"] == "fixed" and info["z"] is None:
             self.fail(where, "fix = 'z' without a height z")
-        if info["role"] == "fixed" and info["z_role"] in ("free", "constrained"):
-            self.fail(where, f"fix = {fix!r} with adj = {adj!r}: a held position with a height to adjust is not "
-                             f"supported yet")
 
-    def used(self, where, *points, height=False):
-        """Whether the points are in the adjustment (their heights, for ``height``); a note names an observation
-        of an unused point."""
-        role = "z_role" if height else "role"
-        missing = [p for p in points if self.points.get(p, {}).get(role, "unused") == "unused"]
+    def used(self, where, *points, height=False, space=False):
+        """Whether the points are in the adjustment (their heights, for ``height``; position and height, for
+        ``space``); a note names an observation of an unused point."""
+        roles = ("role", "z_role") if space else ("z_role",) if height else ("role",)
+        missing = [p for p in points if any(self.points.get(p, {}).get(r, "unused") == "unused" for r in roles)]
         if missing:
-            what = "its height is" if height else "it is"
+            what = "its position or height is" if space else "its height is" if height else "it is"
             self.notes.append(f"{where}: dropped (point {missing[0]!r}: {what} neither fixed nor adjusted), as "
                               f"GNU Gama drops it")
         return not missing
 
     def sigma(self, element, kind, where, value=None, unit="gon"):
         """σ in the unit the problem file gives it: gon, deg or m."""
+        if kind == "s-distance" and element.get("stdev") is None:
+            kind = "distance"                   # distance-stdev holds for slope distances too
         if element.get("stdev") is not None:
             raw = self.number(element, "stdev", where)
         elif kind == "distance" and kind in self.default:
@@ -253,16 +268,47 @@ class _Gkf:
                 self.sections["height_differences"].append({"from": ends[0], "to": ends[1], "value": value,
                                                             "sigma": sigma * 1e-3})
 
+    def vectors(self, element, where):
+        """<vectors>: coordinate differences (dx, dy, dz) [m] of GNSS baselines with their <cov-mat> [mm²] over
+        dx, dy, dz of each in turn; (dE, dN) = T (dx, dy), Σ likewise."""
+        rows, matrix = [], None
+        for item, here in _paths(element, where):
+            tag = _local(item.tag)
+            if tag == "vec":
+                rows.append((item, here))
+            elif tag == "cov-mat":
+                matrix = self.band_matrix(item, f"{where}/cov-mat")
+            else:
+                self.fail(here, f"unknown element <{tag}>")
+        if matrix is None or len(matrix) != 3 * len(rows):
+            self.fail(where, f"vectors need a <cov-mat> of dimension {3 * len(rows)} (dx, dy, dz of each)")
+        turn, turn_cov = np.eye(3), np.eye(3)
+        turn[:2, :2], turn_cov[:2, :2] = self.transform, self.covariance_transform
+        for k, (item, here) in enumerate(rows):
+            ends = [item.get("from"), item.get("to")]
+            if not all(ends):
+                self.fail(here, "a vector needs from and to")
+            block = slice(3 * k, 3 * k + 3)
+            if np.any(np.delete(matrix[block], range(3 * k, 3 * k + 3), axis=1)):
+                self.fail(where, f"<cov-mat> correlates vector {k + 1} with another (correlated vectors are not "
+                                 f"supported yet)")
+            d = np.array([self.number(item, c, here) for c in ("dx", "dy", "dz")])
+            if not self.used(here, *ends, space=True):
+                continue
+            cov = turn_cov @ matrix[block, block] @ turn_cov.T * 1e-6
+            self.sections["vectors"].append({"from": ends[0], "to": ends[1], "dxyz": [float(v) for v in turn @ d],
+                                             "cov": cov.tolist()})
+
     def cluster(self, element, where):
         station = element.get("from")
+        self.instrument_height = self.number(element, "from_dh", where) if element.get("from_dh") is not None \
+            else 0.0                        # the <obs>'s implicit instrument height (Gama's manual, "obs")
         rows, matrix = [], None
         for obs, here in _paths(element, where):
             tag = _local(obs.tag)
             if tag == "cov-mat":
                 matrix = self.band_matrix(obs, here)
-            elif tag in _UNSUPPORTED:
-                self.fail(here, f"{_UNSUPPORTED[tag]} are not supported yet (2-D and levelling networks only)")
-            elif tag in ("direction", "distance", "angle", "azimuth"):
+            elif tag in _CLUSTER:
                 rows.append((tag, obs, here))
             else:
                 self.fail(here, f"unknown element <{tag}>")
@@ -289,20 +335,28 @@ class _Gkf:
                 target = obs.get("to")
                 if not target:
                     self.fail(here, f"a {tag} needs to")
-                if not self.used(here, start, target):
+                if not self.used(here, start, target, space=tag in ("s-distance", "z-angle")):
                     continue
-                if tag == "distance":
+                if tag in ("distance", "s-distance"):
                     value, unit = self.number(obs, "val", here), "m"
                     entry = {"from": start, "to": target, "value": value}
+                elif tag == "z-angle":       # from the zenith, whatever the handedness of the horizontal angles
+                    value, unit = self.angle(obs, here)
+                    entry = {"from": start, "to": target, "value": _turn(value, unit), "unit": unit}
                 else:
                     value, unit = self.angle(obs, here)
                     entry = {"from": start, "to": target, "value": _turn(self.sign * value, unit), "unit": unit}
+                if tag in ("s-distance", "z-angle"):      # the instrument's and the target's heights [m]
+                    entry["instrument_height"] = self.number(obs, "from_dh", here) \
+                        if obs.get("from_dh") is not None else self.instrument_height
+                    entry["target_height"] = self.number(obs, "to_dh", here) if obs.get("to_dh") is not None else 0.0
             sigma = self.sigma(obs, tag, here, value, unit) if variances[i] is None \
                 else math.sqrt(variances[i]) * _scale(tag, unit)
             if sigma is None:
-                self.fail(here, f"no standard deviation (stdev, a <cov-mat> or {tag}-stdev)")
+                default = {"z-angle": "zenith-angle", "s-distance": "distance"}.get(tag, tag)
+                self.fail(here, f"no standard deviation (stdev, a <cov-mat> or {default}-stdev)")
             entry["sigma"] = sigma
-            self.sections[tag + "s"].append(entry)
+            self.sections[_CLUSTER[tag]].append(entry)
 
     def direction_set(self, station, directions, where):
         if not station:
@@ -416,13 +470,26 @@ class _Gkf:
             if xy is not None and z is not None and np.any(block[:2, 2]):
                 self.fail(where, f"<cov-mat> correlates the height of {ident!r} with its x, y (not supported yet)")
             if xy is not None and self.used(f"{where}/point {ident!r}", ident):
-                cov = self.transform @ block[:2, :2] @ self.transform.T * 1e-6
+                cov = self.covariance_transform @ block[:2, :2] @ self.covariance_transform.T * 1e-6
                 self.sections["positions"].append({"point": ident, "xy": [float(v) for v in self.transform @ xy],
                                                    "cov": cov.tolist()})
             if z is not None and self.used(f"{where}/point {ident!r}", ident, height=True):
                 if not block[-1, -1] > 0:
                     self.fail(where, f"the variance of the observed height of {ident!r} is not positive")
                 self.points[ident]["observed_z"] = (z, float(block[-1, -1]))
+
+    def start_height(self, ident):
+        """A start for the unknown height of a held position (a landmark's z0): levelled along the lines from
+        the known heights (:func:`adjust.models.approximate.approximate_heights`), as Gama computes one."""
+        if not hasattr(self, "_starts"):
+            known = {p: info["z"] for p, info in self.points.items() if info["z"] is not None}
+            known.update({p: info["observed_z"][0] for p, info in self.points.items() if info.get("observed_z")})
+            unknown = [p for p in self.points if p not in known]
+            self._starts, _ = approximate_heights(known, unknown, _lines(self.sections)) if known else ({}, [])
+        if ident not in self._starts:
+            self.fail(f"point {ident!r}", "no start for its height: no z, and no levelled line, zenith angle or "
+                                          "vector joins it to a known height; give z")
+        return float(self._starts[ident])
 
     def mapping(self):
         data = {}
@@ -437,6 +504,9 @@ class _Gkf:
                 height = {"z": z, "sigma_z": math.sqrt(variance) * 1e-3}    # an observed height: a z with a σ
             elif info["z_role"] != "unused" and info["z"] is not None:
                 height = {"z0": info["z"]}
+            elif info["role"] == "fixed" and info["z_role"] in ("free", "constrained"):   # a held position, its
+                # height unknown
+                height = {"z0": self.start_height(ident)}
             if info["role"] == "fixed":
                 self.sections["landmarks"].append({"id": ident, "xy": info["xy"], "fixed": True, **height})
             elif info["role"] in ("free", "constrained"):
@@ -451,15 +521,38 @@ class _Gkf:
         data.update({k: v for k, v in self.sections.items() if v})
         if not self.sections["landmarks"] and not any(k in data for k in ("directions", "angles", "azimuths",
                                                                           "distances", "positions",
-                                                                          "height_differences")) \
+                                                                          "height_differences", "slope_distances",
+                                                                          "zenith_angles", "vectors")) \
                 and not any("sigma_z" in e for e in self.sections["stations"]):
             data["landmarks"] = []       # a file of points only: from_dict names what is missing
         return data
 
 
+def y_sign(axes, angles):
+    """−1 where GNU Gama negates y internally: its axes and its angles of opposite handedness (Gama's
+    ``LocalNetwork::consistent``).  It negates the y coordinates and y differences then, not their
+    covariances, so a ``<cov-mat>`` of observed coordinates or vectors is read in (x, −y, z) — and Gama prints
+    its covariances of the adjusted coordinates in the same internal axes.
+    """
+    right_axes = np.linalg.det(np.array(AXES[axes], dtype=float)) > 0      # en, nw, se, ws
+    return -1.0 if right_axes != (angles == "right-handed") else 1.0
+
+
+def _lines(sections):
+    """The problem mapping's lines for approximate heights: height differences and lines in space."""
+    def space(section):
+        return [(e["from"], e["to"], e["value"] * (np.pi / 200 if e.get("unit") == "gon" else
+                                                   np.pi / 180 if e.get("unit") == "deg" else 1.0),
+                 e.get("target_height", 0.0) - e.get("instrument_height", 0.0)) for e in sections[section]]
+    derived, heights = lines_in_space(space("slope_distances"), space("zenith_angles"),
+                                      [(e["from"], e["to"], e["value"]) for e in sections["distances"]],
+                                      [(e["from"], e["to"], e["dxyz"]) for e in sections["vectors"]])
+    return [(e["from"], e["to"], e["value"]) for e in sections["height_differences"]] + heights
+
+
 def _scale(kind, unit):
     """The factor from Gama's σ unit to the problem file's: cc → gon, arcsecond → degree, mm → m."""
-    if kind == "distance":
+    if kind in ("distance", "s-distance"):
         return 1e-3
     return 1e-4 if unit == "gon" else 1 / 3600
 

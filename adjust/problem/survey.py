@@ -17,6 +17,10 @@ Sections (all optional; points are stations or landmarks, by id)::
     [[coordinate_differences]]  from = "A", to = "S1", dxy = [Δx, Δy], sigma or cov
                                                                 (B − A, e.g. a GNSS baseline in the plane)
     [[height_differences]]  from = "A", to = "B", value, sigma  (levelling: z_B − z_A, metres)
+    [[slope_distances]]  from = "A", to = "B", value, sigma, instrument_height, target_height   (metres)
+    [[zenith_angles]]    from = "A", to = "B", value, unit, sigma, instrument_height, target_height
+                                                (0 at the zenith; a face-II value v > 180° is read as 360° − v)
+    [[vectors]]          from = "A", to = "B", dxyz = [Δx, Δy, Δz], sigma or cov (3 × 3)   (a GNSS baseline)
 
     [[instruments]]           # an EDM whose distances share a scale m and an additive constant k
     id = "EDM1"
@@ -41,12 +45,14 @@ import numpy as np
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC
 
 __all__ = ["SurveyObservations", "Instrument", "parse_survey", "parse_instruments", "SECTIONS", "UNITS",
-           "INSTRUMENT_PARAMETERS", "HEIGHT_KINDS"]
+           "INSTRUMENT_PARAMETERS", "HEIGHT_KINDS", "SPACE_KINDS"]
 
 SECTIONS = ("directions", "angles", "azimuths", "distances", "positions", "coordinate_differences",
-            "height_differences")
+            "height_differences", "slope_distances", "zenith_angles", "vectors")
 #: the kinds of observation that see only the points' heights (their points need z, not x, y)
 HEIGHT_KINDS = ("height difference",)
+#: the kinds of observation that see the points in space (x, y and z)
+SPACE_KINDS = ("slope distance", "zenith angle", "vector")
 #: the parameters of a distance instrument, with their default values
 INSTRUMENT_PARAMETERS = {"scale": 1.0, "constant": 0.0}
 #: radians per unit
@@ -66,6 +72,16 @@ class SurveyObservations:
     station: str | None = None
     #: distances: the id of their instrument (None: m = 1, k = 0)
     instrument: str | None = None
+    #: lines in space: (instrument height h_i, target height h_t) above the marks [m], one pair per observation
+    #: (None: both 0)
+    mark_heights: tuple | None = None
+
+    @property
+    def offsets(self):
+        """h_t − h_i per observation [m] (what the line in space rises beyond its marks' heights)."""
+        if self.mark_heights is None:
+            return np.zeros(len(self.points))
+        return np.array([t - i for i, t in self.mark_heights], dtype=float)
 
 
 @dataclass(frozen=True)
@@ -126,6 +142,13 @@ def _unit(rd, entry, where):
     return unit
 
 
+def _zenith(rd, value, where):
+    """A zenith angle [rad] in [0, π]: a face-II reading v in (π, 2π) is 2π − v; outside [0, 2π) refused."""
+    if not 0.0 <= value < 2 * np.pi:
+        rd.fail(where, f"a zenith angle is in [0, 400) gon / [0, 360) degrees, got {value * 180 / np.pi:g} degrees")
+    return 2 * np.pi - value if value > np.pi else value
+
+
 def _point(rd, value, where, known):
     name = rd.text(value, where)
     if name not in known:
@@ -155,13 +178,17 @@ def parse_survey(rd, data, known, instruments=None):
                                       station))
     for kind, section, fields in (("angle", "angles", ("at", "from", "to")), ("azimuth", "azimuths", ("from", "to")),
                                   ("distance", "distances", ("from", "to")),
-                                  ("height difference", "height_differences", ("from", "to"))):
-        metres = kind in ("distance", "height difference")
+                                  ("height difference", "height_differences", ("from", "to")),
+                                  ("slope distance", "slope_distances", ("from", "to")),
+                                  ("zenith angle", "zenith_angles", ("from", "to"))):
+        metres = kind in ("distance", "height difference", "slope distance")
+        space = kind in SPACE_KINDS
         for i, entry in enumerate(data.get(section, [])):
             where = f"{section}[{i}]"
             rd.table(entry, where)
             rd.keys(entry, where, required=fields + ("value",),
-                    optional=("sigma", "unit") + (("instrument",) if kind == "distance" else ()))
+                    optional=("sigma", "unit") + (("instrument",) if kind == "distance" else ()) +
+                    (("instrument_height", "target_height") if space else ()))
             points = tuple(_point(rd, entry[f], f"{where}.{f}", known) for f in fields)
             if len(set(points)) < len(points):
                 rd.fail(where, f"the points of a {kind} must differ, got {', '.join(points)}")
@@ -170,15 +197,20 @@ def parse_survey(rd, data, known, instruments=None):
                 rd.fail(f"{where}.unit", f"{section.replace('_', ' ')} are in metres")
             if "sigma" not in entry:
                 rd.fail(where, "missing field 'sigma'")
-            value = rd.number(entry["value"], f"{where}.value", positive=kind == "distance") * UNITS.get(unit, 1.0)
+            value = rd.number(entry["value"], f"{where}.value", positive=kind in ("distance", "slope distance")) * \
+                UNITS.get(unit, 1.0)
+            if kind == "zenith angle":
+                value = _zenith(rd, value, f"{where}.value")
             sigma = rd.number(entry["sigma"], f"{where}.sigma", positive=True) * UNITS.get(unit, 1.0)
             instrument = None
             if "instrument" in entry:
                 instrument = rd.text(entry["instrument"], f"{where}.instrument")
                 if instrument not in instruments:
                     rd.fail(f"{where}.instrument", f"unknown instrument {instrument!r} (declare it in [[instruments]])")
+            marks = ((rd.number(entry.get("instrument_height", 0.0), f"{where}.instrument_height"),
+                      rd.number(entry.get("target_height", 0.0), f"{where}.target_height")),) if space else None
             out.append(SurveyObservations(kind, f"{section}:{i}", (points,), np.array([value]),
-                                          np.array([[sigma ** 2]]), unit, instrument=instrument))
+                                          np.array([[sigma ** 2]]), unit, instrument=instrument, mark_heights=marks))
     for i, entry in enumerate(data.get("positions", [])):
         where = f"positions[{i}]"
         rd.table(entry, where)
@@ -186,16 +218,18 @@ def parse_survey(rd, data, known, instruments=None):
         point = _point(rd, entry["point"], f"{where}.point", known)
         out.append(SurveyObservations("position", f"positions:{i}", ((point,),), rd.vector(entry["xy"], f"{where}.xy", 2),
                                       rd.covariance(entry, where, 2, allow_fixed=False)))
-    for i, entry in enumerate(data.get("coordinate_differences", [])):
-        where = f"coordinate_differences[{i}]"
-        rd.table(entry, where)
-        rd.keys(entry, where, required=("from", "to", "dxy"), optional=("sigma", "cov"))
-        points = tuple(_point(rd, entry[f], f"{where}.{f}", known) for f in ("from", "to"))
-        if points[0] == points[1]:
-            rd.fail(where, f"the points of a coordinate difference must differ, got {points[0]} twice")
-        out.append(SurveyObservations("coordinate difference", f"coordinate_differences:{i}", (points,),
-                                      rd.vector(entry["dxy"], f"{where}.dxy", 2),
-                                      rd.covariance(entry, where, 2, allow_fixed=False)))
+    for kind, section, field, size in (("coordinate difference", "coordinate_differences", "dxy", 2),
+                                       ("vector", "vectors", "dxyz", 3)):
+        for i, entry in enumerate(data.get(section, [])):
+            where = f"{section}[{i}]"
+            rd.table(entry, where)
+            rd.keys(entry, where, required=("from", "to", field), optional=("sigma", "cov"))
+            points = tuple(_point(rd, entry[f], f"{where}.{f}", known) for f in ("from", "to"))
+            if points[0] == points[1]:
+                rd.fail(where, f"the points of a {kind} must differ, got {points[0]} twice")
+            out.append(SurveyObservations(kind, f"{section}:{i}", (points,),
+                                          rd.vector(entry[field], f"{where}.{field}", size),
+                                          rd.covariance(entry, where, size, allow_fixed=False)))
     used = {s.instrument for s in out}
     for i, ident in enumerate(instruments):
         if ident not in used:
