@@ -448,7 +448,11 @@ def gama_reduced(problem, xml):
         if s.kind not in REDUCED:
             survey.append(s)
             continue
-        value = printed[(REDUCED[s.kind], *s.points[0])].pop(0)
+        key = (REDUCED[s.kind], *s.points[0])
+        if not printed.get(key):
+            survey.append(s)          # Gama adjusts no observation between held points: none printed
+            continue
+        value = printed[key].pop(0)
         if s.kind == "zenith angle":
             value = value * np.pi / 200
             value = 2 * np.pi - value if value > np.pi else value
@@ -456,26 +460,38 @@ def gama_reduced(problem, xml):
     return replace(problem, survey=tuple(survey))
 
 
-#: networks whose result in the suite was computed from another version of the input: what that input lacks
-#: (kind, from, to, value of an observation the .gkf holds and Gama's result does not count), compared without it
+#: networks whose result in the suite counts fewer observations than their .gkf holds: those it leaves out,
+#: each (kind, from, to, target height or None: the only one of its kind on that line); compared without them
 OTHER_INPUT = {
-    # "<!-- blunder -->" precedes a height difference that Gama's result does not count (3 h-diffs, 40 equations)
-    "bug/tst-tetrahedron-1": ("height difference", "1", "2", 1500.025),
-    "bug/tst-tetrahedron-2": ("height difference", "1", "2", 1500.025),
+    # "<!-- blunder -->" precedes a height difference of 1500.025 m that Gama's result does not count (3 h-diffs,
+    # 40 equations); it is the second of two on the line 1 → 2, the first 0.061 m
+    "bug/tst-tetrahedron-1": [("height difference", "1", "2", "1500.025 m")],
+    "bug/tst-tetrahedron-2": [("height difference", "1", "2", "1500.025 m")],
+    # a test Gama moved to removed/: its result counts 57 of the 59 zenith angles (not the one between the
+    # held 04-1057/1 and 04-1057, nor the one to a target 0.001 m above 04-1125, whose slope distance it keeps)
+    **{name: [("zenith angle", "04-1057/1", "04-1057", None), ("zenith angle", "1003", "04-1125", 0.001)]
+       for name in ("removed/2.16/zoltan-test_3d_gon", "removed/2.16/zoltan-test_3d_dms")},
 }
 
 
-def without(problem, observation):
-    """The problem without the one observation (kind, from, to, value)."""
-    kind, a, b, value = observation
-    kept = tuple(s for s in problem.survey if not (s.kind == kind and s.points == ((a, b),)
-                                                   and np.isclose(s.values[0], value)))
-    assert len(kept) == len(problem.survey) - 1, observation
-    return replace(problem, survey=kept)
+def without(problem, observations):
+    """The problem without the observations (kind, from, to, and the target height, a value "… m", or None)."""
+    survey = list(problem.survey)
+    for kind, a, b, which in observations:
+        match = [s for s in survey if s.kind == kind and s.points == ((a, b),)]
+        if isinstance(which, str):
+            match = [s for s in match if np.isclose(s.values[0], float(which.split()[0]))]
+        elif which is not None:
+            match = [s for s in match if s.mark_heights[0][1] == which]
+        assert len(match) == 1, (kind, a, b, which)
+        survey.remove(match[0])
+    return replace(problem, survey=tuple(survey))
 
 
 def status(name):
-    """("refused", message) | ("no result", "") | ("compared", (Agreement, comparison)) of one network."""
+    """("refused", message) | ("no result", "") | ("compared", (Agreement, comparison, Gama's model)) of one
+    network; "Gama's model" is, where ours differs at convergence and Gama reduced heights above the marks,
+    the comparison of Gama's own model (:func:`gama_reduced`) solved here to convergence, else None."""
     try:
         problem = load(name)
     except ProblemError as exc:
@@ -492,7 +508,10 @@ def status(name):
         solved = compare_solution(problem, gama, reduced)
     except SolveError as exc:
         solved = str(exc)
-    return "compared", (compare_one_step(reduced or problem, gama), solved)
+    gama_model = None
+    if reduced is not None and not isinstance(solved, str) and not solved.agrees:
+        gama_model = compare_solution(reduced, gama, reduced)
+    return "compared", (compare_one_step(reduced or problem, gama), solved, gama_model)
 
 
 def table():
@@ -508,13 +527,17 @@ def table():
         elif kind == "no result":
             lines.append(f"| `{name}` | read and solved; Gama's suite holds no result to compare | |")
         else:
-            a, solved = detail
+            a, solved, gama_model = detail
             ours = f"cannot solve: {solved}" if isinstance(solved, str) else \
                 (f"{solved.largest:.1e} m ({solved.coordinates:.2f}), {solved.ratio:.2f}, {solved.covariance:.2f}; "
                  f"{solved.last_step:.1e} m{'' if solved.agrees else ' **differs**'}")
+            if gama_model is not None:
+                ours += (f" (Gama's model, its heights reduced to the marks, solved here: {gama_model.largest:.1e} m "
+                         f"({gama_model.coordinates:.2f}), {gama_model.ratio:.2f}, {gama_model.covariance:.2f}"
+                         f"{'' if gama_model.agrees else ' **differs**'})")
+            left = ", ".join(f"the {k} {a} → {b}" for k, a, b, *_ in OTHER_INPUT.get(name, []))
             same = f" (with `{SAME_AS[name]}`'s result)" if name in SAME_AS else \
-                f" (without the {OTHER_INPUT[name][0]} {OTHER_INPUT[name][1]} → {OTHER_INPUT[name][2]} of " \
-                f"{OTHER_INPUT[name][3]:g} m, which Gama's result does not count)" if name in OTHER_INPUT else ""
+                f" (without {left}, which Gama's result does not count)" if name in OTHER_INPUT else ""
             lines.append(f"| `{name}`{same} | {a.largest:.1e} m ({a.coordinates:.2f}), {a.ratio:.2f}, "
                          f"{a.covariance:.2f}, r = {a.dof[0]}, {a.dof[1]}"
                          f"{'' if a.agrees else ' **differs**'} | {ours} |")

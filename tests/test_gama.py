@@ -81,8 +81,11 @@ def test_degrees_minutes_seconds_with_arcsecond_sigma():
     assert first["unit"] == "deg" and first["value"] == pytest.approx(57 + 32 / 60 + 28.428 / 3600, abs=1e-13)
     assert first["sigma"] == pytest.approx(3.24 / 3600, rel=1e-15)
     assert second["value"] == pytest.approx(359.5, abs=1e-12)         # a leading sign, the turn made positive
-    with pytest.raises(ProblemError, match="minutes and seconds must be below 60"):
-        gkf_to_dict(_network('<obs from="P"><angle bs="A" fs="B" val="57-61-0"/></obs>'))
+    # 60 seconds (a rounded 59.995) or more minutes: read as Gama reads them, with a note naming the value
+    data, notes = gkf_to_dict(_network('<obs from="P"><angle bs="A" fs="B" val="187-33-60.00" stdev="1"/></obs>'))
+    assert data["angles"][0]["value"] == pytest.approx(187 + 34 / 60, abs=1e-12)
+    assert notes == ["points-observations/obs[1]/angle[1]: val = '187-33-60.00' has seconds of 60 or more; read as "
+                     "GNU Gama reads it, 187.5666667°"]
 
 
 def test_gon_values_with_cc_sigma_and_the_default_direction_sigma():

@@ -12,11 +12,6 @@ import gama_suite as suite
 
 #: the networks the reader refuses, with the reason (what the problem format cannot hold yet; issue 22)
 REFUSED = {
-    **{name: "direction to '2' twice in one set" for name in (
-        "bug/extern-tst-tetrahedron-3-gon", "bug/tst-tetrahedron-3-deg", "bug/tst-tetrahedron-3-gon")},
-    **{name: "direction to '04-1125' twice in one set" for name in (
-        "removed/2.16/zoltan-test_3d_dms", "removed/2.16/zoltan-test_3d_gon", "zoltan-test_2d_dms",
-        "zoltan-test_2d_gon")},
     "krumm/1D/Krumm_Height_dyn": "correlates the observed coordinates of '2' with another point's",
     "extern-seq-dsuloha-d": "correlates the observed coordinates of '403' with another point's",
     "seq-dsuloha-d": "correlates the observed coordinates of '403' with another point's",
@@ -24,6 +19,10 @@ REFUSED = {
     "scale-cov-dms": "correlates a direction with a distance",
     "scale-cov-gon": "correlates a direction with a distance",
 }
+#: converged, ours differs from Gama's beyond the bound only by Gama's reduction of the instrument and target
+#: heights to the marks at its approximate coordinates (docs/validation.md): σ̂0 20.286 here, 20.295 Gama's
+#: (gross errors, σ̂0 ≈ 20 σ0, make the reductions' change between the two solutions count)
+REDUCTION_DIFFERS = ("removed/2.16/zoltan-test_3d_dms", "removed/2.16/zoltan-test_3d_gon")
 #: read, but the suite holds no adjustment of Gama's to compare them with
 WITHOUT_RESULT = ("fixed-constrained", "skorepa-dusek")
 
@@ -45,9 +44,13 @@ def test_each_network_is_reproduced_or_refused_for_its_reason(name):
         suite.adjust.solve(suite.load(name))          # read and solved all the same
         return
     assert kind == "compared", detail
-    one_step, converged = detail
+    one_step, converged, gama_model = detail
     assert not isinstance(converged, str), converged      # our own approximate coordinates and adjustment
     assert one_step.agrees, one_step                       # Gama's printed digits from its own start
+    if name in REDUCTION_DIFFERS:
+        # our model of the heights above the marks moves σ̂0; Gama's own model solved here agrees
+        assert not converged.agrees and gama_model.agrees, (converged, gama_model)
+        return
     assert converged.agrees, converged                     # our converged adjustment, within Gama's early stop
 
 

@@ -298,3 +298,29 @@ def test_residuals_far_above_rounding_are_studentized():
     solution = adjust.solve(adjust.from_dict(data))
     assert solution.adjustment.rounding_floor < 1e-15 < solution.adjustment.weighted_sum_of_squares
     assert all(o["studentized"] is not None for o in solution.to_dict()["observations"] if not o["uncontrolled"])
+
+
+def test_a_set_pointing_at_a_target_twice_is_a_list_of_pairs():
+    data, truth = _resection()
+    values = data["directions"][0]["values"]
+    twice = [[k, v] for k, v in values.items()] + [["A", values["A"] + 2e-3]]     # A again, 2 mgon off
+    data["directions"][0]["values"] = twice
+    solution = adjust.solve(adjust.from_dict(data))
+    rows = [o for o in solution.observations if o["kind"] == "direction"]
+    assert [r["points"][1] for r in rows] == ["A", "B", "C", "A"]
+    # the two pointings at A share the orientation: their residuals split the 2 mgon (equal weights)
+    assert rows[3]["residual"] - rows[0]["residual"] == pytest.approx(-2e-3, abs=1e-9)
+    assert solution.redundancy == 2
+
+
+@pytest.mark.parametrize("values, message", [
+    ([["A", 1.0]], "a set needs at least two directions"),
+    ([["A", 1.0], ["B"]], r"directions\[0\]\.values\[1\]: expected \[target, value\]"),
+    ([["A", 1.0], ["nowhere", 2.0]], r"directions\[0\]\.values\[1\]: unknown point 'nowhere'"),
+    ([["A", 1.0], ["B", "x"]], r"directions\[0\]\.values\[1\]"),
+])
+def test_bad_pairs_of_a_set_are_refused_naming_the_pair(values, message):
+    data, _ = _resection()
+    data["directions"][0]["values"] = values
+    with pytest.raises(ProblemError, match=message):
+        adjust.from_dict(data)

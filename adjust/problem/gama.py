@@ -37,7 +37,8 @@ as Gama trims them.
 
 Messages name an element by its XPath (``points-observations/obs[3]/direction[2]``: the second direction of
 the third ``<obs>``).  What the problem format cannot hold yet is refused, naming the element: a covariance
-that correlates observations of different kinds or of different points, and a direction repeated in one set.
+that correlates observations of different kinds or of different points.  A set that points at a target twice
+becomes a set of ``[target, value]`` pairs.
 """
 
 from __future__ import annotations
@@ -100,9 +101,10 @@ class _Gkf:
         match = _DMS.match(text)
         if match:
             sign, d, m, s = match.groups()
-            if int(m) >= 60 or float(s) >= 60:
-                self.fail(where, f"val = {text!r}: minutes and seconds must be below 60")
             value = int(d) + int(m) / 60 + float(s) / 3600
+            if int(m) >= 60 or float(s) >= 60:           # Gama reads them so (gon2deg.cpp, deg2gon)
+                self.notes.append(f"{where}: val = {text!r} has {'minutes' if int(m) >= 60 else 'seconds'} of 60 "
+                                  f"or more; read as GNU Gama reads it, {value:.10g}°")
             return (-value if sign == "-" else value), "deg"
         return self.number(element, "val", where), "gon"
 
@@ -372,19 +374,18 @@ class _Gkf:
         for (obs, here, _), target in zip(kept, targets):
             if not target:
                 self.fail(here, "a direction needs to")
-        repeated = [t for i, t in enumerate(targets) if t in targets[:i]]
-        if repeated:
-            self.fail(where, f"direction to {repeated[0]!r} twice in one set (not supported yet)")
-        values, sigmas = {}, []
+        repeated = len(set(targets)) < len(targets)      # a target twice: the set as [target, value] pairs
+        readings, sigmas = [], []
         for obs, here, var in kept:
             value, unit = self.angle(obs, here)
-            values[obs.get("to")] = _turn(self.sign * (value if unit == "gon" else value * 400 / 360), "gon")
+            readings.append([obs.get("to"), _turn(self.sign * (value if unit == "gon" else value * 400 / 360), "gon")])
             sigma = math.sqrt(var) * _scale("direction", unit) if var is not None \
                 else self.sigma(obs, "direction", here, unit=unit)
             if sigma is None:
                 self.fail(here, "no standard deviation (stdev, a <cov-mat> or direction-stdev)")
             sigmas.append(sigma * (1.0 if unit == "gon" else 400 / 360))
-        entry = {"station": station, "set": f"{where.rsplit('/', 1)[-1]}", "unit": "gon", "values": values}
+        entry = {"station": station, "set": f"{where.rsplit('/', 1)[-1]}", "unit": "gon",
+                 "values": readings if repeated else dict(readings)}
         if self.set_covariance is not None and len(kept) == len(directions):
             entry["cov"] = self.set_covariance.tolist()
         elif len(set(sigmas)) == 1:
@@ -478,6 +479,12 @@ class _Gkf:
                     self.fail(where, f"the variance of the observed height of {ident!r} is not positive")
                 self.points[ident]["observed_z"] = (z, float(block[-1, -1]))
 
+    def seen_in_height(self, ident):
+        """Whether an observation sees the point's height (a height difference, a line in space)."""
+        return any(ident in (e["from"], e["to"]) for section in ("height_differences", "slope_distances",
+                                                                  "zenith_angles", "vectors")
+                   for e in self.sections[section])
+
     def start_height(self, ident):
         """A start for the unknown height of a held position (a landmark's z0): levelled along the lines from
         the known heights (:func:`adjust.models.approximate.approximate_heights`), as Gama computes one."""
@@ -485,7 +492,9 @@ class _Gkf:
             known = {p: info["z"] for p, info in self.points.items() if info["z"] is not None}
             known.update({p: info["observed_z"][0] for p, info in self.points.items() if info.get("observed_z")})
             unknown = [p for p in self.points if p not in known]
-            self._starts, _ = approximate_heights(known, unknown, _lines(self.sections)) if known else ({}, [])
+            positions = {p: info["xy"] for p, info in self.points.items() if info["xy"] is not None}
+            self._starts, _ = approximate_heights(known, unknown, _lines(self.sections, positions)) if known \
+                else ({}, [])
         if ident not in self._starts:
             self.fail(f"point {ident!r}", "no start for its height: no z, and no levelled line, zenith angle or "
                                           "vector joins it to a known height; give z")
@@ -504,9 +513,9 @@ class _Gkf:
                 height = {"z": z, "sigma_z": math.sqrt(variance) * 1e-3}    # an observed height: a z with a σ
             elif info["z_role"] != "unused" and info["z"] is not None:
                 height = {"z0": info["z"]}
-            elif info["role"] == "fixed" and info["z_role"] in ("free", "constrained"):   # a held position, its
-                # height unknown
-                height = {"z0": self.start_height(ident)}
+            elif info["role"] == "fixed" and info["z_role"] in ("free", "constrained") and self.seen_in_height(ident):
+                height = {"z0": self.start_height(ident)}    # a held position, its height unknown (else, as in
+                # Gama, a height no observation sees is no unknown)
             if info["role"] == "fixed":
                 self.sections["landmarks"].append({"id": ident, "xy": info["xy"], "fixed": True, **height})
             elif info["role"] in ("free", "constrained"):
@@ -538,15 +547,16 @@ def y_sign(axes, angles):
     return -1.0 if right_axes != (angles == "right-handed") else 1.0
 
 
-def _lines(sections):
-    """The problem mapping's lines for approximate heights: height differences and lines in space."""
+def _lines(sections, positions):
+    """The problem mapping's lines for approximate heights: height differences and lines in space
+    (``positions`` the points' known or given x, y, for zenith angles without a distance)."""
     def space(section):
         return [(e["from"], e["to"], e["value"] * (np.pi / 200 if e.get("unit") == "gon" else
                                                    np.pi / 180 if e.get("unit") == "deg" else 1.0),
                  e.get("target_height", 0.0) - e.get("instrument_height", 0.0)) for e in sections[section]]
     derived, heights = lines_in_space(space("slope_distances"), space("zenith_angles"),
                                       [(e["from"], e["to"], e["value"]) for e in sections["distances"]],
-                                      [(e["from"], e["to"], e["dxyz"]) for e in sections["vectors"]])
+                                      [(e["from"], e["to"], e["dxyz"]) for e in sections["vectors"]], positions)
     return [(e["from"], e["to"], e["value"]) for e in sections["height_differences"]] + heights
 
 

@@ -8,6 +8,7 @@ Sections (all optional; points are stations or landmarks, by id)::
     unit = "gon"              # "gon", "deg" (default) or "rad"
     sigma = 0.0003            # in unit
     values = { A = 12.3456, B = 98.7654 }
+                              # or values = [["A", 12.3456], ["B", 98.7654], ["A", 212.3458]]: a target twice
 
     [[angles]]     at = "S1", from = "A", to = "B", value, sigma, unit      (clockwise A → B)
     [[azimuths]]   from = "S1", to = "A", value, sigma, unit                (clockwise from north)
@@ -142,6 +143,20 @@ def _unit(rd, entry, where):
     return unit
 
 
+def _readings(rd, values, where):
+    """A set's directions as (target, value, where) from its table ``{target = value}``, or from an array of
+    ``[target, value]`` pairs (a target may then come twice: both faces, or a repeated pointing)."""
+    if isinstance(values, list):
+        out = []
+        for k, item in enumerate(values):
+            if not (isinstance(item, list) and len(item) == 2):
+                rd.fail(f"{where}[{k}]", f"expected [target, value], got {item!r}")
+            out.append((item[0], item[1], f"{where}[{k}]"))
+        return out
+    table = rd.table(values, where)
+    return [(k, v, f"{where}.{k}") for k, v in table.items()]
+
+
 def _zenith(rd, value, where):
     """A zenith angle [rad] in [0, π]: a face-II reading v in (π, 2π) is 2π − v; outside [0, 2π) refused."""
     if not 0.0 <= value < 2 * np.pi:
@@ -167,11 +182,11 @@ def parse_survey(rd, data, known, instruments=None):
         rd.keys(entry, where, required=("station", "values"), optional=("set", "unit", "sigma", "cov"))
         station = _point(rd, entry["station"], f"{where}.station", known)
         unit = _unit(rd, entry, where)
-        table = rd.table(entry["values"], f"{where}.values")
-        if len(table) < 2:
+        readings = _readings(rd, entry["values"], f"{where}.values")
+        if len(readings) < 2:
             rd.fail(f"{where}.values", "a set needs at least two directions (one fixes only its orientation)")
-        targets = [_point(rd, k, f"{where}.values.{k}", known) for k in table]
-        values = np.array([rd.number(v, f"{where}.values.{k}") for k, v in table.items()]) * UNITS[unit]
+        targets = [_point(rd, k, f"{here}", known) for k, _, here in readings]
+        values = np.array([rd.number(v, here) for _, v, here in readings]) * UNITS[unit]
         cov = rd.covariance(entry, where, len(values), allow_fixed=False) * UNITS[unit] ** 2
         name = f"directions:{station}:{entry.get('set', i)}"
         out.append(SurveyObservations("direction", name, tuple((station, t) for t in targets), values, cov, unit,
