@@ -197,3 +197,15 @@ def test_the_command_line_solves_a_gkf_and_refuses_a_broken_one(capsys, tmp_path
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "bad.gkf" in err[0] and "val = 'fifty' is not a number" in err[0]
     assert not (tmp_path / "out2.json").exists()
+
+
+def test_a_cov_mat_correlating_entries_becomes_a_correlations_entry():
+    body = ('<obs from="P"><direction to="A" val="0" stdev="10"/><direction to="B" val="100" stdev="10"/>'
+            '<distance to="A" val="100" stdev="2"/><cov-mat dim="3" band="2">100 0 8  100 0  4</cov-mat></obs>')
+    for angles, sign in (("left-handed", 1.0), ("right-handed", -1.0)):
+        text = _network(body).replace('axes-xy="en"', f'axes-xy="en" angles="{angles}"')
+        data, _ = gkf_to_dict(text)
+        cluster, = data["correlations"]
+        assert cluster["observations"] == ["directions[0]", "distances[0]"]
+        # ρ(direction to A, distance) = 8 / (10 · 2); a direction turned by right-handed angles turns it
+        assert np.allclose(cluster["correlation"], [[1, 0, sign * 0.4], [0, 1, 0], [sign * 0.4, 0, 1]])

@@ -12,19 +12,14 @@ import gama_suite as suite
 
 #: the networks the reader refuses, with the reason (what the problem format cannot hold yet; issue 22)
 REFUSED = {
-    "krumm/1D/Krumm_Height_dyn": "correlates the observed coordinates of '2' with another point's",
-    "extern-seq-dsuloha-d": "correlates the observed coordinates of '403' with another point's",
-    "seq-dsuloha-d": "correlates the observed coordinates of '403' with another point's",
-    "jezerka-ang": "correlates an angle with an angle",
-    "scale-cov-dms": "correlates a direction with a distance",
-    "scale-cov-gon": "correlates a direction with a distance",
+    "krumm/1D/Krumm_Height_dyn": "correlates the observed height of '2' with other coordinates",
 }
 #: converged, ours differs from Gama's beyond the bound only by Gama's reduction of the instrument and target
 #: heights to the marks at its approximate coordinates (docs/validation.md): σ̂0 20.286 here, 20.295 Gama's
 #: (gross errors, σ̂0 ≈ 20 σ0, make the reductions' change between the two solutions count)
 REDUCTION_DIFFERS = ("removed/2.16/zoltan-test_3d_dms", "removed/2.16/zoltan-test_3d_gon")
 #: read, but the suite holds no adjustment of Gama's to compare them with
-WITHOUT_RESULT = ("fixed-constrained", "skorepa-dusek")
+WITHOUT_RESULT = ("fixed-constrained", "skorepa-dusek", "scale-cov-dms", "scale-cov-gon")
 
 
 def test_the_suite_is_all_here():
@@ -75,3 +70,15 @@ def test_heights_keep_their_sign_in_right_handed_axes():
     cov = [[4e-6, 1e-6, 2e-6], [1e-6, 9e-6, 3e-6], [2e-6, 3e-6, 16e-6]]    # E, N, z
     printed = suite.to_gama_covariance(gama, cov, ["xy", "z"])          # x = E, y = N for "en"
     assert printed.tolist() == [[4.0, -1.0, 2.0], [-1.0, 9.0, -3.0], [2.0, -3.0, 16.0]]
+
+
+def test_a_correlated_cluster_in_dms_and_in_gon_is_one_network():
+    # scale-cov-dms and -gon hold one network (Charamza's ZDIBY 15-F) with a <cov-mat> correlating directions
+    # with distances, its angles in d-m-s with σ in arcseconds and in gon with σ in cc; Gama's suite holds no
+    # result of them, but the two must give one adjustment (to round-off: κ ε ≈ 1e-11 m on 1e5 m coordinates)
+    dms, gon = (suite.adjust.solve(suite.load(f"scale-cov-{unit}")) for unit in ("dms", "gon"))
+    for sid in gon.stations:
+        assert abs(dms.stations[sid].xy - gon.stations[sid].xy).max() < 1e-9
+        assert abs(dms.stations[sid].covariance - gon.stations[sid].covariance).max() < \
+            1e-12 * abs(gon.stations[sid].covariance).max()
+    assert dms.sigma0_post == pytest.approx(gon.sigma0_post, rel=1e-9)

@@ -324,3 +324,87 @@ def test_bad_pairs_of_a_set_are_refused_naming_the_pair(values, message):
     data["directions"][0]["values"] = values
     with pytest.raises(ProblemError, match=message):
         adjust.from_dict(data)
+
+
+def _angles_problem(rho):
+    """A free point P from three angles at P between fixed points, correlated by ``rho`` (adjacent angles share
+    a pointing); exact values from the truth plus a fixed disturbance."""
+    points = {"A": np.array([1000.0, 2000.0]), "B": np.array([2500.0, 1500.0]), "C": np.array([1800.0, 300.0]),
+              "D": np.array([600.0, 700.0])}
+    truth = np.array([1500.0, 1100.0])
+    pairs = [("A", "B"), ("B", "C"), ("C", "D")]
+    values = [_angle(truth, points[a], points[b]) + d for (a, b), d in zip(pairs, (2e-5, -1e-5, 3e-5))]
+    data = {"landmarks": [{"id": k, "xy": list(v), "fixed": True} for k, v in points.items()],
+            "stations": [{"id": "P", "xy0": [1450.0, 1150.0]}],
+            "angles": [{"at": "P", "from": a, "to": b, "value": float(v), "unit": "rad", "sigma": 1e-5}
+                       for (a, b), v in zip(pairs, values)],
+            "correlations": [{"observations": ["angles[0]", "angles[1]", "angles[2]"],
+                              "correlation": [[1.0, rho, 0.0], [rho, 1.0, rho], [0.0, rho, 1.0]]}]}
+    return data, points, pairs, np.array(values)
+
+
+def _angle(p, a, b):
+    ta, tb = np.arctan2(*(a - p)), np.arctan2(*(b - p))
+    return float(np.mod(tb - ta, 2 * np.pi))
+
+
+def test_correlated_angles_are_the_dense_generalised_least_squares():
+    data, points, pairs, values = _angles_problem(-0.5)
+    solution = adjust.solve(adjust.from_dict(data))
+    # generalised least squares written out: Gauss-Newton on f(p) = the three angles, Σ = D ρ D
+    sigma = 1e-5 * np.array([[1.0, -0.5, 0.0], [-0.5, 1.0, -0.5], [0.0, -0.5, 1.0]]) * 1e-5
+    weight = np.linalg.inv(sigma)
+    p = np.array([1450.0, 1150.0])
+    for _ in range(8):
+        f = np.array([_angle(p, points[a], points[b]) for a, b in pairs])
+        h = 1e-3
+        jac = np.column_stack([(np.array([_angle(p + h * e, points[a], points[b]) for a, b in pairs]) -
+                                np.array([_angle(p - h * e, points[a], points[b]) for a, b in pairs])) / (2 * h)
+                               for e in np.eye(2)])
+        p = p + np.linalg.solve(jac.T @ weight @ jac, jac.T @ weight @ (values - f))
+    covariance = np.linalg.inv(jac.T @ weight @ jac)
+    assert np.allclose(solution.stations["P"].xy, p, rtol=0, atol=1e-7)
+    # central differences of 1 mm on lines of ~600 m: relative error ~ (h/s)² ≈ 3e-12
+    assert np.allclose(solution.stations["P"].covariance, covariance, rtol=1e-6)
+    rows = [o for o in solution.observations if o["kind"] == "angle"]
+    residuals = (values - np.array([_angle(p, points[a], points[b]) for a, b in pairs]))
+    assert np.allclose([r["residual"] for r in rows], -residuals, rtol=0, atol=1e-10)   # v = adjusted − observed
+    uncorrelated = adjust.solve(adjust.from_dict(_angles_problem(0.0)[0]))
+    assert not np.allclose(uncorrelated.stations["P"].covariance, solution.stations["P"].covariance, rtol=1e-3)
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda c: c.update(observations=["angles[0]"]), r"correlations\[0\]\.observations: expected two or more"),
+    (lambda c: c.update(observations=["angles[0]", "angles[7]", "angles[2]"]),
+     r"correlations\[0\]\.observations\[1\]: no survey entry 'angles\[7\]'"),
+    (lambda c: c.update(correlation=[[1.0, 0.2], [0.2, 1.0]]), r"correlations\[0\]\.correlation: expected a 3×3"),
+    (lambda c: c.update(correlation=[[2.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]]), "a unit diagonal"),
+    (lambda c: c.update(correlation=[[1.0, 0.9, 0.9], [0.9, 1.0, -0.9], [0.9, -0.9, 1.0]]), "not positive definite"),
+])
+def test_bad_correlations_are_refused_naming_the_field(change, message):
+    data, *_ = _angles_problem(0.3)
+    change(data["correlations"][0])
+    with pytest.raises(ProblemError, match=message):
+        adjust.from_dict(data)
+
+
+def test_an_observation_in_two_clusters_is_refused():
+    data, *_ = _angles_problem(0.3)
+    data["correlations"].append({"observations": ["angles[2]", "angles[1]"], "correlation": [[1, 0], [0, 1]]})
+    with pytest.raises(ProblemError, match=r"correlations\[1\]\.observations\[0\]: angles\[2\] is already in "
+                                           r"correlations\[0\]"):
+        adjust.from_dict(data)
+
+
+def test_a_correlation_that_contradicts_an_entrys_own_is_refused():
+    # the set's three directions are uncorrelated by its own σ; a cluster may not correlate them
+    data, _ = _resection()
+    rho = np.eye(4)
+    rho[0, 3] = rho[3, 0] = 0.2                     # a direction with the distance: allowed
+    data["correlations"] = [{"observations": ["directions[0]", "distances[0]"], "correlation": rho.tolist()}]
+    assert adjust.solve(adjust.from_dict(data)).redundancy == 1
+    rho[0, 1] = rho[1, 0] = 0.3                     # two directions of the set: its own correlation is 0
+    data["correlations"][0]["correlation"] = rho.tolist()
+    with pytest.raises(ProblemError, match=r"correlations\[0\]\.correlation: its block of directions\[0\] differs "
+                                           r"from that entry's own correlation"):
+        adjust.from_dict(data)

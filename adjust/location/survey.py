@@ -11,14 +11,14 @@ from __future__ import annotations
 import numpy as np
 
 from adjust.engine.datum import NetworkBlocks, plane_motions
-from adjust.engine.model import Identity, ObservationGroup
+from adjust.engine.model import Identity, ObservationGroup, join_groups
 from adjust.engine.parameters import FIXED, ParameterBlock
 from adjust.models.survey import (Angles, Azimuths, CoordinateDifferences, Directions, Distances, HeightDifferences,
                                   SlopeDistances, Vectors, ZenithAngles, bearing)
 from adjust.problem.survey import HEIGHT_KINDS, INSTRUMENT_PARAMETERS, SPACE_KINDS, UNITS
 
-__all__ = ["planar_points", "height_points", "in_plane", "survey_groups", "survey_rows", "terrain_rows", "instrument_estimates", "network_blocks", "datum_defect",
-           "datum_reason"]
+__all__ = ["planar_points", "height_points", "in_plane", "survey_layout", "survey_groups", "survey_rows", "terrain_rows",
+           "instrument_estimates", "network_blocks", "datum_defect", "datum_reason"]
 
 
 def _block(problem, point):
@@ -94,17 +94,39 @@ def survey_groups(problem, start):
         else:
             model, block_names, labels = Identity(2), tuple(names), ("x", "y")
         groups.append(ObservationGroup(obs.name, model, block_names, obs.values, obs.covariance, labels))
+    if problem.survey_clusters:          # correlated observations: one group each cluster, its covariance
+        by_name = {g.name: g for g in groups}
+        for cluster in problem.survey_clusters:
+            by_name[cluster.name] = join_groups(cluster.name, [by_name.pop(n) for n in cluster.members],
+                                                cluster.covariance)
+        groups = list(by_name.values())
     return blocks, groups
+
+
+def survey_layout(problem):
+    """``{observation name: (group name, first row)}``: where each survey entry's values are in the groups of
+    :func:`survey_groups` (its own group, or its cluster's)."""
+    layout = {obs.name: (obs.name, 0) for obs in problem.survey}
+    sizes = {obs.name: len(obs.values) for obs in problem.survey}
+    for cluster in problem.survey_clusters:
+        start = 0
+        for member in cluster.members:
+            layout[member] = (cluster.name, start)
+            start += sizes[member]
+    return layout
 
 
 def survey_rows(problem, result, test_fields):
     """Observation rows of the JSON for the survey groups, in their declared units."""
     rows = []
+    layout = survey_layout(problem)
     for obs in problem.survey:
         factor = UNITS.get(obs.unit, 1.0)
-        residuals = result.residuals(obs.name)
-        numbers = result.redundancy_numbers(obs.name)
-        sigmas = np.sqrt(result.group(obs.name).variances)
+        group, start = layout[obs.name]
+        own = slice(start, start + len(obs.values))
+        residuals = result.residuals(group)[own]
+        numbers = result.redundancy_numbers(group)[own]
+        sigmas = np.sqrt(result.group(group).variances)[own]
         axes = {"position": "xy", "coordinate difference": "xy", "vector": "xyz"}.get(obs.kind)   # a row per axis
         for i, pts in enumerate([obs.points[0]] * len(axes) if axes else obs.points):
             row = {"kind": obs.kind, "points": list(pts), "unit": obs.unit,
@@ -117,7 +139,7 @@ def survey_rows(problem, result, test_fields):
                 row["instrument_height"], row["target_height"] = (float(h) for h in obs.mark_heights[i])
             if obs.instrument is not None:
                 row["instrument"] = obs.instrument
-            fields = test_fields(obs.name, i)
+            fields = test_fields(group, start + i)
             for key in ("sigma_residual", "estimated_error", "mdb"):
                 if fields.get(key) is not None:
                     fields[key] = fields[key] / factor

@@ -59,7 +59,8 @@ from adjust.errors import ProblemError
 from adjust.engine.covariance import (block as covariance_block, dense, smallest_variance, subset as covariance_subset,
                                       variances)
 from adjust.models.rotation import ANGLE_LABELS, ATTITUDES
-from adjust.problem.survey import HEIGHT_KINDS, SECTIONS, SPACE_KINDS, parse_instruments, parse_survey
+from adjust.problem.survey import (HEIGHT_KINDS, SECTIONS, SPACE_KINDS, SurveyCluster, parse_correlations,
+                                   parse_instruments, parse_survey)
 from adjust.problem.inputs import regular_file
 from adjust.problem.text import refusal
 
@@ -257,6 +258,8 @@ class Problem:
     source_sha256: str = ""
     #: survey observations (:mod:`adjust.problem.survey`)
     survey: tuple[SurveyObservations, ...] = ()
+    #: correlated clusters of survey observations (``[[correlations]]``)
+    survey_clusters: tuple[SurveyCluster, ...] = ()
     #: joint covariances of correlated landmarks (their ``Landmark.covariance`` is the marginal 2×2 block)
     landmark_covariances: tuple[LandmarkCovariance, ...] = ()
     #: :class:`~adjust.problem.crs.Georeference` of a problem given with ``crs`` or ``lonlat`` (None: a plane)
@@ -545,6 +548,7 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
     # a survey network may consist of stations only (a free network, or one held by [[positions]])
     rd.keys(data, "problem", required=() if surveyed else ("landmarks",),
             optional=("landmarks", "title", "sigma0", "stations", "photos", "instruments", "datum", "datum_points",
+                      "correlations",
                       "landmark_covariance") + SECTIONS)
     if "photos" not in data and not surveyed:
         rd.fail("problem", "missing field 'photos' (or survey observations: " + ", ".join(SECTIONS) +
@@ -656,6 +660,7 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
     datum_points = _datum_points(rd, data, datum, set(stations) | set(landmarks))
     instruments = parse_instruments(rd, data)
     survey = parse_survey(rd, data, set(stations) | set(landmarks), instruments)
+    clusters = parse_correlations(rd, data, survey)
     for s in survey:          # a landmark whose height an observation sees needs one
         if s.kind in HEIGHT_KINDS + SPACE_KINDS:
             flat = [p for pts in s.points for p in pts if p in landmarks and landmarks[p].z is None]
@@ -671,7 +676,7 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
             hint = f" (the photos name {', '.join(repr(n) for n in named)})" if named else ""
             rd.fail(f"stations[{i}].id", f"no photo and no observation uses station {ident!r}{hint}")
     problem = Problem(landmarks=landmarks, photos=tuple(photos), stations=stations,
-                      sigma0=sigma0, title=title, source=source, survey=survey,
+                      sigma0=sigma0, title=title, source=source, survey=survey, survey_clusters=clusters,
                       landmark_covariances=landmark_covariances, georeference=georeference,
                       instruments=instruments, datum=datum, datum_points=datum_points, terrain=terrain, terrain_heights=terrain_heights)
     _check_counts(rd, problem)

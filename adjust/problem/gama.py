@@ -36,9 +36,11 @@ coordinates is in (x, −y, z) there; it is turned with that sign here.  Point i
 as Gama trims them.
 
 Messages name an element by its XPath (``points-observations/obs[3]/direction[2]``: the second direction of
-the third ``<obs>``).  What the problem format cannot hold yet is refused, naming the element: a covariance
-that correlates observations of different kinds or of different points.  A set that points at a target twice
-becomes a set of ``[target, value]`` pairs.
+the third ``<obs>``).  A set that points at a target twice becomes a set of ``[target, value]`` pairs; a
+``<cov-mat>`` that correlates observations of different entries (of an ``<obs>``, or observed coordinates of
+several points) a ``[[correlations]]`` cluster (ρ turned with the sign of values that right-handed angles
+turn).  What the problem format cannot hold yet is refused, naming the element: observed heights correlated
+with other coordinates.
 """
 
 from __future__ import annotations
@@ -80,7 +82,7 @@ class _Gkf:
         self.notes = []
         self.sections = {k: [] for k in ("landmarks", "stations", "directions", "angles", "azimuths",
                                          "distances", "positions", "height_differences", "slope_distances",
-                                         "zenith_angles", "vectors")}
+                                         "zenith_angles", "vectors", "correlations")}
 
     def fail(self, where, message):
         raise ProblemError(f"{self.source}: {where}: {message}")
@@ -316,8 +318,11 @@ class _Gkf:
                 self.fail(here, f"unknown element <{tag}>")
         variances = self.cluster_covariance(rows, matrix, where)
         directions = [(obs, here, variances[i]) for i, (tag, obs, here) in enumerate(rows) if tag == "direction"]
+        emitted = {}                     # row → (entry "section[index]", position of the value in it)
         if directions:
-            self.direction_set(station, directions, where)
+            placed = self.direction_set(station, directions, where)
+            emitted.update({next(i for i, r in enumerate(rows) if r[2] == here): (name, k)
+                            for name, k, here in placed})
         for i, (tag, obs, here) in enumerate(rows):
             if tag == "direction":
                 continue
@@ -358,18 +363,40 @@ class _Gkf:
                 default = {"z-angle": "zenith-angle", "s-distance": "distance"}.get(tag, tag)
                 self.fail(here, f"no standard deviation (stdev, a <cov-mat> or {default}-stdev)")
             entry["sigma"] = sigma
+            emitted[i] = (f"{_CLUSTER[tag]}[{len(self.sections[_CLUSTER[tag]])}]", 0)
             self.sections[_CLUSTER[tag]].append(entry)
+        if matrix is not None and self.correlated_across:
+            self.correlation(rows, matrix, emitted, where)
+
+    def correlation(self, rows, matrix, emitted, where):
+        """A ``[[correlations]]`` entry for a cluster whose <cov-mat> correlates observations of different
+        entries: ρ over the kept observations, ordered entry by entry as the entries hold their values;
+        a value turned by right-handed angles (v → −v) turns its correlations with the others' sign."""
+        kept = sorted(emitted, key=lambda i: (emitted[i][0].split("[")[0], int(emitted[i][0].split("[")[1][:-1]),
+                                              emitted[i][1]))
+        members = list(dict.fromkeys(emitted[i][0] for i in kept))
+        if len(members) < 2:
+            return
+        sign = np.array([self.sign if rows[i][0] in _ANGULAR else 1.0 for i in kept])
+        sub = matrix[np.ix_(kept, kept)]
+        sigma = np.sqrt(np.diag(sub))
+        rho = sub / np.outer(sigma, sigma) * np.outer(sign, sign)
+        np.fill_diagonal(rho, 1.0)
+        self.sections["correlations"].append({"observations": members, "correlation": rho.tolist()})
 
     def direction_set(self, station, directions, where):
+        """The ``[[directions]]`` entry of a cluster's directions; returns (entry name, position, path) of each
+        direction kept in it ([] when the set is dropped)."""
         if not station:
             self.fail(where, "directions need the standpoint in <obs from=…>")
-        kept = [(obs, here, var) for obs, here, var in directions if self.used(here, station, obs.get("to") or "")]
+        index = [k for k, (obs, here, var) in enumerate(directions) if self.used(here, station, obs.get("to") or "")]
+        kept = [directions[k] for k in index]
         if not self.used(where, station) or not kept:
-            return
+            return []
         if len(kept) == 1:
             self.notes.append(f"{where}: a set of one direction dropped (its orientation takes it whole: no "
                               f"redundancy)")
-            return
+            return []
         targets = [obs.get("to") for obs, _, _ in kept]
         for (obs, here, _), target in zip(kept, targets):
             if not target:
@@ -386,38 +413,37 @@ class _Gkf:
             sigmas.append(sigma * (1.0 if unit == "gon" else 400 / 360))
         entry = {"station": station, "set": f"{where.rsplit('/', 1)[-1]}", "unit": "gon",
                  "values": readings if repeated else dict(readings)}
-        if self.set_covariance is not None and len(kept) == len(directions):
-            entry["cov"] = self.set_covariance.tolist()
+        if self.set_covariance is not None:
+            entry["cov"] = self.set_covariance[np.ix_(index, index)].tolist()
         elif len(set(sigmas)) == 1:
             entry["sigma"] = sigmas[0]
         else:
             entry["cov"] = np.diag(np.square(sigmas)).tolist()
+        name = f"directions[{len(self.sections['directions'])}]"
         self.sections["directions"].append(entry)
+        return [(name, k, here) for k, (_, here, _) in enumerate(kept)]
 
     def cluster_covariance(self, rows, matrix, where):
         """The variances (Gama's units) of a cluster's observations from its <cov-mat> (None each without one).
 
-        Correlations are kept among the directions of the set (``self.set_covariance``, in gon²); any other
-        correlation is refused.
+        Correlations among the directions of the set are its own (``self.set_covariance``, in gon²); any other
+        makes ``self.correlated_across`` true, and a ``[[correlations]]`` entry follows (:meth:`correlation`).
         """
-        self.set_covariance = None
+        self.set_covariance, self.correlated_across = None, False
         if matrix is None:
             return [None] * len(rows)
         if len(matrix) != len(rows):
             self.fail(where, f"<cov-mat> has dimension {len(matrix)} for {len(rows)} observations")
         kinds = [tag for tag, _, _ in rows]
-        for i in range(len(rows)):
-            for j in range(i + 1, len(rows)):
-                if matrix[i, j] != 0 and not (kinds[i] == kinds[j] == "direction"):
-                    self.fail(where, f"<cov-mat> correlates {_article(kinds[i])} with {_article(kinds[j])} "
-                                     f"(correlated clusters are not supported yet beyond one set of directions)")
+        # correlations beyond one set of directions make a [[correlations]] entry (self.correlation)
+        self.correlated_across = any(matrix[i, j] != 0 and not (kinds[i] == kinds[j] == "direction")
+                                     for i in range(len(rows)) for j in range(i + 1, len(rows)))
         index = [i for i, k in enumerate(kinds) if k == "direction"]
         if index and np.any(matrix[np.ix_(index, index)] - np.diag(np.diag(matrix)[index])):
-            units = {self.angle(rows[i][1], rows[i][2])[1] for i in index}
-            factor = 1e-4 if units == {"gon"} else None
-            if factor is None:
-                self.fail(where, "correlated directions must all be in gon")
-            self.set_covariance = matrix[np.ix_(index, index)] * factor ** 2
+            # each direction's σ unit (cc, or arcseconds of a d-m-s value) in gon, as the set is written
+            factor = np.array([_scale("direction", self.angle(rows[i][1], rows[i][2])[1]) *
+                               (1.0 if self.angle(rows[i][1], rows[i][2])[1] == "gon" else 400 / 360) for i in index])
+            self.set_covariance = matrix[np.ix_(index, index)] * np.outer(factor, factor)
         return [float(matrix[i, i]) for i in range(len(rows))]
 
     def band_matrix(self, element, where):
@@ -459,25 +485,37 @@ class _Gkf:
         sizes = [2 * (xy is not None) + (z is not None) for _, xy, z in points]
         if matrix is None or len(matrix) != sum(sizes):
             self.fail(where, f"observed coordinates need a <cov-mat> of dimension {sum(sizes)}")
-        start = 0
+        start, planar, heights = 0, [], []        # the rows of each kept point's x, y and of each height
         for (ident, xy, z), size in zip(points, sizes):
             rows = slice(start, start + size)
             block = matrix[rows, rows]
-            others = np.delete(matrix[rows], range(start, start + size), axis=1)
-            start += size
-            if np.any(others):
-                self.fail(where, f"<cov-mat> correlates the observed coordinates of {ident!r} with another point's "
-                                 f"(not supported yet)")
-            if xy is not None and z is not None and np.any(block[:2, 2]):
-                self.fail(where, f"<cov-mat> correlates the height of {ident!r} with its x, y (not supported yet)")
             if xy is not None and self.used(f"{where}/point {ident!r}", ident):
-                cov = self.covariance_transform @ block[:2, :2] @ self.covariance_transform.T * 1e-6
-                self.sections["positions"].append({"point": ident, "xy": [float(v) for v in self.transform @ xy],
-                                                   "cov": cov.tolist()})
+                planar.append((ident, xy, [start, start + 1]))
             if z is not None and self.used(f"{where}/point {ident!r}", ident, height=True):
                 if not block[-1, -1] > 0:
                     self.fail(where, f"the variance of the observed height of {ident!r} is not positive")
+                heights.append((ident, start + size - 1))
                 self.points[ident]["observed_z"] = (z, float(block[-1, -1]))
+            start += size
+        for ident, row in heights:        # a height is a station's σ_z: correlated with nothing
+            if np.any(np.delete(matrix[row], row)):
+                self.fail(where, f"<cov-mat> correlates the observed height of {ident!r} with other coordinates "
+                                 f"(not supported yet)")
+        if not planar:
+            return
+        turn = np.kron(np.eye(len(planar)), self.covariance_transform)      # (E, N) of each point
+        index = [r for _, _, rows in planar for r in rows]
+        cov = turn @ matrix[np.ix_(index, index)] @ turn.T * 1e-6
+        names = []
+        for k, (ident, xy, _) in enumerate(planar):
+            names.append(f"positions[{len(self.sections['positions'])}]")
+            self.sections["positions"].append({"point": ident, "xy": [float(v) for v in self.transform @ xy],
+                                               "cov": cov[2 * k:2 * k + 2, 2 * k:2 * k + 2].tolist()})
+        if len(planar) > 1 and np.any(cov - np.kron(np.eye(len(planar)), np.ones((2, 2))) * cov):
+            sigma = np.sqrt(np.diag(cov))        # observed positions correlated across points: one cluster
+            rho = cov / np.outer(sigma, sigma)
+            np.fill_diagonal(rho, 1.0)
+            self.sections["correlations"].append({"observations": names, "correlation": rho.tolist()})
 
     def seen_in_height(self, ident):
         """Whether an observation sees the point's height (a height difference, a line in space)."""

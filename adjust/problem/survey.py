@@ -23,6 +23,10 @@ Sections (all optional; points are stations or landmarks, by id)::
                                                 (0 at the zenith; a face-II value v > 180° is read as 360° − v)
     [[vectors]]          from = "A", to = "B", dxyz = [Δx, Δy, Δz], sigma or cov (3 × 3)   (a GNSS baseline)
 
+    [[correlations]]     observations = ["angles[0]", "angles[1]"], correlation = [[1, ρ], [ρ, 1]]
+                         (a correlated cluster: ρ over the values of the entries named, in their order;
+                          each entry keeps its own σ, Σ = D ρ D)
+
     [[instruments]]           # an EDM whose distances share a scale m and an additive constant k
     id = "EDM1"
     estimate = ["scale", "constant"]   # the unknowns among the two (default: none, m and k held)
@@ -45,7 +49,8 @@ import numpy as np
 
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC
 
-__all__ = ["SurveyObservations", "Instrument", "parse_survey", "parse_instruments", "SECTIONS", "UNITS",
+__all__ = ["SurveyObservations", "SurveyCluster", "Instrument", "parse_survey", "parse_instruments",
+           "parse_correlations", "SECTIONS", "UNITS",
            "INSTRUMENT_PARAMETERS", "HEIGHT_KINDS", "SPACE_KINDS"]
 
 SECTIONS = ("directions", "angles", "azimuths", "distances", "positions", "coordinate_differences",
@@ -83,6 +88,16 @@ class SurveyObservations:
         if self.mark_heights is None:
             return np.zeros(len(self.points))
         return np.array([t - i for i, t in self.mark_heights], dtype=float)
+
+
+@dataclass(frozen=True)
+class SurveyCluster:
+    """Survey observations whose errors correlate (``[[correlations]]``): one covariance over the values of
+    its ``members`` (:attr:`SurveyObservations.name` each), in their order [the members' units, rad or m]."""
+
+    name: str
+    members: tuple
+    covariance: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -249,4 +264,61 @@ def parse_survey(rd, data, known, instruments=None):
     for i, ident in enumerate(instruments):
         if ident not in used:
             rd.fail(f"instruments[{i}].id", f"no distance uses instrument {ident!r}")
+    return tuple(out)
+
+
+def _entry_names(data):
+    """{"section[i]": the SurveyObservations name of that entry} for the sections :func:`parse_survey` reads."""
+    names = {}
+    for i, entry in enumerate(data.get("directions", [])):
+        station = entry.get("station") if isinstance(entry, dict) else None
+        names[f"directions[{i}]"] = f"directions:{station}:{entry.get('set', i) if isinstance(entry, dict) else i}"
+    for section in SECTIONS[1:]:
+        for i in range(len(data.get(section, []))):
+            names[f"{section}[{i}]"] = f"{section}:{i}"
+    return names
+
+
+def parse_correlations(rd, data, survey):
+    """The ``[[correlations]]`` section: a :class:`SurveyCluster` per entry.
+
+    ``correlation`` is ρ over the values of the entries named (a set's directions, a position's x and y, a
+    vector's x, y, z, one value for the others), symmetric with a unit diagonal; where it relates two values
+    of one entry it must equal that entry's own correlation.  Σ = D ρ D with D the entries' σ (ρ positive
+    definite).  An observation belongs to one cluster at most.
+    """
+    if "correlations" in data and not isinstance(data["correlations"], list):
+        rd.fail("correlations", "expected an array of tables [[correlations]]")
+    by_name = {s.name: s for s in survey}
+    names = _entry_names(data)
+    taken, out = {}, []
+    for i, entry in enumerate(data.get("correlations", [])):
+        where = f"correlations[{i}]"
+        rd.table(entry, where)
+        rd.keys(entry, where, required=("observations", "correlation"), optional=())
+        members = entry["observations"]
+        if not isinstance(members, list) or len(members) < 2 or not all(isinstance(m, str) for m in members):
+            rd.fail(f"{where}.observations", "expected two or more entries named as \"section[index]\", e.g. "
+                                             "[\"angles[0]\", \"angles[1]\"]")
+        observations = []
+        for k, member in enumerate(members):
+            if member not in names:
+                rd.fail(f"{where}.observations[{k}]", f"no survey entry {member!r} (name one as \"angles[0]\")")
+            if member in taken:
+                rd.fail(f"{where}.observations[{k}]", f"{member} is already in {taken[member]}")
+            taken[member] = where
+            observations.append(by_name[names[member]])
+        size = sum(len(o.values) for o in observations)
+        rho = rd.matrix(entry["correlation"], f"{where}.correlation", size)      # symmetric, positive definite
+        if not np.allclose(np.diag(rho), 1.0, rtol=0, atol=1e-12):
+            rd.fail(f"{where}.correlation", "a correlation matrix has a unit diagonal")
+        sigmas = np.concatenate([np.sqrt(np.diag(o.covariance)) for o in observations])
+        covariance = rho * np.outer(sigmas, sigmas)
+        start = 0
+        for member, o in zip(members, observations):
+            block = slice(start, start + len(o.values))
+            if not np.allclose(covariance[block, block], o.covariance, rtol=1e-9, atol=0):
+                rd.fail(f"{where}.correlation", f"its block of {member} differs from that entry's own correlation")
+            start += len(o.values)
+        out.append(SurveyCluster(f"correlations:{i}", tuple(o.name for o in observations), covariance))
     return tuple(out)
