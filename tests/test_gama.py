@@ -209,3 +209,20 @@ def test_a_cov_mat_correlating_entries_becomes_a_correlations_entry():
         assert cluster["observations"] == ["directions[0]", "distances[0]"]
         # ρ(direction to A, distance) = 8 / (10 · 2); a direction turned by right-handed angles turns it
         assert np.allclose(cluster["correlation"], [[1, 0, sign * 0.4], [0, 1, 0], [sign * 0.4, 0, 1]])
+
+
+def test_observed_heights_correlated_with_each_other_are_a_joint_prior_and_with_x_y_are_refused():
+    points = ('<point id="A" x="0" y="0" z="10" adj="xyz"/><point id="B" x="100" y="0" z="12" adj="xyz"/>'
+              '<point id="C" x="0" y="100" z="11" fix="xyz"/>')
+    levelling = '<height-differences><dh from="C" to="A" val="-1" stdev="1"/></height-differences>'
+    heights = ('<coordinates><point id="A" z="10.001"/><point id="B" z="12.002"/>'
+               '<cov-mat dim="2" band="1">4 2 9</cov-mat></coordinates>')
+    data, _ = gkf_to_dict(_network(levelling + heights, points=points))
+    assert data["height_covariance"] == [{"ids": ["A", "B"], "cov": [[4e-6, 2e-6], [2e-6, 9e-6]]}]
+    stations = {s["id"]: s for s in data["stations"]}
+    assert stations["A"]["z"] == 10.001 and "sigma_z" not in stations["A"]      # its σ is the joint block's
+    mixed = ('<coordinates><point id="A" x="0.01" y="0.02" z="10.001"/><point id="B" z="12.002"/>'
+             '<cov-mat dim="4" band="3">4 0 0 1  4 0 0  4 0  9</cov-mat></coordinates>')
+    with pytest.raises(ProblemError, match=r"coordinates\[1\]: <cov-mat> correlates the observed height of 'B' "
+                                           r"with x, y"):
+        gkf_to_dict(_network(levelling + mixed, points=points))

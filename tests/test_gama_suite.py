@@ -11,9 +11,7 @@ import pytest
 import gama_suite as suite
 
 #: the networks the reader refuses, with the reason (what the problem format cannot hold yet; issue 22)
-REFUSED = {
-    "krumm/1D/Krumm_Height_dyn": "correlates the observed height of '2' with other coordinates",
-}
+REFUSED: dict = {}
 #: converged, ours differs from Gama's beyond the bound only by Gama's reduction of the instrument and target
 #: heights to the marks at its approximate coordinates (docs/validation.md): σ̂0 20.286 here, 20.295 Gama's
 #: (gross errors, σ̂0 ≈ 20 σ0, make the reductions' change between the two solutions count)

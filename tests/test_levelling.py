@@ -193,3 +193,41 @@ def test_the_levelling_example_is_gama_s_adjustment_of_ghilani_12_6(repo_root):
         assert gama.heights[point].z == pytest.approx(z, abs=1e-12)
         assert solution.heights[point].sigma == pytest.approx(gama.heights[point].sigma, rel=1e-12)
     assert solution.redundancy == 3
+
+
+def test_correlated_observed_heights_are_one_joint_prior():
+    # two benchmarks from one earlier adjustment, their heights correlated (ρ = 0.8), and a point levelled
+    # from both: generalised least squares written out
+    cov = np.array([[4e-6, 3.2e-6], [3.2e-6, 4e-6]])
+    data = {"stations": [{"id": "B1", "z": 100.0}, {"id": "B2", "z": 101.004}, {"id": "P"}],
+            "height_covariance": [{"ids": ["B1", "B2"], "cov": cov.tolist()}],
+            "height_differences": [{"from": "B1", "to": "P", "value": 2.5, "sigma": 0.002},
+                                   {"from": "B2", "to": "P", "value": 1.5, "sigma": 0.002}]}
+    solution = adjust.solve(adjust.from_dict(data))
+    # unknowns (B1, B2, P); observations: the two heights (prior), the two lines
+    a = np.array([[1.0, 0, 0], [0, 1.0, 0], [-1.0, 0, 1.0], [0, -1.0, 1.0]])
+    l = np.array([100.0, 101.004, 2.5, 1.5])
+    sigma = np.zeros((4, 4))
+    sigma[:2, :2], sigma[2:, 2:] = cov, 4e-6 * np.eye(2)
+    weight = np.linalg.inv(sigma)
+    q = np.linalg.inv(a.T @ weight @ a)
+    z = q @ a.T @ weight @ l
+    for k, point in enumerate(["B1", "B2", "P"]):
+        assert solution.heights[point].z == pytest.approx(z[k], abs=1e-10)
+        assert solution.heights[point].sigma == pytest.approx(np.sqrt(q[k, k]), rel=1e-9)
+    assert solution.heights["B1"].status == "stochastic"
+
+
+@pytest.mark.parametrize("change, message", [
+    (lambda d: d["height_covariance"][0].update(ids=["B1", "nowhere"]), r"height_covariance\[0\]\.ids\[1\]: unknown"),
+    (lambda d: d["stations"][0].update(sigma_z=0.002), r"'B1' needs a z and no sigma_z"),
+    (lambda d: d["height_covariance"][0].update(cov=[[1.0, 2.0], [2.0, 1.0]]), "not positive definite"),
+    (lambda d: d["height_covariance"].append({"ids": ["B2"], "cov": [[1e-6]]}), r"'B2' is already in height_covariance\[0\]"),
+])
+def test_bad_height_covariances_are_refused_naming_the_field(change, message):
+    data = {"stations": [{"id": "B1", "z": 100.0}, {"id": "B2", "z": 101.0}, {"id": "P"}],
+            "height_covariance": [{"ids": ["B1", "B2"], "cov": [[4e-6, 0.0], [0.0, 4e-6]]}],
+            "height_differences": [{"from": "B1", "to": "P", "value": 2.5, "sigma": 0.002}]}
+    change(data)
+    with pytest.raises(ProblemError, match=message):
+        adjust.from_dict(data)

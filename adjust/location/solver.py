@@ -212,6 +212,8 @@ def build_adjustment(problem: Problem, model: Literal["collinearity", "cross-rat
     eliminated = [b.name for b in blocks if b.name.startswith("landmark:")]
     joint = [JointPrior(c.name, tuple(f"landmark:{k}" for k in c.ids), c.covariance)
              for c in problem.landmark_covariances]
+    joint += [JointPrior(c.name, tuple(f"{'landmark' if k in problem.landmarks else 'station'}:{k}:z" for k in c.ids),
+                         c.covariance) for c in problem.height_covariances]
     return Adjustment(blocks, groups, sigma0=problem.sigma0, linear_solver=linear_solver,
                       eliminate=eliminated, joint_priors=joint), initial
 

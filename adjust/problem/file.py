@@ -121,7 +121,8 @@ class Landmark:
 
 @dataclass(frozen=True)
 class LandmarkCovariance:
-    """A joint a-priori covariance of several landmarks (2n × 2n, order x₁, y₁, x₂, y₂, …) [m²]."""
+    """A joint a-priori covariance of several landmarks (2n × 2n, order x₁, y₁, x₂, y₂, …) [m²], or of several
+    points' heights (n × n, ``[[height_covariance]]``)."""
 
     name: str              # "landmark_covariance[k]", as in the file
     ids: tuple
@@ -262,6 +263,9 @@ class Problem:
     survey_clusters: tuple[SurveyCluster, ...] = ()
     #: joint covariances of correlated landmarks (their ``Landmark.covariance`` is the marginal 2×2 block)
     landmark_covariances: tuple[LandmarkCovariance, ...] = ()
+    #: joint covariances of observed heights (``[[height_covariance]]``, n × n over the points' z; their
+    #: ``z_variance`` is the marginal)
+    height_covariances: tuple[LandmarkCovariance, ...] = ()
     #: :class:`~adjust.problem.crs.Georeference` of a problem given with ``crs`` or ``lonlat`` (None: a plane)
     georeference: Any = None
     #: distance instruments ``{id: Instrument}`` (:mod:`adjust.problem.survey`)
@@ -543,13 +547,13 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
         from adjust.problem.dem import apply_dem
         data, terrain, terrain_heights = apply_dem(rd, data, georeference, folder)   # landmarks without z: the DEM's
     # observed heights of stations (z with sigma_z) are observations too: a levelling network may be only those
-    surveyed = any(k in data for k in SECTIONS) or any(
+    surveyed = any(k in data for k in SECTIONS + ("height_covariance",)) or any(
         isinstance(e, Mapping) and "sigma_z" in e for e in _list_or_empty(data.get("stations")))
     # a survey network may consist of stations only (a free network, or one held by [[positions]])
     rd.keys(data, "problem", required=() if surveyed else ("landmarks",),
             optional=("landmarks", "title", "sigma0", "stations", "photos", "instruments", "datum", "datum_points",
                       "correlations",
-                      "landmark_covariance") + SECTIONS)
+                      "landmark_covariance", "height_covariance") + SECTIONS)
     if "photos" not in data and not surveyed:
         rd.fail("problem", "missing field 'photos' (or survey observations: " + ", ".join(SECTIONS) +
                 ", or stations' observed heights z with sigma_z)")
@@ -654,6 +658,7 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
     clash = sorted(set(stations) & set(landmarks))
     if clash:
         rd.fail("stations", f"{clash[0]!r} is both a station and a landmark")
+    height_covariances, landmarks, stations = _height_covariances(rd, data, landmarks, stations)
     datum = data.get("datum")
     if datum is not None and datum != "inner":
         rd.fail("datum", f"expected 'inner' (inner constraints: a free network), got {_show(datum)}")
@@ -677,7 +682,8 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
             rd.fail(f"stations[{i}].id", f"no photo and no observation uses station {ident!r}{hint}")
     problem = Problem(landmarks=landmarks, photos=tuple(photos), stations=stations,
                       sigma0=sigma0, title=title, source=source, survey=survey, survey_clusters=clusters,
-                      landmark_covariances=landmark_covariances, georeference=georeference,
+                      landmark_covariances=landmark_covariances, height_covariances=height_covariances,
+                      georeference=georeference,
                       instruments=instruments, datum=datum, datum_points=datum_points, terrain=terrain, terrain_heights=terrain_heights)
     _check_counts(rd, problem)
     return problem
@@ -736,6 +742,38 @@ def _landmark_covariances(rd, data, landmarks):
                 rd.fail(f"{where}.ids[{i}]", f"unknown landmark {ident!r} (not in [[landmarks]])")
         blocks.append(LandmarkCovariance(where, ids, rd.matrix(entry["cov"], f"{where}.cov", 2 * len(ids))))
     return tuple(blocks)
+
+
+def _height_covariances(rd, data, landmarks, stations):
+    """The validated ``[[height_covariance]]`` blocks — ``ids`` of stations or landmarks with a ``z`` and no
+    ``sigma_z`` (their σ is the block's), ``cov`` n × n [m²], symmetric positive definite — and the points
+    with their marginal z variances."""
+    if "height_covariance" in data and not isinstance(data["height_covariance"], list):
+        rd.fail("height_covariance", "expected an array of tables [[height_covariance]]")
+    blocks, taken = [], {}
+    landmarks, stations = dict(landmarks), dict(stations)
+    for k, entry in enumerate(data.get("height_covariance", [])):
+        where = f"height_covariance[{k}]"
+        rd.table(entry, where)
+        rd.keys(entry, where, required=("ids", "cov"), optional=())
+        ids = entry["ids"]
+        if not isinstance(ids, list) or not ids:
+            rd.fail(f"{where}.ids", "expected a non-empty list of point ids")
+        cov = rd.matrix(entry["cov"], f"{where}.cov", len(ids))
+        for i, ident in enumerate(ids):
+            point = stations.get(ident) if isinstance(ident, str) else None
+            point = point if point is not None else landmarks.get(ident) if isinstance(ident, str) else None
+            if point is None:
+                rd.fail(f"{where}.ids[{i}]", f"unknown point {ident!r} (not a station or a landmark)")
+            if ident in taken:
+                rd.fail(f"{where}.ids[{i}]", f"{ident!r} is already in {taken[ident]}")
+            if point.z is None or point.z_variance is not None or getattr(point, "z_free", False):
+                rd.fail(f"{where}.ids[{i}]", f"{ident!r} needs a z and no sigma_z (its σ is in {where})")
+            taken[ident] = where
+            table = stations if ident in stations else landmarks
+            table[ident] = replace(point, z_variance=float(cov[i, i]))
+        blocks.append(LandmarkCovariance(where, tuple(ids), cov))
+    return tuple(blocks), landmarks, stations
 
 
 def _photo(rd, entry, where, landmarks, seen):

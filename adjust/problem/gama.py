@@ -39,8 +39,8 @@ Messages name an element by its XPath (``points-observations/obs[3]/direction[2]
 the third ``<obs>``).  A set that points at a target twice becomes a set of ``[target, value]`` pairs; a
 ``<cov-mat>`` that correlates observations of different entries (of an ``<obs>``, or observed coordinates of
 several points) a ``[[correlations]]`` cluster (ρ turned with the sign of values that right-handed angles
-turn).  What the problem format cannot hold yet is refused, naming the element: observed heights correlated
-with other coordinates.
+turn), and observed heights correlated with each other a ``[[height_covariance]]``.  What the problem format
+cannot hold yet is refused, naming the element: observed heights correlated with x, y.
 """
 
 from __future__ import annotations
@@ -82,7 +82,7 @@ class _Gkf:
         self.notes = []
         self.sections = {k: [] for k in ("landmarks", "stations", "directions", "angles", "azimuths",
                                          "distances", "positions", "height_differences", "slope_distances",
-                                         "zenith_angles", "vectors", "correlations")}
+                                         "zenith_angles", "vectors", "correlations", "height_covariance")}
 
     def fail(self, where, message):
         raise ProblemError(f"{self.source}: {where}: {message}")
@@ -497,10 +497,17 @@ class _Gkf:
                 heights.append((ident, start + size - 1))
                 self.points[ident]["observed_z"] = (z, float(block[-1, -1]))
             start += size
-        for ident, row in heights:        # a height is a station's σ_z: correlated with nothing
-            if np.any(np.delete(matrix[row], row)):
-                self.fail(where, f"<cov-mat> correlates the observed height of {ident!r} with other coordinates "
-                                 f"(not supported yet)")
+        rows = [r for _, r in heights]
+        planar_rows = [r for _, _, pair in planar for r in pair]
+        if rows and planar_rows and np.any(matrix[np.ix_(rows, planar_rows)]):
+            ident = next(i for i, r in heights if np.any(matrix[r, planar_rows]))
+            self.fail(where, f"<cov-mat> correlates the observed height of {ident!r} with x, y (not supported yet)")
+        heights_cov = matrix[np.ix_(rows, rows)]
+        if len(rows) > 1 and np.any(heights_cov - np.diag(np.diag(heights_cov))):     # one joint prior
+            for ident, _ in heights:
+                self.points[ident]["observed_z_joint"] = True
+            self.sections["height_covariance"].append({"ids": [i for i, _ in heights],
+                                                       "cov": (heights_cov * 1e-6).tolist()})
         if not planar:
             return
         turn = np.kron(np.eye(len(planar)), self.covariance_transform)      # (E, N) of each point
@@ -548,7 +555,8 @@ class _Gkf:
                 height = {"z": info["z"]}
             elif info["z_role"] != "unused" and info.get("observed_z") is not None:
                 z, variance = info["observed_z"]
-                height = {"z": z, "sigma_z": math.sqrt(variance) * 1e-3}    # an observed height: a z with a σ
+                height = {"z": z} if info.get("observed_z_joint") else \
+                    {"z": z, "sigma_z": math.sqrt(variance) * 1e-3}    # an observed height: a z with a σ
             elif info["z_role"] != "unused" and info["z"] is not None:
                 height = {"z0": info["z"]}
             elif info["role"] == "fixed" and info["z_role"] in ("free", "constrained") and self.seen_in_height(ident):
@@ -570,7 +578,7 @@ class _Gkf:
                                                                           "distances", "positions",
                                                                           "height_differences", "slope_distances",
                                                                           "zenith_angles", "vectors")) \
-                and not any("sigma_z" in e for e in self.sections["stations"]):
+                and not any("sigma_z" in e for e in self.sections["stations"]) and not self.sections["height_covariance"]:
             data["landmarks"] = []       # a file of points only: from_dict names what is missing
         return data
 
