@@ -374,7 +374,8 @@ def compare_solution(problem, gama, reduced=None):
     shortest = min((np.linalg.norm(known[a] - known[b]) for a in new for b in known if a != b), default=np.inf)
     reach = delta * np.sqrt(2)          # the largest point displacement
     remainders = np.array([(reach ** 2 / (2 * shortest) if s.kind == "distance" else
-                            0.0 if s.kind in ("position", "coordinate difference", "height difference") else
+                            0.0 if s.kind in ("position", "coordinate difference", "height difference", "vector",
+                                              "space position") else
                             reach ** 2 / shortest ** 2)
                            / np.sqrt(s.covariance[i, i]) for s in problem.survey for i in range(len(s.values))])
     roundoff = 16 * EPS * step.condition ** 2

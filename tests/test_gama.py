@@ -224,5 +224,16 @@ def test_observed_heights_correlated_with_each_other_are_a_joint_prior_and_with_
     mixed = ('<coordinates><point id="A" x="0.01" y="0.02" z="10.001"/><point id="B" z="12.002"/>'
              '<cov-mat dim="4" band="3">4 0 0 1  4 0 0  4 0  9</cov-mat></coordinates>')
     with pytest.raises(ProblemError, match=r"coordinates\[1\]: <cov-mat> correlates the observed height of 'B' "
-                                           r"with x, y"):
+                                           r"with another point's x, y"):
         gkf_to_dict(_network(levelling + mixed, points=points))
+
+
+def test_an_observed_point_with_its_height_correlated_to_its_x_y_is_a_position_in_space():
+    points = '<point id="A" x="0" y="0" z="10" adj="xyz"/><point id="C" x="0" y="100" z="11" fix="xyz"/>'
+    body = ('<obs from="C"><s-distance to="A" val="100" stdev="2"/></obs><coordinates>'
+            '<point id="A" x="0.01" y="0.02" z="10.001"/><cov-mat dim="3" band="2">4 1 2  9 3  16</cov-mat>'
+            '</coordinates>')
+    data, _ = gkf_to_dict(_network(body, points=points))      # axes en, clockwise angles: y negated inside Gama
+    position, = data["positions"]
+    assert position["point"] == "A" and position["xyz"] == [0.01, 0.02, 10.001]
+    assert np.allclose(np.array(position["cov"]) * 1e6, [[4, -1, 2], [-1, 9, -3], [2, -3, 16]])

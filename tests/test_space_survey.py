@@ -272,3 +272,32 @@ def test_the_joint_covariance_of_the_camera_holds_in_monte_carlo():
     assert abs(statistics.mean() - 3.0) < 4 * np.sqrt(6 / 100)
     inside = np.mean(statistics < chi2.ppf(0.95, 3))
     assert abs(inside - 0.95) < 4 * np.sqrt(0.95 * 0.05 / 100)
+
+
+def test_a_fix_in_space_and_a_vector_of_one_point_combine_by_their_weights():
+    fix, fix_cov = np.array([110.01, 179.98, 53.02]), np.array([[9e-4, 1e-4, 2e-4], [1e-4, 9e-4, -1e-4],
+                                                                [2e-4, -1e-4, 2.5e-3]])
+    vector_cov = np.array([[4e-6, 0.0, 0.0], [0.0, 4e-6, 0.0], [0.0, 0.0, 1e-5]])
+    data = {"landmarks": [{"id": "A", "xy": [100.0, 200.0], "z": 50.0, "fixed": True}],
+            "stations": [{"id": "P"}],
+            "positions": [{"point": "P", "xyz": list(fix), "cov": fix_cov.tolist()}],
+            "vectors": [{"from": "A", "to": "P", "dxyz": [10.0, -20.0, 3.0], "cov": vector_cov.tolist()}]}
+    solution = adjust.solve(adjust.from_dict(data))
+    # two observations of one point: Σ = (Σ₁⁻¹ + Σ₂⁻¹)⁻¹, x = Σ (Σ₁⁻¹ x₁ + Σ₂⁻¹ x₂)
+    w1, w2 = np.linalg.inv(fix_cov), np.linalg.inv(vector_cov)
+    cov = np.linalg.inv(w1 + w2)
+    x = cov @ (w1 @ fix + w2 @ np.array([110.0, 180.0, 53.0]))
+    p = solution.stations["P"]
+    assert np.allclose([*p.xy, p.z], x, rtol=0, atol=1e-9)
+    blocks = ["station:P", "station:P:z"]
+    assert np.allclose(np.block([[solution.adjustment.covariance(a, b) for b in blocks] for a in blocks]), cov,
+                       rtol=1e-9)
+    rows = [r for r in solution.to_dict()["observations"] if r["kind"] == "space position"]
+    assert [r["axis"] for r in rows] == ["x", "y", "z"] and solution.redundancy == 3
+
+
+def test_a_position_gives_xy_or_xyz():
+    data = _problem()
+    data["positions"] = [{"point": "P", "xy": [1.0, 2.0], "xyz": [1.0, 2.0, 3.0], "sigma": 1.0}]
+    with pytest.raises(ProblemError, match=r"positions\[0\]: give xy .* or xyz"):
+        adjust.from_dict(data)

@@ -6,7 +6,7 @@ import pytest
 from adjust import Adjustment, Identity, ObservationGroup, ParameterBlock
 from adjust.engine.model import numerical_jacobian
 from adjust.models.survey import (Angles, Azimuths, CoordinateDifferences, Directions, Distances, HeightDifferences,
-                                  SlopeDistances, Vectors, ZenithAngles, bearing, wrap)
+                                  SlopeDistances, SpacePosition, Vectors, ZenithAngles, bearing, wrap)
 
 POINTS = [np.array([0.0, 0.0]), np.array([1200.0, 300.0]), np.array([-400.0, 900.0]), np.array([300.0, -700.0])]
 FD_RTOL = 1e-6  # central differences, h = 1e-6·max(1, |x|): error ≪ 1e-6 of the largest entry
@@ -114,6 +114,11 @@ def _line(a, b, offset):
                                    Vectors(PAIRS[:2], 3)])
 def test_space_jacobians_match_finite_differences(model):
     _check(model, SPACE)
+
+
+def test_a_position_in_space_is_its_point():
+    assert np.allclose(SpacePosition().predict(*SPACE[2:4]), [300.0, 400.0, 125.0])
+    _check(SpacePosition(), SPACE[2:4])
 
 
 def test_lines_in_space_are_the_mark_to_mark_lines_with_the_heights_above_the_marks():

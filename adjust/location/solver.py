@@ -303,7 +303,8 @@ def _direct_start(problem, sid):
     station = problem.stations[sid]
     if station.xy0 is not None:
         return station.xy0.copy(), "xy0"
-    fixes = [s.values for s in problem.survey if s.kind == "position" and s.points[0][0] == sid]
+    fixes = [s.values[:2] for s in problem.survey if s.kind in ("position", "space position")
+             and s.points[0][0] == sid]
     if fixes:
         return np.mean(fixes, axis=0), "position"
     ends = [(s.points[0], s.values) for s in problem.survey if s.kind == "coordinate difference"]
@@ -362,6 +363,8 @@ def _levelled_heights(problem, initial=None):
                if problem.stations[sid].z is not None}
     heights.update({sid: (problem.stations[sid].z0, False) for sid in levelled
                     if sid not in heights and problem.stations[sid].z0 is not None})
+    heights.update({s.points[0][0]: (float(s.values[2]), False) for s in problem.survey       # a fix in space
+                    if s.kind == "space position" and s.points[0][0] in levelled and s.points[0][0] not in heights})
     missing = [sid for sid in levelled if sid not in heights]
     if missing:
         known = {k: lm.z for k, lm in problem.landmarks.items() if lm.z is not None}

@@ -14,7 +14,7 @@ from adjust.engine.datum import NetworkBlocks, plane_motions
 from adjust.engine.model import Identity, ObservationGroup, join_groups
 from adjust.engine.parameters import FIXED, ParameterBlock
 from adjust.models.survey import (Angles, Azimuths, CoordinateDifferences, Directions, Distances, HeightDifferences,
-                                  SlopeDistances, Vectors, ZenithAngles, bearing)
+                                  SlopeDistances, SpacePosition, Vectors, ZenithAngles, bearing)
 from adjust.problem.survey import HEIGHT_KINDS, INSTRUMENT_PARAMETERS, SPACE_KINDS, UNITS
 
 __all__ = ["planar_points", "height_points", "in_plane", "survey_layout", "survey_groups", "survey_rows", "terrain_rows",
@@ -59,6 +59,11 @@ def survey_groups(problem, start):
             blocks.append(ParameterBlock(f"instrument:{instrument.id}:{p}", [instrument.values[p]], (p,),
                                          instrument.status(p), None if sigma is None else np.array([[sigma ** 2]])))
     for obs in problem.survey:
+        if obs.kind == "space position":
+            block = _block(problem, obs.points[0][0])
+            groups.append(ObservationGroup(obs.name, SpacePosition(), (block, block + ":z"), obs.values,
+                                           obs.covariance, ("x", "y", "z")))
+            continue
         if obs.kind in SPACE_KINDS:     # each point two blocks, its plane position and its height
             points = list(dict.fromkeys(p for pts in obs.points for p in pts))
             names = [n for p in points for n in (_block(problem, p), _block(problem, p) + ":z")]
@@ -127,7 +132,8 @@ def survey_rows(problem, result, test_fields):
         residuals = result.residuals(group)[own]
         numbers = result.redundancy_numbers(group)[own]
         sigmas = np.sqrt(result.group(group).variances)[own]
-        axes = {"position": "xy", "coordinate difference": "xy", "vector": "xyz"}.get(obs.kind)   # a row per axis
+        axes = {"position": "xy", "coordinate difference": "xy", "vector": "xyz",
+                "space position": "xyz"}.get(obs.kind)       # a row per axis
         for i, pts in enumerate([obs.points[0]] * len(axes) if axes else obs.points):
             row = {"kind": obs.kind, "points": list(pts), "unit": obs.unit,
                    "value": float(obs.values[i] / factor), "sigma": float(sigmas[i] / factor),

@@ -20,7 +20,8 @@ hold a whole set of observations of the same kind.
 * :class:`HeightDifferences` — Δh = z_B − z_A (levelling), on the points' height blocks;
 * :class:`SlopeDistances`, :class:`ZenithAngles` and :class:`Vectors` — the line from A to B in space
   (s = |B − A|, ζ from the zenith, (Δx, Δy, Δz) = B − A), on each point's plane and height blocks, with
-  the instrument's and the target's heights above their marks.
+  the instrument's and the target's heights above their marks; :class:`SpacePosition` — an observed (x, y, z)
+  of one point (a GNSS fix in space) on its two blocks.
 
 An observed position (a GNSS fix of a station or a landmark, with a full
 covariance) is :class:`adjust.Identity` on the point's block.
@@ -34,7 +35,7 @@ from adjust.engine.model import Model
 from adjust.errors import ProblemError
 
 __all__ = ["Directions", "Angles", "Azimuths", "Distances", "CoordinateDifferences", "HeightDifferences",
-           "SlopeDistances", "ZenithAngles", "Vectors", "wrap", "bearing"]
+           "SlopeDistances", "ZenithAngles", "Vectors", "SpacePosition", "wrap", "bearing"]
 
 
 def wrap(angle):
@@ -262,3 +263,12 @@ class Vectors(_SpaceModel):
                 out[2 * point][3 * row:3 * row + 2] += sign * np.eye(2)
                 out[2 * point + 1][3 * row + 2, 0] += sign
         return np.column_stack([dxy, dz]).ravel(), out
+
+
+class SpacePosition(Model):
+    """An observed position in space (x, y, z) of one point, on its plane block (x, y) and its height z [m]."""
+
+    kind = "space position"
+
+    def evaluate(self, xy, z):
+        return np.concatenate([xy, z]), [np.eye(3)[:, :2], np.eye(3)[:, 2:]]

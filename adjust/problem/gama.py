@@ -40,7 +40,8 @@ the third ``<obs>``).  A set that points at a target twice becomes a set of ``[t
 ``<cov-mat>`` that correlates observations of different entries (of an ``<obs>``, or observed coordinates of
 several points) a ``[[correlations]]`` cluster (ρ turned with the sign of values that right-handed angles
 turn), and observed heights correlated with each other a ``[[height_covariance]]``.  What the problem format
-cannot hold yet is refused, naming the element: observed heights correlated with x, y.
+cannot hold yet is refused, naming the element: an observed height correlated with another point's x, y (its
+own x, y: a ``[[positions]]`` entry in space, ``xyz`` with a 3 × 3 covariance).
 """
 
 from __future__ import annotations
@@ -489,6 +490,16 @@ class _Gkf:
         for (ident, xy, z), size in zip(points, sizes):
             rows = slice(start, start + size)
             block = matrix[rows, rows]
+            alone = not np.any(np.delete(matrix[rows], range(start, start + size), axis=1))
+            if xy is not None and z is not None and np.any(block[:2, 2]) and alone and \
+                    self.used(f"{where}/point {ident!r}", ident, space=True):      # x, y and z correlated: in space
+                turn = np.eye(3)
+                turn[:2, :2] = self.covariance_transform
+                self.sections["positions"].append({"point": ident,
+                                                   "xyz": [*(float(v) for v in self.transform @ xy), z],
+                                                   "cov": (turn @ block @ turn.T * 1e-6).tolist()})
+                start += size
+                continue
             if xy is not None and self.used(f"{where}/point {ident!r}", ident):
                 planar.append((ident, xy, [start, start + 1]))
             if z is not None and self.used(f"{where}/point {ident!r}", ident, height=True):
@@ -501,7 +512,8 @@ class _Gkf:
         planar_rows = [r for _, _, pair in planar for r in pair]
         if rows and planar_rows and np.any(matrix[np.ix_(rows, planar_rows)]):
             ident = next(i for i, r in heights if np.any(matrix[r, planar_rows]))
-            self.fail(where, f"<cov-mat> correlates the observed height of {ident!r} with x, y (not supported yet)")
+            self.fail(where, f"<cov-mat> correlates the observed height of {ident!r} with another point's x, y (not "
+                             f"supported yet)")
         heights_cov = matrix[np.ix_(rows, rows)]
         if len(rows) > 1 and np.any(heights_cov - np.diag(np.diag(heights_cov))):     # one joint prior
             for ident, _ in heights:

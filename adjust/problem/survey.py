@@ -15,6 +15,7 @@ Sections (all optional; points are stations or landmarks, by id)::
     [[distances]]  from = "S1", to = "A", value, sigma, instrument = "EDM1"  (metres, horizontal;
                                                                               instrument optional)
     [[positions]]  point = "S1", xy = [x, y], sigma or cov                  (a GNSS fix)
+                   point = "S1", xyz = [x, y, z], sigma or cov (3 × 3)     (a fix in space)
     [[coordinate_differences]]  from = "A", to = "S1", dxy = [Δx, Δy], sigma or cov
                                                                 (B − A, e.g. a GNSS baseline in the plane)
     [[height_differences]]  from = "A", to = "B", value, sigma  (levelling: z_B − z_A, metres)
@@ -58,7 +59,7 @@ SECTIONS = ("directions", "angles", "azimuths", "distances", "positions", "coord
 #: the kinds of observation that see only the points' heights (their points need z, not x, y)
 HEIGHT_KINDS = ("height difference",)
 #: the kinds of observation that see the points in space (x, y and z)
-SPACE_KINDS = ("slope distance", "zenith angle", "vector")
+SPACE_KINDS = ("slope distance", "zenith angle", "vector", "space position")
 #: the parameters of a distance instrument, with their default values
 INSTRUMENT_PARAMETERS = {"scale": 1.0, "constant": 0.0}
 #: radians per unit
@@ -244,10 +245,14 @@ def parse_survey(rd, data, known, instruments=None):
     for i, entry in enumerate(data.get("positions", [])):
         where = f"positions[{i}]"
         rd.table(entry, where)
-        rd.keys(entry, where, required=("point", "xy"), optional=("sigma", "cov"))
+        rd.keys(entry, where, required=("point",), optional=("xy", "xyz", "sigma", "cov"))
+        if ("xy" in entry) == ("xyz" in entry):
+            rd.fail(where, "give xy (a position in the plane) or xyz (in space, with its height), one of them")
         point = _point(rd, entry["point"], f"{where}.point", known)
-        out.append(SurveyObservations("position", f"positions:{i}", ((point,),), rd.vector(entry["xy"], f"{where}.xy", 2),
-                                      rd.covariance(entry, where, 2, allow_fixed=False)))
+        field, size = ("xy", 2) if "xy" in entry else ("xyz", 3)
+        out.append(SurveyObservations("position" if size == 2 else "space position", f"positions:{i}", ((point,),),
+                                      rd.vector(entry[field], f"{where}.{field}", size),
+                                      rd.covariance(entry, where, size, allow_fixed=False)))
     for kind, section, field, size in (("coordinate difference", "coordinate_differences", "dxy", 2),
                                        ("vector", "vectors", "dxyz", 3)):
         for i, entry in enumerate(data.get(section, [])):
