@@ -4,6 +4,7 @@ Gama's own suite (tests/test_gama_suite.py) checks the whole against Gama's prin
 take one convention at a time, comparing a file with another that says the same thing differently.
 """
 
+import json
 import re
 
 import numpy as np
@@ -237,3 +238,19 @@ def test_an_observed_point_with_its_height_correlated_to_its_x_y_is_a_position_i
     position, = data["positions"]
     assert position["point"] == "A" and position["xyz"] == [0.01, 0.02, 10.001]
     assert np.allclose(np.array(position["cov"]) * 1e6, [[4, -1, 2], [-1, 9, -3], [2, -3, 16]])
+
+
+@pytest.mark.parametrize("name, point, part", [("krumm/1D/Ghilani12_6_Height_fix", "B", "heights"),
+                                               ("krumm/3D/Wolf_3D_DistanceVerticalAngle_fix", None, "stations")])
+def test_levelling_and_3d_networks_solve_from_the_command_line(tmp_path, capsys, name, point, part):
+    from pathlib import Path
+    source = Path(__file__).parent / "data" / "gama-local" / f"{name}.gkf"
+    out = tmp_path / "out.json"
+    assert main(["solve", str(source), "--json", str(out), "--quiet"]) == 0, capsys.readouterr().err
+    document = json.loads(out.read_text())
+    assert document["converged"] and document[part]
+    if point:                                      # Gama's printed height (…/Ghilani12_6_Height_fix.xml)
+        assert document["heights"][point]["z"] == pytest.approx(448.1087117287866022, abs=1e-9)
+    else:
+        station, = document["stations"].values()
+        assert station["z"] is not None and station["sigma_z"] > 0

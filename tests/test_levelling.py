@@ -231,3 +231,15 @@ def test_bad_height_covariances_are_refused_naming_the_field(change, message):
     change(data)
     with pytest.raises(ProblemError, match=message):
         adjust.from_dict(data)
+
+
+def test_a_millimetre_region_is_said_in_millimetres(capsys):
+    # a survey station's ellipse is millimetres: "0.0 m × 0.0 m" would say nothing
+    data = {"landmarks": [{"id": k, "xy": xy, "fixed": True} for k, xy in
+                          (("A", [0.0, 0.0]), ("B", [1000.0, 0.0]), ("C", [0.0, 1000.0]))],
+            "stations": [{"id": "P", "xy0": [400.0, 400.0]}],
+            "distances": [{"from": "P", "to": k, "value": float(np.hypot(*(np.array([400.0, 400.0]) - xy))),
+                           "sigma": 0.002} for k, xy in (("A", [0.0, 0.0]), ("B", [1000.0, 0.0]), ("C", [0.0, 1000.0]))]}
+    text = adjust.solve(adjust.from_dict(data)).summary()
+    line = next(row for row in text.splitlines() if row.startswith("how sure"))
+    assert " mm × " in line and "0.0 m" not in line

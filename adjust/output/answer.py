@@ -100,13 +100,13 @@ class StationAnswer:
 
     def how_sure(self):
         e = self.ellipse
-        text = (f"{self.confidence:.0%} region {e['semi_major_m']:.1f} m × {e['semi_minor_m']:.1f} m (semi-axes), "
+        text = (f"{self.confidence:.0%} region {_length(e['semi_major_m'])} × {_length(e['semi_minor_m'])} (semi-axes), "
                 f"major axis bearing {e['major_axis_bearing_deg']:.0f}°: the {e['basis']} ellipse")
         if self.ellipse_posterior is None:
             return text + " (r = 0: no a-posteriori one)"
         other = self.ellipse_posterior if e["basis"] == "a priori" else self.ellipse_prior
         name = "a posteriori, σ̂0²·Q" if e["basis"] == "a priori" else "a priori, σ0²·Q"
-        return text + f", the larger (the {name}: {other['semi_major_m']:.1f} m × {other['semi_minor_m']:.1f} m)"
+        return text + f", the larger (the {name}: {_length(other['semi_major_m'])} × {_length(other['semi_minor_m'])})"
 
     def looking(self):
         shown = [d.text() for d in self.directions[:MAX_DIRECTIONS]]
@@ -235,3 +235,10 @@ def answer_pairs(result):
                           f"{stations[0].confidence:.0%} semi-major axes median {np.median(majors):.1f} m, largest "
                           f"{majors.max():.1f} m at {worst.id}"))
     return pairs
+
+
+def _length(metres):
+    """A semi-axis as a person reads it: metres to 0.1 m from 1 m up, millimetres to 0.1 mm below (a survey
+    network's region is millimetres, which "0.0 m" would hide)."""
+    return f"{metres:.1f} m" if metres >= 1.0 else f"{metres * 1e3:.1f} mm" if metres >= 1e-3 else \
+        f"{metres * 1e3:.3f} mm"
