@@ -106,6 +106,7 @@ def test_a_face_two_zenith_angle_is_read_as_its_face_one_value():
 
 @pytest.mark.parametrize("change, message", [
     (lambda d: d["zenith_angles"][0].update(value=400.0), "zenith_angles[0].value: a zenith angle is in"),
+    (lambda d: d["zenith_angles"][0].update(value=450.0, unit="gon"), "got 450 gon"),
     (lambda d: d["slope_distances"][0].update(value=-1.0), "slope_distances[0].value"),
     (lambda d: d["slope_distances"][0].update(unit="gon"), "slope distances are in metres"),
     (lambda d: d["zenith_angles"][0].update(instrument_height="tall"), "zenith_angles[0].instrument_height"),

@@ -173,10 +173,11 @@ def _readings(rd, values, where):
     return [(k, v, f"{where}.{k}") for k, v in table.items()]
 
 
-def _zenith(rd, value, where):
+def _zenith(rd, value, unit, where):
     """A zenith angle [rad] in [0, π]: a face-II reading v in (π, 2π) is 2π − v; outside [0, 2π) refused."""
     if not 0.0 <= value < 2 * np.pi:
-        rd.fail(where, f"a zenith angle is in [0, 400) gon / [0, 360) degrees, got {value * 180 / np.pi:g} degrees")
+        rd.fail(where, f"a zenith angle is in [0, 400) gon / [0, 360) degrees / [0, 2π) rad, got "
+                       f"{value / UNITS[unit]:g} {unit}")
     return 2 * np.pi - value if value > np.pi else value
 
 
@@ -231,7 +232,7 @@ def parse_survey(rd, data, known, instruments=None):
             value = rd.number(entry["value"], f"{where}.value", positive=kind in ("distance", "slope distance")) * \
                 UNITS.get(unit, 1.0)
             if kind == "zenith angle":
-                value = _zenith(rd, value, f"{where}.value")
+                value = _zenith(rd, value, unit, f"{where}.value")
             sigma = rd.number(entry["sigma"], f"{where}.sigma", positive=True) * UNITS.get(unit, 1.0)
             instrument = None
             if "instrument" in entry:
