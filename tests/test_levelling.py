@@ -106,6 +106,8 @@ def test_a_levelling_network_without_datum_exits_3_naming_the_free_height(tmp_pa
     assert main(["solve", str(path), "--quiet"]) == 3
     err = capsys.readouterr().err
     assert "translation in z" in err and 'datum = "inner"' in err and len(err.strip().splitlines()) == 1
+    # what to do comes first, the undetermined parameters after it
+    assert err.index("the network has no datum") < err.index("the normal matrix is singular")
 
 
 def test_datum_points_that_see_no_height_exit_2(tmp_path, capsys):

@@ -700,7 +700,8 @@ def _adjust(problem, adjustment, initial, vce, robust, model, warnings, options)
         start = {sid: np.array(info["xy"]) for sid, info in initial.items()}
         reasons = explain_singularity(problem, start)
         datum = datum_reason(adjustment) if problem.survey else None
-        reasons = ([datum] if datum else []) + reasons
+        if datum:           # what the user can act on first; the undetermined parameters after it
+            raise SingularConfigurationError(datum + "".join(f"; {r}" for r in reasons) + f" — {exc}") from None
         raise SingularConfigurationError(str(exc) + "".join(f"; {r}" for r in reasons)) from None
     return result, components, robust_info, warnings
 

@@ -105,7 +105,8 @@ def _header(solution):
     pairs.append(("made by", made_by_text(solution.made_by, problem.source_sha256)))
     if solution.adjustment is not None:
         engine = solution.adjustment.adjustment
-        pairs.append(("size", f"n = {engine.n_observations} observations (map coordinates with a σ included), "
+        priors = "map coordinates with a σ included" if problem.photos else "coordinates with a σ included"
+        pairs.append(("size", f"n = {engine.n_observations} observations ({priors}), "
                               f"u = {engine.n_parameters} unknowns"))
     pairs.append(("converged", f"{'yes' if solution.converged else 'NO'} after {solution.iterations} "
                                f"iteration(s): {solution.message}"))
