@@ -635,10 +635,8 @@ def _command(args):
                 from adjust.output.geojson import require_georeference
                 require_georeference(problem, f"--{option}")
         if args.plot:
-            from adjust.location.survey import in_plane
-            if not in_plane(problem):
-                raise ProblemError(f"--plot: {problem.source} is a levelling network: no plane positions to draw "
-                                   f"(its heights are in the report and the JSON)")
+            from adjust.location.survey import require_plane
+            require_plane(problem, "--plot")
         line = (IterationLine(sys.stderr) if not args.quiet and args.method == "adjustment"
                 and args.backend == "gauss-newton" and sys.stderr.isatty() else None)
         try:

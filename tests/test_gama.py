@@ -164,6 +164,9 @@ def test_a_point_to_adjust_without_coordinates_gets_them_from_the_observations(t
      "unknown element <level>"),
     ("<gama-local><network><points-observations><vectors><vec from='A' to='B' dx='1' dy='2' dz='3'/></vectors>"
      "</points-observations></network></gama-local>", "vectors need a <cov-mat> of dimension 3"),
+    ("<gama-local><network><points-observations><point id='A' z='1' fix='z'/><point id='B' adj='z'/>"
+     "<height-differences><dh from='A' to='B' val='1' dist='-4'/></height-differences></points-observations>"
+     "</network></gama-local>", "dh[1]: dist = -4: a levelling line's length is positive"),
     ("<gama-local><network><points-observations><point id='A' x='0' y='0' z='0' fix='xyz'/>"
      "<point id='B' x='1' y='1' z='1' adj='xyz'/><obs from='A'><z-angle to='B' val='100'/></obs>"
      "</points-observations></network></gama-local>", "obs[1]/z-angle[1]: no standard deviation (stdev, a "

@@ -22,10 +22,9 @@ ch. 4 (Gauss-Markov model) and 9.2 (stochastic unknowns).
 
 from __future__ import annotations
 
-from functools import cached_property
-
 from collections.abc import Mapping, Sequence
 from dataclasses import replace
+from functools import cached_property
 from typing import TYPE_CHECKING, Any, Literal, TypeAlias
 
 import numpy as np

@@ -15,7 +15,6 @@ from typing import TYPE_CHECKING, Any, Literal
 import numpy as np
 
 import adjust.about as about
-from adjust.errors import ProblemError
 from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction, stated_scale
 from adjust.location.estimates import (CameraEstimate, HeightEstimate, LandmarkEstimate, ParameterEstimate,
                                        image_row, named_record, result_document)
@@ -23,7 +22,7 @@ from adjust.location.caveats import camera_faults
 from adjust.location.exif_check import gps_checks
 from adjust.location.frame_photos import frame_parameters
 from adjust.location.initial import initial_camera
-from adjust.location.survey import in_plane, instrument_estimates, survey_rows, terrain_rows
+from adjust.location.survey import in_plane, instrument_estimates, require_plane, survey_rows, terrain_rows
 from adjust.output.answer import answer
 from adjust.output.files import json_list
 
@@ -502,9 +501,7 @@ class Solution:
         See :func:`adjust.output.plot.plot_solution` for the options.  A levelling network has no map
         (:attr:`in_plane` False): ProblemError.
         """
-        if not self.in_plane:
-            raise ProblemError(f"{self.problem.source}: no map to draw: a levelling network has no plane positions "
-                               f"(its heights are in the report and the JSON)")
+        require_plane(self.problem, "no map to draw")
         from adjust.output.plot import plot_solution
         return plot_solution(self, ax=ax, **options)
 

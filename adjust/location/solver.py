@@ -101,7 +101,7 @@ def without_unused_landmarks(problem):
     unused = unused_landmarks(problem)
     if not unused:
         return problem, []
-    named = ", ".join(unused[:NAMED_UNUSED]) + (", …" if len(unused) > NAMED_UNUSED else "")
+    named = _first_few(unused, quoted=False)
     drop = set(unused)
     kept = replace(problem, landmarks={k: v for k, v in problem.landmarks.items() if k not in drop})
     return kept, [f"{len(unused)} landmark{'s' if len(unused) > 1 else ''} that no photo or observation uses "
@@ -297,6 +297,12 @@ def landmark_covariance_matrix(problem, ids):
     return cov
 
 
+def _first_few(ids, quoted=True):
+    """The first :data:`NAMED_UNUSED` ids for a message ("'A', 'B', …" when there are more)."""
+    shown = [f"{i!r}" if quoted else str(i) for i in ids[:NAMED_UNUSED]]
+    return ", ".join(shown) + (", …" if len(ids) > NAMED_UNUSED else "")
+
+
 def _direct_start(problem, sid):
     """Start of a station seen by no photo from what names it directly: its xy0, the mean of its observed
     positions, or of the landmarks plus the coordinate differences (baselines) that join it to them; None."""
@@ -334,8 +340,7 @@ def _survey_starts(problem, sids):
             distances=distances + _space_lines(problem)[0],
             differences=[(*s.points[0], s.values[:2]) for s in survey if s.kind in ("coordinate difference", "vector")])
         if unresolved:
-            named = ", ".join(repr(p) for p in unresolved[:NAMED_UNUSED]) + (", …" if len(unresolved) > NAMED_UNUSED
-                                                                          else "")
+            named = _first_few(unresolved)
             raise SolveError(f"no initial value for station{'s' if len(unresolved) > 1 else ''} {named}: no photo, "
                              f"no [[positions]] fix or baseline, and the observations make no polar point, "
                              f"intersection, resection or arc intersection of it; give [[stations]] xy0")
@@ -375,8 +380,7 @@ def _levelled_heights(problem, initial=None):
                      **{sid: start["xy"] for sid, start in (initial or {}).items()}}
         found, unresolved = approximate_heights(known, missing, lines + _space_lines(problem, positions)[1])
         if unresolved:
-            named = ", ".join(repr(p) for p in unresolved[:NAMED_UNUSED]) + (", …" if len(unresolved) > NAMED_UNUSED
-                                                                          else "")
+            named = _first_few(unresolved)
             raise SolveError(f"no initial height for {named}: no z or z0, and no levelled line, zenith angle or "
                              f"vector joins it to a known height; give [[stations]] z0")
         heights.update({sid: (z, False) for sid, z in found.items()})

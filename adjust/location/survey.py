@@ -13,11 +13,12 @@ import numpy as np
 from adjust.engine.datum import NetworkBlocks, plane_motions
 from adjust.engine.model import Identity, ObservationGroup, join_groups
 from adjust.engine.parameters import FIXED, ParameterBlock
+from adjust.errors import ProblemError
 from adjust.models.survey import (Angles, Azimuths, CoordinateDifferences, Directions, Distances, HeightDifferences,
                                   SlopeDistances, SpacePosition, Vectors, ZenithAngles, bearing)
 from adjust.problem.survey import HEIGHT_KINDS, INSTRUMENT_PARAMETERS, SPACE_KINDS, UNITS
 
-__all__ = ["planar_points", "height_points", "in_plane", "survey_layout", "survey_groups", "survey_rows", "terrain_rows",
+__all__ = ["planar_points", "height_points", "in_plane", "require_plane", "survey_layout", "survey_groups", "survey_rows", "terrain_rows",
            "instrument_estimates", "network_blocks", "datum_defect", "datum_reason"]
 
 
@@ -34,6 +35,13 @@ def in_plane(problem):
     """Whether the problem has anything in the plane (landmarks, photos, points seen in x, y): False for a
     levelling network, which has no map."""
     return bool(problem.landmarks or problem.photos or planar_points(problem))
+
+
+def require_plane(problem, what):
+    """ProblemError unless the problem has a map to draw (:func:`in_plane`); ``what`` asked for one."""
+    if not in_plane(problem):
+        raise ProblemError(f"{what}: {problem.source} is a levelling network: no plane positions to draw (its "
+                           f"heights are in the report and the JSON)")
 
 
 def height_points(problem):

@@ -13,7 +13,8 @@ point is
 4. an **arc intersection** of two distances from known points, the ambiguity resolved by a third
    observation (a distance, a ray, or the sense of a direction set at the point).
 
-Heights follow levelled height differences from the known heights (:func:`approximate_heights`).
+Heights follow levelled height differences from the known heights (:func:`approximate_heights`); lines in
+space give both horizontal distances and height differences for these (:func:`lines_in_space`).
 
 Points these constructions cannot reach from the known ones (a chain of triangles hanging from a base of
 new points) are built in a local frame from two of them and moved onto the known points it reaches by a
@@ -31,7 +32,7 @@ from itertools import combinations
 import numpy as np
 
 from adjust.models.resection import three_ray_resection
-from adjust.models.survey import wrap
+from adjust.models.survey import bearing, wrap
 
 __all__ = ["approximate_points", "approximate_heights", "lines_in_space", "MIN_INTERSECTION", "MAX_RESECTION_TRIPLES",
            "MAX_LOCAL_FRAMES"]
@@ -45,8 +46,8 @@ MAX_LOCAL_FRAMES = 10
 
 
 def _bearing(a, b):
-    d = np.asarray(b, dtype=float) - np.asarray(a, dtype=float)
-    return float(np.arctan2(d[0], d[1]))
+    """The bearing of A → B (:func:`adjust.models.survey.bearing`, one line)."""
+    return float(bearing(np.asarray(b, dtype=float) - np.asarray(a, dtype=float))[0][0])
 
 
 def _unit(angle):

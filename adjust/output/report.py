@@ -188,11 +188,8 @@ def _stations(solution):
 
 def _heights(solution):
     """The points seen only in height (levelling): z, σ a priori and a posteriori, status."""
-    heights = getattr(solution, "heights", {})
-    if not heights:
-        return Section("Heights [m]")
     table = Table([("id", False), ("z", True), ("σz", True), ("σz post", True), ("status", False)])
-    for pid, h in heights.items():
+    for pid, h in solution.heights.items():
         table.rows.append([pid, f"{h.z:.4f}", f"{h.sigma:.4f}", "—" if h.sigma_post is None else f"{h.sigma_post:.4f}",
                            h.status])
     return Section("Heights [m]", "points seen only in height; σ a priori σ0²·Q, a posteriori σ̂0²·Q", table=table)
@@ -353,8 +350,9 @@ def sections(solution):
     """The report's non-empty sections, in order: the answer, header, parameters, observations, landmarks,
     warnings."""
     parts = [_answer(solution), _header(solution), _variance_components(solution), _stations(solution),
-             _heights(solution), _georeference(solution), _photos(solution), _exif(solution), _instruments(solution), _observations(solution), _landmarks(solution),
-             _closed_form(solution), Section("Warnings", notes=[f"WARNING: {w}" for w in solution.warnings])]
+             _heights(solution), _georeference(solution), _photos(solution), _exif(solution), _instruments(solution),
+             _observations(solution), _landmarks(solution), _closed_form(solution),
+             Section("Warnings", notes=[f"WARNING: {w}" for w in solution.warnings])]
     return [s for s in parts if s.pairs or s.notes or (s.table is not None and s.table.rows)]
 
 

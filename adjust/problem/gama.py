@@ -264,7 +264,10 @@ class _Gkf:
             elif matrix is not None:
                 sigma = math.sqrt(matrix[i, i])
             elif obs.get("dist") is not None:           # m_dh = m0 √D, D in km (Gama's manual, "Height differences")
-                sigma = self.sigma_apriori * math.sqrt(self.number(obs, "dist", here))
+                dist = self.number(obs, "dist", here)
+                if not dist > 0:
+                    self.fail(here, f"dist = {dist:g}: a levelling line's length is positive (km)")
+                sigma = self.sigma_apriori * math.sqrt(dist)
             else:
                 self.fail(here, "no standard deviation (stdev, dist or a <cov-mat>)")
             if not sigma > 0:
@@ -406,12 +409,12 @@ class _Gkf:
         readings, sigmas = [], []
         for obs, here, var in kept:
             value, unit = self.angle(obs, here)
-            readings.append([obs.get("to"), _turn(self.sign * (value if unit == "gon" else value * 400 / 360), "gon")])
+            readings.append([obs.get("to"), _turn(self.sign * value * _to_gon(unit), "gon")])
             sigma = math.sqrt(var) * _scale("direction", unit) if var is not None \
                 else self.sigma(obs, "direction", here, unit=unit)
             if sigma is None:
                 self.fail(here, "no standard deviation (stdev, a <cov-mat> or direction-stdev)")
-            sigmas.append(sigma * (1.0 if unit == "gon" else 400 / 360))
+            sigmas.append(sigma * _to_gon(unit))
         entry = {"station": station, "set": f"{where.rsplit('/', 1)[-1]}", "unit": "gon",
                  "values": readings if repeated else dict(readings)}
         if self.set_covariance is not None:
@@ -442,8 +445,8 @@ class _Gkf:
         index = [i for i, k in enumerate(kinds) if k == "direction"]
         if index and np.any(matrix[np.ix_(index, index)] - np.diag(np.diag(matrix)[index])):
             # each direction's σ unit (cc, or arcseconds of a d-m-s value) in gon, as the set is written
-            factor = np.array([_scale("direction", self.angle(rows[i][1], rows[i][2])[1]) *
-                               (1.0 if self.angle(rows[i][1], rows[i][2])[1] == "gon" else 400 / 360) for i in index])
+            units = [self.angle(rows[i][1], rows[i][2])[1] for i in index]
+            factor = np.array([_scale("direction", unit) * _to_gon(unit) for unit in units])
             self.set_covariance = matrix[np.ix_(index, index)] * np.outer(factor, factor)
         return [float(matrix[i, i]) for i in range(len(rows))]
 
@@ -625,6 +628,11 @@ def _scale(kind, unit):
     return 1e-4 if unit == "gon" else 1 / 3600
 
 
+def _to_gon(unit):
+    """The factor from ``unit`` ("gon" or "deg") to gon, in which a set of directions is written."""
+    return 1.0 if unit == "gon" else 400 / 360
+
+
 def _turn(value, unit):
     """An angle reduced to [0, full turn)."""
     full = 400.0 if unit == "gon" else 360.0
@@ -661,8 +669,3 @@ def _paths(parent, where):
         tag = _local(child.tag)
         seen[tag] = seen.get(tag, 0) + 1
         yield child, f"{where}/{tag}[{seen[tag]}]"
-
-
-def _article(kind):
-    """'a distance', 'an angle', 'an azimuth'."""
-    return f"{'an' if kind[0] in 'aeiou' else 'a'} {kind}"

@@ -82,6 +82,8 @@ class SurveyObservations:
     #: lines in space: (instrument height h_i, target height h_t) above the marks [m], one pair per observation
     #: (None: both 0)
     mark_heights: tuple | None = None
+    #: where the file gives it, "section[index]" (how ``[[correlations]]`` names it)
+    entry: str = ""
 
     @property
     def offsets(self):
@@ -207,7 +209,7 @@ def parse_survey(rd, data, known, instruments=None):
         cov = rd.covariance(entry, where, len(values), allow_fixed=False) * UNITS[unit] ** 2
         name = f"directions:{station}:{entry.get('set', i)}"
         out.append(SurveyObservations("direction", name, tuple((station, t) for t in targets), values, cov, unit,
-                                      station))
+                                      station, entry=where))
     for kind, section, fields in (("angle", "angles", ("at", "from", "to")), ("azimuth", "azimuths", ("from", "to")),
                                   ("distance", "distances", ("from", "to")),
                                   ("height difference", "height_differences", ("from", "to")),
@@ -242,7 +244,8 @@ def parse_survey(rd, data, known, instruments=None):
             marks = ((rd.number(entry.get("instrument_height", 0.0), f"{where}.instrument_height"),
                       rd.number(entry.get("target_height", 0.0), f"{where}.target_height")),) if space else None
             out.append(SurveyObservations(kind, f"{section}:{i}", (points,), np.array([value]),
-                                          np.array([[sigma ** 2]]), unit, instrument=instrument, mark_heights=marks))
+                                          np.array([[sigma ** 2]]), unit, instrument=instrument, mark_heights=marks,
+                                          entry=where))
     for i, entry in enumerate(data.get("positions", [])):
         where = f"positions[{i}]"
         rd.table(entry, where)
@@ -253,7 +256,7 @@ def parse_survey(rd, data, known, instruments=None):
         field, size = ("xy", 2) if "xy" in entry else ("xyz", 3)
         out.append(SurveyObservations("position" if size == 2 else "space position", f"positions:{i}", ((point,),),
                                       rd.vector(entry[field], f"{where}.{field}", size),
-                                      rd.covariance(entry, where, size, allow_fixed=False)))
+                                      rd.covariance(entry, where, size, allow_fixed=False), entry=where))
     for kind, section, field, size in (("coordinate difference", "coordinate_differences", "dxy", 2),
                                        ("vector", "vectors", "dxyz", 3)):
         for i, entry in enumerate(data.get(section, [])):
@@ -265,24 +268,12 @@ def parse_survey(rd, data, known, instruments=None):
                 rd.fail(where, f"the points of a {kind} must differ, got {points[0]} twice")
             out.append(SurveyObservations(kind, f"{section}:{i}", (points,),
                                           rd.vector(entry[field], f"{where}.{field}", size),
-                                          rd.covariance(entry, where, size, allow_fixed=False)))
+                                          rd.covariance(entry, where, size, allow_fixed=False), entry=where))
     used = {s.instrument for s in out}
     for i, ident in enumerate(instruments):
         if ident not in used:
             rd.fail(f"instruments[{i}].id", f"no distance uses instrument {ident!r}")
     return tuple(out)
-
-
-def _entry_names(data):
-    """{"section[i]": the SurveyObservations name of that entry} for the sections :func:`parse_survey` reads."""
-    names = {}
-    for i, entry in enumerate(data.get("directions", [])):
-        station = entry.get("station") if isinstance(entry, dict) else None
-        names[f"directions[{i}]"] = f"directions:{station}:{entry.get('set', i) if isinstance(entry, dict) else i}"
-    for section in SECTIONS[1:]:
-        for i in range(len(data.get(section, []))):
-            names[f"{section}[{i}]"] = f"{section}:{i}"
-    return names
 
 
 def parse_correlations(rd, data, survey):
@@ -295,8 +286,7 @@ def parse_correlations(rd, data, survey):
     """
     if "correlations" in data and not isinstance(data["correlations"], list):
         rd.fail("correlations", "expected an array of tables [[correlations]]")
-    by_name = {s.name: s for s in survey}
-    names = _entry_names(data)
+    by_entry = {s.entry: s for s in survey}
     taken, out = {}, []
     for i, entry in enumerate(data.get("correlations", [])):
         where = f"correlations[{i}]"
@@ -308,12 +298,12 @@ def parse_correlations(rd, data, survey):
                                              "[\"angles[0]\", \"angles[1]\"]")
         observations = []
         for k, member in enumerate(members):
-            if member not in names:
+            if member not in by_entry:
                 rd.fail(f"{where}.observations[{k}]", f"no survey entry {member!r} (name one as \"angles[0]\")")
             if member in taken:
                 rd.fail(f"{where}.observations[{k}]", f"{member} is already in {taken[member]}")
             taken[member] = where
-            observations.append(by_name[names[member]])
+            observations.append(by_entry[member])
         size = sum(len(o.values) for o in observations)
         rho = rd.matrix(entry["correlation"], f"{where}.correlation", size)      # symmetric, positive definite
         if not np.allclose(np.diag(rho), 1.0, rtol=0, atol=1e-12):
