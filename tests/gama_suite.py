@@ -12,7 +12,8 @@ printed numbers.  Two comparisons per network:
   convergence): how far its coordinates are from Gama's (:func:`compare_solution`), which Gama's early stop
   explains (the second-order remainder of its last step).
 
-``python tests/gama_suite.py`` prints the table of docs/validation.md.
+``python tests/gama_suite.py`` prints the table of docs/validation.md, ``python tests/gama_suite.py quirks`` the
+numbers it gives for Gama's ways.
 """
 
 from __future__ import annotations
@@ -545,5 +546,40 @@ def table():
     return "\n".join(lines)
 
 
+def quirks():
+    """The numbers docs/validation.md gives for Gama's ways (``python tests/gama_suite.py quirks``)."""
+    lines = []
+    # covariances of vectors read in Gama's printed axes instead of its internal ones
+    name = "krumm/3D/Ghilani_GNSS_Baselines"
+    problem, gama = load(name), replace(read_result(DATA / f"{name}.xml"), axes=input_axes(name)[0],
+                                        angles=input_axes(name)[1])
+    flip = np.diag([1.0, -1.0, 1.0])
+    printed_axes = replace(problem, survey=tuple(replace(o, covariance=flip @ o.covariance @ flip) for o in problem.survey))
+    for label, p in (("internal axes", problem), ("printed axes", printed_axes)):
+        step = Linearised(p, gama).step(Linearised(p, gama).x0)
+        ratio = float(gama.sigma_aposteriori) / float(gama.sigma_apriori)
+        lines.append(f"{name}, vector covariances in Gama's {label}: max |Δ coordinate| "
+                     f"{np.abs(step.coordinates - np.array([float(v) for v in printed(gama)])).max():.1e} m, "
+                     f"σ̂0/σ0 {step.ratio:.6f} against Gama's {ratio:.6f}")
+    # the heights above the marks in the model (ours) or reduced from the observations (Gama's)
+    name = "sim/from-to-dh"
+    problem, gama = load(name), replace(read_result(DATA / f"{name}.xml"), axes=input_axes(name)[0],
+                                        angles=input_axes(name)[1])
+    ours = Linearised(problem, gama).step(Linearised(problem, gama).x0).covariance
+    n = len(ours)
+    difference = np.abs(ours - gama.covariance[:n, :n])
+    scale = np.sqrt(np.outer(np.diag(gama.covariance)[:n], np.diag(gama.covariance)[:n]))
+    lines.append(f"{name}, our model of the heights one step from Gama's start: max |ΔΣ| {difference.max():.1e} mm² "
+                 f"({(difference / scale).max():.0e} of σ_i σ_j), {compare_one_step(problem, gama).covariance:.0f} "
+                 f"times its bound")
+    for name in ("removed/2.16/zoltan-test_3d_gon",):
+        problem = without(load(name), OTHER_INPUT[name])
+        gama = read_result(DATA / f"{name}.xml")
+        solution = adjust.solve(problem)
+        lines.append(f"{name}: σ̂0/σ0 {solution.sigma0_post / solution.sigma0_prior:.3f} here, Gama's "
+                     f"{float(gama.sigma_aposteriori) / float(gama.sigma_apriori):.3f}")
+    return "\n".join(lines)
+
+
 if __name__ == "__main__":
-    sys.stdout.write(table() + "\n")
+    sys.stdout.write((quirks() if sys.argv[1:] == ["quirks"] else table()) + "\n")

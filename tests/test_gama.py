@@ -257,3 +257,35 @@ def test_levelling_and_3d_networks_solve_from_the_command_line(tmp_path, capsys,
     else:
         station, = document["stations"].values()
         assert station["z"] is not None and station["sigma_z"] > 0
+
+
+def test_any_value_in_a_space_network_is_read_solved_or_refused_in_one_line():
+    # hypothesis puts arbitrary text or numbers into the attributes of a small 3-D network: the reader and the
+    # solver either give a solution or a ProblemError/SolveError (exit 2 or 3), nothing else
+    from hypothesis import given, settings, strategies as st
+    from adjust.errors import SolveError
+    values = st.one_of(st.floats(allow_nan=True, allow_infinity=True).map(repr), st.text(max_size=6),
+                       st.sampled_from(["0", "-1", "1e308", "400", "1-60-60", " 7 ", ""]))
+
+    @settings(max_examples=150, derandomize=True, deadline=None, database=None)
+    @given(values, values, values, values, values, values)
+    def run(s, zenith, dh_height, stdev, dist, dx):
+        text = (f'<gama-local><network><points-observations><point id="A" x="0" y="0" z="0" fix="xyz"/>'
+                f'<point id="C" x="0" y="100" z="2" fix="xyz"/><point id="B" x="100" y="1" z="1" adj="xyz"/>'
+                f'<obs from="A"><s-distance to="B" val={_quote(s)} stdev="2"/>'
+                f'<z-angle to="B" val={_quote(zenith)} from_dh={_quote(dh_height)} stdev="10"/>'
+                f'<direction to="B" val="0" stdev={_quote(stdev)}/><direction to="C" val="100" stdev="10"/></obs>'
+                f'<height-differences><dh from="C" to="B" val="-1" dist={_quote(dist)}/></height-differences>'
+                f'<vectors><vec from="C" to="B" dx={_quote(dx)} dy="-99" dz="-1"/>'
+                f'<cov-mat dim="3" band="0">4 4 4</cov-mat></vectors></points-observations></network></gama-local>')
+        try:
+            adjust.solve(adjust.from_dict(gkf_to_dict(text, "h.gkf")[0]))
+        except (ProblemError, SolveError) as exc:
+            assert "\n" not in str(exc)
+    run()
+
+
+def _quote(value):
+    """An XML attribute value, quoted and escaped."""
+    from xml.sax.saxutils import quoteattr
+    return quoteattr(value)

@@ -80,3 +80,13 @@ def test_a_correlated_cluster_in_dms_and_in_gon_is_one_network():
         assert abs(dms.stations[sid].covariance - gon.stations[sid].covariance).max() < \
             1e-12 * abs(gon.stations[sid].covariance).max()
     assert dms.sigma0_post == pytest.approx(gon.sigma0_post, rel=1e-9)
+
+
+def test_the_numbers_docs_validation_gives_for_gamas_ways_are_the_quirks_command_s():
+    from pathlib import Path
+    printed = suite.quirks()
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "validation.md").read_text(encoding="utf-8")
+    for number in ("4.0e-05 m", "8784 times", "1.6e-04 mm²", "20.286 here, Gama's 20.295"):
+        assert number in printed, printed
+    for number in ("4.0e-5 m", "8784 times", "1.6e-4 mm²", "20.295 against 20.286"):
+        assert number in doc, number
