@@ -30,6 +30,7 @@ from adjust.output.files import FIGURE_SUFFIXES, check_output, check_outputs, js
 from adjust.problem.text import visible
 from adjust.location.solver import METHODS, MODELS, solve
 from adjust.location.stack import kernel_engine
+from adjust.problem.dem import DEM_SIGMA_M
 from adjust.problem.file import load
 from adjust.stats.robust import ESTIMATORS
 from adjust.models.stereo import STRATEGIES, precision_table
@@ -239,7 +240,77 @@ def _parser():
                                         "GPSImgDirection.  A problem file uses them with exif = \"PHOTO\".")
     x.add_argument("photo", help="image file (.jpg, .tif, .png, … read by Pillow)")
     x.add_argument("--json", metavar="OUT", help="write the tags as JSON (atomically)")
+    o = commands.add_parser("monoplot", help="place features drawn on a frame photo on the terrain, with ellipses",
+                            description="Solve the problem, then intersect the rays of the features drawn on its "
+                                        "frame photo (GeoJSON in image coordinates: points, lines, polygons) with "
+                                        "the DEM: each vertex on the map with its error ellipse from the pose's "
+                                        "covariance, the vertex's σ and the DEM's σ; lengths and areas with their "
+                                        "σ; the photo's footprint.  Prints a report; writes GeoJSON, KML, JSON.")
+    o.add_argument("file", help="problem file (.toml, .json) with a frame photo (camera = \"frame\", u and v)")
+    o.add_argument("features", help="GeoJSON of the features drawn on the photo, positions [u, v] as the photo's "
+                                    "(or \"image_axes\": \"column-row\" with \"image_size\")")
+    o.add_argument("--photo", metavar="ID", help="the frame photo they were drawn on (when the problem has several)")
+    o.add_argument("--dem", metavar="FILE", help="the DEM (GeoTIFF, .hgt, a zipped one; default: the problem's dem)")
+    o.add_argument("--sigma-px", type=float, metavar="PX",
+                   help="σ of a drawn vertex's u and v [px] (default: the photo's image σ; a feature's sigma_px "
+                        "property first)")
+    o.add_argument("--sigma-dem", type=float, metavar="M",
+                   help=f"σ of the DEM's heights [m] (default {DEM_SIGMA_M:.1f}: SRTM's 16 m LE90)")
+    o.add_argument("--confidence", type=float, default=0.95, help="probability of the ellipses (0.95)")
+    o.add_argument("--no-footprint", action="store_true", help="do not trace the ground the photo shows")
+    o.add_argument("--geojson", metavar="OUT", help="write features, vertices, ellipses, footprint as GeoJSON")
+    o.add_argument("--kml", metavar="OUT", help="write the same as KML for Google Earth (a folder for each)")
+    o.add_argument("--json", metavar="OUT", help="write the monoplot as JSON (every vertex's covariance)")
+    o.add_argument("-q", "--quiet", action="store_true", help="do not print the report")
+    _verbose(o)
     return parser
+
+
+def _monoplot(args):
+    """adjust monoplot: every input read and every output checked before the solve; the outputs staged."""
+    from adjust.location.monoplot import frame_photo_id, monoplot
+    from adjust.output.geojson import require_georeference
+    from adjust.output.monoplot import write_monoplot
+    from adjust.problem.features import read_image_features
+    inputs = [args.file, args.features] + ([args.dem] if args.dem else [])
+    outputs = (("--geojson", args.geojson, "geojson"), ("--kml", args.kml, "kml"), ("--json", args.json, "json"))
+    check_outputs([(o, p, None) for o, p, _ in outputs], inputs=inputs)
+    for option, value, low in (("--sigma-px", args.sigma_px, False), ("--sigma-dem", args.sigma_dem, True)):
+        if value is not None and not (np.isfinite(value) and (value >= 0 if low else value > 0)):
+            raise ProblemError(f"{option}: expected a finite {'non-negative' if low else 'positive'} number, got "
+                               f"{value:g}")
+    if not 0 < args.confidence < 1:
+        raise ProblemError(f"--confidence: expected a probability between 0 and 1, got {args.confidence:g}")
+    started = time.perf_counter()
+    problem = load(args.file)
+    _log_read(problem, started)
+    frame_photo_id(problem, args.photo)
+    features = read_image_features(args.features)
+    require_georeference(problem, "monoplotting (the DEM is on the Earth)")
+    terrain = None
+    if args.dem:
+        from adjust.problem.dem import read_dem
+        terrain = read_dem(args.dem)
+    elif problem.terrain is None:
+        raise ProblemError(f"{problem.source}: monoplotting needs a DEM: give --dem FILE, or dem = \"terrain.tif\" "
+                           f"in the problem file")
+    solution = solve(problem)
+    _log_made(f"solved in {solution.iterations} iteration(s) ({solution.message})", solution.made_by, started)
+    if not solution.converged:
+        raise SolveError(f"{problem.source}: the adjustment did not converge ({solution.message}): no pose to "
+                         f"monoplot from")
+    result = monoplot(solution, features, photo=args.photo, terrain=terrain, sigma_px=args.sigma_px,
+                      sigma_dem_m=args.sigma_dem, confidence=args.confidence, footprint=not args.no_footprint)
+    with staged():
+        for option, path, kind in outputs:
+            if path:
+                try:
+                    write_monoplot(path, result, kind)
+                except OSError as exc:
+                    raise ProblemError(f"{path}: cannot write {option} output ({exc.strerror})") from None
+    _log_wrote([p for _, p, _ in outputs], started)
+    if not args.quiet:
+        sys.stdout.write(result.summary())
 
 
 def _exif(args):
@@ -621,6 +692,9 @@ def _command(args):
             return 0
         if args.command == "exif":
             _exif(args)
+            return 0
+        if args.command == "monoplot":
+            _monoplot(args)
             return 0
         to_stdout = _stdout_output(args)
         check_outputs([(o, None if o == to_stdout else p, s) for o, p, s in

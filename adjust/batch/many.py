@@ -140,17 +140,23 @@ def solve_many(problems: Iterable[Problem], *, confidence: float = 0.95, errors:
 def noisy_copies(problem, count, seed=0):
     """``count`` copies of ``problem`` with every observation drawn anew from its stated covariance.
 
-    u ~ N(u, Σ_u) for each photo, ℓ ~ N(ℓ, Σ_ℓ) for each stochastic landmark (2 × 2), and jointly
-    ℓ_block ~ N(ℓ_block, Σ_block) for the landmarks of each ``[[landmark_covariance]]`` block; fixed
-    landmarks are kept.  Draws are x + L z with Σ = L Lᵀ (Cholesky) and z standard normal, from
+    u ~ N(u, Σ_u) for each photo (a frame photo's u₁, v₁, u₂, v₂, … jointly), ℓ ~ N(ℓ, Σ_ℓ) for each
+    stochastic landmark (2 × 2), and jointly ℓ_block ~ N(ℓ_block, Σ_block) for the landmarks of each
+    ``[[landmark_covariance]]`` block; fixed landmarks are kept; then z ~ N(z, σ_z²) for each landmark
+    whose height has a σ.  Draws are x + L z with Σ = L Lᵀ (Cholesky) and z standard normal, from
     ``numpy.random.default_rng(seed)``: a Monte Carlo sample for :func:`solve_many`, whose spread the
     a-priori covariance predicts.
     """
     from dataclasses import replace
 
     rng = np.random.default_rng(seed)
-    u = [photo.u + correlated(photo.u_covariance, rng.standard_normal((count, len(photo.u))))
-         for photo in problem.photos]
+    u = []
+    for photo in problem.photos:
+        if photo.v is None:
+            u.append(photo.u + correlated(photo.u_covariance, rng.standard_normal((count, len(photo.u)))))
+        else:
+            uv = np.column_stack([photo.u, photo.v]).ravel()
+            u.append(uv + correlated(photo.u_covariance, rng.standard_normal((count, uv.size))))
     drawn = {}
     joint = {ident for block in problem.landmark_covariances for ident in block.ids}
     for block in problem.landmark_covariances:
@@ -161,10 +167,16 @@ def noisy_copies(problem, count, seed=0):
     for ident, landmark in problem.landmarks.items():
         if not landmark.fixed and ident not in joint:
             drawn[ident] = landmark.xy + rng.standard_normal((count, 2)) @ np.linalg.cholesky(landmark.covariance).T
+    heights = {k: lm.z + np.sqrt(lm.z_variance) * rng.standard_normal(count)
+               for k, lm in problem.landmarks.items() if lm.z is not None and lm.z_variance is not None}
     copies = []
     for run in range(count):
-        landmarks = {k: replace(lm, xy=drawn[k][run]) if k in drawn else lm for k, lm in problem.landmarks.items()}
-        photos = tuple(replace(photo, u=values[run]) for photo, values in zip(problem.photos, u))
+        landmarks = {k: replace(lm, **({"xy": drawn[k][run]} if k in drawn else {}),
+                                **({"z": float(heights[k][run])} if k in heights else {}))
+                     for k, lm in problem.landmarks.items()}
+        photos = tuple(replace(photo, u=values[run]) if photo.v is None else
+                       replace(photo, u=values[run][0::2], v=values[run][1::2])
+                       for photo, values in zip(problem.photos, u))
         copies.append(replace(problem, landmarks=landmarks, photos=photos))
     return copies
 

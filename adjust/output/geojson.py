@@ -44,7 +44,8 @@ from adjust.models.geometry import axis_bearing, compass_bearing
 from adjust.output.files import ANGLE_DECIMALS, DEGREE_DECIMALS, LENGTH_DECIMALS, rounded
 
 __all__ = ["features", "to_geojson", "geojson_text", "write_geojson", "ellipse_ring", "require_georeference", "FIELDS",
-           "SHAPEFILE_NAMES", "LAYER", "shapefile_sql", "ellipse_kind", "RING_VERTICES", "ONE_SIGMA"]
+           "SHAPEFILE_NAMES", "LAYER", "shapefile_sql", "ellipse_kind", "RING_VERTICES", "ONE_SIGMA", "lonlat_positions",
+           "azimuth_deg", "feature_collection", "schema_feature"]
 
 #: vertices of an ellipse ring (the closing vertex repeats the first)
 RING_VERTICES = 72
@@ -117,12 +118,12 @@ def require_georeference(problem, what="the GIS export"):
     return problem.georeference
 
 
-def _positions(georeference, xy):
+def lonlat_positions(georeference, xy):
     """Plane points (n, 2) → [[lon, lat], …] rounded to :data:`~adjust.output.files.DEGREE_DECIMALS`."""
     return rounded(georeference.lonlat(xy), DEGREE_DECIMALS)
 
 
-def _bearing(georeference, start, end, axis=False):
+def azimuth_deg(georeference, start, end, axis=False):
     """Azimuth [deg, clockwise from true north] of the direction from plane point ``start`` to ``end``.
 
     The grid bearing plus the meridian convergence at ``start``
@@ -144,7 +145,11 @@ def _along(xy, angle_deg, length=1.0):
 
 def _feature(kind, geometry, positions, **values):
     """``(geometry, positions, properties)`` with the properties of ``kind`` in :data:`FIELDS` order."""
-    schema = _schema(kind)
+    return schema_feature(_schema(kind), kind, geometry, positions, **values)
+
+
+def schema_feature(schema, kind, geometry, positions, /, **values):
+    """``(geometry, positions, properties)`` with exactly the properties of ``schema`` (its order), ``kind`` first."""
     if set(values) | {"kind"} != set(schema):           # a programming error, not an input one
         raise AssertionError(f"{kind}: properties {sorted(values)} are not {schema}")
     return geometry, positions, {name: kind if name == "kind" else values[name] for name in schema}
@@ -156,7 +161,7 @@ def _metres(value):
 
 def _ellipse_values(georeference, xy, ellipse):
     return {"semi_major_m": _metres(ellipse["semi_major"]), "semi_minor_m": _metres(ellipse["semi_minor"]),
-            "bearing_deg": _bearing(georeference, xy, _along(xy, ellipse["angle_deg"]), axis=True)}
+            "bearing_deg": azimuth_deg(georeference, xy, _along(xy, ellipse["angle_deg"]), axis=True)}
 
 
 def _stations(solution, georeference, report):
@@ -167,7 +172,7 @@ def _stations(solution, georeference, report):
         ellipse, conf = estimate.ellipse, estimate.ellipse_confidence
         x_crs, y_crs = (rounded(v, DEGREE_DECIMALS if geographic else LENGTH_DECIMALS) for v in where["xy_crs"])
         out.append(_feature(
-            "station", "Point", _positions(georeference, estimate.xy)[0], id=sid,
+            "station", "Point", lonlat_positions(georeference, estimate.xy)[0], id=sid,
             name=getattr(solution.problem.stations.get(sid), "name", "") or None, crs=georeference.crs,
             x_crs=x_crs, y_crs=y_crs, sigma_x_m=_metres(estimate.sigma[0]), sigma_y_m=_metres(estimate.sigma[1]),
             **_ellipse_values(georeference, estimate.xy, ellipse), confidence=estimate.confidence,
@@ -180,7 +185,7 @@ def _stations(solution, georeference, report):
                       (estimate.confidence, "a posteriori", estimate.ellipse_confidence_posterior)]
         for probability, scale, e in rings:
             out.append(_feature(ellipse_kind(probability), "Polygon",
-                                [_positions(georeference, ellipse_ring(estimate.xy, e))], station=sid,
+                                [lonlat_positions(georeference, ellipse_ring(estimate.xy, e))], station=sid,
                                 covariance=scale, probability=rounded(ONE_SIGMA if probability is None
                                                                       else probability, ANGLE_DECIMALS),
                                 **_ellipse_values(georeference, estimate.xy, e)))
@@ -198,9 +203,9 @@ def _views(solution, georeference):
         length = max(np.linalg.norm(np.asarray(solution.landmarks[k]["xy"]) - station) for k in photo.landmarks)
         end = _along(station, math.degrees(camera.kappa), length)
         axis = camera.parameters.get("kappa", camera.parameters.get("heading"))
-        out.append(_feature("view", "LineString", _positions(georeference, np.vstack([station, end])),
+        out.append(_feature("view", "LineString", lonlat_positions(georeference, np.vstack([station, end])),
                             photo=photo.id, name=photo.name or None, station=photo.station, camera=camera.kind,
-                            bearing_deg=_bearing(georeference, station, end),
+                            bearing_deg=azimuth_deg(georeference, station, end),
                             sigma_bearing_deg=rounded(None if axis.sigma is None else math.degrees(axis.sigma),
                                                       ANGLE_DECIMALS),
                             length_m=_metres(length)))
@@ -217,10 +222,10 @@ def _rays(solution, georeference):
         station = solution.stations[photo.station].xy
         for lid in photo.landmarks:
             point = np.asarray(solution.landmarks[lid]["xy"], dtype=float)
-            out.append(_feature("ray", "LineString", _positions(georeference, np.vstack([station, point])),
+            out.append(_feature("ray", "LineString", lonlat_positions(georeference, np.vstack([station, point])),
                                 photo=photo.id, station=photo.station, landmark=lid,
                                 name=solution.problem.landmarks[lid].name or None,
-                                bearing_deg=_bearing(georeference, station, point),
+                                bearing_deg=azimuth_deg(georeference, station, point),
                                 distance_m=_metres(np.linalg.norm(point - station)),
                                 image_residual=_metres(residuals.get((photo.id, lid, "u"))),
                                 image_residual_v=_metres(residuals.get((photo.id, lid, "v")))))
@@ -232,7 +237,7 @@ def _landmarks(solution, georeference):
     for lid, entry in solution.landmarks.items():
         residual = np.asarray(entry["xy"]) - np.asarray(entry["given"])
         sigma = np.sqrt(np.diag(np.asarray(entry["cov"], dtype=float)))
-        out.append(_feature("landmark", "Point", _positions(georeference, entry["xy"])[0], id=lid,
+        out.append(_feature("landmark", "Point", lonlat_positions(georeference, entry["xy"])[0], id=lid,
                             name=solution.problem.landmarks[lid].name or None, status=entry["status"],
                             sigma_x_m=_metres(sigma[0]), sigma_y_m=_metres(sigma[1]),
                             map_residual_x_m=_metres(residual[0]), map_residual_y_m=_metres(residual[1])))
@@ -260,6 +265,14 @@ def to_geojson(solution, frame=None):
     left out of them: OGR would give such a column no type but String.
     """
     found = features(solution, "the GeoJSON export", frame)
+    return feature_collection(found, title=solution.title or solution.problem.source, source=solution.problem.source,
+                              source_sha256=solution.problem.source_sha256 or None, made_by=solution.made_by)
+
+
+def feature_collection(found, **members):
+    """A FeatureCollection named :data:`LAYER` of ``(geometry type, positions, properties)`` features, with the
+    foreign ``members``; a field null on every feature of its kind is left out of them (OGR would give such a
+    column no type but String)."""
     present = {}
     for _, _, properties in found:
         keep = present.setdefault(properties["kind"], set())
@@ -268,9 +281,7 @@ def to_geojson(solution, frame=None):
                    "properties": {name: value for name, value in properties.items()
                                   if name in present[properties["kind"]]}}
                   for kind, positions, properties in found]
-    return {"type": "FeatureCollection", "name": LAYER, "title": solution.title or solution.problem.source,
-            "source": solution.problem.source, "source_sha256": solution.problem.source_sha256 or None,
-            "made_by": solution.made_by, "features": collection}
+    return {"type": "FeatureCollection", "name": LAYER, **members, "features": collection}
 
 
 def geojson_text(solution):

@@ -20,7 +20,7 @@ from adjust.about import made_by_text
 from adjust.output.geojson import features
 from adjust.problem.text import xml_safe
 
-__all__ = ["to_kml", "write_kml", "FOLDERS"]
+__all__ = ["to_kml", "write_kml", "kml_document", "FOLDERS", "MONOPLOT_FOLDERS"]
 
 def _xml(text):
     """Text for an XML element: escaped, and the characters XML 1.0 cannot hold replaced (a file name may
@@ -31,6 +31,9 @@ def _xml(text):
 #: the Folders, in order: (title, group); the group is the kind, "ellipse" for every ellipse_* kind
 FOLDERS = (("Stations", "station"), ("Ellipses", "ellipse"), ("Views", "view"), ("Rays", "ray"),
            ("Landmarks", "landmark"))
+#: the Folders of a monoplot (:mod:`adjust.output.monoplot`)
+MONOPLOT_FOLDERS = (("Features", "feature"), ("Vertices", "vertex"), ("Ellipses", "vertex_ellipse"),
+                    ("Footprint", "footprint"))
 
 #: line and polygon styles: grey-scale-safe (width and dash differ, not only the colour); KML colours are aabbggrr
 _STYLES = {"station": '<IconStyle><scale>1.2</scale></IconStyle>',
@@ -38,7 +41,14 @@ _STYLES = {"station": '<IconStyle><scale>1.2</scale></IconStyle>',
            "view": '<LineStyle><color>ff00a0ff</color><width>3</width></LineStyle>',
            "ray": '<LineStyle><color>ff404040</color><width>1.5</width></LineStyle>',
            "ellipse": '<LineStyle><color>ff0000c0</color><width>2.5</width></LineStyle>'
-                      '<PolyStyle><color>400000c0</color></PolyStyle>'}
+                      '<PolyStyle><color>400000c0</color></PolyStyle>',
+           "feature": '<LineStyle><color>ff00d0ff</color><width>3</width></LineStyle>'
+                      '<PolyStyle><color>3000d0ff</color></PolyStyle>',
+           "vertex": '<IconStyle><scale>0.6</scale></IconStyle>',
+           "vertex_ellipse": '<LineStyle><color>ff0000c0</color><width>1.5</width></LineStyle>'
+                             '<PolyStyle><color>300000c0</color></PolyStyle>',
+           "footprint": '<LineStyle><color>ffc08000</color><width>2</width></LineStyle>'
+                        '<PolyStyle><color>20c08000</color></PolyStyle>'}
 
 #: how a description shows each property: label and unit (properties not listed are left to ExtendedData;
 #: ``{level}`` is the confidence, ``{bearing}`` what the bearing is of)
@@ -51,7 +61,10 @@ _LABELS = {"name": ("name", ""), "sigma_x_m": ("σx", "m"),
            "sigma_bearing_deg": ("σ of the bearing", "°"), "length_m": ("length", "m"),
            "distance_m": ("distance", "m"), "image_residual": ("image residual v (u)", ""),
            "image_residual_v": ("image residual v (v)", ""), "status": ("status", ""),
-           "map_residual_x_m": ("map residual east", "m"), "map_residual_y_m": ("map residual north", "m")}
+           "map_residual_x_m": ("map residual east", "m"), "map_residual_y_m": ("map residual north", "m"),
+           "sigma_length_m": ("σ of the length", "m"), "area_m2": ("area", "m²"), "sigma_area_m2": ("σ of the area", "m²"),
+           "range_m": ("distance from the camera", "m"), "grazing_deg": ("ray to the terrain", "°"),
+           "note": ("note", "")}
 
 
 def _group(kind):
@@ -65,6 +78,8 @@ def _coordinates(positions):
 def _geometry(kind, positions):
     if kind == "Point":
         return f"<Point><coordinates>{_coordinates([positions])}</coordinates></Point>"
+    if kind == "MultiPoint":
+        return "<MultiGeometry>" + "".join(_geometry("Point", p) for p in positions) + "</MultiGeometry>"
     if kind == "LineString":
         return f"<LineString><tessellate>1</tessellate><coordinates>{_coordinates(positions)}</coordinates></LineString>"
     ring = positions[0]
@@ -74,6 +89,10 @@ def _geometry(kind, positions):
 
 def _name(properties):
     kind = properties["kind"]
+    if kind in ("vertex", "vertex_ellipse"):
+        return f"{properties['feature']}[{properties['index']}]" + (" ellipse" if kind == "vertex_ellipse" else "")
+    if kind == "footprint":
+        return f"{properties['photo']}: footprint"
     if kind == "ray":
         return f"{properties['photo']}: {properties['station']} → {properties['landmark']}"
     if kind == "view":
@@ -88,7 +107,7 @@ def _description(properties, position, extra=()):
     """The description (HTML, as Google Earth shows it) of a Placemark: its key figures, one per row."""
     kind = properties["kind"]
     rows = []
-    if kind in ("station", "landmark"):
+    if kind in ("station", "landmark", "vertex"):
         rows.append(("lon, lat (WGS 84)", f"{position[0]!r}°, {position[1]!r}°"))
         if kind == "station" and properties["crs"] != "EPSG:4326":
             rows.append((f"in {properties['crs']}", f"{properties['x_crs']!r}, {properties['y_crs']!r}"))
@@ -122,24 +141,31 @@ def to_kml(solution):
             views.setdefault(properties["station"], []).append(
                 (f"bearing of view, {properties['photo']}", f"{properties['bearing_deg']} °"
                  + ("" if properties["sigma_bearing_deg"] is None else f" ± {properties['sigma_bearing_deg']} °")))
-    folders = []
-    for title, group in FOLDERS:
-        placemarks = [_placemark(geometry, positions, properties,
-                                 views.get(properties["id"], ()) if properties["kind"] == "station" else ())
-                      for geometry, positions, properties in found if _group(properties["kind"]) == group]
-        if placemarks:
-            folders.append(f"<Folder><name>{title}</name>\n" + "\n".join(placemarks) + "\n</Folder>")
-    styles = "".join(f'<Style id="{kind}">{style}</Style>' for kind, style in _STYLES.items())
-    title = _xml(solution.title or solution.problem.source)
     made = solution.made_by
     record = {"source": solution.problem.source, "source_sha256": solution.problem.source_sha256,
               **{f"made_by_{key}": made[key] for key in ("program", "date", "backend", "linear_solver")}}
+    return kml_document(found, FOLDERS, solution.title or solution.problem.source,
+                        f"made by {made_by_text(made, solution.problem.source_sha256)}", record,
+                        lambda p: views.get(p["id"], ()) if p["kind"] == "station" else ())
+
+
+def kml_document(found, folders, title, description, record, extra=lambda properties: ()):
+    """A KML document of ``(geometry type, positions, properties)`` features: one Folder per ``(title, group)``
+    of ``folders`` holding the features of that group, the document's ``title`` and ``description``, and
+    ``record`` (the source and made-by fields) in its ExtendedData; ``extra(properties)``: more rows of a
+    Placemark's description."""
+    parts = []
+    for name, group in folders:
+        placemarks = [_placemark(geometry, positions, properties, extra(properties))
+                      for geometry, positions, properties in found if _group(properties["kind"]) == group]
+        if placemarks:
+            parts.append(f"<Folder><name>{name}</name>\n" + "\n".join(placemarks) + "\n</Folder>")
+    styles = "".join(f'<Style id="{kind}">{style}</Style>' for kind, style in _STYLES.items())
     data = "".join(f'<Data name="{key}"><value>{_xml(str(value))}</value></Data>'
                    for key, value in record.items() if value)
-    description = _xml(f"made by {made_by_text(made, solution.problem.source_sha256)}")
     return ('<?xml version="1.0" encoding="UTF-8"?>\n<kml xmlns="http://www.opengis.net/kml/2.2"><Document>'
-            f"<name>{title}</name><description>{description}</description>{styles}"
-            f"<ExtendedData>{data}</ExtendedData>\n" + "\n".join(folders) + "\n</Document></kml>\n")
+            f"<name>{_xml(title)}</name><description>{_xml(description)}</description>{styles}"
+            f"<ExtendedData>{data}</ExtendedData>\n" + "\n".join(parts) + "\n</Document></kml>\n")
 
 
 def write_kml(path, solution):

@@ -146,11 +146,16 @@ class Georeference:
 
     def jacobian_from_plane(self, xy, transform=None):
         """∂(output)/∂(plane) at one plane point by central differences (2×2)."""
+        return self.jacobians_from_plane(np.asarray(xy, dtype=float)[None], transform)[0]
+
+    def jacobians_from_plane(self, xy, transform=None):
+        """∂(output)/∂(plane) at plane points (n, 2) by central differences: (n, 2, 2), four calls of
+        ``transform`` (default :meth:`from_plane`) over all points."""
         transform = self.from_plane if transform is None else transform
-        xy = np.asarray(xy, dtype=float)
+        xy = np.atleast_2d(np.asarray(xy, dtype=float))
         h = _JACOBIAN_STEP
-        columns = [(transform(xy + h * e)[0] - transform(xy - h * e)[0]) / (2 * h) for e in np.eye(2)]
-        return np.column_stack(columns)
+        columns = [(transform(xy + h * e) - transform(xy - h * e)) / (2 * h) for e in np.eye(2)]
+        return np.stack(columns, axis=2)
 
     def ray_distortion(self, station, landmarks):
         """Arc-to-chord corrections δ [rad] of the rays station → landmarks in the plane."""

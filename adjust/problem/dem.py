@@ -28,6 +28,7 @@ import numpy as np
 
 from adjust.about import install_hint
 from adjust.errors import ProblemError
+from adjust.models.tilted import EARTH_RADIUS
 from adjust.problem.inputs import regular_file
 
 __all__ = ["Terrain", "PlaneSurface", "read_dem", "apply_dem", "DEM_SIGMA_M", "MAX_PIXELS", "RASTER_SUFFIXES"]
@@ -99,6 +100,19 @@ class Terrain:
         dz_dy = np.where(bad, np.nan, -dz_dcol * b / det + dz_drow * a / det)
         return value, dz_dx, dz_dy
 
+    @property
+    def cell_size_m(self):
+        """The smaller side of a pixel [m]: the transform's in a projected CRS (metres), on a geographic one
+        the arc of its degrees at the grid's centre on a sphere of the Earth's mean radius."""
+        a, b, c, d, e, f = self.transform
+        across, down = np.hypot(a, d), np.hypot(b, e)
+        if self.crs not in ("EPSG:4326", "OGC:CRS84"):
+            return float(min(across, down))
+        rows, cols = self.heights.shape
+        latitude = np.radians(d * cols / 2 + e * rows / 2 + f)
+        metres = np.radians(1.0) * EARTH_RADIUS
+        return float(min(across * metres * np.cos(latitude), down * metres))
+
     def heights_at(self, lonlat):
         """Bilinear heights [m] at WGS 84 points (n, 2) [lon, lat]; NaN outside the DEM or at a void."""
         lonlat = np.atleast_2d(np.asarray(lonlat, dtype=float))
@@ -130,15 +144,17 @@ class PlaneSurface:
                 return np.column_stack(to_dem.transform(lonlat[:, 0], lonlat[:, 1]))
             self._to_dem = plane_to_dem
 
+    def heights(self, xy):
+        """The terrain's heights [m] at plane points (n, 2), without the gradient; NaN off the DEM."""
+        at = self._to_dem(np.atleast_2d(np.asarray(xy, dtype=float)))
+        return self.terrain.sample(at[:, 0], at[:, 1])
+
     def __call__(self, xy):
         xy = np.atleast_2d(np.asarray(xy, dtype=float))
         at = self._to_dem(xy)
         z, dx, dy = self.terrain.sample_with_gradient(at[:, 0], at[:, 1])
-        gradient = np.empty((len(xy), 2))
-        for i, point in enumerate(xy):
-            jacobian = self.georeference.jacobian_from_plane(point, transform=self._to_dem)   # ∂(DEM)/∂(plane)
-            gradient[i] = np.array([dx[i], dy[i]]) @ jacobian
-        return z, gradient
+        jacobians = self.georeference.jacobians_from_plane(xy, transform=self._to_dem)   # ∂(DEM)/∂(plane)
+        return z, np.einsum("ni,nij->nj", np.column_stack([dx, dy]), jacobians)
 
 
 def _gdal_path(path):
