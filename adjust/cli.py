@@ -261,6 +261,8 @@ def _parser():
     o.add_argument("--geojson", metavar="OUT", help="write features, vertices, ellipses, footprint as GeoJSON")
     o.add_argument("--kml", metavar="OUT", help="write the same as KML for Google Earth (a folder for each)")
     o.add_argument("--json", metavar="OUT", help="write the monoplot as JSON (every vertex's covariance)")
+    o.add_argument("--plot", metavar="OUT", help="draw the map: footprint, features, ellipses, terrain contours "
+                                                 "(.png, .svg, .pdf)")
     o.add_argument("-q", "--quiet", action="store_true", help="do not print the report")
     _verbose(o)
     return parser
@@ -269,12 +271,13 @@ def _parser():
 def _monoplot(args):
     """adjust monoplot: every input read and every output checked before the solve; the outputs staged."""
     from adjust.location.monoplot import frame_photo_id, monoplot
+    from adjust.problem.dem import PlaneSurface
     from adjust.output.geojson import require_georeference
     from adjust.output.monoplot import write_monoplot
     from adjust.problem.features import read_image_features
     inputs = [args.file, args.features] + ([args.dem] if args.dem else [])
     outputs = (("--geojson", args.geojson, "geojson"), ("--kml", args.kml, "kml"), ("--json", args.json, "json"))
-    check_outputs([(o, p, None) for o, p, _ in outputs], inputs=inputs)
+    check_outputs([(o, p, None) for o, p, _ in outputs] + [("--plot", args.plot, FIGURE_SUFFIXES)], inputs=inputs)
     for option, value, low in (("--sigma-px", args.sigma_px, False), ("--sigma-dem", args.sigma_dem, True)):
         if value is not None and not (np.isfinite(value) and (value >= 0 if low else value > 0)):
             raise ProblemError(f"{option}: expected a finite {'non-negative' if low else 'positive'} number, got "
@@ -308,7 +311,12 @@ def _monoplot(args):
                     write_monoplot(path, result, kind)
                 except OSError as exc:
                     raise ProblemError(f"{path}: cannot write {option} output ({exc.strerror})") from None
-    _log_wrote([p for _, p, _ in outputs], started)
+        if args.plot:
+            from adjust.output.plot import save_figure
+            surface = problem.surface if terrain is None else PlaneSurface(terrain, problem.georeference)
+            save_figure(result.plot(surface=surface).figure, args.plot, close=True,
+                        made_by=about.made_by_text(result.made_by, result.source_sha256))
+    _log_wrote([p for _, p, _ in outputs] + [args.plot], started)
     if not args.quiet:
         sys.stdout.write(result.summary())
 

@@ -40,6 +40,31 @@ def _stereo_map():
     return precision_map(150.0, 0.6, 230.0, 0.01, 13000.0)
 
 
+def _monoplot_road():
+    """``adjust monoplot examples/monoplot/valley.toml examples/monoplot/road.geojson --sigma-dem 1 --plot``, and
+    beside it the road's far end, where the ellipses grow along the rays."""
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from adjust.location.monoplot import monoplot
+    from adjust.problem.features import read_image_features
+    folder = HERE / "monoplot"
+    solution = adjust.solve(adjust.load(folder / "valley.toml"))
+    result = monoplot(solution, read_image_features(folder / "road.geojson"), sigma_dem_m=1.0)
+    figure, (whole, end) = plt.subplots(1, 2, figsize=(13, 6.5))
+    result.plot(ax=whole, surface=solution.problem.surface)
+    result.plot(ax=end, surface=solution.problem.surface)
+    road = next(f for f in result.features if f.id == "road")
+    far = solution.problem.georeference.from_plane(np.array([result.vertices[i].xy for i in road.vertices[-8:]]))
+    middle, half = far.mean(axis=0), 0.6 * np.max(np.ptp(far, axis=0))
+    end.set_xlim(middle[0] - half, middle[0] + half)
+    end.set_ylim(middle[1] - half, middle[1] + half)
+    whole.set_title("a road, a field and a chapel drawn on the photo, on the DEM", fontsize=10)
+    end.set_title(f"the road's far end: {result.confidence:.0%} ellipses, longest along the rays", fontsize=10)
+    figure.tight_layout()
+    return figure
+
+
 #: file name → what draws it (each a function returning a matplotlib figure)
 DRAWINGS = {
     "example1_map.png": _map("barcelona_port.toml"),
@@ -48,6 +73,7 @@ DRAWINGS = {
     "panorama_map.png": _map("panorama.toml"),
     "panorama_residuals.png": _residuals("panorama.toml"),
     "stereo_precision.png": _stereo_map,
+    "monoplot_road.png": _monoplot_road,
 }
 
 

@@ -1,8 +1,12 @@
 """Monte Carlo of monoplotting on the synthetic valley (examples/monoplot/), end to end, against the truth.
 
     python tests/monoplot_montecarlo.py [DRAWS] [SEED]      (docs/validation.md: 2000 draws, seed 2026)
+    python tests/monoplot_montecarlo.py parametric          (the draws of tests/test_monoplot_solution.py)
 
-Each draw starts from the true scene (examples/monoplot/truth.json): the landmarks' map positions,
+Parametric: the inputs of one monoplot drawn from the covariances it states — the pose from the
+adjustment's, each click from its σ, each vertex's DEM height from the DEM's σ — and the ellipse computed
+from the drawn inputs tested against the point the undisturbed inputs give (:func:`parametric_draws`,
+:func:`coverage`).  End to end: each draw starts from the true scene (examples/monoplot/truth.json): the landmarks' map positions,
 heights and image points are drawn anew from their stated σ (adjust.batch.many.noisy_copies of the true
 problem), the pose is solved by the adjustment, the features' true image points are drawn with the
 vertices' σ, the DEM is lifted by a draw of its σ, and every vertex is monoplotted with its 95 % ellipse
@@ -18,6 +22,10 @@ from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+
+from adjust.location.monoplot import vertex_covariances
+from adjust.models.monoplot import first_hits, ray_directions, ray_points
+from adjust.stats.ellipse import confidence_scale
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLE = ROOT / "examples" / "monoplot"
@@ -37,6 +45,49 @@ class LiftedSurface:
     def __call__(self, xy):
         z, gradient = self.surface(xy)
         return z + self.offset, gradient
+
+
+def drawn_grounds(pose, values_list, clicks, surface, step, offsets=None):
+    """Ground points (draws, n, 3) of clicks (draws, n, 2) under pose values of each draw, in one march."""
+    centres, directions = [], []
+    for values, uv in zip(values_list, clicks):
+        d = ray_directions(pose.model, values[2], values[3], values[4], uv)
+        centres.append(np.tile(np.r_[values[0], values[1]], (len(d), 1)))
+        directions.append(d)
+    centres, directions = np.vstack(centres), np.vstack(directions)
+    lam = first_hits(centres, directions, surface.heights, step=step, max_range=2e5, curvature=pose.model.curvature,
+                     offsets=offsets)
+    return ray_points(centres, directions, lam, pose.model.curvature).reshape(len(values_list), -1, 3)
+
+
+def parametric_draws(pose, uv, surface, step, sigma_px, sigma_dem, draws, seed):
+    """(the undisturbed ground points, the drawn ones, the drawn poses): pose ~ N(p̂, Σ_p), click ~ N(uv, σ²),
+    each vertex's DEM height lifted by N(0, σ_dem²)."""
+    rng = np.random.default_rng(seed)
+    eigenvalues, eigenvectors = np.linalg.eigh(pose.covariance)
+    root = eigenvectors * np.sqrt(np.clip(eigenvalues, 0.0, None))
+    flat = np.concatenate(pose.values)
+    cuts = np.cumsum([0] + [v.size for v in pose.values])
+    vectors = flat + rng.standard_normal((draws, flat.size)) @ root.T
+    values = [[v[cuts[i]:cuts[i + 1]] for i in range(5)] for v in vectors]
+    clicks = uv + sigma_px * rng.standard_normal((draws, len(uv), 2))
+    offsets = sigma_dem * rng.standard_normal((draws, len(uv)))
+    truth = drawn_grounds(pose, [pose.values], [uv], surface, step)[0]
+    return truth, drawn_grounds(pose, values, clicks, surface, step, offsets.ravel()), values
+
+
+def coverage(pose, truth, estimates, values, surface, sigma_px, sigma_dem):
+    """(draws, n) whether the truth lies in the 95 % ellipse computed from each draw's own inputs."""
+    k2 = confidence_scale(0.95) ** 2
+    inside = np.zeros(estimates.shape[:2], dtype=bool)
+    for k, (points, drawn) in enumerate(zip(estimates, values)):
+        seen = np.isfinite(points[:, 0])
+        _, gradients = surface(points[seen, :2])
+        covariances, *_ = vertex_covariances(replace(pose, values=tuple(drawn)), points[seen], gradients,
+                                             np.full(seen.sum(), sigma_px), sigma_dem)
+        d = points[seen, :2] - truth[seen, :2]
+        inside[k, seen] = np.einsum("ni,nij,nj->n", d, np.linalg.inv(covariances[:, :2, :2]), d) <= k2
+    return inside
 
 
 def true_problem():
@@ -107,6 +158,33 @@ def report(out):
     return "\n".join(lines)
 
 
+def parametric(draws=2000, seed=2026, sigma_px=1.0):
+    """The numbers of tests/test_monoplot_solution.py's parametric draws, as lines."""
+    import adjust
+    from adjust.location.monoplot import monoplot, photo_pose
+    from adjust.models.monoplot import MARCH_STEPS_PER_CELL
+    from adjust.problem.features import read_image_features
+    solution = adjust.solve(adjust.load(EXAMPLE / "valley.toml"))
+    features = read_image_features(EXAMPLE / "road.geojson")
+    pose = photo_pose(solution)
+    uv = np.vstack([f.uv for f in features.features])
+    surface, step = solution.problem.surface, solution.problem.terrain.cell_size_m / MARCH_STEPS_PER_CELL
+    truth, estimates, values = parametric_draws(pose, uv, surface, step, sigma_px, SIGMA_DEM, draws, seed)
+    inside = coverage(pose, truth, estimates, values, surface, sigma_px, SIGMA_DEM)
+    stated = {f.id: f for f in monoplot(solution, features, sigma_px=sigma_px, sigma_dem_m=SIGMA_DEM,
+                                        footprint=False).features}
+    road = list(stated["road"].vertices)
+    lengths = np.sum(np.linalg.norm(np.diff(estimates[:, road, :2], axis=1), axis=2), axis=1)
+    per_vertex = inside.mean(axis=0)
+    return "\n".join([f"parametric draws {draws}, vertices {inside.shape[1]}",
+                      f"inside the 95% ellipse: {inside.mean():.2%} of all; per vertex {per_vertex.min():.2%} to "
+                      f"{per_vertex.max():.2%}",
+                      f"road length: spread {lengths.std(ddof=1):.1f} m, stated σ {stated['road'].sigma_length_m:.1f} m"])
+
+
 if __name__ == "__main__":
-    arguments = [int(a) for a in sys.argv[1:3]]
-    print(report(run(*arguments)))
+    if sys.argv[1:2] == ["parametric"]:
+        print(parametric())
+    else:
+        arguments = [int(a) for a in sys.argv[1:3]]
+        print(report(run(*arguments)))

@@ -93,7 +93,8 @@ def test_adjust_monoplot_writes_every_output_and_prints_the_report(tmp_path, cap
     need("rasterio")
     outputs = {kind: tmp_path / f"out.{kind}" for kind in ("geojson", "kml", "json")}
     status = main(["monoplot", str(EXAMPLE / "valley.toml"), str(EXAMPLE / "road.geojson"), "--sigma-dem", "1",
-                   *[a for kind, path in outputs.items() for a in (f"--{kind}", str(path))]])
+                   *[a for kind, path in outputs.items() for a in (f"--{kind}", str(path))],
+                   "--plot", str(tmp_path / "map.png")])
     captured = capsys.readouterr()
     assert status == 0 and captured.err == "" and captured.out.startswith("adjust monoplot — ")
     document = json.loads(outputs["json"].read_text())
@@ -101,6 +102,9 @@ def test_adjust_monoplot_writes_every_output_and_prints_the_report(tmp_path, cap
     assert document["source_sha256"] == adjust.load(EXAMPLE / "valley.toml").source_sha256
     assert json.loads(outputs["geojson"].read_text())["type"] == "FeatureCollection"
     assert outputs["kml"].read_text().startswith("<?xml")
+    from PIL import Image
+    with Image.open(tmp_path / "map.png") as image:                 # the map, with the solve's made-by record
+        assert image.format == "PNG" and image.info["Software"].startswith("adjust")
 
 
 @pytest.mark.parametrize("argv, message", [

@@ -4,12 +4,11 @@ The valley (examples/monoplot/, written by examples/make_monoplot.py) has a know
 ground points of every vertex drawn.  The Monte Carlo tests draw the inputs of a monoplot from the
 covariances the monoplot states — the pose from the adjustment's, each click from its σ, each vertex's DEM
 height from the DEM's σ — and count how often the ellipse computed from the drawn inputs holds the point the
-undisturbed inputs give (2,000 draws of 30 vertices).  tests/monoplot_montecarlo.py does it end to end,
-solving the pose anew from drawn landmarks in each draw (docs/validation.md).
+undisturbed inputs give (2,000 draws of 30 vertices; the draws: tests/monoplot_montecarlo.py, which also does it
+end to end, solving the pose anew from drawn landmarks in each draw: docs/validation.md).
 """
 
 import json
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -17,12 +16,11 @@ import pytest
 
 import adjust
 from adjust.errors import ProblemError
-from adjust.location.monoplot import (FIRST_ORDER_TOLERANCE, frame_photo_id, monoplot, photo_pose,
-                                      vertex_covariances)
-from adjust.models.monoplot import MARCH_STEPS_PER_CELL, first_hits, ray_directions, ray_points
+from adjust.location.monoplot import FIRST_ORDER_TOLERANCE, frame_photo_id, monoplot, photo_pose
+from adjust.models.monoplot import MARCH_STEPS_PER_CELL
 from adjust.problem.features import ImageFeature, ImageFeatures, parse_image_features, read_image_features
-from adjust.stats.ellipse import confidence_scale
 from helpers import need
+from monoplot_montecarlo import coverage, parametric_draws
 
 need("rasterio")
 
@@ -38,49 +36,6 @@ def valley():
     folder = EXAMPLE
     solution = adjust.solve(adjust.load(folder / "valley.toml"))
     return solution, read_image_features(folder / "road.geojson"), json.loads((folder / "truth.json").read_text())
-
-
-def drawn_grounds(pose, values_list, clicks, surface, step, offsets=None):
-    """Ground points (draws, n, 3) of clicks (draws, n, 2) under pose values of each draw, in one march."""
-    centres, directions = [], []
-    for values, uv in zip(values_list, clicks):
-        d = ray_directions(pose.model, values[2], values[3], values[4], uv)
-        centres.append(np.tile(np.r_[values[0], values[1]], (len(d), 1)))
-        directions.append(d)
-    centres, directions = np.vstack(centres), np.vstack(directions)
-    lam = first_hits(centres, directions, surface.heights, step=step, max_range=2e5, curvature=pose.model.curvature,
-                     offsets=offsets)
-    return ray_points(centres, directions, lam, pose.model.curvature).reshape(len(values_list), -1, 3)
-
-
-def parametric_draws(pose, uv, surface, step, sigma_px, sigma_dem, draws, seed):
-    """(the undisturbed ground points, the drawn ones, the drawn poses): pose ~ N(p̂, Σ_p), click ~ N(uv, σ²),
-    each vertex's DEM height lifted by N(0, σ_dem²)."""
-    rng = np.random.default_rng(seed)
-    eigenvalues, eigenvectors = np.linalg.eigh(pose.covariance)
-    root = eigenvectors * np.sqrt(np.clip(eigenvalues, 0.0, None))
-    flat = np.concatenate(pose.values)
-    cuts = np.cumsum([0] + [v.size for v in pose.values])
-    vectors = flat + rng.standard_normal((draws, flat.size)) @ root.T
-    values = [[v[cuts[i]:cuts[i + 1]] for i in range(5)] for v in vectors]
-    clicks = uv + sigma_px * rng.standard_normal((draws, len(uv), 2))
-    offsets = sigma_dem * rng.standard_normal((draws, len(uv)))
-    truth = drawn_grounds(pose, [pose.values], [uv], surface, step)[0]
-    return truth, drawn_grounds(pose, values, clicks, surface, step, offsets.ravel()), values
-
-
-def coverage(pose, truth, estimates, values, surface, sigma_px, sigma_dem):
-    """(draws, n) whether the truth lies in the 95 % ellipse computed from each draw's own inputs."""
-    k2 = confidence_scale(0.95) ** 2
-    inside = np.zeros(estimates.shape[:2], dtype=bool)
-    for k, (points, drawn) in enumerate(zip(estimates, values)):
-        seen = np.isfinite(points[:, 0])
-        _, gradients = surface(points[seen, :2])
-        covariances, *_ = vertex_covariances(replace(pose, values=tuple(drawn)), points[seen], gradients,
-                                             np.full(seen.sum(), sigma_px), sigma_dem)
-        d = points[seen, :2] - truth[seen, :2]
-        inside[k, seen] = np.einsum("ni,nij,nj->n", d, np.linalg.inv(covariances[:, :2, :2]), d) <= k2
-    return inside
 
 
 def test_every_true_ground_point_lies_in_its_ellipse(valley):
@@ -107,6 +62,9 @@ def test_the_ellipses_hold_95_percent_of_2000_draws(valley):
     inside = coverage(pose, truth, estimates, values, surface, 1.0, SIGMA_DEM)
     per_vertex = inside.mean(axis=0)
     assert abs(inside.mean() - 0.95) < 0.01 and np.all(np.abs(per_vertex - 0.95) < 0.02), per_vertex
+    row = next(line for line in (EXAMPLE.parent.parent / "docs" / "validation.md").read_text().splitlines()
+               if line.startswith("| parametric:"))
+    assert f"| {inside.mean():.2%} | {per_vertex.min():.2%} – {per_vertex.max():.2%} |".replace("%", " %") in row
     result = monoplot(solution, features, sigma_px=1.0, sigma_dem_m=SIGMA_DEM, footprint=False)
     stated = {f.id: f for f in result.features}
     road = [f.vertices for f in result.features if f.id == "road"][0]
@@ -239,3 +197,39 @@ def test_the_photo_must_be_a_frame_photo_of_the_problem(repo_root, valley):
     with pytest.raises(ProblemError, match="no frame photo 'other' \\(frame photos: view\\)"):
         monoplot(solution, features, photo="other")
     assert frame_photo_id(solution.problem) == "view"
+
+
+def test_the_pose_covariance_is_a_posteriori_when_the_data_scatter_more_than_stated():
+    """Image σ stated 0.4 px for data drawn with 1 px: σ̂0 > σ0, and the pose's covariance is the adjustment's
+    a-posteriori one (σ̂0² Q), block by block; the vertices' ellipses grow with it."""
+    import tomllib
+    data = tomllib.loads((EXAMPLE / "valley.toml").read_text())
+    data["photos"][0]["sigma"] = 0.4
+    solution = adjust.solve(adjust.from_dict(data, source="tight.toml", base=EXAMPLE))
+    result = solution.adjustment
+    assert result.variance_factor > 1.5
+    pose = photo_pose(solution)
+    assert pose.basis == "a posteriori"
+    station = result.covariance("station:tower", posterior=True)
+    attitude = result.covariance("station:tower", "photo:view:attitude", posterior=True)
+    np.testing.assert_allclose(pose.covariance[:2, :2], station, rtol=1e-12)
+    np.testing.assert_allclose(pose.covariance[:2, 3:6], attitude, rtol=1e-12, atol=1e-18)
+    features = read_image_features(EXAMPLE / "road.geojson")
+    loose = monoplot(solution, features, sigma_px=1e-6, sigma_dem_m=0.0, footprint=False).vertices[0]
+    prior = prior_semi_major(solution, features)
+    assert loose.ellipse["semi_major"] == pytest.approx(np.sqrt(result.variance_factor) * prior, rel=1e-6)
+
+
+def prior_semi_major(solution, features):
+    """The first vertex's semi-major axis from the a-priori pose covariance (σ0² Q), computed by hand."""
+    from dataclasses import replace
+    from adjust.location.monoplot import vertex_covariances
+    pose = photo_pose(solution)
+    prior = replace(pose, covariance=pose.covariance * solution.adjustment.sigma0_prior ** 2
+                    / solution.adjustment.variance_factor)
+    result = monoplot(solution, features, sigma_px=1e-6, sigma_dem_m=0.0, footprint=False)
+    vertex = result.vertices[0]
+    _, gradient = solution.problem.surface(vertex.xy[None])
+    covariance, *_ = vertex_covariances(prior, np.r_[vertex.xy, vertex.z][None], gradient, np.array([1e-6]), 0.0)
+    from adjust.stats.ellipse import error_ellipse
+    return error_ellipse(covariance[0, :2, :2], 0.95)["semi_major"]

@@ -31,6 +31,7 @@ from adjust.errors import ProblemError
 from adjust.models.monoplot import (MARCH_STEPS_PER_CELL, first_hits, ground_jacobians, ray_directions,
                                     ray_points)
 from adjust.output.files import json_list
+from adjust.output.monoplot import monoplot_text, plot_monoplot
 from adjust.problem.dem import DEM_SIGMA_M, PlaneSurface
 from adjust.stats.ellipse import confidence_scale, error_ellipse
 
@@ -157,6 +158,9 @@ class Monoplot:
     title: str
     photo: str
     station: str
+    #: the camera's plane position [m] and height [m] (the adjustment's)
+    station_xy: np.ndarray
+    station_z: float
     confidence: float
     pose_basis: str
     sigma_dem_m: float
@@ -191,16 +195,29 @@ class Monoplot:
 
     def to_dict(self):
         return {"title": self.title, "source": self.source, "source_sha256": self.source_sha256,
-                "made_by": self.made_by, "photo": self.photo, "station": self.station, "confidence": self.confidence,
+                "made_by": self.made_by, "photo": self.photo, "station": self.station,
+                "station_xy": json_list(self.station_xy), "station_z": self.station_z, "confidence": self.confidence,
                 "pose_covariance": self.pose_basis, "sigma_dem_m": self.sigma_dem_m, "dem": self.dem,
                 "caveats": list(self.caveats), "features": [f.to_dict() for f in self.features],
-                "vertices": [v.to_dict() for v in self.vertices],
+                "vertices": [self._vertex_dict(v) for v in self.vertices],
                 "footprint": None if self.footprint is None else self.footprint.to_dict()}
+
+    def _vertex_dict(self, vertex):
+        """A vertex's JSON with its position in the problem's CRS and in WGS 84 lon/lat (``xy`` and the covariance
+        are in the problem's local plane, east and north in metres: docs/conventions.md)."""
+        out = vertex.to_dict()
+        if self.georeference is not None and vertex.status != NO_GROUND:
+            out["xy_crs"] = json_list(self.georeference.from_plane(vertex.xy)[0])
+            out["lonlat"] = json_list(self.georeference.lonlat(vertex.xy)[0])
+        return out
 
     def summary(self):
         """The monoplot as text: caveats first, then each feature and its vertices."""
-        from adjust.output.monoplot import monoplot_text
         return monoplot_text(self)
+
+    def plot(self, ax=None, surface=None):
+        """The map of the monoplot (:func:`adjust.output.monoplot.plot_monoplot`); ``surface``: terrain contours."""
+        return plot_monoplot(self, ax=ax, surface=surface)
 
 
 def frame_photo_id(problem, photo=None):
@@ -470,7 +487,7 @@ def monoplot(solution, features, *, photo=None, terrain=None, sigma_px=None, sig
         rows = tuple(range(start, start + len(feature.uv)))
         start += len(feature.uv)
         ground_features.append(GroundFeature(feature.id, feature.name, feature.geometry, rows))
-    draft = Monoplot(problem.title, pose.photo, pose.station, confidence, pose.basis, sigma_dem, dem_name,
+    draft = Monoplot(problem.title, pose.photo, pose.station, pose.values[0].copy(), float(pose.values[1][0]), confidence, pose.basis, sigma_dem, dem_name,
                      tuple(vertices), tuple(ground_features), None, (), georeference=problem.georeference, **result_args)
     measured = []
     for feature in ground_features:
@@ -499,7 +516,7 @@ def monoplot(solution, features, *, photo=None, terrain=None, sigma_px=None, sig
     if bent:
         caveats.append(f"{len(bent)} vertices have no first-order region (a grazing ray or bending terrain within "
                        f"it): {_few(bent)} — their ellipses promise nothing")
-    return Monoplot(problem.title, pose.photo, pose.station, confidence, pose.basis, sigma_dem, dem_name,
+    return Monoplot(problem.title, pose.photo, pose.station, pose.values[0].copy(), float(pose.values[1][0]), confidence, pose.basis, sigma_dem, dem_name,
                     tuple(vertices), tuple(measured), trace, tuple(caveats), problem.source, problem.source_sha256,
                     dict(solution.made_by), georeference=problem.georeference, **result_args)
 

@@ -26,7 +26,8 @@ from adjust.output.geojson import (azimuth_deg, ellipse_ring, feature_collection
 from adjust.output.kml import MONOPLOT_FOLDERS, kml_document
 from adjust.problem.text import visible
 
-__all__ = ["FIELDS", "monoplot_features", "monoplot_geojson", "monoplot_kml", "monoplot_text", "write_monoplot", "WRITERS"]
+__all__ = ["FIELDS", "monoplot_features", "monoplot_geojson", "monoplot_kml", "monoplot_text", "write_monoplot", "WRITERS",
+           "plot_monoplot"]
 
 #: the properties of each kind, in order
 FIELDS = {
@@ -187,3 +188,83 @@ def monoplot_text(monoplot):
         lines += ["", f"Footprint  {fp.area_m2 / 1e6:.2f} km² of ground seen ({fp.columns} image columns sampled"
                       + (f", {fp.empty_columns} with no ground)" if fp.empty_columns else ")")]
     return "\n".join(lines) + "\n"
+
+
+def plot_monoplot(monoplot, ax=None, surface=None):
+    """Draw a monoplot on a map: the footprint, each feature (a line's length, a polygon's area with their σ),
+    each vertex's stated ellipse (dashed red where it promises nothing) and the camera, framed on the vertices
+    and the camera; with ``surface`` (plane heights: ``heights(xy)``) contour lines of the terrain.  Axes in
+    the problem's CRS when it is projected, else in the local plane [m]."""
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Polygon as Patch
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(8, 8))
+    georeference = monoplot.georeference
+    projected = georeference is not None and georeference.crs != "EPSG:4326"
+
+    def to_axes(xy):
+        xy = np.atleast_2d(xy)
+        return georeference.from_plane(xy) if projected else xy
+
+    vertices = [v for v in monoplot.vertices if v.status != "no ground"]
+    points = np.array([v.xy for v in vertices]) if vertices else np.empty((0, 2))
+    extent = np.vstack([points, monoplot.station_xy[None]] +
+                       ([monoplot.footprint.ring] if monoplot.footprint is not None else []))
+    if surface is not None:
+        low, high = extent.min(axis=0), extent.max(axis=0)
+        gx, gy = np.meshgrid(np.linspace(low[0], high[0], 160), np.linspace(low[1], high[1], 160))
+        heights = surface.heights(np.column_stack([gx.ravel(), gy.ravel()])).reshape(gx.shape)
+        shown = to_axes(np.column_stack([gx.ravel(), gy.ravel()]))
+        contours = ax.contour(shown[:, 0].reshape(gx.shape), shown[:, 1].reshape(gx.shape), heights, levels=15,
+                              colors="0.65", linewidths=0.6)
+        ax.clabel(contours, fontsize=7, fmt="%.0f m")
+    if monoplot.footprint is not None:
+        ring = to_axes(monoplot.footprint.ring)
+        ax.add_patch(Patch(ring, closed=True, facecolor="#e8f0ff", edgecolor="#4060a0", linewidth=1.0,
+                           label=f"footprint ({monoplot.footprint.area_m2 / 1e6:.1f} km²)", zorder=0))
+    k = f"{monoplot.confidence:.0%}"
+    drawn_bad = drawn_good = False
+    for vertex in vertices:
+        ring = to_axes(ellipse_ring(vertex.xy, vertex.ellipse))
+        bad = vertex.status != "ground"
+        label = None
+        if bad and not drawn_bad:
+            label, drawn_bad = f"{k} ellipse that promises nothing", True
+        elif not bad and not drawn_good:
+            label, drawn_good = f"{k} ellipse of a vertex", True
+        ax.plot(ring[:, 0], ring[:, 1], color="#c00000" if bad else "#d07000", linewidth=1.0,
+                linestyle="--" if bad else "-", label=label)
+    for feature in monoplot.features:
+        rows = [monoplot.vertices[i] for i in feature.vertices if monoplot.vertices[i].status != "no ground"]
+        if not rows:
+            continue
+        xy = to_axes(np.array([v.xy for v in rows]))
+        if feature.geometry == "Polygon":
+            xy = np.vstack([xy, xy[:1]])
+        style = {"marker": "o", "markersize": 3} if feature.geometry in ("Point", "MultiPoint") else {}
+        linestyle = "none" if feature.geometry in ("Point", "MultiPoint") else "-"
+        if feature.area_m2 is not None:
+            length = f": {feature.area_m2 / 1e4:,.2f} ± {feature.sigma_area_m2 / 1e4:,.2f} ha"
+        elif feature.length_m is not None:
+            length = f": {feature.length_m:,.0f} ± {feature.sigma_length_m:,.0f} m"
+        else:
+            length = ""
+        ax.plot(xy[:, 0], xy[:, 1], color="black", linewidth=1.4, linestyle=linestyle,
+                label=f"{feature.name or feature.id}{length}", **style)
+    camera = to_axes(monoplot.station_xy)[0]
+    ax.plot(*camera, marker="^", color="black", markersize=9, linestyle="none", label=f"camera ({monoplot.station})")
+    if len(points):                       # the view: what was drawn and the camera, the footprint beyond
+        shown = to_axes(np.vstack([points, monoplot.station_xy[None]]))
+        low, high = shown.min(axis=0), shown.max(axis=0)
+        pad = 0.08 * max(high - low)
+        ax.set_xlim(low[0] - pad, high[0] + pad)
+        ax.set_ylim(low[1] - pad, high[1] + pad)
+    ax.set_aspect("equal")
+    ax.set_xlabel(f"east [m] ({georeference.crs})" if projected else "east [m] (local plane)")
+    ax.set_ylabel(f"north [m] ({georeference.crs})" if projected else "north [m] (local plane)")
+    ax.ticklabel_format(useOffset=False, style="plain")
+    ax.set_title(f"{monoplot.title or monoplot.photo}: features from photo {monoplot.photo}", fontsize=10)
+    ax.legend(loc="best", fontsize=8)
+    ax.grid(True, linewidth=0.3, color="0.85")
+    return ax
