@@ -226,3 +226,95 @@ def test_tile_requests_carry_the_page_s_origin_and_never_its_token(browser):
     finally:
         tiles.shutdown()
         tiles.server_close()
+
+
+def viewport_click(driver, x, y):
+    """A left click at viewport pixel (x, y), as the mouse gives it."""
+    from selenium.webdriver.common.actions.action_builder import ActionBuilder
+    actions = ActionBuilder(driver)
+    actions.pointer_action.move_to_location(int(round(x)), int(round(y)))
+    actions.pointer_action.click()
+    actions.perform()
+
+
+def photo_screen_point(driver, column, row):
+    """Where the photo's full-resolution pixel (column, row) is on the screen now (zoomed and panned)."""
+    return driver.execute_script("const i = document.getElementById('photo'), r = i.getBoundingClientRect(); "
+                                 "return [r.left + arguments[0] * r.width / i.naturalWidth, "
+                                 "r.top + arguments[1] * r.height / i.naturalHeight];", column, row)
+
+
+def test_pairing_the_real_nurnberg_photo_at_full_zoom_and_a_reload_keeps_the_session(browser, tmp_path):
+    """The real 4032 × 3024 Nürnberg photo: fitted to its panel one screen pixel is 3.4 photo pixels; zoomed
+    32× about each landmark (the + key, the pointer on it), the click lands within 0.5 photo pixel of the
+    case's own pixel. Paired with the six candidates of a GeoJSON layer in lon/lat and solved, the page's
+    station equals adjust solve of the problem file the page made; a reload restores every pair, the
+    photo and its zoom; undo and redo walk the pairs back and forth."""
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.actions.action_builder import ActionBuilder
+    from selenium.webdriver.support.ui import Select
+    case = json.loads((ROOT / "examples" / "real_photos" / "cases" / "nurnberg.json").read_text())
+    layer = {"type": "FeatureCollection", "features": [
+        {"type": "Feature", "properties": {"name": f"L{i + 1}"}, "geometry": {"type": "Point", "coordinates": [lon, lat]}}
+        for i, (lat, lon) in enumerate(case["latlngs"])]}
+    (tmp_path / "towers.geojson").write_text(json.dumps(layer))
+    with running_server() as server:
+        browser.get(server.url)
+        wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        Select(browser.find_element("id", "frame")).select_by_value("lonlat")
+        choose_file(browser, "photo-file", ROOT / "examples" / "nurnberg" / "nurnberg.jpg")
+        wait_for(browser, "return document.getElementById('photo').naturalWidth === 4032")
+        choose_file(browser, "layer-file", tmp_path / "towers.geojson")
+        wait_for(browser, "return document.querySelectorAll('path.candidate').length === 6")
+        fitted = browser.execute_script("const i = document.getElementById('photo'); "
+                                        "return i.naturalWidth / i.getBoundingClientRect().width")
+        assert fitted > 3                                        # a click at this scale could be 3 px off
+        for n, (column, row) in enumerate(case["projections"]):
+            ActionChains(browser).send_keys("0").perform()            # fitted again
+            x, y = photo_screen_point(browser, column, row)
+            point = ActionBuilder(browser)
+            point.pointer_action.move_to_location(int(round(x)), int(round(y)))
+            point.perform()
+            for _ in range(5):
+                ActionChains(browser).send_keys("+").perform()
+            zoom = browser.execute_script("return document.getElementById('zoom-info').textContent")
+            assert zoom.startswith("zoom 32×"), zoom
+            viewport_click(browser, *photo_screen_point(browser, column, row))
+            wait_for(browser, f"return document.querySelectorAll('#landmarks tbody tr').length === {n + 1}")
+            pick = browser.execute_script("return JSON.parse(localStorage.getItem('adjust-serve-session'))"
+                                          ".state.landmarks[arguments[0]].pick", n)
+            assert abs(pick[0] - column) <= 0.5 and abs(pick[1] - row) <= 0.5, (n, pick, column, row)
+            target = browser.execute_script(
+                "const p = window.adjustMap.latLngToContainerPoint(L.latLng(arguments[0], arguments[1])); "
+                "const r = document.getElementById('map').getBoundingClientRect(); return [r.left + p.x, r.top + p.y];",
+                *case["latlngs"][n])
+            viewport_click(browser, *target)
+            wait_for(browser, f"return document.querySelectorAll('#landmarks tbody tr:not(.pending)').length === {n + 1}")
+        names = browser.execute_script("return Array.from(document.querySelectorAll('#landmarks [name=name]'))"
+                                       ".map(i => i.value)")
+        assert names == [f"L{i + 1}" for i in range(6)]
+        browser.find_element("id", "solve").click()
+        wait_for(browser, "return document.body.dataset.solved === 'yes'")
+        page = browser.execute_script("return window.adjustSolved")
+        before = browser.execute_script("return JSON.parse(localStorage.getItem('adjust-serve-session'))")
+        browser.refresh()
+        wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        wait_for(browser, "return document.getElementById('photo').naturalWidth === 4032")
+        after = browser.execute_script("return JSON.parse(localStorage.getItem('adjust-serve-session'))")
+        assert after["state"] == before["state"] and after["view"] == before["view"]
+        assert browser.find_element("id", "status").text.startswith("restored the session of")
+        assert len(browser.find_elements("css selector", "#landmarks tbody tr:not(.pending)")) == 6
+        browser.find_element("id", "undo").click()               # the last pair undone, then redone
+        wait_for(browser, "return document.querySelectorAll('#landmarks tbody tr:not(.pending)').length === 5")
+        browser.find_element("id", "redo").click()
+        wait_for(browser, "return document.querySelectorAll('#landmarks tbody tr:not(.pending)').length === 6")
+        browser.find_element("id", "new").click()                 # forgets the session: an empty page
+        wait_for(browser, "return document.body.dataset.ready === 'yes' && "
+                          "document.querySelectorAll('#landmarks tbody tr').length === 0")
+    (tmp_path / "page.toml").write_text(page["toml"], encoding="utf-8")
+    subprocess.run([sys.executable, "-m", "adjust.cli", "solve", "page.toml", "--json", "cli.json", "--quiet"],
+                   cwd=tmp_path, capture_output=True, text=True, check=True)
+    cli = json.loads((tmp_path / "cli.json").read_text())["stations"]
+    (sid, station), = page["result"]["stations"].items()
+    np.testing.assert_allclose(station["xy"], cli[sid]["xy"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(station["cov"], cli[sid]["cov"], rtol=1e-9)

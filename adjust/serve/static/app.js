@@ -16,6 +16,11 @@ let config = {tiles: null, attribution: "", max_photo: 50 * 1024 * 1024};
 let mode = "photo";            // "photo": the next click is a landmark's vertical; "map": its map position; "horizon"
 let horizonClicks = [];
 let history = [];
+let future = [];               // states undone, for redo
+let view = {zoom: 1, x: 0, y: 0};   // the photo's zoom (1: fitted to its panel) and pan [screen px]
+let lastPointer = null;        // the last pointer position over the photo panel (client px), the zoom's centre
+let lastPick = null;           // the landmark whose photo point the arrow keys nudge
+const MAX_ZOOM = 64;           // at most 64 screen px per fitted px: below 0.1 photo px for a 12-Mpx photo
 let levelled = {};             // id → u from the server (levelled on the horizon)
 let solved = null;             // the last solve's response
 let map = null, landmarkLayer = null, resultLayer = null, candidateLayers = [], scanLayer = null;
@@ -45,16 +50,26 @@ function status(text, kind) {
 function snapshot() {
   history.push(JSON.stringify(state));
   if (history.length > 500) history.shift();
+  future = [];
+}
+
+function travel(from, to, word) {
+  // undo (history → future) and redo (future → history): the state moves one step, the other way recorded
+  if (!from.length) { status(`nothing to ${word}`); return; }
+  to.push(JSON.stringify(state));
+  Object.assign(state, JSON.parse(from.pop()));
+  solved = null;
+  setMode(pendingLandmark() ? "map" : "photo");
+  refresh();
+  status(word === "undo" ? "undone (redo: Ctrl+Shift+Z)" : "redone");
 }
 
 function undo() {
   if (mode === "horizon" && horizonClicks.length) { horizonClicks = []; setMode("photo"); drawPhoto(); return; }
-  if (!history.length) { status("nothing to undo"); return; }
-  Object.assign(state, JSON.parse(history.pop()));
-  solved = null;
-  setMode(pendingLandmark() ? "map" : "photo");
-  refresh();
+  travel(history, future, "undo");
 }
+
+function redo() { travel(future, history, "redo"); }
 
 function nextId() {
   const used = new Set(state.landmarks.map((l) => l.id));
@@ -114,14 +129,85 @@ function openPhoto(file) {
     // naturalWidth/Height are those of the image as displayed upright (image-orientation: from-image)
     snapshot();
     state.photo.size = [img.naturalWidth, img.naturalHeight];
+    view = {zoom: 1, x: 0, y: 0};
+    photoStore("put", file);
     img.classList.add("loaded");
     $("photo-hint").hidden = true;
     refresh();
-    status(`${file.name}: ${img.naturalWidth} × ${img.naturalHeight} px; click a landmark's vertical`);
+    applyView();
+    status(`${file.name}: ${img.naturalWidth} × ${img.naturalHeight} px; click a landmark's vertical ` +
+           "(wheel or + − to zoom, drag to pan)");
   };
   img.onerror = () => status(`${file.name}: the browser cannot read this image`, "error");
   if (img.src) URL.revokeObjectURL(img.src);
   img.src = URL.createObjectURL(file);
+}
+
+// The photo zooms about the pointer (wheel, + and −; 0 fits it again) and pans by dragging; a click that did not
+// drag picks a point.  The transform is on #photo-wrap, so the overlay zooms with the photo, and a click's
+// full-resolution pixel follows from the image's box on the screen (photoPoint).
+function applyView() {
+  const wrap = $("photo-wrap");
+  wrap.style.transform = `translate(${view.x}px, ${view.y}px) scale(${view.zoom})`;
+  const img = $("photo");
+  const info = $("zoom-info");
+  if (state.photo.size && img.clientWidth) {
+    const perPixel = img.clientWidth * view.zoom / state.photo.size[0];     // screen px per photo px
+    info.textContent = `zoom ${view.zoom.toFixed(view.zoom < 10 ? 1 : 0)}×: 1 photo px = ${perPixel.toFixed(2)} screen px`;
+    info.hidden = false;
+  } else info.hidden = true;
+  drawPhoto();
+}
+
+function zoomAt(clientX, clientY, factor) {
+  const panel = $("photo-panel").getBoundingClientRect();
+  const zoom = Math.min(Math.max(view.zoom * factor, 1), MAX_ZOOM);
+  const px = clientX - panel.left, py = clientY - panel.top;        // the point under the pointer stays put
+  view.x = px - (px - view.x) * zoom / view.zoom;
+  view.y = py - (py - view.y) * zoom / view.zoom;
+  view.zoom = zoom;
+  if (zoom === 1) view = {zoom: 1, x: 0, y: 0};
+  applyView();
+}
+
+function zoomCentre() {
+  if (lastPointer) return lastPointer;
+  const panel = $("photo-panel").getBoundingClientRect();
+  return [panel.left + panel.width / 2, panel.top + panel.height / 2];
+}
+
+let drag = null;               // {x, y, view, moved} while the mouse button is down on the photo
+function onPhotoDown(event) {
+  if (event.button !== 0 || !state.photo.size) return;
+  drag = {x: event.clientX, y: event.clientY, vx: view.x, vy: view.y, moved: false};
+}
+
+function onPhotoMove(event) {
+  lastPointer = [event.clientX, event.clientY];
+  if (!drag) return;
+  const dx = event.clientX - drag.x, dy = event.clientY - drag.y;
+  if (!drag.moved && Math.hypot(dx, dy) < 4) return;
+  drag.moved = true;
+  view.x = drag.vx + dx;
+  view.y = drag.vy + dy;
+  applyView();
+}
+
+function onPhotoUp() {
+  if (drag && drag.moved) setTimeout(() => { drag = null; }, 0);   // the click that ends a drag picks nothing
+  else drag = null;
+}
+
+function nudge(dx, dy) {
+  // the last picked point moves by (dx, dy) photo px: the arrow keys, 0.1 px (Shift: 1 px)
+  const l = state.landmarks.find((x) => x.id === lastPick);
+  if (!l || !l.pick) { status("click a point on the photo first; the arrow keys then move it"); return; }
+  snapshot();
+  const round = (v) => Math.round(v * 100) / 100;
+  l.pick = [round(l.pick[0] + dx), round(l.pick[1] + dy)];
+  solved = null;
+  refresh();
+  status(`${l.id} at column ${l.pick[0]}, row ${l.pick[1]} (arrow keys: 0.1 px, with Shift 1 px)`);
 }
 
 function photoPoint(event) {
@@ -133,7 +219,7 @@ function photoPoint(event) {
 }
 
 function onPhotoClick(event) {
-  if (!state.photo.size) return;
+  if (!state.photo.size || (drag && drag.moved)) return;
   const point = photoPoint(event);
   if (mode === "horizon") {
     horizonClicks.push(point);
@@ -152,6 +238,7 @@ function onPhotoClick(event) {
   if (pending) pending.pick = point;          // a second click before the map moves the pending vertical
   else state.landmarks.push({id: nextId(), name: "", map: null, sigma: numberOrNull($("sigma-map").value) || 1.0,
                              pick: point, u: null});
+  lastPick = (pending || state.landmarks[state.landmarks.length - 1]).id;
   setMode("map");
   refresh();
 }
@@ -194,12 +281,19 @@ function drawPhoto() {
   svg.setAttribute("viewBox", `0 0 ${size[0]} ${size[1]}`);
   svg.setAttribute("width", img.clientWidth);
   svg.setAttribute("height", img.clientHeight);
-  const scale = size[0] / Math.max(img.clientWidth, 1);
+  const scale = size[0] / Math.max(img.clientWidth * view.zoom, 1);    // photo px per screen px
+  svg.style.fontSize = `${16 * scale}px`;
   const tilt = currentTilt();
   for (const l of state.landmarks) {
     if (!l.pick) continue;
     const u = levelled[l.id] ?? l.pick[0];
     svgLine(svg, tiltedVertical(u, size, tilt), l.map === null ? "pick pending" : "pick");
+    const mark = document.createElementNS(SVG, "circle");            // where the click landed, 3 screen px
+    mark.setAttribute("cx", l.pick[0]);
+    mark.setAttribute("cy", l.pick[1]);
+    mark.setAttribute("r", 3 * scale);
+    mark.setAttribute("class", "mark");
+    svg.appendChild(mark);
     svgText(svg, l.pick[0] + 4 * scale, Math.max(l.pick[1], 20 * scale), l.id);
   }
   const h = state.photo.horizon || (horizonClicks.length ? [horizonClicks[0], horizonClicks[0]] : null);
@@ -409,9 +503,75 @@ function editCell(id, key, value) {
   refresh();
 }
 
+// ----------------------------------------------------------------- session
+// Every change is saved in this browser: the page's state and the photo's view in localStorage, the photo
+// itself (a Blob: megabytes) in IndexedDB.  A reload restores them; "new" starts afresh.
+const SESSION_KEY = "adjust-serve-session";
+const KEPT_STEPS = 100;        // undo and redo steps a reload keeps
+
+function photoStore(action, blob) {
+  return new Promise((resolve) => {
+    let request;
+    try { request = indexedDB.open("adjust-serve", 1); } catch (e) { resolve(null); return; }
+    request.onupgradeneeded = () => request.result.createObjectStore("photos");
+    request.onerror = () => resolve(null);
+    request.onsuccess = () => {
+      const db = request.result;
+      const store = db.transaction("photos", action === "get" ? "readonly" : "readwrite").objectStore("photos");
+      const op = action === "get" ? store.get("photo") : action === "put" ? store.put(blob, "photo") : store.clear();
+      op.onsuccess = () => { resolve(op.result ?? null); db.close(); };
+      op.onerror = () => { resolve(null); db.close(); };
+    };
+  });
+}
+
+function saveSession() {
+  try {
+    localStorage.setItem(SESSION_KEY, JSON.stringify({state, view, lastPick, saved: new Date().toISOString(),
+                                                      history: history.slice(-KEPT_STEPS), future: future.slice(-KEPT_STEPS)}));
+  } catch (e) { status("this browser keeps no session (storage full or refused): export the problem to keep it", "error"); }
+}
+
+async function restoreSession() {
+  let saved = null;
+  try { saved = JSON.parse(localStorage.getItem(SESSION_KEY) || "null"); } catch (e) { saved = null; }
+  if (!saved || !saved.state) return false;
+  Object.assign(state, saved.state);
+  lastPick = saved.lastPick || null;
+  history = Array.isArray(saved.history) ? saved.history : [];
+  future = Array.isArray(saved.future) ? saved.future : [];
+  const blob = await photoStore("get");
+  if (blob && state.photo.size) {
+    await new Promise((resolve) => {
+      const img = $("photo");
+      img.onload = () => { img.classList.add("loaded"); $("photo-hint").hidden = true; resolve(); };
+      img.onerror = () => resolve();
+      img.src = URL.createObjectURL(blob);
+    });
+    view = saved.view || view;
+  }
+  writeControls();
+  makeMap();
+  setMode(pendingLandmark() ? "map" : "photo");
+  await refresh();
+  fitAll();
+  applyView();
+  status(`restored the session of ${saved.saved.replace("T", " ").slice(0, 19)} UTC: ${state.landmarks.length} ` +
+         `landmark(s)${blob ? "" : state.photo.size ? "; choose the photo again" : ""} ("new" starts afresh)`, "ok");
+  return true;
+}
+
+async function newSession() {
+  snapshot();
+  localStorage.removeItem(SESSION_KEY);
+  await photoStore("clear");
+  location.reload();
+}
+
 // ------------------------------------------------------------- round trips
 let refreshToken = 0;
 async function refresh() {
+  saveSession();
   drawTable();
   drawPhoto();
   drawLandmarks();
@@ -508,6 +668,17 @@ async function start() {
   writeControls();
   makeMap();
   $("photo").addEventListener("click", onPhotoClick);
+  const panel = $("photo-panel");
+  panel.addEventListener("wheel", (e) => {
+    if (!state.photo.size) return;
+    e.preventDefault();
+    zoomAt(e.clientX, e.clientY, Math.pow(2, -e.deltaY / 300));
+  }, {passive: false});
+  panel.addEventListener("mousedown", onPhotoDown);
+  window.addEventListener("mousemove", onPhotoMove);
+  window.addEventListener("mouseup", onPhotoUp);
+  panel.addEventListener("mouseleave", () => { lastPointer = null; });
+  $("photo").addEventListener("dragstart", (e) => e.preventDefault());
   $("photo-file").addEventListener("change", (e) => openPhoto(e.target.files[0]));
   const wrap = $("photo-panel");
   wrap.addEventListener("dragover", (e) => { e.preventDefault(); $("photo-wrap").classList.add("dragging"); });
@@ -519,6 +690,8 @@ async function start() {
   $("scan-files").addEventListener("change", (e) => { loadScan(e.target.files); e.target.value = ""; });
   $("problem-file").addEventListener("change", (e) => { if (e.target.files[0]) loadProblem(e.target.files[0]); e.target.value = ""; });
   $("undo").addEventListener("click", undo);
+  $("redo").addEventListener("click", redo);
+  $("new").addEventListener("click", newSession);
   $("solve").addEventListener("click", solve);
   $("export").addEventListener("click", exportFile);
   $("frame").addEventListener("change", () => { snapshot(); state.frame = $("frame").value; solved = null; makeMap(); refresh(); });
@@ -526,11 +699,23 @@ async function start() {
     $(id).addEventListener("change", () => { snapshot(); readControls(); solved = null; refresh(); });
   }
   document.addEventListener("keydown", (e) => {
-    if ((e.ctrlKey || e.metaKey) && e.key === "z" && e.target.tagName !== "INPUT") { e.preventDefault(); undo(); }
+    const key = e.key.toLowerCase();
+    if (e.target.tagName === "INPUT" || (e.target.tagName === "SELECT" && key.startsWith("arrow"))) return;
+    if ((e.ctrlKey || e.metaKey) && (key === "y" || (key === "z" && e.shiftKey))) { e.preventDefault(); redo(); return; }
+    if ((e.ctrlKey || e.metaKey) && key === "z") { e.preventDefault(); undo(); return; }
+    if (e.ctrlKey || e.metaKey || e.altKey || !state.photo.size) return;
+    const step = e.shiftKey ? 1 : 0.1;
+    const arrows = {arrowleft: [-step, 0], arrowright: [step, 0], arrowup: [0, -step], arrowdown: [0, step]};
+    if (arrows[key]) { e.preventDefault(); nudge(...arrows[key]); return; }
+    if (key === "+" || key === "=") { e.preventDefault(); zoomAt(...zoomCentre(), 2); }
+    else if (key === "-" || key === "_") { e.preventDefault(); zoomAt(...zoomCentre(), 0.5); }
+    else if (key === "0") { e.preventDefault(); view = {zoom: 1, x: 0, y: 0}; applyView(); }
   });
-  window.addEventListener("resize", drawPhoto);
+  window.addEventListener("resize", applyView);
   readControls();
-  status("choose or drop a photo; load a layer of candidate landmarks, a scanned map or a problem file");
+  if (!(await restoreSession())) {
+    status("choose or drop a photo; load a layer of candidate landmarks, a scanned map or a problem file");
+  }
   document.body.dataset.ready = "yes";
 }
 
