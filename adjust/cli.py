@@ -157,6 +157,9 @@ def _parser():
     p.add_argument("--geojson", metavar="OUT", help="write stations, ellipses, views, rays and landmarks as GeoJSON "
                                                     "(RFC 7946, flat properties; needs crs or lonlat in the problem)")
     p.add_argument("--kml", metavar="OUT", help="write the same as KML for Google Earth (a folder for each)")
+    p.add_argument("--kmz", metavar="OUT", help="write the KML with each photo that names its image (exif = …) "
+                                                "hung in Google Earth at its solved camera (a PhotoOverlay), "
+                                                "the images inside")
     q = commands.add_parser("stereo-precision", help="expected precision of a normal-case stereo model",
                             description="σx, σy, σz of a normal-case stereo pair for each photo scale "
                                         "(Casella 2013, Esempi 1–3).")
@@ -545,6 +548,10 @@ def _solution_outputs(args, solution):
         from adjust.output.kml import write_kml
         write_kml(out, s)
 
+    def kmz(out, s):
+        from adjust.output.kmz import write_kmz
+        write_kmz(out, s)
+
     def plot(out, s):
         from adjust.output.plot import save_figure
         save_figure(s.plot().figure, out, close=True, made_by=about.made_by_text(s.made_by, s.problem.source_sha256))
@@ -553,7 +560,7 @@ def _solution_outputs(args, solution):
         from adjust.output.plot import plot_residuals, save_figure
         save_figure(plot_residuals(s), out, close=True, made_by=about.made_by_text(s.made_by, s.problem.source_sha256))
 
-    for option, path, write in (("--geojson", args.geojson, geojson), ("--kml", args.kml, kml),
+    for option, path, write in (("--geojson", args.geojson, geojson), ("--kml", args.kml, kml), ("--kmz", args.kmz, kmz),
                                 ("--plot", args.plot, plot), ("--plot-residuals", args.plot_residuals, residuals)):
         if path is None or path == "-":
             continue
@@ -589,11 +596,14 @@ def _stdout_output(args):
     """The option of ``adjust solve`` whose output is ``-`` (the standard output, instead of the report), or
     None; at most one, and a text one (--json, --geojson, --kml)."""
     dashes = [o for o, p in (("--json", args.json), ("--geojson", args.geojson), ("--kml", args.kml),
-                             ("--plot", args.plot), ("--plot-residuals", args.plot_residuals)) if p == "-"]
+                             ("--kmz", args.kmz), ("--plot", args.plot), ("--plot-residuals", args.plot_residuals))
+              if p == "-"]
     if len(dashes) > 1:
         raise ProblemError(f"{' and '.join(dashes)}: only one output may be - (the standard output)")
     if dashes and dashes[0].startswith("--plot"):
         raise ProblemError(f"{dashes[0]}: a figure is no text for the standard output; give a file name")
+    if dashes == ["--kmz"]:
+        raise ProblemError("--kmz: a KMZ is a zip archive, no text for the standard output; give a file name")
     if dashes and args.format != "text":
         raise ProblemError(f"--format {args.format}: the standard output holds the {dashes[0]} output (-), not the "
                            f"report; give {dashes[0]} a file name, or leave --format out")
@@ -708,11 +718,11 @@ def _command(args):
         check_outputs([(o, None if o == to_stdout else p, s) for o, p, s in
                        (("--json", args.json, None), ("--plot", args.plot, FIGURE_SUFFIXES),
                         ("--plot-residuals", args.plot_residuals, FIGURE_SUFFIXES), ("--geojson", args.geojson, None),
-                        ("--kml", args.kml, None))], inputs=[] if args.file == "-" else [args.file])
+                        ("--kml", args.kml, None), ("--kmz", args.kmz, None))], inputs=[] if args.file == "-" else [args.file])
         started = time.perf_counter()
         problem = _read_stdin() if args.file == "-" else load(args.file)
         _log_read(problem, started)
-        for option in ("geojson", "kml"):
+        for option in ("geojson", "kml", "kmz"):
             if getattr(args, option):   # before solving: no output is written for a problem that cannot be exported
                 from adjust.output.geojson import require_georeference
                 require_georeference(problem, f"--{option}")
@@ -738,7 +748,8 @@ def _command(args):
                     raise ProblemError(f"{args.json}: cannot write output ({exc.strerror})") from None
             _solution_outputs(args, solution)
         _log_wrote([p for o, p in (("--json", args.json), ("--plot", args.plot), ("--plot-residuals",
-                    args.plot_residuals), ("--geojson", args.geojson), ("--kml", args.kml)) if o != to_stdout],
+                    args.plot_residuals), ("--geojson", args.geojson), ("--kml", args.kml), ("--kmz", args.kmz))
+                    if o != to_stdout],
                    started)
         for warning in solution.warnings:
             print(f"adjust: warning: {warning}", file=sys.stderr)

@@ -60,19 +60,20 @@ def test_kml_holds_the_geojson_features_in_folders(solved):
     root = ET.fromstring(to_kml(solved).encode("utf-8"))
     assert root.tag == "{http://www.opengis.net/kml/2.2}kml"
     folders = root.findall("k:Document/k:Folder", NS)
-    assert [f.find("k:name", NS).text for f in folders] == [title for title, _ in FOLDERS]
     placemarks = [p for f in folders for p in f.findall("k:Placemark", NS)]
     features = to_geojson(solved)["features"]
+    present = {_group(f["properties"]["kind"]) for f in features}           # a folder for each group it has
+    assert [f.find("k:name", NS).text for f in folders] == [title for title, group in FOLDERS if group in present]
     assert len(placemarks) == len(features)
     for folder in folders:
         group = dict(FOLDERS)[folder.find("k:name", NS).text]
         for placemark in folder.findall("k:Placemark", NS):
-            kind = placemark.find(".//k:Data[@name='kind']/k:value", NS).text
+            kind = placemark.find(".//k:SimpleData[@name='kind']", NS).text
             assert kind == group or (group == "ellipse" and kind.startswith("ellipse_"))
     # the GeoJSON's features, in the order of their folders
     rank = [group for _, group in FOLDERS]
     grouped = sorted(features, key=lambda f: rank.index(_group(f["properties"]["kind"])))
-    order = [p.find(".//k:Data[@name='kind']/k:value", NS).text for p in placemarks]
+    order = [p.find(".//k:SimpleData[@name='kind']", NS).text for p in placemarks]
     assert order == [f["properties"]["kind"] for f in grouped]
     for placemark, feature in zip(placemarks, grouped):
         kind = feature["geometry"]["type"]
@@ -85,7 +86,7 @@ def test_kml_holds_the_geojson_features_in_folders(solved):
         if kind == "Polygon":   # KML: the outer boundary closed and counter-clockwise
             x, y = positions[:, 0], positions[:, 1]
             assert np.all(positions[0] == positions[-1]) and np.sum(x[:-1] * y[1:] - x[1:] * y[:-1]) > 0
-        data = {d.get("name"): d.find("k:value", NS).text for d in placemark.findall(".//k:Data", NS)}
+        data = {d.get("name"): d.text for d in placemark.findall(".//k:SimpleData", NS)}
         assert data["kind"] == feature["properties"]["kind"]
     names = [p.find("k:name", NS).text for p in placemarks]
     assert "photo1: mirador → A" in names and "mirador: Mirador de l'Alcalde (Montjuïc)" in names
@@ -106,3 +107,17 @@ def test_descriptions_give_the_key_figures(solved):
                      f"{round(estimate.ellipse_confidence['semi_major'], 4)} m", "95% semi-axis a",
                      "bearing of the major axis", "bearing of view, photo1"):
         assert expected in description, expected
+
+
+def test_the_properties_are_typed_by_a_schema_per_group(solved):
+    """Each group's <Schema>: a number is a double (an integer an int), a text a string, so that a GIS reads
+    σ as a number; every Placemark's SchemaData names its group's Schema."""
+    root = ET.fromstring(to_kml(solved).encode("utf-8"))
+    types = {s.get("name"): {f.get("name"): f.get("type") for f in s.findall("k:SimpleField", NS)}
+             for s in root.findall("k:Document/k:Schema", NS)}
+    assert types["station"]["x_crs"] == "double" and types["station"]["id"] == "string"
+    assert types["ellipse"]["probability"] == "double" and types["ray"]["distance_m"] == "double"
+    for placemark in root.iter(f"{{{NS['k']}}}Placemark"):
+        data = placemark.find("k:ExtendedData/k:SchemaData", NS)
+        group = data.get("schemaUrl").removeprefix("#schema-")
+        assert {d.get("name") for d in data.findall("k:SimpleData", NS)} <= set(types[group])

@@ -87,6 +87,7 @@ def test_the_kml_is_valid_against_the_ogc_schema(plotted):
     for name in ("Features", "Vertices", "Ellipses", "Footprint"):
         assert f"<Folder><name>{name}</name>" in text
     assert "<name>road[0]</name>" in text and "<LineString>" in text
+    assert '<SimpleField type="int" name="index"/>' in text and '<SimpleField type="double" name="z_m"/>' in text
 
 
 def test_adjust_monoplot_writes_every_output_and_prints_the_report(tmp_path, capsys):

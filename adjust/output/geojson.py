@@ -15,7 +15,9 @@ keys on every feature of a kind, null where a value does not exist):
   as long as its farthest landmark;
 * ``ray`` — a LineString station → landmark per photo (bearing, distance, image residual);
 * ``landmark`` — a Point with its name, status, σ and map residual (adjusted − given,
-  m east/north in the local plane).
+  m east/north in the local plane);
+* ``exif_gps`` — a photo's EXIF GPS position, its σ, and whether it agrees with the solution (the answer's
+  GPS check); ``exif_direction`` — the direction its GPSImgDirection gives, a LineString from the GPS.
 
 Positions in the CRS, σ and residuals are east/north components in the problem's
 plane (the local conformal projection, :mod:`adjust.problem.crs`), the σ a priori;
@@ -66,13 +68,17 @@ FIELDS = {
             "image_residual_v"),
     "landmark": ("kind", "id", "name", "status", "sigma_x_m", "sigma_y_m", "map_residual_x_m",
                  "map_residual_y_m"),
+    "exif_gps": ("kind", "photo", "station", "sigma_m", "sigma_source", "direction_deg", "direction_ref",
+                 "distance_m", "consistent"),
+    "exif_direction": ("kind", "photo", "station", "direction_deg", "direction_ref", "length_m"),
 }
 #: Shapefile (dBASE) field names, ≤ 10 characters, of the properties longer than that
 SHAPEFILE_NAMES = {"semi_major_m": "smajor_m", "semi_minor_m": "sminor_m", "bearing_deg": "bearing",
                    "confidence": "conf", "semi_major_conf_m": "cmajor_m", "semi_minor_conf_m": "cminor_m",
                    "shift_bound_m": "shift_m", "probability": "prob", "sigma_bearing_deg": "s_bearing",
                    "image_residual": "img_res_u", "image_residual_v": "img_res_v",
-                   "map_residual_x_m": "map_res_x", "map_residual_y_m": "map_res_y"}
+                   "map_residual_x_m": "map_res_x", "map_residual_y_m": "map_res_y", "direction_deg": "dir_deg",
+                   "direction_ref": "dir_ref", "sigma_source": "sigma_src"}
 
 
 def ellipse_kind(probability):
@@ -244,6 +250,36 @@ def _landmarks(solution, georeference):
     return out
 
 
+def _exif(solution, georeference):
+    """Each photo's EXIF GPS (a Point, with its σ and the check against the solution) and the direction its
+    GPSImgDirection gives (a LineString from the GPS as long as the photo's farthest landmark; ``T`` true
+    north, ``M`` magnetic, drawn as given)."""
+    out = []
+    checks = solution.gps_checks
+    for photo in solution.problem.photos:
+        info = None if photo.exif is None else photo.exif.info
+        if info is None or not info.has_gps:
+            continue
+        check = checks.get(photo.station, {})
+        mine = check.get("photo") == photo.id
+        direction = info.image_direction_deg
+        gps = georeference.from_wgs84([[info.lon, info.lat]])[0]
+        out.append(_feature("exif_gps", "Point", rounded([info.lon, info.lat], DEGREE_DECIMALS), photo=photo.id,
+                            station=photo.station, sigma_m=_metres(photo.exif.gps_sigma_m),
+                            sigma_source=photo.exif.gps_sigma_source, direction_deg=rounded(direction, ANGLE_DECIMALS),
+                            direction_ref=info.image_direction_ref,
+                            distance_m=_metres(check.get("distance_m")) if mine else None,
+                            consistent=check.get("consistent") if mine else None))
+        if direction is not None:
+            length = max(np.linalg.norm(np.asarray(solution.landmarks[k]["xy"]) - gps) for k in photo.landmarks)
+            angle = math.radians(90.0 - direction - georeference.convergence_deg(gps))     # bearing → ccw from +x
+            end = gps + length * np.array([math.cos(angle), math.sin(angle)])
+            out.append(_feature("exif_direction", "LineString", lonlat_positions(georeference, np.vstack([gps, end])),
+                                photo=photo.id, station=photo.station, direction_deg=rounded(direction, ANGLE_DECIMALS),
+                                direction_ref=info.image_direction_ref, length_m=_metres(length)))
+    return out
+
+
 def features(solution, what="the GIS export", frame=None):
     """The features of the export as ``(geometry type, positions, properties)`` with lon/lat positions.
 
@@ -255,7 +291,8 @@ def features(solution, what="the GIS export", frame=None):
     georeference = require_georeference(solution.problem, what) if frame is None else frame
     report = georeference.station_report(solution)["stations"]
     return (_stations(solution, georeference, report) + _views(solution, georeference)
-            + _rays(solution, georeference) + _landmarks(solution, georeference))
+            + _rays(solution, georeference) + _landmarks(solution, georeference)
+            + (_exif(solution, georeference) if frame is None else []))
 
 
 def to_geojson(solution, frame=None):

@@ -20,7 +20,7 @@ from adjust.about import made_by_text
 from adjust.output.geojson import features
 from adjust.problem.text import xml_safe
 
-__all__ = ["to_kml", "write_kml", "kml_document", "FOLDERS", "MONOPLOT_FOLDERS"]
+__all__ = ["to_kml", "write_kml", "kml_document", "schemas", "FOLDERS", "MONOPLOT_FOLDERS", "SCHEMA_PREFIX"]
 
 def _xml(text):
     """Text for an XML element: escaped, and the characters XML 1.0 cannot hold replaced (a file name may
@@ -30,7 +30,9 @@ def _xml(text):
 
 #: the Folders, in order: (title, group); the group is the kind, "ellipse" for every ellipse_* kind
 FOLDERS = (("Stations", "station"), ("Ellipses", "ellipse"), ("Views", "view"), ("Rays", "ray"),
-           ("Landmarks", "landmark"))
+           ("Landmarks", "landmark"), ("EXIF GPS", "exif_gps"), ("EXIF direction", "exif_direction"))
+#: the ids of the Schemas (one per group of features: ``#schema-station``, …)
+SCHEMA_PREFIX = "schema-"
 #: the Folders of a monoplot (:mod:`adjust.output.monoplot`)
 MONOPLOT_FOLDERS = (("Features", "feature"), ("Vertices", "vertex"), ("Ellipses", "vertex_ellipse"),
                     ("Footprint", "footprint"))
@@ -42,6 +44,8 @@ _STYLES = {"station": '<IconStyle><scale>1.2</scale></IconStyle>',
            "ray": '<LineStyle><color>ff404040</color><width>1.5</width></LineStyle>',
            "ellipse": '<LineStyle><color>ff0000c0</color><width>2.5</width></LineStyle>'
                       '<PolyStyle><color>400000c0</color></PolyStyle>',
+           "exif_gps": '<IconStyle><scale>1.0</scale></IconStyle>',
+           "exif_direction": '<LineStyle><color>ff2080ff</color><width>2</width></LineStyle>',
            "feature": '<LineStyle><color>ff00d0ff</color><width>3</width></LineStyle>'
                       '<PolyStyle><color>3000d0ff</color></PolyStyle>',
            "vertex": '<IconStyle><scale>0.6</scale></IconStyle>',
@@ -64,7 +68,9 @@ _LABELS = {"name": ("name", ""), "sigma_x_m": ("σx", "m"),
            "map_residual_x_m": ("map residual east", "m"), "map_residual_y_m": ("map residual north", "m"),
            "sigma_length_m": ("σ of the length", "m"), "area_m2": ("area", "m²"), "sigma_area_m2": ("σ of the area", "m²"),
            "range_m": ("distance from the camera", "m"), "grazing_deg": ("ray to the terrain", "°"),
-           "note": ("note", "")}
+           "note": ("note", ""), "sigma_m": ("σ", "m"), "direction_deg": ("direction", "°"),
+           "direction_ref": ("north of the direction (T true, M magnetic)", ""),
+           "consistent": ("agrees with the solution", "")}
 
 
 def _group(kind):
@@ -93,6 +99,10 @@ def _name(properties):
         return f"{properties['feature']}[{properties['index']}]" + (" ellipse" if kind == "vertex_ellipse" else "")
     if kind == "footprint":
         return f"{properties['photo']}: footprint"
+    if kind == "exif_gps":
+        return f"{properties['photo']}: EXIF GPS"
+    if kind == "exif_direction":
+        return f"{properties['photo']}: EXIF direction {properties['direction_deg']}° ({properties['direction_ref']})"
     if kind == "ray":
         return f"{properties['photo']}: {properties['station']} → {properties['landmark']}"
     if kind == "view":
@@ -107,7 +117,7 @@ def _description(properties, position, extra=()):
     """The description (HTML, as Google Earth shows it) of a Placemark: its key figures, one per row."""
     kind = properties["kind"]
     rows = []
-    if kind in ("station", "landmark", "vertex"):
+    if kind in ("station", "landmark", "vertex", "exif_gps"):
         rows.append(("lon, lat (WGS 84)", f"{position[0]!r}°, {position[1]!r}°"))
         if kind == "station" and properties["crs"] != "EPSG:4326":
             rows.append((f"in {properties['crs']}", f"{properties['x_crs']!r}, {properties['y_crs']!r}"))
@@ -122,14 +132,45 @@ def _description(properties, position, extra=()):
     return f"<table>{cells}</table>"
 
 
+def _value(value):
+    """A property's text in SimpleData: booleans as xsd:boolean, numbers as Python writes them."""
+    return ("true" if value else "false") if isinstance(value, bool) else str(value)
+
+
 def _placemark(geometry, positions, properties, extra=()):
-    data = "".join(f"<Data name={quoteattr(key)}><value>{_xml(str(value))}</value></Data>"
+    data = "".join(f"<SimpleData name={quoteattr(key)}>{_xml(_value(value))}</SimpleData>"
                    for key, value in properties.items() if value is not None)
     point = positions if geometry == "Point" else None
     return (f"<Placemark><name>{_xml(_name(properties))}</name>"
             f"<description>{_xml(_description(properties, point, extra))}</description>"
             f"<styleUrl>#{_group(properties['kind'])}</styleUrl>"
-            f"<ExtendedData>{data}</ExtendedData>{_geometry(geometry, positions)}</Placemark>")
+            f"<ExtendedData><SchemaData schemaUrl=\"#{SCHEMA_PREFIX}{_group(properties['kind'])}\">{data}</SchemaData>"
+            f"</ExtendedData>{_geometry(geometry, positions)}</Placemark>")
+
+
+def _type(values):
+    """The KML SimpleField type of a property's values (null ones left out): bool, int, double or string."""
+    present = [v for v in values if v is not None]
+    if present and all(isinstance(v, bool) for v in present):
+        return "bool"
+    if present and all(isinstance(v, int) and not isinstance(v, bool) for v in present):
+        return "int"
+    if present and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in present):
+        return "double"
+    return "string"
+
+
+def schemas(found):
+    """The ``<Schema>`` of each group of features: its properties as typed SimpleFields, so that a GIS reads a
+    number as a number (the types of the values the features hold)."""
+    fields = {}
+    for _, _, properties in found:
+        group = fields.setdefault(_group(properties["kind"]), {})
+        for key, value in properties.items():
+            group.setdefault(key, []).append(value)
+    return "".join(f'<Schema name="{group}" id="{SCHEMA_PREFIX}{group}">'
+                   + "".join(f'<SimpleField type="{_type(values)}" name={quoteattr(key)}/>' for key, values in keys.items())
+                   + "</Schema>" for group, keys in fields.items())
 
 
 def to_kml(solution):
@@ -165,7 +206,7 @@ def kml_document(found, folders, title, description, record, extra=lambda proper
                    for key, value in record.items() if value)
     return ('<?xml version="1.0" encoding="UTF-8"?>\n<kml xmlns="http://www.opengis.net/kml/2.2"><Document>'
             f"<name>{_xml(title)}</name><description>{_xml(description)}</description>{styles}"
-            f"<ExtendedData>{data}</ExtendedData>\n" + "\n".join(parts) + "\n</Document></kml>\n")
+            f"<ExtendedData>{data}</ExtendedData>{schemas(found)}\n" + "\n".join(parts) + "\n</Document></kml>\n")
 
 
 def write_kml(path, solution):
