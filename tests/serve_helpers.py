@@ -54,5 +54,6 @@ def example_page(path=EXAMPLE, frame="plane"):
                       "sigma": photo["sigma"],
                       "station_name": next((st.get("name", "") for st in data.get("stations", [])
                                             if st["id"] == photo["station"]), "")},
-            "landmarks": [{"id": lm["id"], "name": lm["name"], "map": lm[key], "sigma": lm["sigma"],
-                           "u": photo["u"][lm["id"]], "pick": None} for lm in data["landmarks"]]}
+            "landmarks": [{"id": lm["id"], "name": lm["name"], "map": lm[key], "sigma": lm["sigma"], "z": None,
+                           "sigma_z": None, "pick": None, "u": photo["u"][lm["id"]], "v": None}
+                          for lm in data["landmarks"]]}

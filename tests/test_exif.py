@@ -184,3 +184,22 @@ def test_a_frame_photo_takes_its_camera_from_exif_as_priors(tmp_path):
     assert loaded.exif.calibrated
     adjustment, _ = adjust.build_adjustment(problem)
     assert adjustment.blocks["photo:f:interior"].status == "stochastic"
+
+
+@pytest.mark.parametrize("field, value, message", [
+    ("width", 0, "exif.width: expected a whole number of pixels, got 0"),
+    ("orientation", 9, "exif.orientation: expected a whole number of pixels, got 9"),
+    ("lat", 10 ** 400, "exif.lat: expected a finite number, got 1000"),
+    ("lon", "11", "exif.lon: expected a finite number, got 11"),
+    ("make", "a\u202eb", "exif.make:"),
+    ("path", "", "exif.path: expected a text"),
+])
+def test_the_exif_a_page_keeps_reads_back_as_it_was_written_or_is_refused(repo_root, field, value, message):
+    """ExifInfo.from_dict(to_dict()) is the same EXIF (the page keeps the server's reading of its photo); a value
+    that no reading gives is refused naming the field."""
+    from adjust.problem.exif import ExifInfo, read_exif
+    info = read_exif(repo_root / "examples" / "nurnberg" / "nurnberg.jpg")
+    assert ExifInfo.from_dict(json.loads(json.dumps(info.to_dict()))) == info
+    with pytest.raises(ProblemError) as caught:
+        ExifInfo.from_dict({**info.to_dict(), field: value})
+    assert str(caught.value).startswith(message)

@@ -279,3 +279,67 @@ def test_the_serve_command_prints_its_url_and_refuses_a_bad_port(tmp_path):
     finally:
         child.terminate()
         child.wait(30)
+
+
+def _cli_stations(folder, name):
+    import subprocess
+    import sys
+    run = subprocess.run([sys.executable, "-m", "adjust.cli", "solve", name, "--json", "-"], cwd=folder,
+                         capture_output=True, text=True, check=True)
+    return json.loads(run.stdout)["stations"]
+
+
+def test_a_problem_naming_its_photo_is_solved_with_the_photo_s_exif_as_the_cli_solves_it(server, repo_root):
+    """examples/nurnberg/nurnberg.toml (exif = "nurnberg.jpg"): loaded, the page asks for the photo; its first MiB
+    read by /api/photo gives the EXIF of adjust exif; with it the page's station is the CLI's beside the photo."""
+    from adjust.problem.exif import read_exif
+    from adjust.problem.inputs import HEAD_BYTES
+    import base64
+    folder = repo_root / "examples" / "nurnberg"
+    status, _, body = request(server, "POST", "/api/load",
+                              body={"name": "nurnberg.toml", "text": (folder / "nurnberg.toml").read_text()})
+    assert status == 200
+    page = json.loads(body)["page"]
+    assert page["photo"]["exif"] == {"name": "nurnberg.jpg", "info": None} and page["frame"] == "lonlat"
+    status, _, body = request(server, "POST", "/api/problem", body=page)
+    assert "choose the photo nurnberg.jpg on the page" in json.loads(body)["error"]
+    head = (folder / "nurnberg.jpg").read_bytes()[:HEAD_BYTES]
+    status, _, body = request(server, "POST", "/api/photo",
+                              body={"name": "nurnberg.jpg", "head": base64.b64encode(head).decode()})
+    exif = json.loads(body)["exif"]
+    assert status == 200 and exif == {**read_exif(folder / "nurnberg.jpg").to_dict(), "path": "nurnberg.jpg"}
+    page["photo"]["exif"]["info"] = exif
+    status, _, body = request(server, "POST", "/api/solve", body=page)
+    assert status == 200, body
+    solved = json.loads(body)
+    assert 'exif = "nurnberg.jpg"' in solved["toml"]
+    cli = _cli_stations(folder, "nurnberg.toml")["photographer"]
+    station = solved["result"]["stations"]["photographer"]
+    np.testing.assert_allclose(station["xy"], cli["xy"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(station["cov"], cli["cov"], rtol=1e-9)
+    status, _, body = request(server, "POST", "/api/photo", body={"name": "x.jpg", "head": "§§"})
+    assert status == 400 and "x.jpg: head: expected base64" in json.loads(body)["error"]
+
+
+def test_a_frame_photo_with_heights_loads_and_solves_on_the_page_as_the_cli_solves_it(server, repo_root):
+    """examples/tilted_mountains.toml: a frame photo (u, v, distortion) of ten summits with heights and σ_z."""
+    folder = repo_root / "examples"
+    status, _, body = request(server, "POST", "/api/load",
+                              body={"name": "tilted_mountains.toml", "text": (folder / "tilted_mountains.toml").read_text()})
+    assert status == 200
+    page = json.loads(body)["page"]
+    assert page["photo"]["camera"] == "frame" and page["photo"]["distortion"] is True
+    assert all(lm["z"] is not None and lm["v"] is not None for lm in page["landmarks"])
+    status, _, body = request(server, "POST", "/api/solve", body=page)
+    assert status == 200, body
+    solved = json.loads(body)
+    (sid, station), = solved["result"]["stations"].items()
+    cli = _cli_stations(folder, "tilted_mountains.toml")[sid]
+    np.testing.assert_allclose(station["xy"], cli["xy"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(station["cov"], cli["cov"], rtol=1e-9)
+    # clicked on the page instead: (u, v) = (column, H − row) of a photo 3000 × 2000 px
+    clicked = {**page, "photo": {**page["photo"], "size": [3000, 2000]},
+               "landmarks": [{**lm, "pick": [lm["u"], 2000 - lm["v"]], "u": None, "v": None} for lm in page["landmarks"]]}
+    status, _, body = request(server, "POST", "/api/problem", body=clicked)
+    out = json.loads(body)
+    assert out["error"] is None and out["toml"].split("\n", 1)[1] == solved["toml"].split("\n", 1)[1]

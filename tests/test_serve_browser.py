@@ -318,3 +318,60 @@ def test_pairing_the_real_nurnberg_photo_at_full_zoom_and_a_reload_keeps_the_ses
     (sid, station), = page["result"]["stations"].items()
     np.testing.assert_allclose(station["xy"], cli[sid]["xy"], rtol=0, atol=1e-9)
     np.testing.assert_allclose(station["cov"], cli[sid]["cov"], rtol=1e-9)
+
+
+def test_a_problem_naming_its_photo_opens_asks_for_the_photo_and_solves_as_the_cli(browser, tmp_path):
+    """examples/nurnberg/nurnberg.toml (exif = "nurnberg.jpg") opened on the page: the page asks for the photo;
+    chosen, its EXIF (read by the server from its first MiB) is shown and used, the GPS and its direction are
+    drawn on the map, and the page's station equals adjust solve of the file beside the photo."""
+    folder = ROOT / "examples" / "nurnberg"
+    with running_server() as server:
+        browser.get(server.url)
+        wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        choose_file(browser, "problem-file", folder / "nurnberg.toml")
+        wait_for(browser, "return document.getElementById('status').textContent.includes('choose the photo nurnberg.jpg')")
+        assert len(browser.find_elements("css selector", "#landmarks tbody tr")) == 6
+        assert browser.find_element("id", "exif-line").text.startswith("the problem names the photo nurnberg.jpg")
+        choose_file(browser, "photo-file", folder / "nurnberg.jpg")
+        wait_for(browser, "return document.getElementById('exif-line').textContent.includes('used by the problem')")
+        line = browser.find_element("id", "exif-line").text
+        assert "4032 × 3024 px" in line and "GPS 49.457561, 11.077008" in line and "direction 206.0° T" in line
+        assert browser.execute_script("return document.querySelectorAll('path.exif-gps, path.exif-direction').length") == 2
+        assert browser.find_element("id", "use-exif").is_selected()
+        browser.find_element("id", "solve").click()
+        wait_for(browser, "return document.body.dataset.solved === 'yes'")
+        page = browser.execute_script("return window.adjustSolved")
+        answer = page["result"]["answer"]["stations"]["photographer"]
+        assert browser.find_element("id", "status").text == (      # the answer, in lon/lat and the stated region
+            f"solved: station photographer at lat {answer['lat_deg']:.6f}°, lon {answer['lon_deg']:.6f}°; 95% region "
+            f"{answer['ellipse']['semi_major_m']:.1f} m × {answer['ellipse']['semi_minor_m']:.1f} m")
+    run = subprocess.run([sys.executable, "-m", "adjust.cli", "solve", "nurnberg.toml", "--json", "-"], cwd=folder,
+                         capture_output=True, text=True, check=True)
+    cli = json.loads(run.stdout)["stations"]["photographer"]
+    station = page["result"]["stations"]["photographer"]
+    assert 'exif = "nurnberg.jpg"' in page["toml"]
+    np.testing.assert_allclose(station["xy"], cli["xy"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(station["cov"], cli["cov"], rtol=1e-9)
+
+
+def test_a_frame_photo_with_heights_opens_and_solves_on_the_page(browser, tmp_path):
+    """examples/tilted_mountains.toml: a frame photo (u, v, distortion) of ten summits with heights; the table shows
+    v, z and σz, the solve draws each adjusted (u, v) as a cross, and the station is the CLI's."""
+    with running_server() as server:
+        browser.get(server.url)
+        wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        choose_file(browser, "problem-file", EXAMPLE.parent / "tilted_mountains.toml")
+        wait_for(browser, "return document.getElementById('status').textContent.includes('u, v come from the file')")
+        assert browser.find_element("id", "camera").get_attribute("value") == "frame"
+        z = browser.execute_script("return Array.from(document.querySelectorAll('#landmarks [name=z]'))"
+                                   ".map(i => Number(i.value))")
+        assert z[0] == 1824.8 and browser.find_element("css selector", "#landmarks [name=v]").is_displayed()
+        browser.find_element("id", "solve").click()
+        wait_for(browser, "return document.body.dataset.solved === 'yes'")
+        page = browser.execute_script("return window.adjustSolved")
+    run = subprocess.run([sys.executable, "-m", "adjust.cli", "solve", str(EXAMPLE.parent / "tilted_mountains.toml"),
+                          "--json", "-"], capture_output=True, text=True, check=True)
+    cli = json.loads(run.stdout)["stations"]
+    (sid, station), = page["result"]["stations"].items()
+    np.testing.assert_allclose(station["xy"], cli[sid]["xy"], rtol=0, atol=1e-9)
+    assert sum(1 for row in page["image"] if row["axis"] == "v") == 10

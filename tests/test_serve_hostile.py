@@ -4,6 +4,7 @@ generated junk at every route and every layer reader (adjust.serve.api as the se
 
 from __future__ import annotations
 
+import base64
 import copy
 import json
 import random
@@ -118,7 +119,10 @@ _LONLAT_TEXT = (ROOT / "examples" / "barcelona_port_lonlat.toml").read_text(enco
 _POOL = [None, True, False, 0, -1, 5, 10 ** 400, -10 ** 400, 1e308, float("nan"), float("inf"), -0.0, 1.5, "",
          " ", "\ud800", "²", "1e400", "NaN", "lonlat", "plane", "EPSG:25831", "EPSG:5703", "Point", "MultiPoint",
          "x" * 300, "a\x0cb", "<b>x</b>", "9" * 5000]
-ROUTES = ("layer-geojson", "layer-csv", "layer-kml", "layer-gpx", "load", "problem", "solve", "export", "body")
+ROUTES = ("layer-geojson", "layer-csv", "layer-kml", "layer-gpx", "load", "problem", "solve", "export", "photo", "body")
+_NURNBERG = ROOT / "examples" / "nurnberg"
+#: a photo's first bytes as the page sends them (a JPEG head with its EXIF), and cut short
+_HEAD = base64.b64encode((_NURNBERG / "nurnberg.jpg").read_bytes()[:65536]).decode()
 
 
 def junk(rnd, depth=0):
@@ -206,16 +210,31 @@ def throw(seed, pages):
         send(api.load_file, {"name": rnd.choice(["p.toml", "p.json", str(value)[:50]]), "text": "\n".join(lines)})
     elif route in ("problem", "solve"):
         send(api.problem if route == "problem" else api.solve_page, mutated(rnd.choice(pages), rnd, value))
+    elif route == "photo":
+        head = rnd.choice([_HEAD, _HEAD[:rnd.randrange(len(_HEAD))], base64.b64encode(str(value).encode("utf-8", "surrogatepass")).decode()])
+        send(api.photo, mutated({"name": "p.jpg", "head": head}, rnd, value) if rnd.random() < 0.5
+             else {"name": "p.jpg", "head": head})
     elif route == "export":
         send(api.export, mutated(rnd.choice(pages), rnd, value), rnd.choice([*api.EXPORTS, str(value)[:50]]))
     else:
-        for function in (api.layer, api.load_file, api.problem, api.solve_page):
+        for function in (api.layer, api.load_file, api.problem, api.solve_page, api.photo):
             send(function, value)
+
+
+def example_pages():
+    """The pages the junk is thrown at: example 1 in the plane and in lon/lat, Nürnberg with its photo's EXIF
+    (exif = …), and the tilted mountains' frame photo with heights."""
+    from adjust.problem.exif import read_exif
+    nurnberg = page_from_file((_NURNBERG / "nurnberg.toml").read_text(encoding="utf-8"), "nurnberg.toml")
+    nurnberg["photo"]["exif"]["info"] = read_exif(_NURNBERG / "nurnberg.jpg").to_dict()
+    tilted = page_from_file((ROOT / "examples" / "tilted_mountains.toml").read_text(encoding="utf-8"), "t.toml")
+    return [page_from_file(_EXAMPLE_TEXT, "port.toml"), page_from_file(_LONLAT_TEXT, "port_lonlat.toml"), nurnberg,
+            tilted]
 
 
 @pytest.fixture(scope="module")
 def pages():
-    return [page_from_file(_EXAMPLE_TEXT, "port.toml"), page_from_file(_LONLAT_TEXT, "port_lonlat.toml")]
+    return example_pages()
 
 
 @settings(max_examples=300, deadline=None, suppress_health_check=list(HealthCheck), derandomize=True)
@@ -228,7 +247,7 @@ def test_generated_junk_at_every_route_and_reader_gets_only_the_program_s_errors
 if __name__ == "__main__":        # the long run: python tests/test_serve_hostile.py [count]
     import sys
     count = int(sys.argv[1]) if len(sys.argv) > 1 else 10_000
-    known = [page_from_file(_EXAMPLE_TEXT, "port.toml"), page_from_file(_LONLAT_TEXT, "port_lonlat.toml")]
+    known = example_pages()
     start = time.perf_counter()
     for s in range(count):
         throw(s, known)

@@ -31,6 +31,7 @@ import math
 from dataclasses import asdict, dataclass
 
 from adjust.errors import ProblemError
+from adjust.problem.text import refusal
 from adjust.problem.inputs import image_head
 
 __all__ = ["ExifInfo", "PhotoExif", "read_exif", "apply_exif", "EXIF_FIELDS", "DEFAULT_GPS_SIGMA_M", "FOCAL_SIGMA",
@@ -132,6 +133,34 @@ class ExifInfo:
         out["principal_point"] = self.principal_point
         return out
 
+    @classmethod
+    def from_dict(cls, data, where="exif"):
+        """The ExifInfo a :meth:`to_dict` wrote (the page keeps the EXIF the server read from its photo);
+        ProblemError naming the field that is no such value."""
+        from dataclasses import fields
+
+        if not isinstance(data, dict):
+            raise ProblemError(f"{where}: expected the EXIF as an object")
+        values = {}
+        for item in fields(cls):
+            value = data.get(item.name)
+            name = f"{where}.{item.name}"
+            if item.name in ("width", "height", "orientation"):
+                if isinstance(value, bool) or not isinstance(value, int) or value < 1 or \
+                        item.name == "orientation" and value > 8 or value > 10 ** 6:
+                    raise ProblemError(f"{name}: expected a whole number of pixels, got {str(value)[:40]}")
+            elif item.name == "path" or item.type == "str | None":
+                if value is not None and not isinstance(value, str) or item.name == "path" and not value:
+                    raise ProblemError(f"{name}: expected a text, got {value!r}"[:200])
+                if value is not None and refusal(value) is not None:
+                    raise ProblemError(f"{name}: {refusal(value)}")
+            elif value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))
+                                        or isinstance(value, int) and not -1e308 < value < 1e308
+                                        or not math.isfinite(value)):
+                raise ProblemError(f"{name}: expected a finite number, got {str(value)[:40]}")
+            values[item.name] = float(value) if isinstance(value, int) and item.type == "float | None" else value
+        return cls(**values)
+
 
 def _number(value):
     """A rational, int or float tag value as a float; None if it is no finite number."""
@@ -181,8 +210,13 @@ def _principal_distance(exif, stored_width, width, height):
 
 def read_exif(path):
     """The :class:`ExifInfo` of an image file; ProblemError naming the file if it is no readable image."""
+    return exif_from_head(image_head(path), path)   # a regular file, and of a JPEG only its head: not the pixels
+
+
+def exif_from_head(head, path):
+    """The :class:`ExifInfo` of an image's first bytes (a JPEG's first MiB holds its EXIF and size: a page
+    sends no more), ``path`` its name in messages and in the result."""
     from PIL import Image, UnidentifiedImageError
-    head = image_head(path)           # a regular file, and of a JPEG only its head: the EXIF, not the pixels
     try:
         with Image.open(io.BytesIO(head)) as image:
             stored_width, stored_height = image.size
@@ -244,7 +278,7 @@ class PhotoExif:
         return PRINCIPAL_POINT_SIGMA * self.info.width
 
 
-def apply_exif(rd, data, georeference, base):
+def apply_exif(rd, data, georeference, base, images=None):
     """Read the ``exif`` of each photo of a (plane) problem mapping.
 
     A ``camera = "calibrated"`` photo without ``focal`` and ``u0`` takes them from EXIF, and so does a
@@ -255,7 +289,8 @@ def apply_exif(rd, data, georeference, base):
     problem's plane: it must be geographic) and, with an altitude, the station's ``z`` = GPSAltitude ±
     :data:`GPS_ALTITUDE_SIGMA_FACTOR` × its σ (unless the file gives the station a height).  Returns ``(data, {photo index: PhotoExif})``: a copy
     without the EXIF fields, which :func:`adjust.problem.file.from_dict` validates as usual.
-    ``base`` None: no file may be named (``adjust serve`` reads no file the user did not give it).
+    ``base`` None: no file may be named (``adjust serve`` reads no file the user did not give it), unless
+    ``images`` (``{name: the image's first bytes}``: the photos the page's user chose) holds it.
     """
     photos = data.get("photos")
     if not isinstance(photos, list) or not any(isinstance(e, dict) and set(EXIF_FIELDS) & set(e) for e in photos):
@@ -272,10 +307,15 @@ def apply_exif(rd, data, georeference, base):
             rd.fail(where, f"{', '.join(k for k in EXIF_FIELDS[1:] if k in entry)} given without exif "
                            f"(the photo's image file)")
         name = rd.text(entry.pop("exif"), f"{where}.exif")
-        if base is None:
+        if base is None and images is not None:
+            if name not in images:
+                rd.fail(f"{where}.exif", f"choose the photo {name} on the page: its EXIF is read from the photo")
+            info = images[name]
+        elif base is None:
             rd.fail(f"{where}.exif", "a problem read here may not name a file: the photo's EXIF must come from "
                                      "the photo itself")
-        info = read_exif(base / name)
+        else:
+            info = read_exif(base / name)
         prior_sigma = entry.pop("gps_prior_sigma_m", None)
         check_sigma = entry.pop("gps_sigma_m", None)
         if prior_sigma is not None and check_sigma is not None:

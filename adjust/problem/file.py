@@ -323,10 +323,10 @@ def load(path: str | os.PathLike[str]) -> Problem:
     return loads(text, name, kind, base=file.parent)
 
 
-def loads(text, source="<problem>", kind="toml", base=None, files=True):
+def loads(text, source="<problem>", kind="toml", base=None, files=True, images=None):
     """Read and validate a problem file's text (bytes or str), as :func:`load` does with a file's.
 
-    ``kind`` is "toml", "json" or "gkf"; ``source`` names the problem in messages; ``base`` and ``files`` as
+    ``kind`` is "toml", "json" or "gkf"; ``source`` names the problem in messages; ``base``, ``files``, ``images`` as
     in :func:`from_dict`.  ``adjust serve`` parses the page's problem with it (``files=False``), so the
     page and ``adjust solve`` read the same text the same way.  ``source_sha256`` is the SHA-256 of the
     text's bytes (a str as UTF-8): of the file, or of the page's problem file as its export writes it.
@@ -338,7 +338,7 @@ def loads(text, source="<problem>", kind="toml", base=None, files=True):
         mapping, notes = gkf_to_dict(text, source)
     else:
         mapping = parse(text, source, kind)
-    problem = replace(from_dict(mapping, source=source, base=base, files=files), notes=tuple(notes))
+    problem = replace(from_dict(mapping, source=source, base=base, files=files, images=images), notes=tuple(notes))
     data = text if isinstance(text, bytes) else text.encode("utf-8", "surrogatepass")
     return replace(problem, source_sha256=hashlib.sha256(data).hexdigest())
 
@@ -512,11 +512,12 @@ def _show(value):
 
 
 def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os.PathLike[str] | None = None,
-              files: bool = True) -> Problem:
+              files: bool = True, images: Mapping[str, Any] | None = None) -> Problem:
     """Validate a problem given as a mapping (the parsed file); see the module docstring.
 
     ``base`` is the folder a photo's ``exif`` path is relative to (default: the working directory);
-    with ``files=False`` a problem that names a file (``exif``) is refused.
+    with ``files=False`` a problem that names a file (``exif``) is refused, unless ``images`` holds that
+    photo's EXIF (``{name: ExifInfo}``: ``adjust serve`` passes those of the photos its page's user chose).
 
     Examples
     --------
@@ -541,7 +542,7 @@ def from_dict(data: Mapping[str, Any], source: str = "<problem>", base: str | os
         data, georeference = georeference_problem(rd, data)   # xy in the local conformal plane from here on
     from adjust.problem.exif import apply_exif
     folder = None if not files else Path(base) if base is not None else Path.cwd()
-    data, exif = apply_exif(rd, data, georeference, folder)
+    data, exif = apply_exif(rd, data, georeference, folder, images)
     terrain, terrain_heights = None, ()
     if "dem" in data:
         from adjust.problem.dem import apply_dem

@@ -18,10 +18,10 @@ from adjust.output.kml import to_kml
 from adjust.output.report import render_document
 from adjust.problem.file import loads
 from adjust.problem.text import NotStrictJSON, strict_json
-from adjust.serve.document import SOURCE, page_from_file, problem_data, problem_text, read_page
+from adjust.serve.document import SOURCE, page_from_file, problem_data, problem_images, problem_text, read_page
 from adjust.serve.layers import read_layer
 
-__all__ = ["PlaneFrame", "parse_body", "problem", "solve_page", "load_file", "layer", "export", "EXPORTS"]
+__all__ = ["PlaneFrame", "parse_body", "problem", "photo", "solve_page", "load_file", "layer", "export", "EXPORTS"]
 
 #: export kind → (file name, media type)
 EXPORTS = {"toml": (SOURCE, "application/toml"), "json": ("page.json", "application/json"),
@@ -81,11 +81,33 @@ def problem(page):
     data, tilt, left_out = problem_data(page)
     text = problem_text(data, tilt)
     try:
-        loads(text, SOURCE, files=False)
+        loads(text, SOURCE, files=False, images=problem_images(page))
         error = None
     except ProblemError as exc:
         error = one_line(exc, SOURCE)
     return {"toml": text, "u": data["photos"][0]["u"], "tilt_deg": tilt, "left_out": left_out, "error": error}
+
+
+def photo(body):
+    """The EXIF of the photo the user chose: ``{"name", "head"}`` (its first bytes, base64: at most
+    :data:`adjust.problem.inputs.HEAD_BYTES`) in, ``{"exif": ExifInfo.to_dict()}`` out — read by the reader of
+    ``adjust exif`` and ``exif = …``, so that the page's problem is read as ``adjust solve`` reads it beside the
+    photo."""
+    import base64
+    import binascii
+
+    from adjust.problem.exif import exif_from_head
+    from adjust.problem.inputs import HEAD_BYTES
+    if not isinstance(body, dict) or not isinstance(body.get("name"), str) or not isinstance(body.get("head"), str):
+        raise ProblemError("request: expected {\"name\": the photo's file name, \"head\": its first bytes, base64}")
+    name = body["name"].replace("\n", " ")[:200] or "photo"
+    try:
+        head = base64.b64decode(body["head"], validate=True)
+    except (binascii.Error, ValueError):
+        raise ProblemError(f"{name}: head: expected base64") from None
+    if len(head) > HEAD_BYTES:
+        raise ProblemError(f"{name}: head: at most the first {HEAD_BYTES} bytes of the photo")
+    return {"exif": exif_from_head(head, name).to_dict()}
 
 
 def _solution(page):
@@ -98,12 +120,14 @@ def solve_page(page):
 
     Returns ``toml`` (what was solved), ``result`` (the ``--json`` document), ``features`` (the
     GeoJSON of the stations, ellipses, rays and landmarks, in the page's frame), ``image`` (per
-    landmark the observed u, its residual v and the adjusted u + v), ``tilt_deg``, ``summary``
+    landmark and image axis — u, and v of a frame photo — the observed value, its residual and the adjusted
+    value, the value of ``u`` and ``u_adjusted`` whatever the axis), ``tilt_deg``, ``summary``
     (the text report), ``warnings`` and ``left_out``.
     """
     solution, parsed, text, tilt, left_out = _solution(page)
-    image = [{"id": row["landmark"], "u": row["u"], "residual": row["residual"],
-              "u_adjusted": row["u"] + row["residual"], "w": row.get("w"), "flagged": bool(row.get("flagged"))}
+    image = [{"id": row["landmark"], "axis": row.get("axis", "u"), "u": row[row.get("axis", "u")],
+              "residual": row["residual"], "u_adjusted": row["adjusted"], "w": row.get("w"),
+              "flagged": bool(row.get("flagged"))}
              for row in solution.observations if row.get("kind") == "image_coordinate"]
     return {"toml": text, "result": solution.to_dict(), "features": to_geojson(solution, _frame(page)),
             "image": image, "tilt_deg": tilt, "summary": solution.summary(), "warnings": list(solution.warnings),

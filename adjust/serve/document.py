@@ -1,16 +1,22 @@
 """The page's problem ↔ the problem file: what ``adjust serve`` solves is the TOML it exports.
 
-The page holds one 1-D photo (docs/conventions.md: u only) and its landmarks::
+The page holds one photo — a 1-D one (docs/conventions.md: u only) or a frame photo (u, v and the
+landmarks' heights) — and its landmarks::
 
     {"title": "…", "sigma0": 1.0, "frame": "plane" | "lonlat",
-     "photo": {"id": "photo1", "station": "station", "station_name": "…", "camera": "projective" | "calibrated",
-               "focal": c, "u0": u0, "sigma": 2.0, "size": [W, H], "horizon": [[col, row], [col, row]]},
-     "landmarks": [{"id": "A", "name": "…", "map": [x, y] or [lon, lat], "sigma": 3.0,
-                    "pick": [col, row] or null, "u": u or null}, …]}
+     "photo": {"id": "photo1", "station": "station", "station_name": "…",
+               "camera": "projective" | "calibrated" | "frame", "focal": c, "u0": u0, "v0": v0, "sigma": 2.0,
+               "size": [W, H], "horizon": [[col, row], [col, row]], "distortion": false, "earth_curvature": true,
+               "exif": {"name": "photo.jpg", "info": {…ExifInfo.to_dict()…}} or null},
+     "landmarks": [{"id": "A", "name": "…", "map": [x, y] or [lon, lat], "sigma": 3.0, "z": z, "sigma_z": σ,
+                    "pick": [col, row] or null, "u": u or null, "v": v or null}, …]}
 
 A landmark's ``u`` is its click's abscissa in the photo levelled on the horizon
 (:func:`adjust.output.pick.level_u`, the same as ``adjust pick``), or the ``u`` typed or loaded
-when it has no click.  :func:`problem_text` writes the problem file (TOML); :func:`read_page`
+when it has no click; a frame photo's click is (u, v) = (column, H − row) as it is (its model
+has the roll).  ``exif`` names the photo and holds the EXIF the server read from the photo the
+user chose (``/api/photo``): the problem file says ``exif = "photo.jpg"``, and is read with that
+EXIF as ``adjust solve`` reads it beside the photo (:func:`problem_images`).  :func:`problem_text` writes the problem file (TOML); :func:`read_page`
 parses that text with :func:`adjust.problem.file.loads`, the reader of ``adjust solve``, so the
 page cannot solve anything other than the file it exports.
 """
@@ -26,14 +32,18 @@ from adjust.output.pick import level_u
 from adjust.problem.file import loads, parse
 from adjust.problem.text import refusal
 
-__all__ = ["FRAMES", "CAMERAS", "SOURCE", "problem_data", "problem_text", "read_page", "page_from_file"]
+__all__ = ["FRAMES", "CAMERAS", "SOURCE", "problem_data", "problem_text", "problem_images", "read_page",
+           "page_from_file"]
 
 #: the map frames the page draws: plane x, y in metres (Leaflet's L.CRS.Simple) or WGS 84 lon/lat
 FRAMES = ("plane", "lonlat")
-#: the 1-D cameras the page offers
-CAMERAS = ("projective", "calibrated")
+#: the cameras the page offers: the 1-D ones and the frame camera
+CAMERAS = ("projective", "calibrated", "frame")
 #: the name of the page's problem in messages (and of its exported file)
 SOURCE = "page.toml"
+#: the fields of a photo the page edits
+PHOTO_FIELDS = ("id", "station", "camera", "sigma", "u", "v", "focal", "u0", "v0", "distortion", "earth_curvature",
+                "exif", "name")
 #: a level horizon: u is then the click's column
 LEVEL = ((0.0, 0.0), (1.0, 0.0))
 
@@ -102,28 +112,45 @@ def problem_data(page):
     horizon = LEVEL if horizon is None else [_pair(p, f"photo.horizon[{i}]") for i, p in enumerate(_list(horizon))]
     if len(horizon) != 2 or horizon[0] == horizon[1]:
         _fail("photo.horizon", "expected two distinct points")
-    picks, u, left_out, entries = {}, {}, [], []
+    framed = camera == "frame"
+    picks, u, v, left_out, entries = {}, {}, {}, [], []
     for i, entry in enumerate(landmarks):
         where = f"landmarks[{i}]"
         entry = _table(entry, where)
         ident = _text(entry.get("id"), f"{where}.id")
         if entry.get("pick") is not None:
             picks[ident] = _pair(entry["pick"], f"{where}.pick")
-        elif entry.get("u") is not None:
+        elif entry.get("u") is not None and (not framed or entry.get("v") is not None):
             u[ident] = _number(entry["u"], f"{where}.u")
-        if entry.get("map") is None or ident not in picks and ident not in u:
-            left_out.append(f"{ident}: no {'map position' if entry.get('map') is None else 'u on the photo'}")
-            picks.pop(ident, None)
-            u.pop(ident, None)
+            if framed:
+                v[ident] = _number(entry["v"], f"{where}.v")
+        missing = ("map position" if entry.get("map") is None else "u and v on the photo" if framed
+                   else "u on the photo") if entry.get("map") is None or ident not in picks and ident not in u \
+            else "height z" if framed and entry.get("z") is None else None
+        if missing:
+            left_out.append(f"{ident}: no {missing}")
+            for table in (picks, u, v):
+                table.pop(ident, None)
             continue
         landmark = {"id": ident}
         if entry.get("name"):
             landmark["name"] = _text(entry["name"], f"{where}.name")
         landmark["lonlat" if frame == "lonlat" else "xy"] = _pair(entry["map"], f"{where}.map")
         landmark["sigma"] = _number(entry.get("sigma", 1.0), f"{where}.sigma", positive=True)
+        if entry.get("z") is not None:
+            landmark["z"] = _number(entry["z"], f"{where}.z")
+            if entry.get("sigma_z") is not None:
+                landmark["sigma_z"] = _number(entry["sigma_z"], f"{where}.sigma_z", positive=True)
         entries.append(landmark)
     tilt = 0.0
-    if picks:
+    if picks and framed:
+        size = photo.get("size")
+        if size is None:
+            _fail("photo.size", "the photo's width and height are needed for v = H − row")
+        height = _pair(size, "photo.size")[1]
+        for ident, (column, row) in picks.items():
+            u[ident], v[ident] = round(column, 3), round(height - row, 3)
+    elif picks:
         size = photo.get("size")
         if size is None:
             _fail("photo.size", "the photo's width and height are needed to level its clicks")
@@ -137,10 +164,25 @@ def problem_data(page):
     photo_out = {"id": _text(photo.get("id"), "photo.id", "photo1"),
                  "station": _text(photo.get("station"), "photo.station", "station"),
                  "camera": camera, "sigma": _number(photo.get("sigma", 1.0), "photo.sigma", positive=True)}
-    if camera == "calibrated":
+    exif = photo.get("exif")
+    if exif is not None:
+        photo_out["exif"] = _text(_table(exif, "photo.exif").get("name"), "photo.exif.name")
+    given = [k for k in ("focal", "u0", "v0") if photo.get(k) is not None]
+    if camera == "calibrated" and (exif is None or given):
         photo_out["focal"] = _number(photo.get("focal"), "photo.focal", positive=True)
         photo_out["u0"] = _number(photo.get("u0"), "photo.u0")
+    if framed and given:
+        for key in ("focal", "u0", "v0"):      # all three (a calibrated frame camera) or none
+            photo_out[key] = _number(photo.get(key), f"photo.{key}", positive=key == "focal")
+    if framed:
+        for key in ("distortion", "earth_curvature"):
+            if key in photo and photo[key] is not None:
+                if not isinstance(photo[key], bool):
+                    _fail(f"photo.{key}", f"expected true or false, got {photo[key]!r}"[:200])
+                photo_out[key] = photo[key]
     photo_out["u"] = {ident: u[ident] for ident in order}
+    if framed:
+        photo_out["v"] = {ident: v[ident] for ident in order}
     if photo.get("station_name"):
         data["stations"] = [{"id": photo_out["station"],
                              "name": _text(photo["station_name"], "photo.station_name")}]
@@ -156,28 +198,46 @@ def _list(value):
 
 def problem_text(data, tilt_deg=0.0):
     """The problem file (TOML) of :func:`problem_data`, with a comment on how u was measured."""
-    head = ("# written by adjust serve; u: pixels from the left edge of the photo levelled on its horizon "
-            f"(tilt {tilt_deg:+.3f} deg), growing to the right\n")
+    if data["photos"][0].get("camera") == "frame":
+        head = "# written by adjust serve; u, v: pixels from the photo's left and bottom edges (v = H - row)\n"
+    else:
+        head = ("# written by adjust serve; u: pixels from the left edge of the photo levelled on its horizon "
+                f"(tilt {tilt_deg:+.3f} deg), growing to the right\n")
     return head + tomli_w.dumps(data)
+
+
+def problem_images(page):
+    """``{name: ExifInfo}`` of the photo the page names in ``exif`` (its EXIF as the server read it from the
+    photo the user chose), for :func:`adjust.problem.file.loads`; empty when it names none or not yet read."""
+    from adjust.problem.exif import ExifInfo
+    photo = page.get("photo") if isinstance(page, dict) else None
+    exif = photo.get("exif") if isinstance(photo, dict) else None
+    if not isinstance(exif, dict) or exif.get("info") is None:
+        return {}
+    return {_text(exif.get("name"), "photo.exif.name"): ExifInfo.from_dict(exif["info"], "photo.exif.info")}
 
 
 def read_page(page):
     """(problem, TOML text, tilt [°], left-out notes) of the page: the text parsed as ``adjust solve`` parses a file."""
     data, tilt, left_out = problem_data(page)
     text = problem_text(data, tilt)
-    return loads(text, SOURCE, files=False), text, tilt, left_out
+    return loads(text, SOURCE, files=False, images=problem_images(page)), text, tilt, left_out
 
 
 def page_from_file(text, name):
     """The page's state of a problem file's text (TOML, or JSON when ``name`` ends in .json).
 
     The file is first read and validated by :func:`~adjust.problem.file.loads` (the CLI's message on
-    an error); the page edits problems of one 1-D photo whose landmarks give ``xy`` (plane) or
-    ``lonlat`` / ``latlon`` and an isotropic ``sigma`` — anything else is refused, naming the field.
+    an error; a photo that names its image, ``exif = …``, is read when the page has that photo); the page
+    edits problems of one photo — 1-D, or a frame photo with the landmarks' heights — whose landmarks give
+    ``xy`` (plane) or ``lonlat`` / ``latlon`` and an isotropic ``sigma`` — anything else is refused, naming
+    the field.
     """
     kind = "json" if name.lower().endswith(".json") else "toml"
-    loads(text, name, kind, files=False)
     data = parse(text, name, kind)
+    photos = data.get("photos", [])
+    if not (isinstance(photos, list) and len(photos) == 1 and isinstance(photos[0], dict) and "exif" in photos[0]):
+        loads(text, name, kind, files=False)          # with exif: read once the page has the photo
 
     def refuse(where, what):
         raise ProblemError(f"{name}: {where}: the page edits {what}; edit this file in a text editor")
@@ -185,23 +245,33 @@ def page_from_file(text, name):
     for key in data:
         if key not in ("title", "sigma0", "landmarks", "photos", "stations"):
             refuse(key, "problems of landmarks and one photo (no crs, survey or correlated landmarks)")
-    photos = data.get("photos", [])
     if len(photos) != 1 or photos[0].get("camera", "projective") not in CAMERAS or "cov" in photos[0]:
-        refuse("photos", "one projective or calibrated 1-D photo with one σ")
+        refuse("photos", "one projective, calibrated or frame photo with one σ")
     photo = photos[0]
+    for key in photo:
+        if key not in PHOTO_FIELDS:
+            refuse(f"photos[0].{key}", f"photos with {', '.join(PHOTO_FIELDS)}")
     geographic = any("lonlat" in lm or "latlon" in lm for lm in data.get("landmarks", []))
+    framed = photo.get("camera") == "frame"
     landmarks = []
     for i, lm in enumerate(data.get("landmarks", [])):
-        if "cov" in lm or lm.get("fixed"):
-            refuse(f"landmarks[{i}]", "landmarks with an isotropic σ")
+        if "cov" in lm or lm.get("fixed") or set(lm) & {"z0", "cov_z"}:
+            refuse(f"landmarks[{i}]", "landmarks with an isotropic σ and a height z (with sigma_z)")
         position = lm.get("lonlat") or (lm["latlon"][::-1] if "latlon" in lm else lm.get("xy"))
         landmarks.append({"id": lm["id"], "name": lm.get("name", ""), "map": list(position),
-                          "sigma": lm.get("sigma", 1.0), "pick": None, "u": photo["u"].get(lm["id"])})
+                          "sigma": lm.get("sigma", 1.0), "z": lm.get("z"), "sigma_z": lm.get("sigma_z"),
+                          "pick": None, "u": photo["u"].get(lm["id"]),
+                          "v": photo.get("v", {}).get(lm["id"]) if framed else None})
+    station = photo.get("station", photo["id"])
     return {"title": data.get("title", ""), "sigma0": data.get("sigma0", 1.0),
             "frame": "lonlat" if geographic else "plane",
-            "photo": {"id": photo["id"], "station": photo.get("station", photo["id"]),
+            "photo": {"id": photo["id"], "station": station,
                       "station_name": next((st.get("name", "") for st in data.get("stations", [])
-                                            if st.get("id") == photo.get("station", photo["id"])), ""),
+                                            if st.get("id") == station), ""),
                       "camera": photo.get("camera", "projective"), "focal": photo.get("focal"),
-                      "u0": photo.get("u0"), "sigma": photo.get("sigma", 1.0), "size": None, "horizon": None},
+                      "u0": photo.get("u0"), "v0": photo.get("v0"), "sigma": photo.get("sigma", 1.0),
+                      "distortion": photo.get("distortion") if framed else None,
+                      "earth_curvature": photo.get("earth_curvature") if framed else None,
+                      "size": None, "horizon": None,
+                      "exif": {"name": photo["exif"], "info": None} if "exif" in photo else None},
             "landmarks": landmarks}

@@ -8,9 +8,9 @@ Security, as Jupyter's notebook server does it:
   request with ``?token=…`` sets it as a ``SameSite=Strict`` cookie for the static files, and every
   API call must carry it in the ``X-Adjust-Token`` header (a custom header, which no other site's page
   can send without a CORS preflight that this server never grants).  Anything else gets 403;
-* request bodies are capped (:data:`MAX_BODY`, 5 MB of text: problem files, layers); the photo never
-  leaves the browser, so there is no photo upload at all (the page refuses photos above
-  :data:`MAX_PHOTO`);
+* request bodies are capped (:data:`MAX_BODY`, 5 MB of text: problem files, layers); the photo stays
+  in the browser: only its first MiB goes to ``/api/photo``, for its EXIF (the page refuses photos
+  above :data:`MAX_PHOTO`);
 * it reads no file the user did not choose in the page: the API takes file contents, never paths,
   and static files come only from the package's ``static/`` folder, by names without ``..``
   resolved inside it;
@@ -175,7 +175,7 @@ class Handler(BaseHTTPRequestHandler):
         except ProblemError as exc:
             return self._refuse(HTTPStatus.BAD_REQUEST, str(exc))
         routes = {"/api/problem": api.problem, "/api/solve": api.solve_page, "/api/load": api.load_file,
-                  "/api/layer": api.layer}
+                  "/api/layer": api.layer, "/api/photo": api.photo}
         try:
             if parts.path.startswith("/api/export/"):
                 name, media, text = api.export(parts.path.removeprefix("/api/export/"), body)

@@ -8,8 +8,8 @@ const SVG = "http://www.w3.org/2000/svg";
 
 const state = {
   title: "", sigma0: 1.0, frame: "plane",
-  photo: {id: "photo1", station: "station", camera: "projective", focal: null, u0: null, sigma: 2.0,
-          size: null, horizon: null},
+  photo: {id: "photo1", station: "station", camera: "projective", focal: null, u0: null, v0: null, sigma: 2.0,
+          size: null, horizon: null, exif: null},
   landmarks: [],
 };
 let config = {tiles: null, attribution: "", max_photo: 50 * 1024 * 1024};
@@ -23,7 +23,7 @@ let lastPick = null;           // the landmark whose photo point the arrow keys 
 const MAX_ZOOM = 64;           // at most 64 screen px per fitted px: below 0.1 photo px for a 12-Mpx photo
 let levelled = {};             // id → u from the server (levelled on the horizon)
 let solved = null;             // the last solve's response
-let map = null, landmarkLayer = null, resultLayer = null, candidateLayers = [], scanLayer = null;
+let map = null, landmarkLayer = null, resultLayer = null, candidateLayers = [], scanLayer = null, exifLayer = null;
 
 // ------------------------------------------------------------------ server
 async function api(path, body) {
@@ -97,13 +97,22 @@ function numberOrNull(text) {
   return Number.isFinite(v) ? v : null;
 }
 
+function showCamera() {
+  const framed = state.photo.camera === "frame";
+  $("calibration").hidden = state.photo.camera === "projective";
+  $("v0-label").hidden = !framed;
+  document.body.classList.toggle("framed", framed);
+  $("level").disabled = framed;                   // a frame photo's model has its roll: no levelling
+}
+
 function readControls() {
   state.title = $("title").value;
   state.photo.camera = $("camera").value;
   state.photo.focal = numberOrNull($("focal").value);
   state.photo.u0 = numberOrNull($("u0").value);
+  state.photo.v0 = numberOrNull($("v0").value);
   state.photo.sigma = numberOrNull($("sigma-u").value) || 1.0;
-  $("calibration").hidden = state.photo.camera !== "calibrated";
+  showCamera();
 }
 
 function writeControls() {
@@ -112,8 +121,55 @@ function writeControls() {
   $("camera").value = state.photo.camera;
   $("focal").value = state.photo.focal ?? "";
   $("u0").value = state.photo.u0 ?? "";
+  $("v0").value = state.photo.v0 ?? "";
   $("sigma-u").value = state.photo.sigma;
-  $("calibration").hidden = state.photo.camera !== "calibrated";
+  $("use-exif").checked = !!state.photo.exif;
+  showCamera();
+  showExif();
+}
+
+// ------------------------------------------------------------------- EXIF
+// The photo's first MiB goes to the server, which reads its EXIF as adjust exif does; the page keeps what it
+// says, and the problem names the photo (exif = "…"): it is then read as adjust solve reads it beside the photo.
+let photoExif = null;          // the EXIF of the photo open on the page (whether the problem uses it or not)
+
+async function readExif(file) {
+  const bytes = new Uint8Array(await file.slice(0, 1024 * 1024).arrayBuffer());
+  let binary = "";
+  for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  try {
+    return (await api("/api/photo", {name: file.name, head: btoa(binary)})).exif;
+  } catch (e) { status(e.message, "error"); return null; }
+}
+
+function exifText(info) {
+  if (!info) return "";
+  const parts = [`EXIF of ${info.path}: ${info.width} × ${info.height} px`];
+  parts.push(info.principal_distance ? `c = ${info.principal_distance.toFixed(1)} ± ${info.principal_distance_sigma.toFixed(1)} px`
+                                     : "no focal length (a projective camera)");
+  if (info.lat !== null && info.lon !== null)
+    parts.push(`GPS ${info.lat.toFixed(6)}, ${info.lon.toFixed(6)}${info.gps_sigma_m ? ` ± ${info.gps_sigma_m.toFixed(0)} m` : ""}`);
+  if (info.image_direction_deg !== null)
+    parts.push(`direction ${info.image_direction_deg.toFixed(1)}° ${info.image_direction_ref || ""}`.trim());
+  return parts.join("; ");
+}
+
+function showExif() {
+  const line = $("exif-line"), info = state.photo.exif?.info || photoExif;
+  line.textContent = exifText(info) + (state.photo.exif ? (state.photo.exif.info ? " — used by the problem (exif = \"" +
+    state.photo.exif.name + "\")" : "") : info ? " — not used (tick EXIF)" : "");
+  if (state.photo.exif && !state.photo.exif.info) line.textContent = `the problem names the photo ${state.photo.exif.name}: choose it (photo…)`;
+  line.hidden = !line.textContent;
+}
+
+function useExif(on) {
+  snapshot();
+  const name = state.photo.exif?.name || photoExif?.path;
+  state.photo.exif = on && photoExif ? {name, info: photoExif} : null;
+  if (on && !photoExif) status("open the photo first: its EXIF is read from it", "error");
+  solved = null;
+  writeControls();
+  refresh();
 }
 
 // ------------------------------------------------------------------- photo
@@ -135,8 +191,18 @@ function openPhoto(file) {
     $("photo-hint").hidden = true;
     refresh();
     applyView();
-    status(`${file.name}: ${img.naturalWidth} × ${img.naturalHeight} px; click a landmark's vertical ` +
-           "(wheel or + − to zoom, drag to pan)");
+    status(`${file.name}: ${img.naturalWidth} × ${img.naturalHeight} px; click a landmark's ` +
+           `${state.photo.camera === "frame" ? "point" : "vertical"} (wheel or + − to zoom, drag to pan)`);
+    readExif(file).then((info) => {
+      photoExif = info;
+      if (info && state.photo.exif) {            // the problem names a photo: this one is it
+        state.photo.exif = {name: state.photo.exif.name, info};
+        solved = null;
+        refresh();
+      }
+      showExif();
+      drawExif();
+    });
   };
   img.onerror = () => status(`${file.name}: the browser cannot read this image`, "error");
   if (img.src) URL.revokeObjectURL(img.src);
@@ -284,10 +350,17 @@ function drawPhoto() {
   const scale = size[0] / Math.max(img.clientWidth * view.zoom, 1);    // photo px per screen px
   svg.style.fontSize = `${16 * scale}px`;
   const tilt = currentTilt();
+  const framed = state.photo.camera === "frame";
+  const cross = (x, y, cls) => {
+    const arm = 12 * scale;
+    svgLine(svg, [x - arm, y, x + arm, y], cls);
+    svgLine(svg, [x, y - arm, x, y + arm], cls);
+  };
   for (const l of state.landmarks) {
     if (!l.pick) continue;
     const u = levelled[l.id] ?? l.pick[0];
-    svgLine(svg, tiltedVertical(u, size, tilt), l.map === null ? "pick pending" : "pick");
+    if (framed) cross(l.pick[0], l.pick[1], l.map === null ? "cross pending" : "cross");
+    else svgLine(svg, tiltedVertical(u, size, tilt), l.map === null ? "pick pending" : "pick");
     const mark = document.createElementNS(SVG, "circle");            // where the click landed, 3 screen px
     mark.setAttribute("cx", l.pick[0]);
     mark.setAttribute("cy", l.pick[1]);
@@ -298,8 +371,16 @@ function drawPhoto() {
   }
   const h = state.photo.horizon || (horizonClicks.length ? [horizonClicks[0], horizonClicks[0]] : null);
   if (h) svgLine(svg, [h[0][0], h[0][1], h[1][0], h[1][1]], "horizon");
-  if (solved) {
-    for (const row of solved.image) {
+  if (solved && framed) {                        // the adjusted (u, v) of each landmark: a red cross
+    const adjusted = {};
+    for (const row of solved.image) (adjusted[row.id] ||= {})[row.axis] = row.u_adjusted;
+    for (const [id, a] of Object.entries(adjusted)) {
+      if (a.u === undefined || a.v === undefined) continue;
+      cross(a.u, size[1] - a.v, "cross predicted");
+      svgText(svg, a.u + 4 * scale, size[1] - a.v + 24 * scale, `${id} adjusted`);
+    }
+  } else if (solved) {
+    for (const row of solved.image.filter((r) => r.axis === "u")) {
       const c = tiltedVertical(row.u_adjusted, size, solved.tilt_deg);
       svgLine(svg, c, "predicted");
       const l = state.landmarks.find((x) => x.id === row.id);
@@ -329,6 +410,8 @@ function makeMap() {
   map.on("click", (e) => setMapPosition(toMap(e.latlng)));
   landmarkLayer = L.layerGroup().addTo(map);
   resultLayer = L.layerGroup().addTo(map);
+  exifLayer = L.layerGroup().addTo(map);
+  drawExif();
   window.adjustMap = map;
 }
 
@@ -368,6 +451,28 @@ function drawLandmarks() {
     if (!l.map) continue;
     L.circleMarker(toLatLng(l.map), {radius: 5, color: "#0b3d91", weight: 2, fillOpacity: 0.6})
       .bindTooltip(textLabel(l.id), {permanent: true, direction: "right", className: "lm-label"}).addTo(landmarkLayer);
+  }
+}
+
+// the EXIF's GPS (a square with its σ as a circle) and the direction it says, 3 km long (lon/lat maps only)
+function drawExif() {
+  if (!exifLayer) return;
+  exifLayer.clearLayers();
+  const info = state.photo.exif?.info || photoExif;
+  if (!info || info.lat === null || info.lon === null || state.frame !== "lonlat") return;
+  const at = L.latLng(info.lat, info.lon);
+  if (info.gps_sigma_m) L.circle(at, {radius: info.gps_sigma_m, color: "#bf8700", weight: 1, fill: false}).addTo(exifLayer);
+  L.circleMarker(at, {radius: 5, color: "#bf8700", fillOpacity: 0.9, className: "exif-gps"})
+    .bindTooltip(textLabel("EXIF GPS"), {direction: "top"}).addTo(exifLayer);
+  if (info.image_direction_deg !== null) {
+    const b = info.image_direction_deg * Math.PI / 180, d = 3000 / 6371000;     // 3 km on the sphere
+    const lat1 = info.lat * Math.PI / 180, lon1 = info.lon * Math.PI / 180;
+    const lat2 = Math.asin(Math.sin(lat1) * Math.cos(d) + Math.cos(lat1) * Math.sin(d) * Math.cos(b));
+    const lon2 = lon1 + Math.atan2(Math.sin(b) * Math.sin(d) * Math.cos(lat1), Math.cos(d) - Math.sin(lat1) * Math.sin(lat2));
+    L.polyline([at, L.latLng(lat2 * 180 / Math.PI, lon2 * 180 / Math.PI)],
+               {color: "#bf8700", weight: 2, dashArray: "8 5", className: "exif-direction"})
+      .bindTooltip(textLabel(`EXIF direction ${info.image_direction_deg.toFixed(1)}° ${info.image_direction_ref || ""}`))
+      .addTo(exifLayer);
   }
 }
 
@@ -450,27 +555,33 @@ function drawTable() {
   const body = $("landmarks").querySelector("tbody");
   body.replaceChildren();
   const residuals = {};
-  if (solved) for (const row of solved.image) residuals[row.id] = row;
+  if (solved) for (const row of solved.image) residuals[row.axis === "v" ? `${row.id}:v` : row.id] = row;
   state.landmarks.forEach((l) => {
     const tr = document.createElement("tr");
     tr.dataset.id = l.id;
     if (l.map === null) tr.className = "pending";
     const u = l.pick ? (levelled[l.id] ?? l.pick[0]) : l.u;
+    const height = state.photo.size ? state.photo.size[1] : null;
+    const v = l.pick ? (height === null ? "" : Math.round((height - l.pick[1]) * 1000) / 1000) : l.v;
     const cells = [
-      ["id", l.id, "narrow"], ["name", l.name, ""], ["u", u ?? "", "narrow"],
-      ["x", l.map ? l.map[0] : "", ""], ["y", l.map ? l.map[1] : "", ""], ["sigma", l.sigma, "narrow"]];
+      ["id", l.id, "narrow"], ["name", l.name, ""], ["u", u ?? "", "narrow"], ["v", v ?? "", "narrow framed"],
+      ["x", l.map ? l.map[0] : "", ""], ["y", l.map ? l.map[1] : "", ""], ["sigma", l.sigma, "narrow"],
+      ["z", l.z ?? "", "narrow framed"], ["sigma_z", l.sigma_z ?? "", "narrow framed"]];
     for (const [key, value, cls] of cells) {
       const td = document.createElement("td"), input = document.createElement("input");
       input.value = value;
       input.className = cls;
       input.name = key;
+      if (cls.includes("framed")) td.className = "framed";
       input.addEventListener("change", () => editCell(l.id, key, input.value));
       td.appendChild(input);
       tr.appendChild(td);
     }
     const r = residuals[l.id];
-    const v = r ? (Math.abs(r.residual) < 5e-4 ? "0.000" : r.residual.toFixed(3)) : "";
-    for (const text of [v, r && r.w !== null ? r.w.toFixed(2) : ""]) {
+    const shown = (row) => (Math.abs(row.residual) < 5e-4 ? "0.000" : row.residual.toFixed(3));
+    const rv = residuals[`${l.id}:v`];
+    const res = r ? shown(r) + (rv ? ` / ${shown(rv)}` : "") : "";
+    for (const text of [res, r && r.w !== null ? r.w.toFixed(2) + (rv && rv.w !== null ? ` / ${rv.w.toFixed(2)}` : "") : ""]) {
       const td = document.createElement("td");
       td.textContent = text;
       td.className = "result";
@@ -492,7 +603,12 @@ function editCell(id, key, value) {
   if (!l) return;
   snapshot();
   if (key === "id" || key === "name") l[key] = value.trim();
-  else if (key === "u") { l.u = numberOrNull(value); l.pick = null; }   // a typed u replaces the click
+  else if (key === "u" || key === "v") {                                // a typed u or v replaces the click
+    if (l.pick) { l.u = levelled[l.id] ?? l.pick[0]; l.v = state.photo.size ? state.photo.size[1] - l.pick[1] : null; }
+    l[key] = numberOrNull(value);
+    l.pick = null;
+  }
+  else if (key === "z" || key === "sigma_z") l[key] = numberOrNull(value);
   else if (key === "sigma") l.sigma = numberOrNull(value) || l.sigma;
   else {
     const v = numberOrNull(value), other = l.map ? l.map[key === "x" ? 1 : 0] : null;
@@ -599,8 +715,13 @@ async function solve() {
     fitAll();
     const st = Object.entries(solved.result.stations)[0];
     const warn = solved.warnings.length ? `; ${solved.warnings.length} warning(s) in the report` : "";
-    status(`solved: station ${st[0]} at ${st[1].xy.map((v) => v.toFixed(3)).join(", ")}, ` +
-           `σ ${st[1].sigma.map((v) => v.toFixed(2)).join(", ")} m${warn}`, "ok");
+    const answer = solved.result.answer.stations[st[0]];
+    const where = state.frame === "lonlat" && answer && answer.lat_deg !== undefined
+      ? `lat ${answer.lat_deg.toFixed(6)}°, lon ${answer.lon_deg.toFixed(6)}°`     // the answer's, in lon/lat
+      : `x ${st[1].xy[0].toFixed(3)}, y ${st[1].xy[1].toFixed(3)} m`;
+    const region = answer && answer.ellipse ? `; ${Math.round(answer.confidence * 100)}% region ` +
+      `${answer.ellipse.semi_major_m.toFixed(1)} m × ${answer.ellipse.semi_minor_m.toFixed(1)} m` : "";
+    status(`solved: station ${st[0]} at ${where}${region}${warn}`, "ok");
     window.adjustSolved = solved;
     document.body.dataset.solved = "yes";
   } catch (e) {
@@ -649,13 +770,17 @@ async function loadProblem(file) {
     const size = state.photo.size;
     Object.assign(state, out.page);
     state.photo.size = size;
+    const named = state.photo.exif;
+    if (named && photoExif && photoExif.path === named.name) named.info = photoExif;     // that photo is open
     solved = null;
     writeControls();
     makeMap();
     setMode("photo");
     await refresh();
     fitAll();
-    status(`${file.name}: ${state.landmarks.length} landmark(s) loaded; their u come from the file`, "ok");
+    const ask = named && !named.info ? `; choose the photo ${named.name} (its EXIF is read from it)` : "";
+    status(`${file.name}: ${state.landmarks.length} landmark(s) loaded; their ` +
+           `${state.photo.camera === "frame" ? "u, v" : "u"} come from the file${ask}`, ask ? "" : "ok");
   } catch (e) { status(e.message, "error"); }
 }
 
@@ -695,7 +820,8 @@ async function start() {
   $("solve").addEventListener("click", solve);
   $("export").addEventListener("click", exportFile);
   $("frame").addEventListener("change", () => { snapshot(); state.frame = $("frame").value; solved = null; makeMap(); refresh(); });
-  for (const id of ["title", "camera", "focal", "u0", "sigma-u"]) {
+  $("use-exif").addEventListener("change", (e) => useExif(e.target.checked));
+  for (const id of ["title", "camera", "focal", "u0", "v0", "sigma-u"]) {
     $(id).addEventListener("change", () => { snapshot(); readControls(); solved = null; refresh(); });
   }
   document.addEventListener("keydown", (e) => {
