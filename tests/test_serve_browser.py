@@ -99,6 +99,8 @@ def test_pairing_example_1_on_the_page_gives_the_cli_s_station(browser, tmp_path
     with running_server() as server:
         browser.get(server.url)
         wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        from selenium.webdriver.support.ui import Select
+        Select(browser.find_element("id", "frame")).select_by_value("plane")    # example 1 is in map metres
         for element_id, value in (("sigma-u", "2"), ("sigma-map", "3")):
             field = browser.find_element("id", element_id)
             field.clear()
@@ -178,6 +180,8 @@ def test_names_from_a_layer_are_shown_as_text_never_as_markup(browser, tmp_path)
     with running_server() as server:
         browser.get(server.url)
         wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        from selenium.webdriver.support.ui import Select
+        Select(browser.find_element("id", "frame")).select_by_value("plane")
         choose_file(browser, "layer-file", tmp_path / "layer.csv")
         wait_for(browser, f"return document.querySelectorAll('path.candidate').length === {len(names)}")
         browser.execute_script("window.adjustMap.eachLayer(l => { if (l.getTooltip && l.getTooltip()) l.openTooltip(); });")
@@ -266,6 +270,9 @@ def test_pairing_the_real_nurnberg_photo_at_full_zoom_and_a_reload_keeps_the_ses
         wait_for(browser, "return document.getElementById('photo').naturalWidth === 4032")
         choose_file(browser, "layer-file", tmp_path / "towers.geojson")
         wait_for(browser, "return document.querySelectorAll('path.candidate').length === 6")
+        labels = browser.execute_script("return Array.from(document.querySelectorAll('.candidate-label'))"
+                                        ".map(t => t.textContent)")
+        assert sorted(labels) == [f"L{i + 1}" for i in range(6)]            # the names on the map, not on hover
         fitted = browser.execute_script("const i = document.getElementById('photo'); "
                                         "return i.naturalWidth / i.getBoundingClientRect().width")
         assert fitted > 3                                        # a click at this scale could be 3 px off
@@ -375,3 +382,27 @@ def test_a_frame_photo_with_heights_opens_and_solves_on_the_page(browser, tmp_pa
     (sid, station), = page["result"]["stations"].items()
     np.testing.assert_allclose(station["xy"], cli[sid]["xy"], rtol=0, atol=1e-9)
     assert sum(1 for row in page["image"] if row["axis"] == "v") == 10
+
+
+def test_a_photo_s_gps_opens_the_map_there_and_a_pasted_position_places_the_landmark(browser):
+    """A new session is in lon/lat; the Nürnberg photo's EXIF GPS moves the map to it; a landmark clicked on the
+    photo takes a position pasted as degrees-minutes-seconds (the Sebalduskirche's towers, approximately)."""
+    from selenium.webdriver.common.keys import Keys
+    with running_server() as server:
+        browser.get(server.url)
+        wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        assert browser.find_element("id", "frame").get_attribute("value") == "lonlat"
+        choose_file(browser, "photo-file", ROOT / "examples" / "nurnberg" / "nurnberg.jpg")
+        wait_for(browser, "return window.adjustMap.getZoom() === 15")
+        centre = browser.execute_script("const c = window.adjustMap.getCenter(); return [c.lat, c.lng]")
+        assert abs(centre[0] - 49.457561) < 1e-5 and abs(centre[1] - 11.077008) < 1e-5
+        photo = browser.find_element("id", "photo")
+        from selenium.webdriver.common.action_chains import ActionChains
+        ActionChains(browser).move_to_element(photo).click().perform()
+        wait_for(browser, "return document.querySelectorAll('#landmarks tbody tr.pending').length === 1")
+        field = browser.find_element("id", "goto")
+        field.send_keys("49°27'19.4\"N 11°04'34.2\"E", Keys.ENTER)
+        wait_for(browser, "return document.querySelectorAll('#landmarks tbody tr:not(.pending)').length === 1")
+        position = browser.execute_script("return JSON.parse(localStorage.getItem('adjust-serve-session'))"
+                                          ".state.landmarks[0].map")
+    assert position == pytest.approx([11 + 4 / 60 + 34.2 / 3600, 49 + 27 / 60 + 19.4 / 3600], abs=1e-9)

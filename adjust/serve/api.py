@@ -21,7 +21,7 @@ from adjust.problem.text import NotStrictJSON, strict_json
 from adjust.serve.document import SOURCE, page_from_file, problem_data, problem_images, problem_text, read_page
 from adjust.serve.layers import read_layer
 
-__all__ = ["PlaneFrame", "parse_body", "problem", "photo", "solve_page", "load_file", "layer", "export", "EXPORTS"]
+__all__ = ["PlaneFrame", "parse_body", "problem", "photo", "position", "solve_page", "load_file", "layer", "export", "EXPORTS"]
 
 #: export kind → (file name, media type)
 EXPORTS = {"toml": (SOURCE, "application/toml"), "json": ("page.json", "application/json"),
@@ -86,6 +86,15 @@ def problem(page):
     except ProblemError as exc:
         error = one_line(exc, SOURCE)
     return {"toml": text, "u": data["photos"][0]["u"], "tilt_deg": tilt, "left_out": left_out, "error": error}
+
+
+def position(body):
+    """A pasted position: ``{"text"}`` in, ``{"lon", "lat"}`` out (:func:`adjust.serve.coordinates.parse_position`)."""
+    from adjust.serve.coordinates import parse_position
+    if not isinstance(body, dict):
+        raise ProblemError("request: expected {\"text\": the pasted position}")
+    lon, lat = parse_position(body.get("text"))
+    return {"lon": lon, "lat": lat}
 
 
 def photo(body):

@@ -175,7 +175,7 @@ class Handler(BaseHTTPRequestHandler):
         except ProblemError as exc:
             return self._refuse(HTTPStatus.BAD_REQUEST, str(exc))
         routes = {"/api/problem": api.problem, "/api/solve": api.solve_page, "/api/load": api.load_file,
-                  "/api/layer": api.layer, "/api/photo": api.photo}
+                  "/api/layer": api.layer, "/api/photo": api.photo, "/api/position": api.position}
         try:
             if parts.path.startswith("/api/export/"):
                 name, media, text = api.export(parts.path.removeprefix("/api/export/"), body)

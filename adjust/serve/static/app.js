@@ -7,7 +7,7 @@ const $ = (id) => document.getElementById(id);
 const SVG = "http://www.w3.org/2000/svg";
 
 const state = {
-  title: "", sigma0: 1.0, frame: "plane",
+  title: "", sigma0: 1.0, frame: "lonlat",
   photo: {id: "photo1", station: "station", camera: "projective", focal: null, u0: null, v0: null, sigma: 2.0,
           size: null, horizon: null, exif: null},
   landmarks: [],
@@ -20,7 +20,8 @@ let future = [];               // states undone, for redo
 let view = {zoom: 1, x: 0, y: 0};   // the photo's zoom (1: fitted to its panel) and pan [screen px]
 let lastPointer = null;        // the last pointer position over the photo panel (client px), the zoom's centre
 let lastPick = null;           // the landmark whose photo point the arrow keys nudge
-const MAX_ZOOM = 64;           // at most 64 screen px per fitted px: below 0.1 photo px for a 12-Mpx photo
+const MAX_ZOOM = 64;
+const LABELLED_CANDIDATES = 200;   // a layer of at most this many candidates shows their names on the map           // at most 64 screen px per fitted px: below 0.1 photo px for a 12-Mpx photo
 let levelled = {};             // id → u from the server (levelled on the horizon)
 let solved = null;             // the last solve's response
 let map = null, landmarkLayer = null, resultLayer = null, candidateLayers = [], scanLayer = null, exifLayer = null;
@@ -202,6 +203,9 @@ function openPhoto(file) {
       }
       showExif();
       drawExif();
+      const nothing = !state.landmarks.some((l) => l.map) && !candidateLayers.length;
+      if (info && info.lat !== null && info.lon !== null && state.frame === "lonlat" && nothing)
+        map.setView(L.latLng(info.lat, info.lon), 15);         // open on where the photo says it was taken
     });
   };
   img.onerror = () => status(`${file.name}: the browser cannot read this image`, "error");
@@ -401,7 +405,7 @@ function makeMap() {
                            : {minZoom: 1, maxZoom: 19});
   if (plane) map.setView([0, 0], -3);
   else {
-    map.setView([41.37, 2.17], 12);
+    map.setView([20, 0], 2);                   // the world, until a layer, a photo's GPS or a problem says where
     // a tile server (OpenStreetMap's) wants a Referer; the page's origin alone, never its URL (the token)
     if (config.tiles) L.tileLayer(config.tiles, {maxZoom: 19, attribution: config.attribution,
                                                  referrerPolicy: "strict-origin-when-cross-origin"}).addTo(map);
@@ -513,16 +517,29 @@ async function loadLayer(file) {
       L.geoJSON(layer.geojson, {coordsToLatLng: (c) => L.latLng(c[1], c[0]), style: {color: "#2da44e", weight: 1},
                                 pointToLayer: () => null, interactive: false}).addTo(group);
     }
+    const labelled = layer.candidates.length <= LABELLED_CANDIDATES;       // names shown, not only on hover
     for (const c of layer.candidates) {
       L.circleMarker(toLatLng(c.map), {radius: 7, color: "#2da44e", weight: 2, fillOpacity: 0.25,
                                        className: "candidate"})
-        .bindTooltip(textLabel(c.name)).on("click", (e) => { L.DomEvent.stop(e); setMapPosition(c.map, c.name); })
+        .bindTooltip(textLabel(c.name), labelled ? {permanent: true, direction: "right", className: "candidate-label"} : {})
+        .on("click", (e) => { L.DomEvent.stop(e); setMapPosition(c.map, c.name); })
         .addTo(group);
     }
     group.addTo(map);
     candidateLayers.push(group);
     fitAll();
     status(`${file.name}: ${layer.kind}, ${layer.candidates.length} candidate landmark(s)`, "ok");
+  } catch (e) { status(e.message, "error"); }
+}
+
+async function goTo(text) {
+  try {
+    const at = await api("/api/position", {text});
+    if (state.frame !== "lonlat") { status("a position in lon/lat needs the lon/lat map (map: lon/lat)", "error"); return; }
+    map.setView(L.latLng(at.lat, at.lon), Math.max(map.getZoom(), 16));
+    const pending = pendingLandmark();
+    if (pending && mode === "map") setMapPosition([at.lon, at.lat]);
+    else status(`lat ${at.lat.toFixed(6)}°, lon ${at.lon.toFixed(6)}°`, "ok");
   } catch (e) { status(e.message, "error"); }
 }
 
@@ -814,6 +831,7 @@ async function start() {
   $("layer-file").addEventListener("change", (e) => { if (e.target.files[0]) loadLayer(e.target.files[0]); e.target.value = ""; });
   $("scan-files").addEventListener("change", (e) => { loadScan(e.target.files); e.target.value = ""; });
   $("problem-file").addEventListener("change", (e) => { if (e.target.files[0]) loadProblem(e.target.files[0]); e.target.value = ""; });
+  $("goto").addEventListener("keydown", (e) => { if (e.key === "Enter") { e.preventDefault(); goTo($("goto").value); } });
   $("undo").addEventListener("click", undo);
   $("redo").addEventListener("click", redo);
   $("new").addEventListener("click", newSession);
@@ -830,13 +848,19 @@ async function start() {
     if ((e.ctrlKey || e.metaKey) && (key === "y" || (key === "z" && e.shiftKey))) { e.preventDefault(); redo(); return; }
     if ((e.ctrlKey || e.metaKey) && key === "z") { e.preventDefault(); undo(); return; }
     if (e.ctrlKey || e.metaKey || e.altKey || !state.photo.size) return;
+    // the photo's keys act where the pointer is over the photo, or when the map has not the focus (Leaflet
+    // zooms and pans the map on the same keys)
+    const overPhoto = lastPointer !== null, inMap = $("map").contains(document.activeElement);
+    if (!overPhoto && inMap) return;
     const step = e.shiftKey ? 1 : 0.1;
     const arrows = {arrowleft: [-step, 0], arrowright: [step, 0], arrowup: [0, -step], arrowdown: [0, step]};
-    if (arrows[key]) { e.preventDefault(); nudge(...arrows[key]); return; }
-    if (key === "+" || key === "=") { e.preventDefault(); zoomAt(...zoomCentre(), 2); }
-    else if (key === "-" || key === "_") { e.preventDefault(); zoomAt(...zoomCentre(), 0.5); }
-    else if (key === "0") { e.preventDefault(); view = {zoom: 1, x: 0, y: 0}; applyView(); }
-  });
+    const photoKey = arrows[key] || ["+", "=", "-", "_", "0"].includes(key);
+    if (photoKey) { e.preventDefault(); e.stopPropagation(); }           // not also the map's
+    if (arrows[key]) nudge(...arrows[key]);
+    else if (key === "+" || key === "=") zoomAt(...zoomCentre(), 2);
+    else if (key === "-" || key === "_") zoomAt(...zoomCentre(), 0.5);
+    else if (key === "0") { view = {zoom: 1, x: 0, y: 0}; applyView(); }
+  }, true);                  // capture: before Leaflet's keyboard handler on the focused map
   window.addEventListener("resize", applyView);
   readControls();
   if (!(await restoreSession())) {
