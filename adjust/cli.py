@@ -232,9 +232,10 @@ def _parser():
                                         "browser; the page solves through the same reader and solver as "
                                         "adjust solve.  Ctrl-C stops it.")
     w.add_argument("--port", type=int, default=8765, help="port on 127.0.0.1 (8765; 0: any free port)")
-    w.add_argument("--tiles", default="https://tile.openstreetmap.org/{z}/{x}/{y}.png", metavar="URL",
+    w.add_argument("--tiles", action="append", metavar="URL",
                    help="map tile URL template ({z}/{x}/{y}; default OpenStreetMap's), or none for no tiles "
-                        "(offline: vector layers and a scanned map with a world file)")
+                        "(offline: vector layers and a scanned map with a world file); given again, each one more "
+                        "basemap of the page's switcher (a satellite or historical map), the first the default")
     w.add_argument("--open", action="store_true", help="open the page in the default web browser")
     w.add_argument("--verbose", action="store_true", help="log each request on stderr (the token hidden)")
     x = commands.add_parser("exif", help="what a photo's EXIF says: orientation, focal length, GPS, direction",
@@ -704,9 +705,10 @@ def _command(args):
             return 0
         if args.command == "serve":
             from adjust.serve import serve
+            from adjust.serve.server import OSM_TILES
             if not 0 <= args.port <= 65535:
                 raise ProblemError(f"--port: expected 0 to 65535, got {args.port}")
-            serve(args.port, args.tiles, open_browser=args.open, verbose=args.verbose)
+            serve(args.port, args.tiles or OSM_TILES, open_browser=args.open, verbose=args.verbose)
             return 0
         if args.command == "exif":
             _exif(args)

@@ -406,3 +406,53 @@ def test_a_photo_s_gps_opens_the_map_there_and_a_pasted_position_places_the_land
         position = browser.execute_script("return JSON.parse(localStorage.getItem('adjust-serve-session'))"
                                           ".state.landmarks[0].map")
     assert position == pytest.approx([11 + 4 / 60 + 34.2 / 3600, 49 + 27 / 60 + 19.4 / 3600], abs=1e-9)
+
+
+def test_the_basemap_switcher_changes_the_tile_server(browser):
+    """adjust serve --tiles A --tiles B: the page draws A's tiles, switched to B it asks B, switched to none it
+    draws no tiles; the Content-Security-Policy lets both through."""
+    import http.server
+    import threading
+    import time
+    seen = {"a": 0, "b": 0}
+
+    def handler(name):
+        class Tiles(http.server.BaseHTTPRequestHandler):
+            def do_GET(self):
+                seen[name] += 1
+                self.send_response(404)
+                self.send_header("Content-Length", "0")
+                self.end_headers()
+
+            def log_message(self, *args):
+                pass
+        return Tiles
+
+    servers = {n: http.server.ThreadingHTTPServer(("127.0.0.1", 0), handler(n)) for n in seen}
+    for s in servers.values():
+        threading.Thread(target=s.serve_forever, daemon=True).start()
+    try:
+        urls = [f"http://127.0.0.1:{servers[n].server_port}/{n}/{{z}}/{{x}}/{{y}}.png" for n in ("a", "b")]
+        with running_server(tiles=urls) as server:
+            browser.get(server.url)
+            wait_for(browser, "return document.body.dataset.ready === 'yes'")
+            wait_for(browser, "return document.querySelectorAll('img.leaflet-tile').length > 0")
+            options = browser.execute_script("return Array.from(document.getElementById('basemap').options)"
+                                             ".map(o => o.textContent)")
+            assert options == [f"127.0.0.1:{servers['a'].server_port}", f"127.0.0.1:{servers['b'].server_port}",
+                               "none"]
+            from selenium.webdriver.support.ui import Select
+            before = dict(seen)
+            Select(browser.find_element("id", "basemap")).select_by_index(1)
+            deadline = time.monotonic() + 20
+            while seen["b"] == before["b"] and time.monotonic() < deadline:
+                time.sleep(0.1)
+            sources = browser.execute_script("return Array.from(document.querySelectorAll('img.leaflet-tile'))"
+                                             ".map(i => i.src)")
+            assert seen["b"] > 0 and sources and all("/b/" in src for src in sources)
+            Select(browser.find_element("id", "basemap")).select_by_visible_text("none")
+            wait_for(browser, "return document.querySelectorAll('img.leaflet-tile').length === 0")
+    finally:
+        for s in servers.values():
+            s.shutdown()
+            s.server_close()

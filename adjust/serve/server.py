@@ -132,6 +132,7 @@ class Handler(BaseHTTPRequestHandler):
             return self._static("index.html", [("Set-Cookie", cookie)])
         if parts.path == "/api/config":
             return self._json(HTTPStatus.OK, {"tiles": self.server.tiles, "attribution": self.server.attribution,
+                                              "basemaps": self.server.basemaps,
                                               "max_photo": MAX_PHOTO, "max_body": MAX_BODY,
                                               "exports": list(api.EXPORTS)})
         if parts.path.startswith("/static/"):
@@ -198,12 +199,16 @@ class Server(ThreadingHTTPServer):
 
     daemon_threads = True
 
-    def __init__(self, port, tiles, attribution, token, verbose=False):
+    def __init__(self, port, tiles, attribution, token, verbose=False, more_tiles=()):
         super().__init__(("127.0.0.1", port), Handler)
         self.token, self.tiles, self.attribution, self.verbose = token, tiles, attribution, verbose
-        origin = _tile_origin(tiles)
+        #: the page's basemap switcher: the tile servers it may use, the first the default ("none" is always there)
+        self.basemaps = [{"name": urlsplit(url).netloc.replace("{s}.", ""), "url": url,
+                          "attribution": attribution if url == tiles else ""}
+                         for url in ([tiles] if tiles else []) + [u for u in more_tiles if u != tiles]]
+        origins = " ".join(dict.fromkeys(_tile_origin(b["url"]) for b in self.basemaps))
         self.policy = ("default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; "
-                       f"img-src 'self' data: blob:{' ' + origin if origin else ''}; connect-src 'self'; "
+                       f"img-src 'self' data: blob:{' ' + origins if origins else ''}; connect-src 'self'; "
                        "frame-ancestors 'none'; base-uri 'none'; form-action 'none'")
 
     @property
@@ -215,14 +220,18 @@ class Server(ThreadingHTTPServer):
 def make_server(port=8765, tiles=OSM_TILES, attribution=None, token=None, verbose=False):
     """A :class:`Server` bound to 127.0.0.1:``port`` (0: any free port), not yet serving.
 
-    ``tiles``: a Leaflet URL template, or None for no tiles (offline: vector layers and a scanned map).
+    ``tiles``: a Leaflet URL template, or None for no tiles (offline: vector layers and a scanned map); or a
+    list of them, the first the default, all in the page's basemap switcher (a satellite or historical map).
     """
-    if tiles is not None and tiles.lower() == "none":
-        tiles = None
+    urls = [tiles] if tiles is None or isinstance(tiles, str) else list(tiles)
+    urls = [u for u in urls if u is not None and u.lower() != "none"]
+    for url in urls:
+        _tile_origin(url)                       # an URL that is no http(s) template is refused before listening
+    first = urls[0] if urls else None
     if attribution is None:
-        attribution = OSM_ATTRIBUTION if tiles == OSM_TILES else ""
+        attribution = OSM_ATTRIBUTION if first == OSM_TILES else ""
     try:
-        return Server(port, tiles, attribution, token or secrets.token_urlsafe(32), verbose)
+        return Server(port, first, attribution, token or secrets.token_urlsafe(32), verbose, urls[1:])
     except OSError as exc:
         raise ProblemError(f"--port {port}: cannot listen on 127.0.0.1 ({exc.strerror})") from None
 

@@ -406,9 +406,7 @@ function makeMap() {
   if (plane) map.setView([0, 0], -3);
   else {
     map.setView([20, 0], 2);                   // the world, until a layer, a photo's GPS or a problem says where
-    // a tile server (OpenStreetMap's) wants a Referer; the page's origin alone, never its URL (the token)
-    if (config.tiles) L.tileLayer(config.tiles, {maxZoom: 19, attribution: config.attribution,
-                                                 referrerPolicy: "strict-origin-when-cross-origin"}).addTo(map);
+    showBasemap();
   }
   L.control.scale({imperial: false}).addTo(map);
   map.on("click", (e) => setMapPosition(toMap(e.latlng)));
@@ -417,6 +415,30 @@ function makeMap() {
   exifLayer = L.layerGroup().addTo(map);
   drawExif();
   window.adjustMap = map;
+}
+
+// The basemaps adjust serve was given (--tiles, the first the default) and none; the scanned map is an overlay.
+let tileLayer = null;
+function basemaps() {
+  return config.basemaps || (config.tiles ? [{name: "tiles", url: config.tiles, attribution: config.attribution}] : []);
+}
+
+function fillBasemaps() {
+  const select = $("basemap");
+  select.replaceChildren();
+  for (const [i, b] of basemaps().entries()) select.add(new Option(b.name, String(i)));
+  select.add(new Option("none", "none"));
+  select.value = basemaps().length ? "0" : "none";
+}
+
+function showBasemap() {
+  if (tileLayer) { tileLayer.remove(); tileLayer = null; }
+  const chosen = basemaps()[Number($("basemap").value)];
+  if (!map || state.frame !== "lonlat" || !chosen) return;
+  // a tile server (OpenStreetMap's) wants a Referer; the page's origin alone, never its URL (the token)
+  tileLayer = L.tileLayer(chosen.url, {maxZoom: 19, attribution: chosen.attribution,
+                                       referrerPolicy: "strict-origin-when-cross-origin"}).addTo(map);
+  tileLayer.bringToBack();
 }
 
 function toMap(latlng) {       // [x, y] or [lon, lat]: Leaflet's lng is x (L.CRS.Simple) or lon
@@ -807,8 +829,10 @@ async function start() {
     const response = await fetch("/api/config", {headers: {"X-Adjust-Token": TOKEN}});
     config = await response.json();
   } catch (e) { status("cannot reach adjust serve", "error"); }
+  fillBasemaps();
   writeControls();
   makeMap();
+  $("basemap").addEventListener("change", showBasemap);
   $("photo").addEventListener("click", onPhotoClick);
   const panel = $("photo-panel");
   panel.addEventListener("wheel", (e) => {
