@@ -327,20 +327,30 @@ def test_pairing_the_real_nurnberg_photo_at_full_zoom_and_a_reload_keeps_the_ses
     np.testing.assert_allclose(station["cov"], cli[sid]["cov"], rtol=1e-9)
 
 
+def open_nurnberg(driver, server, when_asked=lambda: None):
+    """A fresh page opens examples/nurnberg/nurnberg.toml, which asks for its photo (``when_asked`` then checks
+    the page), and is given it; returns when the problem uses the photo's EXIF."""
+    folder = ROOT / "examples" / "nurnberg"
+    driver.get(server.url)
+    wait_for(driver, "return document.body.dataset.ready === 'yes'")
+    choose_file(driver, "problem-file", folder / "nurnberg.toml")
+    wait_for(driver, "return document.getElementById('status').textContent.includes('choose the photo nurnberg.jpg')")
+    when_asked()
+    choose_file(driver, "photo-file", folder / "nurnberg.jpg")
+    wait_for(driver, "return document.getElementById('exif-line').textContent.includes('used by the problem')")
+
+
 def test_a_problem_naming_its_photo_opens_asks_for_the_photo_and_solves_as_the_cli(browser, tmp_path):
     """examples/nurnberg/nurnberg.toml (exif = "nurnberg.jpg") opened on the page: the page asks for the photo;
     chosen, its EXIF (read by the server from its first MiB) is shown and used, the GPS and its direction are
     drawn on the map, and the page's station equals adjust solve of the file beside the photo."""
     folder = ROOT / "examples" / "nurnberg"
-    with running_server() as server:
-        browser.get(server.url)
-        wait_for(browser, "return document.body.dataset.ready === 'yes'")
-        choose_file(browser, "problem-file", folder / "nurnberg.toml")
-        wait_for(browser, "return document.getElementById('status').textContent.includes('choose the photo nurnberg.jpg')")
+
+    def asked():
         assert len(browser.find_elements("css selector", "#landmarks tbody tr")) == 6
         assert browser.find_element("id", "exif-line").text.startswith("the problem names the photo nurnberg.jpg")
-        choose_file(browser, "photo-file", folder / "nurnberg.jpg")
-        wait_for(browser, "return document.getElementById('exif-line').textContent.includes('used by the problem')")
+    with running_server() as server:
+        open_nurnberg(browser, server, asked)
         line = browser.find_element("id", "exif-line").text
         assert "4032 × 3024 px" in line and "GPS 49.457561, 11.077008" in line and "direction 206.0° T" in line
         assert browser.execute_script("return document.querySelectorAll('path.exif-gps, path.exif-direction').length") == 2
@@ -456,3 +466,37 @@ def test_the_basemap_switcher_changes_the_tile_server(browser):
         for s in servers.values():
             s.shutdown()
             s.server_close()
+
+
+def test_a_session_file_moves_the_whole_work_to_a_fresh_page(browser, tmp_path):
+    """The Nürnberg problem with its photo, exported as a session (the page, the photo, the undo steps); on a page
+    of a new server (another origin: nothing in its storage) the session file restores the pairs, the photo and
+    its EXIF, and solves to the same station."""
+    browser.execute_cdp_cmd("Browser.setDownloadBehavior", {"behavior": "allow", "downloadPath": str(tmp_path)})
+    from selenium.webdriver.support.ui import Select
+    with running_server() as server:
+        open_nurnberg(browser, server)
+        browser.find_element("id", "solve").click()
+        wait_for(browser, "return document.body.dataset.solved === 'yes'")
+        first = browser.execute_script("return window.adjustSolved")["result"]["stations"]["photographer"]
+        Select(browser.find_element("id", "export-kind")).select_by_value("session")
+        browser.find_element("id", "export").click()
+        wait_for(browser, "return document.getElementById('status').textContent.startsWith('exported page.session.json')")
+    import time
+    deadline = time.monotonic() + 30
+    while not (tmp_path / "page.session.json").exists() and time.monotonic() < deadline:
+        time.sleep(0.1)
+    session = json.loads((tmp_path / "page.session.json").read_text())
+    assert session["format"] == "adjust-serve-session" and session["photo"]["data"].startswith("data:image/jpeg;base64,")
+    with running_server() as server:            # a new port: a new origin, an empty storage
+        browser.get(server.url)
+        wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        assert len(browser.find_elements("css selector", "#landmarks tbody tr")) == 0
+        choose_file(browser, "problem-file", tmp_path / "page.session.json")
+        wait_for(browser, "return document.getElementById('photo').naturalWidth === 4032")
+        wait_for(browser, "return document.getElementById('status').textContent.includes('restored')")
+        assert len(browser.find_elements("css selector", "#landmarks tbody tr:not(.pending)")) == 6
+        browser.find_element("id", "solve").click()
+        wait_for(browser, "return document.body.dataset.solved === 'yes'")
+        again = browser.execute_script("return window.adjustSolved")["result"]["stations"]["photographer"]
+    np.testing.assert_allclose(again["xy"], first["xy"], rtol=0, atol=1e-9)

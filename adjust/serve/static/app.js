@@ -786,25 +786,71 @@ function showCaveats(stations) {
   list.hidden = list.children.length === 0;
 }
 
+// A session file holds everything a reload restores — the page's state, the photo's view, the undo steps and
+// the photo itself (as a data URL) — so that the work moves to another browser or machine.
+const SESSION_FORMAT = "adjust-serve-session";
+
+function download(blob, name) {
+  const link = document.createElement("a");
+  link.href = URL.createObjectURL(blob);
+  link.download = name;
+  link.click();
+}
+
+async function exportSession() {
+  const blob = await photoStore("get");
+  const photo = blob ? {type: blob.type, data: await new Promise((resolve) => {
+    const reader = new FileReader();
+    reader.onload = () => resolve(reader.result);
+    reader.readAsDataURL(blob);
+  })} : null;
+  const session = {format: SESSION_FORMAT, version: 1, saved: new Date().toISOString(), state, view, lastPick,
+                   history: history.slice(-KEPT_STEPS), future: future.slice(-KEPT_STEPS), photo};
+  download(new Blob([JSON.stringify(session)], {type: "application/json"}), "page.session.json");
+  status("exported page.session.json: the page, the photo and the undo steps (problem… reads it back)", "ok");
+}
+
+async function loadSession(session, name) {
+  if (session.version !== 1 || typeof session.state !== "object") throw new Error(`${name}: not a session of this page`);
+  let blob = null;
+  if (session.photo) {              // a data URL, decoded here (the page's connect-src allows no data: fetch)
+    const [head, data] = String(session.photo.data).split(",", 2);
+    if (!/^data:[^;]*;base64$/.test(head || "") || !data) throw new Error(`${name}: its photo is no data URL`);
+    const binary = atob(data), bytes = new Uint8Array(binary.length);
+    for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
+    blob = new Blob([bytes], {type: session.photo.type || "image/jpeg"});
+  }
+  if (blob) await photoStore("put", blob);
+  else await photoStore("clear");
+  localStorage.setItem(SESSION_KEY, JSON.stringify({...session, format: undefined, photo: undefined}));
+  await restoreSession();
+  status(`${name}: the session of ${String(session.saved).replace("T", " ").slice(0, 19)} UTC restored: ` +
+         `${state.landmarks.length} landmark(s)${blob ? ", the photo" : ""}`, "ok");
+}
+
 async function exportFile() {
   readControls();
   const kind = $("export-kind").value;
+  if (kind === "session") { await exportSession(); return; }
   try {
     const response = await fetch(`/api/export/${kind}`, {method: "POST", body: JSON.stringify(state),
       headers: {"Content-Type": "application/json", "X-Adjust-Token": TOKEN}});
     if (!response.ok) throw new Error((await response.json()).error);
     const name = /filename="([^"]+)"/.exec(response.headers.get("Content-Disposition") || "")?.[1] || "adjust";
-    const link = document.createElement("a");
-    link.href = URL.createObjectURL(await response.blob());
-    link.download = name;
-    link.click();
+    download(await response.blob(), name);
     status(`exported ${name}`, "ok");
   } catch (e) { status(e.message, "error"); }
 }
 
 async function loadProblem(file) {
   try {
-    const out = await api("/api/load", {name: file.name, text: await file.text()});
+    const text = await file.text();
+    if (file.name.endsWith(".json") && text.includes(SESSION_FORMAT)) {
+      let session = null;
+      try { session = JSON.parse(text); } catch (e) { session = null; }
+      if (session && session.format === SESSION_FORMAT) { await loadSession(session, file.name); return; }
+    }
+    const out = await api("/api/load", {name: file.name, text});
     snapshot();
     const size = state.photo.size;
     Object.assign(state, out.page);
