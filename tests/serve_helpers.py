@@ -55,5 +55,5 @@ def example_page(path=EXAMPLE, frame="plane"):
                       "station_name": next((st.get("name", "") for st in data.get("stations", [])
                                             if st["id"] == photo["station"]), "")},
             "landmarks": [{"id": lm["id"], "name": lm["name"], "map": lm[key], "sigma": lm["sigma"], "z": None,
-                           "sigma_z": None, "pick": None, "u": photo["u"][lm["id"]], "v": None}
-                          for lm in data["landmarks"]]}
+                           "sigma_z": None, "pick": None, "u": photo["u"][lm["id"]], "v": None, "photos": {}}
+                          for lm in data["landmarks"]], "others": []}

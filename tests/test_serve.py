@@ -343,3 +343,24 @@ def test_a_frame_photo_with_heights_loads_and_solves_on_the_page_as_the_cli_solv
     status, _, body = request(server, "POST", "/api/problem", body=clicked)
     out = json.loads(body)
     assert out["error"] is None and out["toml"].split("\n", 1)[1] == solved["toml"].split("\n", 1)[1]
+
+
+def test_two_photos_of_one_station_load_and_solve_on_the_page_as_the_cli_solves_them(server, repo_root):
+    """examples/two_photos_one_station.toml: the first photo shown, the second among the page's others with each
+    landmark's u on it; the page's station is the CLI's, and the file it writes has both photos again."""
+    folder = repo_root / "examples"
+    text = (folder / "two_photos_one_station.toml").read_text()
+    status, _, body = request(server, "POST", "/api/load", body={"name": "two.toml", "text": text})
+    assert status == 200, body
+    page = json.loads(body)["page"]
+    assert len(page["others"]) == 1 and page["others"][0]["station"] == page["photo"]["station"]
+    second = page["others"][0]["id"]
+    assert any(second in lm["photos"] for lm in page["landmarks"])
+    status, _, body = request(server, "POST", "/api/solve", body=page)
+    assert status == 200, body
+    solved = json.loads(body)
+    assert solved["toml"].count("[[photos]]") == 2
+    (sid, station), = solved["result"]["stations"].items()
+    cli = _cli_stations(folder, "two_photos_one_station.toml")[sid]
+    np.testing.assert_allclose(station["xy"], cli["xy"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(station["cov"], cli["cov"], rtol=1e-9)

@@ -500,3 +500,71 @@ def test_a_session_file_moves_the_whole_work_to_a_fresh_page(browser, tmp_path):
         wait_for(browser, "return document.body.dataset.solved === 'yes'")
         again = browser.execute_script("return window.adjustSolved")["result"]["stations"]["photographer"]
     np.testing.assert_allclose(again["xy"], first["xy"], rtol=0, atol=1e-9)
+
+
+def click_when_settled(driver, selector, tries=20):
+    """Click the element of ``selector``, found anew while the page redraws it (each answer of the server redraws
+    the table)."""
+    import time
+    from selenium.common.exceptions import StaleElementReferenceException
+    for _ in range(tries):
+        try:
+            driver.find_element("css selector", selector).click()
+            return
+        except StaleElementReferenceException:
+            time.sleep(0.1)
+    raise AssertionError(f"{selector} kept being redrawn")
+
+
+def test_two_photos_of_one_station_on_the_page(browser, tmp_path):
+    """examples/two_photos_one_station.toml: the page lists both photos; switched to the second, the table shows
+    the landmarks' u on it; a landmark placed on the second photo by a click keeps its u on the first; solved,
+    the station is the CLI's."""
+    from PIL import Image
+    from selenium.webdriver.support.ui import Select
+    folder = EXAMPLE.parent
+    data = tomllib.loads((folder / "two_photos_one_station.toml").read_text(encoding="utf-8"))
+    first, second = data["photos"]
+    with running_server() as server:
+        browser.get(server.url)
+        wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        choose_file(browser, "problem-file", folder / "two_photos_one_station.toml")
+        wait_for(browser, "return document.getElementById('status').textContent.includes('12 landmark(s) loaded')")
+        assert browser.execute_script("return document.getElementById('photo-select').options.length") == 2
+        read_u = ("return Object.fromEntries(Array.from(document.querySelectorAll('#landmarks tbody tr'))"
+                  ".map(r => [r.dataset.id, r.querySelector('[name=u]').value]))")
+        shown = browser.execute_script(read_u)
+        assert {k: float(v) for k, v in shown.items() if v} == first["u"]
+        Select(browser.find_element("id", "photo-select")).select_by_value(second["id"])
+        wait_for(browser, f"return document.getElementById('status').textContent.startsWith('photo {second['id']}')")
+        shown = browser.execute_script(read_u)
+        assert {k: float(v) for k, v in shown.items() if v} == second["u"]
+        # an image for the second photo, and one landmark it did not see placed on it by a click
+        unseen = next(k for k in first["u"] if k not in second["u"])
+        width = int(max(second["u"].values()) + 200)
+        Image.new("RGB", (width, 600), (150, 170, 190)).save(tmp_path / "second.png")
+        choose_file(browser, "photo-file", tmp_path / "second.png")
+        wait_for(browser, f"return document.getElementById('photo').naturalWidth === {width}")
+        click_when_settled(browser, f"#landmarks tr[data-id='{unseen}'] button.place")   # the table redraws
+        x, y = photo_screen_point(browser, 100.0, 300.0)
+        viewport_click(browser, x, y)
+        wait_for(browser, f"return document.getElementById('status').textContent.startsWith('{unseen} placed')")
+        u = float(browser.execute_script(f"return document.querySelector(\"#landmarks tr[data-id='{unseen}'] "
+                                         f"[name=u]\").value"))
+        assert abs(u - 100.0) <= 1.0
+        Select(browser.find_element("id", "photo-select")).select_by_value(first["id"])
+        wait_for(browser, f"return document.getElementById('status').textContent.startsWith('photo {first['id']}')")
+        assert float(browser.execute_script(read_u)[unseen]) == first["u"][unseen]      # its u on the first kept
+        browser.find_element("id", "undo").click()          # the switch back undone: the second photo again
+        wait_for(browser, f"return document.getElementById('photo-select').value === '{second['id']}'")
+        browser.find_element("id", "undo").click()          # and the placing click
+        wait_for(browser, f"return document.querySelector(\"#landmarks tr[data-id='{unseen}'] [name=u]\").value === ''")
+        browser.find_element("id", "solve").click()
+        wait_for(browser, "return document.body.dataset.solved === 'yes'")
+        page = browser.execute_script("return window.adjustSolved")
+    assert page["toml"].count("[[photos]]") == 2
+    run = subprocess.run([sys.executable, "-m", "adjust.cli", "solve", str(folder / "two_photos_one_station.toml"),
+                          "--json", "-"], capture_output=True, text=True, check=True)
+    cli = json.loads(run.stdout)["stations"]
+    (sid, station), = page["result"]["stations"].items()
+    np.testing.assert_allclose(station["xy"], cli[sid]["xy"], rtol=0, atol=1e-9)

@@ -1,15 +1,20 @@
 """The page's problem ↔ the problem file: what ``adjust serve`` solves is the TOML it exports.
 
-The page holds one photo — a 1-D one (docs/conventions.md: u only) or a frame photo (u, v and the
-landmarks' heights) — and its landmarks::
+The page holds one or more photos — 1-D ones (docs/conventions.md: u only) or frame photos (u, v and the
+landmarks' heights) — and their landmarks::
 
     {"title": "…", "sigma0": 1.0, "frame": "plane" | "lonlat",
      "photo": {"id": "photo1", "station": "station", "station_name": "…",
                "camera": "projective" | "calibrated" | "frame", "focal": c, "u0": u0, "v0": v0, "sigma": 2.0,
                "size": [W, H], "horizon": [[col, row], [col, row]], "distortion": false, "earth_curvature": true,
                "exif": {"name": "photo.jpg", "info": {…ExifInfo.to_dict()…}} or null},
+     "others": [{…another photo, as "photo"…}, …],
      "landmarks": [{"id": "A", "name": "…", "map": [x, y] or [lon, lat], "sigma": 3.0, "z": z, "sigma_z": σ,
-                    "pick": [col, row] or null, "u": u or null, "v": v or null}, …]}
+                    "pick": [col, row] or null, "u": u or null, "v": v or null,
+                    "photos": {"<id of another photo>": {"pick": …, "u": …, "v": …}}}, …]}
+
+``photo`` is the photo shown (the landmark's ``pick``, ``u``, ``v`` are on it), ``others`` the session's other
+photos (the landmark's values on them under ``photos``): two photos of one station share its ``station`` id.
 
 A landmark's ``u`` is its click's abscissa in the photo levelled on the horizon
 (:func:`adjust.output.pick.level_u`, the same as ``adjust pick``), or the ``u`` typed or loaded
@@ -101,37 +106,35 @@ def problem_data(page):
     frame = page.get("frame", "plane")
     if frame not in FRAMES:
         _fail("frame", f"expected one of {', '.join(FRAMES)}, got {frame!r}"[:200])
-    photo = _table(page.get("photo", {}), "photo")
-    camera = photo.get("camera", "projective")
-    if camera not in CAMERAS:
-        _fail("photo.camera", f"expected one of {', '.join(CAMERAS)}, got {camera!r}"[:200])
+    others = page.get("others", [])
+    if not isinstance(others, list):
+        _fail("others", "expected a list of photos")
+    photos = [(_table(page.get("photo", {}), "photo"), "photo")] + [
+        (_table(o, f"others[{k}]"), f"others[{k}]") for k, o in enumerate(others)]
+    ids = [_text(photo.get("id"), f"{where}.id", "photo1") for photo, where in photos]
+    if len(set(ids)) != len(ids):
+        _fail("photos", f"two photos are called {next(i for i in ids if ids.count(i) > 1)!r}")
     landmarks = page.get("landmarks", [])
     if not isinstance(landmarks, list):
         _fail("landmarks", "expected a list")
-    horizon = photo.get("horizon")
-    horizon = LEVEL if horizon is None else [_pair(p, f"photo.horizon[{i}]") for i, p in enumerate(_list(horizon))]
-    if len(horizon) != 2 or horizon[0] == horizon[1]:
-        _fail("photo.horizon", "expected two distinct points")
-    framed = camera == "frame"
-    picks, u, v, left_out, entries = {}, {}, {}, [], []
+    entries, seen, left_out, tilts = [], [{} for _ in photos], [], []
     for i, entry in enumerate(landmarks):
         where = f"landmarks[{i}]"
         entry = _table(entry, where)
         ident = _text(entry.get("id"), f"{where}.id")
-        if entry.get("pick") is not None:
-            picks[ident] = _pair(entry["pick"], f"{where}.pick")
-        elif entry.get("u") is not None and (not framed or entry.get("v") is not None):
-            u[ident] = _number(entry["u"], f"{where}.u")
-            if framed:
-                v[ident] = _number(entry["v"], f"{where}.v")
-        missing = ("map position" if entry.get("map") is None else "u and v on the photo" if framed
-                   else "u on the photo") if entry.get("map") is None or ident not in picks and ident not in u \
-            else "height z" if framed and entry.get("z") is None else None
+        per_photo = _table(entry.get("photos") or {}, f"{where}.photos")
+        values = [entry] + [_table(per_photo.get(pid) or {}, f"{where}.photos.{pid}") for pid in ids[1:]]
+        observed = [k for k, (photo, _) in enumerate(photos) if _observed(values[k], photo)]
+        framed = any(photos[k][0].get("camera") == "frame" for k in observed)
+        missing = "map position" if entry.get("map") is None else \
+            ("u on the photo" if len(photos) == 1 and photos[0][0].get("camera", "projective") != "frame" else
+             "u and v on the photo" if len(photos) == 1 else "observation on any photo") if not observed else \
+            "height z" if framed and entry.get("z") is None else None
         if missing:
             left_out.append(f"{ident}: no {missing}")
-            for table in (picks, u, v):
-                table.pop(ident, None)
             continue
+        for k in observed:
+            seen[k][ident] = (values[k], f"{where}" if k == 0 else f"{where}.photos.{ids[k]}")
         landmark = {"id": ident}
         if entry.get("name"):
             landmark["name"] = _text(entry["name"], f"{where}.name")
@@ -142,52 +145,84 @@ def problem_data(page):
             if entry.get("sigma_z") is not None:
                 landmark["sigma_z"] = _number(entry["sigma_z"], f"{where}.sigma_z", positive=True)
         entries.append(landmark)
-    tilt = 0.0
-    if picks and framed:
-        size = photo.get("size")
-        if size is None:
-            _fail("photo.size", "the photo's width and height are needed for v = H − row")
-        height = _pair(size, "photo.size")[1]
-        for ident, (column, row) in picks.items():
-            u[ident], v[ident] = round(column, 3), round(height - row, 3)
-    elif picks:
-        size = photo.get("size")
-        if size is None:
-            _fail("photo.size", "the photo's width and height are needed to level its clicks")
-        size = _pair(size, "photo.size")
-        values, tilt = level_u(list(picks.values()), horizon, size)
-        u.update({ident: round(float(v), 3) for ident, v in zip(picks, values)})
-    order = [e["id"] for e in entries]
     data = {"title": _text(page.get("title"), "title", "adjust serve"),
             "sigma0": _number(page.get("sigma0", 1.0), "sigma0", positive=True),
             "landmarks": entries}
-    photo_out = {"id": _text(photo.get("id"), "photo.id", "photo1"),
-                 "station": _text(photo.get("station"), "photo.station", "station"),
-                 "camera": camera, "sigma": _number(photo.get("sigma", 1.0), "photo.sigma", positive=True)}
+    out, stations = [], {}
+    for (photo, where), pid, observations in zip(photos, ids, seen):
+        photo_out, tilt = _photo_entry(photo, where, pid, observations)
+        tilts.append(tilt)
+        if photo_out["u"] or where == "photo":
+            out.append(photo_out)
+        if photo.get("station_name"):
+            stations[photo_out["station"]] = _text(photo["station_name"], f"{where}.station_name")
+    if stations:
+        data["stations"] = [{"id": sid, "name": name} for sid, name in stations.items()]
+    data["photos"] = out
+    return data, tilts[0], left_out
+
+
+def _observed(values, photo):
+    """Whether a landmark's values on a photo (its click, or typed u — and v on a frame photo) observe it."""
+    if values.get("pick") is not None:
+        return True
+    return values.get("u") is not None and (photo.get("camera") != "frame" or values.get("v") is not None)
+
+
+def _photo_entry(photo, where, pid, observations):
+    """A photo of the problem file from the page's photo and its landmarks' values, with the horizon's tilt."""
+    camera = photo.get("camera", "projective")
+    if camera not in CAMERAS:
+        _fail(f"{where}.camera", f"expected one of {', '.join(CAMERAS)}, got {camera!r}"[:200])
+    framed = camera == "frame"
+    horizon = photo.get("horizon")
+    horizon = LEVEL if horizon is None else [_pair(p, f"{where}.horizon[{i}]") for i, p in enumerate(_list(horizon))]
+    if len(horizon) != 2 or horizon[0] == horizon[1]:
+        _fail(f"{where}.horizon", "expected two distinct points")
+    picks, u, v = {}, {}, {}
+    for ident, (values, at) in observations.items():
+        if values.get("pick") is not None:
+            picks[ident] = _pair(values["pick"], f"{at}.pick")
+        else:
+            u[ident] = _number(values["u"], f"{at}.u")
+            if framed:
+                v[ident] = _number(values["v"], f"{at}.v")
+    tilt = 0.0
+    if picks:
+        size = photo.get("size")
+        if size is None:
+            _fail(f"{where}.size", "the photo's width and height are needed for v = H − row" if framed else
+                  "the photo's width and height are needed to level its clicks")
+        size = _pair(size, f"{where}.size")
+        if framed:
+            for ident, (column, row) in picks.items():
+                u[ident], v[ident] = round(column, 3), round(size[1] - row, 3)
+        else:
+            values, tilt = level_u(list(picks.values()), horizon, size)
+            u.update({ident: round(float(value), 3) for ident, value in zip(picks, values)})
+    photo_out = {"id": pid, "station": _text(photo.get("station"), f"{where}.station", "station"),
+                 "camera": camera, "sigma": _number(photo.get("sigma", 1.0), f"{where}.sigma", positive=True)}
     exif = photo.get("exif")
     if exif is not None:
-        photo_out["exif"] = _text(_table(exif, "photo.exif").get("name"), "photo.exif.name")
+        photo_out["exif"] = _text(_table(exif, f"{where}.exif").get("name"), f"{where}.exif.name")
     given = [k for k in ("focal", "u0", "v0") if photo.get(k) is not None]
     if camera == "calibrated" and (exif is None or given):
-        photo_out["focal"] = _number(photo.get("focal"), "photo.focal", positive=True)
-        photo_out["u0"] = _number(photo.get("u0"), "photo.u0")
+        photo_out["focal"] = _number(photo.get("focal"), f"{where}.focal", positive=True)
+        photo_out["u0"] = _number(photo.get("u0"), f"{where}.u0")
     if framed and given:
         for key in ("focal", "u0", "v0"):      # all three (a calibrated frame camera) or none
-            photo_out[key] = _number(photo.get(key), f"photo.{key}", positive=key == "focal")
+            photo_out[key] = _number(photo.get(key), f"{where}.{key}", positive=key == "focal")
     if framed:
         for key in ("distortion", "earth_curvature"):
             if key in photo and photo[key] is not None:
                 if not isinstance(photo[key], bool):
-                    _fail(f"photo.{key}", f"expected true or false, got {photo[key]!r}"[:200])
+                    _fail(f"{where}.{key}", f"expected true or false, got {photo[key]!r}"[:200])
                 photo_out[key] = photo[key]
+    order = list(observations)
     photo_out["u"] = {ident: u[ident] for ident in order}
     if framed:
         photo_out["v"] = {ident: v[ident] for ident in order}
-    if photo.get("station_name"):
-        data["stations"] = [{"id": photo_out["station"],
-                             "name": _text(photo["station_name"], "photo.station_name")}]
-    data["photos"] = [photo_out]
-    return data, tilt, left_out
+    return photo_out, tilt
 
 
 def _list(value):
@@ -207,14 +242,19 @@ def problem_text(data, tilt_deg=0.0):
 
 
 def problem_images(page):
-    """``{name: ExifInfo}`` of the photo the page names in ``exif`` (its EXIF as the server read it from the
-    photo the user chose), for :func:`adjust.problem.file.loads`; empty when it names none or not yet read."""
+    """``{name: ExifInfo}`` of the photos the page names in ``exif`` (their EXIF as the server read it from the
+    photos the user chose), for :func:`adjust.problem.file.loads`; empty when none names one or none is read yet."""
     from adjust.problem.exif import ExifInfo
-    photo = page.get("photo") if isinstance(page, dict) else None
-    exif = photo.get("exif") if isinstance(photo, dict) else None
-    if not isinstance(exif, dict) or exif.get("info") is None:
+    if not isinstance(page, dict):
         return {}
-    return {_text(exif.get("name"), "photo.exif.name"): ExifInfo.from_dict(exif["info"], "photo.exif.info")}
+    others = page.get("others") if isinstance(page.get("others"), list) else []
+    images = {}
+    for k, photo in enumerate([page.get("photo")] + others):
+        exif = photo.get("exif") if isinstance(photo, dict) else None
+        if isinstance(exif, dict) and exif.get("info") is not None:
+            where = "photo" if k == 0 else f"others[{k - 1}]"
+            images[_text(exif.get("name"), f"{where}.exif.name")] = ExifInfo.from_dict(exif["info"], f"{where}.exif.info")
+    return images
 
 
 def read_page(page):
@@ -236,7 +276,7 @@ def page_from_file(text, name):
     kind = "json" if name.lower().endswith(".json") else "toml"
     data = parse(text, name, kind)
     photos = data.get("photos", [])
-    if not (isinstance(photos, list) and len(photos) == 1 and isinstance(photos[0], dict) and "exif" in photos[0]):
+    if not (isinstance(photos, list) and any(isinstance(ph, dict) and "exif" in ph for ph in photos)):
         loads(text, name, kind, files=False)          # with exif: read once the page has the photo
 
     def refuse(where, what):
@@ -245,33 +285,44 @@ def page_from_file(text, name):
     for key in data:
         if key not in ("title", "sigma0", "landmarks", "photos", "stations"):
             refuse(key, "problems of landmarks and one photo (no crs, survey or correlated landmarks)")
-    if len(photos) != 1 or photos[0].get("camera", "projective") not in CAMERAS or "cov" in photos[0]:
-        refuse("photos", "one projective, calibrated or frame photo with one σ")
-    photo = photos[0]
-    for key in photo:
-        if key not in PHOTO_FIELDS:
-            refuse(f"photos[0].{key}", f"photos with {', '.join(PHOTO_FIELDS)}")
+    if not photos or any(not isinstance(ph, dict) or ph.get("camera", "projective") not in CAMERAS or "cov" in ph
+                         for ph in photos):
+        refuse("photos", "projective, calibrated or frame photos, each with one σ")
+    for k, photo in enumerate(photos):
+        for key in photo:
+            if key not in PHOTO_FIELDS:
+                refuse(f"photos[{k}].{key}", f"photos with {', '.join(PHOTO_FIELDS)}")
     geographic = any("lonlat" in lm or "latlon" in lm for lm in data.get("landmarks", []))
-    framed = photo.get("camera") == "frame"
+    pages = [_page_photo(photo, data) for photo in photos]
     landmarks = []
     for i, lm in enumerate(data.get("landmarks", [])):
         if "cov" in lm or lm.get("fixed") or set(lm) & {"z0", "cov_z"}:
             refuse(f"landmarks[{i}]", "landmarks with an isotropic σ and a height z (with sigma_z)")
         position = lm.get("lonlat") or (lm["latlon"][::-1] if "latlon" in lm else lm.get("xy"))
+        values = [_landmark_values(photo, lm["id"]) for photo in photos]
         landmarks.append({"id": lm["id"], "name": lm.get("name", ""), "map": list(position),
                           "sigma": lm.get("sigma", 1.0), "z": lm.get("z"), "sigma_z": lm.get("sigma_z"),
-                          "pick": None, "u": photo["u"].get(lm["id"]),
-                          "v": photo.get("v", {}).get(lm["id"]) if framed else None})
-    station = photo.get("station", photo["id"])
+                          **values[0], "photos": {photo["id"]: v for photo, v in zip(photos[1:], values[1:])
+                                                   if v["u"] is not None}})
     return {"title": data.get("title", ""), "sigma0": data.get("sigma0", 1.0),
-            "frame": "lonlat" if geographic else "plane",
-            "photo": {"id": photo["id"], "station": station,
-                      "station_name": next((st.get("name", "") for st in data.get("stations", [])
-                                            if st.get("id") == station), ""),
-                      "camera": photo.get("camera", "projective"), "focal": photo.get("focal"),
-                      "u0": photo.get("u0"), "v0": photo.get("v0"), "sigma": photo.get("sigma", 1.0),
-                      "distortion": photo.get("distortion") if framed else None,
-                      "earth_curvature": photo.get("earth_curvature") if framed else None,
-                      "size": None, "horizon": None,
-                      "exif": {"name": photo["exif"], "info": None} if "exif" in photo else None},
+            "frame": "lonlat" if geographic else "plane", "photo": pages[0], "others": pages[1:],
             "landmarks": landmarks}
+
+
+def _landmark_values(photo, ident):
+    """A landmark's values on one photo of a file: its typed u (and v), no click."""
+    framed = photo.get("camera") == "frame"
+    return {"pick": None, "u": photo["u"].get(ident), "v": photo.get("v", {}).get(ident) if framed else None}
+
+
+def _page_photo(photo, data):
+    """The page's photo of a file's photo."""
+    framed = photo.get("camera") == "frame"
+    station = photo.get("station", photo["id"])
+    return {"id": photo["id"], "station": station,
+            "station_name": next((st.get("name", "") for st in data.get("stations", []) if st.get("id") == station), ""),
+            "camera": photo.get("camera", "projective"), "focal": photo.get("focal"),
+            "u0": photo.get("u0"), "v0": photo.get("v0"), "sigma": photo.get("sigma", 1.0),
+            "distortion": photo.get("distortion") if framed else None,
+            "earth_curvature": photo.get("earth_curvature") if framed else None, "size": None, "horizon": None,
+            "exif": {"name": photo["exif"], "info": None} if "exif" in photo else None}

@@ -10,6 +10,7 @@ const state = {
   title: "", sigma0: 1.0, frame: "lonlat",
   photo: {id: "photo1", station: "station", camera: "projective", focal: null, u0: null, v0: null, sigma: 2.0,
           size: null, horizon: null, exif: null},
+  others: [],                  // the session's other photos (docs/usage.md: several photos, one station or more)
   landmarks: [],
 };
 let config = {tiles: null, attribution: "", max_photo: 50 * 1024 * 1024};
@@ -58,8 +59,11 @@ function travel(from, to, word) {
   // undo (history → future) and redo (future → history): the state moves one step, the other way recorded
   if (!from.length) { status(`nothing to ${word}`); return; }
   to.push(JSON.stringify(state));
+  const shown = state.photo.id;
   Object.assign(state, JSON.parse(from.pop()));
   solved = null;
+  writeControls();                            // the controls, the photo list: of the state now
+  if (state.photo.id !== shown) showPhotoImage();
   setMode(pendingLandmark() ? "map" : "photo");
   refresh();
   status(word === "undo" ? "undone (redo: Ctrl+Shift+Z)" : "redone");
@@ -127,6 +131,77 @@ function writeControls() {
   $("use-exif").checked = !!state.photo.exif;
   showCamera();
   showExif();
+  fillPhotoSelect();
+}
+
+// ----------------------------------------------------------------- photos
+// One photo is shown; the session's others wait in state.others.  A landmark's click and u (v) are on the
+// photo shown; its values on the others are kept under landmark.photos[id].  Switching swaps them.
+let placing = null;            // the landmark the next click on the photo places (a landmark of another photo)
+
+function fillPhotoSelect() {
+  const select = $("photo-select");
+  select.replaceChildren();
+  for (const p of [state.photo, ...state.others]) select.add(new Option(`${p.id} (${p.station})`, p.id));
+  select.value = state.photo.id;
+  select.hidden = state.others.length === 0;
+}
+
+function stash(l, id) {            // the landmark's values on the photo shown, kept under its id
+  l.photos = l.photos || {};
+  if (l.pick !== null || l.u !== null) l.photos[id] = {pick: l.pick, u: l.u ?? null, v: l.v ?? null};
+  else delete l.photos[id];
+}
+
+async function switchPhoto(id) {
+  if (id === state.photo.id) return;
+  const next = state.others.find((p) => p.id === id);
+  if (!next) return;
+  snapshot();
+  const current = state.photo;
+  for (const l of state.landmarks) {
+    stash(l, current.id);
+    const values = (l.photos || {})[id] || {pick: null, u: null, v: null};
+    l.pick = values.pick; l.u = values.u; l.v = values.v;
+    delete l.photos[id];
+  }
+  state.others = state.others.filter((p) => p !== next).concat([current]);
+  state.photo = next;
+  solved = null;
+  placing = null;
+  await showPhotoImage();
+  writeControls();
+  fillPhotoSelect();
+  setMode("photo");
+  refresh();
+  status(`photo ${id} (station ${next.station}): click a landmark on it, or "place" in a landmark's row first`);
+}
+
+function addPhoto() {
+  snapshot();
+  const used = new Set([state.photo.id, ...state.others.map((p) => p.id)]);
+  let n = 2;
+  while (used.has(`photo${n}`)) n++;
+  const fresh = {id: `photo${n}`, station: state.photo.station, station_name: state.photo.station_name || "",
+                 camera: state.photo.camera, focal: null, u0: null, v0: null, sigma: state.photo.sigma, size: null,
+                 horizon: null, exif: null};
+  state.others.push(fresh);
+  switchPhoto(fresh.id).then(() => status(`photo ${fresh.id} added to station ${fresh.station}: choose its image ` +
+                                          "(photo…), then place the landmarks on it"));
+}
+
+async function showPhotoImage() {
+  const img = $("photo");
+  const blob = state.photo.size ? await photoStore("get") : null;
+  view = {zoom: 1, x: 0, y: 0};
+  photoExif = state.photo.exif?.info || null;
+  if (!blob) { img.removeAttribute("src"); img.classList.remove("loaded"); $("photo-hint").hidden = false; applyView(); return; }
+  await new Promise((resolve) => {
+    img.onload = () => { img.classList.add("loaded"); $("photo-hint").hidden = true; resolve(); };
+    img.onerror = () => resolve();
+    img.src = URL.createObjectURL(blob);
+  });
+  applyView();
 }
 
 // ------------------------------------------------------------------- EXIF
@@ -305,6 +380,18 @@ function onPhotoClick(event) {
   }
   const pending = pendingLandmark();
   snapshot();
+  const placed = placing && state.landmarks.find((l) => l.id === placing);
+  if (placed) {                               // a landmark of the session placed on the photo shown
+    placed.pick = point;
+    placed.u = placed.v = null;
+    placing = null;
+    lastPick = placed.id;
+    solved = null;
+    setMode(pendingLandmark() ? "map" : "photo");
+    refresh();
+    status(`${placed.id} placed on photo ${state.photo.id}`, "ok");
+    return;
+  }
   if (pending) pending.pick = point;          // a second click before the map moves the pending vertical
   else state.landmarks.push({id: nextId(), name: "", map: null, sigma: numberOrNull($("sigma-map").value) || 1.0,
                              pick: point, u: null});
@@ -626,6 +713,15 @@ function drawTable() {
       td.className = "result";
       tr.appendChild(td);
     }
+    const where = document.createElement("td"), place = document.createElement("button");
+    place.textContent = "place";
+    place.className = "place";
+    place.title = `the next click on photo ${state.photo.id} places ${l.id}`;
+    place.addEventListener("click", () => { placing = l.id; status(`click ${l.id} on photo ${state.photo.id}`); });
+    where.appendChild(place);
+    const others = Object.keys(l.photos || {});
+    if (others.length) where.appendChild(document.createTextNode(` also on ${others.join(", ")}`));
+    tr.appendChild(where);
     const td = document.createElement("td"), remove = document.createElement("button");
     remove.textContent = "×";
     remove.title = "remove this landmark";
@@ -664,7 +760,7 @@ function editCell(id, key, value) {
 const SESSION_KEY = "adjust-serve-session";
 const KEPT_STEPS = 100;        // undo and redo steps a reload keeps
 
-function photoStore(action, blob) {
+function photoStore(action, blob, key = state.photo.id) {
   return new Promise((resolve) => {
     let request;
     try { request = indexedDB.open("adjust-serve", 1); } catch (e) { resolve(null); return; }
@@ -673,7 +769,7 @@ function photoStore(action, blob) {
     request.onsuccess = () => {
       const db = request.result;
       const store = db.transaction("photos", action === "get" ? "readonly" : "readwrite").objectStore("photos");
-      const op = action === "get" ? store.get("photo") : action === "put" ? store.put(blob, "photo") : store.clear();
+      const op = action === "get" ? store.get(key) : action === "put" ? store.put(blob, key) : store.clear();
       op.onsuccess = () => { resolve(op.result ?? null); db.close(); };
       op.onerror = () => { resolve(null); db.close(); };
     };
@@ -798,31 +894,36 @@ function download(blob, name) {
 }
 
 async function exportSession() {
-  const blob = await photoStore("get");
-  const photo = blob ? {type: blob.type, data: await new Promise((resolve) => {
-    const reader = new FileReader();
-    reader.onload = () => resolve(reader.result);
-    reader.readAsDataURL(blob);
-  })} : null;
+  const photos = {};
+  for (const p of [state.photo, ...state.others]) {
+    const blob = await photoStore("get", null, p.id);
+    if (blob) photos[p.id] = {type: blob.type, data: await new Promise((resolve) => {
+      const reader = new FileReader();
+      reader.onload = () => resolve(reader.result);
+      reader.readAsDataURL(blob);
+    })};
+  }
   const session = {format: SESSION_FORMAT, version: 1, saved: new Date().toISOString(), state, view, lastPick,
-                   history: history.slice(-KEPT_STEPS), future: future.slice(-KEPT_STEPS), photo};
+                   history: history.slice(-KEPT_STEPS), future: future.slice(-KEPT_STEPS), photos,
+                   photo: photos[state.photo.id] || null};
   download(new Blob([JSON.stringify(session)], {type: "application/json"}), "page.session.json");
   status("exported page.session.json: the page, the photo and the undo steps (problem… reads it back)", "ok");
 }
 
 async function loadSession(session, name) {
   if (session.version !== 1 || typeof session.state !== "object") throw new Error(`${name}: not a session of this page`);
-  let blob = null;
-  if (session.photo) {              // a data URL, decoded here (the page's connect-src allows no data: fetch)
-    const [head, data] = String(session.photo.data).split(",", 2);
-    if (!/^data:[^;]*;base64$/.test(head || "") || !data) throw new Error(`${name}: its photo is no data URL`);
+  const decode = (photo) => {     // a data URL, decoded here (the page's connect-src allows no data: fetch)
+    const [head, data] = String(photo.data).split(",", 2);
+    if (!/^data:[^;]*;base64$/.test(head || "") || !data) throw new Error(`${name}: a photo is no data URL`);
     const binary = atob(data), bytes = new Uint8Array(binary.length);
     for (let i = 0; i < binary.length; i++) bytes[i] = binary.charCodeAt(i);
-    blob = new Blob([bytes], {type: session.photo.type || "image/jpeg"});
-  }
-  if (blob) await photoStore("put", blob);
-  else await photoStore("clear");
-  localStorage.setItem(SESSION_KEY, JSON.stringify({...session, format: undefined, photo: undefined}));
+    return new Blob([bytes], {type: photo.type || "image/jpeg"});
+  };
+  const photos = session.photos || (session.photo ? {[session.state.photo.id]: session.photo} : {});
+  await photoStore("clear");
+  for (const [id, photo] of Object.entries(photos)) await photoStore("put", decode(photo), id);
+  const blob = photos[session.state.photo.id];
+  localStorage.setItem(SESSION_KEY, JSON.stringify({...session, format: undefined, photo: undefined, photos: undefined}));
   await restoreSession();
   status(`${name}: the session of ${String(session.saved).replace("T", " ").slice(0, 19)} UTC restored: ` +
          `${state.landmarks.length} landmark(s)${blob ? ", the photo" : ""}`, "ok");
@@ -879,6 +980,8 @@ async function start() {
   writeControls();
   makeMap();
   $("basemap").addEventListener("change", showBasemap);
+  $("photo-select").addEventListener("change", (e) => switchPhoto(e.target.value));
+  $("add-photo").addEventListener("click", addPhoto);
   $("photo").addEventListener("click", onPhotoClick);
   const panel = $("photo-panel");
   panel.addEventListener("wheel", (e) => {
