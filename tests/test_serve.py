@@ -364,3 +364,26 @@ def test_two_photos_of_one_station_load_and_solve_on_the_page_as_the_cli_solves_
     cli = _cli_stations(folder, "two_photos_one_station.toml")[sid]
     np.testing.assert_allclose(station["xy"], cli["xy"], rtol=0, atol=1e-9)
     np.testing.assert_allclose(station["cov"], cli["cov"], rtol=1e-9)
+
+
+def test_a_dem_the_user_chooses_gives_the_landmarks_the_heights_dem_gives_a_problem_file(server, repo_root):
+    """The Nürnberg SRTM crop sent as bytes: each landmark's height is the one Terrain.heights_at reads from the
+    file (the reader of dem = …), σ the SRTM one; a plane map, bad base64 and a file that is no DEM are refused."""
+    import base64
+    from adjust.problem.dem import DEM_SIGMA_M, read_dem
+    path = repo_root / "tests" / "data" / "dem_nurnberg_srtm3_N49E011.tif"
+    page = json.loads(request(server, "POST", "/api/load", body={
+        "name": "n.toml", "text": (repo_root / "examples" / "nurnberg" / "nurnberg.toml").read_text()})[2])["page"]
+    body = {"name": path.name, "data": base64.b64encode(path.read_bytes()).decode(), "frame": "lonlat",
+            "landmarks": [{"id": lm["id"], "map": lm["map"]} for lm in page["landmarks"]]
+            + [{"id": "far", "map": [2.0, 41.0]}]}
+    status, _, answer = request(server, "POST", "/api/dem", body=body)
+    out = json.loads(answer)
+    assert status == 200 and out["sigma_m"] == DEM_SIGMA_M and out["crs"] == "EPSG:4326"
+    expected = read_dem(path).heights_at([lm["map"] for lm in page["landmarks"]])
+    assert [out["heights"][lm["id"]] for lm in page["landmarks"]] == expected.tolist()
+    assert out["heights"]["far"] is None and 300 < expected.min() < expected.max() < 330
+    for change, message in (({"frame": "plane"}, "a DEM needs the lon/lat map"), ({"data": "§"}, "expected base64"),
+                            ({"data": base64.b64encode(b"no raster").decode()}, "cannot read the DEM")):
+        status, _, answer = request(server, "POST", "/api/dem", body={**body, **change})
+        assert status == 400 and message in json.loads(answer)["error"], answer

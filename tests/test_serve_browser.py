@@ -568,3 +568,18 @@ def test_two_photos_of_one_station_on_the_page(browser, tmp_path):
     cli = json.loads(run.stdout)["stations"]
     (sid, station), = page["result"]["stations"].items()
     np.testing.assert_allclose(station["xy"], cli[sid]["xy"], rtol=0, atol=1e-9)
+
+
+def test_a_dem_chosen_on_the_page_gives_the_landmarks_their_heights(browser):
+    """The Nürnberg problem and the SRTM crop chosen with DEM…: each landmark's z is the DEM's (as dem = … reads it),
+    σz SRTM's; a frame photo then has its heights."""
+    from adjust.problem.dem import DEM_SIGMA_M, read_dem
+    path = ROOT / "tests" / "data" / "dem_nurnberg_srtm3_N49E011.tif"
+    with running_server() as server:
+        open_nurnberg(browser, server)
+        choose_file(browser, "dem-file", path)
+        wait_for(browser, "return document.getElementById('status').textContent.includes('heights of 6 landmark(s)')")
+        saved = browser.execute_script("return JSON.parse(localStorage.getItem('adjust-serve-session')).state")
+    expected = read_dem(path).heights_at([lm["map"] for lm in saved["landmarks"]])
+    assert [lm["z"] for lm in saved["landmarks"]] == [round(z, 2) for z in expected.tolist()]
+    assert all(lm["sigma_z"] == round(DEM_SIGMA_M, 2) for lm in saved["landmarks"])

@@ -119,10 +119,13 @@ _LONLAT_TEXT = (ROOT / "examples" / "barcelona_port_lonlat.toml").read_text(enco
 _POOL = [None, True, False, 0, -1, 5, 10 ** 400, -10 ** 400, 1e308, float("nan"), float("inf"), -0.0, 1.5, "",
          " ", "\ud800", "²", "1e400", "NaN", "lonlat", "plane", "EPSG:25831", "EPSG:5703", "Point", "MultiPoint",
          "x" * 300, "a\x0cb", "<b>x</b>", "9" * 5000]
-ROUTES = ("layer-geojson", "layer-csv", "layer-kml", "layer-gpx", "load", "problem", "solve", "export", "photo", "body")
+ROUTES = ("layer-geojson", "layer-csv", "layer-kml", "layer-gpx", "load", "problem", "solve", "export", "photo", "dem",
+          "body")
 _NURNBERG = ROOT / "examples" / "nurnberg"
 #: a photo's first bytes as the page sends them (a JPEG head with its EXIF), and cut short
 _HEAD = base64.b64encode((_NURNBERG / "nurnberg.jpg").read_bytes()[:65536]).decode()
+#: a DEM as the page sends it
+_DEM = base64.b64encode((ROOT / "tests" / "data" / "dem_nurnberg_srtm3_N49E011.tif").read_bytes()).decode()
 
 
 def junk(rnd, depth=0):
@@ -214,10 +217,15 @@ def throw(seed, pages):
         head = rnd.choice([_HEAD, _HEAD[:rnd.randrange(len(_HEAD))], base64.b64encode(str(value).encode("utf-8", "surrogatepass")).decode()])
         send(api.photo, mutated({"name": "p.jpg", "head": head}, rnd, value) if rnd.random() < 0.5
              else {"name": "p.jpg", "head": head})
+    elif route == "dem":
+        body = {"name": rnd.choice(["d.tif", "N49E011.hgt", "d.zip", str(value)[:50]]),
+                "data": rnd.choice([_DEM, _DEM[:rnd.randrange(len(_DEM))], _HEAD]), "frame": "lonlat",
+                "landmarks": [{"id": "A", "map": [11.07, 49.45]}, {"id": "B", "map": [11.08, 49.44]}]}
+        send(api.dem, mutated(body, rnd, value) if rnd.random() < 0.7 else body)
     elif route == "export":
         send(api.export, mutated(rnd.choice(pages), rnd, value), rnd.choice([*api.EXPORTS, str(value)[:50]]))
     else:
-        for function in (api.layer, api.load_file, api.problem, api.solve_page, api.photo):
+        for function in (api.layer, api.load_file, api.problem, api.solve_page, api.photo, api.dem):
             send(function, value)
 
 

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import zipfile
 from dataclasses import dataclass
+from io import BytesIO
 from pathlib import Path
 
 import numpy as np
@@ -31,7 +32,7 @@ from adjust.errors import ProblemError
 from adjust.models.tilted import EARTH_RADIUS
 from adjust.problem.inputs import regular_file
 
-__all__ = ["Terrain", "PlaneSurface", "read_dem", "apply_dem", "DEM_SIGMA_M", "MAX_PIXELS", "RASTER_SUFFIXES"]
+__all__ = ["Terrain", "PlaneSurface", "read_dem", "read_dem_bytes", "apply_dem", "DEM_SIGMA_M", "MAX_PIXELS", "RASTER_SUFFIXES"]
 
 #: σ [m] of a DEM height: SRTM3's 16 m LE90 as a standard deviation (module docstring).
 DEM_SIGMA_M = 16.0 / 1.645
@@ -157,30 +158,59 @@ class PlaneSurface:
         return z, np.einsum("ni,nij->nj", np.column_stack([dx, dy]), jacobians)
 
 
+def _zip_member(source, name):
+    """The one raster member of a zipped DEM (a path or a file object); ProblemError naming ``name`` otherwise."""
+    try:
+        with zipfile.ZipFile(source) as archive:
+            members = [n for n in archive.namelist() if n.lower().endswith(RASTER_SUFFIXES)]
+    except zipfile.BadZipFile:
+        raise ProblemError(f"{name}: not a zip archive") from None
+    if len(members) != 1:
+        raise ProblemError(f"{name}: a zipped DEM must hold exactly one raster ({', '.join(RASTER_SUFFIXES)}); "
+                           f"found {len(members)}")
+    return members[0]
+
+
 def _gdal_path(path):
     """The path GDAL opens: a ``.zip``'s one raster member through ``/vsizip/``."""
     if path.suffix.lower() != ".zip":
         return str(path)
-    try:
-        with zipfile.ZipFile(path) as archive:
-            members = [n for n in archive.namelist() if n.lower().endswith(RASTER_SUFFIXES)]
-    except zipfile.BadZipFile:
-        raise ProblemError(f"{path}: not a zip archive") from None
-    if len(members) != 1:
-        raise ProblemError(f"{path}: a zipped DEM must hold exactly one raster ({', '.join(RASTER_SUFFIXES)}); "
-                           f"found {len(members)}")
-    return f"/vsizip/{path.resolve()}/{members[0]}"
+    return f"/vsizip/{path.resolve()}/{_zip_member(path, path)}"
 
 
 def read_dem(path):
     """The :class:`Terrain` of a DEM file; ProblemError naming the file when it cannot be read."""
     path = regular_file(path, "DEM file (GeoTIFF, .hgt, a zipped one)")
+    rasterio = _rasterio(path)
+    return _terrain(lambda: rasterio.open(_gdal_path(path)), path, rasterio)
+
+
+def read_dem_bytes(data, name):
+    """The :class:`Terrain` of a DEM file's bytes (``adjust serve``: a DEM the page's user chose), ``name`` its
+    file name — which tells GDAL the format, and an SRTM ``.hgt`` its place (``N49E011.hgt``); a ``.zip``
+    holds one raster, as for :func:`read_dem`."""
+    rasterio = _rasterio(name)
+    from rasterio.io import MemoryFile, ZipMemoryFile
+    if str(name).lower().endswith(".zip"):
+        member = _zip_member(BytesIO(data), name)
+        memory = ZipMemoryFile(data)
+        return _terrain(lambda: memory.open(member), name, rasterio, memory)
+    memory = MemoryFile(data, filename=Path(str(name)).name)
+    return _terrain(memory.open, name, rasterio, memory)
+
+
+def _rasterio(path):
     try:
         import rasterio
     except ImportError:
         raise ProblemError(f"{path}: reading a DEM needs rasterio: {install_hint('dem')}") from None
+    return rasterio
+
+
+def _terrain(opened, path, rasterio, memory=None):
+    """The :class:`Terrain` of the dataset ``opened()`` gives (closed after), ``memory`` a MemoryFile to close."""
     try:
-        with rasterio.open(_gdal_path(path)) as dataset:
+        with opened() as dataset:
             if dataset.crs is None:
                 raise ProblemError(f"{path}: the DEM has no coordinate reference system")
             if dataset.width * dataset.height > MAX_PIXELS:
@@ -193,6 +223,9 @@ def read_dem(path):
             driver = dataset.driver
     except rasterio.errors.RasterioError as exc:
         raise ProblemError(f"{path}: cannot read the DEM ({exc})") from None
+    finally:
+        if memory is not None:
+            memory.close()
     heights.flags.writeable = False
     return Terrain(str(path), heights, (t.a, t.b, t.c, t.d, t.e, t.f), crs, driver)
 

@@ -19,9 +19,9 @@ from adjust.output.report import render_document
 from adjust.problem.file import loads
 from adjust.problem.text import NotStrictJSON, strict_json
 from adjust.serve.document import SOURCE, page_from_file, problem_data, problem_images, problem_text, read_page
-from adjust.serve.layers import read_layer
+from adjust.serve.layers import lonlat_position, read_layer
 
-__all__ = ["PlaneFrame", "parse_body", "problem", "photo", "position", "solve_page", "load_file", "layer", "export", "EXPORTS"]
+__all__ = ["PlaneFrame", "parse_body", "problem", "photo", "position", "dem", "solve_page", "load_file", "layer", "export", "EXPORTS"]
 
 #: export kind → (file name, media type)
 EXPORTS = {"toml": (SOURCE, "application/toml"), "json": ("page.json", "application/json"),
@@ -95,6 +95,43 @@ def position(body):
         raise ProblemError("request: expected {\"text\": the pasted position}")
     lon, lat = parse_position(body.get("text"))
     return {"lon": lon, "lat": lat}
+
+
+def dem(body):
+    """Terrain heights for the page's landmarks from a DEM the user chose: ``{"name", "data"}`` (the file, base64),
+    ``"frame"`` and ``"landmarks"`` ([{"id", "map"}]) in; ``{"name", "crs", "size", "sigma_m", "heights": {id: z or
+    None}}`` out — bilinear, as ``dem = …`` gives a problem file's landmarks (:meth:`Terrain.heights_at`)."""
+    import base64
+    import binascii
+
+    from adjust.problem.dem import DEM_SIGMA_M, read_dem_bytes
+    if not isinstance(body, dict) or not isinstance(body.get("name"), str) or not isinstance(body.get("data"), str):
+        raise ProblemError("request: expected {\"name\": the DEM's file name, \"data\": the file, base64}")
+    name = body["name"].replace("\n", " ")[:200] or "dem.tif"
+    if body.get("frame") != "lonlat":
+        raise ProblemError(f"{name}: a DEM needs the lon/lat map: a plane's x, y cannot be placed on it")
+    try:
+        data = base64.b64decode(body["data"], validate=True)
+    except (binascii.Error, ValueError):
+        raise ProblemError(f"{name}: data: expected base64") from None
+    terrain = read_dem_bytes(data, name)
+    landmarks = body.get("landmarks") if isinstance(body.get("landmarks"), list) else []
+    ids, positions = [], []
+    for i, entry in enumerate(landmarks):
+        if not isinstance(entry, dict) or entry.get("map") is None:
+            continue
+        ids.append(_named_id(entry, i))
+        positions.append(lonlat_position(entry["map"], f"landmarks[{i}].map"))
+    heights = terrain.heights_at(np.array(positions)) if positions else []
+    return {"name": name, "crs": terrain.crs, "size": list(terrain.shape[::-1]), "sigma_m": DEM_SIGMA_M,
+            "heights": {k: (float(z) if np.isfinite(z) else None) for k, z in zip(ids, heights)}}
+
+
+def _named_id(entry, i):
+    ident = entry.get("id")
+    if not isinstance(ident, str) or not ident:
+        raise ProblemError(f"landmarks[{i}].id: expected a text")
+    return ident
 
 
 def photo(body):

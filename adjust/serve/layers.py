@@ -24,7 +24,7 @@ import xml.etree.ElementTree as ElementTree
 from adjust.errors import ProblemError
 from adjust.problem.text import refusal, strict_json
 
-__all__ = ["read_layer", "KINDS", "MAX_CANDIDATES"]
+__all__ = ["read_layer", "KINDS", "MAX_CANDIDATES", "lonlat_position"]
 
 #: suffixes read, and what they are
 KINDS = {".geojson": "GeoJSON", ".json": "GeoJSON", ".csv": "CSV", ".kml": "KML", ".gpx": "GPX"}
@@ -57,6 +57,13 @@ def _lonlat(lon, lat, where):
     if not (-180 <= lon <= 180 and -90 <= lat <= 90):
         raise ProblemError(f"{where}: lon {lon:g}, lat {lat:g} is not a WGS 84 position")
     return [lon, lat]
+
+
+def lonlat_position(value, where):
+    """[lon, lat] of a position given as two numbers (the page's map positions), checked as a layer's are."""
+    if not isinstance(value, list) or len(value) != 2:
+        raise ProblemError(f"{where}: expected [lon, lat]")
+    return _lonlat(*_finite(value, where), where)
 
 
 def _geojson(text, name):

@@ -176,7 +176,8 @@ class Handler(BaseHTTPRequestHandler):
         except ProblemError as exc:
             return self._refuse(HTTPStatus.BAD_REQUEST, str(exc))
         routes = {"/api/problem": api.problem, "/api/solve": api.solve_page, "/api/load": api.load_file,
-                  "/api/layer": api.layer, "/api/photo": api.photo, "/api/position": api.position}
+                  "/api/layer": api.layer, "/api/photo": api.photo, "/api/position": api.position,
+                  "/api/dem": api.dem}
         try:
             if parts.path.startswith("/api/export/"):
                 name, media, text = api.export(parts.path.removeprefix("/api/export/"), body)

@@ -210,11 +210,9 @@ async function showPhotoImage() {
 let photoExif = null;          // the EXIF of the photo open on the page (whether the problem uses it or not)
 
 async function readExif(file) {
-  const bytes = new Uint8Array(await file.slice(0, 1024 * 1024).arrayBuffer());
-  let binary = "";
-  for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  const head = base64Of(await file.slice(0, 1024 * 1024).arrayBuffer());
   try {
-    return (await api("/api/photo", {name: file.name, head: btoa(binary)})).exif;
+    return (await api("/api/photo", {name: file.name, head})).exif;
   } catch (e) { status(e.message, "error"); return null; }
 }
 
@@ -548,6 +546,7 @@ function setMapPosition(position, name) {
   if (name) pending.name = name;
   setMode("photo");
   refresh();
+  applyDem(true);
   status(`${pending.id} paired${name ? ` with ${name}` : ""}; click the next landmark's vertical`);
 }
 
@@ -639,6 +638,42 @@ async function loadLayer(file) {
     fitAll();
     status(`${file.name}: ${layer.kind}, ${layer.candidates.length} candidate landmark(s)`, "ok");
   } catch (e) { status(e.message, "error"); }
+}
+
+// A DEM the user chooses gives the landmarks without a height theirs (bilinear, σ SRTM's unless typed), as
+// dem = … gives a problem file's; it stays in this page (each new landmark on the map takes its height too).
+let demFile = null;
+
+function base64Of(buffer) {
+  const bytes = new Uint8Array(buffer);
+  let binary = "";
+  for (let i = 0; i < bytes.length; i += 0x8000) binary += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(binary);
+}
+
+async function applyDem(quiet) {
+  if (!demFile) return;
+  const wanting = state.landmarks.filter((l) => l.map && (l.z === null || l.z === undefined));
+  if (!wanting.length && quiet) return;
+  try {
+    const out = await api("/api/dem", {name: demFile.name, data: demFile.data, frame: state.frame,
+                                       landmarks: wanting.map((l) => ({id: l.id, map: l.map}))});
+    const got = wanting.filter((l) => out.heights[l.id] !== null && out.heights[l.id] !== undefined);
+    if (got.length) {
+      snapshot();
+      for (const l of got) { l.z = Math.round(out.heights[l.id] * 100) / 100; l.sigma_z = l.sigma_z ?? Math.round(out.sigma_m * 100) / 100; }
+      solved = null;
+      refresh();
+    }
+    const off = wanting.length - got.length;
+    status(`${out.name} (${out.size[0]} × ${out.size[1]} px, ${out.crs}): heights of ${got.length} landmark(s), ` +
+           `σ ${out.sigma_m.toFixed(1)} m` + (off ? `; ${off} outside it or on a void` : ""), off ? "" : "ok");
+  } catch (e) { status(e.message, "error"); }
+}
+
+async function loadDem(file) {
+  demFile = {name: file.name, data: base64Of(await file.arrayBuffer())};
+  await applyDem(false);
 }
 
 async function goTo(text) {
@@ -1004,6 +1039,7 @@ async function start() {
   $("layer-file").addEventListener("change", (e) => { if (e.target.files[0]) loadLayer(e.target.files[0]); e.target.value = ""; });
   $("scan-files").addEventListener("change", (e) => { loadScan(e.target.files); e.target.value = ""; });
   $("problem-file").addEventListener("change", (e) => { if (e.target.files[0]) loadProblem(e.target.files[0]); e.target.value = ""; });
+  $("dem-file").addEventListener("change", (e) => { if (e.target.files[0]) loadDem(e.target.files[0]); e.target.value = ""; });
   $("goto").addEventListener("keydown", (e) => { if (e.key === "Enter") { e.preventDefault(); goTo($("goto").value); } });
   $("undo").addEventListener("click", undo);
   $("redo").addEventListener("click", redo);
