@@ -274,11 +274,11 @@ def _parser():
 
 def _monoplot(args):
     """adjust monoplot: every input read and every output checked before the solve; the outputs staged."""
-    from adjust.location.monoplot import frame_photo_id, monoplot
+    from adjust.location.monoplot import frame_photo_id, image_size, monoplot
     from adjust.problem.dem import PlaneSurface
     from adjust.output.geojson import require_georeference
     from adjust.output.monoplot import write_monoplot
-    from adjust.problem.features import read_image_features
+    from adjust.problem.features import check_frame, read_image_features
     inputs = [args.file, args.features] + ([args.dem] if args.dem else [])
     outputs = (("--geojson", args.geojson, "geojson"), ("--kml", args.kml, "kml"), ("--json", args.json, "json"))
     check_outputs([(o, p, None) for o, p, _ in outputs] + [("--plot", args.plot, FIGURE_SUFFIXES)], inputs=inputs)
@@ -291,8 +291,9 @@ def _monoplot(args):
     started = time.perf_counter()
     problem = load(args.file)
     _log_read(problem, started)
-    frame_photo_id(problem, args.photo)
+    photo = frame_photo_id(problem, args.photo)
     features = read_image_features(args.features)
+    check_frame(features, image_size(problem, photo, features))     # before the solve: lon/lat by mistake
     require_georeference(problem, "monoplotting (the DEM is on the Earth)")
     terrain = None
     if args.dem:
@@ -550,8 +551,11 @@ def _solution_outputs(args, solution):
         write_kml(out, s)
 
     def kmz(out, s):
-        from adjust.output.kmz import write_kmz
+        from adjust.output.kmz import camera_views, write_kmz
         write_kmz(out, s)
+        if not any(v["image"] and v["fov"] for v in camera_views(s)):
+            print(f"adjust: warning: {out}: no photo names its image (exif = \"photo.jpg\"): the KMZ opens on the "
+                  f"camera, with no photo hung in it", file=sys.stderr)
 
     def plot(out, s):
         from adjust.output.plot import save_figure

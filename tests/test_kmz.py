@@ -111,3 +111,14 @@ def test_adjust_solve_writes_the_kmz_or_refuses_before_any_work(tmp_path, monkey
     kept.write_bytes(b"earlier")
     assert main(["solve", str(ROOT / "examples" / "barcelona_port.toml"), "--kmz", str(kept), "-q"]) == 2
     assert "--kmz needs geographic coordinates" in capsys.readouterr().err and kept.read_bytes() == b"earlier"
+
+
+def test_a_kmz_without_an_image_says_so(tmp_path, capsys):
+    """No photo names its image: the KMZ is written (the camera view, the KML), and a warning says there is no
+    photo in it (found by a new user's try: it said nothing)."""
+    out = tmp_path / "utm.kmz"
+    assert main(["solve", str(ROOT / "examples" / "barcelona_port_utm.toml"), "--kmz", str(out), "-q"]) == 0
+    lines = capsys.readouterr().err.splitlines()
+    assert lines[0] == (f"adjust: warning: {out}: no photo names its image (exif = \"photo.jpg\"): the KMZ opens on "
+                        f"the camera, with no photo hung in it")
+    assert zipfile.ZipFile(out).namelist() == ["doc.kml"]

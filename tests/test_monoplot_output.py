@@ -135,3 +135,41 @@ def test_adjust_monoplot_refuses_a_features_file_that_is_no_geojson(tmp_path, ca
     captured = capsys.readouterr()
     assert status == 2 and captured.out == ""
     assert captured.err == f"adjust: error: {bad}: invalid GeoJSON (the number 1e400 is beyond the range of a float)\n"
+
+
+@pytest.mark.parametrize("coordinates, message", [
+    ([[10.9354, 49.3727], [10.94, 49.375]], None),          # lon/lat by mistake: inside the frame, but see below
+    ([[5000.0, 1400.0], [2000.0, 1400.0]], "vertex 0 at u 5000, v 1400 is outside the photo's 4000 × 3000 px"),
+    ([[2000.0, -500.0], [2000.0, 1400.0]], "vertex 0 at u 2000, v -500 is outside"),
+    ([[2000.0, 1400.0, 5.0], [2100.0, 1400.0]], "a position is [u, v] (image coordinates: no third number)"),
+])
+def test_positions_no_click_on_the_photo_gives_are_refused_before_the_solve(coordinates, message, tmp_path, capsys):
+    """Vertices outside the photo's frame (its image_size) are refused naming the vertex and saying that positions
+    are image coordinates (found by a new user's try: lon/lat given by mistake were placed 67 m from the camera);
+    a lon/lat pair that happens to lie inside the frame is the user's to see — the report shows its u, v."""
+    need("rasterio")
+    drawn = tmp_path / "drawn.geojson"
+    drawn.write_text(json.dumps({"type": "FeatureCollection", "image_size": [4000, 3000], "features": [
+        {"type": "Feature", "properties": {"id": "line"}, "geometry": {"type": "LineString", "coordinates": coordinates}}]}))
+    status = main(["monoplot", str(EXAMPLE / "valley.toml"), str(drawn), "--sigma-dem", "1"])
+    captured = capsys.readouterr()
+    if message is None:
+        assert status == 0 and any(l.split()[:3] == ["line[0]", "10.9", "49.4"] for l in captured.out.splitlines())
+    else:
+        assert status == 2 and captured.out == "" and message in captured.err and captured.err.count("\n") == 1
+
+
+def test_a_feature_cut_by_the_sky_is_said_first(tmp_path):
+    """A line with a vertex in the sky has no length; the caveats say which feature, and that the GIS files hold
+    only its vertices with ground."""
+    need("rasterio")
+    solution = adjust.solve(adjust.load(EXAMPLE / "valley.toml"))
+    drawn = tmp_path / "drawn.geojson"
+    drawn.write_text(json.dumps({"type": "FeatureCollection", "image_size": [4000, 3000], "features": [
+        {"type": "Feature", "properties": {"id": "to the sky"},
+         "geometry": {"type": "LineString", "coordinates": [[2000.0, 1400.0], [2000.0, 2900.0]]}}]}))
+    result = monoplot(solution, read_image_features(drawn), sigma_dem_m=1.0, footprint=False)
+    assert [v.status for v in result.vertices] == ["ground", "no ground"]
+    assert result.features[0].length_m is None
+    assert any(c.startswith("1 feature has a vertex without ground: to the sky") for c in result.caveats)
+    assert result.summary().splitlines()[3].startswith("CAVEAT   1 vertex meets no terrain")

@@ -116,7 +116,7 @@ def test_a_ray_grazing_a_crest_is_no_first_order_region_and_its_ellipse_fails(va
     result = monoplot(solution, features, terrain=crest, sigma_px=1.0, sigma_dem_m=0.0, footprint=False)
     vertex = result.vertices[0]
     assert vertex.status == "not first order" and "promises nothing" in vertex.note
-    assert any("have no first-order region" in c for c in result.caveats)
+    assert any("has no first-order region" in c for c in result.caveats)
     assert np.hypot(*(vertex.xy - pose.values[0])) > 1800.0                        # the plain beyond the crest
     truth, estimates, values = parametric_draws(pose, principal, crest, 1.0, 1.0, 0.0, 400, seed=7)
     held = coverage(pose, truth, estimates, values, crest, 1.0, 1e-9).mean()
@@ -166,7 +166,7 @@ def test_column_row_positions_are_the_photos_u_and_v():
             [[0, 0], [1, 0], [1, 1], [0, 0]], [[0.2, 0.2], [0.3, 0.2], [0.3, 0.3], [0.2, 0.2]]]}}]}, "hole"),
     ({"type": "FeatureCollection", "features": [
         {"type": "Feature", "properties": {}, "geometry": {"type": "Polygon", "coordinates": [
-            [[0, 0], [1, 0], [1, 1], [0, 1]]]}}]}, "ends where it starts"),
+            [[0, 0], [1, 0], [1, 1], [0, 1]]]}}]}, "the ring is not closed: its last position [0.0, 1.0] is not its first"),
     ({"type": "FeatureCollection", "features": [
         {"type": "Feature", "properties": {"sigma_px": 0}, "geometry": {"type": "Point", "coordinates": [1, 2]}}]},
      "features[0].properties.sigma_px: expected a positive"),

@@ -33,10 +33,11 @@ from adjust.models.monoplot import (MARCH_STEPS_PER_CELL, first_hits, ground_jac
 from adjust.output.files import json_list
 from adjust.output.monoplot import monoplot_text, plot_monoplot
 from adjust.problem.dem import DEM_SIGMA_M, PlaneSurface
+from adjust.problem.features import check_frame
 from adjust.stats.ellipse import confidence_scale, error_ellipse
 
 __all__ = ["Monoplot", "GroundVertex", "GroundFeature", "Footprint", "PhotoPose", "monoplot", "photo_pose", "frame_photo_id", "vertex_covariances",
-           "FIRST_ORDER_TOLERANCE", "MAX_RANGE_M", "FOOTPRINT_COLUMNS"]
+           "FIRST_ORDER_TOLERANCE", "MAX_RANGE_M", "FOOTPRINT_COLUMNS", "image_size"]
 
 #: a vertex's region is first order only while the exact ground point at its edge stays within this fraction
 #: of the region's size from the linear one (module docstring)
@@ -443,6 +444,8 @@ def monoplot(solution, features, *, photo=None, terrain=None, sigma_px=None, sig
     k = confidence_scale(confidence)
     ground = _Ground(pose, surface, step)
 
+    size = image_size(problem, pose.photo, features)
+    check_frame(features, size)
     uv = np.vstack([f.uv for f in features.features])
     owner = [(f, j) for f in features.features for j in range(len(f.uv))]
     sigmas = np.array([f.sigma_px if f.sigma_px is not None else default_sigma for f, _ in owner])
@@ -472,8 +475,8 @@ def monoplot(solution, features, *, photo=None, terrain=None, sigma_px=None, sig
         elif departures[i] > FIRST_ORDER_TOLERANCE:
             status = NOT_FIRST_ORDER
             note = ("a ray within its region meets no terrain: its ellipse promises nothing" if not np.isfinite(departures[i])
-                    else f"the terrain bends within its region ({departures[i]:.0%} of it off the first order): "
-                         f"its ellipse promises nothing")
+                    else f"the terrain bends within its region (at its edge the ground point is off the first-order "
+                         f"one by {_share(departures[i])} of the region): its ellipse promises nothing")
         else:
             status, note = GROUND, ""
         vertices.append(GroundVertex(feature.id, j, uv[i].copy(), points[i, :2].copy(), float(points[i, 2]),
@@ -503,22 +506,42 @@ def monoplot(solution, features, *, photo=None, terrain=None, sigma_px=None, sig
             area, agrad = _area(points[rows, :2])
             values.update(area_m2=abs(area), sigma_area_m2=float(np.sqrt(agrad.ravel() @ cov @ agrad.ravel())))
         measured.append(GroundFeature(feature.id, feature.name, feature.geometry, feature.vertices, **values))
-    size = features.image_size
-    photo_record = next(p for p in problem.photos if p.id == pose.photo)
-    if size is None and photo_record.exif is not None:
-        size = (photo_record.exif.info.width, photo_record.exif.info.height)
     trace = _footprint(ground, pose, size) if footprint and size is not None else None
     caveats = list(solution.caveats.get(pose.station, []))
     missing = [f"{v.feature}[{v.index}]" for v in vertices if v.status == NO_GROUND]
     bent = [f"{v.feature}[{v.index}]" for v in vertices if v.status == NOT_FIRST_ORDER]
     if missing:
-        caveats.append(f"{len(missing)} vertices meet no terrain (sky, or beyond the DEM): {_few(missing)}")
+        caveats.append(f"{_count(len(missing), 'vertex meets', 'vertices meet')} no terrain (sky, or beyond the DEM): "
+                       f"{_few(missing)}")
+        cut = [f.id for f in measured if any(vertices[i].status == NO_GROUND for i in f.vertices)]
+        caveats.append(f"{_count(len(cut), 'feature has', 'features have')} a vertex without ground: {_few(cut)} — "
+                       f"no length or area, and in the GIS files only its vertices with ground")
     if bent:
-        caveats.append(f"{len(bent)} vertices have no first-order region (a grazing ray or bending terrain within "
-                       f"it): {_few(bent)} — their ellipses promise nothing")
+        caveats.append(f"{_count(len(bent), 'vertex has', 'vertices have')} no first-order region (a grazing ray or "
+                       f"bending terrain within it): {_few(bent)} — their ellipses promise nothing")
+    if size is None:
+        caveats.append("the photo's size is unknown (no image_size in the features file, no image named by the "
+                       "photo): the vertices are not checked against its frame, and no footprint is traced")
     return Monoplot(problem.title, pose.photo, pose.station, pose.values[0].copy(), float(pose.values[1][0]), confidence, pose.basis, sigma_dem, dem_name,
                     tuple(vertices), tuple(measured), trace, tuple(caveats), problem.source, problem.source_sha256,
                     dict(solution.made_by), georeference=problem.georeference, **result_args)
+
+
+def image_size(problem, photo, features):
+    """(W, H) [px] of the photo the features were drawn on: the features file's ``image_size``, else the photo's
+    image (its EXIF); None when neither says."""
+    if features.image_size is not None:
+        return features.image_size
+    record = next(p for p in problem.photos if p.id == photo)
+    return None if record.exif is None else (record.exif.info.width, record.exif.info.height)
+
+
+def _share(fraction):
+    return f"{fraction:.0%}".replace("%", " %") if fraction < 1 else f"{fraction:.1f} times the size"
+
+
+def _count(n, one, many):
+    return f"{n} {one if n == 1 else many}"
 
 
 def _few(names, limit=8):

@@ -157,7 +157,7 @@ def monoplot_text(monoplot):
         lines.append(f"CAVEAT   {caveat}")
     k = f"{monoplot.confidence:.0%}"
     lines += [f"photo    {monoplot.photo} from station {monoplot.station} (pose covariance {monoplot.pose_basis})",
-              f"terrain  {visible(str(monoplot.dem))} (σ {monoplot.sigma_dem_m:g} m)",
+              f"terrain  {visible(str(monoplot.dem))} (σ {monoplot.sigma_dem_m:.2g} m)",
               f"regions  {k} ellipses of each vertex (first order; 'not first order': the ellipse promises nothing)",
               "", "Features [m, m²]   (horizontal lengths and areas, σ from the vertices' joint covariance)",
               f"  {'id':<14} {'geometry':<11} {'vertices':>8} {'length':>10} {'σ':>8} {'area':>12} {'σ':>10}"]
@@ -166,8 +166,8 @@ def monoplot_text(monoplot):
                      f"{_fmt(feature.length_m):>10} {_fmt(feature.sigma_length_m):>8} {_fmt(feature.area_m2, 0):>12} "
                      f"{_fmt(feature.sigma_area_m2, 0):>10}")
     crs = monoplot.georeference.crs if monoplot.georeference is not None else "the plane"
-    lines += ["", f"Vertices   (x, y in {crs}; {k} semi-axes a, b [m], bearing of a from true north; range from the "
-                  f"camera; ray's angle to the terrain)",
+    lines += ["", f"Vertices   (x, y in {crs}; z and σz [m]; {k} semi-axes a, b [m], bearing of a [°] from true "
+                  f"north; range [m] from the camera; the ray's angle [°] to the terrain)",
               f"  {'vertex':<12} {'u':>8} {'v':>8} {'x':>13} {'y':>13} {'z':>8} {'σz':>6} {'a':>8} {'b':>7} "
               f"{'bearing':>7} {'range':>8} {'angle°':>6}  status"]
     for vertex in monoplot.vertices:

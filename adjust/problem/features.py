@@ -26,7 +26,7 @@ from adjust.errors import ProblemError
 from adjust.problem.inputs import regular_file
 from adjust.problem.text import refusal, strict_json
 
-__all__ = ["ImageFeature", "ImageFeatures", "read_image_features", "parse_image_features", "GEOMETRIES", "AXES",
+__all__ = ["ImageFeature", "ImageFeatures", "read_image_features", "parse_image_features", "check_frame", "GEOMETRIES", "AXES",
            "MAX_VERTICES"]
 
 #: the geometries a feature drawn on a photo may have
@@ -81,8 +81,8 @@ def _positions(value, where, least):
         raise ProblemError(f"{where}: expected a list of at least {least} position{'s' if least > 1 else ''}")
     out = []
     for j, position in enumerate(value):
-        if not isinstance(position, list) or len(position) not in (2, 3):
-            raise ProblemError(f"{where}[{j}]: a position is [u, v]")
+        if not isinstance(position, list) or len(position) != 2:
+            raise ProblemError(f"{where}[{j}]: a position is [u, v] (image coordinates: no third number)")
         out.append([_number(position[k], f"{where}[{j}][{k}]") for k in range(2)])
     return np.array(out, dtype=float)
 
@@ -103,7 +103,8 @@ def _vertices(geometry, where):
                            "as a Polygon of its own")
     ring = _positions(coordinates[0], f"{where}.coordinates[0]", 4)
     if not np.array_equal(ring[0], ring[-1]):
-        raise ProblemError(f"{where}.coordinates[0]: a ring ends where it starts (RFC 7946 §3.1.6)")
+        raise ProblemError(f"{where}.coordinates[0]: the ring is not closed: its last position {ring[-1].tolist()} "
+                           f"is not its first {ring[0].tolist()} (RFC 7946 §3.1.6: repeat the first at the end)")
     return kind, ring[:-1]
 
 
@@ -157,6 +158,22 @@ def parse_image_features(text, source):
         uv.flags.writeable = False
         features.append(ImageFeature(fid, name, kind, uv, sigma))
     return ImageFeatures(str(source), tuple(features), size)
+
+
+def check_frame(features, size):
+    """ProblemError when a vertex lies outside the photo's frame (W, H) [px] — image coordinates that no click on
+    the photo gives (lon/lat by mistake, another image's pixels); nothing when the size is unknown (None)."""
+    if size is None:
+        return
+    width, height = size
+    for feature in features.features:
+        outside = np.flatnonzero((feature.uv[:, 0] < 0) | (feature.uv[:, 0] > width) | (feature.uv[:, 1] < 0)
+                                 | (feature.uv[:, 1] > height))
+        if outside.size:
+            u, v = feature.uv[outside[0]]
+            raise ProblemError(f"{features.source}: feature {feature.id}: vertex {outside[0]} at u {u:g}, v {v:g} is "
+                               f"outside the photo's {width:g} × {height:g} px (positions are the photo's image "
+                               f"coordinates u, v — not lon/lat)")
 
 
 def read_image_features(path):
