@@ -1,7 +1,7 @@
 """A synthetic valley for monoplotting with known truth: a DEM, a frame photo of ten landmarks, a road drawn on it.
 
 Run:  python examples/make_monoplot.py     (rewrites examples/monoplot/: terrain.tif, valley.toml, road.geojson,
-                                            truth.json; needs the dem extra, rasterio, to write the GeoTIFF)
+                                            truth.json, valley_lonlat.toml; needs the dem extra, rasterio)
 
 Synthetic, seeded (SEED): a valley in EPSG:25832 (a tilted plain, a ridge and a hill, 25 m cells), photographed
 from a castle's tower 20 m above a hill 160 m over the valley, looking north-east and 9° down, by a calibrated camera (c = 3000 px,
@@ -152,6 +152,25 @@ def render(data):
     return header + tomli_w.dumps(data)
 
 
+def lonlat_twin(text):
+    """valley.toml with its landmarks in WGS 84 lon/lat and no crs or dem (the page's problem: it takes the DEM
+    from its DEM… button; the same photo, the same σ)."""
+    import tomllib
+
+    import tomli_w
+    from pyproj import Transformer
+    data = tomllib.loads(text)
+    to_wgs84 = Transformer.from_crs(CRS, "EPSG:4326", always_xy=True)
+    for landmark in data["landmarks"]:
+        lon, lat = to_wgs84.transform(*landmark.pop("xy"))
+        landmark["lonlat"] = [round(lon, 9), round(lat, 9)]
+    data = {k: v for k, v in data.items() if k not in ("crs", "dem")}
+    data["title"] = "A synthetic valley for monoplotting, in lon/lat (examples/make_monoplot.py)"
+    return ("# valley.toml with its landmarks in WGS 84 lon/lat (pyproj from EPSG:25832) and no dem: for the page,\n"
+            "# which takes the DEM (terrain.tif) from its DEM… button.  Written by examples/make_monoplot.py.\n\n"
+            + tomli_w.dumps(data))
+
+
 def write():
     import rasterio
     from rasterio.transform import Affine
@@ -164,6 +183,7 @@ def write():
                        predictor=3) as out:
         out.write(heights, 1)
     (HERE / "valley.toml").write_text(text)
+    (HERE / "valley_lonlat.toml").write_text(lonlat_twin(text))
     (HERE / "road.geojson").write_text(json.dumps(drawn, indent=1) + "\n")
     (HERE / "truth.json").write_text(json.dumps(truth, indent=1) + "\n")
 

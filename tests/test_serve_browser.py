@@ -583,3 +583,54 @@ def test_a_dem_chosen_on_the_page_gives_the_landmarks_their_heights(browser):
     expected = read_dem(path).heights_at([lm["map"] for lm in saved["landmarks"]])
     assert [lm["z"] for lm in saved["landmarks"]] == [round(z, 2) for z in expected.tolist()]
     assert all(lm["sigma_z"] == round(DEM_SIGMA_M, 2) for lm in saved["landmarks"])
+
+
+def test_a_line_drawn_on_the_photo_is_monoplotted_on_the_page_as_adjust_monoplot_places_it(browser, tmp_path):
+    """The synthetic valley in lon/lat (examples/monoplot/valley_lonlat.toml), a 4000 × 3000 image, its DEM chosen
+    with DEM…: a line of three vertices clicked along the road, monoplotted — the map shows the line, its three
+    95 % ellipses and the footprint, and every vertex is where adjust monoplot puts the same clicks on the page's
+    problem file with the same DEM (to 1e-9°)."""
+    from PIL import Image
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.keys import Keys
+    folder = ROOT / "examples" / "monoplot"
+    Image.new("RGB", (4000, 3000), (140, 160, 150)).save(tmp_path / "view.png")
+    road = json.loads((folder / "road.geojson").read_text())["features"][0]["geometry"]["coordinates"]
+    with running_server() as server:
+        browser.get(server.url)
+        wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        choose_file(browser, "problem-file", folder / "valley_lonlat.toml")
+        wait_for(browser, "return document.getElementById('status').textContent.includes('u, v come from the file')")
+        choose_file(browser, "photo-file", tmp_path / "view.png")
+        wait_for(browser, "return document.getElementById('photo').naturalWidth === 4000")
+        choose_file(browser, "dem-file", folder / "terrain.tif")
+        wait_for(browser, "return document.getElementById('status').textContent.includes('terrain.tif')")
+        field = browser.find_element("id", "sigma-dem")
+        field.send_keys("1")
+        browser.find_element("id", "draw").click()
+        for u, v in road[::12]:                                  # three vertices: the road's first, middle, last
+            viewport_click(browser, *photo_screen_point(browser, u, 3000 - v))
+        wait_for(browser, "return JSON.parse(localStorage.getItem('adjust-serve-session'))"
+                          ".state.features[0].pick.length === 3")
+        ActionChains(browser).send_keys(Keys.ENTER).perform()
+        browser.find_element("id", "monoplot").click()
+        wait_for(browser, "return document.body.dataset.monoplotted === 'yes'")
+        page = browser.execute_script("return window.adjustMonoplot")
+        ellipses = len(browser.find_elements("css selector", "path.monoplot-ellipse"))
+        saved = browser.execute_script("return JSON.parse(localStorage.getItem('adjust-serve-session')).state")
+        toml = browser.find_element("id", "toml").get_attribute("textContent")
+    assert ellipses == 3
+    (tmp_path / "page.toml").write_text(toml.split("\n# not solvable yet")[0], encoding="utf-8")
+    drawn = {"type": "FeatureCollection", "image_size": [4000, 3000], "features": [
+        {"type": "Feature", "properties": {"id": "F1"},
+         "geometry": {"type": "LineString", "coordinates": [[c, 3000 - r] for c, r in saved["features"][0]["pick"]]}}]}
+    (tmp_path / "drawn.geojson").write_text(json.dumps(drawn))
+    subprocess.run([sys.executable, "-m", "adjust.cli", "monoplot", "page.toml", "drawn.geojson", "--dem",
+                    str(folder / "terrain.tif"), "--sigma-dem", "1", "--json", "cli.json", "-q"], cwd=tmp_path,
+                   capture_output=True, text=True, check=True)
+    cli = json.loads((tmp_path / "cli.json").read_text())["vertices"]
+    shown = [f for f in page["geojson"]["features"] if f["properties"]["kind"] == "vertex"]
+    assert len(shown) == len(cli) == 3
+    for vertex, row in zip(shown, cli):
+        np.testing.assert_allclose(vertex["geometry"]["coordinates"], row["lonlat"], rtol=0, atol=1e-9)
+        assert vertex["properties"]["semi_major_m"] == pytest.approx(row["ellipse"]["semi_major"], abs=1e-4)

@@ -21,7 +21,7 @@ from adjust.problem.text import NotStrictJSON, strict_json
 from adjust.serve.document import SOURCE, page_from_file, problem_data, problem_images, problem_text, read_page
 from adjust.serve.layers import lonlat_position, read_layer
 
-__all__ = ["PlaneFrame", "parse_body", "problem", "photo", "position", "dem", "solve_page", "load_file", "layer", "export", "EXPORTS"]
+__all__ = ["PlaneFrame", "parse_body", "problem", "photo", "position", "dem", "monoplot", "solve_page", "load_file", "layer", "export", "EXPORTS"]
 
 #: export kind → (file name, media type)
 EXPORTS = {"toml": (SOURCE, "application/toml"), "json": ("page.json", "application/json"),
@@ -132,6 +132,35 @@ def _named_id(entry, i):
     if not isinstance(ident, str) or not ident:
         raise ProblemError(f"landmarks[{i}].id: expected a text")
     return ident
+
+
+def monoplot(body):
+    """Features drawn on the page's frame photo placed on a DEM the user chose, as ``adjust monoplot`` places
+    them: ``{"page", "dem": {"name", "data"}, "features": GeoJSON in the photo's (u, v), "sigma_dem_m"}`` in;
+    ``{"geojson", "summary", "caveats"}`` out (:func:`adjust.location.monoplot.monoplot` of the page's solution,
+    written by :func:`adjust.output.monoplot.monoplot_geojson`)."""
+    import base64
+    import binascii
+
+    from adjust.location.monoplot import monoplot as place
+    from adjust.output.monoplot import monoplot_geojson
+    from adjust.problem.dem import read_dem_bytes
+    from adjust.problem.features import parse_image_features
+    if not isinstance(body, dict) or not isinstance(body.get("dem"), dict):
+        raise ProblemError("request: expected {\"page\", \"dem\": {\"name\", \"data\"}, \"features\"}")
+    dem = body["dem"]
+    name = dem.get("name") if isinstance(dem.get("name"), str) else "dem.tif"
+    try:
+        data = base64.b64decode(dem.get("data") if isinstance(dem.get("data"), str) else "", validate=True)
+    except (binascii.Error, ValueError):
+        raise ProblemError(f"{name}: data: expected base64") from None
+    features = parse_image_features(json.dumps(body.get("features"), allow_nan=False), "the page's drawing")
+    sigma = body.get("sigma_dem_m")
+    if sigma is not None and (isinstance(sigma, bool) or not isinstance(sigma, (int, float)) or not sigma >= 0):
+        raise ProblemError("sigma_dem_m: expected a non-negative number")
+    solution = _solution(body.get("page"))[0]
+    result = place(solution, features, terrain=read_dem_bytes(data, name), sigma_dem_m=sigma)
+    return {"geojson": monoplot_geojson(result), "summary": result.summary(), "caveats": list(result.caveats)}
 
 
 def photo(body):

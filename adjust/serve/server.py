@@ -177,7 +177,7 @@ class Handler(BaseHTTPRequestHandler):
             return self._refuse(HTTPStatus.BAD_REQUEST, str(exc))
         routes = {"/api/problem": api.problem, "/api/solve": api.solve_page, "/api/load": api.load_file,
                   "/api/layer": api.layer, "/api/photo": api.photo, "/api/position": api.position,
-                  "/api/dem": api.dem}
+                  "/api/dem": api.dem, "/api/monoplot": api.monoplot}
         try:
             if parts.path.startswith("/api/export/"):
                 name, media, text = api.export(parts.path.removeprefix("/api/export/"), body)

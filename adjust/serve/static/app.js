@@ -10,6 +10,7 @@ const state = {
   title: "", sigma0: 1.0, frame: "lonlat",
   photo: {id: "photo1", station: "station", camera: "projective", focal: null, u0: null, v0: null, sigma: 2.0,
           size: null, horizon: null, exif: null},
+  features: [],                // lines drawn on the photo shown, to monoplot: {id, pick: [[col, row], …]}
   others: [],                  // the session's other photos (docs/usage.md: several photos, one station or more)
   landmarks: [],
 };
@@ -364,6 +365,16 @@ function photoPoint(event) {
 function onPhotoClick(event) {
   if (!state.photo.size || (drag && drag.moved)) return;
   const point = photoPoint(event);
+  if (mode === "draw") {                      // a vertex of the line being drawn
+    snapshot();
+    state.features = state.features || [];
+    let line = state.features[state.features.length - 1];
+    if (!line || line.done) { line = {id: `F${state.features.length + 1}`, pick: [], done: false}; state.features.push(line); }
+    line.pick.push(point);
+    refresh();
+    status(`${line.id}: ${line.pick.length} vertex(es); click the next, Enter ends the line`);
+    return;
+  }
   if (mode === "horizon") {
     horizonClicks.push(point);
     if (horizonClicks.length === 2) {
@@ -457,6 +468,12 @@ function drawPhoto() {
     mark.setAttribute("class", "mark");
     svg.appendChild(mark);
     svgText(svg, l.pick[0] + 4 * scale, Math.max(l.pick[1], 20 * scale), l.id);
+  }
+  for (const line of state.features || []) {
+    for (let i = 1; i < line.pick.length; i++)
+      svgLine(svg, [...line.pick[i - 1], ...line.pick[i]], "drawn");
+    for (const [x, y] of line.pick) cross(x, y, "cross drawn");
+    if (line.pick.length) svgText(svg, line.pick[0][0] + 4 * scale, line.pick[0][1] - 6 * scale, line.id);
   }
   const h = state.photo.horizon || (horizonClicks.length ? [horizonClicks[0], horizonClicks[0]] : null);
   if (h) svgLine(svg, [h[0][0], h[0][1], h[1][0], h[1][1]], "horizon");
@@ -674,6 +691,56 @@ async function applyDem(quiet) {
 async function loadDem(file) {
   demFile = {name: file.name, data: base64Of(await file.arrayBuffer())};
   await applyDem(false);
+}
+
+function endLine() {
+  const line = (state.features || [])[state.features.length - 1];
+  if (line && !line.done) { snapshot(); line.done = true; refresh(); status(`${line.id} drawn: ${line.pick.length} vertices`); }
+}
+
+function toggleDraw() {
+  if (mode === "draw") { endLine(); setMode("photo"); $("draw").classList.remove("active"); return; }
+  if (state.photo.camera !== "frame") { status("a line is placed on the ground from a frame photo (camera: frame)", "error"); return; }
+  setMode("draw");
+  $("draw").classList.add("active");
+  status("click the vertices of a line on the photo; Enter ends it");
+}
+
+let monoplotLayer = null;
+async function monoplotLines() {
+  const height = state.photo.size ? state.photo.size[1] : null;
+  const lines = (state.features || []).filter((f) => f.pick.length);
+  if (!lines.length || height === null) { status("draw a line on the photo first (draw line)", "error"); return; }
+  if (!demFile) { status("choose the DEM the lines are placed on (DEM…)", "error"); return; }
+  const features = {type: "FeatureCollection", image_size: state.photo.size, features: lines.map((f) => ({
+    type: "Feature", properties: {id: f.id},
+    geometry: f.pick.length === 1 ? {type: "Point", coordinates: [f.pick[0][0], height - f.pick[0][1]]}
+                                  : {type: "LineString", coordinates: f.pick.map(([c, r]) => [c, height - r])}}))};
+  status("monoplotting…");
+  try {
+    const out = await api("/api/monoplot", {page: state, dem: demFile, features,
+                                            sigma_dem_m: numberOrNull($("sigma-dem").value)});
+    if (monoplotLayer) monoplotLayer.remove();
+    monoplotLayer = L.geoJSON(out.geojson, {
+      coordsToLatLng: (c) => L.latLng(c[1], c[0]),
+      style: (f) => f.properties.kind === "vertex_ellipse"
+        ? {color: f.properties.status === "ground" ? "#d07000" : "#c00000", weight: 1.5, fill: false,
+           dashArray: f.properties.status === "ground" ? null : "5 4", className: "monoplot-ellipse"}
+        : f.properties.kind === "footprint" ? {color: "#4060a0", weight: 1, fillOpacity: 0.05, className: "monoplot-footprint"}
+        : {color: "#000", weight: 2.5, className: "monoplot-feature"},
+      pointToLayer: (f, latlng) => L.circleMarker(latlng, {radius: 3, color: "#000", className: "monoplot-vertex"}),
+    }).addTo(map);
+    window.adjustMonoplot = out;
+    document.body.dataset.monoplotted = "yes";
+    $("summary").textContent = out.summary;
+    const placed = out.geojson.features.filter((f) => f.properties.kind === "feature");
+    const lengths = placed.filter((f) => f.properties.length_m !== undefined && f.properties.length_m !== null)
+      .map((f) => `${f.properties.id} ${f.properties.length_m.toFixed(1)} ± ${f.properties.sigma_length_m.toFixed(1)} m`);
+    const bounds = L.geoJSON(placed, {coordsToLatLng: (c) => L.latLng(c[1], c[0])}).getBounds();
+    if (bounds.isValid()) map.fitBounds(bounds.pad(0.2));
+    status(`monoplotted ${lines.length} line(s)` + (lengths.length ? `: ${lengths.join(", ")}` : "") +
+           (out.caveats.length ? ` — ${out.caveats[0]}` : ""), out.caveats.length ? "" : "ok");
+  } catch (e) { status(e.message, "error"); }
 }
 
 async function goTo(text) {
@@ -1045,6 +1112,8 @@ async function start() {
   $("redo").addEventListener("click", redo);
   $("new").addEventListener("click", newSession);
   $("solve").addEventListener("click", solve);
+  $("draw").addEventListener("click", toggleDraw);
+  $("monoplot").addEventListener("click", monoplotLines);
   $("export").addEventListener("click", exportFile);
   $("frame").addEventListener("change", () => { snapshot(); state.frame = $("frame").value; solved = null; makeMap(); refresh(); });
   $("use-exif").addEventListener("change", (e) => useExif(e.target.checked));
@@ -1053,6 +1122,7 @@ async function start() {
   }
   document.addEventListener("keydown", (e) => {
     const key = e.key.toLowerCase();
+    if (key === "enter" && mode === "draw" && e.target.tagName !== "INPUT") { e.preventDefault(); endLine(); return; }
     if (e.target.tagName === "INPUT" || (e.target.tagName === "SELECT" && key.startsWith("arrow"))) return;
     if ((e.ctrlKey || e.metaKey) && (key === "y" || (key === "z" && e.shiftKey))) { e.preventDefault(); redo(); return; }
     if ((e.ctrlKey || e.metaKey) && key === "z") { e.preventDefault(); undo(); return; }
