@@ -634,3 +634,23 @@ def test_a_line_drawn_on_the_photo_is_monoplotted_on_the_page_as_adjust_monoplot
     for vertex, row in zip(shown, cli):
         np.testing.assert_allclose(vertex["geometry"]["coordinates"], row["lonlat"], rtol=0, atol=1e-9)
         assert vertex["properties"]["semi_major_m"] == pytest.approx(row["ellipse"]["semi_major"], abs=1e-4)
+
+
+def test_a_photo_added_to_the_session_can_have_its_own_station(browser):
+    """'+ photo' adds photo2 at the station of the first; its station typed anew, the problem file has two
+    stations' photos (the list names each photo with its station)."""
+    with running_server() as server:
+        browser.get(server.url)
+        wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        browser.find_element("id", "add-photo").click()
+        wait_for(browser, "return document.getElementById('photo-select').options.length === 2")
+        field = browser.find_element("id", "station")
+        assert field.get_attribute("value") == "station"
+        field.clear()
+        field.send_keys("east")
+        browser.find_element("id", "title").click()              # the change takes effect when the field is left
+        wait_for(browser, "return Array.from(document.getElementById('photo-select').options)"
+                          ".map(o => o.textContent).join() === 'photo2 (east),photo1 (station)'")
+        saved = browser.execute_script("return JSON.parse(localStorage.getItem('adjust-serve-session')).state")
+    assert saved["photo"]["id"] == "photo2" and saved["photo"]["station"] == "east"
+    assert saved["others"][0]["station"] == "station"

@@ -118,6 +118,7 @@ function readControls() {
   state.photo.u0 = numberOrNull($("u0").value);
   state.photo.v0 = numberOrNull($("v0").value);
   state.photo.sigma = numberOrNull($("sigma-u").value) || 1.0;
+  state.photo.station = $("station").value.trim() || "station";
   showCamera();
 }
 
@@ -129,6 +130,7 @@ function writeControls() {
   $("u0").value = state.photo.u0 ?? "";
   $("v0").value = state.photo.v0 ?? "";
   $("sigma-u").value = state.photo.sigma;
+  $("station").value = state.photo.station;
   $("use-exif").checked = !!state.photo.exif;
   showCamera();
   showExif();
@@ -1117,8 +1119,8 @@ async function start() {
   $("export").addEventListener("click", exportFile);
   $("frame").addEventListener("change", () => { snapshot(); state.frame = $("frame").value; solved = null; makeMap(); refresh(); });
   $("use-exif").addEventListener("change", (e) => useExif(e.target.checked));
-  for (const id of ["title", "camera", "focal", "u0", "v0", "sigma-u"]) {
-    $(id).addEventListener("change", () => { snapshot(); readControls(); solved = null; refresh(); });
+  for (const id of ["title", "station", "camera", "focal", "u0", "v0", "sigma-u"]) {
+    $(id).addEventListener("change", () => { snapshot(); readControls(); fillPhotoSelect(); solved = null; refresh(); });
   }
   document.addEventListener("keydown", (e) => {
     const key = e.key.toLowerCase();
