@@ -215,9 +215,12 @@ def test_a_problem_file_loads_back_into_the_page(server, repo_root):
 
 
 def test_the_page_refuses_files_it_cannot_edit(repo_root):
-    text = (repo_root / "examples/barcelona_port_utm.toml").read_text()
-    with pytest.raises(ProblemError, match="crs.*text editor"):
-        page_from_file(text, "utm.toml")
+    """A survey network and a problem naming its DEM file: edited in a text editor (the page names the field)."""
+    for name, message in (("monoplot/valley.toml", "valley.toml: dem: a problem read here may not name a file"),
+                          ("intersection_ghilani_15_4.toml", "text editor")):
+        text = (repo_root / "examples" / name).read_text()
+        with pytest.raises(ProblemError, match=message):
+            page_from_file(text, name)
 
 
 # --------------------------------------------------------------------- layers
@@ -387,3 +390,31 @@ def test_a_dem_the_user_chooses_gives_the_landmarks_the_heights_dem_gives_a_prob
                             ({"data": base64.b64encode(b"no raster").decode()}, "cannot read the DEM")):
         status, _, answer = request(server, "POST", "/api/dem", body={**body, **change})
         assert status == 400 and message in json.loads(answer)["error"], answer
+
+
+def test_a_problem_in_a_projected_crs_opens_on_the_lon_lat_map_and_keeps_its_coordinates(server, repo_root):
+    """examples/barcelona_port_utm.toml (crs = "EPSG:25831"): the page draws its landmarks in lon/lat, writes the
+    file's own E/N back (the station is the CLI's to 1e-9 m), and a landmark moved on the map is written in the CRS
+    (its lon/lat taken to E/N by PROJ, to 0.1 mm)."""
+    from pyproj import Transformer
+    folder = repo_root / "examples"
+    text = (folder / "barcelona_port_utm.toml").read_text()
+    status, _, body = request(server, "POST", "/api/load", body={"name": "utm.toml", "text": text})
+    assert status == 200, body
+    page = json.loads(body)["page"]
+    assert page["crs"] == "EPSG:25831" and page["frame"] == "lonlat"
+    assert 2.1 < page["landmarks"][0]["map"][0] < 2.2 and page["landmarks"][0]["map_crs"] == [431243.383, 4580801.936]
+    status, _, body = request(server, "POST", "/api/solve", body=page)
+    solved = json.loads(body)
+    assert 'crs = "EPSG:25831"' in solved["toml"] and "431243.383" in solved["toml"]
+    (sid, station), = solved["result"]["stations"].items()
+    cli = _cli_stations(folder, "barcelona_port_utm.toml")[sid]
+    np.testing.assert_allclose(station["xy"], cli["xy"], rtol=0, atol=1e-9)
+    moved = json.loads(json.dumps(page))
+    moved["landmarks"][0]["map"] = [2.1777, 41.3758]
+    del moved["landmarks"][0]["map_crs"]
+    status, _, body = request(server, "POST", "/api/problem", body=moved)
+    expected = Transformer.from_crs("EPSG:4326", "EPSG:25831", always_xy=True).transform(2.1777, 41.3758)
+    assert f"{round(expected[0], 4)}" in json.loads(body)["toml"]
+    status, _, body = request(server, "POST", "/api/problem", body={**page, "crs": "EPSG:5703"})
+    assert status == 400 and "crs:" in json.loads(body)["error"]

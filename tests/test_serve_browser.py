@@ -654,3 +654,24 @@ def test_a_photo_added_to_the_session_can_have_its_own_station(browser):
         saved = browser.execute_script("return JSON.parse(localStorage.getItem('adjust-serve-session')).state")
     assert saved["photo"]["id"] == "photo2" and saved["photo"]["station"] == "east"
     assert saved["others"][0]["station"] == "station"
+
+
+def test_a_problem_in_a_projected_crs_opens_on_the_lon_lat_map(browser):
+    """examples/barcelona_port_utm.toml (EPSG:25831): its landmarks drawn on the lon/lat map, solved to the CLI's
+    station (the file's own E/N kept)."""
+    path = EXAMPLE.parent / "barcelona_port_utm.toml"
+    with running_server() as server:
+        browser.get(server.url)
+        wait_for(browser, "return document.body.dataset.ready === 'yes'")
+        choose_file(browser, "problem-file", path)
+        wait_for(browser, "return document.getElementById('status').textContent.includes('5 landmark(s) loaded')")
+        lon = float(browser.find_element("css selector", "#landmarks [name=x]").get_attribute("value"))
+        assert 2.1 < lon < 2.2
+        browser.find_element("id", "solve").click()
+        wait_for(browser, "return document.body.dataset.solved === 'yes'")
+        page = browser.execute_script("return window.adjustSolved")
+    run = subprocess.run([sys.executable, "-m", "adjust.cli", "solve", str(path), "--json", "-"], capture_output=True,
+                         text=True, check=True)
+    cli = json.loads(run.stdout)["stations"]
+    (sid, station), = page["result"]["stations"].items()
+    np.testing.assert_allclose(station["xy"], cli[sid]["xy"], rtol=0, atol=1e-9)

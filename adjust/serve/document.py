@@ -15,6 +15,8 @@ landmarks' heights) — and their landmarks::
 
 ``photo`` is the photo shown (the landmark's ``pick``, ``u``, ``v`` are on it), ``others`` the session's other
 photos (the landmark's values on them under ``photos``): two photos of one station share its ``station`` id.
+A problem in a projected CRS has ``"crs"`` and is drawn in lon/lat; a landmark not moved on the map keeps the
+file's own coordinates in ``map_crs``, which the problem file gets back.
 
 A landmark's ``u`` is its click's abscissa in the photo levelled on the horizon
 (:func:`adjust.output.pick.level_u`, the same as ``adjust pick``), or the ``u`` typed or loaded
@@ -117,6 +119,17 @@ def problem_data(page):
     landmarks = page.get("landmarks", [])
     if not isinstance(landmarks, list):
         _fail("landmarks", "expected a list")
+    crs = page.get("crs")
+    if crs is not None:
+        from adjust.problem.crs import horizontal_crs
+        crs = _text(crs, "crs")
+        try:
+            horizontal_crs(crs)                            # refused as a problem file's crs is
+        except ValueError as exc:
+            _fail("crs", str(exc))
+        if frame != "lonlat":
+            _fail("crs", "a problem in a CRS is drawn on the lon/lat map")
+        to_crs = _transformer("EPSG:4326", crs)
     entries, seen, left_out, tilts = [], [{} for _ in photos], [], []
     for i, entry in enumerate(landmarks):
         where = f"landmarks[{i}]"
@@ -138,7 +151,12 @@ def problem_data(page):
         landmark = {"id": ident}
         if entry.get("name"):
             landmark["name"] = _text(entry["name"], f"{where}.name")
-        landmark["lonlat" if frame == "lonlat" else "xy"] = _pair(entry["map"], f"{where}.map")
+        if crs is not None:           # the file's own coordinates while the landmark was not moved on the map
+            kept = entry.get("map_crs")
+            landmark["xy"] = (_pair(kept, f"{where}.map_crs") if kept is not None else
+                              [round(v, 4) for v in to_crs.transform(*_pair(entry["map"], f"{where}.map"))])
+        else:
+            landmark["lonlat" if frame == "lonlat" else "xy"] = _pair(entry["map"], f"{where}.map")
         landmark["sigma"] = _number(entry.get("sigma", 1.0), f"{where}.sigma", positive=True)
         if entry.get("z") is not None:
             landmark["z"] = _number(entry["z"], f"{where}.z")
@@ -147,7 +165,7 @@ def problem_data(page):
         entries.append(landmark)
     data = {"title": _text(page.get("title"), "title", "adjust serve"),
             "sigma0": _number(page.get("sigma0", 1.0), "sigma0", positive=True),
-            "landmarks": entries}
+            **({"crs": crs} if crs is not None else {}), "landmarks": entries}
     out, stations = [], {}
     for (photo, where), pid, observations in zip(photos, ids, seen):
         photo_out, tilt = _photo_entry(photo, where, pid, observations)
@@ -283,8 +301,8 @@ def page_from_file(text, name):
         raise ProblemError(f"{name}: {where}: the page edits {what}; edit this file in a text editor")
 
     for key in data:
-        if key not in ("title", "sigma0", "landmarks", "photos", "stations"):
-            refuse(key, "problems of landmarks and one photo (no crs, survey or correlated landmarks)")
+        if key not in ("title", "sigma0", "landmarks", "photos", "stations", "crs"):
+            refuse(key, "problems of landmarks and photos (no survey, DEM or correlated landmarks)")
     if not photos or any(not isinstance(ph, dict) or ph.get("camera", "projective") not in CAMERAS or "cov" in ph
                          for ph in photos):
         refuse("photos", "projective, calibrated or frame photos, each with one σ")
@@ -292,21 +310,32 @@ def page_from_file(text, name):
         for key in photo:
             if key not in PHOTO_FIELDS:
                 refuse(f"photos[{k}].{key}", f"photos with {', '.join(PHOTO_FIELDS)}")
-    geographic = any("lonlat" in lm or "latlon" in lm for lm in data.get("landmarks", []))
+    crs = data.get("crs")
+    geographic = crs is not None or any("lonlat" in lm or "latlon" in lm for lm in data.get("landmarks", []))
+    to_lonlat = _transformer(crs, "EPSG:4326") if crs is not None else None
     pages = [_page_photo(photo, data) for photo in photos]
     landmarks = []
     for i, lm in enumerate(data.get("landmarks", [])):
         if "cov" in lm or lm.get("fixed") or set(lm) & {"z0", "cov_z"}:
             refuse(f"landmarks[{i}]", "landmarks with an isotropic σ and a height z (with sigma_z)")
         position = lm.get("lonlat") or (lm["latlon"][::-1] if "latlon" in lm else lm.get("xy"))
+        in_crs = {}
+        if to_lonlat is not None and "xy" in lm:      # shown in lon/lat; the file's own coordinates kept
+            in_crs = {"map_crs": list(lm["xy"])}
+            position = list(to_lonlat.transform(*lm["xy"]))
         values = [_landmark_values(photo, lm["id"]) for photo in photos]
-        landmarks.append({"id": lm["id"], "name": lm.get("name", ""), "map": list(position),
+        landmarks.append({"id": lm["id"], "name": lm.get("name", ""), "map": list(position), **in_crs,
                           "sigma": lm.get("sigma", 1.0), "z": lm.get("z"), "sigma_z": lm.get("sigma_z"),
                           **values[0], "photos": {photo["id"]: v for photo, v in zip(photos[1:], values[1:])
                                                    if v["u"] is not None}})
     return {"title": data.get("title", ""), "sigma0": data.get("sigma0", 1.0),
             "frame": "lonlat" if geographic else "plane", "photo": pages[0], "others": pages[1:],
-            "landmarks": landmarks}
+            "landmarks": landmarks, **({"crs": crs} if crs is not None else {})}
+
+
+def _transformer(source, target):
+    from pyproj import Transformer
+    return Transformer.from_crs(source, target, always_xy=True)
 
 
 def _landmark_values(photo, ident):

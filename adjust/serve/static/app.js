@@ -562,6 +562,7 @@ function setMapPosition(position, name) {
   }
   snapshot();
   pending.map = position;
+  delete pending.map_crs;                  // placed on the map: the file's own coordinates no longer hold
   if (name) pending.name = name;
   setMode("photo");
   refresh();
@@ -850,6 +851,7 @@ function editCell(id, key, value) {
   else if (key === "z" || key === "sigma_z") l[key] = numberOrNull(value);
   else if (key === "sigma") l.sigma = numberOrNull(value) || l.sigma;
   else {
+    delete l.map_crs;                      // typed anew: the file's own coordinates no longer hold
     const v = numberOrNull(value), other = l.map ? l.map[key === "x" ? 1 : 0] : null;
     l.map = v === null ? null : (key === "x" ? [v, other ?? 0] : [other ?? 0, v]);
   }
