@@ -56,4 +56,4 @@ def example_page(path=EXAMPLE, frame="plane"):
                                             if st["id"] == photo["station"]), "")},
             "landmarks": [{"id": lm["id"], "name": lm["name"], "map": lm[key], "sigma": lm["sigma"], "z": None,
                            "sigma_z": None, "pick": None, "u": photo["u"][lm["id"]], "v": None, "photos": {}}
-                          for lm in data["landmarks"]], "others": []}
+                          for lm in data["landmarks"]], "others": [], "survey": {}}

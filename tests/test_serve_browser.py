@@ -661,17 +661,45 @@ def test_a_problem_in_a_projected_crs_opens_on_the_lon_lat_map(browser):
     station (the file's own E/N kept)."""
     path = EXAMPLE.parent / "barcelona_port_utm.toml"
     with running_server() as server:
-        browser.get(server.url)
-        wait_for(browser, "return document.body.dataset.ready === 'yes'")
-        choose_file(browser, "problem-file", path)
-        wait_for(browser, "return document.getElementById('status').textContent.includes('5 landmark(s) loaded')")
+        open_problem_file(browser, server, path, "5 landmark(s) loaded")
         lon = float(browser.find_element("css selector", "#landmarks [name=x]").get_attribute("value"))
         assert 2.1 < lon < 2.2
         browser.find_element("id", "solve").click()
         wait_for(browser, "return document.body.dataset.solved === 'yes'")
         page = browser.execute_script("return window.adjustSolved")
-    run = subprocess.run([sys.executable, "-m", "adjust.cli", "solve", str(path), "--json", "-"], capture_output=True,
-                         text=True, check=True)
-    cli = json.loads(run.stdout)["stations"]
+    cli = cli_stations(path)
     (sid, station), = page["result"]["stations"].items()
     np.testing.assert_allclose(station["xy"], cli[sid]["xy"], rtol=0, atol=1e-9)
+
+
+def open_problem_file(driver, server, path, says):
+    """A fresh page of ``server`` opens the problem file ``path``; returns when its status ``says`` so."""
+    driver.get(server.url)
+    wait_for(driver, "return document.body.dataset.ready === 'yes'")
+    choose_file(driver, "problem-file", path)
+    wait_for(driver, f"return document.getElementById('status').textContent.includes({json.dumps(says)})")
+
+
+def cli_stations(path):
+    """The stations of ``adjust solve PATH --json -``."""
+    run = subprocess.run([sys.executable, "-m", "adjust.cli", "solve", str(path), "--json", "-"], capture_output=True,
+                         text=True, check=True)
+    return json.loads(run.stdout)["stations"]
+
+
+def test_survey_observations_of_a_problem_file_are_shown_and_solved_with_the_photo(browser):
+    """examples/barcelona_port_gnss.toml: its [[positions]] GNSS fix shown on the page and solved with the photo,
+    to the CLI's station."""
+    path = EXAMPLE.parent / "barcelona_port_gnss.toml"
+    with running_server() as server:
+        open_problem_file(browser, server, path, "5 landmark(s) loaded")
+        assert browser.find_element("id", "survey-box").is_displayed()
+        shown = browser.find_element("id", "survey").text
+        assert shown.startswith("positions: 1 entry") and "mirador" in shown
+        browser.find_element("id", "solve").click()
+        wait_for(browser, "return document.body.dataset.solved === 'yes'")
+        page = browser.execute_script("return window.adjustSolved")
+    assert "[[positions]]" in page["toml"]
+    cli = cli_stations(path)["mirador"]
+    np.testing.assert_allclose(page["result"]["stations"]["mirador"]["xy"], cli["xy"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(page["result"]["stations"]["mirador"]["cov"], cli["cov"], rtol=1e-9)

@@ -15,6 +15,8 @@ landmarks' heights) — and their landmarks::
 
 ``photo`` is the photo shown (the landmark's ``pick``, ``u``, ``v`` are on it), ``others`` the session's other
 photos (the landmark's values on them under ``photos``): two photos of one station share its ``station`` id.
+Survey sections of a file (``[[positions]]``, ``[[directions]]`` …: :data:`adjust.problem.survey.SECTIONS`) are kept
+in ``"survey"`` as they were read, shown and written back (the reader validates them with the rest).
 A problem in a projected CRS has ``"crs"`` and is drawn in lon/lat; a landmark not moved on the map keeps the
 file's own coordinates in ``map_crs``, which the problem file gets back.
 
@@ -177,6 +179,12 @@ def problem_data(page):
     if stations:
         data["stations"] = [{"id": sid, "name": name} for sid, name in stations.items()]
     data["photos"] = out
+    survey = page.get("survey") or {}
+    from adjust.problem.survey import SECTIONS
+    for key, entries in _table(survey, "survey").items():      # the file's survey sections, as they were read
+        if key not in SECTIONS:
+            _fail(f"survey.{key}", f"expected one of {', '.join(SECTIONS)}")
+        data[key] = entries
     return data, tilts[0], left_out
 
 
@@ -300,9 +308,11 @@ def page_from_file(text, name):
     def refuse(where, what):
         raise ProblemError(f"{name}: {where}: the page edits {what}; edit this file in a text editor")
 
+    from adjust.problem.survey import SECTIONS
     for key in data:
-        if key not in ("title", "sigma0", "landmarks", "photos", "stations", "crs"):
-            refuse(key, "problems of landmarks and photos (no survey, DEM or correlated landmarks)")
+        if key not in ("title", "sigma0", "landmarks", "photos", "stations", "crs") + SECTIONS:
+            refuse(key, "problems of landmarks, photos and survey observations (no DEM, correlations or correlated "
+                        "landmarks)")
     if not photos or any(not isinstance(ph, dict) or ph.get("camera", "projective") not in CAMERAS or "cov" in ph
                          for ph in photos):
         refuse("photos", "projective, calibrated or frame photos, each with one σ")
@@ -330,7 +340,8 @@ def page_from_file(text, name):
                                                    if v["u"] is not None}})
     return {"title": data.get("title", ""), "sigma0": data.get("sigma0", 1.0),
             "frame": "lonlat" if geographic else "plane", "photo": pages[0], "others": pages[1:],
-            "landmarks": landmarks, **({"crs": crs} if crs is not None else {})}
+            "landmarks": landmarks, **({"crs": crs} if crs is not None else {}),
+            "survey": {key: data[key] for key in SECTIONS if key in data}}
 
 
 def _transformer(source, target):

@@ -927,8 +927,24 @@ async function newSession() {
 
 // ------------------------------------------------------------- round trips
 let refreshToken = 0;
+function drawSurvey() {
+  // the survey sections the problem file brought: shown as they are, one line per section and observation count
+  const list = $("survey");
+  list.replaceChildren();
+  for (const [section, entries] of Object.entries(state.survey || {})) {
+    const item = document.createElement("li");
+    const count = Array.isArray(entries) ? entries.length : 0;
+    item.textContent = `${section}: ${count} entr${count === 1 ? "y" : "ies"} — ` +
+      (Array.isArray(entries) ? entries.slice(0, 3).map((e) => JSON.stringify(e)).join("; ") : "") +
+      (count > 3 ? "; …" : "");
+    list.appendChild(item);
+  }
+  $("survey-box").hidden = list.children.length === 0;
+}
+
 async function refresh() {
   saveSession();
+  drawSurvey();
   drawTable();
   drawPhoto();
   drawLandmarks();
