@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from adjust.errors import ProblemError
+from adjust.models.geometry import ring_area
 from adjust.models.monoplot import (MARCH_STEPS_PER_CELL, first_hits, ground_jacobians, ray_directions,
                                     ray_points)
 from adjust.output.files import json_list
@@ -36,7 +37,7 @@ from adjust.problem.dem import DEM_SIGMA_M, PlaneSurface
 from adjust.problem.features import check_frame
 from adjust.stats.ellipse import confidence_scale, error_ellipse
 
-__all__ = ["Monoplot", "GroundVertex", "GroundFeature", "Footprint", "PhotoPose", "monoplot", "photo_pose", "frame_photo_id", "vertex_covariances",
+__all__ = ["Monoplot", "GroundVertex", "GroundFeature", "Footprint", "PhotoPose", "monoplot", "photo_pose", "frame_photo_id", "vertex_covariances", "joint_covariance",
            "FIRST_ORDER_TOLERANCE", "MAX_RANGE_M", "FOOTPRINT_COLUMNS", "image_size"]
 
 #: a vertex's region is first order only while the exact ground point at its edge stays within this fraction
@@ -183,12 +184,7 @@ class Monoplot:
         """Joint covariance (2n × 2n) [m²] of the horizontal positions of one feature's n vertices: the pose's
         share G_i Σ_p G_jᵀ between every pair, plus each vertex's own (click and DEM)."""
         feature = next(f for f in self.features if f.id == feature_id)
-        rows = np.array(feature.vertices)
-        g = self.pose_jacobians[rows, :2, :].reshape(2 * len(rows), -1)
-        out = g @ self.pose_covariance @ g.T
-        for k, i in enumerate(rows):
-            out[2 * k:2 * k + 2, 2 * k:2 * k + 2] += self.own_covariances[i, :2, :2]
-        return out
+        return joint_covariance(feature.vertices, self.pose_jacobians, self.pose_covariance, self.own_covariances)
 
     def lonlat(self, xy):
         """WGS 84 (lon, lat) of plane points (None for a problem in a plane of its own)."""
@@ -279,6 +275,17 @@ def vertex_covariances(pose, points, gradients, sigma_px, sigma_dem):
     return covariances, g_pose, g_own, own, sines
 
 
+def joint_covariance(rows, pose_jacobians, pose_covariance, own_covariances):
+    """Joint covariance (2n × 2n) [m²] of the horizontal positions of vertices ``rows``: G_i Σ_p G_jᵀ between every
+    pair (the pose they share), plus each vertex's own part on the diagonal blocks (its click and its DEM)."""
+    rows = np.asarray(rows)
+    g = pose_jacobians[rows, :2, :].reshape(2 * len(rows), -1)
+    out = g @ pose_covariance @ g.T
+    for k, i in enumerate(rows):
+        out[2 * k:2 * k + 2, 2 * k:2 * k + 2] += own_covariances[i, :2, :2]
+    return out
+
+
 def _photo_sigma(solution, photo):
     """The σ [px] of the photo's own image coordinates (the root mean of their variances)."""
     from adjust.engine.covariance import variances
@@ -365,14 +372,6 @@ def _length(xy, closed):
     return float(lengths.sum()), gradient
 
 
-def _area(xy):
-    """Area of a ring by the shoelace formula (counter-clockwise positive) and its gradient (n, 2)."""
-    x, y = xy[:, 0], xy[:, 1]
-    xn, yn, xp, yp = np.roll(x, -1), np.roll(y, -1), np.roll(x, 1), np.roll(y, 1)
-    area = 0.5 * float(np.sum(x * yn - xn * y))
-    return area, 0.5 * np.column_stack([yn - yp, xp - xn])
-
-
 def _footprint(ground, pose, size):
     """The :class:`Footprint` of the photo's image (W, H): bottom edge, sides and each column's highest ground."""
     width, height = size
@@ -398,7 +397,7 @@ def _footprint(ground, pose, size):
     c, d = ground.rays(pose.values, np.column_stack([columns, low]))
     upper = ground.points(c, d)
     ring = np.vstack([bottom[seen, :2], upper[seen, :2][::-1]])
-    area, _ = _area(ring)
+    area, _ = ring_area(ring)
     if area < 0:
         ring = ring[::-1]
     return Footprint(ring, abs(area), FOOTPRINT_COLUMNS, int((~seen).sum()))
@@ -490,20 +489,18 @@ def monoplot(solution, features, *, photo=None, terrain=None, sigma_px=None, sig
         rows = tuple(range(start, start + len(feature.uv)))
         start += len(feature.uv)
         ground_features.append(GroundFeature(feature.id, feature.name, feature.geometry, rows))
-    draft = Monoplot(problem.title, pose.photo, pose.station, pose.values[0].copy(), float(pose.values[1][0]), confidence, pose.basis, sigma_dem, dem_name,
-                     tuple(vertices), tuple(ground_features), None, (), georeference=problem.georeference, **result_args)
     measured = []
     for feature in ground_features:
         rows = np.array(feature.vertices)
         if feature.geometry not in ("LineString", "Polygon") or not found[rows].all():
             measured.append(feature)
             continue
-        cov = draft.feature_covariance(feature.id)
+        cov = joint_covariance(rows, g_pose, pose.covariance, own)
         closed = feature.geometry == "Polygon"
         length, grad = _length(points[rows, :2], closed)
         values = {"length_m": length, "sigma_length_m": float(np.sqrt(grad.ravel() @ cov @ grad.ravel()))}
         if closed:
-            area, agrad = _area(points[rows, :2])
+            area, agrad = ring_area(points[rows, :2])
             values.update(area_m2=abs(area), sigma_area_m2=float(np.sqrt(agrad.ravel() @ cov @ agrad.ravel())))
         measured.append(GroundFeature(feature.id, feature.name, feature.geometry, feature.vertices, **values))
     trace = _footprint(ground, pose, size) if footprint and size is not None else None

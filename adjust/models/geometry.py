@@ -2,7 +2,7 @@
 
 import numpy as np
 
-__all__ = ["wedge", "perp", "compass_bearing", "axis_bearing", "COINCIDENT"]
+__all__ = ["wedge", "perp", "compass_bearing", "axis_bearing", "ring_area", "COINCIDENT"]
 
 #: Relative size (a distance or a width against the extent of the points) below which points count as
 #: coincident or exactly collinear.
@@ -36,3 +36,12 @@ def axis_bearing(angle_deg, convergence_deg=0.0):
     """Bearing [°] in [0, 180) of an axis (an ellipse's major axis) given ccw from +x [°]."""
     bearing = (90.0 - angle_deg + convergence_deg) % 180.0
     return 0.0 if bearing >= 180.0 else float(bearing)
+
+
+def ring_area(xy):
+    """Signed area of a ring (n, 2) by the shoelace formula, A = ½ Σ (x_i y_{i+1} − x_{i+1} y_i), counter-clockwise
+    positive, and its gradient ∂A/∂(x_i, y_i) = ½ (y_{i+1} − y_{i−1}, x_{i−1} − x_{i+1}) (n, 2)."""
+    xy = np.asarray(xy, dtype=float)
+    x, y = xy[:, 0], xy[:, 1]
+    xn, yn, xp, yp = np.roll(x, -1), np.roll(y, -1), np.roll(x, 1), np.roll(y, 1)
+    return 0.5 * float(np.sum(x * yn - xn * y)), 0.5 * np.column_stack([yn - yp, xp - xn])

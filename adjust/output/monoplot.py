@@ -21,6 +21,7 @@ import json
 import numpy as np
 
 from adjust.about import made_by_text
+from adjust.models.geometry import ring_area
 from adjust.output.files import ANGLE_DECIMALS, DEGREE_DECIMALS, LENGTH_DECIMALS, json_text, rounded, write_atomic
 from adjust.output.geojson import (azimuth_deg, ellipse_ring, feature_collection, lonlat_positions, schema_feature)
 from adjust.output.kml import MONOPLOT_FOLDERS, kml_document
@@ -74,7 +75,7 @@ def monoplot_features(monoplot):
         if feature.geometry == "Point":
             positions = lonlat_positions(georeference, xy)[0]
         elif feature.geometry == "Polygon":
-            ring = xy if _signed_area(xy) > 0 else xy[::-1]
+            ring = xy if ring_area(xy)[0] > 0 else xy[::-1]
             positions = [lonlat_positions(georeference, np.vstack([ring, ring[:1]]))]
         else:
             positions = lonlat_positions(georeference, xy)
@@ -111,11 +112,6 @@ def monoplot_features(monoplot):
             photo=monoplot.photo, area_m2=_metres(monoplot.footprint.area_m2), columns=monoplot.footprint.columns,
             empty_columns=monoplot.footprint.empty_columns))
     return out
-
-
-def _signed_area(xy):
-    x, y = xy[:, 0], xy[:, 1]
-    return 0.5 * float(np.sum(x * np.roll(y, -1) - np.roll(x, -1) * y))
 
 
 def monoplot_geojson(monoplot):

@@ -101,20 +101,13 @@ def dem(body):
     """Terrain heights for the page's landmarks from a DEM the user chose: ``{"name", "data"}`` (the file, base64),
     ``"frame"`` and ``"landmarks"`` ([{"id", "map"}]) in; ``{"name", "crs", "size", "sigma_m", "heights": {id: z or
     None}}`` out — bilinear, as ``dem = …`` gives a problem file's landmarks (:meth:`Terrain.heights_at`)."""
-    import base64
-    import binascii
-
     from adjust.problem.dem import DEM_SIGMA_M, read_dem_bytes
     if not isinstance(body, dict) or not isinstance(body.get("name"), str) or not isinstance(body.get("data"), str):
         raise ProblemError("request: expected {\"name\": the DEM's file name, \"data\": the file, base64}")
     name = body["name"].replace("\n", " ")[:200] or "dem.tif"
     if body.get("frame") != "lonlat":
         raise ProblemError(f"{name}: a DEM needs the lon/lat map: a plane's x, y cannot be placed on it")
-    try:
-        data = base64.b64decode(body["data"], validate=True)
-    except (binascii.Error, ValueError):
-        raise ProblemError(f"{name}: data: expected base64") from None
-    terrain = read_dem_bytes(data, name)
+    terrain = read_dem_bytes(_file_bytes(body["data"], f"{name}: data"), name)
     landmarks = body.get("landmarks") if isinstance(body.get("landmarks"), list) else []
     ids, positions = [], []
     for i, entry in enumerate(landmarks):
@@ -125,6 +118,16 @@ def dem(body):
     heights = terrain.heights_at(np.array(positions)) if positions else []
     return {"name": name, "crs": terrain.crs, "size": list(terrain.shape[::-1]), "sigma_m": DEM_SIGMA_M,
             "heights": {k: (float(z) if np.isfinite(z) else None) for k, z in zip(ids, heights)}}
+
+
+def _file_bytes(text, where):
+    """The bytes of a file the page sends as base64 (a DEM, a photo's head); ProblemError naming ``where``."""
+    import base64
+    import binascii
+    try:
+        return base64.b64decode(text if isinstance(text, str) else "", validate=True)
+    except (binascii.Error, ValueError):
+        raise ProblemError(f"{where}: expected base64") from None
 
 
 def _named_id(entry, i):
@@ -139,9 +142,6 @@ def monoplot(body):
     them: ``{"page", "dem": {"name", "data"}, "features": GeoJSON in the photo's (u, v), "sigma_dem_m"}`` in;
     ``{"geojson", "summary", "caveats"}`` out (:func:`adjust.location.monoplot.monoplot` of the page's solution,
     written by :func:`adjust.output.monoplot.monoplot_geojson`)."""
-    import base64
-    import binascii
-
     from adjust.location.monoplot import monoplot as place
     from adjust.output.monoplot import monoplot_geojson
     from adjust.problem.dem import read_dem_bytes
@@ -150,10 +150,7 @@ def monoplot(body):
         raise ProblemError("request: expected {\"page\", \"dem\": {\"name\", \"data\"}, \"features\"}")
     dem = body["dem"]
     name = dem.get("name") if isinstance(dem.get("name"), str) else "dem.tif"
-    try:
-        data = base64.b64decode(dem.get("data") if isinstance(dem.get("data"), str) else "", validate=True)
-    except (binascii.Error, ValueError):
-        raise ProblemError(f"{name}: data: expected base64") from None
+    data = _file_bytes(dem.get("data"), f"{name}: data")
     features = parse_image_features(json.dumps(body.get("features"), allow_nan=False), "the page's drawing")
     sigma = body.get("sigma_dem_m")
     if sigma is not None and (isinstance(sigma, bool) or not isinstance(sigma, (int, float)) or not sigma >= 0):
@@ -168,18 +165,12 @@ def photo(body):
     :data:`adjust.problem.inputs.HEAD_BYTES`) in, ``{"exif": ExifInfo.to_dict()}`` out — read by the reader of
     ``adjust exif`` and ``exif = …``, so that the page's problem is read as ``adjust solve`` reads it beside the
     photo."""
-    import base64
-    import binascii
-
     from adjust.problem.exif import exif_from_head
     from adjust.problem.inputs import HEAD_BYTES
     if not isinstance(body, dict) or not isinstance(body.get("name"), str) or not isinstance(body.get("head"), str):
         raise ProblemError("request: expected {\"name\": the photo's file name, \"head\": its first bytes, base64}")
     name = body["name"].replace("\n", " ")[:200] or "photo"
-    try:
-        head = base64.b64decode(body["head"], validate=True)
-    except (binascii.Error, ValueError):
-        raise ProblemError(f"{name}: head: expected base64") from None
+    head = _file_bytes(body["head"], f"{name}: head")
     if len(head) > HEAD_BYTES:
         raise ProblemError(f"{name}: head: at most the first {HEAD_BYTES} bytes of the photo")
     return {"exif": exif_from_head(head, name).to_dict()}
