@@ -1,5 +1,7 @@
 """Space resections of aerial photos: the closed forms, the published cases, starts, and no solution behind."""
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -7,7 +9,8 @@ import adjust
 from adjust.errors import ProblemError, SolveError
 from adjust.location.frame_photos import require_in_front
 from adjust.models.rotation import attitude_rotation
-from adjust.models.space_resection import best_pose, dlt_frame, project, three_point_poses
+from adjust.models.space_resection import (best_pose, dlt_frame, pose_score, project, three_point_pose_stack,
+                                           three_point_poses)
 from reference import WALTON, WUHAN
 
 SIGMA_MM = 0.005           # image coordinates to 5 µm: only the weights' ratio matters for the estimate
@@ -52,6 +55,42 @@ def test_three_point_resection_contains_the_true_pose(seed):
     poses = three_point_poses(points, rays)
     assert 1 <= len(poses) <= 4
     assert min(np.linalg.norm(s - centre) + np.abs(r - rotation).max() for r, s in poses) < 1e-6
+
+
+def test_the_stack_of_triples_solves_each_as_if_alone():
+    """A stack mixing collinear points, coincident rays and regular triples: each triple's poses are those of
+    the triple solved alone, in the same root order, and a degenerate one has none."""
+    stacks = []
+    for seed in range(5):
+        rotation, centre, points = _scene(seed, 3, vertical=seed % 2 == 0)
+        uv, _ = project(rotation, centre, (153.0, 0.0, 0.0), points)
+        rays = np.column_stack([uv, -153.0 * np.ones(3)])
+        stacks.append((points, rays / np.linalg.norm(rays, axis=1)[:, None]))
+    line = stacks[0][0][0] + np.outer([0.0, 1.0, 2.5], [10.0, 20.0, 5.0])
+    stacks.insert(1, (line, stacks[0][1]))
+    stacks.insert(3, (stacks[2][0], np.repeat(stacks[2][1][:1], 3, axis=0)))
+    rotations, centres, valid = three_point_pose_stack(np.array([p for p, _ in stacks]),
+                                                       np.array([r for _, r in stacks]))
+    assert not valid[1].any() and not valid[3].any()
+    for t, (points, rays) in enumerate(stacks):
+        alone = three_point_poses(points, rays)
+        assert valid[t].sum() == len(alone)
+        for (r, s), k in zip(alone, np.flatnonzero(valid[t])):
+            assert np.allclose(r, rotations[t, k], atol=1e-12) and np.allclose(s, centres[t, k], atol=1e-9)
+
+
+def test_the_consensus_is_the_first_best_score_of_every_triple():
+    """best_pose against a plain loop over the triples and their poses, scored one by one (pose_score)."""
+    rotation, centre, points = _scene(7, 7, vertical=False)
+    uv, _ = project(rotation, centre, (153.0, 0.2, -0.1), points)
+    uv += np.random.default_rng(7).normal(0, 0.01, uv.shape)        # noise: no two triples score alike
+    rays = np.column_stack([uv[:, 0] - 0.2, uv[:, 1] + 0.1, -153.0 * np.ones(len(uv))])
+    rays /= np.linalg.norm(rays, axis=1)[:, None]
+    loop = min(((pose_score(r, s, (153.0, 0.2, -0.1), points, uv), i, s)
+                for i, t in enumerate(itertools.combinations(range(7), 3))
+                for r, s in three_point_poses(points[list(t)], rays[list(t)])), key=lambda x: (x[0], x[1]))
+    r, s, behind, error = best_pose(points, uv, (153.0, 0.2, -0.1))
+    assert (behind, error) == loop[0] and np.array_equal(s, loop[2])
 
 
 def test_consensus_picks_the_pose_all_points_agree_with():

@@ -26,7 +26,8 @@ import numpy as np
 
 from .resection import NEGLIGIBLE
 
-__all__ = ["depths", "project", "pose_score", "dlt_frame", "three_point_poses", "best_pose"]
+__all__ = ["depths", "project", "pose_score", "pose_scores", "dlt_frame", "three_point_poses",
+           "three_point_pose_stack", "best_pose"]
 
 #: The second-smallest singular value of the DLT system, relative to the largest, below which the points do
 #: not determine P (coplanar points: a pencil of solutions).
@@ -50,9 +51,19 @@ def project(rotation, centre, interior, points):
 
 def pose_score(rotation, centre, interior, points, uv):
     """(points behind the camera, rms reprojection error ‖(u, v) − (û, v̂)‖ over the points; inf if undefined)."""
-    predicted, depth = project(rotation, centre, interior, points)
-    error = float(np.sqrt(np.mean(np.sum((predicted - uv) ** 2, axis=1))))
-    return int(np.sum(~(depth > 0))), error if np.isfinite(error) else np.inf
+    behind, error = pose_scores(np.asarray(rotation, dtype=float)[None], np.asarray(centre, dtype=float)[None],
+                                interior, points, uv)
+    return int(behind[0]), float(error[0])
+
+
+def pose_scores(rotations, centres, interior, points, uv):
+    """:func:`pose_score` of P poses (P, 3, 3), (P, 3) at once: (behind (P,), rms error (P,))."""
+    c, u0, v0 = interior
+    q = (np.asarray(points, dtype=float)[None] - centres[:, None, :]) @ rotations      # rows: Rᵀ Δ
+    with np.errstate(divide="ignore", invalid="ignore"):
+        du, dv = u0 - c * q[..., 0] / q[..., 2] - uv[:, 0], v0 - c * q[..., 1] / q[..., 2] - uv[:, 1]
+        error = np.sqrt(np.mean(du ** 2 + dv ** 2, axis=1))
+    return np.sum(~(-q[..., 2] > 0), axis=1), np.where(np.isfinite(error), error, np.inf)
 
 
 def _normalisation(x):
@@ -129,81 +140,152 @@ def three_point_poses(points, rays):
     Returns
     -------
     list of (rotation (3, 3), centre (3,)), up to four; empty for collinear points or coincident rays.
+    (The stack of one of :func:`three_point_pose_stack`.)
     """
-    p, j = np.asarray(points, dtype=float), np.asarray(rays, dtype=float)
-    a2, b2, c2 = (np.sum((p[1] - p[2]) ** 2), np.sum((p[0] - p[2]) ** 2), np.sum((p[0] - p[1]) ** 2))
-    ca, cb, cg = j[1] @ j[2], j[0] @ j[2], j[0] @ j[1]
-    if min(a2, b2, c2) < NEGLIGIBLE * max(a2, b2, c2) or max(abs(ca), abs(cb), abs(cg)) > 1 - NEGLIGIBLE:
-        return []
+    rotations, centres, valid = three_point_pose_stack(np.asarray(points, dtype=float)[None],
+                                                       np.asarray(rays, dtype=float)[None])
+    return [(rotations[0, k], centres[0, k]) for k in np.flatnonzero(valid[0])]
+
+
+def _quartic_roots(coefficients):
+    """The four complex roots (T, 4) of quartics (T, 5), highest power first, as :func:`numpy.roots` finds
+    them (the eigenvalues of the same companion matrix); a quartic whose first or last coefficient is 0 goes
+    through numpy.roots itself (its roots after the finite ones: NaN)."""
+    t = len(coefficients)
+    roots = np.full((t, 4), np.nan, dtype=complex)
+    regular = (coefficients[:, 0] != 0) & (coefficients[:, 4] != 0) & np.all(np.isfinite(coefficients), axis=1)
+    if np.any(regular):
+        companion = np.zeros((int(regular.sum()), 4, 4))
+        companion[:, 0, :] = -coefficients[regular, 1:] / coefficients[regular, :1]
+        companion[:, 1, 0] = companion[:, 2, 1] = companion[:, 3, 2] = 1.0
+        roots[regular] = np.linalg.eigvals(companion)
+    for i in np.flatnonzero(~regular):
+        found = np.roots(coefficients[i]) if np.all(np.isfinite(coefficients[i])) else np.array([])
+        roots[i, :len(found)] = found
+    return roots
+
+
+def three_point_pose_stack(points, rays):
+    """Grunert's three-point resection of T triples at once: up to four poses each.
+
+    Parameters
+    ----------
+    points : ndarray (T, 3, 3)
+        World coordinates of each triple's points.
+    rays : ndarray (T, 3, 3)
+        Their unit rays in the camera frame (see :func:`three_point_poses`).
+
+    Returns
+    -------
+    rotations (T, 4, 3, 3), centres (T, 4, 3), valid (T, 4)
+        The k-th root of triple t gives a pose where ``valid[t, k]``; the roots in :func:`numpy.roots`'
+        order.  A triple of collinear points or coincident rays has none.
+    """
+    p, j = points, rays
+    t = len(p)
+    a2, b2, c2 = (np.sum((p[:, 1] - p[:, 2]) ** 2, axis=1), np.sum((p[:, 0] - p[:, 2]) ** 2, axis=1),
+                  np.sum((p[:, 0] - p[:, 1]) ** 2, axis=1))
+    ca, cb, cg = (np.sum(j[:, 1] * j[:, 2], axis=1), np.sum(j[:, 0] * j[:, 2], axis=1),
+                  np.sum(j[:, 0] * j[:, 1], axis=1))
+    sides, cosines = np.column_stack([a2, b2, c2]), np.column_stack([ca, cb, cg])
+    usable = ((sides.min(axis=1) >= NEGLIGIBLE * sides.max(axis=1))
+              & (np.abs(cosines).max(axis=1) <= 1 - NEGLIGIBLE))
+    b2 = np.where(usable, b2, 1.0)
     # s₂ = u s₁, s₃ = v s₁ (s_i the distances to the points); the quartic in v (Haralick et al. 1994, eq. 9)
     e, f = (a2 - c2) / b2, (a2 + c2) / b2
-    coefficients = [
+    coefficients = np.column_stack([
         (e - 1) ** 2 - 4 * c2 / b2 * ca ** 2,
         4 * (e * (1 - e) * cb - (1 - f) * ca * cg + 2 * c2 / b2 * ca ** 2 * cb),
         2 * (e ** 2 - 1 + 2 * e ** 2 * cb ** 2 + 2 * (b2 - c2) / b2 * ca ** 2
              - 4 * f * ca * cb * cg + 2 * (b2 - a2) / b2 * cg ** 2),
         4 * (-e * (1 + e) * cb + 2 * a2 / b2 * cg ** 2 * cb - (1 - f) * ca * cg),
-        (1 + e) ** 2 - 4 * a2 / b2 * cg ** 2]
-    poses = []
-    for v in np.roots(coefficients):
-        if abs(v.imag) > 1e-6 * max(1.0, abs(v.real)) or v.real <= 0:
-            continue
-        v = v.real
-        denominator = 2 * (cg - v * ca)
-        if abs(denominator) < NEGLIGIBLE:
-            continue
-        u = ((-1 + e) * v ** 2 - 2 * e * cb * v + 1 + e) / denominator
-        s1 = np.sqrt(b2 / (1 + v ** 2 - 2 * v * cb)) if 1 + v ** 2 - 2 * v * cb > 0 else np.nan
-        s = _polish(np.array([s1, u * s1, v * s1]), (a2, b2, c2), (ca, cb, cg))
-        if s is None or np.any(s <= 0):
-            continue
-        poses.append(_absolute_orientation(s[:, None] * j, p))
-    return poses
+        (1 + e) ** 2 - 4 * a2 / b2 * cg ** 2])
+    roots = np.full((t, 4), np.nan, dtype=complex)
+    roots[usable] = _quartic_roots(coefficients[usable])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        v = roots.real
+        real = (np.abs(roots.imag) <= 1e-6 * np.maximum(1.0, np.abs(v))) & (v > 0)
+        denominator = 2 * (cg[:, None] - v * ca[:, None])
+        real &= np.abs(denominator) >= NEGLIGIBLE
+        u = (((-1 + e[:, None]) * v ** 2 - 2 * e[:, None] * cb[:, None] * v + 1 + e[:, None])
+             / np.where(real, denominator, 1.0))
+        q = 1 + v ** 2 - 2 * v * cb[:, None]
+        s1 = np.where(q > 0, np.sqrt(b2[:, None] / np.where(q > 0, q, 1.0)), np.nan)
+    triple, root = np.nonzero(real)
+    s = _polish(np.column_stack([s1[triple, root], u[triple, root] * s1[triple, root], v[triple, root]
+                                 * s1[triple, root]]), sides[triple], cosines[triple])
+    good = np.all(np.isfinite(s), axis=1) & np.all(s > 0, axis=1)
+    triple, root, s = triple[good], root[good], s[good]
+    rotations, centres = np.full((t, 4, 3, 3), np.nan), np.full((t, 4, 3), np.nan)
+    valid = np.zeros((t, 4), dtype=bool)
+    rotations[triple, root], centres[triple, root] = _absolute_orientation(s[:, :, None] * j[triple], p[triple])
+    valid[triple, root] = True
+    return rotations, centres, valid
+
+
+#: The pairs (j, k) of the three distance equations s_j² + s_k² − 2 s_j s_k cos θ_jk = d_jk².
+PAIRS = ((1, 2), (0, 2), (0, 1))
 
 
 def _polish(s, squares, cosines):
-    """Newton's method on s_j² + s_k² − 2 s_j s_k cos θ_jk = d_jk² (pairs (1,2), (0,2), (0,1))."""
-    if not np.all(np.isfinite(s)):
-        return None
-    pairs = ((1, 2), (0, 2), (0, 1))
+    """Newton's method on s_j² + s_k² − 2 s_j s_k cos θ_jk = d_jk² (pairs :data:`PAIRS`), K rows (K, 3) at once.
+
+    A row whose start is not finite is returned as NaN; a row whose Jacobian is exactly singular keeps the
+    distances of its last step."""
+    s = np.where(np.all(np.isfinite(s), axis=1)[:, None], s, np.nan)
+    active = np.all(np.isfinite(s), axis=1)
+    rows = np.arange(len(s))
     for _ in range(POLISH_STEPS):
-        g = np.array([s[j] ** 2 + s[k] ** 2 - 2 * s[j] * s[k] * c - d
-                      for (j, k), c, d in zip(pairs, cosines, squares)])
-        jac = np.zeros((3, 3))
-        for row, ((j, k), c) in enumerate(zip(pairs, cosines)):
-            jac[row, j], jac[row, k] = 2 * s[j] - 2 * s[k] * c, 2 * s[k] - 2 * s[j] * c
+        g = np.column_stack([s[:, j] ** 2 + s[:, k] ** 2 - 2 * s[:, j] * s[:, k] * cosines[:, i] - squares[:, i]
+                             for i, (j, k) in enumerate(PAIRS)])
+        jac = np.zeros((len(s), 3, 3))
+        for i, (j, k) in enumerate(PAIRS):
+            jac[:, i, j], jac[:, i, k] = 2 * s[:, j] - 2 * s[:, k] * cosines[:, i], 2 * s[:, k] - 2 * s[:, j] * cosines[:, i]
+        step = np.zeros_like(s)
         try:
-            s = s - np.linalg.solve(jac, g)
-        except np.linalg.LinAlgError:
-            break
+            step[active] = np.linalg.solve(jac[active], g[active][:, :, None])[:, :, 0]
+        except np.linalg.LinAlgError:          # a row exactly singular: stop that row, solve the others one by one
+            for r in rows[active]:
+                try:
+                    step[r] = np.linalg.solve(jac[r], g[r])
+                except np.linalg.LinAlgError:
+                    active[r] = False
+        s = np.where(active[:, None], s - step, s)
     return s
 
 
 def _absolute_orientation(camera_points, world_points):
-    """(R, S) with world = S + R camera, R a rotation, least squares (Arun et al. 1987)."""
-    cc, cw = camera_points.mean(axis=0), world_points.mean(axis=0)
-    h = (camera_points - cc).T @ (world_points - cw)
+    """(R, S) with world = S + R camera, R a rotation, least squares (Arun et al. 1987), K pairs of point sets
+    (K, m, 3) at once."""
+    cc, cw = camera_points.mean(axis=1), world_points.mean(axis=1)
+    h = np.swapaxes(camera_points - cc[:, None], 1, 2) @ (world_points - cw[:, None])
     u, _, vt = np.linalg.svd(h)
-    d = np.sign(np.linalg.det(vt.T @ u.T))
-    rotation = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
-    return rotation, cw - rotation @ cc
+    v, ut = np.swapaxes(vt, 1, 2), np.swapaxes(u, 1, 2)
+    d = np.sign(np.linalg.det(v @ ut))
+    rotation = v * np.stack([np.ones_like(d), np.ones_like(d), d], axis=1)[:, None, :] @ ut
+    return rotation, cw - np.einsum("kij,kj->ki", rotation, cc)
 
 
 def best_pose(points, uv, interior, triples=None):
     """The three-point pose that all points agree with best: (rotation, centre, behind, rms error) or None.
 
-    Each triple of points (all of them, or those given) gives up to four poses; each is scored by the
-    points behind the camera, then by the rms reprojection error of all the points.
+    Each triple of points (all of them, or those given) gives up to four poses (:func:`three_point_pose_stack`,
+    all triples at once); each is scored by the points behind the camera, then by the rms reprojection error
+    of all the points (:func:`pose_score`); of equal scores the first (in the order of the triples, then of
+    the roots) is taken.
     """
     points, uv = np.asarray(points, dtype=float), np.asarray(uv, dtype=float)
     c, u0, v0 = interior
     rays = np.column_stack([uv[:, 0] - u0, uv[:, 1] - v0, -c * np.ones(len(uv))])
     rays /= np.linalg.norm(rays, axis=1)[:, None]
-    best = None
-    for triple in triples if triples is not None else itertools.combinations(range(len(points)), 3):
-        idx = list(triple)
-        for rotation, centre in three_point_poses(points[idx], rays[idx]):
-            score = pose_score(rotation, centre, interior, points, uv)
-            if best is None or score < best[2:]:
-                best = (rotation, centre, *score)
-    return best
+    index = np.array(list(triples if triples is not None else itertools.combinations(range(len(points)), 3)),
+                     dtype=int).reshape(-1, 3)
+    if len(index) == 0:
+        return None
+    rotations, centres, valid = three_point_pose_stack(points[index], rays[index])
+    rotations, centres = rotations[valid], centres[valid]
+    if len(rotations) == 0:
+        return None
+    behind, error = pose_scores(rotations, centres, interior, points, uv)
+    best = np.lexsort((np.arange(len(error)), error, behind))[0]
+    return rotations[best], centres[best], int(behind[best]), float(error[best])
