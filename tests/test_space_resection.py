@@ -9,8 +9,8 @@ import adjust
 from adjust.errors import ProblemError, SolveError
 from adjust.location.frame_photos import require_in_front
 from adjust.models.rotation import attitude_rotation
-from adjust.models.space_resection import (best_pose, dlt_frame, pose_score, project, three_point_pose_stack,
-                                           three_point_poses)
+from adjust.models.space_resection import (best_pose, best_poses, calibrated_starts, dlt_frame, dlt_frames,
+                                           pose_score, project, three_point_pose_stack, three_point_poses)
 from reference import WALTON, WUHAN
 
 SIGMA_MM = 0.005           # image coordinates to 5 µm: only the weights' ratio matters for the estimate
@@ -91,6 +91,38 @@ def test_the_consensus_is_the_first_best_score_of_every_triple():
                 for r, s in three_point_poses(points[list(t)], rays[list(t)])), key=lambda x: (x[0], x[1]))
     r, s, behind, error = best_pose(points, uv, (153.0, 0.2, -0.1))
     assert (behind, error) == loop[0] and np.array_equal(s, loop[2])
+
+
+def test_stacks_of_photos_are_solved_as_each_photo_alone():
+    """best_poses, dlt_frames and calibrated_starts over photos — one with coplanar points, one with collinear points
+    (no DLT) — equal the photo alone; the start is the DLT's or the consensus', the
+    better scored."""
+    photos = []
+    for seed in range(4):
+        rotation, centre, points = _scene(10 + seed, 7, vertical=seed % 2 == 0)
+        if seed == 1:
+            points[:, 2] = 150.0
+        uv, _ = project(rotation, centre, (153.0, 0.1, 0.2), points)
+        photos.append((points, uv + np.random.default_rng(seed).normal(0, 0.005, uv.shape)))
+    line = photos[0][0][0] + np.outer(np.arange(7.0), [30.0, 10.0, 2.0])
+    photos.append((line, project(*_scene(3, 1)[:2], (153.0, 0.1, 0.2), line)[0]))
+    points, uv = np.array([p for p, _ in photos]), np.array([u for _, u in photos])
+    interior = np.tile([153.0, 0.1, 0.2], (len(photos), 1))
+    triples = list(itertools.combinations(range(7), 3))
+    rotation, centre, behind, error = best_poses(points, uv, interior, triples)
+    dlt = dlt_frames(points, uv)
+    start_rotation, start_centre, source = calibrated_starts(points, uv, interior, triples)
+    for b, (p, u) in enumerate(photos):
+        alone, alone_dlt = best_pose(p, u, (153.0, 0.1, 0.2), triples), dlt_frame(p, u)
+        assert (alone is None) == (behind[b] < 0) and (alone_dlt is None) == (not dlt[3][b])
+        if alone is not None:
+            assert np.allclose(alone[1], centre[b], atol=1e-9) and (alone[2], alone[3]) == pytest.approx((behind[b], error[b]))
+        if alone_dlt is not None:
+            assert np.allclose(alone_dlt[1], dlt[1][b], atol=1e-9)
+        scores = {1: alone and alone[2:], 2: alone_dlt and pose_score(alone_dlt[0], alone_dlt[1], (153.0, 0.1, 0.2), p, u)}
+        expected = min((k for k in scores if scores[k]), key=lambda k: scores[k], default=0)
+        assert source[b] == expected
+    assert source[1] == 1 and not dlt[3][1] and not dlt[3][4]          # coplanar, collinear: no DLT
 
 
 def test_consensus_picks_the_pose_all_points_agree_with():

@@ -30,7 +30,7 @@ import numpy as np
 
 from adjust.models import fit_camera, fit_orientation
 from adjust.models.rotation import ANGLE_LABELS, angle_jacobian, attitude_angles, attitude_rotation, exp_rotation
-from adjust.models.space_resection import best_pose, depths, dlt_frame, pose_score
+from adjust.models.space_resection import best_pose, calibrated_starts, depths, dlt_frame, pose_score
 from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto
 
 from adjust.engine.model import Identity, ObservationGroup, Selection
@@ -43,6 +43,10 @@ from adjust.output.files import wrapped_degrees
 
 __all__ = ["FrameStart", "photo_curvature", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",
            "frame_parameters", "landmarks_behind", "behind_in_result", "require_in_front"]
+
+
+#: The closed-form starts of a calibrated photo, by the code of :func:`~adjust.models.space_resection.calibrated_starts`.
+START_SOURCES = {1: "three-point resection", 2: "DLT"}
 
 
 @dataclass(frozen=True)
@@ -114,33 +118,31 @@ def _trial_principal_distances(problem, photo, dlt):
 def closed_form_start(problem, photo):
     """The :class:`FrameStart` of a frame photo from its own landmarks alone (see the module docstring)."""
     points, uv = _points(problem, photo), np.column_stack([photo.u, photo.v])
-    candidates = []
-    dlt = dlt_frame(points, uv)
     if photo.focal is not None:
         interior = (photo.focal, photo.principal_point, photo.principal_point_v)
-        pose = best_pose(points, uv, interior, subsets(len(points), 3))
-        if pose is not None:
-            candidates.append((pose[2:], FrameStart(pose[0], pose[1], interior,
-                                                    f"three-point resection (photo {photo.id})")))
-    elif photo.principal_point_covariance is not None:     # c free: three-point resections at the trial c's
+        rotation, centre, source = calibrated_starts(points[None], uv[None], np.array([interior]),
+                                                     subsets(len(points), 3))
+        if source[0] == 0:
+            raise SolveError(f"photo {photo.id!r}: no closed-form resection (its landmarks are collinear, or no "
+                             f"three of them are seen along distinct rays); give the station's xy0 and z0 and the "
+                             f"photo's attitude0")
+        return FrameStart(rotation[0], centre[0], interior, f"{START_SOURCES[source[0]]} (photo {photo.id})")
+    candidates = []
+    dlt = dlt_frame(points, uv)
+    if photo.principal_point_covariance is not None:     # c free: three-point resections at the trial c's
         for c in _trial_principal_distances(problem, photo, dlt):
             trial = (c, photo.principal_point, photo.principal_point_v)
             pose = best_pose(points, uv, trial, subsets(len(points), 3))
             if pose is not None:
                 candidates.append((pose[2:], FrameStart(pose[0], pose[1], trial,
                                                         f"three-point resection at c = {c:.0f} (photo {photo.id})")))
-    if photo.focal is None and dlt is not None:
-        interior = dlt[2]
     if dlt is not None:
+        interior = dlt[2]
         candidates.append((pose_score(dlt[0], dlt[1], interior, points, uv),
                            FrameStart(dlt[0], dlt[1], interior, f"DLT (photo {photo.id})")))
     candidates = [c for c in candidates if np.isfinite(c[0][1])]
     if not candidates:
-        if photo.focal is None:
-            return _level_start(problem, photo)
-        raise SolveError(f"photo {photo.id!r}: no closed-form resection (its landmarks are collinear, or no three "
-                         f"of them are seen along distinct rays); give the station's xy0 and z0 and the photo's "
-                         f"attitude0")
+        return _level_start(problem, photo)
     return min(candidates, key=lambda c: c[0])[1]
 
 

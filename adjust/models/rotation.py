@@ -30,7 +30,8 @@ import numpy as np
 from .collinearity import rotation as omega_phi_kappa_rotation
 from .collinearity import rotation_derivatives as omega_phi_kappa_derivatives
 
-__all__ = ["ATTITUDES", "ANGLE_LABELS", "camera_axes", "skew", "exp_rotation", "right_jacobian", "attitude_rotation",
+__all__ = ["ATTITUDES", "ANGLE_LABELS", "camera_axes", "skew", "exp_rotation", "right_jacobian",
+           "rotation_vector_axes", "attitude_rotation",
            "attitude_angles", "angle_jacobian"]
 
 #: The attitude conventions a frame photo reports its rotation in (the names of the problem file).
@@ -64,39 +65,55 @@ def camera_axes(heading, pitch, roll):
 
 
 def skew(v):
-    """[v]×, the matrix of the cross product: [v]× a = v × a."""
-    x, y, z = v
-    return np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    """[v]×, the matrix of the cross product: [v]× a = v × a; of a stack of vectors (..., 3) the stack (..., 3, 3)."""
+    v = np.asarray(v, dtype=float)
+    x, y, z = v[..., 0], v[..., 1], v[..., 2]
+    zero = np.zeros_like(x)
+    return np.stack([np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1), np.stack([-y, x, zero], -1)], -2)
+
+
+def _series(theta, small, large):
+    """(a, b) of a formula in |θ|² (..., ) with its Taylor series ``small(t²)`` below :data:`SMALL_ANGLE`."""
+    t2 = np.sum(theta * theta, axis=-1)
+    tiny = t2 < SMALL_ANGLE ** 2
+    a_small, b_small = small(t2)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        a_large, b_large = large(np.sqrt(t2), t2)
+    return np.where(tiny, a_small, a_large)[..., None, None], np.where(tiny, b_small, b_large)[..., None, None]
 
 
 def exp_rotation(theta):
-    """exp([θ]×): the rotation by |θ| about θ/|θ| (Rodrigues' formula)."""
+    """exp([θ]×): the rotation by |θ| about θ/|θ| (Rodrigues' formula); of a stack (..., 3) the stack (..., 3, 3)."""
     theta = np.asarray(theta, dtype=float)
-    t2 = theta @ theta
     k = skew(theta)
-    if t2 < SMALL_ANGLE ** 2:
-        a, b = 1 - t2 / 6, 0.5 - t2 / 24
-    else:
-        t = np.sqrt(t2)
-        a, b = np.sin(t) / t, (1 - np.cos(t)) / t2
-    return np.eye(3) + a * k + b * k @ k
+    a, b = _series(theta, lambda t2: (1 - t2 / 6, 0.5 - t2 / 24), lambda t, t2: (np.sin(t) / t, (1 - np.cos(t)) / t2))
+    return np.eye(3) + a * k + b * (k @ k)
 
 
 def right_jacobian(theta):
-    """J_r(θ): exp([θ + dθ]×) = exp([θ]×) exp([J_r(θ) dθ]×) + O(dθ²).
+    """J_r(θ): exp([θ + dθ]×) = exp([θ]×) exp([J_r(θ) dθ]×) + O(dθ²); of a stack (..., 3) the stack (..., 3, 3).
 
     J_r = I − (1 − cos t)/t² [θ]× + (t − sin t)/t³ [θ]×², t = |θ| (Chirikjian 2012, eq. 10.86);
     regular for t < 2π.
     """
     theta = np.asarray(theta, dtype=float)
-    t2 = theta @ theta
     k = skew(theta)
-    if t2 < SMALL_ANGLE ** 2:
-        a, b = 0.5 - t2 / 24, 1 / 6 - t2 / 120
-    else:
-        t = np.sqrt(t2)
-        a, b = (1 - np.cos(t)) / t2, (t - np.sin(t)) / (t2 * t)
-    return np.eye(3) - a * k + b * k @ k
+    a, b = _series(theta, lambda t2: (0.5 - t2 / 24, 1 / 6 - t2 / 120),
+                   lambda t, t2: ((1 - np.cos(t)) / t2, (t - np.sin(t)) / (t2 * t)))
+    return np.eye(3) - a * k + b * (k @ k)
+
+
+def rotation_vector_axes(reference, theta):
+    """(f, r, w) of R = R₀ exp([θ]×) and their derivatives ∂/∂θ_k, over stacks: R₀ (..., 3, 3), θ (..., 3).
+
+    Returns ``(f, r, w)`` (..., 3) and ``(df, dr, dw)`` (..., 3, 3), row k of each the derivative by θ_k:
+    ∂R/∂θ_k = R [J_r(θ) e_k]× (J_r :func:`right_jacobian`), R's columns (r, w, −f).
+    """
+    rotation = reference @ exp_rotation(theta)
+    jr = right_jacobian(theta)
+    d = rotation[..., None, :, :] @ skew(np.swapaxes(jr, -1, -2))          # (..., k, row, column)
+    return ((-rotation[..., :, 2], rotation[..., :, 0], rotation[..., :, 1]),
+            (-d[..., :, :, 2], d[..., :, :, 0], d[..., :, :, 1]))
 
 
 def _heading_pitch_roll_rotation(angles):

@@ -26,8 +26,8 @@ import numpy as np
 
 from .resection import NEGLIGIBLE
 
-__all__ = ["depths", "project", "pose_score", "pose_scores", "dlt_frame", "three_point_poses",
-           "three_point_pose_stack", "best_pose"]
+__all__ = ["depths", "project", "pose_score", "pose_scores", "dlt_frame", "dlt_frames", "three_point_poses",
+           "three_point_pose_stack", "best_pose", "best_poses", "calibrated_starts"]
 
 #: The second-smallest singular value of the DLT system, relative to the largest, below which the points do
 #: not determine P (coplanar points: a pencil of solutions).
@@ -57,23 +57,28 @@ def pose_score(rotation, centre, interior, points, uv):
 
 
 def pose_scores(rotations, centres, interior, points, uv):
-    """:func:`pose_score` of P poses (P, 3, 3), (P, 3) at once: (behind (P,), rms error (P,))."""
-    c, u0, v0 = interior
-    q = (np.asarray(points, dtype=float)[None] - centres[:, None, :]) @ rotations      # rows: Rᵀ Δ
+    """:func:`pose_score` of P poses at once, over stacks of photos: rotations (..., P, 3, 3), centres (..., P, 3),
+    interior (..., 3), points (..., n, 3), uv (..., n, 2); returns (behind (..., P), rms error (..., P))."""
+    interior, points, uv = (np.asarray(x, dtype=float) for x in (interior, points, uv))
+    c, u0, v0 = (interior[..., i, None, None] for i in range(3))
+    q = (points[..., None, :, :] - centres[..., :, None, :]) @ rotations                 # rows: Rᵀ Δ
     with np.errstate(divide="ignore", invalid="ignore"):
-        du, dv = u0 - c * q[..., 0] / q[..., 2] - uv[:, 0], v0 - c * q[..., 1] / q[..., 2] - uv[:, 1]
-        error = np.sqrt(np.mean(du ** 2 + dv ** 2, axis=1))
-    return np.sum(~(-q[..., 2] > 0), axis=1), np.where(np.isfinite(error), error, np.inf)
+        du = u0 - c * q[..., 0] / q[..., 2] - uv[..., None, :, 0]
+        dv = v0 - c * q[..., 1] / q[..., 2] - uv[..., None, :, 1]
+        error = np.sqrt(np.mean(du ** 2 + dv ** 2, axis=-1))
+    return np.sum(~(-q[..., 2] > 0), axis=-1), np.where(np.isfinite(error), error, np.inf)
 
 
 def _normalisation(x):
-    """The similarity T taking points x (n, d) to centroid 0 and rms distance √d (Hartley)."""
-    centre = x.mean(axis=0)
-    spread = np.sqrt(np.mean(np.sum((x - centre) ** 2, axis=1)))
-    scale = np.sqrt(x.shape[1]) / max(spread, NEGLIGIBLE)
-    t = np.eye(x.shape[1] + 1)
-    t[:-1, :-1] *= scale
-    t[:-1, -1] = -scale * centre
+    """The similarities T (B, d + 1, d + 1) taking points x (B, n, d) to centroid 0 and rms distance √d (Hartley)."""
+    centre = x.mean(axis=1)
+    spread = np.sqrt(np.mean(np.sum((x - centre[:, None]) ** 2, axis=2), axis=1))
+    scale = np.sqrt(x.shape[2]) / np.maximum(spread, NEGLIGIBLE)
+    d = x.shape[2]
+    t = np.zeros((len(x), d + 1, d + 1))
+    t[:, np.arange(d), np.arange(d)] = scale[:, None]
+    t[:, :-1, -1] = -scale[:, None] * centre
+    t[:, -1, -1] = 1.0
     return t
 
 
@@ -85,46 +90,66 @@ def dlt_frame(points, uv):
     (rotation (3, 3), centre (3,), interior (c, u₀, v₀)) or None
         None when the points do not determine the camera (fewer than six, all on one plane or line,
         the centre at infinity).  ``c`` is the mean of the two focal lengths of K; its skew is dropped.
+        (The stack of one of :func:`dlt_frames`.)
+    """
+    rotation, centre, interior, found = dlt_frames(np.asarray(points, dtype=float)[None],
+                                                   np.asarray(uv, dtype=float)[None])
+    return (rotation[0], centre[0], tuple(float(x) for x in interior[0])) if found[0] else None
+
+
+def dlt_frames(points, uv):
+    """:func:`dlt_frame` of B photos of n points at once: points (B, n, 3), uv (B, n, 2).
+
+    Returns rotation (B, 3, 3), centre (B, 3), interior (B, 3) and found (B,): False where the points do not
+    determine the camera (the other values then NaN).
     """
     points, uv = np.asarray(points, dtype=float), np.asarray(uv, dtype=float)
-    n = len(points)
-    if n < 6:
-        return None
+    count, n = points.shape[:2]
+    rotation, centre, interior = np.full((count, 3, 3), np.nan), np.full((count, 3), np.nan), np.full((count, 3), np.nan)
+    found = np.zeros(count, dtype=bool)
+    if n < 6 or count == 0:
+        return rotation, centre, interior, found
     tx, tu = _normalisation(points), _normalisation(uv)
-    xh = np.column_stack([points, np.ones(n)]) @ tx.T
-    uh = np.column_stack([uv, np.ones(n)]) @ tu.T
-    system = np.zeros((2 * n, 12))
-    system[0::2, 0:4], system[0::2, 8:12] = xh, -uh[:, 0:1] * xh
-    system[1::2, 4:8], system[1::2, 8:12] = xh, -uh[:, 1:2] * xh
+    ones = np.ones((count, n, 1))
+    xh = np.concatenate([points, ones], axis=2) @ np.swapaxes(tx, 1, 2)
+    uh = np.concatenate([uv, ones], axis=2) @ np.swapaxes(tu, 1, 2)
+    system = np.zeros((count, 2 * n, 12))
+    system[:, 0::2, 0:4], system[:, 0::2, 8:12] = xh, -uh[..., 0:1] * xh
+    system[:, 1::2, 4:8], system[:, 1::2, 8:12] = xh, -uh[..., 1:2] * xh
     _, sv, vt = np.linalg.svd(system)
-    if sv[-2] < DLT_DEGENERATE * sv[0]:
-        return None
-    camera = np.linalg.solve(tu, vt[-1].reshape(3, 4) @ tx)
-    null = np.linalg.svd(camera)[2][-1]
-    if abs(null[3]) < NEGLIGIBLE * np.linalg.norm(null):
-        return None
-    centre = null[:3] / null[3]
+    regular = ~(sv[:, -2] < DLT_DEGENERATE * sv[:, 0])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        camera = np.linalg.solve(tu, vt[:, -1].reshape(count, 3, 4) @ tx)
+        null = np.linalg.svd(camera)[2][:, -1]
+        regular &= ~(np.abs(null[:, 3]) < NEGLIGIBLE * np.linalg.norm(null, axis=1))
+        centre_all = null[:, :3] / null[:, 3:4]
     # the sign that puts most points in front: λ (u, v, 1) = P X̃ with λ = depth > 0
-    lam = np.column_stack([points, np.ones(n)]) @ camera[2]
-    if np.sum(lam > 0) < n / 2:
-        camera = -camera
-    k, m = _rq(camera[:, :3])
-    k = k / k[2, 2]
-    # λ (u, v, 1)ᵀ = K M Δ with M's rows (r, w, f) (a left-handed triad: det M = −1); R = (r w −f)
-    rotation = np.column_stack([m[0], m[1], -m[2]])
-    if np.linalg.det(rotation) < 0:            # a mirrored fit: the nearest rotation keeps it a start
-        u, _, vt2 = np.linalg.svd(rotation)
-        rotation = u @ np.diag([1.0, 1.0, -1.0]) @ vt2
-    return rotation, centre, (0.5 * (k[0, 0] + k[1, 1]), k[0, 2], k[1, 2])
+    lam = np.einsum("bni,bi->bn", np.concatenate([points, ones], axis=2), camera[:, 2])
+    camera = np.where((np.sum(lam > 0, axis=1) < n / 2)[:, None, None], -camera, camera)
+    rows = np.flatnonzero(regular)
+    if rows.size:
+        k, m = _rq(camera[rows, :, :3])
+        k = k / k[:, 2:3, 2:3]
+        # λ (u, v, 1)ᵀ = K M Δ with M's rows (r, w, f) (a left-handed triad: det M = −1); R = (r w −f)
+        fitted = np.stack([m[:, 0], m[:, 1], -m[:, 2]], axis=2)
+        mirrored = np.linalg.det(fitted) < 0      # a mirrored fit: the nearest rotation keeps it a start
+        if np.any(mirrored):
+            u, _, vt2 = np.linalg.svd(fitted[mirrored])
+            fitted[mirrored] = u @ np.diag([1.0, 1.0, -1.0]) @ vt2
+        rotation[rows], centre[rows] = fitted, centre_all[rows]
+        interior[rows] = np.column_stack([0.5 * (k[:, 0, 0] + k[:, 1, 1]), k[:, 0, 2], k[:, 1, 2]])
+        found[rows] = True
+    return rotation, centre, interior, found
 
 
 def _rq(a):
-    """A = K Q with K upper triangular of positive diagonal and Q orthogonal (via numpy's QR)."""
+    """A = K Q with K upper triangular of positive diagonal and Q orthogonal (via numpy's QR), of a stack
+    (B, 3, 3)."""
     flip = np.eye(3)[::-1]
-    q, r = np.linalg.qr((flip @ a).T)
-    k, m = flip @ r.T @ flip, flip @ q.T
-    signs = np.diag(np.sign(np.diag(k)))
-    return k @ signs, signs @ m
+    q, r = np.linalg.qr(np.swapaxes(flip @ a, 1, 2))
+    k, m = flip @ np.swapaxes(r, 1, 2) @ flip, flip @ np.swapaxes(q, 1, 2)
+    signs = np.sign(np.diagonal(k, axis1=1, axis2=2))
+    return k * signs[:, None, :], signs[:, :, None] * m
 
 
 def three_point_poses(points, rays):
@@ -272,20 +297,72 @@ def best_pose(points, uv, interior, triples=None):
     Each triple of points (all of them, or those given) gives up to four poses (:func:`three_point_pose_stack`,
     all triples at once); each is scored by the points behind the camera, then by the rms reprojection error
     of all the points (:func:`pose_score`); of equal scores the first (in the order of the triples, then of
-    the roots) is taken.
+    the roots) is taken.  (The stack of one of :func:`best_poses`.)
     """
-    points, uv = np.asarray(points, dtype=float), np.asarray(uv, dtype=float)
-    c, u0, v0 = interior
-    rays = np.column_stack([uv[:, 0] - u0, uv[:, 1] - v0, -c * np.ones(len(uv))])
-    rays /= np.linalg.norm(rays, axis=1)[:, None]
-    index = np.array(list(triples if triples is not None else itertools.combinations(range(len(points)), 3)),
-                     dtype=int).reshape(-1, 3)
+    points = np.asarray(points, dtype=float)
+    if triples is None:
+        triples = list(itertools.combinations(range(len(points)), 3))
+    rotation, centre, behind, error = best_poses(points[None], np.asarray(uv, dtype=float)[None],
+                                                 np.asarray(interior, dtype=float)[None], triples)
+    return None if behind[0] < 0 else (rotation[0], centre[0], int(behind[0]), float(error[0]))
+
+
+#: Poses × points scored per chunk of :func:`best_poses` (a bound on its memory: 8 bytes × 3 × this).
+SCORE_CHUNK = 2_000_000
+
+
+def best_poses(points, uv, interior, triples):
+    """:func:`best_pose` of B photos of n points at once, on the same triples (T, 3) of their points.
+
+    Returns rotation (B, 3, 3), centre (B, 3), behind (B,) and error (B,); behind is −1 (and the rest NaN)
+    for a photo no triple gives a pose.
+    """
+    points, uv, interior = (np.asarray(x, dtype=float) for x in (points, uv, interior))
+    count, n = points.shape[:2]
+    index = np.asarray(triples, dtype=int).reshape(-1, 3)
+    rotation, centre = np.full((count, 3, 3), np.nan), np.full((count, 3), np.nan)
+    behind, error = np.full(count, -1), np.full(count, np.nan)
     if len(index) == 0:
-        return None
-    rotations, centres, valid = three_point_pose_stack(points[index], rays[index])
-    rotations, centres = rotations[valid], centres[valid]
-    if len(rotations) == 0:
-        return None
-    behind, error = pose_scores(rotations, centres, interior, points, uv)
-    best = np.lexsort((np.arange(len(error)), error, behind))[0]
-    return rotations[best], centres[best], int(behind[best]), float(error[best])
+        return rotation, centre, behind, error
+    rays = np.concatenate([uv - interior[:, None, 1:], -interior[:, None, :1] * np.ones((count, n, 1))], axis=2)
+    rays /= np.linalg.norm(rays, axis=2)[..., None]
+    poses = 4 * len(index)
+    step = max(1, SCORE_CHUNK // (poses * n))
+    for first in range(0, count, step):
+        rows = slice(first, min(count, first + step))
+        b = rows.stop - rows.start
+        rotations, centres, valid = three_point_pose_stack(points[rows][:, index].reshape(-1, 3, 3),
+                                                           rays[rows][:, index].reshape(-1, 3, 3))
+        rotations, centres, valid = (rotations.reshape(b, poses, 3, 3), centres.reshape(b, poses, 3),
+                                     valid.reshape(b, poses))
+        seen, score = pose_scores(rotations, centres, interior[rows], points[rows], uv[rows])
+        seen = np.where(valid, seen, n + 1)              # no pose: after every pose, even one all behind
+        best = np.lexsort((np.broadcast_to(np.arange(poses), seen.shape), score, seen), axis=-1)[:, 0]
+        photo = np.arange(b)
+        has = valid[photo, best]
+        rotation[rows] = np.where(has[:, None, None], rotations[photo, best], np.nan)
+        centre[rows] = np.where(has[:, None], centres[photo, best], np.nan)
+        behind[rows] = np.where(has, seen[photo, best], -1)
+        error[rows] = np.where(has, score[photo, best], np.nan)
+    return rotation, centre, behind, error
+
+
+def calibrated_starts(points, uv, interior, triples):
+    """The closed-form pose of B calibrated photos (the start of :func:`adjust.location.frame_photos.closed_form_start`):
+    of Grunert's consensus (:func:`best_poses`) and, from six points, the DLT's pose (:func:`dlt_frames`)
+    scored at the known interior, the one with fewer points behind, then the smaller rms error (the consensus
+    on a tie).
+
+    Returns rotation (B, 3, 3), centre (B, 3), source (B,) — 0 none (NaN pose), 1 the three-point
+    resection, 2 the DLT.
+    """
+    points, uv, interior = (np.asarray(x, dtype=float) for x in (points, uv, interior))
+    rotation, centre, behind, error = best_poses(points, uv, interior, triples)
+    source = np.where((behind >= 0) & np.isfinite(error), 1, 0)     # a consensus of no finite error is none
+    dlt_rotation, dlt_centre, _, found = dlt_frames(points, uv)
+    if np.any(found):
+        seen, score = pose_scores(dlt_rotation[:, None], dlt_centre[:, None], interior, points, uv)
+        seen, score = seen[:, 0], score[:, 0]
+        better = found & np.isfinite(score) & ((source == 0) | (seen < behind) | ((seen == behind) & (score < error)))
+        rotation[better], centre[better], source[better] = dlt_rotation[better], dlt_centre[better], 2
+    return rotation, centre, source

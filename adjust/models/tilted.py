@@ -41,9 +41,9 @@ import numpy as np
 
 from adjust.engine.model import Model
 
-from .rotation import camera_axes, exp_rotation, right_jacobian, skew
+from .rotation import camera_axes, rotation_vector_axes
 
-__all__ = ["TiltedPhoto", "camera_axes", "EARTH_CURVATURE", "EARTH_RADIUS", "REFRACTION"]
+__all__ = ["TiltedPhoto", "image_terms", "camera_axes", "EARTH_CURVATURE", "EARTH_RADIUS", "REFRACTION"]
 
 #: Mean radius of the Earth [m] (IUGG) and the coefficient of terrestrial refraction (Gauss, k = 0.13).
 EARTH_RADIUS = 6_371_000.0
@@ -75,54 +75,66 @@ class TiltedPhoto(Model):
         """(f, r, w) and their derivatives (rows: the three attitude parameters), as :func:`camera_axes`."""
         if self.reference is None:
             return camera_axes(*attitude)
-        rotation = self.reference @ exp_rotation(attitude)
-        jr = right_jacobian(attitude)
-        # ∂R/∂θ_k = R [J_r e_k]×: column j of it is R (J_r e_k × e_j)
-        d = np.array([rotation @ skew(jr[:, k]) for k in range(3)])               # (3, 3, 3): k, row, column
-        return (-rotation[:, 2], rotation[:, 0], rotation[:, 1]), (-d[:, :, 2], d[:, :, 0], d[:, :, 1])
+        return rotation_vector_axes(self.reference, attitude)
 
     def evaluate(self, station, height, attitude, interior, distortion, *landmarks):
         n = self.n_landmarks
-        xy, z = landmarks[0::2], landmarks[1::2]
-        delta = np.column_stack([np.vstack(xy), np.concatenate(z)]) - np.r_[station, height]
-        delta[:, 2] -= self.curvature * (delta[:, 0] ** 2 + delta[:, 1] ** 2)   # the Earth's curve, refracted
-        (f, r, w), (df, dr, dw) = self.axes(attitude)
-        c, u0, v0 = interior
-        k1 = distortion[0]
-        a, b, e = delta @ f, delta @ r, delta @ w
-        s, t = b / a, e / a
-        g = 1 + k1 * (s * s + t * t)
-        u, v = u0 + c * s * g, v0 + c * t * g
-        # chain: (u, v) ← (s, t) ← (a, b, e) ← Δ and the axes
-        du_ds, du_dt = c * (g + 2 * k1 * s * s), c * 2 * k1 * s * t
-        dv_ds, dv_dt = du_dt, c * (g + 2 * k1 * t * t)
-        ds_dd = (r[None, :] * a[:, None] - b[:, None] * f[None, :]) / (a * a)[:, None]      # (n, 3)
-        dt_dd = (w[None, :] * a[:, None] - e[:, None] * f[None, :]) / (a * a)[:, None]
-        du_dd = du_ds[:, None] * ds_dd + du_dt[:, None] * dt_dd
-        dv_dd = dv_ds[:, None] * ds_dd + dv_dt[:, None] * dt_dd
-        da, db, de = delta @ df.T, delta @ dr.T, delta @ dw.T                                # (n, 3) per angle
-        ds_dang = (db * a[:, None] - b[:, None] * da) / (a * a)[:, None]
-        dt_dang = (de * a[:, None] - e[:, None] * da) / (a * a)[:, None]
-        du_dang = du_ds[:, None] * ds_dang + du_dt[:, None] * dt_dang
-        dv_dang = dv_ds[:, None] * ds_dang + dv_dt[:, None] * dt_dang
-
-        def rows(du, dv):
-            out = np.empty((2 * n,) + du.shape[1:])
-            out[0::2], out[1::2] = du, dv
-            return out
-
-        d_point = rows(du_dd, dv_dd)                                                         # (2n, 3)
-        # ∂(u, v)/∂L_xy: through Δ_xy and through Δ_z's −κ d² (∂/∂L_xy = −2κ Δ_xy)
-        d_xy = d_point[:, :2] - 2 * self.curvature * d_point[:, 2:] * np.repeat(delta[:, :2], 2, axis=0)
-        ones, zeros = np.ones(n), np.zeros(n)
-        jacobians = [-d_xy, -d_point[:, 2:],
-                     rows(du_dang, dv_dang),
-                     rows(np.column_stack([s * g, ones, zeros]), np.column_stack([t * g, zeros, ones])),
-                     rows((c * s * (s * s + t * t))[:, None], (c * t * (s * s + t * t))[:, None])]
+        points = np.column_stack([np.vstack(landmarks[0::2]), np.concatenate(landmarks[1::2])])
+        axes, d_axes = self.axes(attitude)
+        terms = image_terms(np.r_[station, height][None], [a[None] for a in axes], [d[None] for d in d_axes],
+                            np.asarray(interior, dtype=float)[None], np.asarray(distortion, dtype=float)[None, 0],
+                            points[None], self.curvature)
+        uv, d_point, d_attitude, d_interior, d_k1 = (t[0].reshape((2 * n,) + t.shape[3:]) for t in terms)
+        jacobians = [-d_point[:, :2], -d_point[:, 2:], d_attitude, d_interior, d_k1[:, None]]
         for i in range(n):
             block = np.zeros((2 * n, 3))
-            block[2 * i:2 * i + 2, :2] = d_xy[2 * i:2 * i + 2]
-            block[2 * i:2 * i + 2, 2:] = d_point[2 * i:2 * i + 2, 2:]
+            block[2 * i:2 * i + 2] = d_point[2 * i:2 * i + 2]
             jacobians += [block[:, :2], block[:, 2:]]
-        return rows(u, v), jacobians
+        return uv, jacobians
 
+
+def image_terms(centre, axes, d_axes, interior, k1, points, curvature):
+    """The tilted photo's image coordinates and their derivatives, over stacks of B photos of n points.
+
+    Parameters
+    ----------
+    centre : (B, 3) S;  axes : (f, r, w), each (B, 3);  d_axes : (df, dr, dw), each (B, 3, 3), row k the
+    derivative by the k-th attitude parameter;  interior : (B, 3) (c, u₀, v₀);  k1 : (B,);
+    points : (B, n, 3) L;  curvature : κ [1/m] (the module docstring).
+
+    Returns
+    -------
+    uv : (B, n, 2);  d_point : (B, n, 2, 3) ∂(u, v)/∂L (through Δ_xy also by −κ d²; ∂/∂S = −∂/∂L);
+    d_attitude : (B, n, 2, 3);  d_interior : (B, n, 2, 3);  d_k1 : (B, n, 2).
+    """
+    (f, r, w), (df, dr, dw) = axes, d_axes
+    delta = points - centre[:, None, :]
+    delta[..., 2] -= curvature * (delta[..., 0] ** 2 + delta[..., 1] ** 2)   # the Earth's curve, refracted
+    c, u0, v0 = interior[:, 0:1], interior[:, 1:2], interior[:, 2:3]
+    k1 = k1[:, None]
+    a, b, e = (np.einsum("bni,bi->bn", delta, axis) for axis in (f, r, w))
+    s, t = b / a, e / a
+    radius2 = s * s + t * t
+    g = 1 + k1 * radius2
+    uv = np.stack([u0 + c * s * g, v0 + c * t * g], axis=-1)
+    # chain: (u, v) ← (s, t) ← (a, b, e) ← Δ and the axes
+    du_ds, du_dt = c * (g + 2 * k1 * s * s), c * 2 * k1 * s * t
+    dv_ds, dv_dt = du_dt, c * (g + 2 * k1 * t * t)
+    a2 = (a * a)[..., None]
+    ds_dd = (r[:, None, :] * a[..., None] - b[..., None] * f[:, None, :]) / a2      # (B, n, 3)
+    dt_dd = (w[:, None, :] * a[..., None] - e[..., None] * f[:, None, :]) / a2
+    da, db, de = (np.einsum("bni,bki->bnk", delta, d) for d in (df, dr, dw))        # (B, n, 3) per parameter
+    ds_dang = (db * a[..., None] - b[..., None] * da) / a2
+    dt_dang = (de * a[..., None] - e[..., None] * da) / a2
+
+    def pair(ds, dt):
+        return np.stack([du_ds[..., None] * ds + du_dt[..., None] * dt, dv_ds[..., None] * ds + dv_dt[..., None] * dt],
+                        axis=-2)
+
+    d_point = pair(ds_dd, dt_dd)
+    # ∂(u, v)/∂L_xy: through Δ_xy and through Δ_z's −κ d² (∂/∂L_xy = −2κ Δ_xy)
+    d_point[..., :2] -= 2 * curvature * d_point[..., 2:] * delta[..., None, :2]
+    ones, zeros = np.ones_like(s), np.zeros_like(s)
+    d_interior = np.stack([np.stack([s * g, ones, zeros], -1), np.stack([t * g, zeros, ones], -1)], -2)
+    d_k1 = np.stack([c * s * radius2, c * t * radius2], -1)
+    return uv, d_point, pair(ds_dang, dt_dang), d_interior, d_k1
