@@ -478,7 +478,7 @@ def _weighted_norm(e_u, e_l, u_weight, landmark_weight, diagonal):
 def _linearize(u, u_covariance, prior, landmark_covariance, x, y, kappa, c, u0, landmarks, k, w, diagonal):
     """Reduced normal equations at (x, y, κ, c, u0, ℓ) into the workspace ``w``; returns the condition.
 
-    As :func:`adjust.kernels.gauss_newton._linearize`: A = ∂u/∂p, C = Σ_u + diag(g_iᵀ Σ_i g_i), K = C⁻¹,
+    As :class:`adjust.kernels.gauss_newton._Linearization`: A = ∂u/∂p, C = Σ_u + diag(g_iᵀ Σ_i g_i), K = C⁻¹,
     N = Aᵀ K A solved equilibrated, Q = N⁻¹, and diag Z, Z = K − K A Q Aᵀ K (Z itself: :func:`_z_matrix`).
     """
     n = u.shape[0]

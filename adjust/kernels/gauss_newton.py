@@ -53,7 +53,7 @@ from adjust.engine import termination
 from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse
 from adjust.models.photo1d import image_coordinates, jacobian_terms
 
-__all__ = ["PhotoStack", "StackSolution", "solve_stack"]
+__all__ = ["PhotoStack", "StackSolution", "solve_stack", "iterate", "reduced_solution"]
 
 #: Borderline conditions are left to the single-problem path (see the module docstring).
 BATCH_CONDITION_LIMIT = CONDITION_LIMIT / 1e4
@@ -134,44 +134,171 @@ def _take(array, idx):
     return array if idx is None else array[idx]
 
 
-def _linearize(s, idx, station, kappa, interior, landmarks, full=False):
-    """Reduced normal equations of the problems ``idx`` (None: all) at the given values (a dict of arrays).
+def reduced_solution(design, k_design, k_reduced):
+    """The equilibrated reduced normal equations of a stack: N = Aᵀ K A solved column-equilibrated
+    (D = √diag N, as :class:`adjust.engine.linalg.NormalEquations`), over B problems.
 
-    ``full``: also Z = K − K A Q Aᵀ K itself (the statistics); the iteration needs only its diagonal.
+    ``design`` A (B, m, k), ``k_design`` K A (B, m, k), ``k_reduced`` K y (B, m).  Returns Q = N⁻¹ (B, k, k), the
+    gradient Aᵀ K y (B, k) and the 1-norm condition of the equilibrated N (B,).
     """
-    # the photo model's Jacobian: g_i = ∂u_i/∂ℓ_i, ∂u/∂station = −g, ∂u/∂κ = c sec²(κ − θ)
-    tangent, c_secant2, g = jacobian_terms(station, kappa, interior[:, 0], landmarks)
-    gx, gy = g[..., 0], g[..., 1]
-    columns = [-gx, -gy, c_secant2]
-    if s.interior_free:
-        columns += [tangent, np.ones_like(tangent)]
-    design = np.stack(columns, axis=-1)                                               # (b, n, k)
-    e_u = _take(s.u, idx) - (interior[:, 1:2] + interior[:, 0:1] * tangent)
-    e_l = _take(s.landmarks, idx) - landmarks
-    cov = _take(s.landmark_covariance, idx)
-    sgx = cov[..., 0, 0] * gx + cov[..., 0, 1] * gy                                   # Σ_i g_i
-    sgy = cov[..., 1, 0] * gx + cov[..., 1, 1] * gy
-    c_matrix = _take(s.u_covariance, idx).copy()          # a copy: the diagonal is added to
-    diagonal = np.arange(gx.shape[1])
-    c_matrix[:, diagonal, diagonal] += gx * sgx + gy * sgy
-    reduced = e_u - (gx * e_l[..., 0] + gy * e_l[..., 1])
-    k_matrix = spd_inverse(c_matrix)
-    k_design = k_matrix @ design
-    k_reduced = (k_matrix @ reduced[..., None])[..., 0]
     normal = np.swapaxes(design, 1, 2) @ k_design
     scale = np.sqrt(np.einsum("bii->bi", normal))
     outer = scale[:, :, None] * scale[:, None, :]
     inverse_scaled = spd_inverse(normal / outer)
     condition = (np.abs(normal / outer).sum(axis=1).max(axis=1) * np.abs(inverse_scaled).sum(axis=1).max(axis=1))
-    q_core = inverse_scaled / outer
-    # Z = K − K A Q Aᵀ K (symmetric); its diagonal gives the landmark cofactors
-    k_design_q = k_design @ q_core
-    z_diag = np.einsum("bii->bi", k_matrix) - (k_design_q * k_design).sum(axis=2)
-    z_matrix = k_matrix - k_design_q @ np.swapaxes(k_design, 1, 2) if full else None
-    return {"design": design, "reduced": reduced, "e_u": e_u, "e_l": e_l, "g": np.stack([gx, gy], -1),
-            "sigma_g": np.stack([sgx, sgy], -1), "k_design": k_design, "z_diag": z_diag,
-            "k_reduced": k_reduced, "q_core": q_core, "z": z_matrix, "condition": condition,
-            "gradient": (np.swapaxes(design, 1, 2) @ k_reduced[..., None])[..., 0]}
+    gradient = (np.swapaxes(design, 1, 2) @ k_reduced[..., None])[..., 0]
+    return inverse_scaled / outer, gradient, condition
+
+
+def iterate(model, core, landmarks, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL,
+            ftol=termination.FTOL):
+    """The Gauss-Newton iteration of a stack of problems, each to its least-squares solution.
+
+    The single path's iteration (:mod:`adjust.engine.backends.gauss_newton`: relaxation, line search,
+    stopping rule of :mod:`adjust.engine.termination`), per problem, on arrays: ``core`` (B, k) the unknowns
+    kept and ``landmarks`` (B, n, d) those eliminated, both updated in place.  ``model`` gives
+    ``stochastic`` (B, n, d) (the landmark coordinates that are unknowns), ``cost(idx, core, landmarks)``
+    and ``linearize(idx, core, landmarks)``, whose result gives ``step()`` → (δcore, δlandmarks, σ_core,
+    σ_landmarks), ``predicted(δcore, δlandmarks)`` (‖Ã δ‖²) and ``condition`` (of the equilibrated reduced
+    normal matrix); ``idx`` None means every problem.
+
+    Returns (iterations (B,), status (B,), failed (B,)); a failed problem (singular, no decreasing step, not
+    converging, not finite) is flagged, not raised.
+    """
+    count, k = core.shape
+    n, d = landmarks.shape[1:]
+    iterations = np.zeros(count, dtype=int)
+    status = np.zeros(count, dtype=int)
+    failed = np.zeros(count, dtype=bool)
+    active = np.arange(count)
+    # the step taken last (core unknowns, landmarks) and the relaxation factor of each problem
+    taken_core, taken_landmarks = np.zeros((count, k)), np.zeros_like(landmarks)
+    relax = np.ones(count)
+    stochastic = model.stochastic
+    with np.errstate(all="ignore"):
+        cost = model.cost(None, core, landmarks)
+        lin = model.linearize(None, core, landmarks)
+        for iteration in range(1, max_iterations + 1):
+            if not active.size:
+                break
+            iterations[active] = iteration
+            step, d_landmarks, sigma_core, landmark_sd = lin.step()
+            before_core, before_landmarks = taken_core[active], taken_landmarks[active]
+            dot = (step * before_core).sum(axis=1) + (d_landmarks * before_landmarks).sum(axis=(1, 2))
+            norms = (np.sqrt((step * step).sum(axis=1) + (d_landmarks * d_landmarks).sum(axis=(1, 2)))
+                     * np.sqrt((before_core * before_core).sum(axis=1) + (before_landmarks ** 2).sum(axis=(1, 2))))
+            relax[active] = termination.relaxation(dot, norms, relax[active])
+            step, d_landmarks = relax[active][:, None] * step, relax[active][:, None, None] * d_landmarks
+            predicted = lin.predicted(step, d_landmarks)          # ‖Ã δ‖², the decrease the linear model predicts
+            ratio = np.max(np.abs(step) / sigma_core, axis=1)
+            landmark_ratio = np.where(stochastic[active], np.abs(d_landmarks) / landmark_sd, 0.0)
+            ratio = np.maximum(ratio, landmark_ratio.reshape(len(active), n * d).max(axis=1, initial=0.0))
+            ratio = ratio / relax[active]      # of the full Gauss-Newton step, as the single path's
+            bad = ~np.isfinite(ratio) | ~(lin.condition / BATCH_CONDITION_LIMIT < 1)
+            # line search: the largest 2⁻ʰ step that does not increase the cost, problem by problem
+            accepted = np.zeros(len(active), dtype=bool)
+            new_cost = np.full(len(active), np.nan)
+            factor = np.ones(len(active))
+            for halving in range(termination.HALVINGS + 1):
+                todo = np.flatnonzero(~accepted & ~bad)
+                if not todo.size:
+                    break
+                f = 0.5 ** halving
+                t = active[todo]
+                trial = model.cost(t, core[t] + f * step[todo], landmarks[t] + f * d_landmarks[todo])
+                ok = termination.step_accepted(trial, cost[t], predicted[todo], halving)
+                accepted[todo[ok]] = True
+                new_cost[todo[ok]] = trial[ok]
+                factor[todo[ok]] = f
+            floor = ~accepted & ~bad & termination.at_cost_floor(ratio)
+            status[active[floor]] = termination.COST_AT_FLOOR
+            failed[active[~accepted & ~floor]] = True
+            move = np.flatnonzero(accepted)
+            m, f = active[move], factor[move][:, None]
+            core[m] += f * step[move]
+            landmarks[m] += f[:, :, None] * d_landmarks[move]
+            taken_core[m], taken_landmarks[m] = f * step[move], f[:, :, None] * d_landmarks[move]
+            previous, cost[m] = cost[m], new_cost[move]
+            # the float spacing of the parameters, in σ: a step below it is rounding
+            spacing = termination.SPACING
+            resolution = np.maximum(
+                (spacing * np.abs(core[m]) / sigma_core[move]).max(axis=1),
+                np.where(stochastic[m], spacing * np.abs(landmarks[m]) / landmark_sd[move], 0.0)
+                .reshape(len(m), n * d).max(axis=1, initial=0.0))   # n, d explicit: m may be empty
+            done = termination.termination_status(ratio[move], resolution, previous, cost[m], xtol, ftol)
+            status[m[done > 0]] = done[done > 0]
+            active = m[done == 0]
+            if active.size:
+                lin = model.linearize(active, core[active], landmarks[active])
+        failed[active] = True                                   # no convergence in max_iterations
+    return iterations, status, failed
+
+
+class _Linearization:
+    """The reduced normal equations of a horizontal-photo stack at one point (see the module docstring)."""
+
+    def __init__(self, s, idx, station, kappa, interior, landmarks, full=False):
+        # the photo model's Jacobian: g_i = ∂u_i/∂ℓ_i, ∂u/∂station = −g, ∂u/∂κ = c sec²(κ − θ)
+        self.s, self.idx = s, idx
+        tangent, c_secant2, g = jacobian_terms(station, kappa, interior[:, 0], landmarks)
+        gx, gy = g[..., 0], g[..., 1]
+        columns = [-gx, -gy, c_secant2]
+        if s.interior_free:
+            columns += [tangent, np.ones_like(tangent)]
+        design = np.stack(columns, axis=-1)                                               # (b, n, k)
+        e_u = _take(s.u, idx) - (interior[:, 1:2] + interior[:, 0:1] * tangent)
+        e_l = _take(s.landmarks, idx) - landmarks
+        cov = _take(s.landmark_covariance, idx)
+        sgx = cov[..., 0, 0] * gx + cov[..., 0, 1] * gy                                   # Σ_i g_i
+        sgy = cov[..., 1, 0] * gx + cov[..., 1, 1] * gy
+        c_matrix = _take(s.u_covariance, idx).copy()          # a copy: the diagonal is added to
+        diagonal = np.arange(gx.shape[1])
+        c_matrix[:, diagonal, diagonal] += gx * sgx + gy * sgy
+        reduced = e_u - (gx * e_l[..., 0] + gy * e_l[..., 1])
+        k_matrix = spd_inverse(c_matrix)
+        k_design = k_matrix @ design
+        k_reduced = (k_matrix @ reduced[..., None])[..., 0]
+        q_core, self.gradient, self.condition = reduced_solution(design, k_design, k_reduced)
+        # Z = K − K A Q Aᵀ K (symmetric); its diagonal gives the landmark cofactors
+        k_design_q = k_design @ q_core
+        self.z_diag = np.einsum("bii->bi", k_matrix) - (k_design_q * k_design).sum(axis=2)
+        self.z = k_matrix - k_design_q @ np.swapaxes(k_design, 1, 2) if full else None
+        self.design, self.e_u, self.e_l, self.g = design, e_u, e_l, np.stack([gx, gy], -1)
+        self.sigma_g, self.k_design, self.k_reduced, self.q_core = np.stack([sgx, sgy], -1), k_design, k_reduced, q_core
+
+    def step(self):
+        """(δp, δℓ, σ of the core unknowns, σ of the landmarks); δp = (δstation, δκ[, δinterior])."""
+        step = np.einsum("bkl,bl->bk", self.q_core, self.gradient)
+        misfit = self.k_reduced - np.einsum("bnk,bk->bn", self.k_design, step)        # K (y − A δp)
+        d_landmarks = self.e_l + self.sigma_g * misfit[..., None]
+        sigma_core = np.sqrt(np.einsum("bii->bi", self.q_core))
+        landmark_sd = np.sqrt(np.einsum("bnii->bni", _take(self.s.landmark_covariance, self.idx))
+                              - self.z_diag[..., None] * self.sigma_g ** 2)
+        return step, d_landmarks, sigma_core, landmark_sd
+
+    def predicted(self, step, d_landmarks):
+        """‖Ã δ‖²: the whitened linear change of the image coordinates A δp + (g_i · δℓ_i)_i and landmarks δℓ_i."""
+        linear_change = np.einsum("bnk,bk->bn", self.design, step) + (self.g * d_landmarks).sum(axis=2)
+        return _weighted_norm(self.s, self.idx, linear_change, d_landmarks)
+
+
+class _HorizontalModel:
+    """A :class:`PhotoStack` as :func:`iterate` sees it: core (x, y, κ[, c, u0]), landmarks (x, y)."""
+
+    def __init__(self, s):
+        self.s = s
+        self.stochastic = np.broadcast_to(s.stochastic[..., None], s.landmarks.shape)
+
+    def unpack(self, idx, core):
+        """(station, κ, interior) of the core unknowns of the problems ``idx``."""
+        interior = core[:, 3:5] if self.s.interior_free else _take(self.s.interior, idx)
+        return core[:, :2], core[:, 2], interior
+
+    def cost(self, idx, core, landmarks):
+        return _cost(self.s, idx, *self.unpack(idx, core), landmarks)
+
+    def linearize(self, idx, core, landmarks, full=False):
+        return _Linearization(self.s, idx, *self.unpack(idx, core), landmarks, full)
 
 
 def _cost(s, idx, station, kappa, interior, landmarks):
@@ -188,110 +315,32 @@ def _weighted_norm(s, idx, e_u, e_l):
     return ((_take(s.u_weight, idx) @ e_u[..., None])[..., 0] * e_u).sum(axis=1) + prior
 
 
-def _step(s, lin):
-    """(δp, δℓ, σ of the core unknowns, diag Z) from one linearisation; δp = (δstation, δκ[, δinterior])."""
-    step = np.einsum("bkl,bl->bk", lin["q_core"], lin["gradient"])
-    misfit = lin["k_reduced"] - np.einsum("bnk,bk->bn", lin["k_design"], step)        # K (y − A δp)
-    d_landmarks = lin["e_l"] + lin["sigma_g"] * misfit[..., None]
-    sigma_core = np.sqrt(np.einsum("bii->bi", lin["q_core"]))
-    return step, d_landmarks, sigma_core, lin["z_diag"]
-
-
 def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL, ftol=termination.FTOL):
     """Iterate every problem of ``s`` to its least-squares solution; returns a :class:`StackSolution`."""
-    count, n = s.u.shape
-    k = s.n_core
-    station, kappa = s.station.astype(float).copy(), s.kappa.astype(float).copy()
-    interior, landmarks = s.interior.astype(float).copy(), s.landmarks.astype(float).copy()
-    iterations = np.zeros(count, dtype=int)
-    status = np.zeros(count, dtype=int)
-    failed = np.zeros(count, dtype=bool)
-    active = np.arange(count)
-    # the step taken last (core unknowns, landmarks) and the relaxation factor of each problem
-    taken_core, taken_landmarks = np.zeros((count, k)), np.zeros_like(landmarks)
-    relax = np.ones(count)
+    model = _HorizontalModel(s)
+    core = np.column_stack([s.station, s.kappa, s.interior]).astype(float)[:, :s.n_core].copy()
+    landmarks = s.landmarks.astype(float).copy()
+    iterations, status, failed = iterate(model, core, landmarks, max_iterations=max_iterations, xtol=xtol,
+                                         ftol=ftol)
+    station, kappa, interior = model.unpack(None, core)
     with np.errstate(all="ignore"):
-        cost = _cost(s, None, station, kappa, interior, landmarks)
-        lin = _linearize(s, None, station, kappa, interior, landmarks)
-        for iteration in range(1, max_iterations + 1):
-            if not active.size:
-                break
-            iterations[active] = iteration
-            step, d_landmarks, sigma_core, z_diag = _step(s, lin)
-            before_core, before_landmarks = taken_core[active], taken_landmarks[active]
-            dot = (step * before_core).sum(axis=1) + (d_landmarks * before_landmarks).sum(axis=(1, 2))
-            norms = (np.sqrt((step * step).sum(axis=1) + (d_landmarks * d_landmarks).sum(axis=(1, 2)))
-                     * np.sqrt((before_core * before_core).sum(axis=1) + (before_landmarks ** 2).sum(axis=(1, 2))))
-            relax[active] = termination.relaxation(dot, norms, relax[active])
-            step, d_landmarks = relax[active][:, None] * step, relax[active][:, None, None] * d_landmarks
-            # ‖Ã δ‖², the decrease the linear model predicts
-            linear_change = np.einsum("bnk,bk->bn", lin["design"], step) + (lin["g"] * d_landmarks).sum(axis=2)
-            predicted = _weighted_norm(s, active, linear_change, d_landmarks)
-            landmark_sd = np.sqrt(np.einsum("bnii->bni", s.landmark_covariance[active])
-                                  - z_diag[..., None] * lin["sigma_g"] ** 2)
-            ratio = np.max(np.abs(step) / sigma_core, axis=1)
-            landmark_ratio = np.where(s.stochastic[active][..., None], np.abs(d_landmarks) / landmark_sd, 0.0)
-            ratio = np.maximum(ratio, landmark_ratio.reshape(len(active), 2 * n).max(axis=1, initial=0.0))
-            ratio = ratio / relax[active]      # of the full Gauss-Newton step, as the single path's
-            bad = ~np.isfinite(ratio) | ~(lin["condition"] / BATCH_CONDITION_LIMIT < 1)
-            # line search: the largest 2⁻ʰ step that does not increase the cost, problem by problem
-            accepted = np.zeros(len(active), dtype=bool)
-            new_cost = np.full(len(active), np.nan)
-            factor = np.ones(len(active))
-            for halving in range(termination.HALVINGS + 1):
-                todo = np.flatnonzero(~accepted & ~bad)
-                if not todo.size:
-                    break
-                f = 0.5 ** halving
-                t = active[todo]
-                trial = _cost(s, t, station[t] + f * step[todo, :2], kappa[t] + f * step[todo, 2],
-                              interior[t] + f * step[todo, 3:5] if k == 5 else interior[t],
-                              landmarks[t] + f * d_landmarks[todo])
-                ok = termination.step_accepted(trial, cost[t], predicted[todo], halving)
-                accepted[todo[ok]] = True
-                new_cost[todo[ok]] = trial[ok]
-                factor[todo[ok]] = f
-            floor = ~accepted & ~bad & termination.at_cost_floor(ratio)
-            status[active[floor]] = termination.COST_AT_FLOOR
-            failed[active[~accepted & ~floor]] = True
-            move = np.flatnonzero(accepted)
-            m, f = active[move], factor[move][:, None]
-            station[m] += f * step[move, :2]
-            kappa[m] += f[:, 0] * step[move, 2]
-            if k == 5:
-                interior[m] += f * step[move, 3:5]
-            landmarks[m] += f[:, :, None] * d_landmarks[move]
-            taken_core[m], taken_landmarks[m] = f * step[move], f[:, :, None] * d_landmarks[move]
-            previous, cost[m] = cost[m], new_cost[move]
-            # the float spacing of the parameters, in σ: a step below it is rounding
-            core = np.column_stack([station[m], kappa[m], interior[m]])[:, :k]
-            spacing = termination.SPACING
-            resolution = np.maximum(
-                (spacing * np.abs(core) / sigma_core[move]).max(axis=1),
-                np.where(s.stochastic[m][..., None], spacing * np.abs(landmarks[m]) / landmark_sd[move], 0.0)
-                .reshape(len(m), 2 * n).max(axis=1, initial=0.0))   # n explicit: m may be empty
-            done = termination.termination_status(ratio[move], resolution, previous, cost[m], xtol, ftol)
-            status[m[done > 0]] = done[done > 0]
-            active = m[done == 0]
-            if active.size:
-                lin = _linearize(s, active, station[active], kappa[active], interior[active], landmarks[active])
-        failed[active] = True                                   # no convergence in max_iterations
-        return _statistics(s, station, kappa, interior, landmarks, iterations, status, failed)
+        return _statistics(s, station.copy(), kappa.copy(), interior.astype(float).copy(), landmarks, iterations,
+                           status, failed)
 
 
 def _statistics(s, station, kappa, interior, landmarks, iterations, status, failed):
     """Covariances, residuals and redundancy numbers at the final estimates (one linearisation)."""
-    lin = _linearize(s, None, station, kappa, interior, landmarks, full=True)
-    z_diag = lin["z_diag"]
-    sigma_g = lin["sigma_g"]
+    lin = _Linearization(s, None, station, kappa, interior, landmarks, full=True)
+    z_diag = lin.z_diag
+    sigma_g = lin.sigma_g
     landmark_covariance = s.landmark_covariance - z_diag[..., None, None] * sigma_g[..., :, None] * sigma_g[..., None, :]
     chi2 = _cost(s, None, station, kappa, interior, landmarks)
-    u_redundancy = np.einsum("bij,bji->bi", s.u_covariance, lin["z"])
-    landmark_redundancy = z_diag[..., None] * sigma_g * lin["g"]
-    failed = failed | ~np.isfinite(chi2) | ~(lin["condition"] < BATCH_CONDITION_LIMIT) \
-        | ~np.all(np.isfinite(lin["q_core"]), axis=(1, 2))
+    u_redundancy = np.einsum("bij,bji->bi", s.u_covariance, lin.z)
+    landmark_redundancy = z_diag[..., None] * sigma_g * lin.g
+    failed = failed | ~np.isfinite(chi2) | ~(lin.condition < BATCH_CONDITION_LIMIT) \
+        | ~np.all(np.isfinite(lin.q_core), axis=(1, 2))
     return StackSolution(station=station, kappa=kappa, interior=interior, landmarks=landmarks,
-                         core_covariance=lin["q_core"], landmark_covariance=landmark_covariance, chi2=chi2,
-                         u_residuals=-lin["e_u"], landmark_residuals=-lin["e_l"], u_redundancy=u_redundancy,
+                         core_covariance=lin.q_core, landmark_covariance=landmark_covariance, chi2=chi2,
+                         u_residuals=-lin.e_u, landmark_residuals=-lin.e_l, u_redundancy=u_redundancy,
                          landmark_redundancy=landmark_redundancy, iterations=iterations, status=status,
-                         failed=failed, condition=lin["condition"])
+                         failed=failed, condition=lin.condition)
