@@ -206,3 +206,26 @@ def write_jpeg(path, size=(640, 480), orientation=None, exif_tags=None, gps=None
         exif.get_ifd(0x8825)[tag] = value
     Image.new("RGB", size, (90, 100, 110)).save(path, exif=exif)
     return path
+
+
+#: Quantities that can be zero up to rounding (r = 0) are compared by documents_close on their natural
+#: scale: redundancy numbers on 1, residuals on 1 unit (the σ of the batch tests are 1–4 units).
+FLOORS = {"redundancy_numbers": 1.0, "redundancy_number": 1.0, "residual": 1.0}
+
+
+def documents_close(batch, single, path="", rtol=1e-7, floor=0.0):
+    """Recursive comparison of two JSON documents; numbers to ``rtol`` of the largest of their siblings."""
+    if isinstance(single, dict):
+        assert set(batch) == set(single), f"{path}: keys {sorted(set(batch) ^ set(single))}"
+        for key in single:
+            documents_close(batch[key], single[key], f"{path}.{key}", rtol, FLOORS.get(key, 0.0))
+    elif isinstance(single, list) and single and isinstance(single[0], dict):
+        assert len(batch) == len(single), path
+        for i, (b, s) in enumerate(zip(batch, single)):
+            documents_close(b, s, f"{path}[{i}]", rtol)
+    elif isinstance(single, (list, float)) and not isinstance(single, bool):
+        b, s = np.asarray(batch, dtype=float), np.asarray(single, dtype=float)
+        scale = max(float(np.max(np.abs(s))), floor, 1e-300) if s.size else 1.0
+        np.testing.assert_allclose(b, s, rtol=0, atol=rtol * scale, err_msg=path)
+    else:
+        assert batch == single, f"{path}: {batch!r} != {single!r}"

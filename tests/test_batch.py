@@ -19,36 +19,13 @@ from adjust.engine.termination import COST_AT_FLOOR, MESSAGES, STEP_BELOW_XTOL
 from adjust.batch.many import SingleResult, StackedResult, noisy_copies
 from adjust.location.stack import prepare_stack
 from adjust.kernels.gauss_newton import solve_stack
-from helpers import ONE_PHOTO_SCENES, one_photo_problem, port_copies
+from helpers import ONE_PHOTO_SCENES, documents_close, one_photo_problem, port_copies
 
 STATION_RTOL = 1e-9
 COVARIANCE_RTOL = 1e-7
 
 
 _scene = one_photo_problem
-
-
-#: Quantities that can be zero up to rounding (r = 0) are compared on their natural scale: redundancy
-#: numbers on 1, residuals on 1 unit (the σ here are 1.5–4 units).
-FLOORS = {"redundancy_numbers": 1.0, "redundancy_number": 1.0, "residual": 1.0}
-
-
-def _close(batch, single, path="", rtol=COVARIANCE_RTOL, floor=0.0):
-    """Recursive comparison of two JSON documents; numbers to ``rtol`` of the largest of their siblings."""
-    if isinstance(single, dict):
-        assert set(batch) == set(single), f"{path}: keys {sorted(set(batch) ^ set(single))}"
-        for key in single:
-            _close(batch[key], single[key], f"{path}.{key}", rtol, FLOORS.get(key, 0.0))
-    elif isinstance(single, list) and single and isinstance(single[0], dict):
-        assert len(batch) == len(single), path
-        for i, (b, s) in enumerate(zip(batch, single)):
-            _close(b, s, f"{path}[{i}]", rtol)
-    elif isinstance(single, (list, float)) and not isinstance(single, bool):
-        b, s = np.asarray(batch, dtype=float), np.asarray(single, dtype=float)
-        scale = max(float(np.max(np.abs(s))), floor, 1e-300) if s.size else 1.0
-        np.testing.assert_allclose(b, s, rtol=0, atol=rtol * scale, err_msg=path)
-    else:
-        assert batch == single, f"{path}: {batch!r} != {single!r}"
 
 
 def _check_equal(result, solution):
@@ -92,7 +69,7 @@ def _check_equal(result, solution):
     assert mine["made_by"]["backend"] in ("gauss-newton", "stacked gauss-newton (compiled kernels)",
                                           "stacked gauss-newton (numpy kernels)")
     shared = [key for key in mine if not (key == "message" and solution.redundancy == 0) and key != "made_by"]
-    _close({key: mine[key] for key in shared}, {key: full[key] for key in shared})
+    documents_close({key: mine[key] for key in shared}, {key: full[key] for key in shared})
 
 
 def test_noisy_copies_scatter_as_the_stated_covariances(repo_root):

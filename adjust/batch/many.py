@@ -5,9 +5,12 @@ of n landmarks, every landmark of the problem seen in it, each stochastic or
 fixed, no survey observations, no heights — are grouped by (n, camera) and
 solved together by :func:`adjust.kernels.compiled.solve_stack` (machine code,
 one problem at a time; ``engine="numpy"``: :func:`adjust.kernels.gauss_newton.solve_stack`,
-numpy vectorised over the problems); every other problem, and every problem
-the stack flags as failed (singular, not converging), goes through the
-single-problem path :func:`adjust.solve`.
+numpy vectorised over the problems).  Problems of one calibrated frame photo
+(:func:`adjust.location.stack.frame_shape`) are grouped by (n, curvature) and
+solved by :func:`adjust.kernels.frame.solve_frame_stack` (numpy, whatever the
+engine), their results :class:`FrameStackedResult`.  Every other problem, and
+every problem a stack flags as failed (singular, not converging, a landmark
+behind the camera), goes through the single-problem path :func:`adjust.solve`.
 
 Initial values are those of the single path: the station's ``xy0``, or
 :func:`adjust.location.initial.initial_station`'s search — the article's closed form
@@ -46,7 +49,10 @@ from adjust.engine.termination import MESSAGES
 from adjust.location.estimates import CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row, result_document
 from adjust.location.solution import StationEstimate
 from adjust.location.solver import solve
-from adjust.location.stack import ENGINES, kernel_engine, prepare_stack, solve_stacked, stack_shape, stacked_solver
+from adjust.kernels.frame import FrameStack
+from adjust.location.frame_photos import attitude_estimates
+from adjust.location.stack import (ENGINES, frame_shape, kernel_engine, prepare_stack, solve_stacked, stack_shape,
+                                   stacked_solver)
 from adjust.output.files import json_list
 
 if TYPE_CHECKING:
@@ -55,7 +61,8 @@ if TYPE_CHECKING:
     from adjust.location.solution import Solution
     from adjust.problem.file import Problem
 
-__all__ = ["solve_many", "prepare_stack", "noisy_copies", "BatchResult", "StackedResult", "SingleResult", "ENGINES"]
+__all__ = ["solve_many", "prepare_stack", "noisy_copies", "BatchResult", "StackedResult", "FrameStackedResult",
+           "SingleResult", "ENGINES"]
 
 
 @overload
@@ -118,15 +125,17 @@ def solve_many(problems: Iterable[Problem], *, confidence: float = 0.95, errors:
     kernel_engine(engine, threads)     # validates both before any work
     problems = list(problems)
     results: list[Any] = [None] * len(problems)      # each place filled below
-    single = [i for i, problem in enumerate(problems) if stack_shape(problem) is None]
+    single = [i for i, problem in enumerate(problems) if stack_shape(problem) is None and frame_shape(problem) is None]
     made_by = about.made_by(stacked_solver(engine, threads))
-    for chunk, stack, solved, starts in solve_stacked(problems, engine, threads, **options):
-        store = _Store(stack, solved, starts, made_by)
+    frame_made_by = about.made_by(stacked_solver("numpy"))
+    for chunk, stack, solved, starts in solve_stacked(problems, engine, threads, frames=True, **options):
+        framed = isinstance(stack, FrameStack)
+        store = _Store(stack, solved, starts, frame_made_by if framed else made_by)
         for row, i in enumerate(chunk):
             if solved.failed[row]:
                 single.append(i)
             else:
-                results[i] = StackedResult(problems[i], store, row, confidence)
+                results[i] = (FrameStackedResult if framed else StackedResult)(problems[i], store, row, confidence)
     for i in sorted(single):
         try:
             results[i] = SingleResult(solve(problems[i], confidence=confidence, **options))
@@ -186,8 +195,11 @@ class _Store:
 
     def __init__(self, stack, solved, starts, made_by):
         self.stack, self.solved, self.starts, self.made_by = stack, solved, starts, made_by
-        self.redundancy = stack.u.shape[1] - stack.n_core
-        self.projective = stack.interior_free
+        if isinstance(stack, FrameStack):
+            self.redundancy, self.projective = 2 * stack.uv.shape[1] - 6, False
+        else:
+            self.redundancy = stack.u.shape[1] - stack.n_core
+            self.projective = stack.interior_free
 
 
 class BatchResult(ABC):
@@ -450,19 +462,31 @@ class StackedResult(BatchResult):
 
     @property
     def landmark_estimates(self):
+        """The adjusted landmarks; those of a frame stack with their heights."""
         solved, row, scale = self._store.solved, self._row, self._scale
         index = {k: i for i, k in enumerate(self.problem.photos[0].landmarks)}
+        heights = solved.landmarks.shape[2] == 3
         landmarks = {}
         for lid, landmark in self.problem.landmarks.items():
             i = index[lid]
             stochastic = not landmark.fixed
-            cov = solved.landmark_covariance[row, i] if stochastic else np.zeros((2, 2))
-            fit = ({"residual": solved.landmark_residuals[row, i],
-                    "redundancy_numbers": solved.landmark_redundancy[row, i]} if stochastic else {})
-            landmarks[lid] = LandmarkEstimate(solved.landmarks[row, i], landmark.xy,
-                                              STOCHASTIC if stochastic else FIXED, cov,
-                                              None if scale is None else scale * cov, **fit)
+            cov = solved.landmark_covariance[row, i] if stochastic or heights else np.zeros((2, 2))
+            fit = ({"residual": solved.landmark_residuals[row, i, :2],
+                    "redundancy_numbers": solved.landmark_redundancy[row, i, :2]} if stochastic else {})
+            if heights:
+                sigma_z, sigma_z_post = self._sigma(cov[2, 2])
+                fit.update(z=float(solved.landmarks[row, i, 2]), given_z=landmark.z, sigma_z=sigma_z,
+                           sigma_z_post=sigma_z_post)
+            landmarks[lid] = LandmarkEstimate(solved.landmarks[row, i, :2], landmark.xy,
+                                              STOCHASTIC if stochastic else FIXED, cov[:2, :2],
+                                              None if scale is None else scale * cov[:2, :2], **fit)
         return landmarks
+
+    def _sigma(self, variance):
+        """(σ, σ_post or None) of a variance of the a-priori covariance."""
+        scale = self._scale
+        sd = float(np.sqrt(variance))
+        return sd, None if scale is None else float(sd * np.sqrt(scale))
 
     def to_dict(self):
         photo = self.problem.photos[0]
@@ -475,6 +499,70 @@ class StackedResult(BatchResult):
                                stations=self.stations, cameras={photo.id: self.camera},
                                landmarks=self.landmark_estimates, observations=observations,
                                initial={self.station_id: {"xy": json_list(start), "source": source}})
+
+
+class FrameStackedResult(StackedResult):
+    """A :class:`BatchResult` of the frame stack (:mod:`adjust.kernels.frame`): a view of row ``row`` of a
+    solved :class:`~adjust.kernels.frame.FrameStack`, with the single path's station height, attitude angles
+    and landmark heights."""
+
+    @property
+    def xy(self):
+        return self._store.solved.core[self._row, :2]
+
+    @property
+    def covariance(self):
+        return self._store.solved.core_covariance[self._row, :2, :2]
+
+    @property
+    def residuals(self):
+        """v of (u₁, v₁, u₂, v₂, …), the photo's order."""
+        return self._store.solved.uv_residuals[self._row].ravel()
+
+    @property
+    def redundancy_numbers(self):
+        return self._store.solved.uv_redundancy[self._row].ravel()
+
+    @property
+    def start(self):
+        return self._store.stack.centre[self._row, :2].copy(), self._store.starts[self._row]
+
+    def station(self):
+        post = self.covariance_posterior
+        sigma_z, sigma_z_post = self._sigma(self._store.solved.core_covariance[self._row, 2, 2])
+        return StationEstimate(self.station_id, self.xy.copy(), self.covariance.copy(),
+                               None if post is None else post.copy(), self.confidence,
+                               self.redundancy if post is not None else None,
+                               float(self._store.solved.core[self._row, 2]), sigma_z, sigma_z_post)
+
+    @property
+    def camera(self):
+        """The :class:`~adjust.location.estimates.CameraEstimate` of the photo: its angles in the photo's
+        convention, the held interior orientation and k₁ = 0."""
+        solved, row, photo = self._store.solved, self._row, self.problem.photos[0]
+        q_theta = solved.core_covariance[row, 3:, 3:]
+        scale = self._scale
+        parameters = attitude_estimates(photo, solved.rotation[row], solved.core[row, 3:], q_theta,
+                                        None if scale is None else scale * q_theta)
+        values = (*self._store.stack.interior[row], 0.0)
+        for name, value in zip(("principal_distance", "principal_point_u", "principal_point_v", "k1"), values):
+            parameters[name] = ParameterEstimate(float(value), 0.0, None if scale is None else 0.0, FIXED)
+        return CameraEstimate(photo.station, photo.camera, parameters)
+
+    def to_dict(self):
+        photo = self.problem.photos[0]
+        sigmas = np.sqrt(photo.variances)
+        observations = [image_row(photo.id, k, value, sigma, v, r, axis)
+                        for (k, axis), value, sigma, v, r in
+                        zip(((k, a) for k in photo.landmarks for a in "uv"),
+                            np.column_stack([photo.u, photo.v]).ravel(), sigmas, self.residuals,
+                            self.redundancy_numbers)]
+        start, source = self.start
+        initial = {"xy": json_list(start), "source": source, "z": float(self._store.stack.centre[self._row, 2])}
+        return result_document(self, self.problem, made_by=self._store.made_by, method="adjustment",
+                               model="collinearity", stations=self.stations, cameras={photo.id: self.camera},
+                               landmarks=self.landmark_estimates, observations=observations,
+                               initial={self.station_id: initial})
 
 
 #: The kernels' status codes of a converged iteration (the keys of MESSAGES but "not converged").

@@ -30,18 +30,19 @@ import numpy as np
 
 from adjust.models import fit_camera, fit_orientation
 from adjust.models.rotation import ANGLE_LABELS, angle_jacobian, attitude_angles, attitude_rotation, exp_rotation
-from adjust.models.space_resection import best_pose, calibrated_starts, depths, dlt_frame, pose_score
+from adjust.models.space_resection import best_pose, depths, dlt_frame, pose_score
 from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto
 
 from adjust.engine.model import Identity, ObservationGroup, Selection
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, ParameterBlock
 from adjust.errors import SolveError
+from adjust.kernels.frame import frame_initial_values
 from adjust.kernels.search import subsets
 from adjust.location.estimates import ParameterEstimate
 from adjust.location.initial import initial_station
 from adjust.output.files import wrapped_degrees
 
-__all__ = ["FrameStart", "photo_curvature", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",
+__all__ = ["FrameStart", "START_SOURCES", "attitude_estimates", "point_covariance", "photo_curvature", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",
            "frame_parameters", "landmarks_behind", "behind_in_result", "require_in_front"]
 
 
@@ -91,6 +92,16 @@ def initial_height_and_level(photo, points, heights, station_xy, c, station_z=No
     return float(z), float(level)
 
 
+def point_covariance(landmark):
+    """Σ (3, 3) of a landmark's (x, y, z): its map covariance and its height's variance, zero where held."""
+    out = np.zeros((3, 3))
+    if not landmark.fixed:
+        out[:2, :2] = landmark.covariance
+    if landmark.z_variance is not None:
+        out[2, 2] = landmark.z_variance
+    return out
+
+
 def _points(problem, photo):
     return np.array([[*problem.landmarks[k].xy, problem.landmarks[k].z] for k in photo.landmarks])
 
@@ -120,8 +131,10 @@ def closed_form_start(problem, photo):
     points, uv = _points(problem, photo), np.column_stack([photo.u, photo.v])
     if photo.focal is not None:
         interior = (photo.focal, photo.principal_point, photo.principal_point_v)
-        rotation, centre, source = calibrated_starts(points[None], uv[None], np.array([interior]),
-                                                     subsets(len(points), 3))
+        variances = np.asarray(photo.variances, dtype=float).reshape(1, -1, 2)
+        covariances = np.array([[point_covariance(problem.landmarks[k]) for k in photo.landmarks]])
+        rotation, centre, source = frame_initial_values(uv[None], variances, points[None], covariances,
+                                                        np.array([interior]), photo_curvature(photo))
         if source[0] == 0:
             raise SolveError(f"photo {photo.id!r}: no closed-form resection (its landmarks are collinear, or no "
                              f"three of them are seen along distinct rays); give the station's xy0 and z0 and the "
@@ -232,15 +245,8 @@ def frame_parameters(result, photo):
     post = result.variance_factor is not None
     rotation, theta = _rotation(result, photo)
     name = f"photo:{photo.id}:attitude"
-    jacobian = angle_jacobian(photo.attitude, rotation, theta)
-    angles = attitude_angles(photo.attitude, rotation)
-    covariances = [jacobian @ result.covariance(name) @ jacobian.T]
-    covariances.append(jacobian @ result.covariance(name, posterior=True) @ jacobian.T if post else None)
-    s_prior, s_post = (None if c is None else np.sqrt(np.diag(c)) for c in covariances)
-    out = {}
-    for i, label in enumerate(ANGLE_LABELS[photo.attitude]):
-        out[label] = ParameterEstimate(float(angles[i]), float(s_prior[i]),
-                                       None if s_post is None else float(s_post[i]), FREE, angle=True)
+    out = attitude_estimates(photo, rotation, theta, result.covariance(name),
+                             result.covariance(name, posterior=True) if post else None)
     for block, labels in ((f"photo:{photo.id}:interior",
                            ("principal_distance", "principal_point_u", "principal_point_v")),
                           (f"photo:{photo.id}:distortion", ("k1",))):
@@ -254,6 +260,19 @@ def frame_parameters(result, photo):
                                            None if sd_post is None else float(sd_post[i]),
                                            STOCHASTIC if prior else status)
     return out
+
+
+def attitude_estimates(photo, rotation, theta, covariance, covariance_post=None):
+    """``{angle label: ParameterEstimate}`` of a frame photo's attitude R = R₀ exp([θ]×) in the photo's
+    convention, from the covariance of θ (a priori, and a posteriori or None): J Σ_θ Jᵀ with
+    J = ∂(angles)/∂θ (:func:`~adjust.models.rotation.angle_jacobian`)."""
+    jacobian = angle_jacobian(photo.attitude, rotation, theta)
+    angles = attitude_angles(photo.attitude, rotation)
+    s_prior, s_post = (None if c is None else np.sqrt(np.diag(jacobian @ c @ jacobian.T))
+                       for c in (covariance, covariance_post))
+    return {label: ParameterEstimate(float(angles[i]), float(s_prior[i]), None if s_post is None else float(s_post[i]),
+                                     FREE, angle=True)
+            for i, label in enumerate(ANGLE_LABELS[photo.attitude])}
 
 
 def landmarks_behind(photo, rotation, centre, points):

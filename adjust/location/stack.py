@@ -23,11 +23,15 @@ from adjust.errors import ProblemError, SolveError, missing_extra
 from adjust.kernels import gauss_newton as stack_numpy
 from adjust.kernels import initial as stack_initial
 from adjust.kernels.gauss_newton import PhotoStack
+from adjust.kernels.frame import FrameStack, frame_initial_values, solve_frame_stack
 from adjust.kernels.initial import fit_cameras
+from adjust.engine.covariance import is_diagonal
+from adjust.location.frame_photos import START_SOURCES, point_covariance
 from adjust.location.initial import initial_station, start_camera
 from adjust.models.photo1d import camera_faults
+from adjust.models.tilted import EARTH_CURVATURE
 
-__all__ = ["stack_shape", "pack_stack", "prepare_stack", "solve_stacked", "kernel_engine", "default_engine",
+__all__ = ["stack_shape", "frame_shape", "pack_stack", "pack_frame_stack", "prepare_stack", "solve_stacked", "kernel_engine", "default_engine",
            "engine_name", "stacked_solver", "ENGINES", "CHUNK"]
 
 
@@ -51,6 +55,63 @@ def stack_shape(problem):
     if any(lm.z is not None for lm in problem.landmarks.values()) or photo.interior_covariance is not None:
         return None     # the stack holds c, u0 free or fixed, not known to a σ
     return len(photo.landmarks), photo.camera
+
+
+def frame_shape(problem):
+    """(n, curvature) of a problem the frame stack takes (:mod:`adjust.kernels.frame`), or None.
+
+    The shape: one calibrated frame photo (``focal``, ``u0``, ``v0`` held, no distortion) of n landmarks, each
+    with a height, every landmark of the problem seen in it, each coordinate held or known to a σ (no
+    ``z_free``, no cross-covariances), the image coordinates correlated within a landmark only; the station
+    and the attitude given no start, height or prior (the closed-form start, as the single path's); no
+    survey observations, no DEM.
+    """
+    if len(problem.photos) != 1 or problem.survey or problem.landmark_covariances or problem.terrain is not None:
+        return None
+    photo = problem.photos[0]
+    if (photo.camera != "frame" or photo.focal is None or photo.distortion or photo.attitude0 is not None
+            or photo.interior_covariance is not None or photo.principal_point_covariance is not None
+            or set(photo.landmarks) != set(problem.landmarks)):
+        return None
+    station = problem.stations[photo.station]
+    if any(x is not None for x in (station.xy0, station.z, station.z0, station.above_ground)):
+        return None
+    if any(lm.z is None or lm.z_free for lm in problem.landmarks.values()):
+        return None
+    n = len(photo.landmarks)
+    if not is_diagonal(photo.u_covariance):
+        blocks = np.kron(np.eye(n, dtype=bool), np.ones((2, 2), dtype=bool))
+        if np.any(photo.u_covariance[~blocks] != 0):
+            return None      # the stack holds one 2 × 2 covariance of (u, v) per landmark
+    return n, EARTH_CURVATURE if photo.earth_curvature else 0.0
+
+
+def pack_frame_stack(problems, curvature):
+    """The :class:`~adjust.kernels.frame.FrameStack` of problems of one frame shape, started by the single
+    path's closed form, and the sources of their starts (None: no start; the single path says why)."""
+    photos = [p.photos[0] for p in problems]
+    count = len(problems)
+    uv = np.array([np.column_stack([ph.u, ph.v]) for ph in photos]).reshape(count, -1, 2)
+    n = uv.shape[1]
+    uv_covariance = np.zeros((count, n, 2, 2))
+    for row, ph in enumerate(photos):
+        cov = ph.u_covariance
+        if is_diagonal(cov):
+            uv_covariance[row, :, 0, 0], uv_covariance[row, :, 1, 1] = cov[0::2], cov[1::2]
+        else:
+            uv_covariance[row] = np.array([cov[2 * i:2 * i + 2, 2 * i:2 * i + 2] for i in range(n)])
+    landmarks = np.array([[(*p.landmarks[k].xy, p.landmarks[k].z) for k in ph.landmarks]
+                          for p, ph in zip(problems, photos)], dtype=float).reshape(count, n, 3)
+    landmark_covariance = np.array([[point_covariance(p.landmarks[k]) for k in ph.landmarks]
+                                    for p, ph in zip(problems, photos)]).reshape(count, n, 3, 3)
+    interior = np.array([(ph.focal, ph.principal_point, ph.principal_point_v) for ph in photos], dtype=float)
+    reference, centre, source = frame_initial_values(uv, np.einsum("bnii->bni", uv_covariance), landmarks,
+                                                     landmark_covariance, interior, curvature)
+    sources = [f"{START_SOURCES[code]} (photo {ph.id})" if code else None for code, ph in zip(source, photos)]
+    stack = FrameStack(uv=uv, uv_covariance=uv_covariance, landmarks=landmarks,
+                       landmark_covariance=landmark_covariance, interior=interior, reference=reference,
+                       centre=centre, curvature=curvature)
+    return stack, sources
 
 
 def default_engine():
@@ -180,11 +241,12 @@ def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, foc
     return stack, accepted
 
 
-def solve_stacked(problems, engine=None, threads=1, **options):
+def solve_stacked(problems, engine=None, threads=1, frames=False, **options):
     """Solve the problems of the common shape in stacks; yields (indices, stack, solved, starts) per chunk.
 
     ``indices`` are positions in ``problems`` (a list); problems of another shape are left out (see
-    :func:`stack_shape`).  ``solved.failed[row]`` marks rows the kernel could not solve (singular, not
+    :func:`stack_shape`; with ``frames``, also those of :func:`frame_shape`, in
+    :class:`~adjust.kernels.frame.FrameStack` chunks solved by the numpy frame kernel whatever the engine).  ``solved.failed[row]`` marks rows the kernel could not solve (singular, not
     converging, no start), for the caller to solve another way.  ``options``: ``max_iterations``, ``xtol``,
     ``ftol``.
     """
@@ -194,10 +256,19 @@ def solve_stacked(problems, engine=None, threads=1, **options):
         shape = stack_shape(problem)
         if shape is not None:
             groups.setdefault(shape, []).append(i)
-    for (_, camera), members in groups.items():
+        elif frames:
+            shape = frame_shape(problem)
+            if shape is not None:
+                groups.setdefault(("frame", *shape), []).append(i)
+    for key, members in groups.items():
         for start in range(0, len(members), CHUNK):
             chunk = members[start:start + CHUNK]
             with blas_threads():     # arrays of small matrices: one BLAS thread (adjust.engine.threads)
-                stack, starts = pack_stack([problems[i] for i in chunk], camera, engine, threads)
-                solved = solve_stack(stack, **options)
+                if key[0] == "frame":
+                    stack, starts = pack_frame_stack([problems[i] for i in chunk], key[2])
+                    solved = solve_frame_stack(stack, **options)
+                    solved.failed |= np.array([start is None for start in starts])
+                else:
+                    stack, starts = pack_stack([problems[i] for i in chunk], key[1], engine, threads)
+                    solved = solve_stack(stack, **options)
             yield chunk, stack, solved, starts

@@ -14,8 +14,8 @@ a point being in front of the camera when its depth f·Δ > 0.
 * :func:`three_point_poses` — Grunert's three-point resection of a calibrated
   photo (Grunert 1841; the quartic as in Haralick, Lee, Ottenberg & Nölle 1994,
   §2.1): up to four poses, each polished by Newton's method on the three
-  distance equations and turned into (R, S) by the absolute orientation of
-  Arun, Huang & Blostein (1987).
+  distance equations and turned into (R, S) by the absolute orientation of the
+  two congruent triangles (their triads: Horn 1987).
 """
 
 from __future__ import annotations
@@ -37,8 +37,10 @@ POLISH_STEPS = 3
 
 
 def depths(rotation, centre, points):
-    """f·(X − S) of each point (n,) [m]: positive in front of the camera."""
-    return (np.asarray(points, dtype=float) - centre) @ -np.asarray(rotation)[:, 2]
+    """f·(X − S) of each point (n,) [m]: positive in front of the camera; over stacks, R (..., 3, 3), S (..., 3),
+    X (..., n, 3) → (..., n)."""
+    delta = np.asarray(points, dtype=float) - np.asarray(centre, dtype=float)[..., None, :]
+    return np.einsum("...ni,...i->...n", delta, -np.asarray(rotation, dtype=float)[..., :, 2])
 
 
 def project(rotation, centre, interior, points):
@@ -164,7 +166,8 @@ def three_point_poses(points, rays):
 
     Returns
     -------
-    list of (rotation (3, 3), centre (3,)), up to four; empty for collinear points or coincident rays.
+    list of (rotation (3, 3), centre (3,)), up to four; empty for coincident or collinear points or coincident
+    rays.
     (The stack of one of :func:`three_point_pose_stack`.)
     """
     rotations, centres, valid = three_point_pose_stack(np.asarray(points, dtype=float)[None],
@@ -204,7 +207,7 @@ def three_point_pose_stack(points, rays):
     -------
     rotations (T, 4, 3, 3), centres (T, 4, 3), valid (T, 4)
         The k-th root of triple t gives a pose where ``valid[t, k]``; the roots in :func:`numpy.roots`'
-        order.  A triple of collinear points or coincident rays has none.
+        order.  A triple of coincident or collinear points, or of coincident rays, has none.
     """
     p, j = points, rays
     t = len(p)
@@ -243,8 +246,10 @@ def three_point_pose_stack(points, rays):
     triple, root, s = triple[good], root[good], s[good]
     rotations, centres = np.full((t, 4, 3, 3), np.nan), np.full((t, 4, 3), np.nan)
     valid = np.zeros((t, 4), dtype=bool)
-    rotations[triple, root], centres[triple, root] = _absolute_orientation(s[:, :, None] * j[triple], p[triple])
-    valid[triple, root] = True
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rotation, centre = _absolute_orientation(s[:, :, None] * j[triple], p[triple])
+    rotations[triple, root], centres[triple, root] = rotation, centre
+    valid[triple, root] = np.all(np.isfinite(rotation), axis=(1, 2)) & np.all(np.isfinite(centre), axis=1)
     return rotations, centres, valid
 
 
@@ -279,16 +284,21 @@ def _polish(s, squares, cosines):
     return s
 
 
+def _triads(points):
+    """The right-handed orthonormal frames (K, 3, 3) of triangles (K, 3, 3): columns the first edge, the
+    in-plane normal to it, the triangle's normal."""
+    e1, e3 = points[:, 1] - points[:, 0], np.cross(points[:, 1] - points[:, 0], points[:, 2] - points[:, 0])
+    e1 = e1 / np.linalg.norm(e1, axis=1)[:, None]
+    e3 = e3 / np.linalg.norm(e3, axis=1)[:, None]
+    return np.stack([e1, np.cross(e3, e1), e3], axis=2)
+
+
 def _absolute_orientation(camera_points, world_points):
-    """(R, S) with world = S + R camera, R a rotation, least squares (Arun et al. 1987), K pairs of point sets
-    (K, m, 3) at once."""
-    cc, cw = camera_points.mean(axis=1), world_points.mean(axis=1)
-    h = np.swapaxes(camera_points - cc[:, None], 1, 2) @ (world_points - cw[:, None])
-    u, _, vt = np.linalg.svd(h)
-    v, ut = np.swapaxes(vt, 1, 2), np.swapaxes(u, 1, 2)
-    d = np.sign(np.linalg.det(v @ ut))
-    rotation = v * np.stack([np.ones_like(d), np.ones_like(d), d], axis=1)[:, None, :] @ ut
-    return rotation, cw - np.einsum("kij,kj->ki", rotation, cc)
+    """(R, S) with world = S + R camera of K pairs of congruent triangles (K, 3, 3) at once: R the rotation
+    that takes one's triad to the other's (Horn 1987, §2; for three points whose distances agree, as the
+    polished ones do, the least-squares rotation of Arun, Huang & Blostein 1987 is the same)."""
+    rotation = _triads(world_points) @ np.swapaxes(_triads(camera_points), 1, 2)
+    return rotation, world_points.mean(axis=1) - np.einsum("kij,kj->ki", rotation, camera_points.mean(axis=1))
 
 
 def best_pose(points, uv, interior, triples=None):

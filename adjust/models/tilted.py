@@ -93,7 +93,7 @@ class TiltedPhoto(Model):
         return uv, jacobians
 
 
-def image_terms(centre, axes, d_axes, interior, k1, points, curvature):
+def image_terms(centre, axes, d_axes, interior, k1, points, curvature, derivatives=True):
     """The tilted photo's image coordinates and their derivatives, over stacks of B photos of n points.
 
     Parameters
@@ -106,24 +106,27 @@ def image_terms(centre, axes, d_axes, interior, k1, points, curvature):
     -------
     uv : (B, n, 2);  d_point : (B, n, 2, 3) ∂(u, v)/∂L (through Δ_xy also by −κ d²; ∂/∂S = −∂/∂L);
     d_attitude : (B, n, 2, 3);  d_interior : (B, n, 2, 3);  d_k1 : (B, n, 2).
+    With ``derivatives`` False: uv alone (``d_axes`` unused).
     """
     (f, r, w), (df, dr, dw) = axes, d_axes
     delta = points - centre[:, None, :]
     delta[..., 2] -= curvature * (delta[..., 0] ** 2 + delta[..., 1] ** 2)   # the Earth's curve, refracted
     c, u0, v0 = interior[:, 0:1], interior[:, 1:2], interior[:, 2:3]
     k1 = k1[:, None]
-    a, b, e = (np.einsum("bni,bi->bn", delta, axis) for axis in (f, r, w))
+    a, b, e = np.moveaxis(delta @ np.stack([f, r, w], axis=-1), -1, 0)                # (B, n) each
     s, t = b / a, e / a
     radius2 = s * s + t * t
     g = 1 + k1 * radius2
     uv = np.stack([u0 + c * s * g, v0 + c * t * g], axis=-1)
+    if not derivatives:
+        return uv
     # chain: (u, v) ← (s, t) ← (a, b, e) ← Δ and the axes
     du_ds, du_dt = c * (g + 2 * k1 * s * s), c * 2 * k1 * s * t
     dv_ds, dv_dt = du_dt, c * (g + 2 * k1 * t * t)
     a2 = (a * a)[..., None]
     ds_dd = (r[:, None, :] * a[..., None] - b[..., None] * f[:, None, :]) / a2      # (B, n, 3)
     dt_dd = (w[:, None, :] * a[..., None] - e[..., None] * f[:, None, :]) / a2
-    da, db, de = (np.einsum("bni,bki->bnk", delta, d) for d in (df, dr, dw))        # (B, n, 3) per parameter
+    da, db, de = (delta @ np.swapaxes(d, 1, 2) for d in (df, dr, dw))               # (B, n, 3) per parameter
     ds_dang = (db * a[..., None] - b[..., None] * da) / a2
     dt_dang = (de * a[..., None] - e[..., None] * da) / a2
 

@@ -1,0 +1,295 @@
+"""Calibrated frame photos in stacks: space resections of B photos at once, with numpy.
+
+B problems, each one calibrated frame photo (:class:`~adjust.models.tilted.TiltedPhoto`: c, u₀, v₀
+held, no distortion) of n landmarks with heights, the centre S = (x, y, z) and the attitude θ
+(the rotation vector about the start rotation R₀, as the single path's attitude block) free, each
+landmark coordinate stochastic (a prior with covariance Σ_i, 3 × 3: (x, y) and z) or held (its rows
+and columns of Σ_i zero).  The image coordinates of a landmark, (u_i, v_i), have a 2 × 2
+covariance Σ_uv,i of their own (no correlation between landmarks).
+
+Reduction.  Landmark i enters its two image coordinates through G_i = ∂(u_i, v_i)/∂L_i
+(2 × 3), so it is eliminated exactly, as in the horizontal stack (:mod:`.gauss_newton`, in
+Woodbury form): with the core unknowns p = (S, θ), A_i = ∂(u_i, v_i)/∂p = (−G_i, ∂/∂θ),
+e_i = (u_i, v_i) − f_i(x), ε_i = L̄_i − L_i, ::
+
+    y_i = e_i − G_i ε_i,    C_i = Σ_uv,i + G_i Σ_i G_iᵀ,    K_i = C_i⁻¹,
+    N = Σ A_iᵀ K_i A_i,   δp = N⁻¹ Σ A_iᵀ K_i y_i,   δL_i = ε_i + Σ_i G_iᵀ K_i (y_i − A_i δp),
+
+and with Z_i = K_i − K_i A_i Q_pp A_iᵀ K_i (the diagonal blocks of Z = K − K A Q Aᵀ K),
+
+    Q_LL,i = Σ_i − Σ_i G_iᵀ Z_i G_i Σ_i,   r_uv,i = diag(Σ_uv,i Z_i),   r_L,i = diag(Σ_i G_iᵀ Z_i G_i),
+
+Σ r = 2n − 6.  The iteration is :func:`.gauss_newton.iterate` (the single path's line search and
+stopping rule); the reduced normal equations are solved by :func:`.gauss_newton.reduced_solution`.
+A problem that fails (singular, no decreasing step, not converging, not finite, a landmark behind
+the camera at the end) is flagged for the single-problem path, which gives the authoritative
+answer or error.
+
+The start is the single path's (:func:`frame_initial_values`, its home): the first three-point pose that
+passes the start rule, else the better of Grunert's consensus and the DLT.
+
+Reference: Förstner & Wrobel, *Photogrammetric Computer Vision*, Springer 2016, §4.2.6 and §12.2.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+
+from adjust.engine import termination
+from adjust.kernels.acceptance import accepts, finite_median
+from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT, iterate, reduced_solution
+from adjust.kernels.search import subsets
+from adjust.models.rotation import exp_rotation, rotation_vector_axes
+from adjust.models.space_resection import calibrated_starts, depths, three_point_pose_stack
+from adjust.models.tilted import image_terms
+
+__all__ = ["FrameStack", "FrameSolution", "frame_initial_values", "pose_accepted", "solve_frame_stack", "TRIPLE_CHUNK"]
+
+
+def _take(array, idx):
+    """The rows ``idx`` of ``array`` (all of them, without a copy, for None)."""
+    return array if idx is None else array[idx]
+
+
+def _inverse2(m):
+    """Inverses of 2 × 2 matrices (..., 2, 2) by the adjugate."""
+    det = m[..., 0, 0] * m[..., 1, 1] - m[..., 0, 1] * m[..., 1, 0]
+    adjugate = np.stack([np.stack([m[..., 1, 1], -m[..., 0, 1]], -1), np.stack([-m[..., 1, 0], m[..., 0, 0]], -1)], -2)
+    return adjugate / det[..., None, None]
+
+
+@dataclass
+class FrameStack:
+    """B calibrated frame photos of n landmarks each, as arrays (see the module docstring).
+
+    ``landmark_covariance`` Σ_i (zero rows and columns for held coordinates); ``reference`` R₀ and
+    ``centre`` the start; ``curvature`` κ of the photos' model (one value for the stack).
+    """
+
+    uv: np.ndarray                     # (B, n, 2) observed (u, v)
+    uv_covariance: np.ndarray          # (B, n, 2, 2) Σ_uv,i
+    landmarks: np.ndarray              # (B, n, 3) a-priori (or held) positions
+    landmark_covariance: np.ndarray    # (B, n, 3, 3)
+    interior: np.ndarray               # (B, 3) (c, u₀, v₀), held
+    reference: np.ndarray              # (B, 3, 3) R₀, camera → world
+    centre: np.ndarray                 # (B, 3) start of S
+    curvature: float = 0.0
+
+    @cached_property
+    def stochastic(self):
+        """(B, n, 3) whether each landmark coordinate is an unknown (its variance > 0)."""
+        return np.einsum("bnii->bni", self.landmark_covariance) > 0
+
+    @cached_property
+    def uv_weight(self):
+        """(B, n, 2, 2) Σ_uv,i⁻¹."""
+        return _inverse2(self.uv_covariance)
+
+    @cached_property
+    def landmark_weight(self):
+        """(B, n, 3, 3) Σ_i⁺: the inverse over the stochastic coordinates, zero on the held ones."""
+        mask = self.stochastic.astype(float)
+        held = (1.0 - mask)[..., None] * np.eye(3)
+        with np.errstate(all="ignore"):
+            inverse = np.linalg.inv(self.landmark_covariance + held)
+        return inverse * mask[..., :, None] * mask[..., None, :]
+
+
+@dataclass
+class FrameSolution:
+    """Estimates and statistics of a :class:`FrameStack`, one row per problem (covariances a priori).
+
+    ``core`` is (x, y, z, θ₁, θ₂, θ₃), θ the rotation vector of R = R₀ exp([θ]×).  Rows with ``failed``
+    set are not valid.
+    """
+
+    core: np.ndarray                    # (B, 6)
+    rotation: np.ndarray                # (B, 3, 3) R
+    landmarks: np.ndarray               # (B, n, 3) adjusted
+    core_covariance: np.ndarray         # (B, 6, 6)
+    landmark_covariance: np.ndarray     # (B, n, 3, 3)
+    chi2: np.ndarray                    # (B,) vᵀ Σ⁻¹ v
+    uv_residuals: np.ndarray            # (B, n, 2) v = f(x̂) − (u, v)
+    landmark_residuals: np.ndarray      # (B, n, 3) L̂ − L̄
+    uv_redundancy: np.ndarray           # (B, n, 2)
+    landmark_redundancy: np.ndarray     # (B, n, 3)
+    iterations: np.ndarray              # (B,)
+    status: np.ndarray                  # (B,) a key of termination.MESSAGES
+    failed: np.ndarray                  # (B,) bool
+    condition: np.ndarray               # (B,)
+
+
+#: Triples a photo's start search tries first, at a time (then twice as many each time).  The pose taken is the
+#: first accepted one in the photo's order of triples (:func:`frame_initial_values`) whatever the chunks: a
+#: photo stops at the first chunk that holds one.
+TRIPLE_CHUNK = 2
+
+
+def frame_initial_values(uv, uv_variance, landmarks, landmark_covariance, interior, curvature=0.0):
+    """(R₀ (B, 3, 3), S₀ (B, 3), source (B,)) of calibrated photos: the closed-form start of the single path
+    and the stack alike.
+
+    Grunert's resection of the triples of :func:`adjust.kernels.search.subsets`, the widest in the image first
+    (the area of the rays' triangle; ties in the order of subsets), stopping at the first pose that passes the
+    start rule of :mod:`adjust.kernels.acceptance` in two dimensions
+    (:func:`pose_accepted`); a photo none passes takes the better scored of Grunert's consensus of all the
+    triples and the DLT (:func:`~adjust.models.space_resection.calibrated_starts`).  ``uv_variance``
+    (B, n, 2) the variances of (u, v), ``landmark_covariance`` (B, n, 3, 3); source 1: three-point
+    resection, 2: the DLT, 0: none (the row cannot be started).
+    """
+    uv, uv_variance, landmarks, interior = (np.asarray(x, dtype=float) for x in (uv, uv_variance, landmarks, interior))
+    count, n = landmarks.shape[:2]
+    triples = np.asarray(subsets(n, 3), dtype=int).reshape(-1, 3)
+    rays = np.concatenate([uv - interior[:, None, 1:], -interior[:, None, :1] * np.ones((count, n, 1))], axis=2)
+    rays /= np.linalg.norm(rays, axis=2)[..., None]
+    rotation, centre, source = np.full((count, 3, 3), np.nan), np.full((count, 3), np.nan), np.zeros(count, dtype=int)
+    # each photo's triples, the widest in the image first (the best conditioned; ties in the order of subsets)
+    corners = rays[:, triples]                                                          # (B, T, 3, 3)
+    width = np.linalg.norm(np.cross(corners[:, :, 1] - corners[:, :, 0], corners[:, :, 2] - corners[:, :, 0]), axis=2)
+    order = triples[np.argsort(-width, axis=1, kind="stable")]                         # (B, T, 3)
+    searching, first, chunk = np.arange(count), 0, TRIPLE_CHUNK
+    while searching.size and first < len(triples):
+        index = order[searching, first:first + chunk]                                   # (b, t, 3)
+        first, chunk = first + chunk, 2 * chunk       # the photos still searching are few: larger chunks
+        b, poses = len(searching), 4 * index.shape[1]
+        pick_points = np.arange(b)[:, None, None]
+        rotations, centres, valid = three_point_pose_stack(landmarks[searching][pick_points, index].reshape(-1, 3, 3),
+                                                           rays[searching][pick_points, index].reshape(-1, 3, 3))
+        rotations, centres, valid = (rotations.reshape(b, poses, 3, 3), centres.reshape(b, poses, 3),
+                                     valid.reshape(b, poses))
+        ok = valid & pose_accepted(rotations, centres, uv[searching], uv_variance[searching], landmarks[searching],
+                                   landmark_covariance[searching], interior[searching], curvature)
+        found, pick = np.any(ok, axis=1), np.argmax(ok, axis=1)
+        rows, photo = searching[found], np.flatnonzero(found)
+        rotation[rows], centre[rows], source[rows] = rotations[photo, pick[found]], centres[photo, pick[found]], 1
+        searching = searching[~found]
+    if searching.size:
+        rotation[searching], centre[searching], source[searching] = calibrated_starts(
+            landmarks[searching], uv[searching], interior[searching], triples)
+    return rotation, centre, source
+
+
+def pose_accepted(rotation, centre, uv, uv_variance, landmarks, landmark_covariance, interior, curvature=0.0):
+    """Whether poses pass the start rule: no landmark behind the camera and the median ‖(u, v) − (û, v̂)‖
+    within its expected size, √ of the median of σ_u² + σ_v² + tr(G_i Σ_i G_iᵀ) (the image noise and the map's
+    carried into the image: :func:`adjust.kernels.acceptance.accepts`, in two dimensions).
+
+    P poses of each of B photos: rotation (B, P, 3, 3), centre (B, P, 3); the photos' uv (B, n, 2),
+    uv_variance (B, n, 2), landmarks (B, n, 3), landmark_covariance (B, n, 3, 3), interior (B, 3).  Returns
+    (B, P) bool.
+    """
+    b, poses, n = rotation.shape[0], rotation.shape[1], landmarks.shape[1]
+
+    def spread(x):
+        return np.repeat(x, poses, axis=0)
+
+    r, c = rotation.reshape(-1, 3, 3), centre.reshape(-1, 3)
+    zero = np.zeros_like(r)
+    mapped = np.any(landmark_covariance != 0)       # the map's noise enters: G_i is needed
+    with np.errstate(all="ignore"):
+        terms = image_terms(np.where(np.isfinite(c), c, 0.0), (-r[..., 2], r[..., 0], r[..., 1]), (zero, zero, zero),
+                            spread(interior), np.zeros(len(r)), spread(landmarks), curvature, derivatives=mapped)
+        predicted = terms[0] if mapped else terms
+        error = finite_median(np.sqrt(np.sum((spread(uv) - predicted) ** 2, axis=2)))
+        variance = spread(uv_variance).sum(axis=2)
+        if mapped:
+            variance = variance + np.einsum("bnij,bnjk,bnik->bn", terms[1], spread(landmark_covariance), terms[1])
+        expected = np.sqrt(finite_median(variance))
+        behind = np.sum(~(depths(r, c, spread(landmarks)) > 0), axis=1)
+    return accepts(behind, error, expected).reshape(b, poses) & np.all(np.isfinite(centre), axis=2)
+
+
+class _Linearization:
+    """The reduced normal equations of a frame stack at one point (the module docstring)."""
+
+    def __init__(self, s, idx, core, landmarks):
+        self.s, self.idx = s, idx
+        b, n = landmarks.shape[:2]
+        axes, d_axes = rotation_vector_axes(_take(s.reference, idx), core[:, 3:])
+        uv, g, d_attitude, _, _ = image_terms(core[:, :3], axes, d_axes, _take(s.interior, idx), np.zeros(b),
+                                              landmarks, s.curvature)
+        design = np.concatenate([-g, d_attitude], axis=-1)                            # (b, n, 2, 6)
+        self.e_uv = _take(s.uv, idx) - uv
+        self.e_l = _take(s.landmarks, idx) - landmarks
+        cov = _take(s.landmark_covariance, idx)
+        sigma_gt = cov @ np.swapaxes(g, -1, -2)                                        # Σ_i G_iᵀ (b, n, 3, 2)
+        k_matrix = _inverse2(_take(s.uv_covariance, idx) + g @ sigma_gt)
+        reduced = self.e_uv - (g @ self.e_l[..., None])[..., 0]
+        k_design = k_matrix @ design
+        self.k_reduced = (k_matrix @ reduced[..., None])[..., 0]                       # (b, n, 2)
+        flat = design.reshape(b, 2 * n, 6)
+        self.q_core, self.gradient, self.condition = reduced_solution(flat, k_design.reshape(b, 2 * n, 6),
+                                                                      self.k_reduced.reshape(b, 2 * n))
+        kaq = k_design @ self.q_core[:, None]                                          # K_i A_i Q (b, n, 2, 6)
+        self.z = k_matrix - kaq @ np.swapaxes(k_design, -1, -2)                        # Z_i (b, n, 2, 2)
+        self.g, self.design, self.k_design, self.sigma_gt, self.cov = g, design, k_design, sigma_gt, cov
+
+    def landmark_cofactor(self):
+        """Q_LL,i = Σ_i − Σ_i G_iᵀ Z_i G_i Σ_i (b, n, 3, 3)."""
+        return self.cov - self.sigma_gt @ self.z @ np.swapaxes(self.sigma_gt, -1, -2)
+
+    def step(self):
+        step = np.einsum("bkl,bl->bk", self.q_core, self.gradient)
+        misfit = self.k_reduced - np.einsum("bnik,bk->bni", self.k_design, step)       # K_i (y_i − A_i δp)
+        d_landmarks = self.e_l + (self.sigma_gt @ misfit[..., None])[..., 0]
+        sigma_core = np.sqrt(np.einsum("bii->bi", self.q_core))
+        landmark_sd = np.sqrt(np.einsum("bnii->bni", self.landmark_cofactor()))
+        return step, d_landmarks, sigma_core, landmark_sd
+
+    def predicted(self, step, d_landmarks):
+        """‖Ã δ‖²: the whitened linear change of the image coordinates A_i δp + G_i δL_i and landmarks δL_i."""
+        change = np.einsum("bnik,bk->bni", self.design, step) + (self.g @ d_landmarks[..., None])[..., 0]
+        return _weighted_norm(self.s, self.idx, change, d_landmarks)
+
+
+def _weighted_norm(s, idx, e_uv, e_l):
+    """Σ e_iᵀ Σ_uv,i⁻¹ e_i + Σ ε_iᵀ Σ_i⁺ ε_i of the problems ``idx`` (held coordinates weigh nothing)."""
+    image = np.einsum("bni,bnij,bnj->b", e_uv, _take(s.uv_weight, idx), e_uv)
+    return image + np.einsum("bni,bnij,bnj->b", e_l, _take(s.landmark_weight, idx), e_l)
+
+
+class _FrameModel:
+    """A :class:`FrameStack` as :func:`~adjust.kernels.gauss_newton.iterate` sees it."""
+
+    def __init__(self, s):
+        self.s, self.stochastic = s, s.stochastic
+
+    def cost(self, idx, core, landmarks):
+        s = self.s
+        rotation = _take(s.reference, idx) @ exp_rotation(core[:, 3:])
+        axes = (-rotation[..., 2], rotation[..., 0], rotation[..., 1])
+        zero = np.zeros((len(core), 3, 3))
+        uv = image_terms(core[:, :3], axes, (zero, zero, zero), _take(s.interior, idx), np.zeros(len(core)),
+                         landmarks, s.curvature, derivatives=False)
+        return _weighted_norm(s, idx, _take(s.uv, idx) - uv, _take(s.landmarks, idx) - landmarks)
+
+    def linearize(self, idx, core, landmarks):
+        return _Linearization(self.s, idx, core, landmarks)
+
+
+def solve_frame_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL,
+                      ftol=termination.FTOL):
+    """Iterate every problem of ``s`` to its least-squares solution; returns a :class:`FrameSolution`."""
+    model = _FrameModel(s)
+    core = np.concatenate([s.centre, np.zeros((len(s.centre), 3))], axis=1).astype(float)
+    landmarks = s.landmarks.astype(float).copy()
+    iterations, status, failed = iterate(model, core, landmarks, max_iterations=max_iterations, xtol=xtol,
+                                         ftol=ftol)
+    with np.errstate(all="ignore"):
+        lin = _Linearization(s, None, core, landmarks)
+        rotation = s.reference @ exp_rotation(core[:, 3:])
+        chi2 = model.cost(None, core, landmarks)
+        behind = np.any(~(depths(rotation, core[:, :3], landmarks) > 0), axis=1)
+        failed = (failed | behind | ~np.isfinite(chi2) | ~(lin.condition < BATCH_CONDITION_LIMIT)
+                  | ~np.all(np.isfinite(lin.q_core), axis=(1, 2)))
+        gzg = np.swapaxes(lin.g, -1, -2) @ lin.z @ lin.g                                  # G_iᵀ Z_i G_i
+        return FrameSolution(
+            core=core, rotation=rotation, landmarks=landmarks, core_covariance=lin.q_core,
+            landmark_covariance=lin.landmark_cofactor(), chi2=chi2, uv_residuals=-lin.e_uv,
+            landmark_residuals=-lin.e_l, uv_redundancy=np.einsum("bnij,bnji->bni", s.uv_covariance, lin.z),
+            landmark_redundancy=np.einsum("bnij,bnji->bni", s.landmark_covariance, gzg), iterations=iterations,
+            status=status, failed=failed, condition=lin.condition)
+

@@ -1,0 +1,184 @@
+"""The frame-photo stack (adjust.kernels.frame) through solve_many: equal to the single path, its start rule.
+
+The single path (adjust.solve: the full normal equations of station, attitude and every stochastic landmark
+coordinate) is the independent computation: the stack eliminates the landmarks in closed form (Woodbury), so
+the two agree to the rounding of their normal equations.  Both stop by one rule, so their iterations are
+equal, and their estimates differ by ≲ 1e-10 σ: the tolerances are those of tests/test_batch.py (station
+1e-9 relative, covariances and every number of the JSON 1e-7 of its siblings' largest).
+"""
+
+import numpy as np
+import pytest
+
+import adjust
+import adjust.kernels.frame as frame
+from adjust.batch.many import FrameStackedResult, SingleResult, noisy_copies
+from adjust.kernels.frame import frame_initial_values
+from adjust.location.stack import frame_shape
+from adjust.models.rotation import attitude_rotation
+from helpers import documents_close
+
+WIDTH, HEIGHT, C = 4000.0, 3000.0, 3000.0
+
+
+def frame_problem(seed, n=9, sigma_map=None, sigma_z=None, correlated=False, curvature=False, origin=(0.0, 0.0)):
+    """A calibrated frame photo of n landmarks 300–2,500 m away (heights 0–120 m), σ 1 px; the landmarks held,
+    or known to ``sigma_map`` (x, y) and ``sigma_z``; (u, v) of each landmark correlated (ρ = 0.3) or not."""
+    rng = np.random.default_rng(seed)
+    rotation = attitude_rotation("heading-pitch-roll", np.radians([rng.uniform(0, 360), rng.uniform(-10, 10),
+                                                                   rng.uniform(-4, 4)]))
+    centre = np.r_[np.asarray(origin) + rng.uniform(-500, 500, 2), 20.0]
+    uv = np.column_stack([rng.uniform(200, WIDTH - 200, n), rng.uniform(300, HEIGHT - 300, n)])
+    rays = np.column_stack([uv[:, 0] - WIDTH / 2, uv[:, 1] - HEIGHT / 2, -C * np.ones(n)]) @ rotation.T
+    points = centre + rng.uniform(300, 2500, n)[:, None] * rays / np.linalg.norm(rays, axis=1)[:, None]
+    points[:, 2] = rng.uniform(0, 120, n)
+    q = (points - centre) @ rotation
+    observed = np.column_stack([WIDTH / 2 - C * q[:, 0] / q[:, 2], HEIGHT / 2 - C * q[:, 1] / q[:, 2]])
+    observed += rng.normal(size=observed.shape)
+    ids = [f"P{i}" for i in range(n)]
+    landmarks = []
+    for k, (x, y, z) in zip(ids, points):
+        entry = {"id": k, "xy": [float(x), float(y)], "z": float(z)}
+        entry.update({"sigma": sigma_map} if sigma_map else {"fixed": True})
+        if sigma_z:
+            entry["sigma_z"] = sigma_z
+        landmarks.append(entry)
+    photo = {"id": "p", "station": "s", "camera": "frame", "focal": C, "u0": WIDTH / 2, "v0": HEIGHT / 2,
+             "earth_curvature": curvature, "u": dict(zip(ids, observed[:, 0].tolist())),
+             "v": dict(zip(ids, observed[:, 1].tolist()))}
+    if correlated:
+        cov = np.kron(np.eye(n), [[1.0, 0.3], [0.3, 1.0]])
+        photo["cov"] = cov.tolist()
+    else:
+        photo["sigma"] = 1.0
+    return adjust.from_dict({"title": f"frame {seed}", "landmarks": landmarks, "photos": [photo]},
+                            source=f"frame {seed}")
+
+
+CASES = {
+    "held": dict(),
+    "map known to a sigma": dict(sigma_map=0.5, sigma_z=1.0),
+    "heights known, positions held": dict(sigma_z=2.0),
+    "correlated u, v and the Earth's curve": dict(sigma_map=1.0, correlated=True, curvature=True),
+    "utm-sized coordinates": dict(sigma_map=0.3, origin=(430_000.0, 4_580_000.0)),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_the_stack_equals_the_single_path(case):
+    problems = [frame_problem(seed, **CASES[case]) for seed in range(6)]
+    assert all(frame_shape(p) is not None for p in problems)
+    results = adjust.solve_many(problems)
+    for problem, result in zip(problems, results):
+        assert isinstance(result, FrameStackedResult) and result.solved_by == "batch"
+        solution = adjust.solve(problem)
+        station = solution.stations["s"]
+        assert result.iterations == solution.iterations and result.message == solution.message
+        np.testing.assert_allclose(result.xy, station.xy, rtol=1e-9)
+        assert result.station().z == pytest.approx(station.z, rel=1e-9, abs=1e-9)
+        mine, full = result.to_dict(), solution.to_dict()
+        carried = {key for row in mine["observations"] for key in row}
+        for row in full["observations"]:          # the tests of adjust.stats.diagnostics are not carried
+            for key in [k for k in row if k not in carried]:
+                del row[key]
+        for entry in full["landmarks"].values():
+            entry.pop("tests", None)
+        assert mine["made_by"]["backend"] == "stacked gauss-newton (numpy kernels)"
+        shared = [k for k in mine if k != "made_by"]
+        documents_close({k: mine[k] for k in shared}, {k: full[k] for k in shared})
+
+
+def test_redundancy_numbers_sum_to_the_redundancy():
+    """Σ r_i over the image coordinates and the landmark priors = 2n − 6 (the trace of the hat matrix's
+    complement), with stochastic landmarks taking their share."""
+    problem = frame_problem(11, n=8, sigma_map=2.0, sigma_z=3.0)
+    (result,) = adjust.solve_many([problem])
+    landmarks = sum(float(np.sum(lm.redundancy_numbers)) for lm in result.landmark_estimates.values())
+    z_share = result._store.solved.landmark_redundancy[result._row, :, 2].sum()
+    assert result.redundancy == 10
+    assert float(np.sum(result.redundancy_numbers)) + landmarks + z_share == pytest.approx(10, abs=1e-9)
+    assert 0 < landmarks + z_share < 10
+
+
+def test_monte_carlo_of_the_stack_matches_its_covariance():
+    """2,000 noisy copies (image and map noise re-drawn, seed 7): the spread of the stations equals the
+    stated a-priori covariance.  Each variance's estimate from N draws has a relative σ of √(2/N) = 3.2 %;
+    4σ = 13 % is allowed, and the mean (σ/√N = 2.2 % of σ) within 4 of its σ."""
+    problem = frame_problem(3, n=8, sigma_map=1.0, sigma_z=2.0)
+    copies = noisy_copies(problem, 2000, seed=7)
+    results = adjust.solve_many(copies)
+    assert all(r.solved_by == "batch" for r in results)
+    stations = np.array([np.r_[r.xy, r.station().z] for r in results])
+    (reference,) = adjust.solve_many([problem])
+    stated = reference._store.solved.core_covariance[reference._row, :3, :3]
+    truth = adjust.solve(problem).stations["s"]
+    spread = np.cov(stations.T)
+    sd = np.sqrt(np.diag(stated))
+    np.testing.assert_allclose(np.sqrt(np.diag(spread)) / sd, 1.0, atol=0.5 * 0.13)
+    assert np.all(np.abs(stations.mean(axis=0) - np.r_[truth.xy, truth.z]) < 4 * sd / np.sqrt(2000) + 0.02 * sd)
+
+
+def test_a_photo_the_stack_cannot_take_goes_to_the_single_path():
+    """Distortion, a start given, cross-landmark correlation: another shape; a blunder that puts a landmark
+    behind is the single path's to judge."""
+    plain = frame_problem(5)
+    data = {"title": "t", "landmarks": [{"id": k, "xy": list(lm.xy), "z": lm.z, "fixed": True}
+                                         for k, lm in plain.landmarks.items()],
+            "photos": [{"id": "p", "station": "s", "camera": "frame", "focal": C, "u0": WIDTH / 2,
+                        "v0": HEIGHT / 2, "earth_curvature": False, "sigma": 1.0, "distortion": True,
+                        "u": dict(zip(plain.photos[0].landmarks, plain.photos[0].u.tolist())),
+                        "v": dict(zip(plain.photos[0].landmarks, plain.photos[0].v.tolist()))}]}
+    distorted = adjust.from_dict(data)
+    assert frame_shape(distorted) is None
+    (result,) = adjust.solve_many([distorted])
+    assert isinstance(result, SingleResult)
+
+
+def test_the_start_is_the_first_accepted_triple_whatever_the_chunks(monkeypatch):
+    """The search stops at the first accepted pose of each photo's order: chunks of 1 and of 64 triples give
+    the same starts; a photo with a blunder on its widest triple goes on to the next."""
+    problems = [frame_problem(seed, n=10, sigma_map=0.5) for seed in range(8)]
+    blunder = problems[0]
+    arrays = []
+    for p in problems:
+        photo = p.photos[0]
+        arrays.append((np.column_stack([photo.u, photo.v]), np.array([[*p.landmarks[k].xy, p.landmarks[k].z]
+                                                                        for k in photo.landmarks])))
+    uv = np.array([a for a, _ in arrays])
+    uv[0, 3] += 80.0                                   # a blunder of 80 px in one landmark
+    points = np.array([b for _, b in arrays])
+    cov = np.zeros((8, 10, 3, 3))
+    cov[:, :, 0, 0] = cov[:, :, 1, 1] = 0.25
+    variances, interior = np.ones((8, 10, 2)), np.tile([C, WIDTH / 2, HEIGHT / 2], (8, 1))
+    starts = {}
+    for chunk in (1, 64):
+        monkeypatch.setattr(frame, "TRIPLE_CHUNK", chunk)
+        starts[chunk] = frame_initial_values(uv, variances, points, cov, interior)
+    for a, b in zip(starts[1], starts[64]):
+        np.testing.assert_array_equal(a, b)
+    rotation, centre, source = starts[1]
+    assert np.all(source == 1)
+    truth = adjust.solve(blunder).stations["s"]
+    assert np.linalg.norm(centre[0, :2] - truth.xy) < 20.0
+
+
+@pytest.mark.parametrize("offset, accepted", [(1.40, True), (1.43, False)])
+def test_the_start_rule_is_the_median_error_against_its_expected_size(offset, accepted):
+    """Image points moved by ``offset`` px each (random directions) from the exact pose: the median error is
+    the offset; its expected size with σ_u = σ_v = 1 px and held landmarks is √2 = 1.414 px."""
+    rng = np.random.default_rng(4)
+    rotation = attitude_rotation("heading-pitch-roll", np.radians([30.0, 5.0, 1.0]))
+    centre = np.array([10.0, 20.0, 30.0])
+    points = centre + (rng.uniform(300, 900, (7, 1)) * (np.column_stack([rng.uniform(-0.4, 0.4, (7, 2)),
+                                                                          -np.ones(7)]) @ rotation.T))
+    q = (points - centre) @ rotation
+    uv = np.column_stack([WIDTH / 2 - C * q[:, 0] / q[:, 2], HEIGHT / 2 - C * q[:, 1] / q[:, 2]])
+    angle = rng.uniform(0, 2 * np.pi, 7)
+    uv += offset * np.column_stack([np.cos(angle), np.sin(angle)])
+    ok = frame.pose_accepted(rotation[None, None], centre[None, None], uv[None], np.ones((1, 7, 2)), points[None],
+                             np.zeros((1, 7, 3, 3)), np.array([[C, WIDTH / 2, HEIGHT / 2]]))
+    assert ok.shape == (1, 1) and bool(ok[0, 0]) is accepted
+    behind = frame.pose_accepted(rotation[None, None], (2 * points[0] - centre)[None, None], uv[None],
+                                 np.ones((1, 7, 2)), points[None], np.zeros((1, 7, 3, 3)),
+                                 np.array([[C, WIDTH / 2, HEIGHT / 2]]))
+    assert not behind[0, 0]
