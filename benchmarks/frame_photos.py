@@ -22,11 +22,15 @@ Three ways to get the pose of each photo, in one run:
   attitude0), the adjustment, its covariance and statistics, the Solution.
 * **solve_many** — the whole list at once; the time per photo.
 
+* **solve_many, one at a time** — ``adjust.solve_many([problem])`` per photo:
+  one photo in process through the same kernels (the batch of one).
+
 Each figure is the best of ``--repeat`` runs over all photos (CPU time of the
-process; the machine is shared).  Every camera centre is compared with the
-truth: the largest distance is printed for each method, with the count of
-photos whose centre is more than 1 m away (1 px at 2 km is 0.7 m of the
-landmarks' side: a centre within a metre is a right one).
+process; the machine is shared).  Every camera centre is checked against the
+truth by the covariance ``adjust.solve`` states for it (a priori, 3 × 3 with the
+height): a centre outside its 99.9 % region (χ²₃ = 16.27) is a wrong one, and
+is counted; the largest distance from the truth and from ``adjust.solve``'s
+centre are printed too.
 """
 
 import os
@@ -44,7 +48,8 @@ from adjust.models.rotation import attitude_rotation  # noqa: E402
 
 WIDTH, HEIGHT, C = 4000.0, 3000.0, 3000.0
 ORIGIN = np.array([430_000.0, 4_580_000.0, 0.0])
-RIGHT_M = 1.0
+#: χ²₃ at 0.999: a centre farther from the truth, in its stated covariance, is a wrong one
+OUTSIDE_999 = 16.266
 
 
 def scene(rng, points):
@@ -110,6 +115,26 @@ def batch_centres(problems):
     return np.array([np.r_[r.stations["s"].xy, r.stations["s"].z] for r in adjust.solve_many(problems)])
 
 
+def batch_of_one_centres(problems):
+    """Camera centres by adjust.solve_many, one problem per call."""
+    out = []
+    for p in problems:
+        (r,) = adjust.solve_many([p])
+        out.append(np.r_[r.xy, r.station().z])
+    return np.array(out)
+
+
+def stated_covariances(problems):
+    """The 3 × 3 a-priori covariance of each centre, as adjust.solve states it (x, y and the height)."""
+    out = []
+    for p in problems:
+        solution = adjust.solve(p)
+        result = solution.adjustment
+        names = ["station:s", "station:s:z"]
+        out.append(np.block([[result.covariance(a, b) for b in names] for a in names]))
+    return np.array(out)
+
+
 def timed(function, argument, repeat):
     """(best CPU seconds over ``repeat`` runs, the last output)."""
     best, out = np.inf, None
@@ -134,18 +159,26 @@ def main():
     adjust.solve(problems[0])                       # imports, caches and compilation out of the timing
     adjust.solve_many(problems[:2])
     opencv_centres(cases[:2])
-    rows = []
+    rows, reference = [], None
     for name, function, argument in (("OpenCV solvePnP + RefineLM", opencv_centres, cases),
                                      ("adjust.solve, one at a time", adjust_centres, problems),
-                                     ("adjust.solve_many", batch_centres, problems)):
+                                     ("adjust.solve_many", batch_centres, problems),
+                                     ("solve_many, one at a time", batch_of_one_centres, problems)):
         seconds, centres = timed(function, argument, args.repeat)
-        miss = np.linalg.norm(centres - truth, axis=1)
-        rows.append((name, seconds / args.count, np.nanmax(miss), int(np.sum(~(miss <= RIGHT_M)))))
+        reference = centres if reference is None and function is adjust_centres else reference
+        rows.append((name, seconds / args.count, centres))
+    weight = np.linalg.inv(stated_covariances(problems))
     print(f"{args.count} calibrated frame photos of {args.points} landmarks, no start; best of {args.repeat} "
           f"(CPU time per photo)")
-    print(f"{'method':<30} {'per photo':>11} {'× OpenCV':>9} {'max |S − truth|':>16} {'> 1 m':>6}")
-    for name, seconds, worst, wrong in rows:
-        print(f"{name:<30} {seconds * 1e3:>8.3f} ms {seconds / rows[0][1]:>9.1f} {worst:>14.3f} m {wrong:>6}")
+    print(f"{'method':<30} {'per photo':>11} {'× OpenCV':>9} {'max |S − truth|':>16} {'outside 99.9 %':>15} "
+          f"{'max |S − adjust.solve|':>23}")
+    for name, seconds, centres in rows:
+        miss = centres - truth
+        outside = int(np.sum(~(np.einsum("bi,bij,bj->b", miss, weight, miss) <= OUTSIDE_999)))
+        worst = np.nanmax(np.linalg.norm(miss, axis=1))
+        apart = np.nanmax(np.linalg.norm(centres - reference, axis=1))
+        print(f"{name:<30} {seconds * 1e3:>8.3f} ms {seconds / rows[0][1]:>9.1f} {worst:>14.3f} m {outside:>15} "
+              f"{apart:>21.2e} m")
 
 
 if __name__ == "__main__":

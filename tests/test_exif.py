@@ -171,7 +171,7 @@ def test_a_frame_photo_takes_its_camera_from_exif_as_priors(tmp_path):
     """c, u0 = W/2 and v0 = H/2 (v up from the bottom row) from the EXIF, each to its σ: a stochastic interior."""
     from adjust.problem.exif import PRINCIPAL_POINT_SIGMA
     write_jpeg(tmp_path / "f.jpg", (2000, 1500), exif_tags={0xA405: 26})
-    landmarks = [{"id": f"S{i}", "xy": [1000.0 * i, 3000.0 + 200 * i], "z": 100.0 * i, "sigma": 1.0}
+    landmarks = [{"id": f"S{i}", "xy": [1000.0 * i, 3000.0 + 200 * i], "z": 100.0 * (i % 3), "sigma": 1.0}
                  for i in range(6)]
     photo = {"id": "f", "station": "s", "camera": "frame", "exif": "f.jpg", "sigma": 1.0,
              "u": {f"S{i}": 100.0 + 300 * i for i in range(6)}, "v": {f"S{i}": 700.0 + 10 * i for i in range(6)}}

@@ -182,3 +182,19 @@ def test_the_start_rule_is_the_median_error_against_its_expected_size(offset, ac
                                  np.ones((1, 7, 2)), points[None], np.zeros((1, 7, 3, 3)),
                                  np.array([[C, WIDTH / 2, HEIGHT / 2]]))
     assert not behind[0, 0]
+
+
+def test_landmarks_on_one_line_give_no_pose_and_say_so():
+    """Landmarks on one line in space leave the roll about it free: no closed-form start, a clear SolveError
+    from both paths (the batch hands the row to the single path, which says why)."""
+    ids = [f"S{i}" for i in range(6)]
+    problem = adjust.from_dict({
+        "landmarks": [{"id": k, "xy": [1000.0 * i, 3000.0 + 200 * i], "z": 100.0 * i, "fixed": True}
+                      for i, k in enumerate(ids)],
+        "photos": [{"id": "f", "station": "s", "camera": "frame", "focal": 1500.0, "u0": 1000.0, "v0": 750.0,
+                    "sigma": 1.0, "u": {k: 100.0 + 300 * i for i, k in enumerate(ids)},
+                    "v": {k: 700.0 + 10 * i for i, k in enumerate(ids)}}]}, source="line.toml")
+    with pytest.raises(adjust.SolveError, match="collinear"):
+        adjust.solve(problem)
+    (error,) = adjust.solve_many([problem], errors="return")
+    assert isinstance(error, adjust.SolveError) and "collinear" in str(error)
