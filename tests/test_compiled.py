@@ -1,4 +1,4 @@
-"""The scalar numba copies in adjust.kernels.compiled against the one home of each algorithm, on random inputs.
+"""The conformance suite: every numba function of adjust.kernels.compiled against the one home of its algorithm.
 
 numba compiles neither the broadcasting nor the ``...`` indexing of the vectorised originals, so the
 compiled kernels keep scalar copies of the photo model (adjust/models/photo1d.py), the Chasles closed form
@@ -13,9 +13,11 @@ those small systems, times ~1e3 for the station's distance over the landmarks' s
 import numpy as np
 import pytest
 
+from adjust.engine import termination
 from adjust.kernels import compiled
-from adjust.kernels.acceptance import accepts, expected_errors, reprojection_scores
-from adjust.models.chasles import closed_form_stations
+from adjust.kernels.acceptance import accepts, expected_errors, finite_median, reprojection_scores
+from adjust.kernels.gauss_newton import HorizontalModel, PhotoStack, step_in_sigma, weighted_norm
+from adjust.models.chasles import closed_form_stations, second_roots
 from adjust.models.photo1d import image_coordinates as image_coordinates_of_stack, jacobian_terms, tangents
 from adjust.models.resection import fit_cameras, fit_orientations
 from helpers import fan_of_landmarks, image_coordinates
@@ -126,3 +128,187 @@ def test_expected_error_and_acceptance_equal_the_rule():
         floor = np.sqrt(np.min(np.diag(u_covariance[b])))
         assert compiled._accepts(behind[b], error[b], floor, landmarks[b], stations[b, 0], stations[b, 1], kappa[b],
                                  c[b], u_covariance[b], landmark_covariance[b], variance, work) == rule[b]
+
+
+# ------------------------------------------------------------------ the conformance suite: every copy paired
+def _stack(seed, n=6, diagonal=True, calibrated=False):
+    """A PhotoStack of random scenes at values off their solution, with stochastic and fixed landmarks."""
+    stations, kappa, c, u0, landmarks, u = _scenes(12, n, 1.5, seed)
+    count = len(u)
+    u_covariance, landmark_covariance = _covariances(count, n, seed + 1)
+    if not diagonal:
+        a = np.random.default_rng(seed).normal(size=(count, n, n))
+        u_covariance = u_covariance + 0.1 * a @ np.swapaxes(a, 1, 2)
+    rng = np.random.default_rng(seed + 2)
+    stack = PhotoStack(u=u, u_covariance=u_covariance, landmarks=landmarks, landmark_covariance=landmark_covariance,
+                       station=stations + rng.normal(0, 5, (count, 2)), kappa=kappa + rng.normal(0, 0.01, count),
+                       interior=np.column_stack([c, u0]), interior_free=not calibrated)
+    moved = landmarks + rng.normal(0, 1, landmarks.shape) * stack.stochastic[..., None]
+    return stack, moved
+
+
+def _core(stack):
+    return np.column_stack([stack.station, stack.kappa, stack.interior])[:, :stack.n_core]
+
+
+def _compiled_linearization(stack, moved, b):
+    n, k = stack.u.shape[1], stack.n_core
+    w = compiled._workspace(n, k)
+    diagonal = bool(np.all(stack.u_covariance[b] == np.diag(np.diag(stack.u_covariance[b]))))
+    (x, y), kappa, (c, u0) = stack.station[b], stack.kappa[b], stack.interior[b]
+    condition = compiled._linearize(stack.u[b], stack.u_covariance[b], stack.landmarks[b],
+                                    stack.landmark_covariance[b], x, y, kappa, c, u0, moved[b], k, w, diagonal)
+    return w, condition, diagonal
+
+
+@pytest.mark.parametrize("diagonal, calibrated", [(True, False), (False, False), (True, True)])
+def test_linearisation_z_and_deviations_equal_the_numpy_stacks(diagonal, calibrated):
+    """_linearize, _z_matrix and _standard_deviations against HorizontalLinearization (the numpy stack's
+    reduced normal equations: Q, the gradient, diag Z and Z, the condition, σ of core and landmarks)."""
+    stack, moved = _stack(21, diagonal=diagonal, calibrated=calibrated)
+    lin = HorizontalModel(stack).linearize(None, _core(stack), moved, full=True)
+    _, _, sigma_core, landmark_sd = lin.step()
+    n, k = stack.u.shape[1], stack.n_core
+
+    def close(got, want, scale=None):  # the two sum in other orders: 1e-9 of the terms' size (cond ≲ 1e6 × ε)
+        np.testing.assert_allclose(got, want, rtol=0, atol=1e-9 * (np.abs(want).max() if scale is None else scale))
+
+    for b in range(len(stack.u)):
+        w, condition, _ = _compiled_linearization(stack, moved, b)
+        close(w.q_core, lin.q_core[b])
+        close(w.gradient, lin.gradient[b])
+        # Z = K − K A Q Aᵀ K: a difference, to the size of K = C⁻¹, C = Σ_u + diag(g_iᵀ Σ_i g_i)
+        k_size = np.abs(np.linalg.inv(stack.u_covariance[b] + np.diag((lin.g[b] * lin.sigma_g[b]).sum(1)))).max()
+        close(w.z_diag, lin.z_diag[b], k_size)
+        assert condition == pytest.approx(lin.condition[b], rel=1e-9)
+        compiled._z_matrix(w, n, k)
+        close(w.z, lin.z[b], k_size)
+        compiled._standard_deviations(w, stack.landmark_covariance[b], stack.stochastic[b], k, n)
+        close(w.core_sd, sigma_core[b])
+        mask = stack.stochastic[b]
+        close(w.landmark_sd[mask], landmark_sd[b][mask])
+
+
+@pytest.mark.parametrize("diagonal", [True, False])
+def test_cost_and_weighted_norm_equal_the_numpy_stacks(diagonal):
+    stack, moved = _stack(22, diagonal=diagonal)
+    cost = HorizontalModel(stack).cost(None, _core(stack), moved)
+    n = stack.u.shape[1]
+    rng = np.random.default_rng(3)
+    e_u, e_l = rng.normal(size=stack.u.shape), rng.normal(size=stack.landmarks.shape)
+    norm = weighted_norm(stack, None, e_u, e_l)
+    for b in range(len(stack.u)):
+        (x, y), kappa, (c, u0) = stack.station[b], stack.kappa[b], stack.interior[b]
+        got = compiled._cost(stack.u[b], stack.u_weight[b], stack.landmarks[b], stack.landmark_weight[b], x, y, kappa,
+                             c, u0, moved[b], np.empty(n), np.empty((n, 2)), diagonal)
+        assert got == pytest.approx(cost[b], rel=1e-12)
+        got = compiled._weighted_norm(e_u[b], e_l[b], stack.u_weight[b], stack.landmark_weight[b], diagonal)
+        assert got == pytest.approx(norm[b], rel=1e-12)
+
+
+def test_step_in_sigma_equals_the_drivers_rule():
+    """_in_sigma against step_in_sigma: max |δ|/σ over the core and the stochastic landmarks, NaN kept."""
+    stack, moved = _stack(23)
+    lin = HorizontalModel(stack).linearize(None, _core(stack), moved)
+    step, d_landmarks, sigma_core, landmark_sd = lin.step()
+    d_landmarks[2, 1, 0] = np.nan                      # a NaN in a stochastic landmark's step propagates
+    stack.stochastic[2, 1] = True
+    expected = step_in_sigma(step, sigma_core, d_landmarks, landmark_sd,
+                             np.broadcast_to(stack.stochastic[..., None], d_landmarks.shape))
+    n, k = stack.u.shape[1], stack.n_core
+    for b in range(len(step)):
+        w, _, _ = _compiled_linearization(stack, moved, b)
+        compiled._standard_deviations(w, stack.landmark_covariance[b], stack.stochastic[b], k, n)
+        w.core_sd[:], w.landmark_sd[:] = sigma_core[b], landmark_sd[b]
+        got = compiled._in_sigma(step[b], d_landmarks[b], w, stack.stochastic[b], k, n)
+        np.testing.assert_allclose(got, expected[b], rtol=1e-14)
+    assert np.isnan(expected[2])
+
+
+def test_second_root_equals_the_closed_forms():
+    rng = np.random.default_rng(5)
+    a, b, c, k = (rng.normal(size=(20, 2)) * 100 for _ in range(4))
+    p, q = rng.normal(size=20), rng.normal(size=20)
+    directions = compiled._DIRECTIONS
+    numerator, denominator = second_roots(a, b, c, k, p, q, directions)
+    for i in range(20):
+        for j, (dx, dy) in enumerate(directions):
+            got = compiled._second_root(a[i], b[i], c[i], k[i], p[i], q[i], dx, dy)
+            np.testing.assert_allclose(got, (numerator[i, j], denominator[i, j]), rtol=1e-12, atol=1e-9)
+
+
+def test_finite_median_equals_the_rules():
+    rng = np.random.default_rng(6)
+    values = rng.normal(size=(30, 7))
+    values[rng.uniform(size=values.shape) < 0.2] = np.nan
+    values[rng.uniform(size=values.shape) < 0.1] = np.inf
+    values[0] = np.nan                                  # none finite
+    expected = finite_median(values)
+    for row, want in zip(values, expected):
+        got = compiled._finite_median(row.copy(), len(row), np.empty(len(row)))
+        np.testing.assert_array_equal(got, want)
+
+
+def test_the_compiled_rules_are_the_homes_themselves():
+    """The line search, the stopping rule and the relaxation are compiled from termination's own functions."""
+    for name in ("step_accepted", "termination_status", "at_cost_floor", "relaxation"):
+        assert getattr(compiled, name).py_func is getattr(termination, name)
+
+
+#: The check of each compiled function of adjust.kernels.compiled against its home (COMPILED_HOMES); a kernel
+#: (the loop over problems) is checked whole, against the numpy stack and the single path.
+CONFORMANCE = {
+    "step_accepted": test_the_compiled_rules_are_the_homes_themselves,
+    "termination_status": test_the_compiled_rules_are_the_homes_themselves,
+    "at_cost_floor": test_the_compiled_rules_are_the_homes_themselves,
+    "relaxation": test_the_compiled_rules_are_the_homes_themselves,
+    "_spd_inverse": "tests/test_batched_compiled.py::test_spd_inverse_equals_lapack_and_gives_nan_when_not_positive_definite",
+    "_median": "tests/test_batched_compiled.py::test_median_equals_numpys",
+    "_finite_median": test_finite_median_equals_the_rules,
+    "_photo_terms": test_photo_terms_equal_the_photo_model,
+    "_image_coordinate": test_photo_terms_equal_the_photo_model,
+    "_second_root": test_second_root_equals_the_closed_forms,
+    "_closed_form": test_closed_form_equals_closed_form_stations,
+    "_fit_camera": test_fit_camera_equals_the_camera_fit_and_its_score,
+    "_expected_error": test_expected_error_and_acceptance_equal_the_rule,
+    "_accepts": test_expected_error_and_acceptance_equal_the_rule,
+    "_initial_kernel": "tests/test_batched_compiled.py::test_compiled_initial_values_follow_the_single_paths_search",
+    "_cost": test_cost_and_weighted_norm_equal_the_numpy_stacks,
+    "_weighted_norm": test_cost_and_weighted_norm_equal_the_numpy_stacks,
+    "_linearize": test_linearisation_z_and_deviations_equal_the_numpy_stacks,
+    "_z_matrix": test_linearisation_z_and_deviations_equal_the_numpy_stacks,
+    "_standard_deviations": test_linearisation_z_and_deviations_equal_the_numpy_stacks,
+    "_in_sigma": test_step_in_sigma_equals_the_drivers_rule,
+    "_workspace": test_linearisation_z_and_deviations_equal_the_numpy_stacks,
+    "_solve_kernel": "tests/test_batched_compiled.py::test_compiled_stack_equals_the_numpy_stack",
+}
+
+
+SCHUR_CONFORMANCE = {name: "tests/test_schur.py::test_reduced_camera_system_equals_scipy_products"
+                     for name in ("_reduce_lower", "symmetric_one_norm")}
+
+
+@pytest.mark.parametrize("module, checks", [("adjust.kernels.compiled", CONFORMANCE),
+                                            ("adjust.engine.schur_compiled", SCHUR_CONFORMANCE)])
+def test_every_compiled_function_has_a_home_and_a_check(repo_root, module, checks):
+    """Each numba function of the package's two compiled modules is named in its COMPILED_HOMES with its home,
+    which exists, and has a check (a test of this file, or a named test of another that exists): a new
+    compiled function without both fails."""
+    import importlib
+
+    from numba.core.registry import CPUDispatcher
+
+    module = importlib.import_module(module)
+    compiled_functions = {name for name, value in vars(module).items() if isinstance(value, CPUDispatcher)}
+    homes = module.COMPILED_HOMES
+    assert compiled_functions == set(homes), sorted(compiled_functions ^ set(homes))
+    assert set(checks) == compiled_functions, sorted(set(checks) ^ compiled_functions)
+    for name, home in homes.items():
+        module, _, attribute = home.partition(":")
+        target = importlib.import_module(module)
+        for part in attribute.split("."):
+            target = getattr(target, part)
+        check = checks[name]
+        if isinstance(check, str):
+            path, _, test = check.partition("::")
+            assert f"def {test}(" in (repo_root / path).read_text(), check

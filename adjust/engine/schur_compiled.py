@@ -34,6 +34,14 @@ __all__ = ["reduced_camera_system", "symmetric_one_norm"]
 _jit = njit(cache=True, error_model="numpy", nogil=True)
 
 
+#: Every compiled function of this module and its home, as in :data:`adjust.kernels.compiled.COMPILED_HOMES`
+#: (tests/test_compiled.py; the pair's check is tests/test_schur.py, both kernels against scipy's products).
+COMPILED_HOMES = {
+    "_reduce_lower": "adjust.engine.schur_numpy:reduced_camera_system",
+    "symmetric_one_norm": "adjust.engine.schur_numpy:symmetric_one_norm",
+}
+
+
 @_jit
 def _reduce_lower(lower, cc_indptr, cc_indices, cc_data, ec_indptr, ec_indices, ec_data,
                   w_indptr, w_indices, w_data):

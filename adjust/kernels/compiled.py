@@ -45,7 +45,7 @@ from adjust.models.resection import NULL_SHIFT, SETTLED
 from adjust.kernels.search import subsets
 from adjust.models.geometry import COINCIDENT
 
-__all__ = ["initial_values", "solve_stack"]
+__all__ = ["initial_values", "solve_stack", "COMPILED_HOMES"]
 
 _jit = njit(cache=True, error_model="numpy", nogil=True)
 
@@ -55,6 +55,37 @@ step_accepted = _jit(termination.step_accepted)
 termination_status = _jit(termination.termination_status)
 at_cost_floor = _jit(termination.at_cost_floor)
 relaxation = _jit(termination.relaxation)
+
+
+#: Every compiled function of this module and the home whose numbers it must give ("module:attribute"):
+#: tests/test_compiled.py pairs each with its home (the conformance suite) and fails on a compiled function
+#: missing here.  The four rules above are their homes compiled; ``_workspace`` allocates the scratch arrays
+#: of ``_linearize`` (checked with it); the two kernels, the loops over problems, are checked whole.
+COMPILED_HOMES = {
+    "step_accepted": "adjust.engine.termination:step_accepted",
+    "termination_status": "adjust.engine.termination:termination_status",
+    "at_cost_floor": "adjust.engine.termination:at_cost_floor",
+    "relaxation": "adjust.engine.termination:relaxation",
+    "_spd_inverse": "adjust.engine.linalg:spd_inverse",
+    "_median": "numpy:median",
+    "_finite_median": "adjust.kernels.acceptance:finite_median",
+    "_photo_terms": "adjust.models.photo1d:jacobian_terms",
+    "_image_coordinate": "adjust.models.photo1d:image_coordinates",
+    "_second_root": "adjust.models.chasles:second_roots",
+    "_closed_form": "adjust.models.chasles:closed_form_stations",
+    "_fit_camera": "adjust.models.resection:fit_cameras",
+    "_expected_error": "adjust.kernels.acceptance:expected_errors",
+    "_accepts": "adjust.kernels.acceptance:accepts",
+    "_initial_kernel": "adjust.kernels.initial:initial_values",
+    "_cost": "adjust.kernels.gauss_newton:HorizontalModel.cost",
+    "_weighted_norm": "adjust.kernels.gauss_newton:weighted_norm",
+    "_linearize": "adjust.kernels.gauss_newton:HorizontalLinearization",
+    "_z_matrix": "adjust.kernels.gauss_newton:HorizontalLinearization",
+    "_standard_deviations": "adjust.kernels.gauss_newton:HorizontalLinearization.step",
+    "_in_sigma": "adjust.kernels.gauss_newton:step_in_sigma",
+    "_workspace": "adjust.kernels.gauss_newton:HorizontalLinearization",
+    "_solve_kernel": "adjust.kernels.gauss_newton:solve_stack",
+}
 
 
 # --------------------------------------------------------------------------- small dense linear algebra
@@ -455,7 +486,7 @@ def _cost(u, u_weight, prior, landmark_weight, x, y, kappa, c, u0, landmarks, e_
 
 @_jit
 def _weighted_norm(e_u, e_l, u_weight, landmark_weight, diagonal):
-    """e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i, as :func:`adjust.kernels.gauss_newton._weighted_norm`."""
+    """e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i, as :func:`adjust.kernels.gauss_newton.weighted_norm`."""
     n = e_u.shape[0]
     total = 0.0
     for i in range(n):
@@ -478,7 +509,7 @@ def _weighted_norm(e_u, e_l, u_weight, landmark_weight, diagonal):
 def _linearize(u, u_covariance, prior, landmark_covariance, x, y, kappa, c, u0, landmarks, k, w, diagonal):
     """Reduced normal equations at (x, y, κ, c, u0, ℓ) into the workspace ``w``; returns the condition.
 
-    As :class:`adjust.kernels.gauss_newton._Linearization`: A = ∂u/∂p, C = Σ_u + diag(g_iᵀ Σ_i g_i), K = C⁻¹,
+    As :class:`adjust.kernels.gauss_newton.HorizontalLinearization`: A = ∂u/∂p, C = Σ_u + diag(g_iᵀ Σ_i g_i), K = C⁻¹,
     N = Aᵀ K A solved equilibrated, Q = N⁻¹, and diag Z, Z = K − K A Q Aᵀ K (Z itself: :func:`_z_matrix`).
     """
     n = u.shape[0]

@@ -53,7 +53,8 @@ from adjust.engine import termination
 from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse
 from adjust.models.photo1d import image_coordinates, jacobian_terms
 
-__all__ = ["PhotoStack", "StackSolution", "solve_stack", "iterate", "reduced_solution"]
+__all__ = ["PhotoStack", "StackSolution", "solve_stack", "iterate", "reduced_solution", "step_in_sigma",
+           "HorizontalModel", "HorizontalLinearization", "weighted_norm"]
 
 #: Borderline conditions are left to the single-problem path (see the module docstring).
 BATCH_CONDITION_LIMIT = CONDITION_LIMIT / 1e4
@@ -150,6 +151,15 @@ def reduced_solution(design, k_design, k_reduced):
     return inverse_scaled / outer, gradient, condition
 
 
+def step_in_sigma(core, sigma_core, landmarks, landmark_sd, stochastic):
+    """max_i |δ_i|/σ_i of each problem's step (B,): over the core unknowns (B, k) and the stochastic landmark
+    coordinates (B, n, d) (the others count 0); NaN propagates (a row with one is no step to stop on)."""
+    count, size = len(core), int(np.prod(landmarks.shape[1:]))     # explicit: count may be 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        landmark_ratio = np.where(stochastic, np.abs(landmarks) / landmark_sd, 0.0).reshape(count, size)
+        return np.maximum(np.max(np.abs(core) / sigma_core, axis=1), landmark_ratio.max(axis=1, initial=0.0))
+
+
 def iterate(model, core, landmarks, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL,
             ftol=termination.FTOL):
     """The Gauss-Newton iteration of a stack of problems, each to its least-squares solution.
@@ -166,7 +176,6 @@ def iterate(model, core, landmarks, *, max_iterations=termination.MAX_ITERATIONS
     converging, not finite) is flagged, not raised.
     """
     count, k = core.shape
-    n, d = landmarks.shape[1:]
     iterations = np.zeros(count, dtype=int)
     status = np.zeros(count, dtype=int)
     failed = np.zeros(count, dtype=bool)
@@ -190,9 +199,7 @@ def iterate(model, core, landmarks, *, max_iterations=termination.MAX_ITERATIONS
             relax[active] = termination.relaxation(dot, norms, relax[active])
             step, d_landmarks = relax[active][:, None] * step, relax[active][:, None, None] * d_landmarks
             predicted = lin.predicted(step, d_landmarks)          # ‖Ã δ‖², the decrease the linear model predicts
-            ratio = np.max(np.abs(step) / sigma_core, axis=1)
-            landmark_ratio = np.where(stochastic[active], np.abs(d_landmarks) / landmark_sd, 0.0)
-            ratio = np.maximum(ratio, landmark_ratio.reshape(len(active), n * d).max(axis=1, initial=0.0))
+            ratio = step_in_sigma(step, sigma_core, d_landmarks, landmark_sd, stochastic[active])
             ratio = ratio / relax[active]      # of the full Gauss-Newton step, as the single path's
             bad = ~np.isfinite(ratio) | ~(lin.condition / BATCH_CONDITION_LIMIT < 1)
             # line search: the largest 2⁻ʰ step that does not increase the cost, problem by problem
@@ -221,10 +228,8 @@ def iterate(model, core, landmarks, *, max_iterations=termination.MAX_ITERATIONS
             previous, cost[m] = cost[m], new_cost[move]
             # the float spacing of the parameters, in σ: a step below it is rounding
             spacing = termination.SPACING
-            resolution = np.maximum(
-                (spacing * np.abs(core[m]) / sigma_core[move]).max(axis=1),
-                np.where(stochastic[m], spacing * np.abs(landmarks[m]) / landmark_sd[move], 0.0)
-                .reshape(len(m), n * d).max(axis=1, initial=0.0))   # n, d explicit: m may be empty
+            resolution = step_in_sigma(spacing * core[m], sigma_core[move], spacing * landmarks[m], landmark_sd[move],
+                                       stochastic[m])
             done = termination.termination_status(ratio[move], resolution, previous, cost[m], xtol, ftol)
             status[m[done > 0]] = done[done > 0]
             active = m[done == 0]
@@ -234,7 +239,7 @@ def iterate(model, core, landmarks, *, max_iterations=termination.MAX_ITERATIONS
     return iterations, status, failed
 
 
-class _Linearization:
+class HorizontalLinearization:
     """The reduced normal equations of a horizontal-photo stack at one point (see the module docstring)."""
 
     def __init__(self, s, idx, station, kappa, interior, landmarks, full=False):
@@ -279,10 +284,10 @@ class _Linearization:
     def predicted(self, step, d_landmarks):
         """‖Ã δ‖²: the whitened linear change of the image coordinates A δp + (g_i · δℓ_i)_i and landmarks δℓ_i."""
         linear_change = np.einsum("bnk,bk->bn", self.design, step) + (self.g * d_landmarks).sum(axis=2)
-        return _weighted_norm(self.s, self.idx, linear_change, d_landmarks)
+        return weighted_norm(self.s, self.idx, linear_change, d_landmarks)
 
 
-class _HorizontalModel:
+class HorizontalModel:
     """A :class:`PhotoStack` as :func:`iterate` sees it: core (x, y, κ[, c, u0]), landmarks (x, y)."""
 
     def __init__(self, s):
@@ -298,16 +303,16 @@ class _HorizontalModel:
         return _cost(self.s, idx, *self.unpack(idx, core), landmarks)
 
     def linearize(self, idx, core, landmarks, full=False):
-        return _Linearization(self.s, idx, *self.unpack(idx, core), landmarks, full)
+        return HorizontalLinearization(self.s, idx, *self.unpack(idx, core), landmarks, full)
 
 
 def _cost(s, idx, station, kappa, interior, landmarks):
     """χ² = e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i of the problems ``idx`` (no Jacobian)."""
     e_u = _take(s.u, idx) - image_coordinates(station, kappa, interior[:, 0], interior[:, 1], landmarks)
-    return _weighted_norm(s, idx, e_u, _take(s.landmarks, idx) - landmarks)
+    return weighted_norm(s, idx, e_u, _take(s.landmarks, idx) - landmarks)
 
 
-def _weighted_norm(s, idx, e_u, e_l):
+def weighted_norm(s, idx, e_u, e_l):
     """e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i of the problems ``idx`` (fixed landmarks weigh nothing)."""
     w = _take(s.landmark_weight, idx)
     ex, ey = e_l[..., 0], e_l[..., 1]
@@ -317,7 +322,7 @@ def _weighted_norm(s, idx, e_u, e_l):
 
 def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL, ftol=termination.FTOL):
     """Iterate every problem of ``s`` to its least-squares solution; returns a :class:`StackSolution`."""
-    model = _HorizontalModel(s)
+    model = HorizontalModel(s)
     core = np.column_stack([s.station, s.kappa, s.interior]).astype(float)[:, :s.n_core].copy()
     landmarks = s.landmarks.astype(float).copy()
     iterations, status, failed = iterate(model, core, landmarks, max_iterations=max_iterations, xtol=xtol,
@@ -330,7 +335,7 @@ def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=terminatio
 
 def _statistics(s, station, kappa, interior, landmarks, iterations, status, failed):
     """Covariances, residuals and redundancy numbers at the final estimates (one linearisation)."""
-    lin = _Linearization(s, None, station, kappa, interior, landmarks, full=True)
+    lin = HorizontalLinearization(s, None, station, kappa, interior, landmarks, full=True)
     z_diag = lin.z_diag
     sigma_g = lin.sigma_g
     landmark_covariance = s.landmark_covariance - z_diag[..., None, None] * sigma_g[..., :, None] * sigma_g[..., None, :]

@@ -41,7 +41,7 @@ from .cross_ratio import image_cross_ratios
 from .geometry import COINCIDENT, wedge
 from .resection import camera_system
 
-__all__ = ["chasles_conic", "chasles_station", "closed_form_covariance", "ChaslesSolution", "CUBIC_DIRECTIONS",
+__all__ = ["second_roots", "chasles_conic", "chasles_station", "closed_form_covariance", "ChaslesSolution", "CUBIC_DIRECTIONS",
            "conic_intersection", "closed_form_stations"]
 
 
@@ -75,7 +75,7 @@ CUBIC_DIRECTIONS = np.column_stack([np.cos(np.linspace(0.0, np.pi, 24, endpoint=
                                     np.sin(np.linspace(0.0, np.pi, 24, endpoint=False) + 0.0137)])
 
 
-def _second_roots(a, b, c, k, p, q, direction):
+def second_roots(a, b, c, k, p, q, direction):
     """N, D (B, m) with t = N/D the non-zero root on X = A + t·d of the conic through A, B, C, K.
 
     A, B, C, K (B, 2); the cross-ratio as a homogeneous pair p, q (B,), r = p/q, so that r = 0 or ∞ (a
@@ -110,8 +110,8 @@ def conic_intersection(points, r, s):
     a, b, c, d, e = (points[:, i] for i in range(5))
     dirs = CUBIC_DIRECTIONS
     with np.errstate(all="ignore"):
-        n1, d1 = _second_roots(a, b, c, d, r_p, r_q, dirs)
-        n2, d2 = _second_roots(a, b, c, e, s_p, s_q, dirs)
+        n1, d1 = second_roots(a, b, c, d, r_p, r_q, dirs)
+        n2, d2 = second_roots(a, b, c, e, s_p, s_q, dirs)
         cubic = n1 * d2 - n2 * d1                                                          # (B, 24)
         known = wedge((b - a)[:, None, :], dirs) * wedge((c - a)[:, None, :], dirs)
         # cubic = known · (g ∧ d) = known · (g_x d_y − g_y d_x): linear in g, rows (known d_y, −known d_x)
@@ -122,8 +122,8 @@ def conic_intersection(points, r, s):
         gx, gy = (n11 * h0 - n01 * h1) / det, (n00 * h1 - n01 * h0) / det
         norm = np.sqrt(gx * gx + gy * gy)
         g = np.column_stack([gx / norm, gy / norm])
-        n1, d1 = _second_roots(a, b, c, d, r_p, r_q, g[:, None, :])
-        n2, d2 = _second_roots(a, b, c, e, s_p, s_q, g[:, None, :])
+        n1, d1 = second_roots(a, b, c, d, r_p, r_q, g[:, None, :])
+        n2, d2 = second_roots(a, b, c, e, s_p, s_q, g[:, None, :])
         t = np.where(np.abs(d1[:, 0]) >= np.abs(d2[:, 0]), n1[:, 0] / d1[:, 0], n2[:, 0] / d2[:, 0])
         station = a + t[:, None] * g
     station[~np.all(np.isfinite(station), axis=1)] = np.nan
