@@ -229,3 +229,36 @@ def documents_close(batch, single, path="", rtol=1e-7, floor=0.0):
         np.testing.assert_allclose(b, s, rtol=0, atol=rtol * scale, err_msg=path)
     else:
         assert batch == single, f"{path}: {batch!r} != {single!r}"
+
+
+#: The package's compiled modules (numba), each with its COMPILED_HOMES.
+COMPILED_MODULES = ("adjust.kernels.compiled", "adjust.engine.schur_compiled", "adjust.kernels.frame_compiled")
+
+
+def check_conformance(module, checks, repo_root):
+    """Every numba function of ``module`` is in its COMPILED_HOMES, whose homes exist, and in ``checks``
+    ({name: a test function, or "path::test" of a test that exists}): the conformance suite's rule."""
+    from numba.core.registry import CPUDispatcher
+
+    module = importlib.import_module(module)
+    modules = [importlib.import_module(m) for m in COMPILED_MODULES]
+
+    def owner(value):    # where the function is written; a home compiled as it is: the first module holding it
+        written = value.py_func.__module__
+        return written if written in COMPILED_MODULES else next(
+            m.__name__ for m in modules if any(v is value for v in vars(m).values()))
+
+    compiled_functions = {name for name, value in vars(module).items()
+                          if isinstance(value, CPUDispatcher) and owner(value) == module.__name__}
+    homes = module.COMPILED_HOMES
+    assert compiled_functions == set(homes), sorted(compiled_functions ^ set(homes))
+    assert set(checks) == compiled_functions, sorted(set(checks) ^ compiled_functions)
+    for name, home in homes.items():
+        where, _, attribute = home.partition(":")
+        target = importlib.import_module(where)
+        for part in attribute.split("."):
+            target = getattr(target, part)
+        check = checks[name]
+        if isinstance(check, str):
+            path, _, test = check.partition("::")
+            assert f"def {test}(" in (repo_root / path).read_text(), check

@@ -171,11 +171,11 @@ def test_spd_inverse_equals_lapack_and_gives_nan_when_not_positive_definite():
         a = rng.normal(size=(k, k))
         matrix = a @ a.T + 0.1 * np.eye(k)
         out = np.empty((k, k))
-        compiled._spd_inverse(matrix, k, np.zeros((k, k)), np.zeros((k, k)), out)
+        compiled.spd_inverse_into(matrix, k, np.zeros((k, k)), np.zeros((k, k)), out)
         expected = np.linalg.inv(matrix)
         np.testing.assert_allclose(out, expected, rtol=0, atol=1e-10 * np.max(np.abs(expected)))
     out = np.empty((3, 3))
-    compiled._spd_inverse(np.diag([1.0, -1.0, 1.0]), 3, np.zeros((3, 3)), np.zeros((3, 3)), out)
+    compiled.spd_inverse_into(np.diag([1.0, -1.0, 1.0]), 3, np.zeros((3, 3)), np.zeros((3, 3)), out)
     assert np.isnan(out[1:, 1:]).all()
 
 

@@ -20,7 +20,7 @@ from adjust.kernels.gauss_newton import HorizontalModel, PhotoStack, step_in_sig
 from adjust.models.chasles import closed_form_stations, second_roots
 from adjust.models.photo1d import image_coordinates as image_coordinates_of_stack, jacobian_terms, tangents
 from adjust.models.resection import fit_cameras, fit_orientations
-from helpers import fan_of_landmarks, image_coordinates
+from helpers import check_conformance, fan_of_landmarks, image_coordinates
 
 
 def _scenes(count, n, noise, seed):
@@ -245,7 +245,7 @@ def test_finite_median_equals_the_rules():
     values[0] = np.nan                                  # none finite
     expected = finite_median(values)
     for row, want in zip(values, expected):
-        got = compiled._finite_median(row.copy(), len(row), np.empty(len(row)))
+        got = compiled.finite_median_of(row.copy(), len(row), np.empty(len(row)))
         np.testing.assert_array_equal(got, want)
 
 
@@ -262,9 +262,9 @@ CONFORMANCE = {
     "termination_status": test_the_compiled_rules_are_the_homes_themselves,
     "at_cost_floor": test_the_compiled_rules_are_the_homes_themselves,
     "relaxation": test_the_compiled_rules_are_the_homes_themselves,
-    "_spd_inverse": "tests/test_batched_compiled.py::test_spd_inverse_equals_lapack_and_gives_nan_when_not_positive_definite",
+    "spd_inverse_into": "tests/test_batched_compiled.py::test_spd_inverse_equals_lapack_and_gives_nan_when_not_positive_definite",
     "_median": "tests/test_batched_compiled.py::test_median_equals_numpys",
-    "_finite_median": test_finite_median_equals_the_rules,
+    "finite_median_of": test_finite_median_equals_the_rules,
     "_photo_terms": test_photo_terms_equal_the_photo_model,
     "_image_coordinate": test_photo_terms_equal_the_photo_model,
     "_second_root": test_second_root_equals_the_closed_forms,
@@ -291,24 +291,16 @@ SCHUR_CONFORMANCE = {name: "tests/test_schur.py::test_reduced_camera_system_equa
 @pytest.mark.parametrize("module, checks", [("adjust.kernels.compiled", CONFORMANCE),
                                             ("adjust.engine.schur_compiled", SCHUR_CONFORMANCE)])
 def test_every_compiled_function_has_a_home_and_a_check(repo_root, module, checks):
-    """Each numba function of the package's two compiled modules is named in its COMPILED_HOMES with its home,
-    which exists, and has a check (a test of this file, or a named test of another that exists): a new
-    compiled function without both fails."""
-    import importlib
+    """Each numba function of the module is named in its COMPILED_HOMES with its home, which exists, and has
+    a check (a test of this file, or a named test of another that exists): a new compiled function without
+    both fails."""
+    check_conformance(module, checks, repo_root)
 
-    from numba.core.registry import CPUDispatcher
 
-    module = importlib.import_module(module)
-    compiled_functions = {name for name, value in vars(module).items() if isinstance(value, CPUDispatcher)}
-    homes = module.COMPILED_HOMES
-    assert compiled_functions == set(homes), sorted(compiled_functions ^ set(homes))
-    assert set(checks) == compiled_functions, sorted(set(checks) ^ compiled_functions)
-    for name, home in homes.items():
-        module, _, attribute = home.partition(":")
-        target = importlib.import_module(module)
-        for part in attribute.split("."):
-            target = getattr(target, part)
-        check = checks[name]
-        if isinstance(check, str):
-            path, _, test = check.partition("::")
-            assert f"def {test}(" in (repo_root / path).read_text(), check
+def test_every_compiled_module_is_checked(repo_root):
+    """Each module of the package that imports numba is in the conformance suite's list."""
+    from helpers import COMPILED_MODULES
+
+    compiling = {".".join(path.relative_to(repo_root).with_suffix("").parts)
+                 for path in (repo_root / "adjust").rglob("*.py") if "from numba import" in path.read_text()}
+    assert compiling <= set(COMPILED_MODULES), sorted(compiling)

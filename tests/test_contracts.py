@@ -136,13 +136,13 @@ def test_the_batch_hands_borderline_conditions_to_the_single_path(engine):
 
 
 def test_the_compiled_median_takes_only_the_finite_values():
-    """kernels.compiled._finite_median against its home, acceptance.finite_median: NaN and ±inf are left out."""
+    """kernels.compiled.finite_median_of against its home, acceptance.finite_median: NaN and ±inf are left out."""
     compiled = need("adjust.kernels.compiled")
     rows = [[3.0, np.nan, 1.0, 2.0], [np.inf, 5.0, -np.inf, 1.0], [np.nan, np.nan, np.nan, np.nan],
             [7.0, 1.0, np.inf, 4.0], [2.0, 2.0, 9.0, -1.0]]
     for row in rows:
         values = np.array(row)
-        ours = compiled._finite_median(values.copy(), len(values), np.empty(len(values)))
+        ours = compiled.finite_median_of(values.copy(), len(values), np.empty(len(values)))
         home = finite_median(values[None, :])[0]
         assert (np.isnan(ours) and np.isnan(home)) or ours == home, row
 

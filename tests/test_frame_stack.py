@@ -64,11 +64,12 @@ CASES = {
 }
 
 
+@pytest.mark.parametrize("engine", ["compiled", "numpy"])
 @pytest.mark.parametrize("case", sorted(CASES))
-def test_the_stack_equals_the_single_path(case):
+def test_the_stack_equals_the_single_path(case, engine):
     problems = [frame_problem(seed, **CASES[case]) for seed in range(6)]
     assert all(frame_shape(p) is not None for p in problems)
-    results = adjust.solve_many(problems)
+    results = adjust.solve_many(problems, engine=engine)
     for problem, result in zip(problems, results):
         assert isinstance(result, FrameStackedResult) and result.solved_by == "batch"
         solution = adjust.solve(problem)
@@ -83,7 +84,7 @@ def test_the_stack_equals_the_single_path(case):
                 del row[key]
         for entry in full["landmarks"].values():
             entry.pop("tests", None)
-        assert mine["made_by"]["backend"] == "stacked gauss-newton (numpy kernels)"
+        assert mine["made_by"]["backend"] == f"stacked gauss-newton ({engine} kernels)"
         shared = [k for k in mine if k != "made_by"]
         documents_close({k: mine[k] for k in shared}, {k: full[k] for k in shared})
 

@@ -62,6 +62,7 @@ def test_quiet_silences_simulate_design_and_batch(repo_root, port, tmp_path, cap
 
 def test_the_first_compilation_is_announced_before_the_silence(port, monkeypatch, capsys):
     monkeypatch.setattr(numba_cache, "compiled_before", lambda module: False)   # as on a fresh installation
+    monkeypatch.delitem(sys.modules, "adjust.kernels.compiled", raising=False)  # and a fresh process
     assert main(["simulate", port, "--runs", "20", "-v"]) == 0
     err = capsys.readouterr().err
     assert ("adjust: compiling the numba kernels of the stacked solver (once after installing; up to a minute)"
@@ -85,3 +86,16 @@ def test_numba_s_cache_is_found_beside_the_source_or_under_numba_cache_dir(tmp_p
     (elsewhere / "kernels.solve-12.py311.nbi").write_text("")
     assert numba_cache.compiled_before("fakepkg.kernels")
     assert not numba_cache.compiled_before("fakepkg.other")
+
+
+def test_a_module_already_imported_is_not_looked_for_on_disk(monkeypatch):
+    """announce_compilation looks at numba's cache only before the module's first import in the process."""
+    import adjust.kernels.gauss_newton  # noqa: F401  (imported: in sys.modules)
+
+    def looked(module):
+        raise AssertionError(f"looked on disk for {module}")
+
+    monkeypatch.setattr(numba_cache, "compiled_before", looked)
+    numba_cache.announce_compilation("adjust.kernels.gauss_newton", "anything")
+    with pytest.raises(AssertionError, match="looked on disk"):
+        numba_cache.announce_compilation("adjust.kernels.not_imported", "anything")

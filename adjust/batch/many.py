@@ -7,8 +7,9 @@ solved together by :func:`adjust.kernels.compiled.solve_stack` (machine code,
 one problem at a time; ``engine="numpy"``: :func:`adjust.kernels.gauss_newton.solve_stack`,
 numpy vectorised over the problems).  Problems of one calibrated frame photo
 (:func:`adjust.location.stack.frame_shape`) are grouped by (n, curvature) and
-solved by :func:`adjust.kernels.frame.solve_frame_stack` (numpy, whatever the
-engine), their results :class:`FrameStackedResult`.  Every other problem, and
+solved by :func:`adjust.kernels.frame_compiled.solve_frame_stack` (machine
+code; ``engine="numpy"``: :func:`adjust.kernels.frame.solve_frame_stack`), their
+results :class:`FrameStackedResult`.  Every other problem, and
 every problem a stack flags as failed (singular, not converging, a landmark
 behind the camera), goes through the single-problem path :func:`adjust.solve`.
 
@@ -127,10 +128,9 @@ def solve_many(problems: Iterable[Problem], *, confidence: float = 0.95, errors:
     results: list[Any] = [None] * len(problems)      # each place filled below
     single = [i for i, problem in enumerate(problems) if stack_shape(problem) is None and frame_shape(problem) is None]
     made_by = about.made_by(stacked_solver(engine, threads))
-    frame_made_by = about.made_by(stacked_solver("numpy"))
     for chunk, stack, solved, starts in solve_stacked(problems, engine, threads, frames=True, **options):
         framed = isinstance(stack, FrameStack)
-        store = _Store(stack, solved, starts, frame_made_by if framed else made_by)
+        store = _Store(stack, solved, starts, made_by)
         for row, i in enumerate(chunk):
             if solved.failed[row]:
                 single.append(i)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import importlib.util
 import logging
 import os
+import sys
 from pathlib import Path
 
 __all__ = ["compiled_before", "announce_compilation"]
@@ -41,6 +42,9 @@ def compiled_before(module: str) -> bool:
 
 
 def announce_compilation(module: str, what: str) -> None:
-    """Log (INFO, which ``adjust`` prints on a terminal) that ``what`` is compiled now, if it was never before."""
-    if not compiled_before(module):
+    """Log (INFO, which ``adjust`` prints on a terminal) that ``what`` is compiled now, if it was never before.
+
+    Once ``module`` is imported its kernels are this process's: the disk is not looked at again (a look costs
+    more than a small solve)."""
+    if module not in sys.modules and not compiled_before(module):
         log.info(f"compiling {what} (once after installing; up to a minute)")

@@ -45,16 +45,17 @@ from adjust.models.resection import NULL_SHIFT, SETTLED
 from adjust.kernels.search import subsets
 from adjust.models.geometry import COINCIDENT
 
-__all__ = ["initial_values", "solve_stack", "COMPILED_HOMES"]
+__all__ = ["initial_values", "solve_stack", "COMPILED_HOMES", "jit", "spd_inverse_into", "finite_median_of",
+           "run_parts"]
 
-_jit = njit(cache=True, error_model="numpy", nogil=True)
+jit = njit(cache=True, error_model="numpy", nogil=True)
 
 #: The line search's acceptance and the stopping rule of :mod:`adjust.engine.termination`, compiled from
 #: the very functions the numpy stack and the single path call (no copy).
-step_accepted = _jit(termination.step_accepted)
-termination_status = _jit(termination.termination_status)
-at_cost_floor = _jit(termination.at_cost_floor)
-relaxation = _jit(termination.relaxation)
+step_accepted = jit(termination.step_accepted)
+termination_status = jit(termination.termination_status)
+at_cost_floor = jit(termination.at_cost_floor)
+relaxation = jit(termination.relaxation)
 
 
 #: Every compiled function of this module and the home whose numbers it must give ("module:attribute"):
@@ -66,9 +67,9 @@ COMPILED_HOMES = {
     "termination_status": "adjust.engine.termination:termination_status",
     "at_cost_floor": "adjust.engine.termination:at_cost_floor",
     "relaxation": "adjust.engine.termination:relaxation",
-    "_spd_inverse": "adjust.engine.linalg:spd_inverse",
+    "spd_inverse_into": "adjust.engine.linalg:spd_inverse",
     "_median": "numpy:median",
-    "_finite_median": "adjust.kernels.acceptance:finite_median",
+    "finite_median_of": "adjust.kernels.acceptance:finite_median",
     "_photo_terms": "adjust.models.photo1d:jacobian_terms",
     "_image_coordinate": "adjust.models.photo1d:image_coordinates",
     "_second_root": "adjust.models.chasles:second_roots",
@@ -90,8 +91,8 @@ COMPILED_HOMES = {
 
 # --------------------------------------------------------------------------- small dense linear algebra
 
-@_jit
-def _spd_inverse(a, k, chol, inv, out):
+@jit
+def spd_inverse_into(a, k, chol, inv, out):
     """out[:k, :k] = a[:k, :k]⁻¹ by Cholesky, as :func:`adjust.engine.linalg.spd_inverse` (NaN if not PD)."""
     for j in range(k):
         pivot = a[j, j]
@@ -119,7 +120,7 @@ def _spd_inverse(a, k, chol, inv, out):
             out[j, i] = s
 
 
-@_jit
+@jit
 def _median(values, n, work):
     """Median of values[:n] (NaN if any is NaN, as numpy's), by insertion sort into ``work``."""
     for i in range(n):
@@ -134,8 +135,8 @@ def _median(values, n, work):
     return work[n // 2] if n % 2 else 0.5 * (work[n // 2 - 1] + work[n // 2])
 
 
-@_jit
-def _finite_median(values, n, work):
+@jit
+def finite_median_of(values, n, work):
     """Median of the finite values among values[:n] (NaN if there are none), as the single path's scores take it."""
     m = 0
     for i in range(n):
@@ -147,7 +148,7 @@ def _finite_median(values, n, work):
 
 # --------------------------------------------------------------------------- the photo model
 
-@_jit
+@jit
 def _photo_terms(lx, ly, x, y, cos, sin, c):
     """a·d, tan(κ − θ), ∂u/∂κ = c sec²(κ − θ) and g = ∂u/∂ℓ of one landmark (x, y: the station).
 
@@ -163,7 +164,7 @@ def _photo_terms(lx, ly, x, y, cos, sin, c):
     return along, tangent, c_secant2, factor * dy, -factor * dx
 
 
-@_jit
+@jit
 def _image_coordinate(lx, ly, x, y, cos, sin, c, u0):
     """u = u0 + c (d ∧ a)/(a·d) of one landmark: the scalar copy of :func:`adjust.models.photo1d.image_coordinates`."""
     dx, dy = lx - x, ly - y
@@ -172,7 +173,7 @@ def _image_coordinate(lx, ly, x, y, cos, sin, c, u0):
 
 # --------------------------------------------------------------------------- initial values
 
-@_jit
+@jit
 def _second_root(a, b, c, k, p, q, dx, dy):
     """N, D of the conic through A, B, C, K with cross-ratio p/q on the direction d (:mod:`adjust.models.chasles`)."""
     acx, acy = c[0] - a[0], c[1] - a[1]
@@ -187,7 +188,7 @@ def _second_root(a, b, c, k, p, q, dx, dy):
     return numerator, denominator
 
 
-@_jit
+@jit
 def _closed_form(landmarks, u, directions):
     """Station from the first five landmarks, as :func:`adjust.models.chasles.closed_form_stations`; NaN if degenerate.
 
@@ -229,7 +230,7 @@ def _closed_form(landmarks, u, directions):
     return x, y
 
 
-@_jit
+@jit
 def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch, vectors, m3, m4, chol, inv,
                 out):
     """κ, c, u0 at (x, y), the landmarks behind the camera, and the median |error| of the finite errors.
@@ -286,7 +287,7 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
             for p in range(4):
                 for q in range(4):
                     g4[p, q] += row4[p] * row4[q]
-        _spd_inverse(m3, 3, chol, inv, out)
+        spd_inverse_into(m3, 3, chol, inv, out)
         solution[:] = 0.0
         for p in range(3):
             for q in range(3):
@@ -297,7 +298,7 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
         shifted[:, :] = g4                       # G + δI, δ a tiny shift (exactly consistent data: λ₁ = 0)
         for p in range(4):
             shifted[p, p] += NULL_SHIFT * trace
-        _spd_inverse(shifted, 4, chol, inv, out)
+        spd_inverse_into(shifted, 4, chol, inv, out)
         for _ in range(2):
             norm = dot = 0.0
             for p in range(4):
@@ -342,10 +343,10 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
         along, _, _, _, _ = _photo_terms(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c)
         behind += not (along > 0)
         error[i] = abs(u[i] - _image_coordinate(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c, u0))
-    return kappa, c, u0, behind, _finite_median(error, n, scratch[0])
+    return kappa, c, u0, behind, finite_median_of(error, n, scratch[0])
 
 
-@_jit
+@jit
 def _expected_error(landmarks, x, y, kappa, c, u_covariance, landmark_covariance, variance, work):
     """Median σ of a correct start's reprojection errors, as :func:`adjust.kernels.acceptance.expected_errors`."""
     n = landmarks.shape[0]
@@ -354,11 +355,11 @@ def _expected_error(landmarks, x, y, kappa, c, u_covariance, landmark_covariance
         _, _, _, gx, gy = _photo_terms(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c)
         s = landmark_covariance[i]
         variance[i] = u_covariance[i, i] + gx * (s[0, 0] * gx + s[0, 1] * gy) + gy * (s[1, 0] * gx + s[1, 1] * gy)
-    median = _finite_median(variance, n, work)
+    median = finite_median_of(variance, n, work)
     return np.sqrt(median) if np.isfinite(median) else 0.0
 
 
-@_jit
+@jit
 def _accepts(behind, error, image_floor, landmarks, x, y, kappa, c, u_covariance, landmark_covariance, variance,
              work):
     """:func:`adjust.kernels.acceptance.accepts` with its expected size, for one start.
@@ -371,7 +372,7 @@ def _accepts(behind, error, image_floor, landmarks, x, y, kappa, c, u_covariance
                                                         variance, work))
 
 
-@_jit
+@jit
 def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks, landmark_covariance, xy0, focal,
                     principal_point, station, kappa, interior, accepted):
     """The single path's start (:func:`adjust.location.initial.initial_station`) for each problem.
@@ -426,7 +427,7 @@ def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks,
         accepted[b] = not deferred and (stop or (found and not calibrated))
 
 
-def _run(kernel, shared, rows, threads=1):
+def run_parts(kernel, shared, rows, threads=1):
     """kernel(*shared, *rows) with the rows (arrays of one row per problem) cut into ``threads`` parts.
 
     The parts run in as many threads at once (the kernels release the GIL); every problem's result
@@ -466,14 +467,14 @@ def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, fo
     if not calibrated:
         focal = principal_point = np.zeros(count)
     rows = _floats(u, u_covariance, landmarks, landmark_covariance, xy0, focal, principal_point)
-    _run(_initial_kernel, (calibrated, _DIRECTIONS, candidates), rows + [station, kappa, interior, accepted],
+    run_parts(_initial_kernel, (calibrated, _DIRECTIONS, candidates), rows + [station, kappa, interior, accepted],
          threads)
     return station, kappa, interior, accepted
 
 
 # --------------------------------------------------------------------------- Gauss-Newton
 
-@_jit
+@jit
 def _cost(u, u_weight, prior, landmark_weight, x, y, kappa, c, u0, landmarks, e_u, e_l, diagonal):
     """χ² = e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i (``e_u``, ``e_l`` are scratch)."""
     n = u.shape[0]
@@ -484,7 +485,7 @@ def _cost(u, u_weight, prior, landmark_weight, x, y, kappa, c, u0, landmarks, e_
     return _weighted_norm(e_u, e_l, u_weight, landmark_weight, diagonal)
 
 
-@_jit
+@jit
 def _weighted_norm(e_u, e_l, u_weight, landmark_weight, diagonal):
     """e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i, as :func:`adjust.kernels.gauss_newton.weighted_norm`."""
     n = e_u.shape[0]
@@ -505,7 +506,7 @@ def _weighted_norm(e_u, e_l, u_weight, landmark_weight, diagonal):
     return quadratic + total
 
 
-@_jit
+@jit
 def _linearize(u, u_covariance, prior, landmark_covariance, x, y, kappa, c, u0, landmarks, k, w, diagonal):
     """Reduced normal equations at (x, y, κ, c, u0, ℓ) into the workspace ``w``; returns the condition.
 
@@ -543,7 +544,7 @@ def _linearize(u, u_covariance, prior, landmark_covariance, x, y, kappa, c, u0, 
             for p in range(k):
                 kd[i, p] = design[i, p] * km[i, i]
     else:
-        _spd_inverse(c_matrix, n, chol_n, inv_n, km)
+        spd_inverse_into(c_matrix, n, chol_n, inv_n, km)
         for i in range(n):
             s = 0.0
             for j in range(n):
@@ -569,7 +570,7 @@ def _linearize(u, u_covariance, prior, landmark_covariance, x, y, kappa, c, u0, 
     for p in range(k):
         for q in range(k):
             normal[p, q] *= scale[p] * scale[q]
-    _spd_inverse(normal, k, chol_k, inv_k, q_core)
+    spd_inverse_into(normal, k, chol_k, inv_k, q_core)
     norm_n = norm_i = 0.0
     for q in range(k):
         col_n = col_i = 0.0
@@ -594,7 +595,7 @@ def _linearize(u, u_covariance, prior, landmark_covariance, x, y, kappa, c, u0, 
     return norm_n * norm_i
 
 
-@_jit
+@jit
 def _z_matrix(w, n, k):
     """Z = K − K A Q Aᵀ K (symmetric) from the last linearisation, into ``w.z``."""
     k_design, k_design_q, k_matrix, z = w.k_design, w.k_design_q, w.k_matrix, w.z
@@ -613,7 +614,7 @@ Workspace = namedtuple("Workspace", [
     "e_u", "reduced", "k_reduced", "gradient", "scale", "z_diag", "step", "misfit", "core_sd", "core_values"])
 
 
-@_jit
+@jit
 def _workspace(n, k):
     """A :data:`Workspace` for n landmarks and k core unknowns (the fields' shapes in their order)."""
     return Workspace(np.zeros((n, k)), np.zeros((n, 2)), np.zeros((n, 2)), np.zeros((n, 2)),
@@ -624,7 +625,7 @@ def _workspace(n, k):
                      np.zeros(n), np.zeros(k), np.zeros(k))
 
 
-@_jit
+@jit
 def _standard_deviations(w, landmark_covariance, stochastic, k, n):
     """σ of the core unknowns, √diag Q, and of the stochastic landmarks' coordinates, √diag Q_ℓℓ, into the workspace."""
     for p in range(k):
@@ -635,7 +636,7 @@ def _standard_deviations(w, landmark_covariance, stochastic, k, n):
                 w.landmark_sd[i, m] = np.sqrt(landmark_covariance[i, m, m] - w.z_diag[i] * w.sigma_g[i, m] ** 2)
 
 
-@_jit
+@jit
 def _in_sigma(core, landmarks, w, stochastic, k, n):
     """max |v_i|/σ_i over the core unknowns and the stochastic landmarks' coordinates (NaN propagates)."""
     core_sd, landmark_sd = w.core_sd, w.landmark_sd
@@ -655,7 +656,7 @@ def _in_sigma(core, landmarks, w, stochastic, k, n):
     return out
 
 
-@_jit
+@jit
 def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, landmark_covariance, station, kappa,
                   interior, landmarks, core_covariance, landmark_cov_out, chi2, u_residuals, landmark_residuals,
                   u_redundancy, landmark_redundancy, iterations, status, failed, condition):
@@ -682,7 +683,7 @@ def _solve_kernel(k, max_iterations, xtol, ftol, limit, u, u_covariance, prior, 
             for i in range(n):
                 u_weight[i, i] = 1.0 / u_covariance[b, i, i]
         else:
-            _spd_inverse(u_covariance[b], n, chol, inv, u_weight)
+            spd_inverse_into(u_covariance[b], n, chol, inv, u_weight)
         for i in range(n):
             s = landmark_covariance[b, i]
             stochastic[i] = s[0, 0] != 0 or s[0, 1] != 0 or s[1, 0] != 0 or s[1, 1] != 0
@@ -837,5 +838,5 @@ def solve_stack(s: PhotoStack, *, max_iterations=termination.MAX_ITERATIONS, xto
                failed=np.zeros(count, dtype=np.bool_), condition=np.empty(count))
     shared = (k, int(max_iterations), float(xtol), float(ftol), BATCH_CONDITION_LIMIT)
     rows = _floats(s.u, s.u_covariance, s.landmarks, s.landmark_covariance) + [station, kappa, interior]
-    _run(_solve_kernel, shared, rows + list(out.values()), threads)
+    run_parts(_solve_kernel, shared, rows + list(out.values()), threads)
     return StackSolution(station=station, kappa=kappa, interior=interior, **out)

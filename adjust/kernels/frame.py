@@ -43,10 +43,11 @@ from adjust.kernels.acceptance import accepts, finite_median
 from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT, iterate, reduced_solution
 from adjust.kernels.search import subsets
 from adjust.models.rotation import exp_rotation, rotation_vector_axes
-from adjust.models.space_resection import calibrated_starts, depths, three_point_pose_stack
+from adjust.models.space_resection import calibrated_starts, depths, three_point_pose_stack, unit_rays
 from adjust.models.tilted import image_terms
 
-__all__ = ["FrameStack", "FrameSolution", "frame_initial_values", "pose_accepted", "solve_frame_stack", "TRIPLE_CHUNK"]
+__all__ = ["FrameStack", "FrameSolution", "frame_initial_values", "pose_accepted", "solve_frame_stack", "TRIPLE_CHUNK",
+           "FrameModel", "FrameLinearization", "triple_order"]
 
 
 def _take(array, idx):
@@ -143,13 +144,9 @@ def frame_initial_values(uv, uv_variance, landmarks, landmark_covariance, interi
     uv, uv_variance, landmarks, interior = (np.asarray(x, dtype=float) for x in (uv, uv_variance, landmarks, interior))
     count, n = landmarks.shape[:2]
     triples = np.asarray(subsets(n, 3), dtype=int).reshape(-1, 3)
-    rays = np.concatenate([uv - interior[:, None, 1:], -interior[:, None, :1] * np.ones((count, n, 1))], axis=2)
-    rays /= np.linalg.norm(rays, axis=2)[..., None]
+    rays = unit_rays(uv, interior)
     rotation, centre, source = np.full((count, 3, 3), np.nan), np.full((count, 3), np.nan), np.zeros(count, dtype=int)
-    # each photo's triples, the widest in the image first (the best conditioned; ties in the order of subsets)
-    corners = rays[:, triples]                                                          # (B, T, 3, 3)
-    width = np.linalg.norm(np.cross(corners[:, :, 1] - corners[:, :, 0], corners[:, :, 2] - corners[:, :, 0]), axis=2)
-    order = triples[np.argsort(-width, axis=1, kind="stable")]                         # (B, T, 3)
+    order = triple_order(rays, triples)
     searching, first, chunk = np.arange(count), 0, TRIPLE_CHUNK
     while searching.size and first < len(triples):
         index = order[searching, first:first + chunk]                                   # (b, t, 3)
@@ -170,6 +167,14 @@ def frame_initial_values(uv, uv_variance, landmarks, landmark_covariance, interi
         rotation[searching], centre[searching], source[searching] = calibrated_starts(
             landmarks[searching], uv[searching], interior[searching], triples)
     return rotation, centre, source
+
+
+def triple_order(rays, triples):
+    """Each photo's triples (B, T, 3), the widest in the image first (the area of the rays' triangle: the best
+    conditioned; ties in the order of ``triples``)."""
+    corners = rays[:, triples]                                                          # (B, T, 3, 3)
+    width = np.linalg.norm(np.cross(corners[:, :, 1] - corners[:, :, 0], corners[:, :, 2] - corners[:, :, 0]), axis=2)
+    return triples[np.argsort(-width, axis=1, kind="stable")]
 
 
 def pose_accepted(rotation, centre, uv, uv_variance, landmarks, landmark_covariance, interior, curvature=0.0):
@@ -202,7 +207,7 @@ def pose_accepted(rotation, centre, uv, uv_variance, landmarks, landmark_covaria
     return accepts(behind, error, expected).reshape(b, poses) & np.all(np.isfinite(centre), axis=2)
 
 
-class _Linearization:
+class FrameLinearization:
     """The reduced normal equations of a frame stack at one point (the module docstring)."""
 
     def __init__(self, s, idx, core, landmarks):
@@ -251,7 +256,7 @@ def _weighted_norm(s, idx, e_uv, e_l):
     return image + np.einsum("bni,bnij,bnj->b", e_l, _take(s.landmark_weight, idx), e_l)
 
 
-class _FrameModel:
+class FrameModel:
     """A :class:`FrameStack` as :func:`~adjust.kernels.gauss_newton.iterate` sees it."""
 
     def __init__(self, s):
@@ -267,19 +272,19 @@ class _FrameModel:
         return _weighted_norm(s, idx, _take(s.uv, idx) - uv, _take(s.landmarks, idx) - landmarks)
 
     def linearize(self, idx, core, landmarks):
-        return _Linearization(self.s, idx, core, landmarks)
+        return FrameLinearization(self.s, idx, core, landmarks)
 
 
 def solve_frame_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL,
                       ftol=termination.FTOL):
     """Iterate every problem of ``s`` to its least-squares solution; returns a :class:`FrameSolution`."""
-    model = _FrameModel(s)
+    model = FrameModel(s)
     core = np.concatenate([s.centre, np.zeros((len(s.centre), 3))], axis=1).astype(float)
     landmarks = s.landmarks.astype(float).copy()
     iterations, status, failed = iterate(model, core, landmarks, max_iterations=max_iterations, xtol=xtol,
                                          ftol=ftol)
     with np.errstate(all="ignore"):
-        lin = _Linearization(s, None, core, landmarks)
+        lin = FrameLinearization(s, None, core, landmarks)
         rotation = s.reference @ exp_rotation(core[:, 3:])
         chi2 = model.cost(None, core, landmarks)
         behind = np.any(~(depths(rotation, core[:, :3], landmarks) > 0), axis=1)

@@ -23,7 +23,10 @@ from adjust.errors import ProblemError, SolveError, missing_extra
 from adjust.kernels import gauss_newton as stack_numpy
 from adjust.kernels import initial as stack_initial
 from adjust.kernels.gauss_newton import PhotoStack
-from adjust.kernels.frame import FrameStack, frame_initial_values, solve_frame_stack
+from adjust.kernels import frame as stack_frame
+from adjust.kernels.frame import FrameStack
+from adjust.kernels.search import subsets
+from adjust.models.space_resection import unit_rays
 from adjust.kernels.initial import fit_cameras
 from adjust.engine.covariance import is_diagonal
 from adjust.location.frame_photos import START_SOURCES, point_covariance
@@ -31,7 +34,7 @@ from adjust.location.initial import initial_station, start_camera
 from adjust.models.photo1d import camera_faults
 from adjust.models.tilted import EARTH_CURVATURE
 
-__all__ = ["stack_shape", "frame_shape", "pack_stack", "pack_frame_stack", "prepare_stack", "solve_stacked", "kernel_engine", "default_engine",
+__all__ = ["stack_shape", "frame_shape", "pack_stack", "pack_frame_stack", "frame_kernels", "prepare_stack", "solve_stacked", "kernel_engine", "default_engine",
            "engine_name", "stacked_solver", "ENGINES", "CHUNK"]
 
 
@@ -86,7 +89,31 @@ def frame_shape(problem):
     return n, EARTH_CURVATURE if photo.earth_curvature else 0.0
 
 
-def pack_frame_stack(problems, curvature):
+def frame_kernels(name=None, threads=1):
+    """(initial_values, solve_frame_stack) of the engine ``name`` for frame stacks: the compiled
+    (:mod:`adjust.kernels.frame_compiled`, its start's rows not found finished by the numpy rule) or the numpy
+    one (:mod:`adjust.kernels.frame`); arguments as :func:`kernel_engine`'s (validated there)."""
+    if engine_name(name, threads) != "compiled":
+        return stack_frame.frame_initial_values, stack_frame.solve_frame_stack
+    announce_compilation("adjust.kernels.frame_compiled", "the numba kernels of the frame stack")
+    from adjust.kernels import frame_compiled   # imports numba; compiles, or loads the cached kernels, on first use
+
+    def initial_values(uv, uv_variance, landmarks, landmark_covariance, interior, curvature):
+        order = stack_frame.triple_order(unit_rays(uv, interior), np.asarray(subsets(uv.shape[1], 3), dtype=int))
+        rotation, centre, found = frame_compiled.frame_initial_values(uv, uv_variance, landmarks,
+                                                                      landmark_covariance, interior, order,
+                                                                      curvature, threads)
+        source = np.where(found, 1, 0)
+        rest = np.flatnonzero(~found)
+        if rest.size:
+            rotation[rest], centre[rest], source[rest] = stack_frame.frame_initial_values(
+                uv[rest], uv_variance[rest], landmarks[rest], landmark_covariance[rest], interior[rest], curvature)
+        return rotation, centre, source
+
+    return initial_values, partial(frame_compiled.solve_frame_stack, threads=threads)
+
+
+def pack_frame_stack(problems, curvature, engine=None, threads=1):
     """The :class:`~adjust.kernels.frame.FrameStack` of problems of one frame shape, started by the single
     path's closed form, and the sources of their starts (None: no start; the single path says why)."""
     photos = [p.photos[0] for p in problems]
@@ -105,8 +132,9 @@ def pack_frame_stack(problems, curvature):
     landmark_covariance = np.array([[point_covariance(p.landmarks[k]) for k in ph.landmarks]
                                     for p, ph in zip(problems, photos)]).reshape(count, n, 3, 3)
     interior = np.array([(ph.focal, ph.principal_point, ph.principal_point_v) for ph in photos], dtype=float)
-    reference, centre, source = frame_initial_values(uv, np.einsum("bnii->bni", uv_covariance), landmarks,
-                                                     landmark_covariance, interior, curvature)
+    initial_values, _ = frame_kernels(engine, threads)
+    reference, centre, source = initial_values(uv, np.einsum("bnii->bni", uv_covariance), landmarks,
+                                               landmark_covariance, interior, curvature)
     sources = [f"{START_SOURCES[code]} (photo {ph.id})" if code else None for code, ph in zip(source, photos)]
     stack = FrameStack(uv=uv, uv_covariance=uv_covariance, landmarks=landmarks,
                        landmark_covariance=landmark_covariance, interior=interior, reference=reference,
@@ -246,7 +274,7 @@ def solve_stacked(problems, engine=None, threads=1, frames=False, **options):
 
     ``indices`` are positions in ``problems`` (a list); problems of another shape are left out (see
     :func:`stack_shape`; with ``frames``, also those of :func:`frame_shape`, in
-    :class:`~adjust.kernels.frame.FrameStack` chunks solved by the numpy frame kernel whatever the engine).  ``solved.failed[row]`` marks rows the kernel could not solve (singular, not
+    :class:`~adjust.kernels.frame.FrameStack` chunks solved by the engine's frame kernels, :func:`frame_kernels`).  ``solved.failed[row]`` marks rows the kernel could not solve (singular, not
     converging, no start), for the caller to solve another way.  ``options``: ``max_iterations``, ``xtol``,
     ``ftol``.
     """
@@ -265,8 +293,8 @@ def solve_stacked(problems, engine=None, threads=1, frames=False, **options):
             chunk = members[start:start + CHUNK]
             with blas_threads():     # arrays of small matrices: one BLAS thread (adjust.engine.threads)
                 if key[0] == "frame":
-                    stack, starts = pack_frame_stack([problems[i] for i in chunk], key[2])
-                    solved = solve_frame_stack(stack, **options)
+                    stack, starts = pack_frame_stack([problems[i] for i in chunk], key[2], engine, threads)
+                    solved = frame_kernels(engine, threads)[1](stack, **options)
                     solved.failed |= np.array([start is None for start in starts])
                 else:
                     stack, starts = pack_stack([problems[i] for i in chunk], key[1], engine, threads)

@@ -27,7 +27,7 @@ import numpy as np
 from .resection import NEGLIGIBLE
 
 __all__ = ["depths", "project", "pose_score", "pose_scores", "dlt_frame", "dlt_frames", "three_point_poses",
-           "three_point_pose_stack", "best_pose", "best_poses", "calibrated_starts"]
+           "three_point_pose_stack", "best_pose", "best_poses", "calibrated_starts", "unit_rays", "triads"]
 
 #: The second-smallest singular value of the DLT system, relative to the largest, below which the points do
 #: not determine P (coplanar points: a pencil of solutions).
@@ -284,7 +284,7 @@ def _polish(s, squares, cosines):
     return s
 
 
-def _triads(points):
+def triads(points):
     """The right-handed orthonormal frames (K, 3, 3) of triangles (K, 3, 3): columns the first edge, the
     in-plane normal to it, the triangle's normal."""
     e1, e3 = points[:, 1] - points[:, 0], np.cross(points[:, 1] - points[:, 0], points[:, 2] - points[:, 0])
@@ -297,7 +297,7 @@ def _absolute_orientation(camera_points, world_points):
     """(R, S) with world = S + R camera of K pairs of congruent triangles (K, 3, 3) at once: R the rotation
     that takes one's triad to the other's (Horn 1987, §2; for three points whose distances agree, as the
     polished ones do, the least-squares rotation of Arun, Huang & Blostein 1987 is the same)."""
-    rotation = _triads(world_points) @ np.swapaxes(_triads(camera_points), 1, 2)
+    rotation = triads(world_points) @ np.swapaxes(triads(camera_points), 1, 2)
     return rotation, world_points.mean(axis=1) - np.einsum("kij,kj->ki", rotation, camera_points.mean(axis=1))
 
 
@@ -321,6 +321,14 @@ def best_pose(points, uv, interior, triples=None):
 SCORE_CHUNK = 2_000_000
 
 
+def unit_rays(uv, interior):
+    """The unit rays (B, n, 3) of image points (B, n, 2) in the camera frame of interiors (B, 3) (c, u₀, v₀):
+    (u − u₀, v − v₀, −c)/‖·‖."""
+    count, n = uv.shape[:2]
+    rays = np.concatenate([uv - interior[:, None, 1:], -interior[:, None, :1] * np.ones((count, n, 1))], axis=2)
+    return rays / np.linalg.norm(rays, axis=2)[..., None]
+
+
 def best_poses(points, uv, interior, triples):
     """:func:`best_pose` of B photos of n points at once, on the same triples (T, 3) of their points.
 
@@ -334,8 +342,7 @@ def best_poses(points, uv, interior, triples):
     behind, error = np.full(count, -1), np.full(count, np.nan)
     if len(index) == 0:
         return rotation, centre, behind, error
-    rays = np.concatenate([uv - interior[:, None, 1:], -interior[:, None, :1] * np.ones((count, n, 1))], axis=2)
-    rays /= np.linalg.norm(rays, axis=2)[..., None]
+    rays = unit_rays(uv, interior)
     poses = 4 * len(index)
     step = max(1, SCORE_CHUNK // (poses * n))
     for first in range(0, count, step):
