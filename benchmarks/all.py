@@ -16,7 +16,9 @@ weigh on the next), with its output printed as it comes:
 5. ``blas_threads.py``: example 1 and a 1,000-photo archive with the BLAS thread variable unset and
    set (it sets its own children's variables);
 6. ``cli_wall.py``: ``adjust solve`` of every example, cold and warm;
-7. ``large_growth.py``: adjust and Ceres from 300 to 4,000 photos, with the fitted exponents.
+7. ``large_growth.py``: adjust and Ceres from 300 to 4,000 photos, with the fitted exponents;
+8. ``frame_photos.py``: calibrated frame photos without a start against OpenCV's solvePnP (it needs
+   ``pip install opencv-python-headless``).
 
 Not included (run on their own, see docs/benchmarks.md): ``solve_large.py``,
 ``build_large.py``, ``sparse_schur.py``.
@@ -49,6 +51,7 @@ FULL = [
     ("BLAS threads, unset and set", ["blas_threads.py", "--photos", "1000"]),
     ("adjust solve of every example, cold and warm", ["cli_wall.py"]),
     ("growth from 300 to 4,000 photos, adjust and Ceres", ["large_growth.py"]),
+    ("frame photos against OpenCV", ["frame_photos.py", "--count", "500"]),
 ]
 QUICK = [
     ("five-point batch, loops, design", ["batch.py", "--count", "2000", "--loop-count", "30", "--repeat", "1"]),
@@ -60,6 +63,7 @@ QUICK = [
     ("BLAS threads, unset and set", ["blas_threads.py", "--photos", "100", "--repeat", "1"]),
     ("adjust solve of every example, cold and warm", ["cli_wall.py", "--repeat", "1"]),
     ("growth from 300 to 4,000 photos, adjust and Ceres", ["large_growth.py", "--photos", "100,200"]),
+    ("frame photos against OpenCV", ["frame_photos.py", "--count", "50", "--repeat", "1"]),
 ]
 
 

@@ -2,6 +2,9 @@
 
 Run:  python benchmarks/frame_photos.py [--count 200] [--points 10] [--repeat 3] [--seed 20261224]
 
+The peer needs OpenCV, which the package does not: ``pip install opencv-python-headless``
+(Apache-2.0; measured with 5.1.0).
+
 The photos are synthetic and seeded: a 4000 × 3000 px camera, c = 3000 px,
 principal point at the centre (calibrated: c, u₀, v₀ known), at a random
 heading, pitch within ±20°, roll within ±5°, 1.5 m above the ground, seeing
@@ -152,6 +155,10 @@ def main():
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--seed", type=int, default=20261224)
     args = parser.parse_args()
+    try:
+        import cv2  # noqa: F401
+    except ImportError:
+        parser.exit(2, "frame_photos.py: the peer is OpenCV: pip install opencv-python-headless\n")
     rng = np.random.default_rng(args.seed)
     cases = [scene(rng, args.points) for _ in range(args.count)]
     problems = [problem_of(i, landmarks, observed) for i, (_, _, landmarks, observed) in enumerate(cases)]

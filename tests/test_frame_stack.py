@@ -199,3 +199,25 @@ def test_landmarks_on_one_line_give_no_pose_and_say_so():
         adjust.solve(problem)
     (error,) = adjust.solve_many([problem], errors="return")
     assert isinstance(error, adjust.SolveError) and "collinear" in str(error)
+
+
+@pytest.mark.parametrize("engine", ["compiled", "numpy"])
+def test_the_published_space_resections_through_the_stack(engine):
+    """The textbook cases of docs/validation.md (Walton's five points, Wuhan's four), without a start: the
+    stack reaches adjust.solve's minimum at the same iteration."""
+    from reference import WALTON, WUHAN
+
+    for case in (WALTON, WUHAN):
+        points = case["points"]
+        problem = adjust.from_dict({
+            "title": "space resection",
+            "landmarks": [{"id": k, "xy": p[2:4], "z": p[4], "fixed": True} for k, p in points.items()],
+            "photos": [{"id": "photo", "station": "L", "camera": "frame", "sigma": 0.005, "focal": case["focal_mm"],
+                        "u0": 0.0, "v0": 0.0, "attitude": "omega-phi-kappa", "earth_curvature": False,
+                        "u": {k: p[0] for k, p in points.items()}, "v": {k: p[1] for k, p in points.items()}}]})
+        assert frame_shape(problem) is not None
+        (result,) = adjust.solve_many([problem], engine=engine)
+        solution = adjust.solve(problem)
+        assert result.solved_by == "batch" and result.iterations == solution.iterations
+        np.testing.assert_allclose(result.xy, solution.stations["L"].xy, rtol=0, atol=1e-9)
+        assert result.station().z == pytest.approx(solution.stations["L"].z, abs=1e-9)

@@ -74,6 +74,41 @@ def test_an_example_keeps_its_numbers(golden, example):
         assert now["sigma0_post"] == pytest.approx(then["sigma0_post"], rel=1e-9)
 
 
+def stacked_examples():
+    """The examples a stack of solve_many takes (one horizontal or calibrated frame photo of the common shape)."""
+    from adjust.location.stack import frame_shape, stack_shape
+
+    return [e for e in examples() if stack_shape(adjust.load(ROOT / e)) is not None
+            or frame_shape(adjust.load(ROOT / e)) is not None]
+
+
+@pytest.mark.parametrize("engine", ["compiled", "numpy"])
+@pytest.mark.parametrize("example", stacked_examples())
+def test_the_stacks_keep_an_examples_numbers(golden, example, engine):
+    """The single, stacked and compiled paths stop at the same iteration: solve_many of the example, by each
+    engine, gives the golden iterations and the station to 1e-9 of its σ."""
+    from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT
+
+    then = golden["examples"][example]
+    (result,) = adjust.solve_many([adjust.load(ROOT / example)], engine=engine)
+    if result.solved_by == "single":       # left to the single path by the stacks' margin of condition, only
+        assert result.solution.adjustment.normal_equations.condition_number >= BATCH_CONDITION_LIMIT
+    assert result.solved_by == "batch" or example == "examples/aneto_aligned.toml"
+    assert (result.iterations, result.message, result.redundancy) == \
+        (then["iterations"], then["message"], then["redundancy"])
+    station = then["stations"][result.station_id]
+    sigma = np.sqrt(np.linalg.eigvalsh(np.array(station["cov"]))[0])
+    assert np.all(np.abs(result.xy - station["xy"]) <= 1e-9 * sigma + 64 * EPS * np.abs(station["xy"]))
+
+
+def test_the_stacks_take_examples_of_both_kinds():
+    from adjust.location.stack import frame_shape
+
+    stacked = stacked_examples()
+    assert any(frame_shape(adjust.load(ROOT / e)) is not None for e in stacked)
+    assert len(stacked) >= 4
+
+
 if __name__ == "__main__" and sys.argv[1:] == ["--write"]:
     import subprocess
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True,
