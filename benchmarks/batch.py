@@ -63,6 +63,14 @@ def problems(count, path, first=None, seed=1):
     return noisy_copies(base, count, seed)
 
 
+def calibrated_copies(copies):
+    """The problems with their photo calibrated: c and u0 held at the values adjust.solve gives the first."""
+    camera = adjust.solve(copies[0]).cameras[copies[0].photos[0].id].parameters
+    c, u0 = camera["principal_distance"].value, camera["principal_point"].value
+    return [dataclasses.replace(p, photos=(dataclasses.replace(p.photos[0], camera="calibrated", focal=c,
+                                                               principal_point=u0),)) for p in copies]
+
+
 class Whitened:
     """One problem's whitened residuals r(x) = L⁻¹(f(x) − l) and Jacobian, x = (X, κ, c, u0, ℓ₁ … ℓ₅)."""
 
@@ -321,6 +329,10 @@ def main(argv=None):
     t_many = best_of(args.repeat, adjust.solve_many, batch_problems)
     results = t_many[2]
     rows.append(("solve_many (Problem objects → BatchResult)", args.count) + t_many[:2])
+    calibrated = calibrated_copies(batch_problems)
+    t_calibrated = best_of(args.repeat, adjust.solve_many, calibrated)
+    rows.append(("solve_many, the same calibrated (c, u0 held at the first's adjusted values)", args.count)
+                + t_calibrated[:2])
     t_pack = best_of(args.repeat, lambda: [pack_stack(batch_problems[i:i + CHUNK], "projective")
                                            for i in range(0, args.count, CHUNK)])
     rows.append(("  of which packing + initial values", args.count) + t_pack[:2])
@@ -353,6 +365,9 @@ def main(argv=None):
         ref_cov = solved.core_covariance[:loops, :2, :2]
         print(f"{name:8s} vs batch: max |Δstation| {np.max(np.abs(station - reference)):.2e} m, "
               f"max relative Δcov {np.max(np.abs(cov - ref_cov) / np.abs(ref_cov).max(axis=(1, 2))[:, None, None]):.2e}")
+    calibrated_results = t_calibrated[2]
+    print(f"solve_many, calibrated: {sum(r.solved_by == 'batch' for r in calibrated_results)} of "
+          f"{len(calibrated_results)} in the batch")
     print(f"solve_many: {sum(r.solved_by == 'batch' for r in results)} of {len(results)} in the batch, "
           f"iterations {np.bincount(solved.iterations).tolist()} (count per number, first chunk)")
     arrays = rows[0]

@@ -108,22 +108,23 @@ def test_where_the_first_five_landmarks_give_the_start_both_stacks_start_alike(r
     assert not compiled.initial_values(*degenerate)[3][:5].any()   # not accepted: the Python search takes them
 
 
-@pytest.mark.parametrize("camera, n", [("projective", 8), ("projective", 12), ("calibrated", 7)])
+@pytest.mark.parametrize("camera, n", [("projective", 8), ("projective", 12), ("calibrated", 7), ("calibrated", 5),
+                                       ("calibrated", 4)])
 def test_compiled_initial_values_follow_the_single_paths_search(camera, n):
-    """The whole search over five-subsets (n = 12: the seeded sample of 300 of the 792)."""
+    """The whole search: over five-subsets (n = 12: the seeded sample of 300 of the 792), and for a calibrated
+    photo on to the three-ray resections of the three-subsets (n = 4: those alone); the start and its source
+    are the single path's."""
     problems = [one_photo_problem(n, seed, camera=camera) for seed in range(12)]
-    station, kappa, interior, accepted = compiled.initial_values(*_arrays(problems, camera))
+    station, kappa, interior, accepted, three_ray = compiled.initial_values(*_arrays(problems, camera))
     numpy_accepted = initial_values(*_arrays(problems, camera))[3]
-    assert accepted.sum() > numpy_accepted.sum() or camera == "calibrated"
+    assert accepted.all() and accepted.sum() > numpy_accepted.sum()
+    assert three_ray.any() == (camera == "calibrated")
     for row, problem in enumerate(problems):
         xy, source = initial_station(problem, "S")
-        if accepted[row]:
-            assert source.startswith("chasles")
-            np.testing.assert_allclose(station[row], xy, rtol=RTOL)
-            camera_start = initial_camera(problem.photos[0], _points(problem), xy)
-            np.testing.assert_allclose([kappa[row], *interior[row]], camera_start, rtol=RTOL)
-        else:                       # only a calibrated photo goes on, to three-ray resections
-            assert camera == "calibrated"
+        assert source.startswith("three-ray resection" if three_ray[row] else "chasles"), source
+        np.testing.assert_allclose(station[row], xy, rtol=RTOL)
+        camera_start = initial_camera(problem.photos[0], _points(problem), xy)
+        np.testing.assert_allclose([kappa[row], *interior[row]], camera_start, rtol=RTOL)
 
 
 def test_two_landmarks_on_one_ray_leave_the_start_to_the_single_paths_search():

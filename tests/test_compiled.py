@@ -19,7 +19,7 @@ from adjust.kernels.acceptance import accepts, expected_errors, finite_median, r
 from adjust.kernels.gauss_newton import HorizontalModel, PhotoStack, step_in_sigma, weighted_norm
 from adjust.models.chasles import closed_form_stations, second_roots
 from adjust.models.photo1d import image_coordinates as image_coordinates_of_stack, jacobian_terms, tangents
-from adjust.models.resection import fit_cameras, fit_orientations
+from adjust.models.resection import fit_cameras, fit_orientations, three_ray_resection
 from helpers import check_conformance, fan_of_landmarks, image_coordinates
 
 
@@ -237,6 +237,26 @@ def test_second_root_equals_the_closed_forms():
             np.testing.assert_allclose(got, (numerator[i, j], denominator[i, j]), rtol=1e-12, atol=1e-9)
 
 
+def test_three_ray_resection_equals_the_models():
+    """_three_ray against models.resection.three_ray_resection: random triples, and the cases it refuses
+    (parallel rays, the station on the circle through the landmarks)."""
+    rng = np.random.default_rng(9)
+    refused = 0
+    for trial in range(200):
+        landmarks = rng.uniform(-1000, 1000, (3, 2))
+        rays = rng.uniform(-np.pi, np.pi, 3)
+        if trial % 20 == 0:
+            rays[1] = rays[0]                            # parallel rays
+        want = three_ray_resection(landmarks, rays)
+        got = compiled._three_ray(landmarks, 0, 1, 2, rays[0], rays[1], rays[2])
+        if want is None:
+            refused += 1
+            assert np.isnan(got[0]) and np.isnan(got[1])
+        else:
+            np.testing.assert_allclose(got, want, rtol=1e-9, atol=1e-9 * np.abs(landmarks).max())
+    assert refused >= 10
+
+
 def test_finite_median_equals_the_rules():
     rng = np.random.default_rng(6)
     values = rng.normal(size=(30, 7))
@@ -273,6 +293,8 @@ CONFORMANCE = {
     "_expected_error": test_expected_error_and_acceptance_equal_the_rule,
     "_accepts": test_expected_error_and_acceptance_equal_the_rule,
     "_initial_kernel": "tests/test_batched_compiled.py::test_compiled_initial_values_follow_the_single_paths_search",
+    "_three_ray": test_three_ray_resection_equals_the_models,
+    "_scored": "tests/test_batched_compiled.py::test_compiled_initial_values_follow_the_single_paths_search",
     "_cost": test_cost_and_weighted_norm_equal_the_numpy_stacks,
     "_weighted_norm": test_cost_and_weighted_norm_equal_the_numpy_stacks,
     "_linearize": test_linearisation_z_and_deviations_equal_the_numpy_stacks,

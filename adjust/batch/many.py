@@ -15,13 +15,12 @@ behind the camera), goes through the single-problem path :func:`adjust.solve`.
 
 Initial values are those of the single path: the station's ``xy0``, or
 :func:`adjust.location.initial.initial_station`'s search — the article's closed form
-on each five-subset in turn, stopping at the first with every landmark in
+on each five-subset in turn (for a calibrated photo then the three-ray
+resection of each three-subset), stopping at the first with every landmark in
 front and the median reprojection error at its expected size, else the best.
 The compiled engine runs that whole search; the numpy engine tries the first
 five landmarks and hands a problem whose first candidate fails the rule to
-:func:`~adjust.location.initial.initial_station` itself, as does the compiled engine a
-calibrated photo whose five-subsets all fail (the single path goes on to
-three-ray resections).  The cameras start from the linear fit at that station,
+:func:`~adjust.location.initial.initial_station` itself.  The cameras start from the linear fit at that station,
 as in :func:`adjust.location.initial.initial_camera`.
 
 Results are :class:`BatchResult` objects in one of two roles: a

@@ -41,7 +41,7 @@ from numba import njit
 from adjust.engine import termination
 from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT, PhotoStack, StackSolution
 from adjust.models.chasles import CUBIC_DIRECTIONS as _DIRECTIONS
-from adjust.models.resection import NULL_SHIFT, SETTLED
+from adjust.models.resection import NEGLIGIBLE, NULL_SHIFT, SETTLED
 from adjust.kernels.search import subsets
 from adjust.models.geometry import COINCIDENT
 
@@ -78,6 +78,8 @@ COMPILED_HOMES = {
     "_expected_error": "adjust.kernels.acceptance:expected_errors",
     "_accepts": "adjust.kernels.acceptance:accepts",
     "_initial_kernel": "adjust.kernels.initial:initial_values",
+    "_three_ray": "adjust.models.resection:three_ray_resection",
+    "_scored": "adjust.kernels.initial:fit_cameras",
     "_cost": "adjust.kernels.gauss_newton:HorizontalModel.cost",
     "_weighted_norm": "adjust.kernels.gauss_newton:weighted_norm",
     "_linearize": "adjust.kernels.gauss_newton:HorizontalLinearization",
@@ -373,23 +375,59 @@ def _accepts(behind, error, image_floor, landmarks, x, y, kappa, c, u_covariance
 
 
 @jit
-def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks, landmark_covariance, xy0, focal,
-                    principal_point, station, kappa, interior, accepted):
+def _scored(landmarks, u, x, y, calibrated, focal, principal_point, scratch, vectors, m3, m4, chol, inv, out,
+            image_floor, u_covariance, landmark_covariance):
+    """(κ, c, u0, behind, error, accepted) of a candidate station: the camera fitted there, its score and the
+    start rule's verdict (:func:`adjust.kernels.initial.fit_cameras` and :func:`_accepts`)."""
+    k, c, u0, behind, error = _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch, vectors, m3,
+                                          m4, chol, inv, out)
+    ok = not np.isnan(error) and _accepts(behind, error, image_floor, landmarks, x, y, k, c, u_covariance,
+                                          landmark_covariance, scratch[0], scratch[4])
+    return k, c, u0, behind, error, ok
+
+
+@jit
+def _three_ray(landmarks, i, j, k, t_i, t_j, t_k):
+    """(x, y) of the station that sees landmarks i, j, k along rays t (counter-clockwise, any common frame), or
+    NaN: the scalar copy of :func:`adjust.models.resection.three_ray_resection` (Cassini's construction)."""
+    l1x, l1y, l2x, l2y, l3x, l3y = (landmarks[i, 0], landmarks[i, 1], landmarks[j, 0], landmarks[j, 1],
+                                    landmarks[k, 0], landmarks[k, 1])
+    s12, s13 = np.sin(t_j - t_i), np.sin(t_k - t_i)
+    if abs(s12) < NEGLIGIBLE or abs(s13) < NEGLIGIBLE:
+        return np.nan, np.nan
+    h12, h13 = 0.5 * np.cos(t_j - t_i) / s12, 0.5 * np.cos(t_k - t_i) / s13
+    # the circle centres m + ½ cot γ · perp(b − a), perp(u) = (−u_y, u_x)
+    o12x, o12y = (l1x + l2x) / 2 - h12 * (l2y - l1y), (l1y + l2y) / 2 + h12 * (l2x - l1x)
+    o13x, o13y = (l1x + l3x) / 2 - h13 * (l3y - l1y), (l1y + l3y) / 2 + h13 * (l3x - l1x)
+    ax, ay = o13x - o12x, o13y - o12y
+    length2 = ax * ax + ay * ay
+    if length2 < 1e-18 * max((l2x - l1x) ** 2 + (l2y - l1y) ** 2, (l3x - l1x) ** 2 + (l3y - l1y) ** 2):
+        return np.nan, np.nan
+    f = ((l1x - o12x) * ax + (l1y - o12y) * ay) / length2
+    x, y = 2 * (o12x + f * ax) - l1x, 2 * (o12y + f * ay) - l1y
+    if np.sqrt((x - l1x) ** 2 + (y - l1y) ** 2) < COINCIDENT * np.sqrt((l2x - l1x) ** 2 + (l2y - l1y) ** 2):
+        return np.nan, np.nan
+    return x, y
+
+
+@jit
+def _initial_kernel(calibrated, directions, subsets, triples, u, u_covariance, landmarks, landmark_covariance, xy0,
+                    focal, principal_point, station, kappa, interior, accepted, three_ray):
     """The single path's start (:func:`adjust.location.initial.initial_station`) for each problem.
 
     ``xy0`` where finite; else the closed form on each five-subset in turn, scored by (landmarks behind,
     median |error|) with the camera fitted at it, stopping at the first with none behind and the median
-    at its expected size, keeping the best otherwise.  Accepted: a given xy0, that stop, or — for a
-    projective photo, whose search has no other candidates — the best five-subset.  Not accepted (the
-    Python search takes the row): a calibrated photo without that stop, for which the single path goes
-    on to three-ray resections, and a subset whose first labelling is degenerate (two landmarks on one
-    ray: equal u), for which :func:`adjust.models.chasles_station` tries the other labellings.
+    at its expected size, keeping the best otherwise; a calibrated photo goes on, as the single path does,
+    to the three-ray resection of each three-subset (``triples``; ``three_ray`` says the start is one).
+    Accepted: a given xy0, that stop, or the best candidate.  Not accepted (the Python search takes the
+    row): a subset whose first labelling is degenerate (two landmarks on one ray: equal u), for which
+    :func:`adjust.models.chasles_station` tries the other labellings.
     """
     count, n = u.shape
     scratch, vectors = np.empty((5, n)), np.zeros((5, 4))
     m3, m4 = np.empty((3, 3)), np.empty((2, 4, 4))
     chol, inv, out = np.zeros((4, 4)), np.zeros((4, 4)), np.zeros((4, 4))
-    five, five_u = np.empty((5, 2)), np.empty(5)
+    five, five_u, rays = np.empty((5, 2)), np.empty(5), np.empty(n)
     for b in range(count):
         f = focal[b] if calibrated else 0.0
         p = principal_point[b] if calibrated else 0.0
@@ -413,18 +451,35 @@ def _initial_kernel(calibrated, directions, subsets, u, u_covariance, landmarks,
             if np.isnan(x):        # a degenerate first labelling: the single path tries the other nine
                 deferred = True    # (chasles_station); the Python search takes the row
                 break
-            k, c, u0, behind, error = _fit_camera(lb, ub, x, y, calibrated, f, p, scratch, vectors, m3, m4,
-                                                  chol, inv, out)
+            k, c, u0, behind, error, ok = _scored(lb, ub, x, y, calibrated, f, p, scratch, vectors, m3, m4, chol, inv,
+                                                  out, image_floor, u_covariance[b], landmark_covariance[b])
             if np.isnan(error):
                 continue
             if not found or behind < best_behind or (behind == best_behind and error < best_error):
                 best, best_behind, best_error, found = (x, y, k, c, u0), behind, error, True
-            if _accepts(behind, error, image_floor, lb, x, y, k, c, u_covariance[b], landmark_covariance[b],
-                        scratch[0], scratch[4]):
+            if ok:
                 stop = True
                 break
+        three_ray[b] = False
+        if calibrated and not stop and not deferred:        # the single path's three-ray resections
+            for i in range(n):
+                rays[i] = -np.arctan((ub[i] - p) / f)
+            for candidate in range(triples.shape[0]):
+                i, j, m = triples[candidate, 0], triples[candidate, 1], triples[candidate, 2]
+                x, y = _three_ray(lb, i, j, m, rays[i], rays[j], rays[m])
+                if np.isnan(x):
+                    continue
+                k, c, u0, behind, error, ok = _scored(lb, ub, x, y, calibrated, f, p, scratch, vectors, m3, m4, chol,
+                                                      inv, out, image_floor, u_covariance[b], landmark_covariance[b])
+                if np.isnan(error):
+                    continue
+                if not found or behind < best_behind or (behind == best_behind and error < best_error):
+                    best, best_behind, best_error, found, three_ray[b] = (x, y, k, c, u0), behind, error, True, True
+                if ok:
+                    stop = True
+                    break
         station[b, 0], station[b, 1], kappa[b], interior[b, 0], interior[b, 1] = best
-        accepted[b] = not deferred and (stop or (found and not calibrated))
+        accepted[b] = not deferred and (stop or found)
 
 
 def run_parts(kernel, shared, rows, threads=1):
@@ -451,25 +506,28 @@ def _floats(*arrays):
 
 def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, focal=None, principal_point=None,
                    threads=1):
-    """(station, κ, interior (c, u0), accepted) of :func:`adjust.batch.many.prepare_stack`, compiled.
+    """(station, κ, interior (c, u0), accepted, three_ray) of :func:`adjust.batch.many.prepare_stack`, compiled.
 
     Unlike :func:`adjust.kernels.initial.initial_values`, which tries the first five landmarks only,
-    this runs the single path's whole search over five-subsets (:func:`adjust.kernels.search.subsets`, the
-    same list and order), so a redundant noisy problem needs no Python fallback.  ``threads``: see
+    this runs the single path's whole search over five-subsets and, for a calibrated photo, three-subsets
+    (:func:`adjust.kernels.search.subsets`, the same lists and order), so a redundant noisy problem needs no
+    Python fallback; ``three_ray`` marks a start from a three-ray resection.  ``threads``: see
     :func:`solve_stack`.
     """
     count, n = u.shape
     candidates = np.array(subsets(n, 5) if n >= 5 else np.empty((0, 5)), dtype=np.int64).reshape(-1, 5)
+    triples = np.array(subsets(n, 3) if n >= 3 else np.empty((0, 3)), dtype=np.int64).reshape(-1, 3)
     calibrated = focal is not None
     station, kappa = np.empty((count, 2)), np.empty(count)
     interior, accepted = np.empty((count, 2)), np.empty(count, dtype=np.bool_)
+    three_ray = np.zeros(count, dtype=np.bool_)
     xy0 = np.full((count, 2), np.nan) if xy0 is None else xy0
     if not calibrated:
         focal = principal_point = np.zeros(count)
     rows = _floats(u, u_covariance, landmarks, landmark_covariance, xy0, focal, principal_point)
-    run_parts(_initial_kernel, (calibrated, _DIRECTIONS, candidates), rows + [station, kappa, interior, accepted],
-         threads)
-    return station, kappa, interior, accepted
+    run_parts(_initial_kernel, (calibrated, _DIRECTIONS, candidates, triples),
+              rows + [station, kappa, interior, accepted, three_ray], threads)
+    return station, kappa, interior, accepted, three_ray
 
 
 # --------------------------------------------------------------------------- Gauss-Newton

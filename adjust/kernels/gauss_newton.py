@@ -78,6 +78,7 @@ class PhotoStack:
     kappa: np.ndarray                  # (B,)
     interior: np.ndarray               # (B, 2)
     interior_free: bool
+    three_ray: np.ndarray | None = None   # (B,) whether the start is a three-ray resection (else chasles, xy0)
 
     @cached_property
     def stochastic(self):

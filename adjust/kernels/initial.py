@@ -44,7 +44,8 @@ def fit_cameras(landmarks, u, station, focal=None, principal_point=None):
 
 
 def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, focal=None, principal_point=None):
-    """(station, κ, interior (c, u0), accepted) of :func:`adjust.batch.many.prepare_stack`, vectorised with numpy.
+    """(station, κ, interior (c, u0), accepted, three_ray) of :func:`adjust.batch.many.prepare_stack`, vectorised
+    with numpy (``three_ray`` all False: the three-ray resections are the single path's search's).
 
     Stations: ``xy0`` where finite, else the closed form on the first five landmarks; the camera from
     :func:`fit_cameras`; accepted: given, or by :func:`adjust.kernels.acceptance.accepts` (all landmarks
@@ -59,4 +60,4 @@ def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, fo
     kappa, c, u0 = _cameras(landmarks, u, station, focal, principal_point)
     behind, error = reprojection_scores(station, kappa, c, u0, landmarks, u)
     noise = expected_errors(station, kappa, c, landmarks, np.einsum("bii->bi", u_covariance), landmark_covariance)
-    return station, kappa, np.column_stack([c, u0]), given | accepts(behind, error, noise)
+    return station, kappa, np.column_stack([c, u0]), given | accepts(behind, error, noise), np.zeros(count, dtype=bool)

@@ -211,7 +211,9 @@ def pack_stack(problems, camera, engine=None, threads=1):
         focal=np.array([ph.focal for ph in photos]) if calibrated else None,
         principal_point=np.array([ph.principal_point for ph in photos]) if calibrated else None, engine=engine,
         threads=threads)
-    sources = ["xy0" if x is not None else f"chasles (photo {ph.id})" for x, ph in zip(xy0, photos)]
+    sources = ["xy0" if x is not None else
+               f"{'three-ray resection' if three else 'chasles'} (photo {ph.id})"
+               for x, ph, three in zip(xy0, photos, stack.three_ray)]
     rejected = np.flatnonzero(~accepted)
     for row in rejected:   # the single path's search over subsets (or the three-ray resection), in Python
         try:
@@ -262,10 +264,11 @@ def prepare_stack(u, u_covariance, landmarks, landmark_covariance, xy0=None, foc
         single path's search in Python).
     """
     initial_values, _ = kernel_engine(engine, threads)
-    station, kappa, interior, accepted = initial_values(u, u_covariance, landmarks, landmark_covariance, xy0,
-                                                        focal, principal_point)
+    station, kappa, interior, accepted, three_ray = initial_values(u, u_covariance, landmarks, landmark_covariance,
+                                                                   xy0, focal, principal_point)
     stack = PhotoStack(u=u, u_covariance=u_covariance, landmarks=landmarks, landmark_covariance=landmark_covariance,
-                       station=station, kappa=kappa, interior=interior, interior_free=focal is None)
+                       station=station, kappa=kappa, interior=interior, interior_free=focal is None,
+                       three_ray=three_ray)
     return stack, accepted
 
 
