@@ -11,7 +11,8 @@ except ModuleNotFoundError:  # pragma: no cover
     import tomli as tomllib
 
 import adjust
-from adjust.problem.crs import WGS84, station_shift_bound
+from adjust.location.georeference import station_shift_bound
+from adjust.problem.crs import WGS84
 from adjust.errors import ProblemError
 from adjust.problem.file import from_dict
 
@@ -35,8 +36,8 @@ def _utm_of(lonlat):
 
 def test_lonlat_problem_solves_to_the_station_of_its_projected_twin(twins):
     lonlat, utm, _ = twins
-    station_ll = lonlat.problem.georeference.station_report(lonlat)["stations"]["mirador"]
-    station_utm = utm.problem.georeference.station_report(utm)["stations"]["mirador"]
+    station_ll = lonlat.georeference["stations"]["mirador"]
+    station_utm = utm.georeference["stations"]["mirador"]
     difference = np.linalg.norm(_utm_of(station_ll["xy_crs"]) - np.array(station_utm["xy_crs"]))
     # Both are solved in the same local transverse Mercator (GRS 80 and WGS 84 differ by 1e-10 in
     # flattening).  What differs is the rounding of the file's lon/lat to 1e-9° (≤ 0.11 mm per
@@ -59,7 +60,7 @@ def test_plane_of_the_article_is_within_the_stated_projection_error(twins):
     data = tomllib.loads((root / "barcelona_port_utm.toml").read_text())
     data.pop("crs")
     plane = adjust.solve(from_dict(data))
-    rigorous = _utm_of(lonlat.problem.georeference.station_report(lonlat)["stations"]["mirador"]["xy_crs"])
+    rigorous = _utm_of(lonlat.georeference["stations"]["mirador"]["xy_crs"])
     difference = np.linalg.norm(plane.stations["mirador"].xy - rigorous)
     radius2 = lonlat.problem.georeference.radius2
     bound = (station_shift_bound(plane, "mirador", radius2, false_easting=500000.0, k0=0.9996)
@@ -89,7 +90,7 @@ def test_covariance_in_the_input_crs_is_the_jacobian_of_the_projection(twins):
     lonlat, utm, _ = twins
     estimate = lonlat.stations["mirador"]
     g = lonlat.problem.georeference
-    report = g.station_report(lonlat)["stations"]["mirador"]
+    report = lonlat.georeference["stations"]["mirador"]
     lon, lat = report["lonlat"]
     factors = pyproj.Proj(g._plane_crs).get_factors(lon, lat)
     forward = WGS84_A * np.array([[factors.dx_dlam, factors.dx_dphi], [factors.dy_dlam, factors.dy_dphi]])
@@ -98,7 +99,7 @@ def test_covariance_in_the_input_crs_is_the_jacobian_of_the_projection(twins):
     # UTM ← local plane: both conformal, so J = s·R(γ_local − γ_UTM), s = k_UTM / k_local
     u = utm.problem.georeference
     station = utm.stations["mirador"]
-    utm_report = u.station_report(utm)["stations"]["mirador"]
+    utm_report = utm.georeference["stations"]["mirador"]
     f_utm = pyproj.Proj("EPSG:25831").get_factors(*utm_report["lonlat"])
     f_loc = pyproj.Proj(u._plane_crs).get_factors(*utm_report["lonlat"])
     gamma = math.radians(f_loc.meridian_convergence - f_utm.meridian_convergence)

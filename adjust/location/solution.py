@@ -16,6 +16,7 @@ import numpy as np
 
 import adjust.about as about
 from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction, stated_scale
+from adjust.location.georeference import station_report
 from adjust.location.estimates import (CameraEstimate, HeightEstimate, LandmarkEstimate, ParameterEstimate,
                                        image_row, named_record, result_document)
 from adjust.location.caveats import camera_faults
@@ -264,6 +265,13 @@ class Solution:
         return {pid: camera.to_dict() for pid, camera in self.cameras.items()}
 
     @cached_property
+    def georeference(self) -> dict[str, Any] | None:
+        """The JSON's ``georeference``: the plane and each station in the input CRS
+        (:func:`adjust.location.georeference.station_report`), None for a problem in a plane of its own."""
+        g = self.problem.georeference
+        return None if g is None else station_report(g, self)
+
+    @cached_property
     def landmarks(self) -> dict[str, dict[str, Any]]:
         """The JSON's ``landmarks``: ``{landmark id: {"xy", "given", "status", "cov", "cov_post", …}}``."""
         return {lid: landmark.to_dict() for lid, landmark in self.landmark_estimates.items()}
@@ -446,8 +454,8 @@ class Solution:
                               for pid, h in self.heights.items()}
         if self.robust is not None:
             out["robust"] = {key: self.robust[key] for key in ("estimator", "iterations", "scale", "rejected")}
-        if self.problem.georeference is not None:
-            out["georeference"] = self.problem.georeference.station_report(self)
+        if self.georeference is not None:
+            out["georeference"] = self.georeference
         exif = {p.id: {**p.exif.info.to_dict(), "gps_sigma_used_m": p.exif.gps_sigma_m,
                        "gps_sigma_source": p.exif.gps_sigma_source, "gps_prior": p.exif.prior,
                        "calibrated_from_exif": p.exif.calibrated} for p in self.problem.photos if p.exif is not None}

@@ -285,11 +285,13 @@ def features(solution, what="the GIS export", frame=None):
 
     Shared by GeoJSON and KML, in the order stations and their ellipses, views, rays, landmarks.
     Polygons are one closed counter-clockwise ring.  ``frame`` replaces the problem's georeference (its
-    ``lonlat``, ``station_report`` and ``crs``): ``adjust serve`` passes one that keeps plane x, y, to
-    draw a plane problem on a map in ``L.CRS.Simple``.
+    ``lonlat``, ``convergence_deg`` and ``crs``; the stations then in its plane x, y): ``adjust serve`` passes
+    one that keeps plane x, y, to draw a plane problem on a map in ``L.CRS.Simple``.
     """
     georeference = require_georeference(solution.problem, what) if frame is None else frame
-    report = georeference.station_report(solution)["stations"]
+    report = (solution.georeference["stations"] if frame is None else
+              {sid: {"xy_crs": np.asarray(s.xy, dtype=float).tolist(), "projection_shift_bound_m": None}
+               for sid, s in solution.stations.items()})
     return (_stations(solution, georeference, report) + _views(solution, georeference)
             + _rays(solution, georeference) + _landmarks(solution, georeference)
             + (_exif(solution, georeference) if frame is None else []))

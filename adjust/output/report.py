@@ -199,7 +199,7 @@ def _georeference(solution):
     """Where the plane is on the Earth, and each station in the input CRS (adjust.problem.crs)."""
     if solution.problem.georeference is None:
         return Section("Georeference")
-    g = solution.problem.georeference.station_report(solution)
+    g = solution.georeference
     notes = [f"{g['projection']} ({g['ellipsoid']})",
              f"scale error |k − 1| ≤ {g['scale_error']:.2g} at the landmarks; σ are metres on the ground"]
     geographic = g["crs"] == "EPSG:4326"

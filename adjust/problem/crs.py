@@ -32,9 +32,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from adjust.engine.covariance import smallest_variance
 
-__all__ = ["Georeference", "georeference_problem", "arc_to_chord", "station_shift_bound", "WGS84"]
+__all__ = ["Georeference", "georeference_problem", "arc_to_chord", "WGS84"]
 
 #: lon/lat on WGS 84, the CRS of ``lonlat = [lon, lat]`` and of GeoJSON (RFC 7946) and KML
 WGS84 = "EPSG:4326"
@@ -162,66 +161,12 @@ class Georeference:
         landmarks = np.atleast_2d(landmarks)
         return arc_to_chord(np.broadcast_to(station, landmarks.shape), landmarks, self.radius2)
 
-    def station_report(self, solution):
-        """The ``georeference`` section of the JSON: the plane, and each station in the input CRS."""
-        stations = {}
-        for sid, estimate in solution.stations.items():
-            jac = self.jacobian_from_plane(estimate.xy)
-            entry = {"xy_crs": self.from_plane(estimate.xy)[0].tolist(),
-                     "lonlat": self.lonlat(estimate.xy)[0].tolist(),
-                     "cov_crs": (jac @ estimate.covariance @ jac.T).tolist(),
-                     "cov_post_crs": None if estimate.covariance_posterior is None else
-                     (jac @ estimate.covariance_posterior @ jac.T).tolist(),
-                     "scale_factor": float(self.scale(estimate.xy)[0]),
-                     "convergence_deg": self.convergence_deg(estimate.xy)}
-            entry.update(station_shift_bound(solution, sid, self.radius2))
-            stations[sid] = entry
-        return {"crs": self.crs, "projection": self.projection, "origin_lonlat": list(self.origin),
-                "ellipsoid": self.ellipsoid, "scale_error": self.scale_error,
-                "sigma_units": "metres on the ground (plane covariance k²·Σ)", "stations": stations}
-
     def convergence_deg(self, xy):
         """Meridian convergence [°] at a plane point: the angle from grid north to true north."""
         from pyproj import Proj, Transformer
         geodetic = Transformer.from_crs(self._plane_crs, self._plane_crs.geodetic_crs, always_xy=True)
         lon, lat = geodetic.transform(*np.asarray(xy, dtype=float))
         return float(Proj(self._plane_crs).get_factors(lon, lat).meridian_convergence)
-
-
-def station_shift_bound(solution, station, radius2, false_easting=0.0, k0=1.0):
-    """First-order bound [m] of the station's displacement by the rays' arc-to-chord corrections.
-
-    The solution's plane is a transverse Mercator with ``false_easting`` [m] and
-    scale ``k0`` on its central meridian (the local plane: 0 and 1; a UTM grid
-    used as a plane: 500 000 and 0.9996).
-
-    ``{"ray_distortion_rad": max |δ|, "projection_shift_bound_m": a·‖Δu‖/√λmin(Σ_u)}``
-    (module docstring); the bound is None for frame photos (not a horizontal direction).
-    """
-    problem = solution.problem
-    estimate = solution.stations[station]
-    shifts, variances, deltas = [], [], []
-    for photo in problem.photos_of(station):
-        points = np.array([solution.landmark_estimates[k].xy for k in photo.landmarks])
-        offset = np.array([false_easting, 0.0])
-        delta = arc_to_chord(np.broadcast_to(estimate.xy - offset, points.shape), points - offset, radius2, k0)
-        deltas.append(np.abs(delta))
-        camera = solution.cameras[photo.id]
-        if photo.camera == "frame" or camera.kappa is None:
-            shifts = None
-            continue
-        if shifts is None:
-            continue
-        kappa, c = camera.kappa, camera.principal_distance
-        theta = np.arctan2(points[:, 1] - estimate.xy[1], points[:, 0] - estimate.xy[0])
-        shifts.append(abs(c) * delta / np.cos(kappa - theta) ** 2)
-        variances.append(smallest_variance(photo.u_covariance))
-    out = {"ray_distortion_rad": float(np.max(np.concatenate(deltas))) if deltas else 0.0,
-           "projection_shift_bound_m": None}
-    if shifts:
-        du = np.linalg.norm(np.concatenate(shifts))
-        out["projection_shift_bound_m"] = float(estimate.ellipse["semi_major"] * du / math.sqrt(min(variances)))
-    return out
 
 
 # ------------------------------------------------------------------ problem files

@@ -46,11 +46,6 @@ class PlaneFrame:
         """No meridian convergence: the page's plane has grid north for north."""
         return 0.0
 
-    @staticmethod
-    def station_report(solution):
-        return {"stations": {sid: {"xy_crs": np.asarray(s.xy, dtype=float).tolist(),
-                                   "projection_shift_bound_m": None} for sid, s in solution.stations.items()}}
-
 
 def parse_body(raw):
     """The JSON of a request body (bytes), as strictly as a problem file is read: UTF-8, JSON (no NaN or
