@@ -77,6 +77,10 @@ def test_the_stack_equals_the_single_path(case, engine):
         assert result.iterations == solution.iterations and result.message == solution.message
         np.testing.assert_allclose(result.xy, station.xy, rtol=1e-9)
         assert result.station().z == pytest.approx(station.z, rel=1e-9, abs=1e-9)
+        names = ["station:s", "station:s:z"]
+        full_centre = np.block([[solution.adjustment.covariance(a, b) for b in names] for a in names])
+        np.testing.assert_allclose(result.centre_covariance, full_centre, rtol=0,
+                                   atol=1e-7 * np.abs(full_centre).max())
         mine, full = result.to_dict(), solution.to_dict()
         carried = {key for row in mine["observations"] for key in row}
         for row in full["observations"]:          # the tests of adjust.stats.diagnostics are not carried
@@ -95,7 +99,8 @@ def test_redundancy_numbers_sum_to_the_redundancy():
     problem = frame_problem(11, n=8, sigma_map=2.0, sigma_z=3.0)
     (result,) = adjust.solve_many([problem])
     landmarks = sum(float(np.sum(lm.redundancy_numbers)) for lm in result.landmark_estimates.values())
-    z_share = result._store.solved.landmark_redundancy[result._row, :, 2].sum()
+    np.testing.assert_allclose(result.landmark_redundancy_numbers[:, :2].sum(), landmarks, rtol=1e-12)
+    z_share = result.landmark_redundancy_numbers[:, 2].sum()
     assert result.redundancy == 10
     assert float(np.sum(result.redundancy_numbers)) + landmarks + z_share == pytest.approx(10, abs=1e-9)
     assert 0 < landmarks + z_share < 10
@@ -111,7 +116,7 @@ def test_monte_carlo_of_the_stack_matches_its_covariance():
     assert all(r.solved_by == "batch" for r in results)
     stations = np.array([np.r_[r.xy, r.station().z] for r in results])
     (reference,) = adjust.solve_many([problem])
-    stated = reference._store.solved.core_covariance[reference._row, :3, :3]
+    stated = reference.centre_covariance
     truth = adjust.solve(problem).stations["s"]
     spread = np.cov(stations.T)
     sd = np.sqrt(np.diag(stated))

@@ -514,6 +514,16 @@ class FrameStackedResult(StackedResult):
         return self._store.solved.core_covariance[self._row, :2, :2]
 
     @property
+    def centre_covariance(self):
+        """Σ (3, 3) of the camera centre (x, y, z), a priori [m²]: the station's with its height."""
+        return self._store.solved.core_covariance[self._row, :3, :3]
+
+    @property
+    def landmark_redundancy_numbers(self):
+        """r (n, 3) of the landmarks' (x, y, z) pseudo-observations, in the photo's order (0 where held)."""
+        return self._store.solved.landmark_redundancy[self._row]
+
+    @property
     def residuals(self):
         """v of (u₁, v₁, u₂, v₂, …), the photo's order."""
         return self._store.solved.uv_residuals[self._row].ravel()
