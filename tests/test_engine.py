@@ -351,3 +351,21 @@ def test_a_misspelt_solver_option_is_refused_by_name(repo_root):
     with pytest.raises(ProblemError, match="not tolerance$"):
         adjustment.solve(tolerance=1e-9)
     assert adjustment.solve(max_iterations=5, xtol=1e-10).converged
+
+
+def test_the_result_takes_the_backends_last_linearisation(repo_root, monkeypatch):
+    """Gauss-Newton linearises at the start and after each step; the result's statistics reuse the last one
+    (at the estimate) instead of linearising again: iterations + 1 linearisations in all."""
+    import adjust
+    from adjust.engine.adjustment import Adjustment
+
+    adjustment, _ = adjust.build_adjustment(adjust.load(repo_root / "examples" / "barcelona_port.toml"))
+    calls = []
+    original = Adjustment.linearize
+    monkeypatch.setattr(Adjustment, "linearize", lambda self, x: calls.append(1) or original(self, x))
+    result = adjustment.solve()
+    assert len(calls) == result.iterations + 1
+    misclosure, design = original(adjustment, result.x)
+    np.testing.assert_array_equal(result.misclosure, misclosure)
+    np.testing.assert_array_equal(result.design.toarray() if hasattr(result.design, "toarray") else result.design,
+                                  design.toarray() if hasattr(design, "toarray") else design)

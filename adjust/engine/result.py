@@ -92,7 +92,9 @@ class AdjustmentResult:
         self.backend = solution.backend
         self.redundancy = adjustment.redundancy
         self.sigma0_prior = adjustment.sigma0
-        self.misclosure, self.design = adjustment.linearize(self.x)
+        # the backend's last linearisation is at x: taken, not made again
+        self.misclosure, self.design = (solution.linearization if solution.linearization is not None
+                                        else adjustment.linearize(self.x))
         self.normal_equations = adjustment.normal_equations(self.design, covariances=True)
         self.linear_solver = self.normal_equations.kind
 

@@ -66,7 +66,8 @@ def gauss_newton(adjustment, *, max_iterations=termination.MAX_ITERATIONS, xtol=
         else:
             if termination.at_cost_floor(ratio):
                 status = termination.COST_AT_FLOOR
-                return SolverRun(x, iteration, True, termination.MESSAGES[status], tuple(history))
+                return SolverRun(x, iteration, True, termination.MESSAGES[status], tuple(history),
+                                 linearization=(misclosure, design))
             raise ConvergenceError(
                 f"no step reduces the cost at iteration {iteration} (cost {cost:.6g}, "
                 f"step {ratio:.3g} σ): the initial values are too far from a solution")
@@ -80,7 +81,8 @@ def gauss_newton(adjustment, *, max_iterations=termination.MAX_ITERATIONS, xtol=
         resolution = normal.step_ratio(termination.SPACING * np.abs(x))
         status = int(termination.termination_status(ratio, resolution, previous, cost, xtol, ftol))
         if status:
-            return SolverRun(x, iteration, True, termination.MESSAGES[status], tuple(history))
+            return SolverRun(x, iteration, True, termination.MESSAGES[status], tuple(history),
+                             linearization=(misclosure, design))
     raise non_convergence(adjustment, normal, x, taken, ratios, history,
                           f"no convergence in {max_iterations} iterations (last step {ratio:.3g} σ, cost {cost:.6g})")
 

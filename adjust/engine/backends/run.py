@@ -15,7 +15,8 @@ class SolverRun:
 
     x : the estimate, in the adjustment's parameter order; iterations : steps taken; converged : whether a
     stopping rule was met; message : which one; cost_history : vᵀPv/2 at the start and after each step;
-    backend : which backend ran, and with which linear solver if it brings its own (Ceres).
+    backend : which backend ran, and with which linear solver if it brings its own (Ceres); linearization :
+    (misclosure, design) at ``x`` when the backend has them (the result then does not linearise again).
     """
 
     x: np.ndarray
@@ -24,3 +25,4 @@ class SolverRun:
     message: str
     cost_history: tuple
     backend: str = "gauss-newton"
+    linearization: tuple | None = None
