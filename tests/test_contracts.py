@@ -171,3 +171,18 @@ def test_an_unwritable_output_folder_is_refused_before_any_work(repo_root, tmp_p
     assert captured.err == (f"adjust: error: {folder / 'out.json'}: cannot write output (--json: folder {folder} "
                             f"is not writable)\n")
     assert captured.out == "" and list(folder.iterdir()) == []      # refused before the solve: no report either
+
+
+def test_one_singularity_rule_with_a_named_margin():
+    """well_conditioned is the rule of the dense, Schur and sparse paths (margin 1) and of the stacks (margin
+    BATCH_MARGIN, whose limit the compiled kernels compare with): κ strictly below the limit, NaN never."""
+    import numpy as np
+
+    from adjust.engine.linalg import CONDITION_LIMIT, well_conditioned
+    from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT, BATCH_MARGIN
+
+    assert BATCH_CONDITION_LIMIT == CONDITION_LIMIT / BATCH_MARGIN
+    kappa = np.array([1.0, 0.99 * CONDITION_LIMIT, 1.01 * CONDITION_LIMIT, np.inf, np.nan])
+    np.testing.assert_array_equal(well_conditioned(1.0 / kappa), [True, True, False, False, False])
+    kappa = np.array([0.99, 1.01]) * BATCH_CONDITION_LIMIT
+    np.testing.assert_array_equal(well_conditioned(1.0 / kappa, BATCH_MARGIN), [True, False])

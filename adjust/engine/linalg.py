@@ -18,13 +18,21 @@ from adjust.engine.dense import cholesky, rcond_spd, triangular_inverse
 from adjust.engine.threads import blas_threads
 from adjust.errors import SingularConfigurationError
 
-__all__ = ["NormalEquations", "CONDITION_LIMIT", "WEAKEST_SHARE", "INVERSE_FACTOR_ORDER", "column_norms",
+__all__ = ["NormalEquations", "CONDITION_LIMIT", "well_conditioned", "WEAKEST_SHARE", "INVERSE_FACTOR_ORDER", "column_norms",
            "weakest_labels", "singular_error", "diagnose", "spd_inverse"]
 
 #: Largest condition number of the equilibrated normal matrix that we accept.
 #: At κ ≈ 1e12 a solution in double precision keeps only ~4 significant digits
 #: (ε·κ ≈ 1e-4); beyond that the configuration is treated as singular.
 CONDITION_LIMIT = 1e12
+
+
+def well_conditioned(rcond, margin=1.0):
+    """The singularity rule of every path: the reciprocal condition ``rcond`` (1/κ of the equilibrated normal
+    matrix; scalar or array) is above ``margin``/:data:`CONDITION_LIMIT` — κ below the limit, or below the limit
+    ÷ margin where a path leaves the borderline to another (the stacks: :data:`adjust.kernels.gauss_newton.BATCH_MARGIN`).
+    NaN (a factor that is not finite) is not."""
+    return rcond * CONDITION_LIMIT > margin
 #: Share of the unit weakest eigenvector above which a parameter is named as (part of) what the
 #: observations do not determine.
 WEAKEST_SHARE = 0.2
@@ -117,7 +125,7 @@ class NormalEquations:
                 rcond = rcond_spd(self._solve_scaled, np.abs(normal).sum(axis=0).max(), order)
         except np.linalg.LinAlgError:
             pass
-        if not rcond * CONDITION_LIMIT > 1.0:          # also NaN: a factor that is not finite
+        if not well_conditioned(rcond):          # also NaN: a factor that is not finite
             diagnose(normal, self.labels)
         self.condition_number = 1.0 / rcond
 

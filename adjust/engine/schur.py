@@ -47,7 +47,7 @@ from scipy.linalg.lapack import dpotri
 from scipy.sparse.linalg import LinearOperator, eigsh
 
 from adjust.engine.dense import rcond_spd
-from adjust.engine.linalg import CONDITION_LIMIT, column_norms, diagnose, singular_error, weakest_labels
+from adjust.engine.linalg import column_norms, diagnose, singular_error, weakest_labels, well_conditioned
 from adjust.engine.numba_cache import announce_compilation
 from adjust.engine.threads import blas_threads
 from adjust.about import has_extra
@@ -305,7 +305,7 @@ class SchurNormalEquations(EquilibratedSolves):
                 n_ee.data[entries]
             eigenvalues = np.linalg.eigvalsh(stack)
             condition = eigenvalues[:, -1] / np.maximum(eigenvalues[:, 0], np.finfo(float).tiny)
-            bad = np.flatnonzero((eigenvalues[:, 0] <= 0) | (condition >= CONDITION_LIMIT))
+            bad = np.flatnonzero((eigenvalues[:, 0] <= 0) | ~well_conditioned(1.0 / condition))
             if bad.size:
                 raise singular_error(np.inf if eigenvalues[bad[0], 0] <= 0 else condition[bad[0]],
                                      [ordering.eliminated_blocks[group.slot_blocks[bad[0]]]])
@@ -323,7 +323,7 @@ class SchurNormalEquations(EquilibratedSolves):
             with blas_threads(c_cols.size):
                 self._factor = cho_factor(schur, lower=True, overwrite_a=True, check_finite=False)
             rcond = rcond_spd(self._solve_reduced, norm, c_cols.size) if c_cols.size else 1.0
-            singular = not rcond * CONDITION_LIMIT > 1.0           # also NaN
+            singular = not well_conditioned(rcond)           # also NaN
         except np.linalg.LinAlgError:
             singular, rcond = True, 0.0
         if singular:

@@ -37,7 +37,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from adjust.engine.dense import rcond_spd
-from adjust.engine.linalg import CONDITION_LIMIT, column_norms, singular_error
+from adjust.engine.linalg import column_norms, singular_error, well_conditioned
 from adjust.engine.schur import DesignPattern, EquilibratedSolves, SchurNormalEquations
 
 __all__ = ["SparseNormalEquations", "available"]
@@ -149,7 +149,7 @@ class SparseNormalEquations(EquilibratedSolves):
                 self._factor
                 solve = self._solve_scaled
             rcond = rcond_spd(solve, float(abs(self._normal).sum(axis=0).max()), u)
-            singular = not rcond * CONDITION_LIMIT > 1.0           # also NaN
+            singular = not well_conditioned(rcond)           # also NaN
             condition = 1.0 / rcond if rcond > 0 else np.inf
         except ArithmeticError:
             singular, condition = True, np.inf

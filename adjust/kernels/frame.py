@@ -40,7 +40,8 @@ import numpy as np
 
 from adjust.engine import termination
 from adjust.kernels.acceptance import accepts, finite_median
-from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT, iterate, reduced_solution
+from adjust.engine.linalg import well_conditioned
+from adjust.kernels.gauss_newton import BATCH_MARGIN, iterate, reduced_solution
 from adjust.kernels.search import subsets
 from adjust.models.rotation import exp_rotation, rotation_vector_axes
 from adjust.models.space_resection import calibrated_starts, depths, three_point_pose_stack, unit_rays
@@ -288,7 +289,7 @@ def solve_frame_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=term
         rotation = s.reference @ exp_rotation(core[:, 3:])
         chi2 = model.cost(None, core, landmarks)
         behind = np.any(~(depths(rotation, core[:, :3], landmarks) > 0), axis=1)
-        failed = (failed | behind | ~np.isfinite(chi2) | ~(lin.condition < BATCH_CONDITION_LIMIT)
+        failed = (failed | behind | ~np.isfinite(chi2) | ~well_conditioned(1.0 / lin.condition, BATCH_MARGIN)
                   | ~np.all(np.isfinite(lin.q_core), axis=(1, 2)))
         gzg = np.swapaxes(lin.g, -1, -2) @ lin.z @ lin.g                                  # G_iᵀ Z_i G_i
         return FrameSolution(

@@ -50,14 +50,18 @@ from functools import cached_property
 import numpy as np
 
 from adjust.engine import termination
-from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse
+from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse, well_conditioned
 from adjust.models.photo1d import image_coordinates, jacobian_terms
 
-__all__ = ["PhotoStack", "StackSolution", "solve_stack", "iterate", "reduced_solution", "step_in_sigma",
+__all__ = ["PhotoStack", "StackSolution", "solve_stack", "BATCH_MARGIN", "BATCH_CONDITION_LIMIT", "iterate",
+           "reduced_solution", "step_in_sigma",
            "HorizontalModel", "HorizontalLinearization", "weighted_norm"]
 
-#: Borderline conditions are left to the single-problem path (see the module docstring).
-BATCH_CONDITION_LIMIT = CONDITION_LIMIT / 1e4
+#: The stacks accept a condition of the reduced normal matrix up to CONDITION_LIMIT / BATCH_MARGIN and leave
+#: the borderline cases to the single-problem path (see the module docstring): the margin of
+#: :func:`adjust.engine.linalg.well_conditioned` on every stack, and the limit the compiled kernels compare with.
+BATCH_MARGIN = 1e4
+BATCH_CONDITION_LIMIT = CONDITION_LIMIT / BATCH_MARGIN
 
 
 @dataclass
@@ -202,7 +206,7 @@ def iterate(model, core, landmarks, *, max_iterations=termination.MAX_ITERATIONS
             predicted = lin.predicted(step, d_landmarks)          # ‖Ã δ‖², the decrease the linear model predicts
             ratio = step_in_sigma(step, sigma_core, d_landmarks, landmark_sd, stochastic[active])
             ratio = ratio / relax[active]      # of the full Gauss-Newton step, as the single path's
-            bad = ~np.isfinite(ratio) | ~(lin.condition / BATCH_CONDITION_LIMIT < 1)
+            bad = ~np.isfinite(ratio) | ~well_conditioned(1.0 / lin.condition, BATCH_MARGIN)
             # line search: the largest 2⁻ʰ step that does not increase the cost, problem by problem
             accepted = np.zeros(len(active), dtype=bool)
             new_cost = np.full(len(active), np.nan)
@@ -343,7 +347,7 @@ def _statistics(s, station, kappa, interior, landmarks, iterations, status, fail
     chi2 = _cost(s, None, station, kappa, interior, landmarks)
     u_redundancy = np.einsum("bij,bji->bi", s.u_covariance, lin.z)
     landmark_redundancy = z_diag[..., None] * sigma_g * lin.g
-    failed = failed | ~np.isfinite(chi2) | ~(lin.condition < BATCH_CONDITION_LIMIT) \
+    failed = failed | ~np.isfinite(chi2) | ~well_conditioned(1.0 / lin.condition, BATCH_MARGIN) \
         | ~np.all(np.isfinite(lin.q_core), axis=(1, 2))
     return StackSolution(station=station, kappa=kappa, interior=interior, landmarks=landmarks,
                          core_covariance=lin.q_core, landmark_covariance=landmark_covariance, chi2=chi2,
