@@ -283,6 +283,9 @@ def _pose_accepted(rotation, centre, uv, uv_variance, points, point_covariance, 
 
 @jit
 def _initial_kernel(curvature, uv, uv_variance, points, point_covariance, interior, order, rotation, centre, found):
+    """The start of each photo: Grunert's poses of its triples in ``order`` (B, T, 3), the first that passes
+    the start rule (:func:`_pose_accepted`) into rotation, centre; ``found`` False where none does (or a
+    quartic takes numpy.roots' other path): the numpy start takes those rows."""
     count, n = points.shape[:2]
     rotations, centres = np.empty((4, 3, 3)), np.empty((4, 3))
     rays, tp, tr = np.empty((n, 3)), np.empty((3, 3)), np.empty((3, 3))
@@ -493,6 +496,8 @@ def _predicted(w, uv_weight, point_weight, step, d_points):
 
 @jit
 def _in_sigma(core, points, core_sd, point_sd, stochastic):
+    """max |δ|/σ over the core unknowns and the stochastic landmark coordinates, NaN kept
+    (:func:`adjust.kernels.gauss_newton.step_in_sigma` of one problem)."""
     out = 0.0
     for p in range(core.shape[0]):
         r = abs(core[p]) / core_sd[p]
@@ -524,6 +529,8 @@ def _solve_kernel(max_iterations, xtol, ftol, limit, curvature, uv, uv_covarianc
                   point_weight, stochastic, interior, reference, centre, core_out, rotation_out, points_out,
                   core_covariance, point_cov_out, chi2, uv_residuals, point_residuals, uv_redundancy,
                   point_redundancy, iterations, status, failed, condition):
+    """:func:`adjust.kernels.gauss_newton.iterate` and the statistics of
+    :func:`adjust.kernels.frame.solve_frame_stack`, one problem at a time (the same rules, in the same order)."""
     count, n = prior.shape[:2]
     w = _workspace(n)
     step, d_points, core_sd, point_sd = np.empty(6), np.empty((n, 3)), np.empty(6), np.empty((n, 3))
