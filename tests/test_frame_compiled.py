@@ -108,22 +108,30 @@ def test_three_point_poses_and_their_parts_equal_the_stacks():
 
 @pytest.mark.parametrize("mapped", [False, True])
 def test_pose_accepted_equals_the_rule(mapped):
+    """_pose_accepted against pose_accepted: the verdict (with the pose's own uncertainty from its three
+    points) and the rms error, on poses off by more and less than the noise."""
     rng = np.random.default_rng(4)
     results = []
-    for seed in range(30):
+    limit = frame_compiled.BATCH_CONDITION_LIMIT
+    for seed in range(40):
         rotation, centre, points, uv = _scene(seed, noise=rng.uniform(0.2, 3.0))
         cov = np.zeros((8, 3, 3))
         if mapped:
             cov[:, :2, :2] = np.eye(2) * rng.uniform(0.1, 4.0)
             cov[:, 2, 2] = rng.uniform(0.1, 4.0)
-        variance = np.ones((8, 2)) * rng.uniform(0.5, 2.0)
-        centre = centre + rng.normal(0, 1.0, 3) * rng.uniform(0, 3)       # some poses off by more than the noise
-        want = pose_accepted(rotation[None, None], centre[None, None], uv[None], variance[None], points[None], cov[None],
-                             np.array([[C, U0, V0]]))[0, 0]
-        got = frame_compiled._pose_accepted(rotation, centre, uv, variance, points, cov, C, U0, V0, 0.0, mapped,
-                                            np.empty(8), np.empty(8), np.empty(8))
-        assert got == want
-        results.append(want)
+        uv_cov = np.tile(np.array([[1.0, 0.1], [0.1, 1.2]]) * rng.uniform(0.5, 2.0), (8, 1, 1))
+        variance = np.einsum("nii->ni", uv_cov)
+        centre = centre + rng.normal(0, 1.0, 3) * rng.uniform(0, 30)      # some poses off by more than the noise
+        triple = np.sort(rng.choice(8, 3, replace=False))
+        want, want_rms = pose_accepted(rotation[None, None], centre[None, None], uv[None], variance[None],
+                                       points[None], cov[None], np.array([[C, U0, V0]]), 0.0, uv_cov[None],
+                                       triple[None, None])
+        got, rms = frame_compiled._pose_accepted(rotation, centre, uv, uv_cov, points, cov, C, U0, V0, 0.0, mapped,
+                                                 triple, limit, np.empty(8), np.empty(8), np.empty(8),
+                                                 np.empty((8, 2, 6)))
+        assert got == want[0, 0]
+        assert rms == pytest.approx(want_rms[0, 0], rel=1e-12)
+        results.append(got)
     assert any(results) and not all(results)
 
 
@@ -184,11 +192,11 @@ def test_linearisation_step_cost_and_prediction_equal_the_numpy_stacks():
 
 def test_the_compiled_start_and_solve_equal_the_numpy_ones():
     s = _stack(count=16, seed=40)
-    variance = np.einsum("bnii->bni", s.uv_covariance)
     order = frame.triple_order(unit_rays(s.uv, s.interior), np.asarray(subsets(8, 3)))
-    rotation, centre, found = frame_compiled.frame_initial_values(s.uv, variance, s.landmarks, s.landmark_covariance,
-                                                                  s.interior, order, s.curvature)
-    r_home, c_home, source = frame.frame_initial_values(s.uv, variance, s.landmarks, s.landmark_covariance,
+    rotation, centre, found = frame_compiled.frame_initial_values(s.uv, s.uv_covariance, s.landmarks,
+                                                                  s.landmark_covariance, s.interior, order,
+                                                                  s.curvature)
+    r_home, c_home, source = frame.frame_initial_values(s.uv, s.uv_covariance, s.landmarks, s.landmark_covariance,
                                                         s.interior, s.curvature)
     assert found.sum() >= 14 and np.all(source[found] == 1)
     np.testing.assert_allclose(centre[found], c_home[found], rtol=0, atol=1e-8)
@@ -211,6 +219,7 @@ FRAME_CONFORMANCE = {
     "_point_terms": test_point_terms_equal_the_tilted_photos,
     "_three_point_poses": test_three_point_poses_and_their_parts_equal_the_stacks,
     "_solve3": test_three_point_poses_and_their_parts_equal_the_stacks,
+    "_equilibrated_inverse": test_linearisation_step_cost_and_prediction_equal_the_numpy_stacks,
     "_triad": test_three_point_poses_and_their_parts_equal_the_stacks,
     "_pose_accepted": test_pose_accepted_equals_the_rule,
     "_initial_kernel": test_the_compiled_start_and_solve_equal_the_numpy_ones,

@@ -9,6 +9,8 @@ equal, and their estimates differ by ≲ 1e-10 σ: the tolerances are those of t
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 import adjust
 import adjust.kernels.frame as frame
@@ -155,11 +157,11 @@ def test_the_start_is_the_first_accepted_triple_whatever_the_chunks(monkeypatch)
     points = np.array([b for _, b in arrays])
     cov = np.zeros((8, 10, 3, 3))
     cov[:, :, 0, 0] = cov[:, :, 1, 1] = 0.25
-    variances, interior = np.ones((8, 10, 2)), np.tile([C, WIDTH / 2, HEIGHT / 2], (8, 1))
+    uv_cov, interior = np.tile(np.eye(2), (8, 10, 1, 1)), np.tile([C, WIDTH / 2, HEIGHT / 2], (8, 1))
     starts = {}
     for chunk in (1, 64):
         monkeypatch.setattr(frame, "TRIPLE_CHUNK", chunk)
-        starts[chunk] = frame_initial_values(uv, variances, points, cov, interior)
+        starts[chunk] = frame_initial_values(uv, uv_cov, points, cov, interior)
     for a, b in zip(starts[1], starts[64]):
         np.testing.assert_array_equal(a, b)
     rotation, centre, source = starts[1]
@@ -181,10 +183,10 @@ def test_the_start_rule_is_the_median_error_against_its_expected_size(offset, ac
     uv = np.column_stack([WIDTH / 2 - C * q[:, 0] / q[:, 2], HEIGHT / 2 - C * q[:, 1] / q[:, 2]])
     angle = rng.uniform(0, 2 * np.pi, 7)
     uv += offset * np.column_stack([np.cos(angle), np.sin(angle)])
-    ok = frame.pose_accepted(rotation[None, None], centre[None, None], uv[None], np.ones((1, 7, 2)), points[None],
-                             np.zeros((1, 7, 3, 3)), np.array([[C, WIDTH / 2, HEIGHT / 2]]))
+    ok, _ = frame.pose_accepted(rotation[None, None], centre[None, None], uv[None], np.ones((1, 7, 2)),
+                                points[None], np.zeros((1, 7, 3, 3)), np.array([[C, WIDTH / 2, HEIGHT / 2]]))
     assert ok.shape == (1, 1) and bool(ok[0, 0]) is accepted
-    behind = frame.pose_accepted(rotation[None, None], (2 * points[0] - centre)[None, None], uv[None],
+    behind, _ = frame.pose_accepted(rotation[None, None], (2 * points[0] - centre)[None, None], uv[None],
                                  np.ones((1, 7, 2)), points[None], np.zeros((1, 7, 3, 3)),
                                  np.array([[C, WIDTH / 2, HEIGHT / 2]]))
     assert not behind[0, 0]
@@ -226,3 +228,68 @@ def test_the_published_space_resections_through_the_stack(engine):
         assert result.solved_by == "batch" and result.iterations == solution.iterations
         np.testing.assert_allclose(result.xy, solution.stations["L"].xy, rtol=0, atol=1e-9)
         assert result.station().z == pytest.approx(solution.stations["L"].z, abs=1e-9)
+
+
+@settings(max_examples=40, derandomize=True, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2 ** 32 - 1), n=st.integers(4, 12), noise=st.floats(0.0, 5.0),
+       sigma_map=st.sampled_from([None, 0.3, 3.0]), blunder=st.floats(0.0, 400.0))
+def test_any_frame_photo_the_stack_takes_is_solved_as_the_single_path_solves_it(seed, n, noise, sigma_map,
+                                                                                blunder):
+    """Random calibrated frame photos (4–12 landmarks, 0–5 px of noise, a blunder of up to 400 px on one
+    point, the map held or known to a σ): solve_many gives adjust.solve's station, or the same refusal."""
+    rng = np.random.default_rng(seed)
+    problem = frame_problem(seed % 1000, n=n, sigma_map=sigma_map)
+    photo = problem.photos[0]
+    u = photo.u + noise * rng.normal(size=n)
+    u[0] += blunder
+    from dataclasses import replace
+    problem = replace(problem, photos=(replace(photo, u=u),))
+    (batch,) = adjust.solve_many([problem], errors="return")
+    try:
+        single = adjust.solve(problem)
+    except adjust.SolveError as error:
+        assert isinstance(batch, adjust.SolveError), (batch, error)
+        return
+    assert not isinstance(batch, adjust.SolveError), batch
+    station = single.stations["s"]
+    sigma = np.sqrt(np.linalg.eigvalsh(station.covariance)[0])
+    assert np.all(np.abs(batch.xy - station.xy) <= 1e-6 * sigma + 1e-9 * np.abs(station.xy)), \
+        (batch.solved_by, batch.xy - station.xy, sigma)
+    if batch.solved_by == "batch":
+        assert batch.iterations == single.iterations
+
+
+@pytest.mark.parametrize("factor, accepted", [(0.97, True), (1.03, False)])
+def test_the_start_rule_counts_the_poses_own_uncertainty(factor, accepted):
+    """A pose computed from three points is judged on the others, against σ_u² + σ_v² + tr(A Q₃ Aᵀ): Q₃ and A
+    taken here by finite differences of the projection (an independent computation), the check points moved
+    by ``factor`` × that expected size."""
+    from adjust.models.rotation import exp_rotation
+
+    rng = np.random.default_rng(12)
+    rotation = attitude_rotation("heading-pitch-roll", np.radians([-40.0, 3.0, 1.0]))
+    centre = np.array([50.0, -20.0, 15.0])
+    points = centre + (rng.uniform(300, 1500, (9, 1)) * (np.column_stack([rng.uniform(-0.5, 0.5, (9, 2)),
+                                                                          -np.ones(9)]) @ rotation.T))
+
+    def project(p):                                 # p = (S, θ): (u, v) of every point
+        r = rotation @ exp_rotation(p[3:])
+        q = (points - p[:3]) @ r
+        return np.column_stack([WIDTH / 2 - C * q[:, 0] / q[:, 2], HEIGHT / 2 - C * q[:, 1] / q[:, 2]])
+
+    p0, h = np.r_[centre, 0.0, 0.0, 0.0], np.r_[1e-4, 1e-4, 1e-4, 1e-8, 1e-8, 1e-8]
+    a = np.stack([(project(p0 + h[k] * np.eye(6)[k]) - project(p0 - h[k] * np.eye(6)[k])) / (2 * h[k])
+                  for k in range(6)], axis=-1)                                            # (9, 2, 6)
+    triple = np.array([0, 4, 7])
+    q3 = np.linalg.inv(sum(a[j].T @ a[j] for j in triple))                                # σ_uv = 1 px
+    others = np.setdiff1d(np.arange(9), triple)
+    expected = np.sqrt(np.median([2.0 + np.trace(a[i] @ q3 @ a[i].T) for i in others]))
+    uv = project(p0)
+    angle = rng.uniform(0, 2 * np.pi, 9)
+    uv[others] += factor * expected * np.column_stack([np.cos(angle), np.sin(angle)])[others]
+    ok, rms = frame.pose_accepted(rotation[None, None], centre[None, None], uv[None], np.ones((1, 9, 2)),
+                                  points[None], np.zeros((1, 9, 3, 3)), np.array([[C, WIDTH / 2, HEIGHT / 2]]),
+                                  0.0, np.tile(np.eye(2), (1, 9, 1, 1)), triple[None, None])
+    assert bool(ok[0, 0]) is accepted
+    assert rms[0, 0] == pytest.approx(np.sqrt(np.mean(np.sum((uv - project(p0)) ** 2, axis=1))), rel=1e-9)

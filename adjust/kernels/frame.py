@@ -128,27 +128,36 @@ class FrameSolution:
 #: first accepted one in the photo's order of triples (:func:`frame_initial_values`) whatever the chunks: a
 #: photo stops at the first chunk that holds one.
 TRIPLE_CHUNK = 2
+#: Check points a three-point pose must be judged on (n − 3) for the search to stop at it: with fewer, a wrong
+#: pose fits them within their noise too often (two points: found by tests/test_frame_stack.py's property
+#: test), and all C(n, 3) ≤ 10 triples are cheap; the consensus decides.
+MIN_CHECKS = 3
 
 
-def frame_initial_values(uv, uv_variance, landmarks, landmark_covariance, interior, curvature=0.0):
+def frame_initial_values(uv, uv_covariance, landmarks, landmark_covariance, interior, curvature=0.0):
     """(R₀ (B, 3, 3), S₀ (B, 3), source (B,)) of calibrated photos: the closed-form start of the single path
     and the stack alike.
 
     Grunert's resection of the triples of :func:`adjust.kernels.search.subsets`, the widest in the image first
-    (the area of the rays' triangle; ties in the order of subsets), stopping at the first pose that passes the
-    start rule of :mod:`adjust.kernels.acceptance` in two dimensions
-    (:func:`pose_accepted`); a photo none passes takes the better scored of Grunert's consensus of all the
-    triples and the DLT (:func:`~adjust.models.space_resection.calibrated_starts`).  ``uv_variance``
-    (B, n, 2) the variances of (u, v), ``landmark_covariance`` (B, n, 3, 3); source 1: three-point
+    (the area of the rays' triangle; ties in the order of subsets), stopping at the first triple with a pose
+    that passes the start rule of :mod:`adjust.kernels.acceptance` in two dimensions on the other points
+    (:func:`pose_accepted`) — of its passing poses the one of least rms error over all the points, whatever
+    the order of the quartic's roots (only with :data:`MIN_CHECKS` such points or more); a photo none passes takes the better scored of Grunert's consensus of all the
+    triples and the DLT (:func:`~adjust.models.space_resection.calibrated_starts`).  ``uv_covariance``
+    (B, n, 2, 2) each landmark's (u, v), ``landmark_covariance`` (B, n, 3, 3); source 1: three-point
     resection, 2: the DLT, 0: none (the row cannot be started).
     """
-    uv, uv_variance, landmarks, interior = (np.asarray(x, dtype=float) for x in (uv, uv_variance, landmarks, interior))
+    uv, uv_covariance, landmarks, interior = (np.asarray(x, dtype=float)
+                                              for x in (uv, uv_covariance, landmarks, interior))
+    uv_variance = np.einsum("bnii->bni", uv_covariance)
     count, n = landmarks.shape[:2]
     triples = np.asarray(subsets(n, 3), dtype=int).reshape(-1, 3)
     rays = unit_rays(uv, interior)
     rotation, centre, source = np.full((count, 3, 3), np.nan), np.full((count, 3), np.nan), np.zeros(count, dtype=int)
     order = triple_order(rays, triples)
     searching, first, chunk = np.arange(count), 0, TRIPLE_CHUNK
+    if n - 3 < MIN_CHECKS:
+        first = len(triples)                          # too few points to judge a pose by: the consensus
     while searching.size and first < len(triples):
         index = order[searching, first:first + chunk]                                   # (b, t, 3)
         first, chunk = first + chunk, 2 * chunk       # the photos still searching are few: larger chunks
@@ -158,10 +167,15 @@ def frame_initial_values(uv, uv_variance, landmarks, landmark_covariance, interi
                                                            rays[searching][pick_points, index].reshape(-1, 3, 3))
         rotations, centres, valid = (rotations.reshape(b, poses, 3, 3), centres.reshape(b, poses, 3),
                                      valid.reshape(b, poses))
-        ok = valid & pose_accepted(rotations, centres, uv[searching], uv_variance[searching], landmarks[searching],
-                                   landmark_covariance[searching], interior[searching], curvature)
-        found, pick = np.any(ok, axis=1), np.argmax(ok, axis=1)
-        rows, photo = searching[found], np.flatnonzero(found)
+        ok, rms = pose_accepted(rotations, centres, uv[searching], uv_variance[searching], landmarks[searching],
+                                landmark_covariance[searching], interior[searching], curvature,
+                                uv_covariance[searching], np.repeat(index, 4, axis=1))
+        ok = (valid & ok).reshape(b, -1, 4)
+        # the first triple with an accepted pose; of its accepted poses the one of least rms error
+        found, triple = np.any(ok, axis=(1, 2)), np.argmax(np.any(ok, axis=2), axis=1)
+        photo = np.arange(b)
+        pick = 4 * triple + np.argmin(np.where(ok[photo, triple], rms.reshape(b, -1, 4)[photo, triple], np.inf), axis=1)
+        rows, photo = searching[found], photo[found]
         rotation[rows], centre[rows], source[rows] = rotations[photo, pick[found]], centres[photo, pick[found]], 1
         searching = searching[~found]
     if searching.size:
@@ -178,14 +192,23 @@ def triple_order(rays, triples):
     return triples[np.argsort(-width, axis=1, kind="stable")]
 
 
-def pose_accepted(rotation, centre, uv, uv_variance, landmarks, landmark_covariance, interior, curvature=0.0):
-    """Whether poses pass the start rule: no landmark behind the camera and the median ‖(u, v) − (û, v̂)‖
-    within its expected size, √ of the median of σ_u² + σ_v² + tr(G_i Σ_i G_iᵀ) (the image noise and the map's
-    carried into the image: :func:`adjust.kernels.acceptance.accepts`, in two dimensions).
+def pose_accepted(rotation, centre, uv, uv_variance, landmarks, landmark_covariance, interior, curvature=0.0,
+                  uv_covariance=None, triples=None):
+    """Whether poses pass the start rule, and their rms image error over all the points.
+
+    The rule (:func:`adjust.kernels.acceptance.accepts`, in two dimensions): no landmark behind the camera and
+    the median ‖(u, v) − (û, v̂)‖ over the check points within its expected size, √ of their median of
+    σ_u² + σ_v² + tr(G_i Σ_i G_iᵀ) + tr(A_i Q₃ A_iᵀ): the image noise, the map's carried into the image, and
+    the pose's own uncertainty carried to the point (A_i = ∂(u_i, v_i)/∂(S, θ); Q₃ = (Σ_j A_jᵀ K_j A_j)⁻¹ over
+    the three points j the pose was computed from, K_j = (Σ_uv,j + G_j Σ_j G_jᵀ)⁻¹).  ``triples`` (B, P, 3)
+    names each pose's three points, which are then no check points (they fit it exactly and say nothing); a
+    pose whose Q₃ fails the singularity rule (:func:`adjust.engine.linalg.well_conditioned`, the stacks'
+    margin) is not accepted.  ``triples`` None: every point checks, with no pose term.
 
     P poses of each of B photos: rotation (B, P, 3, 3), centre (B, P, 3); the photos' uv (B, n, 2),
-    uv_variance (B, n, 2), landmarks (B, n, 3), landmark_covariance (B, n, 3, 3), interior (B, 3).  Returns
-    (B, P) bool.
+    uv_variance (B, n, 2), landmarks (B, n, 3), landmark_covariance (B, n, 3, 3), interior (B, 3),
+    uv_covariance (B, n, 2, 2) (needed with ``triples``).  Returns accepted (B, P) bool and rms (B, P)
+    (inf where not finite).
     """
     b, poses, n = rotation.shape[0], rotation.shape[1], landmarks.shape[1]
 
@@ -193,19 +216,36 @@ def pose_accepted(rotation, centre, uv, uv_variance, landmarks, landmark_covaria
         return np.repeat(x, poses, axis=0)
 
     r, c = rotation.reshape(-1, 3, 3), centre.reshape(-1, 3)
-    zero = np.zeros_like(r)
-    mapped = np.any(landmark_covariance != 0)       # the map's noise enters: G_i is needed
+    m = len(r)
+    axes, d_axes = rotation_vector_axes(np.where(np.isfinite(r), r, 0.0), np.zeros((m, 3)))
+    mapped = np.any(landmark_covariance != 0)                   # the map's noise enters through G_i
+    derivatives = mapped or triples is not None
     with np.errstate(all="ignore"):
-        terms = image_terms(np.where(np.isfinite(c), c, 0.0), (-r[..., 2], r[..., 0], r[..., 1]), (zero, zero, zero),
-                            spread(interior), np.zeros(len(r)), spread(landmarks), curvature, derivatives=mapped)
-        predicted = terms[0] if mapped else terms
-        error = finite_median(np.sqrt(np.sum((spread(uv) - predicted) ** 2, axis=2)))
+        terms = image_terms(np.where(np.isfinite(c), c, 0.0), axes, d_axes, spread(interior), np.zeros(m),
+                            spread(landmarks), curvature, derivatives=derivatives)
+        predicted = terms[0] if derivatives else terms
+        norm = np.sqrt(np.sum((spread(uv) - predicted) ** 2, axis=2))
         variance = spread(uv_variance).sum(axis=2)
         if mapped:
             variance = variance + np.einsum("bnij,bnjk,bnik->bn", terms[1], spread(landmark_covariance), terms[1])
-        expected = np.sqrt(finite_median(variance))
+        judged, usable = np.ones((m, n), dtype=bool), np.ones(m, dtype=bool)
+        if triples is not None:
+            three = np.asarray(triples).reshape(m, 3)
+            judged = ~np.any(np.arange(n) == three[..., None], axis=1)
+            design = np.concatenate([-terms[1], terms[2]], axis=-1)                       # (m, n, 2, 6)
+            g = terms[1]
+            k = _inverse2(spread(uv_covariance) + g @ spread(landmark_covariance) @ np.swapaxes(g, -1, -2))
+            rows = np.arange(m)[:, None]
+            own, own_k = design[rows, three].reshape(m, 6, 6), (k[rows, three] @ design[rows, three]).reshape(m, 6, 6)
+            q, _, condition = reduced_solution(own, own_k, np.zeros((m, 6)))
+            usable = well_conditioned(1.0 / condition, BATCH_MARGIN)
+            variance = variance + np.einsum("bnik,bkl,bnil->bn", design, q, design)
+        error = finite_median(np.where(judged, norm, np.nan))
+        expected = np.sqrt(finite_median(np.where(judged, variance, np.nan)))
         behind = np.sum(~(depths(r, c, spread(landmarks)) > 0), axis=1)
-    return accepts(behind, error, expected).reshape(b, poses) & np.all(np.isfinite(centre), axis=2)
+        rms = np.sqrt(np.mean(norm ** 2, axis=1))
+    accepted = (accepts(behind, error, expected) & usable).reshape(b, poses) & np.all(np.isfinite(centre), axis=2)
+    return accepted, np.where(np.isfinite(rms), rms, np.inf).reshape(b, poses)
 
 
 class FrameLinearization:

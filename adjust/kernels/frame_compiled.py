@@ -49,6 +49,7 @@ COMPILED_HOMES = {
     "_predicted": "adjust.kernels.frame:FrameLinearization.predicted",
     "_in_sigma": "adjust.kernels.gauss_newton:step_in_sigma",
     "_solve3": "numpy:linalg.solve",
+    "_equilibrated_inverse": "adjust.kernels.gauss_newton:reduced_solution",
     "_triad": "adjust.models.space_resection:triads",
     "_workspace": "adjust.kernels.frame:FrameLinearization",
     "_mul3": "numpy:matmul",
@@ -255,41 +256,70 @@ def _three_point_poses(points, rays, rotations, centres):
 
 
 @jit
-def _pose_accepted(rotation, centre, uv, uv_variance, points, point_covariance, c, u0, v0, curvature, mapped,
-                   errors, variances, work):
-    """The start rule of one pose (:func:`adjust.kernels.frame.pose_accepted`): none behind and the median
-    ‖(u, v) − (û, v̂)‖ within √ of the median of σ_u² + σ_v² + tr(G Σ Gᵀ)."""
+def _pose_accepted(rotation, centre, uv, uv_covariance, points, point_covariance, c, u0, v0, curvature, mapped,
+                   triple, limit, errors, variances, work, design):
+    """(accepted, rms) of one pose (:func:`adjust.kernels.frame.pose_accepted`): none behind and the median
+    ‖(u, v) − (û, v̂)‖ over the points not in ``triple`` (3,) within √ of their median of
+    σ_u² + σ_v² + tr(G Σ Gᵀ) + tr(A Q₃ Aᵀ), Q₃ the pose's covariance from its three points (its equilibrated
+    condition below ``limit``); the rms error over all the points (inf if not finite).  ``design`` (n, 2, 6)
+    is scratch."""
     n = points.shape[0]
-    axes, d_axes = np.empty((3, 3)), np.zeros((3, 3, 3))
-    for i in range(3):
-        axes[0, i], axes[1, i], axes[2, i] = -rotation[i, 2], rotation[i, 0], rotation[i, 1]
-    predicted, g, unused = np.empty(2), np.empty((2, 3)), np.empty((2, 3))
-    behind = 0
+    axes, d_axes, r, scratch = np.empty((3, 3)), np.empty((3, 3, 3)), np.empty((3, 3)), np.empty((3, 3))
+    _axes(rotation, np.zeros(3), r, axes, d_axes, scratch)
+    predicted, g, d_attitude = np.empty(2), np.empty((2, 3)), np.empty((2, 3))
+    normal, q, m6 = np.zeros((6, 6)), np.empty((6, 6)), np.empty((6, 6))
+    behind, total = 0, 0.0
     for i in range(n):
-        depth = _point_terms(points[i], centre, axes, d_axes, c, u0, v0, curvature, predicted, g, unused, mapped)
+        depth = _point_terms(points[i], centre, axes, d_axes, c, u0, v0, curvature, predicted, g, d_attitude, True)
         if not depth > 0:
             behind += 1
-        errors[i] = np.sqrt((uv[i, 0] - predicted[0]) ** 2 + (uv[i, 1] - predicted[1]) ** 2)
-        variances[i] = uv_variance[i, 0] + uv_variance[i, 1]
-        if mapped:
-            gs = g @ point_covariance[i]
-            variances[i] += np.sum(gs * g)
-    if behind:
-        return False
+        e2 = (uv[i, 0] - predicted[0]) ** 2 + (uv[i, 1] - predicted[1]) ** 2
+        total += e2
+        gs = g @ point_covariance[i]
+        mapped_i = gs @ g.T                                    # G Σ Gᵀ
+        for row in range(2):
+            for m in range(3):
+                design[i, row, m], design[i, row, 3 + m] = -g[row, m], d_attitude[row, m]
+        own = i == triple[0] or i == triple[1] or i == triple[2]
+        if own:                                                # a point the pose was computed from: in N₃
+            cm = uv_covariance[i] + mapped_i
+            det = cm[0, 0] * cm[1, 1] - cm[0, 1] * cm[1, 0]
+            k = np.array([[cm[1, 1], -cm[0, 1]], [-cm[1, 0], cm[0, 0]]]) / det
+            normal += design[i].T @ (k @ design[i])
+            errors[i] = variances[i] = np.nan
+            continue
+        errors[i] = np.sqrt(e2)
+        variances[i] = uv_covariance[i, 0, 0] + uv_covariance[i, 1, 1] + (mapped_i[0, 0] + mapped_i[1, 1] if mapped
+                                                                          else 0.0)
+    rms = np.sqrt(total / n)
+    rms = rms if np.isfinite(rms) else np.inf
+    if behind or not (np.isfinite(centre[0]) and np.isfinite(centre[1]) and np.isfinite(centre[2])):
+        return False, rms
+    condition = _equilibrated_inverse(normal, q, m6, np.empty((6, 6)), np.zeros((6, 6)), np.zeros((6, 6)),
+                                      np.empty(6))
+    if not condition < limit:
+        return False, rms
+    for i in range(n):                                         # the pose's uncertainty at each check point
+        if np.isnan(variances[i]):
+            continue
+        dq = design[i] @ q
+        variances[i] += np.sum(dq * design[i])
     error = finite_median_of(errors, n, work)
     expected = np.sqrt(finite_median_of(variances, n, work))
-    return error <= expected
+    return error <= expected, rms
 
 
 @jit
-def _initial_kernel(curvature, uv, uv_variance, points, point_covariance, interior, order, rotation, centre, found):
-    """The start of each photo: Grunert's poses of its triples in ``order`` (B, T, 3), the first that passes
-    the start rule (:func:`_pose_accepted`) into rotation, centre; ``found`` False where none does (or a
-    quartic takes numpy.roots' other path): the numpy start takes those rows."""
+def _initial_kernel(curvature, limit, uv, uv_covariance, points, point_covariance, interior, order, rotation, centre,
+                    found):
+    """The start of each photo: Grunert's poses of its triples in ``order`` (B, T, 3), of the first triple with
+    a pose that passes the start rule (:func:`_pose_accepted`) the passing one of least rms error, into
+    rotation, centre; ``found`` False where none does (or a quartic takes numpy.roots' other path): the numpy
+    start takes those rows."""
     count, n = points.shape[:2]
     rotations, centres = np.empty((4, 3, 3)), np.empty((4, 3))
     rays, tp, tr = np.empty((n, 3)), np.empty((3, 3)), np.empty((3, 3))
-    errors, variances, work = np.empty(n), np.empty(n), np.empty(n)
+    errors, variances, work, design = np.empty(n), np.empty(n), np.empty(n), np.empty((n, 2, 6))
     for b in range(count):
         c, u0, v0 = interior[b, 0], interior[b, 1], interior[b, 2]
         mapped = np.any(point_covariance[b] != 0)
@@ -305,24 +335,27 @@ def _initial_kernel(curvature, uv, uv_variance, points, point_covariance, interi
             valid, regular = _three_point_poses(tp, tr, rotations, centres)
             if not regular:
                 break                                  # numpy.roots' other path: the numpy start's
-            for root in range(4):
-                if valid[root] and _pose_accepted(rotations[root], centres[root], uv[b], uv_variance[b], points[b],
-                                                  point_covariance[b], c, u0, v0, curvature, mapped, errors,
-                                                  variances, work):
-                    rotation[b], centre[b], found[b] = rotations[root], centres[root], True
-                    break
+            best = np.inf
+            for root in range(4):                      # of the triple's passing poses, the least rms error
+                if not valid[root]:
+                    continue
+                ok, rms = _pose_accepted(rotations[root], centres[root], uv[b], uv_covariance[b], points[b],
+                                         point_covariance[b], c, u0, v0, curvature, mapped, order[b, t], limit,
+                                         errors, variances, work, design)
+                if ok and (not found[b] or rms < best):
+                    rotation[b], centre[b], found[b], best = rotations[root], centres[root], True, rms
             if found[b]:
                 break
 
 
-def frame_initial_values(uv, uv_variance, points, point_covariance, interior, order, curvature=0.0, threads=1):
+def frame_initial_values(uv, uv_covariance, points, point_covariance, interior, order, curvature=0.0, threads=1):
     """(R₀ (B, 3, 3), S₀ (B, 3), found (B,)) by the start rule of :func:`adjust.kernels.frame.frame_initial_values`
     over each photo's ``order`` of triples (B, T, 3); a row not found is left to the numpy start."""
     count = len(uv)
     rotation, centre = np.full((count, 3, 3), np.nan), np.full((count, 3), np.nan)
     found = np.zeros(count, dtype=np.bool_)
-    rows = [np.ascontiguousarray(a, dtype=float) for a in (uv, uv_variance, points, point_covariance, interior)]
-    run_parts(_initial_kernel, (float(curvature),),
+    rows = [np.ascontiguousarray(a, dtype=float) for a in (uv, uv_covariance, points, point_covariance, interior)]
+    run_parts(_initial_kernel, (float(curvature), BATCH_CONDITION_LIMIT),
               rows + [np.ascontiguousarray(order, dtype=np.int64), rotation, centre, found], threads)
     return rotation, centre, found
 
@@ -335,6 +368,29 @@ def _mul3(a, b, out):
     for i in range(3):
         for j in range(3):
             out[i, j] = a[i, 0] * b[0, j] + a[i, 1] * b[1, j] + a[i, 2] * b[2, j]
+
+
+@jit
+def _equilibrated_inverse(normal, out, scaled, inverse, chol, inv, scale):
+    """N⁻¹ (6 × 6) into ``out``, solved column-equilibrated (D = √diag N), and the 1-norm condition of the
+    equilibrated N (:func:`adjust.kernels.gauss_newton.reduced_solution`)."""
+    for p in range(6):
+        scale[p] = np.sqrt(normal[p, p])
+    for p in range(6):
+        for q in range(6):
+            scaled[p, q] = normal[p, q] / (scale[p] * scale[q])
+    spd_inverse_into(scaled, 6, chol, inv, inverse)
+    norm_n = norm_i = 0.0
+    for q in range(6):
+        col_n = col_i = 0.0
+        for p in range(6):
+            col_n += abs(scaled[p, q])
+            col_i += abs(inverse[p, q])
+        norm_n, norm_i = max(norm_n, col_n), max(norm_i, col_i)
+    for p in range(6):
+        for q in range(6):
+            out[p, q] = inverse[p, q] / (scale[p] * scale[q])
+    return norm_n * norm_i
 
 
 @jit
@@ -389,23 +445,7 @@ def _linearize(uv, uv_covariance, prior, point_covariance, interior, reference, 
     for p in range(6):
         for q in range(p):
             normal[q, p] = normal[p, q]
-    scale = w[20]
-    for p in range(6):
-        scale[p] = np.sqrt(normal[p, p])
-    for p in range(6):
-        for q in range(6):
-            scaled[p, q] = normal[p, q] / (scale[p] * scale[q])
-    spd_inverse_into(scaled, 6, chol, inv, inverse)
-    norm_n = norm_i = 0.0
-    for q in range(6):
-        col_n = col_i = 0.0
-        for p in range(6):
-            col_n += abs(scaled[p, q])
-            col_i += abs(inverse[p, q])
-        norm_n, norm_i = max(norm_n, col_n), max(norm_i, col_i)
-    for p in range(6):
-        for q in range(6):
-            q_core[p, q] = inverse[p, q] / (scale[p] * scale[q])
+    condition = _equilibrated_inverse(normal, q_core, scaled, inverse, chol, inv, w[20])
     kaq = w[21]
     for i in range(n):                                         # Z_i = K_i − K_i A_i Q A_iᵀ K_i
         for row in range(2):
@@ -420,7 +460,7 @@ def _linearize(uv, uv_covariance, prior, point_covariance, interior, reference, 
                 for q in range(6):
                     t += kaq[row, q] * k_design[i, col, q]
                 z[i, row, col] = k_matrix[i, row, col] - t
-    return norm_n * norm_i
+    return condition
 
 
 @jit

@@ -7,6 +7,7 @@ same order.
 
 from __future__ import annotations
 
+from functools import lru_cache
 from itertools import combinations
 from math import comb
 
@@ -18,12 +19,14 @@ __all__ = ["subsets", "MAX_SUBSETS"]
 MAX_SUBSETS = 300
 
 
+@lru_cache(maxsize=256)
 def subsets(n, k, limit=MAX_SUBSETS, seed=0):
-    """All k-subsets of range(n) if there are at most ``limit``, else a seeded sample."""
+    """All k-subsets of range(n) if there are at most ``limit``, else a seeded sample (a tuple of sorted
+    tuples, made once per arguments: the sample costs a millisecond)."""
     if comb(n, k) <= limit:
-        return list(combinations(range(n), k))
+        return tuple(combinations(range(n), k))
     rng = np.random.default_rng(seed)
     chosen = {tuple(range(k))}
     while len(chosen) < limit:
-        chosen.add(tuple(sorted(rng.choice(n, size=k, replace=False))))
-    return sorted(chosen)
+        chosen.add(tuple(int(i) for i in sorted(rng.choice(n, size=k, replace=False))))
+    return tuple(sorted(chosen))

@@ -34,6 +34,7 @@ from adjust.models.space_resection import best_pose, depths, dlt_frame, pose_sco
 from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto
 
 from adjust.engine.model import Identity, ObservationGroup, Selection
+from adjust.engine.covariance import is_diagonal
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, ParameterBlock
 from adjust.errors import SolveError
 from adjust.kernels.frame import frame_initial_values
@@ -42,7 +43,7 @@ from adjust.location.estimates import ParameterEstimate
 from adjust.location.initial import initial_station
 from adjust.output.files import wrapped_degrees
 
-__all__ = ["FrameStart", "START_SOURCES", "attitude_estimates", "point_covariance", "photo_curvature", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",
+__all__ = ["FrameStart", "START_SOURCES", "attitude_estimates", "point_covariance", "uv_blocks", "photo_curvature", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",
            "frame_parameters", "landmarks_behind", "behind_in_result", "require_in_front"]
 
 
@@ -102,6 +103,16 @@ def point_covariance(landmark):
     return out
 
 
+def uv_blocks(photo):
+    """The 2 × 2 covariance (n, 2, 2) of each landmark's (u, v) in a frame photo (the diagonal blocks of Σ_uv)."""
+    cov, n = photo.u_covariance, len(photo.landmarks)
+    if is_diagonal(cov):
+        out = np.zeros((n, 2, 2))
+        out[:, 0, 0], out[:, 1, 1] = cov[0::2], cov[1::2]
+        return out
+    return np.array([cov[2 * i:2 * i + 2, 2 * i:2 * i + 2] for i in range(n)])
+
+
 def _points(problem, photo):
     return np.array([[*problem.landmarks[k].xy, problem.landmarks[k].z] for k in photo.landmarks])
 
@@ -131,9 +142,8 @@ def closed_form_start(problem, photo):
     points, uv = _points(problem, photo), np.column_stack([photo.u, photo.v])
     if photo.focal is not None:
         interior = (photo.focal, photo.principal_point, photo.principal_point_v)
-        variances = np.asarray(photo.variances, dtype=float).reshape(1, -1, 2)
         covariances = np.array([[point_covariance(problem.landmarks[k]) for k in photo.landmarks]])
-        rotation, centre, source = frame_initial_values(uv[None], variances, points[None], covariances,
+        rotation, centre, source = frame_initial_values(uv[None], uv_blocks(photo)[None], points[None], covariances,
                                                         np.array([interior]), photo_curvature(photo))
         if source[0] == 0:
             raise SolveError(f"photo {photo.id!r}: no closed-form resection (its landmarks are collinear, or no "

@@ -29,7 +29,7 @@ from adjust.kernels.search import subsets
 from adjust.models.space_resection import unit_rays
 from adjust.kernels.initial import fit_cameras
 from adjust.engine.covariance import is_diagonal
-from adjust.location.frame_photos import START_SOURCES, point_covariance
+from adjust.location.frame_photos import START_SOURCES, point_covariance, uv_blocks
 from adjust.location.initial import initial_station, start_camera
 from adjust.models.photo1d import camera_faults
 from adjust.models.tilted import EARTH_CURVATURE
@@ -98,16 +98,19 @@ def frame_kernels(name=None, threads=1):
     announce_compilation("adjust.kernels.frame_compiled", "the numba kernels of the frame stack")
     from adjust.kernels import frame_compiled   # imports numba; compiles, or loads the cached kernels, on first use
 
-    def initial_values(uv, uv_variance, landmarks, landmark_covariance, interior, curvature):
+    def initial_values(uv, uv_covariance, landmarks, landmark_covariance, interior, curvature):
+        if uv.shape[1] - 3 < stack_frame.MIN_CHECKS:     # the consensus alone (the numpy rule's)
+            return stack_frame.frame_initial_values(uv, uv_covariance, landmarks, landmark_covariance, interior,
+                                                    curvature)
         order = stack_frame.triple_order(unit_rays(uv, interior), np.asarray(subsets(uv.shape[1], 3), dtype=int))
-        rotation, centre, found = frame_compiled.frame_initial_values(uv, uv_variance, landmarks,
+        rotation, centre, found = frame_compiled.frame_initial_values(uv, uv_covariance, landmarks,
                                                                       landmark_covariance, interior, order,
                                                                       curvature, threads)
         source = np.where(found, 1, 0)
         rest = np.flatnonzero(~found)
         if rest.size:
             rotation[rest], centre[rest], source[rest] = stack_frame.frame_initial_values(
-                uv[rest], uv_variance[rest], landmarks[rest], landmark_covariance[rest], interior[rest], curvature)
+                uv[rest], uv_covariance[rest], landmarks[rest], landmark_covariance[rest], interior[rest], curvature)
         return rotation, centre, source
 
     return initial_values, partial(frame_compiled.solve_frame_stack, threads=threads)
@@ -120,21 +123,15 @@ def pack_frame_stack(problems, curvature, engine=None, threads=1):
     count = len(problems)
     uv = np.array([np.column_stack([ph.u, ph.v]) for ph in photos]).reshape(count, -1, 2)
     n = uv.shape[1]
-    uv_covariance = np.zeros((count, n, 2, 2))
-    for row, ph in enumerate(photos):
-        cov = ph.u_covariance
-        if is_diagonal(cov):
-            uv_covariance[row, :, 0, 0], uv_covariance[row, :, 1, 1] = cov[0::2], cov[1::2]
-        else:
-            uv_covariance[row] = np.array([cov[2 * i:2 * i + 2, 2 * i:2 * i + 2] for i in range(n)])
+    uv_covariance = np.array([uv_blocks(ph) for ph in photos]).reshape(count, n, 2, 2)
     landmarks = np.array([[(*p.landmarks[k].xy, p.landmarks[k].z) for k in ph.landmarks]
                           for p, ph in zip(problems, photos)], dtype=float).reshape(count, n, 3)
     landmark_covariance = np.array([[point_covariance(p.landmarks[k]) for k in ph.landmarks]
                                     for p, ph in zip(problems, photos)]).reshape(count, n, 3, 3)
     interior = np.array([(ph.focal, ph.principal_point, ph.principal_point_v) for ph in photos], dtype=float)
     initial_values, _ = frame_kernels(engine, threads)
-    reference, centre, source = initial_values(uv, np.einsum("bnii->bni", uv_covariance), landmarks,
-                                               landmark_covariance, interior, curvature)
+    reference, centre, source = initial_values(uv, uv_covariance, landmarks, landmark_covariance, interior,
+                                               curvature)
     sources = [f"{START_SOURCES[code]} (photo {ph.id})" if code else None for code, ph in zip(source, photos)]
     stack = FrameStack(uv=uv, uv_covariance=uv_covariance, landmarks=landmarks,
                        landmark_covariance=landmark_covariance, interior=interior, reference=reference,
