@@ -192,6 +192,36 @@ def test_the_start_rule_is_the_median_error_against_its_expected_size(offset, ac
     assert not behind[0, 0]
 
 
+def problem_dict_of(problem):
+    """The problem-file mapping of a frame-photo problem made by from_dict here (held landmarks, σ 1 px)."""
+    photo = problem.photos[0]
+    return {"landmarks": [{"id": k, "xy": list(lm.xy), "z": lm.z, "fixed": True} for k, lm in problem.landmarks.items()],
+            "photos": [{"id": photo.id, "station": photo.station, "camera": "frame", "focal": photo.focal,
+                        "u0": photo.principal_point, "v0": photo.principal_point_v, "sigma": 1.0,
+                        "u": dict(zip(photo.landmarks, photo.u.tolist())),
+                        "v": dict(zip(photo.landmarks, photo.v.tolist()))}]}
+
+
+def test_every_batch_result_gives_the_centres_covariance(repo_root):
+    """centre_covariance: the stack's, the single path's (a photo whose u, v are correlated across landmarks
+    goes there) equal to its joint covariance of the station and its height, None without a height."""
+    problem = frame_problem(21, sigma_map=0.5)
+    n = len(problem.photos[0].landmarks)
+    cov = np.kron(np.eye(n), np.eye(2)) + 0.05 * (np.ones((2 * n, 2 * n)) - np.eye(2 * n))
+    from dataclasses import replace
+    correlated = replace(problem, photos=(replace(problem.photos[0], u_covariance=cov),))
+    stacked, single = adjust.solve_many([problem, correlated])
+    assert stacked.solved_by == "batch" and single.solved_by == "single"
+    assert stacked.centre_covariance.shape == single.centre_covariance.shape == (3, 3)
+    solution = adjust.solve(correlated)
+    names = ["station:s", "station:s:z"]
+    np.testing.assert_allclose(single.centre_covariance,
+                               np.block([[solution.adjustment.covariance(a, b) for b in names] for a in names]))
+    np.testing.assert_allclose(single.centre_covariance[:2, :2], single.covariance)
+    (plane,) = adjust.solve_many([adjust.load(repo_root / "examples" / "barcelona_port.toml")])
+    assert plane.centre_covariance is None
+
+
 def test_landmarks_on_one_line_give_no_pose_and_say_so():
     """Landmarks on one line in space leave the roll about it free: no closed-form start, a clear SolveError
     from both paths (the batch hands the row to the single path, which says why)."""
@@ -202,10 +232,15 @@ def test_landmarks_on_one_line_give_no_pose_and_say_so():
         "photos": [{"id": "f", "station": "s", "camera": "frame", "focal": 1500.0, "u0": 1000.0, "v0": 750.0,
                     "sigma": 1.0, "u": {k: 100.0 + 300 * i for i, k in enumerate(ids)},
                     "v": {k: 700.0 + 10 * i for i, k in enumerate(ids)}}]}, source="line.toml")
-    with pytest.raises(adjust.SolveError, match="collinear"):
+    with pytest.raises(adjust.SolveError, match="lie on one line in space.*no start helps"):
         adjust.solve(problem)
     (error,) = adjust.solve_many([problem], errors="return")
-    assert isinstance(error, adjust.SolveError) and "collinear" in str(error)
+    assert isinstance(error, adjust.SolveError) and "one line in space" in str(error)
+    with pytest.raises(adjust.SolveError, match=r"^problem 0 \(line\.toml\): photo 'f'"):
+        adjust.solve_many([problem])
+    untitled = adjust.from_dict({**problem_dict_of(problem), "title": "the ridge"})
+    with pytest.raises(adjust.SolveError, match=r"^problem 0 \(the ridge\): "):     # no file: named by its title
+        adjust.solve_many([untitled])
 
 
 @pytest.mark.parametrize("engine", ["compiled", "numpy"])

@@ -140,7 +140,7 @@ def solve_many(problems: Iterable[Problem], *, confidence: float = 0.95, errors:
             results[i] = SingleResult(solve(problems[i], confidence=confidence, **options))
         except SolveError as exc:
             if errors == "raise":
-                raise type(exc)(f"problem {i} ({problems[i].source}): {exc}") from None
+                raise type(exc)(f"problem {i} ({_named(problems[i])}): {exc}") from None
             results[i] = exc
     return results
 
@@ -187,6 +187,11 @@ def noisy_copies(problem, count, seed=0):
                        for photo, values in zip(problem.photos, u))
         copies.append(replace(problem, landmarks=landmarks, photos=photos))
     return copies
+
+
+def _named(problem):
+    """What names a problem in an error: its source (a file), else its title, else the default source."""
+    return problem.title if problem.source == "<problem>" and problem.title else problem.source
 
 
 class _Store:
@@ -317,6 +322,12 @@ class BatchResult(ABC):
     def station(self) -> StationEstimate:
         """The :class:`~adjust.location.solution.StationEstimate` (ellipses, pedal curve)."""
 
+    @property
+    def centre_covariance(self) -> NDArray[np.float64] | None:
+        """Σ (3, 3) of the camera centre (x, y, z), a priori [m²], for a station with a height (a frame
+        photo's); None for a station in the plane only."""
+        return None
+
     @abstractmethod
     def to_dict(self) -> dict[str, Any]:
         """The single path's JSON keys for the fields held (no tests, warnings, report)."""
@@ -367,6 +378,14 @@ class SingleResult(BatchResult):
 
     def station(self):
         return self.solution.stations[self.station_id]
+
+    @property
+    def centre_covariance(self):
+        result, name = self.solution.adjustment, f"station:{self.station_id}"
+        if result is None or f"{name}:z" not in result.adjustment.blocks:
+            return None
+        names = [name, f"{name}:z"]
+        return np.block([[result.covariance(a, b) for b in names] for a in names])
 
     def to_dict(self):
         full = self.solution.to_dict()

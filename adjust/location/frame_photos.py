@@ -43,7 +43,7 @@ from adjust.location.estimates import ParameterEstimate
 from adjust.location.initial import initial_station
 from adjust.output.files import wrapped_degrees
 
-__all__ = ["FrameStart", "START_SOURCES", "attitude_estimates", "point_covariance", "uv_blocks", "photo_curvature", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",
+__all__ = ["FrameStart", "START_SOURCES", "collinear", "attitude_estimates", "point_covariance", "uv_blocks", "photo_curvature", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",
            "frame_parameters", "landmarks_behind", "behind_in_result", "require_in_front"]
 
 
@@ -91,6 +91,16 @@ def initial_height_and_level(photo, points, heights, station_xy, c, station_z=No
     design = np.column_stack([np.ones_like(d), -c / d])
     (level, z), *_ = np.linalg.lstsq(design, rhs, rcond=None)
     return float(z), float(level)
+
+
+#: The second singular value of centred points, relative to the first, below which they lie on one line.
+LINE_TOLERANCE = 1e-9
+
+
+def collinear(points):
+    """Whether points (n, 3) lie on one line in space (or coincide): their spread has no second direction."""
+    sv = np.linalg.svd(np.asarray(points, dtype=float) - np.mean(points, axis=0), compute_uv=False)
+    return not sv[1] > LINE_TOLERANCE * sv[0]
 
 
 def point_covariance(landmark):
@@ -146,9 +156,12 @@ def closed_form_start(problem, photo):
         rotation, centre, source = frame_initial_values(uv[None], uv_blocks(photo)[None], points[None], covariances,
                                                         np.array([interior]), photo_curvature(photo))
         if source[0] == 0:
-            raise SolveError(f"photo {photo.id!r}: no closed-form resection (its landmarks are collinear, or no "
-                             f"three of them are seen along distinct rays); give the station's xy0 and z0 and the "
-                             f"photo's attitude0")
+            if collinear(points):
+                raise SolveError(f"photo {photo.id!r}: its landmarks ({', '.join(photo.landmarks)}) lie on one line "
+                                 f"in space, which leaves the camera's turn about that line free: no start helps; "
+                                 f"add a landmark off the line")
+            raise SolveError(f"photo {photo.id!r}: no closed-form resection (no three of its landmarks are seen "
+                             f"along distinct rays); give the station's xy0 and z0 and the photo's attitude0")
         return FrameStart(rotation[0], centre[0], interior, f"{START_SOURCES[source[0]]} (photo {photo.id})")
     candidates = []
     dlt = dlt_frame(points, uv)
