@@ -193,12 +193,17 @@ def test_linearisation_step_cost_and_prediction_equal_the_numpy_stacks():
 def test_the_compiled_start_and_solve_equal_the_numpy_ones():
     s = _stack(count=16, seed=40)
     order = frame.triple_order(unit_rays(s.uv, s.interior), np.asarray(subsets(8, 3)))
-    rotation, centre, found = frame_compiled.frame_initial_values(s.uv, s.uv_covariance, s.landmarks,
-                                                                  s.landmark_covariance, s.interior, order,
-                                                                  s.curvature)
+    rotation, centre, found = (np.full((16, 3, 3), np.nan), np.full((16, 3), np.nan), np.zeros(16, dtype=bool))
+    frame_compiled._initial_kernel(s.curvature, frame_compiled.BATCH_CONDITION_LIMIT, s.uv, s.uv_covariance,
+                                   s.landmarks, s.landmark_covariance, s.interior, order, rotation, centre, found)
     r_home, c_home, source = frame.frame_initial_values(s.uv, s.uv_covariance, s.landmarks, s.landmark_covariance,
                                                         s.interior, s.curvature)
     assert found.sum() >= 14 and np.all(source[found] == 1)
+    # the whole start, the rows the kernel leaves finished by the numpy rule, is the numpy rule's
+    r_all, c_all, s_all = frame_compiled.frame_initial_values(s.uv, s.uv_covariance, s.landmarks,
+                                                              s.landmark_covariance, s.interior, s.curvature)
+    np.testing.assert_array_equal(s_all, source)
+    np.testing.assert_allclose(c_all, c_home, rtol=0, atol=1e-8)
     np.testing.assert_allclose(centre[found], c_home[found], rtol=0, atol=1e-8)
     np.testing.assert_allclose(rotation[found], r_home[found], rtol=0, atol=1e-12)
     mine, home = frame_compiled.solve_frame_stack(s), frame.solve_frame_stack(s)

@@ -19,7 +19,7 @@ from adjust.engine.threads import blas_threads
 from adjust.errors import SingularConfigurationError
 
 __all__ = ["NormalEquations", "CONDITION_LIMIT", "well_conditioned", "WEAKEST_SHARE", "INVERSE_FACTOR_ORDER", "column_norms",
-           "weakest_labels", "singular_error", "diagnose", "spd_inverse"]
+           "weakest_labels", "singular_error", "diagnose", "spd_inverse", "inverse_2x2"]
 
 #: Largest condition number of the equilibrated normal matrix that we accept.
 #: At κ ≈ 1e12 a solution in double precision keeps only ~4 significant digits
@@ -185,6 +185,14 @@ class NormalEquations:
         if not step.size:
             return 0.0
         return float(np.max(np.abs(step) / np.sqrt(np.diag(self._inverse))))
+
+
+def inverse_2x2(matrix):
+    """Inverses of 2 × 2 matrices (..., 2, 2) by the adjugate: adj(M)/det M (inf/NaN where det M = 0)."""
+    m = matrix
+    det = m[..., 0, 0] * m[..., 1, 1] - m[..., 0, 1] * m[..., 1, 0]
+    adjugate = np.stack([np.stack([m[..., 1, 1], -m[..., 0, 1]], -1), np.stack([-m[..., 1, 0], m[..., 0, 0]], -1)], -2)
+    return adjugate / det[..., None, None]
 
 
 def spd_inverse(matrix):

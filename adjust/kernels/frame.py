@@ -40,27 +40,15 @@ import numpy as np
 
 from adjust.engine import termination
 from adjust.kernels.acceptance import accepts, finite_median
-from adjust.engine.linalg import well_conditioned
-from adjust.kernels.gauss_newton import BATCH_MARGIN, iterate, reduced_solution
+from adjust.engine.linalg import inverse_2x2, well_conditioned
+from adjust.kernels.gauss_newton import BATCH_MARGIN, iterate, reduced_solution, take_rows
 from adjust.kernels.search import subsets
-from adjust.models.rotation import exp_rotation, rotation_vector_axes
+from adjust.models.rotation import exp_rotation, rotation_axes, rotation_vector_axes
 from adjust.models.space_resection import calibrated_starts, depths, three_point_pose_stack, unit_rays
 from adjust.models.tilted import image_terms
 
 __all__ = ["FrameStack", "FrameSolution", "frame_initial_values", "pose_accepted", "solve_frame_stack", "TRIPLE_CHUNK",
            "FrameModel", "FrameLinearization", "triple_order"]
-
-
-def _take(array, idx):
-    """The rows ``idx`` of ``array`` (all of them, without a copy, for None)."""
-    return array if idx is None else array[idx]
-
-
-def _inverse2(m):
-    """Inverses of 2 × 2 matrices (..., 2, 2) by the adjugate."""
-    det = m[..., 0, 0] * m[..., 1, 1] - m[..., 0, 1] * m[..., 1, 0]
-    adjugate = np.stack([np.stack([m[..., 1, 1], -m[..., 0, 1]], -1), np.stack([-m[..., 1, 0], m[..., 0, 0]], -1)], -2)
-    return adjugate / det[..., None, None]
 
 
 @dataclass
@@ -88,7 +76,7 @@ class FrameStack:
     @cached_property
     def uv_weight(self):
         """(B, n, 2, 2) Σ_uv,i⁻¹."""
-        return _inverse2(self.uv_covariance)
+        return inverse_2x2(self.uv_covariance)
 
     @cached_property
     def landmark_weight(self):
@@ -234,7 +222,7 @@ def pose_accepted(rotation, centre, uv, uv_variance, landmarks, landmark_covaria
             judged = ~np.any(np.arange(n) == three[..., None], axis=1)
             design = np.concatenate([-terms[1], terms[2]], axis=-1)                       # (m, n, 2, 6)
             g = terms[1]
-            k = _inverse2(spread(uv_covariance) + g @ spread(landmark_covariance) @ np.swapaxes(g, -1, -2))
+            k = inverse_2x2(spread(uv_covariance) + g @ spread(landmark_covariance) @ np.swapaxes(g, -1, -2))
             rows = np.arange(m)[:, None]
             own, own_k = design[rows, three].reshape(m, 6, 6), (k[rows, three] @ design[rows, three]).reshape(m, 6, 6)
             q, _, condition = reduced_solution(own, own_k, np.zeros((m, 6)))
@@ -254,15 +242,15 @@ class FrameLinearization:
     def __init__(self, s, idx, core, landmarks):
         self.s, self.idx = s, idx
         b, n = landmarks.shape[:2]
-        axes, d_axes = rotation_vector_axes(_take(s.reference, idx), core[:, 3:])
-        uv, g, d_attitude, _, _ = image_terms(core[:, :3], axes, d_axes, _take(s.interior, idx), np.zeros(b),
+        axes, d_axes = rotation_vector_axes(take_rows(s.reference, idx), core[:, 3:])
+        uv, g, d_attitude, _, _ = image_terms(core[:, :3], axes, d_axes, take_rows(s.interior, idx), np.zeros(b),
                                               landmarks, s.curvature)
         design = np.concatenate([-g, d_attitude], axis=-1)                            # (b, n, 2, 6)
-        self.e_uv = _take(s.uv, idx) - uv
-        self.e_l = _take(s.landmarks, idx) - landmarks
-        cov = _take(s.landmark_covariance, idx)
+        self.e_uv = take_rows(s.uv, idx) - uv
+        self.e_l = take_rows(s.landmarks, idx) - landmarks
+        cov = take_rows(s.landmark_covariance, idx)
         sigma_gt = cov @ np.swapaxes(g, -1, -2)                                        # Σ_i G_iᵀ (b, n, 3, 2)
-        k_matrix = _inverse2(_take(s.uv_covariance, idx) + g @ sigma_gt)
+        k_matrix = inverse_2x2(take_rows(s.uv_covariance, idx) + g @ sigma_gt)
         reduced = self.e_uv - (g @ self.e_l[..., None])[..., 0]
         k_design = k_matrix @ design
         self.k_reduced = (k_matrix @ reduced[..., None])[..., 0]                       # (b, n, 2)
@@ -293,8 +281,8 @@ class FrameLinearization:
 
 def _weighted_norm(s, idx, e_uv, e_l):
     """Σ e_iᵀ Σ_uv,i⁻¹ e_i + Σ ε_iᵀ Σ_i⁺ ε_i of the problems ``idx`` (held coordinates weigh nothing)."""
-    image = np.einsum("bni,bnij,bnj->b", e_uv, _take(s.uv_weight, idx), e_uv)
-    return image + np.einsum("bni,bnij,bnj->b", e_l, _take(s.landmark_weight, idx), e_l)
+    image = np.einsum("bni,bnij,bnj->b", e_uv, take_rows(s.uv_weight, idx), e_uv)
+    return image + np.einsum("bni,bnij,bnj->b", e_l, take_rows(s.landmark_weight, idx), e_l)
 
 
 class FrameModel:
@@ -305,12 +293,10 @@ class FrameModel:
 
     def cost(self, idx, core, landmarks):
         s = self.s
-        rotation = _take(s.reference, idx) @ exp_rotation(core[:, 3:])
-        axes = (-rotation[..., 2], rotation[..., 0], rotation[..., 1])
-        zero = np.zeros((len(core), 3, 3))
-        uv = image_terms(core[:, :3], axes, (zero, zero, zero), _take(s.interior, idx), np.zeros(len(core)),
-                         landmarks, s.curvature, derivatives=False)
-        return _weighted_norm(s, idx, _take(s.uv, idx) - uv, _take(s.landmarks, idx) - landmarks)
+        axes = rotation_axes(take_rows(s.reference, idx) @ exp_rotation(core[:, 3:]))
+        uv = image_terms(core[:, :3], axes, None, take_rows(s.interior, idx), np.zeros(len(core)), landmarks,
+                         s.curvature, derivatives=False)
+        return _weighted_norm(s, idx, take_rows(s.uv, idx) - uv, take_rows(s.landmarks, idx) - landmarks)
 
     def linearize(self, idx, core, landmarks):
         return FrameLinearization(self.s, idx, core, landmarks)

@@ -27,7 +27,10 @@ import numpy as np
 from adjust.engine import termination
 from adjust.kernels.compiled import (at_cost_floor, finite_median_of, jit, relaxation, run_parts, spd_inverse_into,
                                      step_accepted, termination_status)
+from adjust.kernels import frame
 from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT
+from adjust.kernels.search import subsets
+from adjust.models.space_resection import unit_rays
 from adjust.models.resection import NEGLIGIBLE
 from adjust.models.rotation import SMALL_ANGLE
 from adjust.models.space_resection import POLISH_STEPS
@@ -348,16 +351,29 @@ def _initial_kernel(curvature, limit, uv, uv_covariance, points, point_covarianc
                 break
 
 
-def frame_initial_values(uv, uv_covariance, points, point_covariance, interior, order, curvature=0.0, threads=1):
-    """(R₀ (B, 3, 3), S₀ (B, 3), found (B,)) by the start rule of :func:`adjust.kernels.frame.frame_initial_values`
-    over each photo's ``order`` of triples (B, T, 3); a row not found is left to the numpy start."""
-    count = len(uv)
+def frame_initial_values(uv, uv_covariance, points, point_covariance, interior, curvature=0.0, threads=1):
+    """:func:`adjust.kernels.frame.frame_initial_values`, compiled: (R₀ (B, 3, 3), S₀ (B, 3), source (B,)).
+
+    The search over each photo's triples (:func:`adjust.kernels.frame.triple_order`) runs here; a photo it
+    does not start (no pose passes, fewer than :data:`~adjust.kernels.frame.MIN_CHECKS` check points, or a
+    quartic on numpy.roots' other path) is started by the numpy rule itself.
+    """
+    count, n = np.shape(points)[:2]
     rotation, centre = np.full((count, 3, 3), np.nan), np.full((count, 3), np.nan)
     found = np.zeros(count, dtype=np.bool_)
-    rows = [np.ascontiguousarray(a, dtype=float) for a in (uv, uv_covariance, points, point_covariance, interior)]
-    run_parts(_initial_kernel, (float(curvature), BATCH_CONDITION_LIMIT),
-              rows + [np.ascontiguousarray(order, dtype=np.int64), rotation, centre, found], threads)
-    return rotation, centre, found
+    if n - 3 >= frame.MIN_CHECKS:
+        order = frame.triple_order(unit_rays(np.asarray(uv, dtype=float), np.asarray(interior, dtype=float)),
+                                   np.asarray(subsets(n, 3), dtype=int))
+        rows = [np.ascontiguousarray(a, dtype=float) for a in (uv, uv_covariance, points, point_covariance, interior)]
+        run_parts(_initial_kernel, (float(curvature), BATCH_CONDITION_LIMIT),
+                  rows + [np.ascontiguousarray(order, dtype=np.int64), rotation, centre, found], threads)
+    source = np.where(found, 1, 0)
+    rest = np.flatnonzero(~found)
+    if rest.size:
+        rotation[rest], centre[rest], source[rest] = frame.frame_initial_values(
+            *(np.asarray(a, dtype=float)[rest] for a in (uv, uv_covariance, points, point_covariance, interior)),
+            curvature)
+    return rotation, centre, source
 
 
 # --------------------------------------------------------------------------- Gauss-Newton

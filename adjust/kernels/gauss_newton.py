@@ -50,12 +50,12 @@ from functools import cached_property
 import numpy as np
 
 from adjust.engine import termination
-from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse, well_conditioned
+from adjust.engine.linalg import CONDITION_LIMIT, inverse_2x2, spd_inverse, well_conditioned
 from adjust.models.photo1d import image_coordinates, jacobian_terms
 
 __all__ = ["PhotoStack", "StackSolution", "solve_stack", "BATCH_MARGIN", "BATCH_CONDITION_LIMIT", "iterate",
            "reduced_solution", "step_in_sigma",
-           "HorizontalModel", "HorizontalLinearization", "weighted_norm"]
+           "HorizontalModel", "HorizontalLinearization", "weighted_norm", "take_rows"]
 
 #: The stacks accept a condition of the reduced normal matrix up to CONDITION_LIMIT / BATCH_MARGIN and leave
 #: the borderline cases to the single-problem path (see the module docstring): the margin of
@@ -97,12 +97,8 @@ class PhotoStack:
     @cached_property
     def landmark_weight(self):
         """(B, n, 2, 2) Σ_i⁻¹ = adj(Σ_i)/det Σ_i; zero for a fixed landmark (Σ_i = 0)."""
-        cov = self.landmark_covariance
-        det = cov[..., 0, 0] * cov[..., 1, 1] - cov[..., 0, 1] * cov[..., 1, 0]
         with np.errstate(all="ignore"):
-            adjugate = np.stack([np.stack([cov[..., 1, 1], -cov[..., 0, 1]], -1),
-                                 np.stack([-cov[..., 1, 0], cov[..., 0, 0]], -1)], -2)
-            return np.where(self.stochastic[..., None, None], adjugate / det[..., None, None], 0.0)
+            return np.where(self.stochastic[..., None, None], inverse_2x2(self.landmark_covariance), 0.0)
 
     @property
     def n_core(self):
@@ -135,7 +131,7 @@ class StackSolution:
     condition: np.ndarray               # (B,) 1-norm condition of the equilibrated reduced N
 
 
-def _take(array, idx):
+def take_rows(array, idx):
     """The rows ``idx`` of ``array`` (all of them, without a copy, for None)."""
     return array if idx is None else array[idx]
 
@@ -256,12 +252,12 @@ class HorizontalLinearization:
         if s.interior_free:
             columns += [tangent, np.ones_like(tangent)]
         design = np.stack(columns, axis=-1)                                               # (b, n, k)
-        e_u = _take(s.u, idx) - (interior[:, 1:2] + interior[:, 0:1] * tangent)
-        e_l = _take(s.landmarks, idx) - landmarks
-        cov = _take(s.landmark_covariance, idx)
+        e_u = take_rows(s.u, idx) - (interior[:, 1:2] + interior[:, 0:1] * tangent)
+        e_l = take_rows(s.landmarks, idx) - landmarks
+        cov = take_rows(s.landmark_covariance, idx)
         sgx = cov[..., 0, 0] * gx + cov[..., 0, 1] * gy                                   # Σ_i g_i
         sgy = cov[..., 1, 0] * gx + cov[..., 1, 1] * gy
-        c_matrix = _take(s.u_covariance, idx).copy()          # a copy: the diagonal is added to
+        c_matrix = take_rows(s.u_covariance, idx).copy()          # a copy: the diagonal is added to
         diagonal = np.arange(gx.shape[1])
         c_matrix[:, diagonal, diagonal] += gx * sgx + gy * sgy
         reduced = e_u - (gx * e_l[..., 0] + gy * e_l[..., 1])
@@ -282,7 +278,7 @@ class HorizontalLinearization:
         misfit = self.k_reduced - np.einsum("bnk,bk->bn", self.k_design, step)        # K (y − A δp)
         d_landmarks = self.e_l + self.sigma_g * misfit[..., None]
         sigma_core = np.sqrt(np.einsum("bii->bi", self.q_core))
-        landmark_sd = np.sqrt(np.einsum("bnii->bni", _take(self.s.landmark_covariance, self.idx))
+        landmark_sd = np.sqrt(np.einsum("bnii->bni", take_rows(self.s.landmark_covariance, self.idx))
                               - self.z_diag[..., None] * self.sigma_g ** 2)
         return step, d_landmarks, sigma_core, landmark_sd
 
@@ -301,7 +297,7 @@ class HorizontalModel:
 
     def unpack(self, idx, core):
         """(station, κ, interior) of the core unknowns of the problems ``idx``."""
-        interior = core[:, 3:5] if self.s.interior_free else _take(self.s.interior, idx)
+        interior = core[:, 3:5] if self.s.interior_free else take_rows(self.s.interior, idx)
         return core[:, :2], core[:, 2], interior
 
     def cost(self, idx, core, landmarks):
@@ -313,16 +309,16 @@ class HorizontalModel:
 
 def _cost(s, idx, station, kappa, interior, landmarks):
     """χ² = e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i of the problems ``idx`` (no Jacobian)."""
-    e_u = _take(s.u, idx) - image_coordinates(station, kappa, interior[:, 0], interior[:, 1], landmarks)
-    return weighted_norm(s, idx, e_u, _take(s.landmarks, idx) - landmarks)
+    e_u = take_rows(s.u, idx) - image_coordinates(station, kappa, interior[:, 0], interior[:, 1], landmarks)
+    return weighted_norm(s, idx, e_u, take_rows(s.landmarks, idx) - landmarks)
 
 
 def weighted_norm(s, idx, e_u, e_l):
     """e_uᵀ Σ_u⁻¹ e_u + Σ e_iᵀ Σ_i⁻¹ e_i of the problems ``idx`` (fixed landmarks weigh nothing)."""
-    w = _take(s.landmark_weight, idx)
+    w = take_rows(s.landmark_weight, idx)
     ex, ey = e_l[..., 0], e_l[..., 1]
     prior = (w[..., 0, 0] * ex * ex + (w[..., 0, 1] + w[..., 1, 0]) * ex * ey + w[..., 1, 1] * ey * ey).sum(axis=1)
-    return ((_take(s.u_weight, idx) @ e_u[..., None])[..., 0] * e_u).sum(axis=1) + prior
+    return ((take_rows(s.u_weight, idx) @ e_u[..., None])[..., 0] * e_u).sum(axis=1) + prior
 
 
 def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL, ftol=termination.FTOL):

@@ -25,8 +25,6 @@ from adjust.kernels import initial as stack_initial
 from adjust.kernels.gauss_newton import PhotoStack
 from adjust.kernels import frame as stack_frame
 from adjust.kernels.frame import FrameStack
-from adjust.kernels.search import subsets
-from adjust.models.space_resection import unit_rays
 from adjust.kernels.initial import fit_cameras
 from adjust.engine.covariance import is_diagonal
 from adjust.location.frame_photos import START_SOURCES, point_covariance, uv_blocks
@@ -91,29 +89,14 @@ def frame_shape(problem):
 
 def frame_kernels(name=None, threads=1):
     """(initial_values, solve_frame_stack) of the engine ``name`` for frame stacks: the compiled
-    (:mod:`adjust.kernels.frame_compiled`, its start's rows not found finished by the numpy rule) or the numpy
-    one (:mod:`adjust.kernels.frame`); arguments as :func:`kernel_engine`'s (validated there)."""
+    (:mod:`adjust.kernels.frame_compiled`) or the numpy one (:mod:`adjust.kernels.frame`); arguments as
+    :func:`kernel_engine`'s (validated there)."""
     if engine_name(name, threads) != "compiled":
         return stack_frame.frame_initial_values, stack_frame.solve_frame_stack
     announce_compilation("adjust.kernels.frame_compiled", "the numba kernels of the frame stack")
     from adjust.kernels import frame_compiled   # imports numba; compiles, or loads the cached kernels, on first use
-
-    def initial_values(uv, uv_covariance, landmarks, landmark_covariance, interior, curvature):
-        if uv.shape[1] - 3 < stack_frame.MIN_CHECKS:     # the consensus alone (the numpy rule's)
-            return stack_frame.frame_initial_values(uv, uv_covariance, landmarks, landmark_covariance, interior,
-                                                    curvature)
-        order = stack_frame.triple_order(unit_rays(uv, interior), np.asarray(subsets(uv.shape[1], 3), dtype=int))
-        rotation, centre, found = frame_compiled.frame_initial_values(uv, uv_covariance, landmarks,
-                                                                      landmark_covariance, interior, order,
-                                                                      curvature, threads)
-        source = np.where(found, 1, 0)
-        rest = np.flatnonzero(~found)
-        if rest.size:
-            rotation[rest], centre[rest], source[rest] = stack_frame.frame_initial_values(
-                uv[rest], uv_covariance[rest], landmarks[rest], landmark_covariance[rest], interior[rest], curvature)
-        return rotation, centre, source
-
-    return initial_values, partial(frame_compiled.solve_frame_stack, threads=threads)
+    return (partial(frame_compiled.frame_initial_values, threads=threads),
+            partial(frame_compiled.solve_frame_stack, threads=threads))
 
 
 def pack_frame_stack(problems, curvature, engine=None, threads=1):

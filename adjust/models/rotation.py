@@ -31,7 +31,7 @@ from .collinearity import rotation as omega_phi_kappa_rotation
 from .collinearity import rotation_derivatives as omega_phi_kappa_derivatives
 
 __all__ = ["ATTITUDES", "ANGLE_LABELS", "camera_axes", "skew", "exp_rotation", "right_jacobian",
-           "rotation_vector_axes", "attitude_rotation",
+           "rotation_axes", "rotation_vector_axes", "attitude_rotation",
            "attitude_angles", "angle_jacobian"]
 
 #: The attitude conventions a frame photo reports its rotation in (the names of the problem file).
@@ -103,6 +103,11 @@ def right_jacobian(theta):
     return np.eye(3) - a * k + b * (k @ k)
 
 
+def rotation_axes(rotation):
+    """(f, r, w), each (..., 3), of rotations R (..., 3, 3) = (r w −f)."""
+    return -rotation[..., :, 2], rotation[..., :, 0], rotation[..., :, 1]
+
+
 def rotation_vector_axes(reference, theta):
     """(f, r, w) of R = R₀ exp([θ]×) and their derivatives ∂/∂θ_k, over stacks: R₀ (..., 3, 3), θ (..., 3).
 
@@ -112,8 +117,7 @@ def rotation_vector_axes(reference, theta):
     rotation = reference @ exp_rotation(theta)
     jr = right_jacobian(theta)
     d = rotation[..., None, :, :] @ skew(np.swapaxes(jr, -1, -2))          # (..., k, row, column)
-    return ((-rotation[..., :, 2], rotation[..., :, 0], rotation[..., :, 1]),
-            (-d[..., :, :, 2], d[..., :, :, 0], d[..., :, :, 1]))
+    return rotation_axes(rotation), rotation_axes(d)
 
 
 def _heading_pitch_roll_rotation(angles):

@@ -106,9 +106,9 @@ def image_terms(centre, axes, d_axes, interior, k1, points, curvature, derivativ
     -------
     uv : (B, n, 2);  d_point : (B, n, 2, 3) ∂(u, v)/∂L (through Δ_xy also by −κ d²; ∂/∂S = −∂/∂L);
     d_attitude : (B, n, 2, 3);  d_interior : (B, n, 2, 3);  d_k1 : (B, n, 2).
-    With ``derivatives`` False: uv alone (``d_axes`` unused).
+    With ``derivatives`` False: uv alone (``d_axes`` unused: may be None).
     """
-    (f, r, w), (df, dr, dw) = axes, d_axes
+    f, r, w = axes
     delta = points - centre[:, None, :]
     delta[..., 2] -= curvature * (delta[..., 0] ** 2 + delta[..., 1] ** 2)   # the Earth's curve, refracted
     c, u0, v0 = interior[:, 0:1], interior[:, 1:2], interior[:, 2:3]
@@ -120,6 +120,7 @@ def image_terms(centre, axes, d_axes, interior, k1, points, curvature, derivativ
     uv = np.stack([u0 + c * s * g, v0 + c * t * g], axis=-1)
     if not derivatives:
         return uv
+    df, dr, dw = d_axes
     # chain: (u, v) ← (s, t) ← (a, b, e) ← Δ and the axes
     du_ds, du_dt = c * (g + 2 * k1 * s * s), c * 2 * k1 * s * t
     dv_ds, dv_dt = du_dt, c * (g + 2 * k1 * t * t)
