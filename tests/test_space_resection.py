@@ -69,9 +69,12 @@ def test_the_stack_of_triples_solves_each_as_if_alone():
     line = stacks[0][0][0] + np.outer([0.0, 1.0, 2.5], [10.0, 20.0, 5.0])
     stacks.insert(1, (line, stacks[0][1]))
     stacks.insert(3, (stacks[2][0], np.repeat(stacks[2][1][:1], 3, axis=0)))
+    stacks.insert(5, (np.repeat(stacks[4][0][:1], 3, axis=0), stacks[4][1]))    # three coincident points
     rotations, centres, valid = three_point_pose_stack(np.array([p for p, _ in stacks]),
                                                        np.array([r for _, r in stacks]))
-    assert not valid[1].any() and not valid[3].any()
+    with np.errstate(all="raise"):                         # no 0/0 on the way, either
+        three_point_pose_stack(np.array([p for p, _ in stacks]), np.array([r for _, r in stacks]))
+    assert not valid[1].any() and not valid[3].any() and not valid[5].any()
     for t, (points, rays) in enumerate(stacks):
         alone = three_point_poses(points, rays)
         assert valid[t].sum() == len(alone)

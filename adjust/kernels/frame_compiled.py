@@ -202,7 +202,7 @@ def _three_point_poses(points, rays, rotations, centres):
     b2 = np.sum((p[0] - p[2]) ** 2)
     c2 = np.sum((p[0] - p[1]) ** 2)
     ca, cb, cg = np.sum(j[1] * j[2]), np.sum(j[0] * j[2]), np.sum(j[0] * j[1])
-    if (min(a2, b2, c2) < NEGLIGIBLE * max(a2, b2, c2)
+    if (min(a2, b2, c2) < NEGLIGIBLE * max(a2, b2, c2) or not max(a2, b2, c2) > 0
             or max(abs(ca), abs(cb), abs(cg)) > 1 - NEGLIGIBLE):
         return valid, True
     e, f = (a2 - c2) / b2, (a2 + c2) / b2

@@ -216,8 +216,8 @@ def three_point_pose_stack(points, rays):
     ca, cb, cg = (np.sum(j[:, 1] * j[:, 2], axis=1), np.sum(j[:, 0] * j[:, 2], axis=1),
                   np.sum(j[:, 0] * j[:, 1], axis=1))
     sides, cosines = np.column_stack([a2, b2, c2]), np.column_stack([ca, cb, cg])
-    usable = ((sides.min(axis=1) >= NEGLIGIBLE * sides.max(axis=1))
-              & (np.abs(cosines).max(axis=1) <= 1 - NEGLIGIBLE))
+    usable = ((sides.min(axis=1) >= NEGLIGIBLE * sides.max(axis=1)) & (sides.max(axis=1) > 0)
+              & (np.abs(cosines).max(axis=1) <= 1 - NEGLIGIBLE))          # coincident points: no triangle
     b2 = np.where(usable, b2, 1.0)
     # s₂ = u s₁, s₃ = v s₁ (s_i the distances to the points); the quartic in v (Haralick et al. 1994, eq. 9)
     e, f = (a2 - c2) / b2, (a2 + c2) / b2
