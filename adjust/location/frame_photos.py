@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from adjust.models import fit_camera, fit_orientation
+from adjust.models import fit_camera
 from adjust.models.rotation import ANGLE_LABELS, angle_jacobian, attitude_angles, attitude_rotation, exp_rotation
 from adjust.models.space_resection import best_pose, depths, dlt_frame, pose_score
 from adjust.models.tilted import EARTH_CURVATURE, TiltedPhoto
@@ -41,7 +41,6 @@ from adjust.kernels.frame import frame_initial_values
 from adjust.kernels.search import subsets
 from adjust.location.estimates import ParameterEstimate
 from adjust.location.initial import initial_station
-from adjust.output.files import wrapped_degrees
 
 __all__ = ["FrameStart", "START_SOURCES", "collinear", "attitude_estimates", "point_covariance", "uv_blocks", "photo_curvature", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",
            "frame_parameters", "landmarks_behind", "behind_in_result", "require_in_front"]
