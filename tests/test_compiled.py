@@ -167,7 +167,7 @@ def test_linearisation_z_and_deviations_equal_the_numpy_stacks(diagonal, calibra
     reduced normal equations: Q, the gradient, diag Z and Z, the condition, σ of core and landmarks)."""
     stack, moved = _stack(21, diagonal=diagonal, calibrated=calibrated)
     lin = HorizontalModel(stack).linearize(None, _core(stack), moved, full=True)
-    _, _, sigma_core, landmark_sd = lin.step()
+    sigma_core, landmark_sd = lin.deviations
     n, k = stack.u.shape[1], stack.n_core
 
     def close(got, want, scale=None):  # the two sum in other orders: 1e-9 of the terms' size (cond ≲ 1e6 × ε)
@@ -210,7 +210,8 @@ def test_step_in_sigma_equals_the_drivers_rule():
     """_in_sigma against step_in_sigma: max |δ|/σ over the core and the stochastic landmarks, NaN kept."""
     stack, moved = _stack(23)
     lin = HorizontalModel(stack).linearize(None, _core(stack), moved)
-    step, d_landmarks, sigma_core, landmark_sd = lin.step()
+    step, d_landmarks = lin.step()
+    sigma_core, landmark_sd = lin.deviations
     d_landmarks[2, 1, 0] = np.nan                      # a NaN in a stochastic landmark's step propagates
     stack.stochastic[2, 1] = True
     expected = step_in_sigma(step, sigma_core, d_landmarks, landmark_sd,

@@ -157,7 +157,8 @@ def test_linearisation_step_cost_and_prediction_equal_the_numpy_stacks():
     core = np.concatenate([s.centre, rng.normal(0, 0.002, (count, 3))], axis=1)
     points = s.landmarks + rng.normal(0, 0.5, s.landmarks.shape) * s.stochastic
     lin = FrameLinearization(s, None, core, points)
-    step, d_points, sigma_core, point_sd = lin.step()
+    step, d_points = lin.step()
+    sigma_core, point_sd = lin.deviations
     predicted = lin.predicted(step, d_points)
     cost = FrameModel(s).cost(None, core, points)
 

@@ -19,8 +19,8 @@ and with Z_i = K_i − K_i A_i Q_pp A_iᵀ K_i (the diagonal blocks of Z = K −
 
     Q_LL,i = Σ_i − Σ_i G_iᵀ Z_i G_i Σ_i,   r_uv,i = diag(Σ_uv,i Z_i),   r_L,i = diag(Σ_i G_iᵀ Z_i G_i),
 
-Σ r = 2n − 6.  The iteration is :func:`.gauss_newton.iterate` (the single path's line search and
-stopping rule); the reduced normal equations are solved by :func:`.gauss_newton.reduced_solution`.
+Σ r = 2n − 6.  The iteration is :func:`adjust.engine.backends.gauss_newton.iterate` (the single path's
+driver); the reduced normal equations are solved by :func:`.gauss_newton.reduced_solution`.
 A problem that fails (singular, no decreasing step, not converging, not finite, a landmark behind
 the camera at the end) is flagged for the single-problem path, which gives the authoritative
 answer or error.
@@ -41,7 +41,8 @@ import numpy as np
 from adjust.engine import termination
 from adjust.kernels.acceptance import accepts, finite_median
 from adjust.engine.linalg import inverse_2x2, well_conditioned
-from adjust.kernels.gauss_newton import BATCH_MARGIN, iterate, reduced_solution, take_rows
+from adjust.engine.backends.gauss_newton import iterate
+from adjust.kernels.gauss_newton import BATCH_MARGIN, StackLinearization, reduced_solution, take_rows
 from adjust.kernels.search import subsets
 from adjust.models.rotation import exp_rotation, rotation_axes, rotation_vector_axes
 from adjust.models.space_resection import calibrated_starts, depths, three_point_pose_stack, unit_rays
@@ -236,7 +237,7 @@ def pose_accepted(rotation, centre, uv, uv_variance, landmarks, landmark_covaria
     return accepted, np.where(np.isfinite(rms), rms, np.inf).reshape(b, poses)
 
 
-class FrameLinearization:
+class FrameLinearization(StackLinearization):
     """The reduced normal equations of a frame stack at one point (the module docstring)."""
 
     def __init__(self, s, idx, core, landmarks):
@@ -260,6 +261,7 @@ class FrameLinearization:
         kaq = k_design @ self.q_core[:, None]                                          # K_i A_i Q (b, n, 2, 6)
         self.z = k_matrix - kaq @ np.swapaxes(k_design, -1, -2)                        # Z_i (b, n, 2, 2)
         self.g, self.design, self.k_design, self.sigma_gt, self.cov = g, design, k_design, sigma_gt, cov
+        self.stochastic = take_rows(s.stochastic, idx)
 
     def landmark_cofactor(self):
         """Q_LL,i = Σ_i − Σ_i G_iᵀ Z_i G_i Σ_i (b, n, 3, 3)."""
@@ -268,10 +270,11 @@ class FrameLinearization:
     def step(self):
         step = np.einsum("bkl,bl->bk", self.q_core, self.gradient)
         misfit = self.k_reduced - np.einsum("bnik,bk->bni", self.k_design, step)       # K_i (y_i − A_i δp)
-        d_landmarks = self.e_l + (self.sigma_gt @ misfit[..., None])[..., 0]
-        sigma_core = np.sqrt(np.einsum("bii->bi", self.q_core))
-        landmark_sd = np.sqrt(np.einsum("bnii->bni", self.landmark_cofactor()))
-        return step, d_landmarks, sigma_core, landmark_sd
+        return step, self.e_l + (self.sigma_gt @ misfit[..., None])[..., 0]
+
+    def landmark_variances(self):
+        """diag Q_LL,i (b, n, 3)."""
+        return np.einsum("bnii->bni", self.landmark_cofactor())
 
     def predicted(self, step, d_landmarks):
         """‖Ã δ‖²: the whitened linear change of the image coordinates A_i δp + G_i δL_i and landmarks δL_i."""
@@ -286,10 +289,10 @@ def _weighted_norm(s, idx, e_uv, e_l):
 
 
 class FrameModel:
-    """A :class:`FrameStack` as :func:`~adjust.kernels.gauss_newton.iterate` sees it."""
+    """A :class:`FrameStack` as :func:`~adjust.engine.backends.gauss_newton.iterate` sees it."""
 
     def __init__(self, s):
-        self.s, self.stochastic = s, s.stochastic
+        self.s = s
 
     def cost(self, idx, core, landmarks):
         s = self.s
@@ -308,14 +311,14 @@ def solve_frame_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=term
     model = FrameModel(s)
     core = np.concatenate([s.centre, np.zeros((len(s.centre), 3))], axis=1).astype(float)
     landmarks = s.landmarks.astype(float).copy()
-    iterations, status, failed = iterate(model, core, landmarks, max_iterations=max_iterations, xtol=xtol,
-                                         ftol=ftol)
+    run = iterate(model, core, landmarks, max_iterations=max_iterations, xtol=xtol, ftol=ftol)
+    iterations, status, failed = run.iterations, run.status, run.failed
     with np.errstate(all="ignore"):
         lin = FrameLinearization(s, None, core, landmarks)
         rotation = s.reference @ exp_rotation(core[:, 3:])
         chi2 = model.cost(None, core, landmarks)
         behind = np.any(~(depths(rotation, core[:, :3], landmarks) > 0), axis=1)
-        failed = (failed | behind | ~np.isfinite(chi2) | ~well_conditioned(1.0 / lin.condition, BATCH_MARGIN)
+        failed = (failed | behind | ~np.isfinite(chi2) | ~lin.usable
                   | ~np.all(np.isfinite(lin.q_core), axis=(1, 2)))
         gzg = np.swapaxes(lin.g, -1, -2) @ lin.z @ lin.g                                  # G_iᵀ Z_i G_i
         return FrameSolution(

@@ -4,7 +4,7 @@ The arithmetic of :mod:`adjust.kernels.frame` — the start rule of
 :func:`~adjust.kernels.frame.frame_initial_values` (Grunert's resection of each
 photo's triples, the widest in the image first, the first pose passing the start
 rule), the reduced normal equations of :class:`~adjust.kernels.frame.FrameLinearization`
-and the iteration of :func:`adjust.kernels.gauss_newton.iterate` — written out for
+and the iteration of :func:`adjust.engine.backends.gauss_newton.iterate` — written out for
 one problem and looped over the stack.  The formulas have one home each (the
 tilted photo's :func:`adjust.models.tilted.image_terms`, the rotation vector of
 :mod:`adjust.models.rotation`, Grunert's quartic and its polish in
@@ -585,7 +585,7 @@ def _solve_kernel(max_iterations, xtol, ftol, limit, curvature, uv, uv_covarianc
                   point_weight, stochastic, interior, reference, centre, core_out, rotation_out, points_out,
                   core_covariance, point_cov_out, chi2, uv_residuals, point_residuals, uv_redundancy,
                   point_redundancy, iterations, status, failed, condition):
-    """:func:`adjust.kernels.gauss_newton.iterate` and the statistics of
+    """:func:`adjust.engine.backends.gauss_newton.iterate` and the statistics of
     :func:`adjust.kernels.frame.solve_frame_stack`, one problem at a time (the same rules, in the same order)."""
     count, n = prior.shape[:2]
     w = _workspace(n)

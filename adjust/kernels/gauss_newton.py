@@ -24,10 +24,10 @@ normal matrix is solved column-equilibrated (D = √diag N), as
     r_u = diag(Σ_u Z)              (redundancy numbers of the image coordinates),
     r_ℓi = Z_ii (Σ_i g_i) ⊙ g_i    (those of the landmark pseudo-observations),
 
-and Σ r = tr(C Z) = n − k.  The iteration is that of
-:mod:`adjust.engine.backends.gauss_newton`, with its line search and stopping
-rule (:mod:`adjust.engine.termination`, the same predicates on arrays) — per
-problem; converged problems leave the active set.  The predicted decrease
+and Σ r = tr(C Z) = n − k.  The iteration is the single path's driver,
+:func:`adjust.engine.backends.gauss_newton.iterate`, with its line search and
+stopping rule (:mod:`adjust.engine.termination`) — per problem; converged
+problems leave the active set.  The predicted decrease
 ‖Ã δ‖² of the full step is the whitened norm of the linear change of the
 observations, image coordinates A δp + (g_i · δℓ_i)_i and landmarks δℓ_i, as
 the single path computes it (a sum of squares: no cancellation).  A problem that fails (no decreasing step, no convergence, a
@@ -50,11 +50,12 @@ from functools import cached_property
 import numpy as np
 
 from adjust.engine import termination
+from adjust.engine.backends.gauss_newton import iterate
 from adjust.engine.linalg import CONDITION_LIMIT, inverse_2x2, spd_inverse, well_conditioned
 from adjust.models.photo1d import image_coordinates, jacobian_terms
 
-__all__ = ["PhotoStack", "StackSolution", "solve_stack", "BATCH_MARGIN", "BATCH_CONDITION_LIMIT", "iterate",
-           "reduced_solution", "step_in_sigma",
+__all__ = ["PhotoStack", "StackSolution", "solve_stack", "BATCH_MARGIN", "BATCH_CONDITION_LIMIT",
+           "reduced_solution", "StackLinearization", "step_in_sigma",
            "HorizontalModel", "HorizontalLinearization", "weighted_norm", "take_rows"]
 
 #: The stacks accept a condition of the reduced normal matrix up to CONDITION_LIMIT / BATCH_MARGIN and leave
@@ -161,86 +162,33 @@ def step_in_sigma(core, sigma_core, landmarks, landmark_sd, stochastic):
         return np.maximum(np.max(np.abs(core) / sigma_core, axis=1), landmark_ratio.max(axis=1, initial=0.0))
 
 
-def iterate(model, core, landmarks, *, max_iterations=termination.MAX_ITERATIONS, xtol=termination.XTOL,
-            ftol=termination.FTOL):
-    """The Gauss-Newton iteration of a stack of problems, each to its least-squares solution.
+class StackLinearization:
+    """What :func:`~adjust.engine.backends.gauss_newton.iterate` asks of a stack's linearisation besides its
+    step and predicted decrease: σ of the unknowns, the step in σ, the singularity rule.
 
-    The single path's iteration (:mod:`adjust.engine.backends.gauss_newton`: relaxation, line search,
-    stopping rule of :mod:`adjust.engine.termination`), per problem, on arrays: ``core`` (B, k) the unknowns
-    kept and ``landmarks`` (B, n, d) those eliminated, both updated in place.  ``model`` gives
-    ``stochastic`` (B, n, d) (the landmark coordinates that are unknowns), ``cost(idx, core, landmarks)``
-    and ``linearize(idx, core, landmarks)``, whose result gives ``step()`` → (δcore, δlandmarks, σ_core,
-    σ_landmarks), ``predicted(δcore, δlandmarks)`` (‖Ã δ‖²) and ``condition`` (of the equilibrated reduced
-    normal matrix); ``idx`` None means every problem.
-
-    Returns (iterations (B,), status (B,), failed (B,)); a failed problem (singular, no decreasing step, not
-    converging, not finite) is flagged, not raised.
+    A subclass sets ``q_core`` (B, k, k), ``condition`` (B,) and ``stochastic`` (B, n, d), and gives
+    ``landmark_variances()`` (B, n, d), the diagonal of the landmarks' cofactor.
     """
-    count, k = core.shape
-    iterations = np.zeros(count, dtype=int)
-    status = np.zeros(count, dtype=int)
-    failed = np.zeros(count, dtype=bool)
-    active = np.arange(count)
-    # the step taken last (core unknowns, landmarks) and the relaxation factor of each problem
-    taken_core, taken_landmarks = np.zeros((count, k)), np.zeros_like(landmarks)
-    relax = np.ones(count)
-    stochastic = model.stochastic
-    with np.errstate(all="ignore"):
-        cost = model.cost(None, core, landmarks)
-        lin = model.linearize(None, core, landmarks)
-        for iteration in range(1, max_iterations + 1):
-            if not active.size:
-                break
-            iterations[active] = iteration
-            step, d_landmarks, sigma_core, landmark_sd = lin.step()
-            before_core, before_landmarks = taken_core[active], taken_landmarks[active]
-            dot = (step * before_core).sum(axis=1) + (d_landmarks * before_landmarks).sum(axis=(1, 2))
-            norms = (np.sqrt((step * step).sum(axis=1) + (d_landmarks * d_landmarks).sum(axis=(1, 2)))
-                     * np.sqrt((before_core * before_core).sum(axis=1) + (before_landmarks ** 2).sum(axis=(1, 2))))
-            relax[active] = termination.relaxation(dot, norms, relax[active])
-            step, d_landmarks = relax[active][:, None] * step, relax[active][:, None, None] * d_landmarks
-            predicted = lin.predicted(step, d_landmarks)          # ‖Ã δ‖², the decrease the linear model predicts
-            ratio = step_in_sigma(step, sigma_core, d_landmarks, landmark_sd, stochastic[active])
-            ratio = ratio / relax[active]      # of the full Gauss-Newton step, as the single path's
-            bad = ~np.isfinite(ratio) | ~well_conditioned(1.0 / lin.condition, BATCH_MARGIN)
-            # line search: the largest 2⁻ʰ step that does not increase the cost, problem by problem
-            accepted = np.zeros(len(active), dtype=bool)
-            new_cost = np.full(len(active), np.nan)
-            factor = np.ones(len(active))
-            for halving in range(termination.HALVINGS + 1):
-                todo = np.flatnonzero(~accepted & ~bad)
-                if not todo.size:
-                    break
-                f = 0.5 ** halving
-                t = active[todo]
-                trial = model.cost(t, core[t] + f * step[todo], landmarks[t] + f * d_landmarks[todo])
-                ok = termination.step_accepted(trial, cost[t], predicted[todo], halving)
-                accepted[todo[ok]] = True
-                new_cost[todo[ok]] = trial[ok]
-                factor[todo[ok]] = f
-            floor = ~accepted & ~bad & termination.at_cost_floor(ratio)
-            status[active[floor]] = termination.COST_AT_FLOOR
-            failed[active[~accepted & ~floor]] = True
-            move = np.flatnonzero(accepted)
-            m, f = active[move], factor[move][:, None]
-            core[m] += f * step[move]
-            landmarks[m] += f[:, :, None] * d_landmarks[move]
-            taken_core[m], taken_landmarks[m] = f * step[move], f[:, :, None] * d_landmarks[move]
-            previous, cost[m] = cost[m], new_cost[move]
-            # the float spacing of the parameters, in σ: a step below it is rounding
-            spacing = termination.SPACING
-            resolution = step_in_sigma(spacing * core[m], sigma_core[move], spacing * landmarks[m], landmark_sd[move],
-                                       stochastic[m])
-            done = termination.termination_status(ratio[move], resolution, previous, cost[m], xtol, ftol)
-            status[m[done > 0]] = done[done > 0]
-            active = m[done == 0]
-            if active.size:
-                lin = model.linearize(active, core[active], landmarks[active])
-        failed[active] = True                                   # no convergence in max_iterations
-    return iterations, status, failed
+
+    @cached_property
+    def deviations(self):
+        """(σ of the core unknowns (B, k), σ of the landmark coordinates (B, n, d))."""
+        return np.sqrt(np.einsum("bii->bi", self.q_core)), np.sqrt(self.landmark_variances())
+
+    def step_ratio(self, core_step, landmark_step, rows=None):
+        """max_i |δ_i|/σ_i of each problem (of its ``rows``; :func:`step_in_sigma`)."""
+        sigma_core, landmark_sd = self.deviations
+        return step_in_sigma(core_step, take_rows(sigma_core, rows), landmark_step, take_rows(landmark_sd, rows),
+                             take_rows(self.stochastic, rows))
+
+    @property
+    def usable(self):
+        """Whether each problem's equilibrated reduced normal matrix passes the singularity rule with the
+        stacks' margin (:func:`adjust.engine.linalg.well_conditioned`, :data:`BATCH_MARGIN`)."""
+        return well_conditioned(1.0 / self.condition, BATCH_MARGIN)
 
 
-class HorizontalLinearization:
+class HorizontalLinearization(StackLinearization):
     """The reduced normal equations of a horizontal-photo stack at one point (see the module docstring)."""
 
     def __init__(self, s, idx, station, kappa, interior, landmarks, full=False):
@@ -271,16 +219,18 @@ class HorizontalLinearization:
         self.z = k_matrix - k_design_q @ np.swapaxes(k_design, 1, 2) if full else None
         self.design, self.e_u, self.e_l, self.g = design, e_u, e_l, np.stack([gx, gy], -1)
         self.sigma_g, self.k_design, self.k_reduced, self.q_core = np.stack([sgx, sgy], -1), k_design, k_reduced, q_core
+        self.stochastic = np.broadcast_to(take_rows(s.stochastic, idx)[..., None], landmarks.shape)
 
     def step(self):
-        """(δp, δℓ, σ of the core unknowns, σ of the landmarks); δp = (δstation, δκ[, δinterior])."""
+        """(δp, δℓ): δp = (δstation, δκ[, δinterior]), δℓ the landmarks' step."""
         step = np.einsum("bkl,bl->bk", self.q_core, self.gradient)
         misfit = self.k_reduced - np.einsum("bnk,bk->bn", self.k_design, step)        # K (y − A δp)
-        d_landmarks = self.e_l + self.sigma_g * misfit[..., None]
-        sigma_core = np.sqrt(np.einsum("bii->bi", self.q_core))
-        landmark_sd = np.sqrt(np.einsum("bnii->bni", take_rows(self.s.landmark_covariance, self.idx))
-                              - self.z_diag[..., None] * self.sigma_g ** 2)
-        return step, d_landmarks, sigma_core, landmark_sd
+        return step, self.e_l + self.sigma_g * misfit[..., None]
+
+    def landmark_variances(self):
+        """diag Q_ℓℓ,ii = diag Σ_i − Z_ii (Σ_i g_i)² (B, n, 2)."""
+        return (np.einsum("bnii->bni", take_rows(self.s.landmark_covariance, self.idx))
+                - self.z_diag[..., None] * self.sigma_g ** 2)
 
     def predicted(self, step, d_landmarks):
         """‖Ã δ‖²: the whitened linear change of the image coordinates A δp + (g_i · δℓ_i)_i and landmarks δℓ_i."""
@@ -293,7 +243,6 @@ class HorizontalModel:
 
     def __init__(self, s):
         self.s = s
-        self.stochastic = np.broadcast_to(s.stochastic[..., None], s.landmarks.shape)
 
     def unpack(self, idx, core):
         """(station, κ, interior) of the core unknowns of the problems ``idx``."""
@@ -326,8 +275,8 @@ def solve_stack(s, *, max_iterations=termination.MAX_ITERATIONS, xtol=terminatio
     model = HorizontalModel(s)
     core = np.column_stack([s.station, s.kappa, s.interior]).astype(float)[:, :s.n_core].copy()
     landmarks = s.landmarks.astype(float).copy()
-    iterations, status, failed = iterate(model, core, landmarks, max_iterations=max_iterations, xtol=xtol,
-                                         ftol=ftol)
+    run = iterate(model, core, landmarks, max_iterations=max_iterations, xtol=xtol, ftol=ftol)
+    iterations, status, failed = run.iterations, run.status, run.failed
     station, kappa, interior = model.unpack(None, core)
     with np.errstate(all="ignore"):
         return _statistics(s, station.copy(), kappa.copy(), interior.astype(float).copy(), landmarks, iterations,
@@ -343,7 +292,7 @@ def _statistics(s, station, kappa, interior, landmarks, iterations, status, fail
     chi2 = _cost(s, None, station, kappa, interior, landmarks)
     u_redundancy = np.einsum("bij,bji->bi", s.u_covariance, lin.z)
     landmark_redundancy = z_diag[..., None] * sigma_g * lin.g
-    failed = failed | ~np.isfinite(chi2) | ~well_conditioned(1.0 / lin.condition, BATCH_MARGIN) \
+    failed = failed | ~np.isfinite(chi2) | ~lin.usable \
         | ~np.all(np.isfinite(lin.q_core), axis=(1, 2))
     return StackSolution(station=station, kappa=kappa, interior=interior, landmarks=landmarks,
                          core_covariance=lin.q_core, landmark_covariance=landmark_covariance, chi2=chi2,
