@@ -178,3 +178,30 @@ def test_the_example_file_is_what_its_script_writes(repo_root):
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     assert (repo_root / "examples" / "design_candidates.toml").read_text(encoding="utf-8") == module.toml_text()
+
+
+@pytest.mark.parametrize("off_mm", [0.0, 1.0])
+def test_a_subset_on_a_conic_with_the_station_is_undetermined_by_the_single_paths_rule(off_mm):
+    """Five landmarks on a circle through the station: the projective resection's danger conic (Chasles), where
+    the five determine no station.  The ranking calls that subset undetermined, by the singularity rule the
+    single path raises with (its adjustment of the five is singular), and every other subset determined.
+    One landmark 1 mm off the circle: the condition is ~3e13, above CONDITION_LIMIT (1e12) and below 1e16 (a
+    limit 10⁴ times too lenient would call it determined)."""
+    centre = TRUTH + 300 * np.array([np.cos(np.radians(70)), np.sin(np.radians(70))])
+    angles = np.radians(250 + np.array([150, 165, 180, 195, 210]))
+    radii = 300 + np.array([0.0, 0.0, off_mm / 1000, 0.0, 0.0])
+    circle = centre + radii[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
+    others = TRUTH + np.array([[r * np.cos(np.radians(a)), r * np.sin(np.radians(a))]
+                               for r, a in [(500, 40), (700, 95), (400, 110)]])
+    landmarks = np.vstack([circle, others])
+    u = image_coordinates(TRUTH, landmarks, *CAMERA)
+    data = {"landmarks": [{"id": f"L{i}", "xy": [float(x), float(y)], "sigma": 2.0}
+                          for i, (x, y) in enumerate(landmarks)],
+            "photos": [{"id": "p", "station": "S", "sigma": 1.0, "u": {f"L{i}": float(v) for i, v in enumerate(u)}}],
+            "stations": [{"id": "S", "xy0": TRUTH.tolist()}]}
+    problem = adjust.from_dict(data, source="conic")
+    ranking = rank_subsets(problem, 5)
+    undetermined = [ranking.ids(r) for r in range(len(ranking.values)) if not np.isfinite(ranking.values[r])]
+    assert undetermined == [["L0", "L1", "L2", "L3", "L4"]]
+    with pytest.raises(adjust.SingularConfigurationError):
+        adjust.solve(_subproblem(problem, undetermined[0], TRUTH))

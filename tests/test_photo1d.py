@@ -76,3 +76,16 @@ def test_stacked_model_functions_equal_the_model_photo_by_photo():
         np.testing.assert_array_equal(-g[b], jac[0])
         np.testing.assert_array_equal(c_secant2[b], jac[1][:, 0])
         np.testing.assert_array_equal(tangent[b], jac[2][:, 0])
+
+
+@pytest.mark.parametrize("interior_free", [True, False])
+def test_core_design_is_the_jacobian_by_station_orientation_and_interior(interior_free):
+    """core_design's rows [−g, c sec², tan, 1] are the model's Jacobian columns by (x, y, κ[, c, u0]),
+    the layout every stack and the design ranking solve with."""
+    from adjust.models.photo1d import core_design, jacobian_terms
+    blocks = _blocks()
+    station, (kappa,), (c, _), *landmarks = blocks
+    _, jacobians = HorizontalPhoto(len(landmarks)).evaluate(*blocks)
+    expected = np.hstack(jacobians[:3] if interior_free else jacobians[:2])
+    got = core_design(*jacobian_terms(station, kappa, c, np.array(landmarks)), interior_free)
+    np.testing.assert_allclose(got, expected, rtol=1e-14, atol=0)

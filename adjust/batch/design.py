@@ -47,8 +47,9 @@ if TYPE_CHECKING:
 
     #: ``map``, or a mapper that sends the chunks to a cluster (:func:`adjust.batch.distributed.cluster_map`)
     Mapper = Callable[[Callable[[Any], Any], Iterable[Any]], Iterator[Any]]
-from adjust.engine.linalg import CONDITION_LIMIT, spd_inverse
-from adjust.models.photo1d import jacobian_terms
+from adjust.engine.linalg import spd_inverse, well_conditioned
+from adjust.kernels.gauss_newton import reduced_solution
+from adjust.models.photo1d import core_design, jacobian_terms
 
 __all__ = ["rank_subsets", "SubsetRanking", "alignment_widths", "OBJECTIVES", "MAX_SUBSETS"]
 
@@ -177,8 +178,7 @@ def _rows(points, station, camera, landmark_covariance, projective):
     """Design rows A (n, k) of the core unknowns and g_iᵀ Σ_i g_i (n,) at the approximate station."""
     kappa, c, _ = camera
     tangent, c_secant2, g = jacobian_terms(station, kappa, c, points)       # the photo model's Jacobian
-    columns = [-g[:, 0], -g[:, 1], c_secant2] + ([tangent, np.ones_like(tangent)] if projective else [])
-    return np.column_stack(columns), np.einsum("ni,nij,nj->n", g, landmark_covariance, g)
+    return core_design(tangent, c_secant2, g, projective), np.einsum("ni,nij,nj->n", g, landmark_covariance, g)
 
 
 def _station_covariance(design, spread, u_covariance, subsets):
@@ -188,15 +188,10 @@ def _station_covariance(design, spread, u_covariance, subsets):
     diagonal = np.arange(k)
     c_matrix[:, diagonal, diagonal] += spread[subsets]
     rows = design[subsets]                                                   # (M, K, k)
-    normal = np.swapaxes(rows, 1, 2) @ spd_inverse(c_matrix) @ rows
-    scale = np.sqrt(np.einsum("bii->bi", normal))
-    outer = scale[:, :, None] * scale[:, None, :]
     with np.errstate(all="ignore"):
-        equilibrated = normal / outer
-        inverse = spd_inverse(equilibrated)
-        condition = np.abs(equilibrated).sum(axis=1).max(axis=1) * np.abs(inverse).sum(axis=1).max(axis=1)
-        covariance = (inverse / outer)[:, :2, :2]
-    determined = np.isfinite(condition) & (condition * (1 / CONDITION_LIMIT) < 1)
+        inverse, _, condition = reduced_solution(rows, spd_inverse(c_matrix) @ rows, np.zeros(rows.shape[:2]))
+        covariance = inverse[:, :2, :2].copy()
+    determined = well_conditioned(1.0 / condition)
     covariance[~determined] = np.inf
     return covariance
 

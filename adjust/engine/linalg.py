@@ -33,6 +33,8 @@ def well_conditioned(rcond, margin=1.0):
     ÷ margin where a path leaves the borderline to another (the stacks: :data:`adjust.kernels.gauss_newton.BATCH_MARGIN`).
     NaN (a factor that is not finite) is not."""
     return rcond * CONDITION_LIMIT > margin
+
+
 #: Share of the unit weakest eigenvector above which a parameter is named as (part of) what the
 #: observations do not determine.
 WEAKEST_SHARE = 0.2

@@ -52,7 +52,7 @@ import numpy as np
 from adjust.engine import termination
 from adjust.engine.backends.gauss_newton import iterate
 from adjust.engine.linalg import CONDITION_LIMIT, inverse_2x2, spd_inverse, well_conditioned
-from adjust.models.photo1d import image_coordinates, jacobian_terms
+from adjust.models.photo1d import core_design, image_coordinates, jacobian_terms
 
 __all__ = ["PhotoStack", "StackSolution", "solve_stack", "BATCH_MARGIN", "BATCH_CONDITION_LIMIT",
            "reduced_solution", "StackLinearization", "step_in_sigma",
@@ -196,10 +196,7 @@ class HorizontalLinearization(StackLinearization):
         self.s, self.idx = s, idx
         tangent, c_secant2, g = jacobian_terms(station, kappa, interior[:, 0], landmarks)
         gx, gy = g[..., 0], g[..., 1]
-        columns = [-gx, -gy, c_secant2]
-        if s.interior_free:
-            columns += [tangent, np.ones_like(tangent)]
-        design = np.stack(columns, axis=-1)                                               # (b, n, k)
+        design = core_design(tangent, c_secant2, g, s.interior_free)                      # (b, n, k)
         e_u = take_rows(s.u, idx) - (interior[:, 1:2] + interior[:, 0:1] * tangent)
         e_l = take_rows(s.landmarks, idx) - landmarks
         cov = take_rows(s.landmark_covariance, idx)

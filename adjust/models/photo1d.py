@@ -24,7 +24,7 @@ import numpy as np
 
 from adjust.engine.model import Model, dense_jacobian
 
-__all__ = ["HorizontalPhoto", "tangents", "image_coordinates", "jacobian_terms", "camera_faults"]
+__all__ = ["HorizontalPhoto", "tangents", "image_coordinates", "jacobian_terms", "core_design", "camera_faults"]
 
 
 def _offsets(station, landmarks):
@@ -70,6 +70,15 @@ def jacobian_terms(station, kappa, principal_distance, landmarks):
     c_secant2 = np.asarray(principal_distance, dtype=float)[..., None] * (1.0 + tangent ** 2)
     factor = c_secant2 / (dx * dx + dy * dy)
     return tangent, c_secant2, np.stack([factor * dy, -factor * dx], axis=-1)
+
+
+def core_design(tangent, c_secant2, g, interior_free):
+    """The rows of u's Jacobian by the core unknowns (x, y, κ[, c, u0]): [−g, c sec²(κ − θ)[, tan(κ − θ), 1]]
+    (…, n, 3 or 5), from the terms of :func:`jacobian_terms`; the interior's columns when it is free."""
+    columns = [-g[..., 0], -g[..., 1], c_secant2]
+    if interior_free:
+        columns += [tangent, np.ones_like(tangent)]
+    return np.stack(columns, axis=-1)
 
 
 def camera_faults(station, kappa, principal_distance, landmarks):
