@@ -53,10 +53,10 @@ def _check_equal(result, solution):
         # paths sum in different orders; both have converged at the same iteration
         assert {result.message, solution.message} <= {MESSAGES[STEP_BELOW_XTOL], MESSAGES[COST_AT_FLOOR]}
     full = solution.to_dict()
-    sigmas = np.array([row["sigma"] for row in solution.observations])
-    np.testing.assert_allclose(result.residuals, [row["residual"] for row in solution.observations],
+    sigmas = np.array([row.sigma for row in solution.observations])
+    np.testing.assert_allclose(result.residuals, [row.residual for row in solution.observations],
                                rtol=0, atol=COVARIANCE_RTOL * float(np.min(sigmas)))
-    np.testing.assert_allclose(result.redundancy_numbers, [row["redundancy_number"] for row in solution.observations],
+    np.testing.assert_allclose(result.redundancy_numbers, [row.redundancy_number for row in solution.observations],
                                rtol=0, atol=COVARIANCE_RTOL)
     mine = result.to_dict()
     for row in full["observations"]:          # the tests of adjust.stats.diagnostics are not carried
@@ -194,13 +194,15 @@ def test_both_roles_are_batch_results_with_one_interface(repo_root):
     assert isinstance(stacked, StackedResult) and isinstance(single, SingleResult)
     names = ("station_id", "xy", "covariance", "covariance_posterior", "redundancy", "variance_factor",
              "sigma0_prior", "sigma0_post", "residuals", "redundancy_numbers", "converged", "iterations",
-             "message", "start", "solved_by", "stations", "landmark_estimates")
+             "message", "start", "solved_by", "stations", "landmark_estimates", "observations")
     for result in (stacked, single):
         assert isinstance(result, adjust.BatchResult)
         for name in names:
             getattr(result, name)
         assert result.station().id == result.station_id
         assert set(result.to_dict()) <= set(adjust.solve(result.problem).to_dict())
+        np.testing.assert_array_equal([o.residual for o in result.observations], result.residuals)
+        np.testing.assert_array_equal([o.redundancy_number for o in result.observations], result.redundancy_numbers)
     assert isinstance(adjust.BatchResult.from_solution(adjust.solve(two_photos)), SingleResult)
     with pytest.raises(TypeError):
         adjust.BatchResult()

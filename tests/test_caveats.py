@@ -42,7 +42,7 @@ def test_redundancy_caveat_below_three(n, fires, words):
     caveat = rules.redundancy_caveat(solution)
     assert (caveat is not None) == fires and (not fires or words in caveat)
     assert rules.SMALL_REDUNDANCY == 3
-    blind = sum(1 for o in solution.observations if o.get("uncontrolled"))
+    blind = sum(1 for o in solution.observations if o.uncontrolled)
     if fires and solution.redundancy > 0 and blind:      # names how many observations no test can see
         assert f"{blind} of the {len(solution.observations)} observations are uncontrolled" in caveat
 

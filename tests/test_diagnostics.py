@@ -33,7 +33,7 @@ def _problem(seed=None, blunder=None, landmarks=None, start=False):
 
 
 def _flagged(solution):
-    return [o for o in solution.observations if o.get("flagged")] + \
+    return [o for o in solution.observations if o.flagged] + \
         [(k, axis) for k, lm in solution.landmarks.items() for axis, tst in lm.get("tests", {}).items()
          if tst.get("flagged")]
 
@@ -48,11 +48,11 @@ def test_a_20_sigma_blunder_is_flagged_alone_and_the_global_test_rejects():
     for seed in range(5):
         bad = adjust.solve(_problem(seed=seed, blunder=(4, 20 * SIGMA_U)))
         flagged = _flagged(bad)
-        assert len(flagged) == 1 and flagged[0]["landmark"] == "L4", seed
+        assert len(flagged) == 1 and flagged[0].landmark == "L4", seed
         assert not bad.global_test.passed
         # the estimated gross error recovers the blunder within its standard deviation σ/√r_i
         obs = flagged[0]
-        assert abs(obs["estimated_error"] - 20 * SIGMA_U) < 4 * SIGMA_U / np.sqrt(obs["redundancy_number"])
+        assert abs(obs.tests["estimated_error"] - 20 * SIGMA_U) < 4 * SIGMA_U / np.sqrt(obs.redundancy_number)
         assert bad.to_dict()["testing"]["flagged"]["label"] == "L4"
 
 
@@ -62,26 +62,26 @@ def test_normalised_residuals_and_mdb_against_their_definitions():
     assert np.isclose(d.critical_value, norm.ppf(1 - 0.001 / 2))            # 3.29
     assert np.isclose(d.noncentrality, norm.ppf(1 - 0.001 / 2) + norm.ppf(0.8))  # 4.13
     for obs in solution.observations:
-        if obs["uncontrolled"]:
-            assert obs["redundancy_number"] < 0.01 and obs["w"] is None
+        if obs.uncontrolled:
+            assert obs.redundancy_number < 0.01 and obs.w is None
             continue
-        r_i, v = obs["redundancy_number"], obs["residual"]
-        assert np.isclose(obs["sigma_residual"], SIGMA_U * np.sqrt(r_i))
-        assert np.isclose(obs["w"], v / (SIGMA_U * np.sqrt(r_i)))           # uncorrelated: v / σ_v
-        assert np.isclose(obs["studentized"], obs["w"] / solution.sigma0_post)
-        assert np.isclose(obs["estimated_error"], -v / r_i)
-        assert np.isclose(obs["mdb"], d.noncentrality * SIGMA_U / np.sqrt(r_i))
+        r_i, v = obs.redundancy_number, obs.residual
+        assert np.isclose(obs.tests["sigma_residual"], SIGMA_U * np.sqrt(r_i))
+        assert np.isclose(obs.w, v / (SIGMA_U * np.sqrt(r_i)))           # uncorrelated: v / σ_v
+        assert np.isclose(obs.tests["studentized"], obs.w / solution.sigma0_post)
+        assert np.isclose(obs.tests["estimated_error"], -v / r_i)
+        assert np.isclose(obs.mdb, d.noncentrality * SIGMA_U / np.sqrt(r_i))
 
 
 def test_a_bias_of_one_mdb_shifts_w_by_delta0_and_the_station_as_predicted():
     exact = adjust.solve(_problem())
     i = 6
     obs = exact.observations[i]
-    biased = adjust.solve(_problem(blunder=(i, obs["mdb"])))
+    biased = adjust.solve(_problem(blunder=(i, obs.mdb)))
     # on exact data the residuals are zero; a bias ∇ = MDB gives E[w] = −δ0 (v = adjusted − observed)
-    assert np.isclose(biased.observations[i]["w"], -exact.diagnostics.noncentrality, rtol=1e-3)
+    assert np.isclose(biased.observations[i].w, -exact.diagnostics.noncentrality, rtol=1e-3)
     shift = biased.stations["s"].xy - exact.stations["s"].xy
-    predicted = np.array(obs["mdb_shift"]["s"])
+    predicted = np.array(obs.tests["mdb_shift"]["s"])
     # linear prediction; the non-linear remainder is O(shift²/distance) ≈ 1e-3 relative here
     assert np.allclose(shift, predicted, rtol=1e-2, atol=1e-3)
 
@@ -90,7 +90,7 @@ def test_uncontrolled_observations_are_not_tested():
     # five landmarks, one projective photo: r = 0, every observation uncontrolled
     solution = adjust.solve(_problem(seed=2, landmarks=fan_of_landmarks(5, station=TRUTH, seed=2)))
     assert solution.global_test is None
-    assert all(o["uncontrolled"] and o["w"] is None and o["mdb"] is None for o in solution.observations)
+    assert all(o.uncontrolled and o.w is None and o.mdb is None for o in solution.observations)
     assert _flagged(solution) == []
 
 
@@ -109,7 +109,7 @@ def test_global_test_bounds_are_chi_square_quantiles():
     assert test.dof == 7 and test.alpha == 0.1
     assert np.isclose(test.lower, chi2.ppf(0.05, 7) / 7) and np.isclose(test.upper, chi2.ppf(0.95, 7) / 7)
     # the statistic is vᵀΣ⁻¹v / r, summed here from the reported residuals and σ (uncorrelated)
-    omega = sum((o["residual"] / o["sigma"]) ** 2 for o in solution.observations)
+    omega = sum((o.residual / o.sigma) ** 2 for o in solution.observations)
     omega += sum(((np.array(lm["residual"]) / SIGMA_MAP) ** 2).sum() for lm in solution.landmarks.values())
     assert np.isclose(test.statistic, omega / 7)
     assert solution.to_dict()["global_test"]["passed"] == test.passed
@@ -236,7 +236,7 @@ def test_monte_carlo_of_station_covariance_variance_factor_and_global_test():
         covered += d @ np.linalg.solve(station.covariance, d) <= k95 ** 2
         conf = station.ellipse_confidence_posterior          # scaled by √(2 F₂,ᵣ(0.95))
         covered_post += d @ np.linalg.solve(station.covariance_posterior, d) <= conf["scale"] ** 2
-        w6.append(solution.observations[6]["w"])
+        w6.append(solution.observations[6].w)
     stations = np.array(stations)
     empirical = np.cov(stations.T)
     bounds = 4 * np.sqrt((predicted ** 2 + np.outer(np.diag(predicted), np.diag(predicted))) / (runs - 1))

@@ -71,3 +71,51 @@ def test_the_json_carries_the_names_of_the_file(port_solution):
         assert list(document["landmarks"][lid])[0] == "name"
     assert document["stations"]["mirador"]["name"] == "Mirador de l'Alcalde (Montjuïc)"
     assert document["photos"]["photo1"]["name"] is None
+
+
+def _rows_and_records(solution):
+    return list(zip(solution.to_dict()["observations"], solution.observations))
+
+
+def test_observation_records_are_the_json_rows_by_name(repo_root):
+    """Each observation is a record whose fields are its JSON row's: an image coordinate's value under its
+    axis' name, a cross-ratio's four landmarks, a survey row's points, unit and axis, a terrain height; the
+    tests (w, MDB, flags, the robust weight) by name and in ``tests``; adjusted = value + residual.  (The
+    terrain's rows: tests/test_terrain.py.)"""
+    solutions = {name: adjust.solve(adjust.load(repo_root / "examples" / name)) for name in
+                 ("design_candidates.toml", "resection_ghilani_15_5.toml", "intersection_ghilani_15_4.toml",
+                  "tilted_mountains.toml", "directions_grossmann.toml", "trilateration_ghilani_14_5.toml")}
+    solutions["cross-ratio"] = adjust.solve(adjust.load(repo_root / "examples" / "barcelona_port.toml"),
+                                            model="cross-ratio")
+    solutions["robust"] = adjust.solve(adjust.load(repo_root / "examples" / "design_candidates.toml"), robust="huber")
+    kinds = set()
+    for name, solution in solutions.items():
+        for row, obs in _rows_and_records(solution):
+            kinds.add(obs.kind)
+            assert row["kind"] == obs.kind and row["sigma"] == obs.sigma and row["residual"] == obs.residual
+            assert row["redundancy_number"] == obs.redundancy_number and row["adjusted"] == obs.adjusted
+            assert obs.adjusted == pytest.approx(obs.value + obs.residual, rel=1e-12, abs=1e-12)
+            if obs.kind == "image_coordinate":
+                assert row[obs.axis or "u"] == obs.value and (row["photo"], row["landmark"]) == (obs.photo,
+                                                                                                obs.landmark)
+            elif obs.kind == "cross_ratio":
+                assert row["value"] == obs.value and tuple(row["landmarks"]) == obs.landmarks
+                assert obs.landmark == obs.landmarks[3]
+            else:
+                assert row["value"] == obs.value and tuple(row["points"]) == obs.points and row["unit"] == obs.unit
+                assert row.get("axis") == obs.axis and row.get("instrument") == obs.instrument
+            assert (row.get("w"), row.get("mdb"), row.get("weight")) == (obs.w, obs.mdb, obs.weight)
+            assert bool(row.get("flagged")) is obs.flagged and bool(row.get("uncontrolled")) is obs.uncontrolled
+            assert obs.tested is ("uncontrolled" in row) and {k: row[k] for k in obs.tests} == dict(obs.tests)
+        assert all(obs.weight is not None for obs in solution.observations) is (name == "robust")
+    assert {"image_coordinate", "cross_ratio", "direction", "distance", "angle"} <= kinds
+
+
+def test_an_observation_record_cannot_be_changed(port_solution):
+    obs = port_solution.observations[0]
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        obs.residual = 0.0
+    with pytest.raises(TypeError):
+        obs.tests["w"] = 0.0
+    with pytest.raises(AttributeError):
+        port_solution.observations.append(obs)

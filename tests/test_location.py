@@ -29,7 +29,7 @@ def test_minimal_case_adjustment_equals_closed_form(example):
     assert adjusted.redundancy == 0 and adjusted.sigma0_post is None and a.covariance_posterior is None
     assert np.allclose(a.xy, c.xy, rtol=1e-10)
     assert np.allclose(a.covariance, c.covariance, rtol=1e-8)
-    assert np.allclose([o["residual"] for o in adjusted.observations], 0, atol=1e-9)
+    assert np.allclose([o.residual for o in adjusted.observations], 0, atol=1e-9)
 
 
 def test_minimal_case_cross_ratio_formulation_equals_collinearity(example):
@@ -125,7 +125,7 @@ def test_twelve_landmarks_two_photos_one_station():
     assert station.covariance_posterior is not None and solution.sigma0_post is not None
     assert np.allclose(station.covariance_posterior, solution.sigma0_post ** 2 * station.covariance)
     assert np.all(np.abs(station.xy - truth) < 5 * station.sigma)
-    numbers = [o["redundancy_number"] for o in solution.observations]
+    numbers = [o.redundancy_number for o in solution.observations]
     numbers += [n for lm in solution.landmarks.values() for n in lm["redundancy_numbers"]]
     assert np.isclose(sum(numbers), solution.redundancy)
     assert all(-1e-12 <= n <= 1 + 1e-12 for n in numbers)

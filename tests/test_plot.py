@@ -133,7 +133,7 @@ def test_residual_plot_has_the_residuals_of_each_photo(repo_root):
     assert len(fig.axes) == len(solution.problem.photos)
     for ax, photo in zip(fig.axes, solution.problem.photos):
         bars = [patch for patch in ax.patches if patch.get_gid() == f"residuals:{photo.id}:u"]
-        expected = [r["residual"] for r in solution.observations if r.get("photo") == photo.id]
+        expected = [r.residual for r in solution.observations if r.photo == photo.id]
         np.testing.assert_allclose([b.get_height() for b in bars], expected, rtol=1e-12)
     plt.close(fig)
 
@@ -173,7 +173,7 @@ def test_residual_plot_is_bounded_and_holds_every_photo(repo_root, tmp_path, pho
     cells = heat.get_array()
     assert cells.shape[0] == photos
     first = solution.problem.photos[0].id
-    expected = [r["residual"] / r["sigma"] for r in solution.observations if r.get("photo") == first]
+    expected = [r.residual / r.sigma for r in solution.observations if r.photo == first]
     assert np.allclose(np.ma.filled(cells[0], np.nan)[:len(expected)], expected)
     labelled = [t.get_text() for t in fig.axes[0].get_yticklabels()]
     assert 6 <= len(labelled) <= plot_module.MAX_ROW_LABELS and labelled[0] == first

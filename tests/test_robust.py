@@ -23,7 +23,7 @@ def _problem(blunder=None, seed=7, n=14):
 
 def _pair_weights(solution, landmark):
     """Weights of the image coordinate and of the map coordinates of one landmark."""
-    u = next(o["weight"] for o in solution.observations if o["landmark"] == landmark)
+    u = next(o.weight for o in solution.observations if o.landmark == landmark)
     return [u] + [t["weight"] for t in solution.landmarks[landmark]["tests"].values()]
 
 
@@ -41,7 +41,7 @@ def test_tukey_removes_a_blunder(seed):
     # the blunder's image coordinate and L5's map position tell the same story (one photo sees L5):
     # one of them ends with weight 0 — which one, the data cannot say
     assert min(_pair_weights(robust, "L5")) < 1e-6
-    others = [o["weight"] for o in robust.observations if o["landmark"] != "L5"]
+    others = [o.weight for o in robust.observations if o.landmark != "L5"]
     assert min(others) > 0.5
     assert _distance(plain.stations["s"].xy, clean.stations["s"].xy, cov) > 1
     # without the blunder's influence, the robust and the clean solutions differ by Tukey's loss of
@@ -78,7 +78,7 @@ def test_weight_functions_and_their_objectives():
 
 def test_default_stays_plain_least_squares():
     solution = adjust.solve(_problem())
-    assert solution.robust is None and "weight" not in solution.observations[0]
+    assert solution.robust is None and solution.observations[0].weight is None
 
 
 def test_vce_and_robust_together_are_refused():
@@ -99,5 +99,5 @@ def test_optimistic_sigmas_do_not_turn_good_observations_into_blunders():
     # 1.4826·MAD of ~30 values has a relative sd of about 1.67/√N ≈ 0.3
     assert abs(robust.robust["scale"] - 3) <= 4 * 0.3 * 3
     assert robust.robust["rejected"] == 0
-    assert min(o["weight"] for o in robust.observations) > 0.1
-    assert np.allclose([o["sigma"] for o in robust.observations], 1.0)  # the stated σ is reported
+    assert min(o.weight for o in robust.observations) > 0.1
+    assert np.allclose([o.sigma for o in robust.observations], 1.0)  # the stated σ is reported

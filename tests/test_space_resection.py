@@ -186,7 +186,7 @@ def test_walton_mikhail_space_resection_to_the_printed_digits(start):
     assert solution.converged and solution.redundancy == 4
     assert np.allclose(centre, WALTON["centre"], atol=WALTON["centre_digits"])
     assert np.allclose(angles, WALTON["omega_phi_kappa_rad"], atol=WALTON["angle_digits"])
-    ssr = np.sum(np.square([o["residual"] for o in solution.observations]))
+    ssr = np.sum(np.square([o.residual for o in solution.observations]))
     assert np.isclose(ssr, WALTON["ssr_mm2"], rtol=1e-6)
     assert not any("behind" in w for w in solution.warnings)
 

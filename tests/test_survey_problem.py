@@ -33,10 +33,10 @@ def test_resection_from_directions_and_a_distance():
     # 3 directions + 1 distance − (x, y) − 1 orientation
     assert solution.redundancy == 1
     assert np.allclose(solution.stations["P"].xy, truth, atol=1e-6)
-    rows = [o for o in solution.observations if o["kind"] == "direction"]
-    assert len(rows) == 3 and rows[0]["unit"] == "gon" and rows[0]["points"] == ["P", "A"]
-    assert abs(rows[0]["residual"]) < 1e-9
-    assert any(o["kind"] == "distance" for o in solution.observations)
+    rows = [o for o in solution.observations if o.kind == "direction"]
+    assert len(rows) == 3 and rows[0].unit == "gon" and rows[0].points == ("P", "A")
+    assert abs(rows[0].residual) < 1e-9
+    assert any(o.kind == "distance" for o in solution.observations)
     assert "direction" in solution.summary()
 
 
@@ -44,7 +44,7 @@ def test_noisy_resection_statistics():
     data, truth = _resection(noise=1.0)
     solution = adjust.solve(adjust.from_dict(data))
     assert solution.global_test is not None and solution.sigma0_post is not None
-    numbers = [o["redundancy_number"] for o in solution.observations]
+    numbers = [o.redundancy_number for o in solution.observations]
     assert np.isclose(sum(numbers), 1.0)
     assert np.all(np.abs(solution.stations["P"].xy - truth) < 4 * solution.stations["P"].sigma + 1e-3)
 
@@ -57,7 +57,7 @@ def test_a_gnss_fix_tightens_the_photo_station(repo_root):
     assert st.ellipse["semi_major"] < 10.5 < plain.ellipse["semi_major"]
     # the fix's own σ bounds the station's: it cannot be worse than 10 m in any direction
     assert np.all(np.linalg.eigvalsh(st.covariance) <= 100.0 + 1e-9)
-    assert [o["axis"] for o in fixed.observations if o["kind"] == "position"] == ["x", "y"]
+    assert [o.axis for o in fixed.observations if o.kind == "position"] == ["x", "y"]
 
 
 def test_bearing_convention_in_files_is_clockwise_from_north():
@@ -65,8 +65,8 @@ def test_bearing_convention_in_files_is_clockwise_from_north():
     data["azimuths"] = [{"from": "P", "to": "A", "unit": "deg", "sigma": 0.01,
                          "value": float(np.degrees(bearing(np.array([1000.0 - 1500.0, 2000.0 - 1100.0]))[0][0]))}]
     solution = adjust.solve(adjust.from_dict(data))
-    azimuth = [o for o in solution.observations if o["kind"] == "azimuth"][0]
-    assert abs(azimuth["residual"]) < 1e-6 and solution.redundancy == 2
+    azimuth = [o for o in solution.observations if o.kind == "azimuth"][0]
+    assert abs(azimuth.residual) < 1e-6 and solution.redundancy == 2
 
 
 @pytest.mark.parametrize("change, message", [
@@ -139,7 +139,7 @@ def test_instrument_scale_and_constant_equal_a_linear_regression():
     assert np.isclose(edm["scale"]["sigma"], np.sqrt(covariance[0, 0]), rtol=1e-9)
     assert np.isclose(edm["constant"]["sigma"], np.sqrt(covariance[1, 1]), rtol=1e-9)
     assert edm["scale"]["status"] == "free"
-    assert all(o["instrument"] == "EDM1" for o in solution.observations)
+    assert all(o.instrument == "EDM1" for o in solution.observations)
     assert "EDM1" in solution.summary() and "EDM1" in json.dumps(solution.to_dict())
 
 
@@ -186,8 +186,8 @@ def test_two_gnss_baselines_give_their_weighted_mean():
     cov = np.linalg.inv(w1 + w2)
     assert np.allclose(solution.stations["S"].xy, cov @ (w1 @ (a + d1) + w2 @ (b + d2)), rtol=0, atol=1e-9)
     assert np.allclose(solution.stations["S"].covariance, cov, rtol=1e-9)
-    rows = [o for o in solution.observations if o["kind"] == "coordinate difference"]
-    assert [o["axis"] for o in rows] == ["x", "y", "x", "y"] and rows[0]["points"] == ["A", "S"]
+    rows = [o for o in solution.observations if o.kind == "coordinate difference"]
+    assert [o.axis for o in rows] == ["x", "y", "x", "y"] and rows[0].points == ("A", "S")
     assert solution.redundancy == 2
 
 
@@ -272,11 +272,11 @@ def test_minimal_constraints_leave_the_shape_and_sigma0_unchanged():
         xy = {k: (solution.stations[k].xy if k in solution.stations else solution.problem.landmarks[k].xy)
               for k in NETWORK}
         shapes.append([np.linalg.norm(xy[a] - xy[b]) for a in NETWORK for b in NETWORK if a < b])
-        azimuth = [o for o in solution.observations if o["kind"] == "azimuth"][0]
+        azimuth = [o for o in solution.observations if o.kind == "azimuth"][0]
         # r = 1 − h_ii is 0 up to the rounding of the hat matrix, ε·κ of the equilibrated normal matrix
         # (κ ≈ 4.5e7 here: ~1e-8), of either sign
         rounding = np.finfo(float).eps * solution.adjustment.normal_equations.condition_number
-        assert abs(azimuth["residual"]) < 1e-9 and abs(azimuth["redundancy_number"]) <= rounding
+        assert abs(azimuth.residual) < 1e-9 and abs(azimuth.redundancy_number) <= rounding
     assert solutions[0].redundancy == solutions[1].redundancy == len(LINES) - 7
     assert np.isclose(solutions[0].sigma0_post, solutions[1].sigma0_post, rtol=1e-9)
     # the two converge to xtol·σ (≪ 1e-6 m): the shapes agree far below the 5 mm of the distances
@@ -306,10 +306,10 @@ def test_a_set_pointing_at_a_target_twice_is_a_list_of_pairs():
     twice = [[k, v] for k, v in values.items()] + [["A", values["A"] + 2e-3]]     # A again, 2 mgon off
     data["directions"][0]["values"] = twice
     solution = adjust.solve(adjust.from_dict(data))
-    rows = [o for o in solution.observations if o["kind"] == "direction"]
-    assert [r["points"][1] for r in rows] == ["A", "B", "C", "A"]
+    rows = [o for o in solution.observations if o.kind == "direction"]
+    assert [r.points[1] for r in rows] == ["A", "B", "C", "A"]
     # the two pointings at A share the orientation: their residuals split the 2 mgon (equal weights)
-    assert rows[3]["residual"] - rows[0]["residual"] == pytest.approx(-2e-3, abs=1e-9)
+    assert rows[3].residual - rows[0].residual == pytest.approx(-2e-3, abs=1e-9)
     assert solution.redundancy == 2
 
 
@@ -366,9 +366,9 @@ def test_correlated_angles_are_the_dense_generalised_least_squares():
     assert np.allclose(solution.stations["P"].xy, p, rtol=0, atol=1e-7)
     # central differences of 1 mm on lines of ~600 m: relative error ~ (h/s)² ≈ 3e-12
     assert np.allclose(solution.stations["P"].covariance, covariance, rtol=1e-6)
-    rows = [o for o in solution.observations if o["kind"] == "angle"]
+    rows = [o for o in solution.observations if o.kind == "angle"]
     residuals = (values - np.array([_angle(p, points[a], points[b]) for a, b in pairs]))
-    assert np.allclose([r["residual"] for r in rows], -residuals, rtol=0, atol=1e-10)   # v = adjusted − observed
+    assert np.allclose([r.residual for r in rows], -residuals, rtol=0, atol=1e-10)   # v = adjusted − observed
     uncorrelated = adjust.solve(adjust.from_dict(_angles_problem(0.0)[0]))
     assert not np.allclose(uncorrelated.stations["P"].covariance, solution.stations["P"].covariance, rtol=1e-3)
 

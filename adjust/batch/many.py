@@ -46,7 +46,8 @@ from adjust.engine.covariance import correlated
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC
 from adjust.errors import ProblemError, SolveError
 from adjust.engine.termination import MESSAGES
-from adjust.location.estimates import CameraEstimate, LandmarkEstimate, ParameterEstimate, image_row, result_document
+from adjust.location.estimates import (CameraEstimate, LandmarkEstimate, ObservationEstimate, ParameterEstimate,
+                                       image_observation, result_document)
 from adjust.location.solution import StationEstimate
 from adjust.location.solver import solve
 from adjust.kernels.frame import FrameStack
@@ -290,6 +291,12 @@ class BatchResult(ABC):
 
     @property
     @abstractmethod
+    def observations(self) -> tuple[ObservationEstimate, ...]:
+        """The image coordinates with their fit, in the JSON's order (:class:`ObservationEstimate`; the stacks
+        compute no local tests)."""
+
+    @property
+    @abstractmethod
     def converged(self) -> bool:
         """Whether the iteration met its stopping rule."""
 
@@ -365,11 +372,11 @@ class SingleResult(BatchResult):
 
     @property
     def residuals(self):
-        return np.array([row["residual"] for row in self.solution.observations])
+        return np.array([o.residual for o in self.solution.observations])
 
     @property
     def redundancy_numbers(self):
-        return np.array([row["redundancy_number"] for row in self.solution.observations])
+        return np.array([o.redundancy_number for o in self.solution.observations])
 
     @property
     def start(self):
@@ -386,6 +393,10 @@ class SingleResult(BatchResult):
             return None
         names = [name, f"{name}:z"]
         return np.block([[result.covariance(a, b) for b in names] for a in names])
+
+    @property
+    def observations(self):
+        return self.solution.observations
 
     def to_dict(self):
         full = self.solution.to_dict()
@@ -506,17 +517,24 @@ class StackedResult(BatchResult):
         sd = float(np.sqrt(variance))
         return sd, None if scale is None else float(sd * np.sqrt(scale))
 
+    @property
+    def observations(self):
+        photo = self.problem.photos[0]
+        return tuple(image_observation(photo.id, k, u, s, v, r) for k, u, s, v, r in
+                     zip(photo.landmarks, photo.u, np.sqrt(photo.variances), self.residuals,
+                         self.redundancy_numbers))
+
+    def _initial(self):
+        """The ``initial`` entry of the station: its start and where it came from."""
+        start, source = self.start
+        return {"xy": json_list(start), "source": source}
+
     def to_dict(self):
         photo = self.problem.photos[0]
-        sigmas = np.sqrt(photo.variances)
-        observations = [image_row(photo.id, k, u, s, v, r) for k, u, s, v, r in
-                        zip(photo.landmarks, photo.u, sigmas, self.residuals, self.redundancy_numbers)]
-        start, source = self.start
         return result_document(self, self.problem, made_by=self._store.made_by, method="adjustment",
-                               model="collinearity",
-                               stations=self.stations, cameras={photo.id: self.camera},
-                               landmarks=self.landmark_estimates, observations=observations,
-                               initial={self.station_id: {"xy": json_list(start), "source": source}})
+                               model="collinearity", stations=self.stations, cameras={photo.id: self.camera},
+                               landmarks=self.landmark_estimates, observations=self.observations,
+                               initial={self.station_id: self._initial()})
 
 
 class FrameStackedResult(StackedResult):
@@ -577,20 +595,17 @@ class FrameStackedResult(StackedResult):
             parameters[name] = ParameterEstimate(float(value), 0.0, None if scale is None else 0.0, FIXED)
         return CameraEstimate(photo.station, photo.camera, parameters)
 
-    def to_dict(self):
+    @property
+    def observations(self):
         photo = self.problem.photos[0]
-        sigmas = np.sqrt(photo.variances)
-        observations = [image_row(photo.id, k, value, sigma, v, r, axis)
-                        for (k, axis), value, sigma, v, r in
-                        zip(((k, a) for k in photo.landmarks for a in "uv"),
-                            np.column_stack([photo.u, photo.v]).ravel(), sigmas, self.residuals,
-                            self.redundancy_numbers)]
-        start, source = self.start
-        initial = {"xy": json_list(start), "source": source, "z": float(self._store.stack.centre[self._row, 2])}
-        return result_document(self, self.problem, made_by=self._store.made_by, method="adjustment",
-                               model="collinearity", stations=self.stations, cameras={photo.id: self.camera},
-                               landmarks=self.landmark_estimates, observations=observations,
-                               initial={self.station_id: initial})
+        return tuple(image_observation(photo.id, k, value, sigma, v, r, axis)
+                     for (k, axis), value, sigma, v, r in
+                     zip(((k, a) for k in photo.landmarks for a in "uv"),
+                         np.column_stack([photo.u, photo.v]).ravel(), np.sqrt(photo.variances), self.residuals,
+                         self.redundancy_numbers))
+
+    def _initial(self):
+        return {**super()._initial(), "z": float(self._store.stack.centre[self._row, 2])}
 
 
 #: The kernels' status codes of a converged iteration (the keys of MESSAGES but "not converged").

@@ -72,8 +72,8 @@ def redundancy_caveat(solution):
     if r == 0:
         return ("redundancy r = 0: nothing checks the σ or the pairing — one misidentified landmark would go "
                 "unseen; the region rests on the stated σ alone (add a landmark to check it)")
-    rows = [o for o in solution.observations if "uncontrolled" in o]
-    blind = sum(1 for o in rows if o["uncontrolled"])
+    rows = [o for o in solution.observations if o.tested]
+    blind = sum(1 for o in rows if o.uncontrolled)
     unseen = (f"; {blind} of the {len(rows)} observations are uncontrolled (r_i ≈ 0): a blunder in them cannot "
               f"be seen at all" if blind else "")
     return (f"redundancy r = {r}: σ̂0 rests on {'one degree' if r == 1 else 'two degrees'} of freedom, which "

@@ -4,20 +4,22 @@ A :class:`~adjust.location.solution.Solution` (the single path) and a
 :class:`~adjust.batch.many.BatchResult` (the stacked kernels) hold their
 cameras and landmarks as the records here — angles in radians, covariances as
 arrays — and write their JSON with these builders: ``to_dict()`` of a record,
-:func:`image_row` for an image observation, :func:`result_document` for the
+:class:`ObservationEstimate` for an observation, :func:`result_document` for the
 keys both documents share.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
 from adjust.output.files import FrozenMapping, json_list, wrapped_degrees
 
-__all__ = ["ParameterEstimate", "CameraEstimate", "LandmarkEstimate", "HeightEstimate", "image_row",
+__all__ = ["ParameterEstimate", "CameraEstimate", "LandmarkEstimate", "HeightEstimate", "ObservationEstimate",
+           "image_observation",
            "result_document", "named_record"]
 
 
@@ -138,14 +140,100 @@ class LandmarkEstimate:
         return out
 
 
-def image_row(photo, landmark, value, sigma, residual, redundancy_number, axis="u", with_axis=True):
-    """The JSON row of one image coordinate: observed ``value`` [px], σ, v and r_i (``with_axis``: the axis key)."""
-    row = {"kind": "image_coordinate", "photo": photo, "landmark": landmark}
-    if with_axis:
-        row["axis"] = axis
-    row.update({axis: float(value), "sigma": float(sigma), "adjusted": float(value + residual),
-                "residual": float(residual), "redundancy_number": float(redundancy_number)})
-    return row
+@dataclass(frozen=True)
+class ObservationEstimate:
+    """One observation of a solution: what was observed, its fit and its local test.
+
+    ``kind``: ``"image_coordinate"``, ``"cross_ratio"``, a survey kind (``"direction"``, ``"distance"``, …) or
+    ``"height above terrain"``.  ``value`` (observed), ``sigma`` (stated), ``adjusted`` and ``residual``
+    v = adjusted − observed are in the observation's unit: image units, 1 for a cross-ratio, a survey
+    observation's declared unit; ``redundancy_number`` r_i.  Which one: ``photo`` and ``landmark`` (an image
+    coordinate on ``axis`` "u" or "v"; a cross-ratio of the four ``landmarks``), or the survey ``points``
+    with ``unit`` (positions and vectors a row per ``axis`` "x", "y", "z"), its ``instrument`` and
+    ``mark_heights`` (instrument, target).  ``tests``: the JSON fields of its local test and reliability
+    (:meth:`adjust.stats.diagnostics.ObservationTest.to_dict`, in its unit) and the robust ``weight``; empty
+    when it is not tested.
+    """
+
+    kind: str
+    value: float
+    sigma: float
+    adjusted: float
+    residual: float
+    redundancy_number: float
+    photo: str | None = None
+    landmark: str | None = None
+    axis: str | None = None
+    landmarks: tuple[str, ...] | None = None
+    points: tuple[str, ...] | None = None
+    unit: str | None = None
+    instrument: str | None = None
+    mark_heights: tuple[float, float] | None = None
+    tests: Mapping[str, Any] = field(default_factory=FrozenMapping)
+
+    def __post_init__(self):
+        object.__setattr__(self, "tests", FrozenMapping(self.tests))
+
+    @property
+    def w(self) -> float | None:
+        """The normalised residual w_i of the local test (None: not tested, or uncontrolled)."""
+        return self.tests.get("w")
+
+    @property
+    def mdb(self) -> float | None:
+        """The minimal detectable bias, in the observation's unit (None: not tested)."""
+        return self.tests.get("mdb")
+
+    @property
+    def flagged(self) -> bool:
+        """Whether data snooping flags it."""
+        return bool(self.tests.get("flagged"))
+
+    @property
+    def uncontrolled(self) -> bool:
+        """Whether r_i ≈ 0: no test can see a blunder in it."""
+        return bool(self.tests.get("uncontrolled"))
+
+    @property
+    def tested(self) -> bool:
+        """Whether it carries a local test (a solution with redundancy, tests on)."""
+        return "uncontrolled" in self.tests
+
+    @property
+    def weight(self) -> float | None:
+        """Its weight in a robust adjustment (None: not robust)."""
+        return self.tests.get("weight")
+
+    def to_dict(self):
+        """The JSON row: ``kind``, which observation, the observed value (an image coordinate's under its axis'
+        name, ``u`` or ``v``), ``sigma``, ``adjusted``, ``residual``, ``redundancy_number``, then the tests."""
+        if self.kind in ("image_coordinate", "cross_ratio"):
+            row = {"kind": self.kind, "photo": self.photo, "landmark": self.landmark}
+            if self.landmarks is not None:
+                row["landmarks"] = list(self.landmarks)
+            if self.axis is not None:
+                row["axis"] = self.axis
+            key = (self.axis or "u") if self.kind == "image_coordinate" else "value"
+        else:
+            row, key = {"kind": self.kind, "points": list(self.points or ()), "unit": self.unit}, "value"
+        row.update({key: float(self.value), "sigma": float(self.sigma), "adjusted": float(self.adjusted),
+                    "residual": float(self.residual), "redundancy_number": float(self.redundancy_number)})
+        if self.points is not None and self.axis is not None:
+            row["axis"] = self.axis
+        if self.mark_heights is not None:
+            row["instrument_height"], row["target_height"] = (float(h) for h in self.mark_heights)
+        if self.instrument is not None:
+            row["instrument"] = self.instrument
+        row.update(self.tests)
+        return row
+
+
+def image_observation(photo, landmark, value, sigma, residual, redundancy_number, axis="u", tests=()):
+    """The :class:`ObservationEstimate` of one image coordinate: observed ``value`` [px], σ, v and r_i
+    (``axis`` None: a 1-D photo's u written without its axis)."""
+    return ObservationEstimate("image_coordinate", float(value), float(sigma), float(value + residual),
+                               float(residual), float(redundancy_number), photo=photo, landmark=landmark, axis=axis,
+                               tests=tests)
 
 
 def named_record(name, record):
@@ -161,7 +249,7 @@ def result_document(result, problem, *, made_by, method, model, stations, camera
 
     ``result`` gives ``converged``, ``iterations``, ``message``, ``redundancy``, ``sigma0_prior`` and
     ``sigma0_post``; ``stations``, ``cameras`` and ``landmarks`` are records by id, ``observations`` the
-    JSON rows; ``warnings`` (a list) and ``initial`` ({station: {"xy": [...], "source": ...}}) are written
+    :class:`ObservationEstimate` records; ``warnings`` (a list) and ``initial`` ({station: {"xy": [...], "source": ...}}) are written
     when given.  Each station, photo and landmark starts with its ``name`` from the file (null if none).
     """
     photo_names = {p.id: p.name for p in problem.photos}
@@ -172,7 +260,7 @@ def result_document(result, problem, *, made_by, method, model, stations, camera
            "stations": {sid: named_record(getattr(problem.stations.get(sid), "name", ""), s.to_dict()) for sid, s in stations.items()},
            "photos": {pid: named_record(photo_names.get(pid), c.to_dict()) for pid, c in cameras.items()},
            "landmarks": {lid: named_record(getattr(problem.landmarks.get(lid), "name", ""), lm.to_dict()) for lid, lm in landmarks.items()},
-           "observations": list(observations)}
+           "observations": [o.to_dict() for o in observations]}
     if warnings is not None:
         out["warnings"] = warnings
     if initial is not None:

@@ -18,7 +18,8 @@ import adjust.about as about
 from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction, stated_scale
 from adjust.location.georeference import station_report
 from adjust.location.estimates import (CameraEstimate, HeightEstimate, LandmarkEstimate, ParameterEstimate,
-                                       image_row, named_record, result_document)
+                                       ObservationEstimate, image_observation, named_record,
+                                       result_document)
 from adjust.location.caveats import camera_faults
 from adjust.location.exif_check import gps_checks
 from adjust.location.frame_photos import frame_parameters
@@ -194,7 +195,7 @@ class Solution:
     stations: dict[str, StationEstimate]
     cameras: dict[str, CameraEstimate]
     landmark_estimates: dict[str, LandmarkEstimate]
-    observations: list[dict[str, Any]]
+    observations: tuple[ObservationEstimate, ...]
     initial: dict[str, dict[str, Any]] | None
     closed_form: dict[str, Any] | None
     adjustment: AdjustmentResult | None
@@ -209,7 +210,7 @@ class Solution:
     def __init__(self, *, problem: Problem, method: str, model: str, converged: bool, iterations: int, message: str,
                  redundancy: int, sigma0_prior: float, sigma0_post: float | None,
                  stations: dict[str, StationEstimate], cameras: dict[str, CameraEstimate],
-                 landmark_estimates: dict[str, LandmarkEstimate], observations: list[dict[str, Any]],
+                 landmark_estimates: dict[str, LandmarkEstimate], observations: Iterable[ObservationEstimate],
                  initial: dict[str, dict[str, Any]] | None = None, closed_form: dict[str, Any] | None = None,
                  adjustment: AdjustmentResult | None = None, warnings: Iterable[str] = (),
                  diagnostics: Diagnostics | None = None, variance_components: dict[str, VarianceComponent] | None = None,
@@ -225,8 +226,9 @@ class Solution:
             cameras=cameras,
             #: ``{landmark id: LandmarkEstimate}``
             landmark_estimates=landmark_estimates,
-            #: the JSON rows of the observations (image coordinates, cross-ratios, survey), with their tests
-            observations=observations,
+            #: the observations (image coordinates, cross-ratios, survey) with their fit and tests, in the
+            #: order of the JSON's rows (:class:`~adjust.location.estimates.ObservationEstimate`)
+            observations=tuple(observations),
             #: ``{station id: {"xy": [...], "source": ...}}``: the start values (None for the closed form)
             initial=initial, closed_form=closed_form,
             #: the engine's :class:`~adjust.engine.result.AdjustmentResult` (None for the closed form)
@@ -374,16 +376,14 @@ class Solution:
             for i, label in enumerate(values.labels):
                 if photo.camera == "frame" or model == "collinearity":
                     landmark, axis = label.rsplit(".", 1) if photo.camera == "frame" else (label, "u")
-                    row = image_row(photo.id, landmark, values.values[i], sigmas[i], residuals[i], numbers[i],
-                                    axis)
+                    observations.append(image_observation(photo.id, landmark, values.values[i], sigmas[i],
+                                                          residuals[i], numbers[i], axis, test_fields(group, i)))
                 else:
-                    row = {"kind": "cross_ratio", "photo": photo.id, "landmark": photo.landmarks[3 + i],
-                           "landmarks": list(photo.landmarks[:3]) + [photo.landmarks[3 + i]],
-                           "value": float(values.values[i]), "sigma": float(sigmas[i]),
-                           "adjusted": float(values.values[i] + residuals[i]), "residual": float(residuals[i]),
-                           "redundancy_number": float(numbers[i])}
-                row.update(test_fields(group, i))
-                observations.append(row)
+                    observations.append(ObservationEstimate(
+                        "cross_ratio", float(values.values[i]), float(sigmas[i]),
+                        float(values.values[i] + residuals[i]), float(residuals[i]), float(numbers[i]),
+                        photo=photo.id, landmark=photo.landmarks[3 + i],
+                        landmarks=(*photo.landmarks[:3], photo.landmarks[3 + i]), tests=test_fields(group, i)))
         if problem.survey:
             observations += survey_rows(problem, result, test_fields)
         observations += terrain_rows(problem, result, test_fields)
@@ -416,7 +416,7 @@ class Solution:
                                            np.zeros((2, 2)) if l.covariance is None else l.covariance, None)
                      for lid, l in problem.landmarks.items()}
         sigmas = np.sqrt(photo.variances)
-        observations = [image_row(photo.id, k, u, s, 0.0, 0.0, with_axis=False)
+        observations = [image_observation(photo.id, k, u, s, 0.0, 0.0, axis=None)
                         for k, u, s in zip(photo.landmarks, photo.u, sigmas)]
         names = [photo.landmarks[i] for i in chasles.order]
         closed_form = {

@@ -14,6 +14,7 @@ from adjust.engine.datum import NetworkBlocks, plane_motions
 from adjust.engine.model import Identity, ObservationGroup, join_groups
 from adjust.engine.parameters import FIXED, ParameterBlock
 from adjust.errors import ProblemError
+from adjust.location.estimates import ObservationEstimate
 from adjust.models.survey import (Angles, Azimuths, CoordinateDifferences, Directions, Distances, HeightDifferences,
                                   SlopeDistances, SpacePosition, Vectors, ZenithAngles, bearing)
 from adjust.problem.survey import HEIGHT_KINDS, INSTRUMENT_PARAMETERS, SPACE_KINDS, UNITS
@@ -130,7 +131,8 @@ def survey_layout(problem):
 
 
 def survey_rows(problem, result, test_fields):
-    """Observation rows of the JSON for the survey groups, in their declared units."""
+    """The observations of the survey groups (:class:`~adjust.location.estimates.ObservationEstimate`), in
+    their declared units."""
     rows = []
     layout = survey_layout(problem)
     for obs in problem.survey:
@@ -143,37 +145,31 @@ def survey_rows(problem, result, test_fields):
         axes = {"position": "xy", "coordinate difference": "xy", "vector": "xyz",
                 "space position": "xyz"}.get(obs.kind)       # a row per axis
         for i, pts in enumerate([obs.points[0]] * len(axes) if axes else obs.points):
-            row = {"kind": obs.kind, "points": list(pts), "unit": obs.unit,
-                   "value": float(obs.values[i] / factor), "sigma": float(sigmas[i] / factor),
-                   "adjusted": float((obs.values[i] + residuals[i]) / factor),
-                   "residual": float(residuals[i] / factor), "redundancy_number": float(numbers[i])}
-            if axes:
-                row["axis"] = axes[i]
-            if obs.mark_heights is not None:
-                row["instrument_height"], row["target_height"] = (float(h) for h in obs.mark_heights[i])
-            if obs.instrument is not None:
-                row["instrument"] = obs.instrument
             fields = test_fields(group, start + i)
             for key in ("sigma_residual", "estimated_error", "mdb"):
                 if fields.get(key) is not None:
                     fields[key] = fields[key] / factor
-            row.update(fields)
-            rows.append(row)
+            rows.append(ObservationEstimate(
+                obs.kind, float(obs.values[i] / factor), float(sigmas[i] / factor),
+                float((obs.values[i] + residuals[i]) / factor), float(residuals[i] / factor), float(numbers[i]),
+                points=tuple(pts), unit=obs.unit, axis=axes[i] if axes else None, instrument=obs.instrument,
+                mark_heights=None if obs.mark_heights is None else tuple(float(h) for h in obs.mark_heights[i]),
+                tests=fields))
     return rows
 
 
 def terrain_rows(problem, result, test_fields):
-    """Observation rows of the JSON for the stations on the terrain (``above_ground``: h = z − s(x, y), in m)."""
+    """The observations of the stations on the terrain (``above_ground``: h = z − s(x, y), in m)."""
     rows = []
     for station in problem.stations.values():
         name = f"terrain:{station.id}"
         if station.above_ground is None or name not in result.adjustment.group_by_name:
             continue
         residual = float(result.residuals(name)[0])
-        rows.append({"kind": "height above terrain", "points": [station.id], "unit": "m",
-                     "value": station.above_ground, "sigma": float(np.sqrt(station.above_ground_variance)),
-                     "adjusted": station.above_ground + residual, "residual": residual,
-                     "redundancy_number": float(result.redundancy_numbers(name)[0]), **test_fields(name, 0)})
+        rows.append(ObservationEstimate(
+            "height above terrain", float(station.above_ground), float(np.sqrt(station.above_ground_variance)),
+            station.above_ground + residual, residual, float(result.redundancy_numbers(name)[0]),
+            points=(station.id,), unit="m", tests=test_fields(name, 0)))
     return rows
 
 

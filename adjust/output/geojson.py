@@ -221,8 +221,8 @@ def _views(solution, georeference):
 def _rays(solution, georeference):
     residuals = {}
     for row in solution.observations:
-        if row.get("kind") == "image_coordinate":
-            residuals[(row["photo"], row["landmark"], row.get("axis", "u"))] = row["residual"]
+        if row.kind == "image_coordinate":
+            residuals[(row.photo, row.landmark, row.axis or "u")] = row.residual
     out = []
     for photo in solution.problem.photos:
         station = solution.stations[photo.station].xy

@@ -261,8 +261,8 @@ def plot_residuals(solution, fig=None):
     """
     plt = _pyplot(fig)
     photos = solution.problem.photos
-    survey = [r for r in solution.observations if "photo" not in r and "points" in r]
-    kinds = list(dict.fromkeys(r["kind"] for r in survey))
+    survey = [r for r in solution.observations if r.photo is None and r.points is not None]
+    kinds = list(dict.fromkeys(r.kind for r in survey))
     panels = len(photos) + len(kinds)
     if panels == 0:
         raise ValueError("the solution has no observations with residuals to draw")
@@ -272,14 +272,14 @@ def plot_residuals(solution, fig=None):
         fig = plt.figure(figsize=(7, 2.6 * panels), constrained_layout=True)
     axes = fig.subplots(panels, 1, squeeze=False)[:, 0]
     for ax, photo in zip(axes, photos):
-        rows = [r for r in solution.observations if r.get("photo") == photo.id]
-        _residual_bars(ax, rows, photo.id, lambda r: r["landmark"], scaled=False)
-        ratios = any(r.get("kind") == "cross_ratio" for r in rows)
+        rows = [r for r in solution.observations if r.photo == photo.id]
+        _residual_bars(ax, rows, photo.id, lambda r: r.landmark, scaled=False)
+        ratios = any(r.kind == "cross_ratio" for r in rows)
         ax.set_ylabel("residual [cross-ratio]" if ratios else "residual [image units]")
         ax.set_title(f"photo {photo.id} ({photo.camera}); bars: v, ticks: ±σ", fontsize=9)
     for ax, kind in zip(axes[len(photos):], kinds):
-        rows = [r for r in survey if r["kind"] == kind]
-        _residual_bars(ax, rows, kind, lambda r: "→".join(r["points"]), scaled=True)
+        rows = [r for r in survey if r.kind == kind]
+        _residual_bars(ax, rows, kind, lambda r: "→".join(r.points), scaled=True)
         ax.set_ylabel("v / σ")
         ax.set_title(f"{kind} observations ({len(rows)}); bars: v/σ, ticks: ±1", fontsize=9)
     return fig
@@ -289,18 +289,18 @@ def _residual_heat_map(plt, fig, solution, photos, survey, kinds):
     """v/σ of every image observation as a (photos × observations) image; survey kinds as histograms."""
     by_photo = {photo.id: [] for photo in photos}
     for row in solution.observations:
-        if row.get("photo") in by_photo:
-            by_photo[row["photo"]].append(row)
+        if row.photo in by_photo:
+            by_photo[row.photo].append(row)
     width = max((len(rows) for rows in by_photo.values()), default=1)
     cells = np.full((len(photos), max(width, 1)), np.nan)
     worst = np.full(len(photos), np.nan)
     flagged = []
     for i, photo in enumerate(photos):
         rows = by_photo[photo.id]
-        cells[i, :len(rows)] = [r["residual"] / r["sigma"] for r in rows]
-        w = [abs(r["w"]) for r in rows if r.get("w") is not None]
+        cells[i, :len(rows)] = [r.residual / r.sigma for r in rows]
+        w = [abs(r.w) for r in rows if r.w is not None]
         worst[i] = max(w) if w else np.nan
-        flagged += [(j, i) for j, r in enumerate(rows) if r.get("flagged")]
+        flagged += [(j, i) for j, r in enumerate(rows) if r.flagged]
     if fig is None:
         fig = plt.figure(figsize=(10, 8 if not kinds else 10), constrained_layout=True)
     grid = fig.add_gridspec(2 if kinds else 1, 2, width_ratios=(6, 1), height_ratios=(4, 1) if kinds else None)
@@ -331,7 +331,7 @@ def _residual_heat_map(plt, fig, solution, photos, survey, kinds):
     if kinds:
         hist = fig.add_subplot(grid[1, :])
         for kind in kinds:
-            values = [r["residual"] / r["sigma"] for r in survey if r["kind"] == kind]
+            values = [r.residual / r.sigma for r in survey if r.kind == kind]
             hist.hist(values, bins=30, histtype="step", label=f"{kind} ({len(values)})", gid=f"residuals:{kind}")
         hist.set_xlabel("v / σ of the survey observations")
         hist.legend(fontsize=7)
@@ -340,23 +340,23 @@ def _residual_heat_map(plt, fig, solution, photos, survey, kinds):
 
 def _residual_bars(ax, rows, name, label, scaled):
     """Bars of the residuals of ``rows`` (v, or v/σ if ``scaled``), ±σ ticks, |w| annotations, one group per axis."""
-    axis_names = sorted({r.get("axis", "value") for r in rows})
+    axis_names = sorted({r.axis or "value" for r in rows})
     width = 0.8 / len(axis_names)
     for k, axis in enumerate(axis_names):
-        own = [r for r in rows if r.get("axis", "value") == axis]
+        own = [r for r in rows if (r.axis or "value") == axis]
         position = np.arange(len(own)) + (k - (len(axis_names) - 1) / 2) * width
-        sigma = np.array([r["sigma"] for r in own], dtype=float)
-        values = np.array([r["residual"] for r in own], dtype=float) / (sigma if scaled else 1.0)
+        sigma = np.array([r.sigma for r in own], dtype=float)
+        values = np.array([r.residual for r in own], dtype=float) / (sigma if scaled else 1.0)
         bars = ax.bar(position, values, width, color=("0.35", "0.75")[k % 2], edgecolor="black",
                       hatch=("", "//")[k % 2], label=f"{axis} residual", gid=f"residuals:{name}:{axis}")
         ticks = np.ones_like(sigma) if scaled else sigma
         ax.plot(position, ticks, "k_", markersize=12, gid=f"sigma:{name}:{axis}")
         ax.plot(position, -ticks, "k_", markersize=12)
         for bar, row in zip(bars, own):
-            if row.get("w") is not None:
-                ax.annotate(f"w={row['w']:.1f}", (bar.get_x() + bar.get_width() / 2, bar.get_height()),
+            if row.w is not None:
+                ax.annotate(f"w={row.w:.1f}", (bar.get_x() + bar.get_width() / 2, bar.get_height()),
                             xytext=(0, 2), textcoords="offset points", ha="center", fontsize=6)
-    labels = [label(r) for r in rows if r.get("axis", "value") == axis_names[0]]
+    labels = [label(r) for r in rows if (r.axis or "value") == axis_names[0]]
     ax.set_xticks(np.arange(len(labels)), labels, fontsize=7 if len(labels) > 12 else None,
                   rotation=90 if len(labels) > 12 else 0)
     ax.axhline(0.0, color="black", linewidth=0.8)

@@ -266,33 +266,32 @@ def _instruments(solution):
 
 
 def _observation_cells(obs):
-    """(source, which, observed, unit, σ, v, MDB) of one observation row, each in its unit."""
-    mdb = obs.get("mdb")
-    if "points" in obs:      # survey observations: kind, the points, the declared unit
-        which = "→".join(obs["points"]) + (f" {obs['axis']}" if "axis" in obs else "")
-        unit = obs["unit"]
+    """(source, which, observed, unit, σ, v, MDB) of one observation, each in its unit."""
+    mdb = obs.mdb
+    if obs.points is not None:      # survey observations: kind, the points, the declared unit
+        which = "→".join(obs.points) + (f" {obs.axis}" if obs.axis is not None else "")
+        unit = obs.unit
         if unit in SMALL_UNITS:
             small, scale = SMALL_UNITS[unit]
-            return (obs["kind"], which, f"{obs['value']:.{7 if unit == 'rad' else 5}f}", f"{unit} ({small})",
-                    f"{obs['sigma'] * scale:.1f}", _fmt(obs["residual"] * scale, ".1f"),
+            return (obs.kind, which, f"{obs.value:.{7 if unit == 'rad' else 5}f}", f"{unit} ({small})",
+                    f"{obs.sigma * scale:.1f}", _fmt(obs.residual * scale, ".1f"),
                     _fmt(None if mdb is None else mdb * scale, ".1f"))
-        return (obs["kind"], which, f"{obs['value']:.4f}", unit, f"{obs['sigma']:.4g}", _fmt(obs["residual"], ".4f"),
+        return (obs.kind, which, f"{obs.value:.4f}", unit, f"{obs.sigma:.4g}", _fmt(obs.residual, ".4f"),
                 _fmt(mdb, ".4g"))
-    which = ",".join(obs["landmarks"]) if "landmarks" in obs else obs["landmark"]
-    if obs["kind"] == "cross_ratio":    # dimensionless, near 1: more digits
-        return (obs["photo"], which, f"{obs['value']:.7f}", "1", f"{obs['sigma']:.4g}",
-                _fmt(obs["residual"], ".3e"), _fmt(mdb, ".4g"))
-    axis = obs.get("axis", "u")
-    return (obs["photo"], which + (" (v)" if axis == "v" else ""), f"{obs[axis]:.4f}", "image",
-            f"{obs['sigma']:.4g}", _fmt(obs["residual"], ".4f"), _fmt(mdb, ".4g"))
+    which = ",".join(obs.landmarks) if obs.landmarks is not None else obs.landmark
+    if obs.kind == "cross_ratio":    # dimensionless, near 1: more digits
+        return (obs.photo, which, f"{obs.value:.7f}", "1", f"{obs.sigma:.4g}",
+                _fmt(obs.residual, ".3e"), _fmt(mdb, ".4g"))
+    return (obs.photo, which + (" (v)" if obs.axis == "v" else ""), f"{obs.value:.4f}", "image",
+            f"{obs.sigma:.4g}", _fmt(obs.residual, ".4f"), _fmt(mdb, ".4g"))
 
 
 def _flag(obs):
-    if obs.get("flagged"):
+    if obs.flagged:
         return "FLAGGED"
-    if obs.get("uncontrolled"):
+    if obs.uncontrolled:
         return "uncontrolled"
-    if obs.get("weight") == 0:
+    if obs.weight == 0:
         return "rejected"
     return ""
 
@@ -304,12 +303,12 @@ def _observations(solution):
                   + ([("weight", True)] if weights else []) + [("flag", False)])
     for obs in solution.observations:
         source, which, observed, unit, sigma, v, mdb = _observation_cells(obs)
-        w = "—" if "w" not in obs or obs.get("uncontrolled") else f"{obs['w']:.2f}"
-        table.rows.append([source, which, observed, unit, sigma, v, _fmt(obs["redundancy_number"], ".3f"), w, mdb]
-                          + ([f"{obs['weight']:.3f}"] if weights else []) + [_flag(obs)])
+        w = "—" if obs.w is None or obs.uncontrolled else f"{obs.w:.2f}"
+        table.rows.append([source, which, observed, unit, sigma, v, _fmt(obs.redundancy_number, ".3f"), w, mdb]
+                          + ([f"{obs.weight:.3f}"] if weights else []) + [_flag(obs)])
     notes = ["v = adjusted − observed; r_i redundancy number; w normalised residual; MDB minimal detectable bias",
              "flag: FLAGGED by data snooping; uncontrolled (r_i ≈ 0: no test); rejected (robust weight 0)"]
-    if any(obs.get("unit") in SMALL_UNITS for obs in solution.observations):
+    if any(obs.unit in SMALL_UNITS for obs in solution.observations):
         notes.append("angles: the observed value in the declared unit, σ, v and MDB in its small unit (in "
                      "brackets): cc = 1e-4 gon, ″ = 1/3600°, µrad = 1e-6 rad")
     return Section("Observations", table=table, notes=notes)

@@ -186,10 +186,9 @@ def solve_page(page):
     (the text report), ``warnings`` and ``left_out``.
     """
     solution, parsed, text, tilt, left_out = _solution(page)
-    image = [{"id": row["landmark"], "axis": row.get("axis", "u"), "u": row[row.get("axis", "u")],
-              "residual": row["residual"], "u_adjusted": row["adjusted"], "w": row.get("w"),
-              "flagged": bool(row.get("flagged"))}
-             for row in solution.observations if row.get("kind") == "image_coordinate"]
+    image = [{"id": row.landmark, "axis": row.axis or "u", "u": row.value, "residual": row.residual,
+              "u_adjusted": row.adjusted, "w": row.w, "flagged": row.flagged}
+             for row in solution.observations if row.kind == "image_coordinate"]
     return {"toml": text, "result": solution.to_dict(), "features": to_geojson(solution, _frame(page)),
             "image": image, "tilt_deg": tilt, "summary": solution.summary(), "warnings": list(solution.warnings),
             "left_out": left_out}
