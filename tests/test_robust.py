@@ -101,21 +101,3 @@ def test_optimistic_sigmas_do_not_turn_good_observations_into_blunders():
     assert robust.robust["rejected"] == 0
     assert min(o.weight for o in robust.observations) > 0.1
     assert np.allclose([o.sigma for o in robust.observations], 1.0)  # the stated σ is reported
-
-
-def test_the_reweighting_factorises_only_where_statistics_are_read(monkeypatch):
-    """The intermediate solves of IRLS are read for their residuals and estimates only: the normal equations
-    for the statistics (covariances=True) are made for the plain solution (its controllability) and the final
-    one, not once per reweighting."""
-    from adjust.engine.adjustment import Adjustment
-    made = []
-    original = Adjustment.normal_equations
-
-    def counted(self, design, covariances=False):
-        made.append(covariances)
-        return original(self, design, covariances)
-
-    monkeypatch.setattr(Adjustment, "normal_equations", counted)
-    solution = adjust.solve(_problem(blunder=(5, 40.0)), robust="huber")
-    assert solution.robust["iterations"] >= 3
-    assert made.count(True) == 2

@@ -39,10 +39,7 @@ if TYPE_CHECKING:
 
     from adjust.engine.adjustment import Adjustment
     from adjust.engine.backends.run import SolverRun
-    from adjust.engine.linalg import NormalEquations
     from adjust.engine.model import ObservationGroup
-    from adjust.engine.schur import SchurNormalEquations
-    from adjust.engine.sparse import SparseNormalEquations
 
     Array: TypeAlias = NDArray[np.float64]
     Indices: TypeAlias = Sequence[int] | NDArray[np.intp]
@@ -70,7 +67,7 @@ class AdjustmentResult:
     backend : str
         The backend that ran (``gauss-newton``, ``ceres (…)``).
     linear_solver : str
-        The normal equations the statistics are computed with (``dense``, ``schur``, ``sparse``).
+        The normal equations the statistics were computed with (``dense``, ``schur``, ``sparse``).
 
     Examples
     --------
@@ -98,16 +95,8 @@ class AdjustmentResult:
         # the backend's last linearisation is at x: taken, not made again
         self.misclosure, self.design = (solution.linearization if solution.linearization is not None
                                         else adjustment.linearize(self.x))
-
-    @cached_property
-    def normal_equations(self) -> NormalEquations | SchurNormalEquations | SparseNormalEquations:
-        """The normal equations at the estimate, factorised for the statistics on first use (a result read only
-        for its estimates and residuals — the intermediate solves of robust reweighting — never factorises)."""
-        return self.adjustment.normal_equations(self.design, covariances=True)
-
-    @property
-    def linear_solver(self) -> str:
-        return str(self.normal_equations.kind)
+        self.normal_equations = adjustment.normal_equations(self.design, covariances=True)
+        self.linear_solver = self.normal_equations.kind
 
     # ----------------------------------------------------------- parameters
     @cached_property
