@@ -397,16 +397,18 @@ def _equilibrated_inverse(normal, out, scaled, inverse, chol, inv, scale):
             scaled[p, q] = normal[p, q] / (scale[p] * scale[q])
     spd_inverse_into(scaled, 6, chol, inv, inverse)
     norm_n = norm_i = 0.0
+    finite = True            # a NaN column makes the condition NaN, as numpy's max does (Python's max drops it)
     for q in range(6):
         col_n = col_i = 0.0
         for p in range(6):
             col_n += abs(scaled[p, q])
             col_i += abs(inverse[p, q])
+        finite = finite and not (np.isnan(col_n) or np.isnan(col_i))
         norm_n, norm_i = max(norm_n, col_n), max(norm_i, col_i)
     for p in range(6):
         for q in range(6):
             out[p, q] = inverse[p, q] / (scale[p] * scale[q])
-    return norm_n * norm_i
+    return norm_n * norm_i if finite else np.nan
 
 
 @jit
