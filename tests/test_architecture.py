@@ -229,3 +229,23 @@ def test_the_checker_finds_a_forbidden_sibling_edge(module, source):
 def test_the_checker_finds_a_cycle():
     sources = {"adjust.engine.a": "from adjust.engine.b import f\n", "adjust.engine.b": "from adjust.engine import a\n"}
     assert violations(sources) == ["import cycle: adjust.engine.a → adjust.engine.b"]
+
+
+def test_the_tests_read_no_private_names_but_the_compiled_copies():
+    """A test reads the public interface: ``x._name`` only where the conformance suite pairs a compiled copy
+    with its home (a name in a compiled module's COMPILED_HOMES), and IPython's ``_repr_html_``."""
+    import importlib
+
+    from helpers import COMPILED_MODULES
+    registered = {module.rsplit(".", 1)[1]: set(importlib.import_module(module).COMPILED_HOMES)
+                  for module in COMPILED_MODULES}
+    found = []
+    for path in sorted(Path(__file__).parent.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if not (isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__")):
+                continue
+            base = node.value.id if isinstance(node.value, ast.Name) else None
+            if base in ("self", "cls") or node.attr == "_repr_html_" or node.attr in registered.get(base, ()):
+                continue
+            found.append(f"{path.name}:{node.lineno} reads {base or '…'}.{node.attr}")
+    assert found == []

@@ -17,7 +17,7 @@ from adjust.engine import termination
 from adjust.kernels import compiled
 from adjust.kernels.acceptance import accepts, expected_errors, finite_median, reprojection_scores
 from adjust.kernels.gauss_newton import HorizontalModel, PhotoStack, step_in_sigma, weighted_norm
-from adjust.models.chasles import closed_form_stations, second_roots
+from adjust.models.chasles import CUBIC_DIRECTIONS, closed_form_stations, second_roots
 from adjust.models.photo1d import image_coordinates as image_coordinates_of_stack, jacobian_terms, tangents
 from adjust.models.resection import fit_cameras, fit_orientations, three_ray_resection
 from helpers import check_conformance, fan_of_landmarks, image_coordinates
@@ -71,7 +71,7 @@ def test_closed_form_equals_closed_form_stations(noise):
     expected = closed_form_stations(landmarks, u)
     assert np.isnan(expected[4]).all() and np.isnan(expected[5]).all()
     for b in range(len(u)):
-        got = compiled._closed_form(landmarks[b], u[b], compiled._DIRECTIONS)
+        got = compiled._closed_form(landmarks[b], u[b], CUBIC_DIRECTIONS)
         if np.isnan(expected[b, 0]):
             assert np.isnan(got[0]) and np.isnan(got[1])
         else:
@@ -230,7 +230,7 @@ def test_second_root_equals_the_closed_forms():
     rng = np.random.default_rng(5)
     a, b, c, k = (rng.normal(size=(20, 2)) * 100 for _ in range(4))
     p, q = rng.normal(size=20), rng.normal(size=20)
-    directions = compiled._DIRECTIONS
+    directions = CUBIC_DIRECTIONS
     numerator, denominator = second_roots(a, b, c, k, p, q, directions)
     for i in range(20):
         for j, (dx, dy) in enumerate(directions):

@@ -92,7 +92,7 @@ def test_covariance_in_the_input_crs_is_the_jacobian_of_the_projection(twins):
     g = lonlat.problem.georeference
     report = lonlat.georeference["stations"]["mirador"]
     lon, lat = report["lonlat"]
-    factors = pyproj.Proj(g._plane_crs).get_factors(lon, lat)
+    factors = pyproj.Proj(g.plane_crs).get_factors(lon, lat)
     forward = WGS84_A * np.array([[factors.dx_dlam, factors.dx_dphi], [factors.dy_dlam, factors.dy_dphi]])
     jacobian = np.degrees(np.linalg.inv(forward))     # ∂(lon, lat)/∂(x, y) [°/m]
     np.testing.assert_allclose(report["cov_crs"], jacobian @ estimate.covariance @ jacobian.T, rtol=1e-6)
@@ -101,7 +101,7 @@ def test_covariance_in_the_input_crs_is_the_jacobian_of_the_projection(twins):
     station = utm.stations["mirador"]
     utm_report = utm.georeference["stations"]["mirador"]
     f_utm = pyproj.Proj("EPSG:25831").get_factors(*utm_report["lonlat"])
-    f_loc = pyproj.Proj(u._plane_crs).get_factors(*utm_report["lonlat"])
+    f_loc = pyproj.Proj(u.plane_crs).get_factors(*utm_report["lonlat"])
     gamma = math.radians(f_loc.meridian_convergence - f_utm.meridian_convergence)
     s = f_utm.meridional_scale / f_loc.meridional_scale
     rotation = s * np.array([[math.cos(gamma), math.sin(gamma)], [-math.sin(gamma), math.cos(gamma)]])

@@ -152,7 +152,7 @@ def test_the_rule_of_thumb_and_the_alignments_of_the_best_subsets_are_reported(r
     a = ranking.alignments(0)
     assert sorted(sum(a["groups"], [])) == sorted(ranking.ids(0)) and min(len(g) for g in a["groups"]) >= 2
     rule = ranking.rule_of_thumb(2.0)
-    widths = alignment_widths(np.angle(np.exp(1j * (np.arctan2(*(ranking._points - ranking.station).T[::-1])
+    widths = alignment_widths(np.angle(np.exp(1j * (np.arctan2(*(ranking.points - ranking.station).T[::-1])
                                                     - ranking.camera[0]))), ranking.subsets)
     first = int(np.flatnonzero((widths <= np.radians(2.0)) & np.isfinite(ranking.values))[0])
     assert rule["rank"] == first + 1 and max(rule["alignments"]["spread_deg"]) <= 2.0

@@ -108,7 +108,7 @@ def test_features_are_the_solution(solved):
                                                                LENGTH_DECIMALS)
     # each vertex of the rings, back in the plane, lies on its ellipse: (p − X)ᵀ Σ⁻¹ (p − X) = k²
     inverse = np.linalg.inv(estimate.covariance)
-    transformer = __import__("pyproj").Transformer.from_crs("EPSG:4326", g._plane_crs, always_xy=True)
+    transformer = __import__("pyproj").Transformer.from_crs("EPSG:4326", g.plane_crs, always_xy=True)
     for feature, k in zip((f for f in features if f["properties"]["kind"].startswith("ellipse_")),
                           (1.0, estimate.ellipse_confidence["scale"])):
         ring = np.array(feature["geometry"]["coordinates"][0])

@@ -203,7 +203,7 @@ def test_cli_refuses_repeated_or_empty_ids(capsys, tmp_path, ids):
 ])
 def test_the_reason_for_no_window_is_the_real_one(environ, words, monkeypatch):
     monkeypatch.setattr(sys, "platform", "linux")
-    message = pick._no_window_reason("agg", environ)
+    message = pick.no_window_reason("agg", environ)
     for word in words:
         assert word in message
 
@@ -227,7 +227,7 @@ def test_a_click_blits_instead_of_drawing_the_photo(photo, monkeypatch):
     click(session, 10, 100), click(session, 390, 100), click(session, 50, 50)
     key(session, "u")
     assert draws == [] and len(blits) == 4
-    assert all(a.get_animated() for artists in session._artists for a in artists)
+    assert all(a.get_animated() for artists in session.artists for a in artists)
 
 
 def test_exif_orientation_opens_a_portrait_photo_upright(tmp_path):

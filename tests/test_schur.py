@@ -138,14 +138,13 @@ def test_reduced_camera_system_equals_scipy_products(archive, correlated, elimin
     misclosure, design = adjustment.linearize(adjustment.start_vector())
     normal = SchurNormalEquations(design, adjustment.parameter_labels, list(adjustment.columns.items()),
                                   adjustment.eliminate if eliminate == "landmarks" else None)
-    assert len(normal.eliminated_blocks) > 0 and normal._c_cols.size > 0
+    matrix, e, c, coupling = normal.parts
+    assert len(normal.eliminated_blocks) > 0 and c.size > 0
     kernels = importlib.import_module(f"adjust.engine.{kernels}")
-    e, c = normal._e_cols, normal._c_cols
-    lower = kernels.reduced_camera_system(normal._normal[c][:, c].tocsr(), normal._normal[e][:, c].tocsr(),
-                                          normal._w)
+    lower = kernels.reduced_camera_system(matrix[c][:, c].tocsr(), matrix[e][:, c].tocsr(), coupling)
     assert lower.flags.f_contiguous and not np.any(np.triu(lower, 1))
     # the reference: S as the module formed it with scipy sparse products before schur_compiled
-    n_cc, n_ec, w = normal._normal[c][:, c], normal._normal[e][:, c], normal._w
+    n_cc, n_ec, w = matrix[c][:, c], matrix[e][:, c], coupling
     x = n_cc.toarray() - (n_ec.T @ w).toarray()
     reference = (x + x.T) * 0.5
     # Both compute X_ij = N_CC[i, j] − Σ_r N_EC[r, i] W[r, j] from the same N and W, in different orders: a

@@ -83,7 +83,7 @@ def test_every_entry_equals_the_dense_inverse_at_one_point(archive, covariances)
     rows = np.array([0, design.shape[1] - 1, 3])
     assert np.max(np.abs(whole.selected_rows(rows) - dense[rows]) / relative[rows]) < tolerance
     i, j = np.nonzero(full.T @ full == 0)
-    off = ~whole._symbolic.find(i, j)[1]           # pairs off the pattern of L, fill included
+    off = ~whole.symbolic.find(i, j)[1]           # pairs off the pattern of L, fill included
     assert off.any()
     i, j = i[off][:5], j[off][:5]
     assert np.max(np.abs(whole.selected(i, j) - dense[np.ix_(i, j)]) / relative[np.ix_(i, j)]) < tolerance

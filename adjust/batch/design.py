@@ -233,7 +233,7 @@ class SubsetRanking:
                  points: NDArray[np.float64], objective: str, subsets: NDArray[np.intp], values: NDArray[np.float64],
                  covariances: NDArray[np.float64], *, source: str | None = None, source_sha256: str = "",
                  made_by: dict[str, Any] | None = None) -> None:
-        self.landmarks, self.station, self.camera, self._points = tuple(landmarks), station, camera, points
+        self.landmarks, self.station, self.camera, self.points = tuple(landmarks), station, camera, points
         self.objective, self.subsets, self.values, self.covariances = objective, subsets, values, covariances
         #: the input (its path as given, the SHA-256 of its bytes) and the program that ranked it
         self.source, self.source_sha256, self.made_by = source, source_sha256, made_by
@@ -257,7 +257,7 @@ class SubsetRanking:
         members = self.subsets[rank]
         if len(members) < 4:
             return None
-        phi = _bearings(self._points[members], self.station, self.camera[0])
+        phi = _bearings(self.points[members], self.station, self.camera[0])
         order = np.argsort(phi)
         phi = phi[order]
         splits = range(2, len(phi) - 1)
@@ -276,7 +276,7 @@ class SubsetRanking:
         """
         if self.subsets.shape[1] < 4:
             return None
-        widths = alignment_widths(_bearings(self._points, self.station, self.camera[0]), self.subsets)
+        widths = alignment_widths(_bearings(self.points, self.station, self.camera[0]), self.subsets)
         within = np.flatnonzero((widths <= np.radians(tolerance_deg)) & np.isfinite(self.values))
         if not within.size:
             return {"tolerance_deg": tolerance_deg, "rank": None, "landmarks": None, "objective": None,

@@ -330,6 +330,12 @@ class SchurNormalEquations(EquilibratedSolves):
             diagnose(self._reduced_camera_system(), [self.labels[c] for c in self._c_cols])
         self.condition_number = max(1.0 / rcond, worst)
 
+    @property
+    def parts(self):
+        """(N, E, C, W) of the reduction: the equilibrated normal matrix, the columns eliminated and kept, and
+        W = N_EE⁻¹ N_EC (sparse), from which the reduced camera system S = N_CC − N_ECᵀ W is formed."""
+        return self._normal, self._e_cols, self._c_cols, self._w
+
     def _reduced_camera_system(self):
         """The lower triangle of S = N_CC − N_CE W (dense, Fortran order), by :func:`schur_kernels`."""
         e_cols, c_cols = self._e_cols, self._c_cols

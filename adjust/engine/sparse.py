@@ -141,6 +141,9 @@ class SparseNormalEquations(EquilibratedSolves):
         self._pattern = DesignPattern(design, blocks, None)
         u = self.scale.size
         self._multifrontal = None
+        #: the symbolic analysis of N's pattern (the supernodes of L, chompack's): made with the factor of the
+        #: covariances; None before
+        self.symbolic = None
         try:
             if covariances:   # chompack's factor, which the projected inverse needs anyway, gives the condition
                 self._multifrontal = self._chompack_factor()
@@ -187,7 +190,7 @@ class SparseNormalEquations(EquilibratedSolves):
         from cvxopt import matrix
 
         rhs = np.asarray(rhs, dtype=float)
-        order = self._symbolic.order                   # chompack's factor is of N[order][:, order]
+        order = self.symbolic.order                   # chompack's factor is of N[order][:, order]
         b = matrix(np.asfortranarray(rhs.reshape(rhs.shape[0], -1)[order]))
         chompack.trsm(self._multifrontal, b)
         chompack.trsm(self._multifrontal, b, trans="T")
@@ -201,7 +204,7 @@ class SparseNormalEquations(EquilibratedSolves):
         import chompack
         from cvxopt import matrix
 
-        self._symbolic = symbolic = _symbolic(self._pattern)
+        self.symbolic = symbolic = _symbolic(self._pattern)
         lower = sp.tril(self._normal).tocoo()
         slots, found = symbolic.find(lower.row, lower.col)
         factor = chompack.cspmatrix(symbolic.symbolic, blkval=matrix(0.0, (symbolic.size, 1)))
@@ -224,7 +227,7 @@ class SparseNormalEquations(EquilibratedSolves):
     def _entries(self, rows, cols):
         """Q_s[rows, cols] (equilibrated; arrays of one shape), NaN where the pair is off the pattern."""
         values = self._projected_inverse
-        slots, found = self._symbolic.find(rows, cols)
+        slots, found = self.symbolic.find(rows, cols)
         return np.where(found, values[slots], np.nan)
 
     def selected(self, rows, cols):

@@ -230,6 +230,11 @@ class PickSession:
         return self.ids[i]
 
     @property
+    def artists(self):
+        """The markers drawn, one tuple of artists per click (undo removes the last)."""
+        return tuple(tuple(artists) for artists in self._artists)
+
+    @property
     def complete(self):
         """All the given ids are picked (never, without --ids: the user says when)."""
         return self.ids is not None and len(self.clicks) == len(self.ids)
@@ -386,12 +391,12 @@ def show(session):
     backend = matplotlib.get_backend()
     if backend.lower() not in {b.lower() for b in interactive}:
         session.cancel()
-        raise ProblemError(_no_window_reason(backend))
+        raise ProblemError(no_window_reason(backend))
     with matplotlib.rc_context(session_rc()):
         plt.show(block=True)
 
 
-def _no_window_reason(backend, environ=None):
+def no_window_reason(backend, environ=None):
     """Why no window can open, in the words of the real cause: no display, or a non-interactive backend."""
     import os
     import sys

@@ -76,6 +76,11 @@ class Georeference:
     _to_lonlat: object = field(repr=False, compare=False, default=None)
     _plane_crs: object = field(repr=False, compare=False, default=None)
 
+    @property
+    def plane_crs(self):
+        """The pyproj CRS of the computation plane (the local projection or the given projected CRS)."""
+        return self._plane_crs
+
     @classmethod
     def centred(cls, crs, lonlat_points):
         """The transverse Mercator (k₀ = 1) at the centroid of ``lonlat_points`` (lon, lat in ``crs``'s datum)."""
