@@ -4,7 +4,7 @@ Run:  python benchmarks/batch_files.py [--count 2000] [--workers 2] [--files-per
                                        [--kill-at 800]
 
 Writes ``--count`` noisy copies of examples/barcelona_port.toml as JSON problem files (the generator of
-tests/test_distributed.py), then times, each into its own output folder:
+tests/batch/test_distributed.py), then times, each into its own output folder:
 
 * ``adjust batch … --workers 0`` — the sequential run, in one process;
 * ``adjust batch … --workers N`` — a LocalCluster of N processes (its start included);
@@ -33,7 +33,7 @@ from pathlib import Path  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
-from helpers import write_port_copies  # noqa: E402   the generator of tests/test_distributed.py
+from helpers import write_port_copies  # noqa: E402   the generator of tests/batch/test_distributed.py
 
 
 def timed(command, cwd):

@@ -4,7 +4,7 @@ Run:  python benchmarks/ceres_agreement.py
 
 For each example file and model: the largest relative difference of a station, of a station's a-priori
 covariance, and of Ceres' own covariance (``pyceres.Covariance``) against ours — Gauss-Newton run with
-``ftol=0`` as in tests/test_backends_ceres.py.
+``ftol=0`` as in tests/engine/test_backends_ceres.py.
 """
 
 import os

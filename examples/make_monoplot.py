@@ -9,7 +9,7 @@ from a castle's tower 20 m above a hill 160 m over the valley, looking north-eas
 away, their map positions to 1 m, heights to 0.5 m, their image points to 1 px.  A road of 25 vertices
 700–3,300 m away, a field (a polygon) and a chapel (a point) lie on the terrain; their true image points
 with 1 px of noise are the file drawn on the photo.  The truth (pose, ground points, clicks) is in
-truth.json: tests/test_monoplot_solution.py checks the monoplot against it.
+truth.json: tests/location/test_monoplot_solution.py checks the monoplot against it.
 """
 
 import json

@@ -22,9 +22,9 @@ def repo_root():
 
 
 # pyceres 2.6 (the Ceres cross-check backend) corrupts the heap now and then — seen once in about
-# twenty runs of tests/test_backends_ceres.py in an editable install, 3 in 7 in a fresh non-editable one
+# twenty runs of tests/engine/test_backends_ceres.py in an editable install, 3 in 7 in a fresh non-editable one
 # (at different tests), as a SIGSEGV/SIGABRT that kills the whole session.
-# Those tests therefore run in a child process (tests/test_ceres_process.py), which repeats a run
+# Those tests therefore run in a child process (tests/engine/test_ceres_process.py), which repeats a run
 # that died of a signal once; a failing assertion fails at once.  CERES_CHILD=1 marks the child.
 CERES_FILE = "test_backends_ceres.py"
 

@@ -3,7 +3,7 @@
 A straight line, parallel lines with a common slope (a block to eliminate), a levelling network and a
 circle: each built from fixed-seed data as an :class:`adjust.Adjustment` of tiny :class:`adjust.Model`
 subclasses, so that the engine is checked against numpy and scipy alone.  Used by
-tests/test_engine_fits.py (Gauss-Newton) and tests/test_backends_ceres.py (Ceres, in its child process).
+tests/engine/test_engine_fits.py (Gauss-Newton) and tests/engine/test_backends_ceres.py (Ceres, in its child process).
 """
 
 import numpy as np

@@ -2,6 +2,7 @@
 
 import importlib
 import importlib.util
+import json
 import math
 import os
 from pathlib import Path
@@ -262,3 +263,102 @@ def check_conformance(module, checks, repo_root):
         if isinstance(check, str):
             path, _, test = check.partition("::")
             assert f"def {test}(" in (repo_root / path).read_text(), check
+
+
+#: A valid problem file: five landmarks (stochastic, a full covariance, one fixed), one photo
+GOOD = """
+title = "t"
+[[landmarks]]
+id = "A"
+xy = [0.0, 1000.0]
+sigma = 3.0
+[[landmarks]]
+id = "B"
+xy = [300.0, 1100.0]
+cov = [[4.0, 1.0], [1.0, 9.0]]
+[[landmarks]]
+id = "C"
+xy = [700.0, 900.0]
+fixed = true
+[[landmarks]]
+id = "D"
+xy = [1000.0, 600.0]
+sigma = 3.0
+[[landmarks]]
+id = "E"
+xy = [1300.0, 100.0]
+sigma = 3.0
+[[photos]]
+id = "p"
+station = "S"
+sigma = 2.0
+u = { A = 100.0, B = 300.0, C = 520.0, D = 800.0, E = 1100.0 }
+"""
+
+
+def two_photos_problem(noise_seed=None, sigma_u=1.0):
+    """Two photos of one station, 12 landmarks (8 each, 4 shared): a projective and a calibrated one; and the
+    true station."""
+    import adjust
+
+    station = np.array([0.0, 0.0])
+    landmarks = fan_of_landmarks(12, station=station, heading_deg=45, spread_deg=150, seed=8)
+    u1 = image_coordinates(station, landmarks[:8], np.radians(18), 1800.0, 600.0)
+    u2 = image_coordinates(station, landmarks[4:], np.radians(72), 2500.0, 1000.0)
+    map_xy = landmarks
+    if noise_seed is not None:
+        rng = np.random.default_rng(noise_seed)
+        u1 = u1 + sigma_u * rng.normal(size=u1.size)
+        u2 = u2 + sigma_u * rng.normal(size=u2.size)
+        map_xy = landmarks + 2.0 * rng.normal(size=landmarks.shape)
+    photos = [{"id": "wide", "station": "roof", "camera": "projective", "sigma": sigma_u,
+               "u": {f"L{i}": float(v) for i, v in enumerate(u1)}},
+              {"id": "tele", "station": "roof", "camera": "calibrated", "focal": 2500.0, "u0": 1000.0,
+               "sigma": sigma_u, "u": {f"L{i + 4}": float(v) for i, v in enumerate(u2)}}]
+    return adjust.from_dict(problem_dict(map_xy, photos, sigma_map=2.0)), station
+
+
+GEOMETRIES = {"Point", "MultiPoint", "LineString", "MultiLineString", "Polygon", "MultiPolygon",
+              "GeometryCollection"}
+
+
+def _position(p, where):
+    assert isinstance(p, list) and len(p) in (2, 3), f"{where}: a position is 2 or 3 numbers (RFC 7946 §3.1.1)"
+    assert all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in p), where
+    assert -180 <= p[0] <= 180 and -90 <= p[1] <= 90, f"{where}: [lon, lat] out of range (§4)"
+
+
+def signed_area(ring):
+    """The signed area of a closed ring of [x, y] positions (> 0: counter-clockwise)."""
+    x, y = np.array(ring)[:, 0], np.array(ring)[:, 1]
+    return 0.5 * float(np.sum(x[:-1] * y[1:] - x[1:] * y[:-1]))
+
+
+def validate_rfc7946(document):
+    """The RFC 7946 rules that a FeatureCollection of these geometries must follow; raises AssertionError."""
+    json.loads(json.dumps(document, allow_nan=False))           # plain JSON, no NaN (§1.4 / RFC 8259)
+    assert document["type"] == "FeatureCollection" and isinstance(document["features"], list)
+    assert "crs" not in document, "no crs member (§4)"
+    for n, feature in enumerate(document["features"]):
+        where = f"features[{n}]"
+        assert feature["type"] == "Feature" and "crs" not in feature, where
+        assert "properties" in feature and (feature["properties"] is None or isinstance(feature["properties"], dict))
+        geometry = feature["geometry"]
+        assert geometry["type"] in GEOMETRIES, where
+        kind, coordinates = geometry["type"], geometry["coordinates"]
+        if kind == "Point":
+            _position(coordinates, where)
+        elif kind == "LineString":
+            assert len(coordinates) >= 2, f"{where}: a LineString has two or more positions (§3.1.4)"
+            for p in coordinates:
+                _position(p, where)
+        elif kind == "Polygon":
+            for r, ring in enumerate(coordinates):
+                assert len(ring) >= 4, f"{where}: a linear ring has four or more positions (§3.1.6)"
+                assert ring[0] == ring[-1], f"{where}: the ring is closed (§3.1.6)"
+                for p in ring:
+                    _position(p, where)
+                area = signed_area(ring)
+                assert (area > 0) if r == 0 else (area < 0), f"{where}: right-hand rule (§3.1.6)"
+        else:  # pragma: no cover - not written by adjust
+            raise AssertionError(f"{where}: unexpected {kind}")

@@ -1,7 +1,7 @@
 """Monte Carlo of monoplotting on the synthetic valley (examples/monoplot/), end to end, against the truth.
 
     python tests/monoplot_montecarlo.py [DRAWS] [SEED]      (docs/validation.md: 2000 draws, seed 2026)
-    python tests/monoplot_montecarlo.py parametric          (the draws of tests/test_monoplot_solution.py)
+    python tests/monoplot_montecarlo.py parametric          (the draws of tests/location/test_monoplot_solution.py)
 
 Parametric: the inputs of one monoplot drawn from the covariances it states — the pose from the
 adjustment's, each click from its σ, each vertex's DEM height from the DEM's σ — and the ellipse computed
@@ -159,7 +159,7 @@ def report(out):
 
 
 def parametric(draws=2000, seed=2026, sigma_px=1.0):
-    """The numbers of tests/test_monoplot_solution.py's parametric draws, as lines."""
+    """The numbers of tests/location/test_monoplot_solution.py's parametric draws, as lines."""
     import adjust
     from adjust.location.monoplot import monoplot, photo_pose
     from adjust.models.monoplot import MARCH_STEPS_PER_CELL

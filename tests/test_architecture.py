@@ -240,12 +240,12 @@ def test_the_tests_read_no_private_names_but_the_compiled_copies():
     registered = {module.rsplit(".", 1)[1]: set(importlib.import_module(module).COMPILED_HOMES)
                   for module in COMPILED_MODULES}
     found = []
-    for path in sorted(Path(__file__).parent.glob("*.py")):
+    for path in sorted(Path(__file__).parent.rglob("*.py")):
         for node in ast.walk(ast.parse(path.read_text())):
             if not (isinstance(node, ast.Attribute) and node.attr.startswith("_") and not node.attr.startswith("__")):
                 continue
             base = node.value.id if isinstance(node.value, ast.Name) else None
             if base in ("self", "cls") or node.attr == "_repr_html_" or node.attr in registered.get(base, ()):
                 continue
-            found.append(f"{path.name}:{node.lineno} reads {base or '…'}.{node.attr}")
+            found.append(f"{path.relative_to(Path(__file__).parent)}:{node.lineno} reads {base or '…'}.{node.attr}")
     assert found == []

@@ -10,7 +10,7 @@ import pytest
 
 import reference as ref
 from adjust.cli import main
-from test_problem import GOOD
+from helpers import GOOD
 
 
 def run(capsys, *argv):

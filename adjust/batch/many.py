@@ -103,7 +103,7 @@ def solve_many(problems: Iterable[Problem], *, confidence: float = 0.95, errors:
     -----
     The results equal those of ``adjust.solve(problem)`` (the same Gauss-Markov
     model, start and stopping rule) to the rounding of the reduced normal
-    equations; ``tests/test_batch.py`` checks the station to 1e-9 and the
+    equations; ``tests/batch/test_batch.py`` checks the station to 1e-9 and the
     covariances to 1e-7, relative.
 
     Examples

@@ -35,7 +35,7 @@ _jit = njit(cache=True, error_model="numpy", nogil=True)
 
 
 #: Every compiled function of this module and its home, as in :data:`adjust.kernels.compiled.COMPILED_HOMES`
-#: (tests/test_compiled.py; the pair's check is tests/test_schur.py, both kernels against scipy's products).
+#: (tests/kernels/test_compiled.py; the pair's check is tests/engine/test_schur.py, both kernels against scipy's products).
 COMPILED_HOMES = {
     "_reduce_lower": "adjust.engine.schur_numpy:reduced_camera_system",
     "symmetric_one_norm": "adjust.engine.schur_numpy:symmetric_one_norm",

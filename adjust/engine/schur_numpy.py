@@ -1,7 +1,7 @@
 """The kernels of the Schur path in numpy and scipy, for an install without numba (the ``fast`` extra).
 
 The same two functions as :mod:`adjust.engine.schur_compiled`, with the same results to rounding
-(``tests/test_schur.py`` checks both against the scipy products): S = N_CC − N_ECᵀ W formed with scipy's
+(``tests/engine/test_schur.py`` checks both against the scipy products): S = N_CC − N_ECᵀ W formed with scipy's
 sparse products, then densified.  Correct but heavier: the product and the dense copy are two |C|² arrays
 where the compiled kernel writes S in place (docs/benchmarks.md).
 """

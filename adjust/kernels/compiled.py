@@ -10,7 +10,7 @@ the camera fit in :mod:`adjust.models.resection`, the start-acceptance rule in
 :mod:`adjust.kernels.acceptance` — whose broadcasting numba cannot compile; the
 scalar copies here (``_photo_terms``, ``_image_coordinate``, ``_closed_form``, ``_fit_camera``,
 ``_expected_error``, ``_accepts``) are each checked against it on random inputs
-in ``tests/test_compiled.py``.  One difference: the start runs the single path's whole
+in ``tests/kernels/test_compiled.py``.  One difference: the start runs the single path's whole
 search over five-subsets (:func:`adjust.location.initial.initial_station`), where the
 numpy stack tries the first five landmarks and leaves the rest to Python.  The numpy modules vectorise over the problems, so each of
 their ~300 operations per iteration walks arrays of a few thousand problems,
@@ -20,7 +20,7 @@ Same formulas, same order of operations where it matters (the Cholesky, the
 cost), and the line search's acceptance and the stopping rule are the
 functions of :mod:`adjust.engine.termination` themselves, compiled, so the
 two agree to rounding and stop alike;
-``tests/test_batched_compiled.py`` checks them against each other and the
+``tests/kernels/test_compiled_stack.py`` checks them against each other and the
 single path.  The kernels release the GIL (``nogil=True``).
 
 The kernels are compiled on first use and cached on disk (``cache=True``: compiled
@@ -59,7 +59,7 @@ relaxation = jit(termination.relaxation)
 
 
 #: Every compiled function of this module and the home whose numbers it must give ("module:attribute"):
-#: tests/test_compiled.py pairs each with its home (the conformance suite) and fails on a compiled function
+#: tests/kernels/test_compiled.py pairs each with its home (the conformance suite) and fails on a compiled function
 #: missing here.  The four rules above are their homes compiled; ``_workspace`` allocates the scratch arrays
 #: of ``_linearize`` (checked with it); the two kernels, the loops over problems, are checked whole.
 COMPILED_HOMES = {
@@ -155,7 +155,7 @@ def _photo_terms(lx, ly, x, y, cos, sin, c):
     """a·d, tan(κ − θ), ∂u/∂κ = c sec²(κ − θ) and g = ∂u/∂ℓ of one landmark (x, y: the station).
 
     The scalar copy of :func:`adjust.models.photo1d.tangents` and :func:`~adjust.models.photo1d.jacobian_terms`
-    (numba compiles neither their broadcasting nor their ``...`` indexing); tests/test_compiled.py checks it
+    (numba compiles neither their broadcasting nor their ``...`` indexing); tests/kernels/test_compiled.py checks it
     against them.
     """
     dx, dy = lx - x, ly - y
@@ -194,7 +194,7 @@ def _second_root(a, b, c, k, p, q, dx, dy):
 def _closed_form(landmarks, u, directions):
     """Station from the first five landmarks, as :func:`adjust.models.chasles.closed_form_stations`; NaN if degenerate.
 
-    The scalar copy for the compiled search (tests/test_compiled.py checks it against the original).
+    The scalar copy for the compiled search (tests/kernels/test_compiled.py checks it against the original).
     """
     a, b, c, d, e = landmarks[0], landmarks[1], landmarks[2], landmarks[3], landmarks[4]
     ua, ub, uc, ud, ue = u[0], u[1], u[2], u[3], u[4]
@@ -238,7 +238,7 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
     """κ, c, u0 at (x, y), the landmarks behind the camera, and the median |error| of the finite errors.
 
     The scalar copies of :func:`adjust.models.resection.fit_cameras` (or ``fit_orientations``) and of the
-    score of :func:`adjust.kernels.acceptance.reprojection_scores`; tests/test_compiled.py checks them.
+    score of :func:`adjust.kernels.acceptance.reprojection_scores`; tests/kernels/test_compiled.py checks them.
     """
     n = u.shape[0]
     rx, ry, uu = scratch[0], scratch[1], scratch[2]

@@ -118,7 +118,7 @@ class FrameSolution:
 #: photo stops at the first chunk that holds one.
 TRIPLE_CHUNK = 2
 #: Check points a three-point pose must be judged on (n − 3) for the search to stop at it: with fewer, a wrong
-#: pose fits them within their noise too often (two points: found by tests/test_frame_stack.py's property
+#: pose fits them within their noise too often (two points: found by tests/kernels/test_frame.py's property
 #: test), and all C(n, 3) ≤ 10 triples are cheap; the consensus decides.
 MIN_CHECKS = 3
 

@@ -11,7 +11,7 @@ tilted photo's :func:`adjust.models.tilted.image_terms`, the rotation vector of
 :mod:`adjust.models.space_resection`, the rule's median and comparison in
 :mod:`adjust.kernels.acceptance`); numba compiles none of their broadcasting, so
 the scalar copies here are each paired with their home in :data:`COMPILED_HOMES`
-and checked against it by ``tests/test_compiled.py``.  The line search, the
+and checked against it by ``tests/kernels/test_compiled.py``.  The line search, the
 stopping rule and the relaxation are :mod:`adjust.engine.termination`'s own
 functions, compiled.
 

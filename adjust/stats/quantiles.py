@@ -2,7 +2,7 @@
 
 The same special functions that :mod:`scipy.stats` calls for these quantiles (``chi2.ppf`` =
 2·gammaincinv(k/2, q), ``t.ppf`` = stdtrit, ``f.ppf`` = fdtri; scipy/stats/_continuous_distns.py),
-so those values are scipy.stats' to the bit (tests/test_quantiles.py), without importing
+so those values are scipy.stats' to the bit (tests/stats/test_quantiles.py), without importing
 :mod:`scipy.stats`, which pulls in scipy.optimize, scipy.spatial and scipy.interpolate; even
 :mod:`scipy.special` is imported only when one of them is asked for.  Two quantiles a small
 problem's report always needs have a form of their own, as exact as scipy's and without scipy:
