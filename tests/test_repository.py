@@ -72,3 +72,17 @@ def test_the_version_and_the_extras_are_those_of_the_metadata():
     # the README's test command installs every extra
     assert extras["test"][0].startswith("adjust-engine[")
     assert set(extras["test"][0][len("adjust-engine["):-1].split(",")) == set(EXTRAS)
+
+
+#: a test file named in the repository's text (docs, comments, docstrings, messages)
+TEST_PATH = re.compile(r"tests/[\w/]+\.py")
+
+
+def test_every_test_file_named_exists():
+    """The docs and the code name the tests that check a claim; after a move of the tests each name must still
+    lead to a file (the layout of tests/ mirrors the package's, docs/architecture.md)."""
+    missing = sorted({f"{name}: {m.group(0)}" for name, text in tracked_text_files()
+                      for m in TEST_PATH.finditer(text) if not (ROOT / m.group(0)).is_file()})
+    assert not missing, "\n".join(missing)
+    assert TEST_PATH.findall("see tests/kernels/test_compiled.py and tests/helpers.py") == [
+        "tests/kernels/test_compiled.py", "tests/helpers.py"]
