@@ -249,3 +249,106 @@ def test_the_tests_read_no_private_names_but_the_compiled_copies():
                 continue
             found.append(f"{path.relative_to(Path(__file__).parent)}:{node.lineno} reads {base or '…'}.{node.attr}")
     assert found == []
+
+
+# ------------------------------------------------------------------ climbs at run time
+def _implements_protocol(module, qualname, caller_layer):
+    """Whether ``module:qualname`` is a method that implements one its caller's layer declares: a method of
+    the same name on a base class outside adjust (a Mapping's ``__iter__``) or in a layer at most the caller's
+    (a photo model's ``evaluate`` for the engine's ``Model``)."""
+    import sys
+    *owners, name = qualname.split(".")
+    owner = sys.modules.get(module)
+    for part in owners:
+        owner = getattr(owner, part, None)
+    if not owners or not isinstance(owner, type):
+        return False
+    for base in owner.__mro__[1:]:
+        if name in vars(base):
+            layer = layer_of(base.__module__)
+            if layer is None or layer <= caller_layer:
+                return True
+    return False
+
+
+def run_time_climbs(run):
+    """{(caller module, caller, callee module, callee): count} of the calls ``run()`` makes from an adjust module
+    to a function of a higher layer that implements no protocol of the caller's layer: what the import rules
+    cannot see (a lower layer reading a higher one's objects by duck typing: a property, a method)."""
+    import sys
+    import threading
+    seen = {}
+
+    def profile(frame, event, arg):
+        if event != "call" or frame.f_back is None:
+            return
+        callee, caller = frame.f_globals.get("__name__", ""), frame.f_back.f_globals.get("__name__", "")
+        low, high = layer_of(caller), layer_of(callee)
+        if low is None or high is None or high <= low or not caller.startswith("adjust"):
+            return
+        name = frame.f_code.co_qualname
+        if not _implements_protocol(callee, name, low):
+            key = (caller, frame.f_back.f_code.co_qualname, callee, name)
+            seen[key] = seen.get(key, 0) + 1
+    sys.setprofile(profile)
+    threading.setprofile(profile)
+    try:
+        run()
+    finally:
+        sys.setprofile(None)
+        threading.setprofile(None)
+    return seen
+
+
+def test_the_climb_check_sees_a_duck_typed_climb_and_lets_a_protocol_through():
+    """Code of the engine's layer reading a station's σ (a property of the output layer's record) is a climb;
+    the engine asking a photo model's stack key (declared by its Model) or a result mapping's length (Python's
+    Mapping protocol) is not."""
+    import numpy as np
+
+    from adjust.models.photo1d import HorizontalPhoto
+    from adjust.output.estimates import StationEstimate
+    from adjust.output.files import FrozenMapping
+    station = StationEstimate("S", np.zeros(2), np.eye(2), None)
+    probe = {"__name__": "adjust.engine.probe", "station": station, "model": HorizontalPhoto(3),
+             "mapping": FrozenMapping({"a": 1})}
+    code = compile("def run():\n    model.stack_key()\n    len(mapping)\n    return station.sigma\n", "probe", "exec")
+    exec(code, probe)
+    found = run_time_climbs(probe["run"])
+    assert list(found) == [("adjust.engine.probe", "run", "adjust.output.estimates", "StationEstimate.sigma")]
+
+
+#: examples whose figures the climb check draws too (each a few seconds under the profiler)
+FIGURES = 6
+
+
+def test_solving_the_examples_climbs_no_layer(tmp_path):
+    """``adjust solve`` of every example with the outputs it takes (the report as HTML, the JSON; GeoJSON and KML
+    where it has a CRS; the map and the residual figures of the first FIGURES): no call from a layer into a higher one but through
+    a protocol its own layer declares (the import rules above are the static half)."""
+    import contextlib
+    import io
+
+    import adjust
+    from adjust.cli import main
+    from adjust.location.survey import in_plane
+    examples = sorted(ROOT.glob("examples/*.toml")) + sorted(ROOT.glob("examples/*/*.toml"))
+    assert len(examples) >= 20
+    found, gis, found_plots = {}, 0, []
+    for example in examples:
+        out = tmp_path / example.stem
+        out.mkdir()
+        problem = adjust.load(example)
+        argv = ["solve", str(example), "-q", "--format", "html", "--json", str(out / "a.json")]
+        if in_plane(problem) and len(found_plots) < FIGURES:      # the figures of a few (matplotlib is slow profiled)
+            argv += ["--plot", str(out / "map.png"), "--plot-residuals", str(out / "residuals.png")]
+            found_plots.append(example.name)
+        if problem.georeference is not None:
+            argv += ["--geojson", str(out / "a.geojson"), "--kml", str(out / "a.kml")]
+            gis += 1
+        status = []
+        with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+            found.update(run_time_climbs(lambda: status.append(main(argv))))
+        assert status == [0], example.name
+    assert gis >= 5
+    assert not found, "\n".join(f"{a}.{b} → {c}.{d}" for a, b, c, d in sorted(found))

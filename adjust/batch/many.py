@@ -46,9 +46,9 @@ from adjust.engine.covariance import correlated
 from adjust.engine.parameters import FIXED, FREE, STOCHASTIC
 from adjust.errors import ProblemError, SolveError
 from adjust.engine.termination import MESSAGES
-from adjust.location.estimates import (CameraEstimate, LandmarkEstimate, ObservationEstimate, ParameterEstimate,
+from adjust.output.estimates import (CameraEstimate, LandmarkEstimate, ObservationEstimate, ParameterEstimate,
                                        image_observation, result_document)
-from adjust.location.solution import StationEstimate
+from adjust.output.estimates import StationEstimate
 from adjust.location.solver import solve
 from adjust.kernels.frame import FrameStack
 from adjust.location.frame_photos import attitude_estimates
@@ -327,7 +327,7 @@ class BatchResult(ABC):
 
     @abstractmethod
     def station(self) -> StationEstimate:
-        """The :class:`~adjust.location.solution.StationEstimate` (ellipses, pedal curve)."""
+        """The :class:`~adjust.output.estimates.StationEstimate` (ellipses, pedal curve)."""
 
     @property
     def centre_covariance(self) -> NDArray[np.float64] | None:
@@ -475,7 +475,7 @@ class StackedResult(BatchResult):
 
     @property
     def camera(self):
-        """The :class:`~adjust.location.estimates.CameraEstimate` of the photo (κ [rad], c, u0)."""
+        """The :class:`~adjust.output.estimates.CameraEstimate` of the photo (κ [rad], c, u0)."""
         solved, row, photo = self._store.solved, self._row, self.problem.photos[0]
         sd = np.sqrt(np.diag(solved.core_covariance[row]))
         scale = self._scale
@@ -583,7 +583,7 @@ class FrameStackedResult(StackedResult):
 
     @property
     def camera(self):
-        """The :class:`~adjust.location.estimates.CameraEstimate` of the photo: its angles in the photo's
+        """The :class:`~adjust.output.estimates.CameraEstimate` of the photo: its angles in the photo's
         convention, the held interior orientation and k₁ = 0."""
         solved, row, photo = self._store.solved, self._row, self.problem.photos[0]
         q_theta = solved.core_covariance[row, 3:, 3:]

@@ -1,7 +1,7 @@
 """The check of a solution against the photos' own GPS (their EXIF), beside the answer.
 
 For a station X̂ with the covariance Σ of its stated region (:meth:`StationEstimate.region_scale
-<adjust.location.solution.StationEstimate.region_scale>`: σ0²·Q, or σ̂0²·Q scaled to the same χ²₂
+<adjust.output.estimates.StationEstimate.region_scale>`: σ0²·Q, or σ̂0²·Q scaled to the same χ²₂
 quantile when the a-posteriori region is the larger) and a photo's GPS position G (in the problem's
 plane) with the isotropic σ, δ = G − X̂ is tested three ways at the confidence p of the solution's
 ellipses (k² = χ²₂(p)):

@@ -39,7 +39,7 @@ from adjust.engine.parameters import FIXED, FREE, STOCHASTIC, ParameterBlock
 from adjust.errors import SolveError
 from adjust.kernels.frame import frame_initial_values
 from adjust.kernels.search import subsets
-from adjust.location.estimates import ParameterEstimate
+from adjust.output.estimates import ParameterEstimate
 from adjust.location.initial import initial_station
 
 __all__ = ["FrameStart", "START_SOURCES", "collinear", "attitude_estimates", "point_covariance", "uv_blocks", "photo_curvature", "height_blocks", "frame_photo", "frame_starts", "initial_height_and_level",

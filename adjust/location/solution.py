@@ -8,16 +8,15 @@ None when the redundancy is 0).
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
 import adjust.about as about
-from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction, stated_scale
 from adjust.location.georeference import station_report
-from adjust.location.estimates import (CameraEstimate, HeightEstimate, LandmarkEstimate, ParameterEstimate,
+from adjust.output.estimates import (CameraEstimate, HeightEstimate, LandmarkEstimate, ParameterEstimate,
+                                     StationEstimate,
                                        ObservationEstimate, image_observation, named_record,
                                        result_document)
 from adjust.location.caveats import camera_faults
@@ -30,7 +29,6 @@ from adjust.output.files import json_list
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
-    from numpy.typing import NDArray
 
     from adjust.engine.result import AdjustmentResult
     from adjust.output.answer import Answer
@@ -38,97 +36,7 @@ if TYPE_CHECKING:
     from adjust.stats.diagnostics import Diagnostics, GlobalTest
     from adjust.stats.vce import VarianceComponent
 
-__all__ = ["Solution", "StationEstimate"]
-
-
-@dataclass(frozen=True)
-class StationEstimate:
-    """Adjusted position of a station [m] with its covariances [m²]."""
-
-    id: str
-    xy: NDArray[np.float64]
-    covariance: NDArray[np.float64]
-    covariance_posterior: NDArray[np.float64] | None
-    #: probability of the confidence ellipses ``ellipse_conf`` and ``ellipse_conf_post``
-    confidence: float = 0.95
-    #: degrees of freedom of the a-posteriori covariance (the redundancy r)
-    dof: int | None = None
-    #: height [m] and its a-priori σ, for stations of frame photos (None otherwise)
-    z: float | None = None
-    sigma_z: float | None = None
-    sigma_z_post: float | None = None
-
-    @property
-    def ellipse(self):
-        """Standard (1σ) error ellipse of the a-priori covariance."""
-        return error_ellipse(self.covariance)
-
-    @property
-    def ellipse_posterior(self):
-        """Standard error ellipse of the a-posteriori covariance, or None."""
-        return None if self.covariance_posterior is None else error_ellipse(self.covariance_posterior)
-
-    @property
-    def ellipse_confidence(self):
-        """Confidence ellipse of the a-priori covariance: scaled by √χ²₂(p)."""
-        return error_ellipse(self.covariance, self.confidence)
-
-    @property
-    def ellipse_confidence_posterior(self):
-        """Confidence ellipse of the a-posteriori covariance: scaled by √(2 F₂,ᵣ(p)); None when r = 0."""
-        if self.covariance_posterior is None:
-            return None
-        return error_ellipse(self.covariance_posterior, self.confidence, self.dof)
-
-    @property
-    def variance_ratio(self):
-        """σ̂0²/σ0² of the solution (None when r = 0): the a-posteriori covariance over the a-priori one."""
-        if self.covariance_posterior is None:
-            return None
-        return float(np.trace(self.covariance_posterior) / np.trace(self.covariance))
-
-    @property
-    def region_scale(self):
-        """(k, basis) of the stated region: k times the a-priori standard ellipse (:func:`stated_scale`)."""
-        return stated_scale(self.confidence, self.dof, self.variance_ratio)
-
-    @property
-    def ellipse_stated(self):
-        """The region the answer states: the larger of the a-priori and a-posteriori confidence ellipses."""
-        k, basis = self.region_scale
-        e = error_ellipse(self.covariance)
-        return {"semi_major": k * e["semi_major"], "semi_minor": k * e["semi_minor"], "angle_deg": e["angle_deg"],
-                "confidence": self.confidence, "scale": k, "basis": basis}
-
-    def inside_stated_region(self, xy):
-        """Whether a point [m] lies in the stated region: (x − x̂)ᵀ Σ⁻¹ (x − x̂) ≤ k² (Σ a priori)."""
-        delta = np.asarray(xy, dtype=float) - self.xy
-        return float(delta @ np.linalg.solve(self.covariance, delta)) <= self.region_scale[0] ** 2
-
-    @property
-    def sigma(self):
-        """(σx, σy) a priori [m]."""
-        return np.sqrt(np.diag(self.covariance))
-
-    def sigma_in_direction(self, angle_deg, posterior=False):
-        """Standard deviation [m] along the direction ``angle_deg`` (ccw from +x): √(nᵀ Σ n)."""
-        cov = self.covariance_posterior if posterior else self.covariance
-        return sigma_in_direction(cov, np.radians(angle_deg))
-
-    def pedal_curve(self, points=361, posterior=False):
-        """The article's "glòbul": σ(θ)·(cos θ, sin θ) around the station, shape (points, 2) [m]."""
-        if posterior and self.covariance_posterior is None:
-            raise ValueError(f"station {self.id}: no a-posteriori covariance (redundancy 0)")
-        return self.xy + pedal_curve(self.covariance_posterior if posterior else self.covariance, points)
-
-    def to_dict(self):
-        out = {"xy": json_list(self.xy), "sigma": json_list(self.sigma), "cov": json_list(self.covariance),
-               "cov_post": json_list(self.covariance_posterior), "ellipse": self.ellipse,
-               "ellipse_post": self.ellipse_posterior, "ellipse_conf": self.ellipse_confidence,
-               "ellipse_conf_post": self.ellipse_confidence_posterior, "ellipse_stated": self.ellipse_stated}
-        if self.z is not None:
-            out.update({"z": self.z, "sigma_z": self.sigma_z, "sigma_z_post": self.sigma_z_post})
-        return out
+__all__ = ["Solution"]
 
 
 def _sigma_post(result, block):
@@ -227,7 +135,7 @@ class Solution:
             #: ``{landmark id: LandmarkEstimate}``
             landmark_estimates=landmark_estimates,
             #: the observations (image coordinates, cross-ratios, survey) with their fit and tests, in the
-            #: order of the JSON's rows (:class:`~adjust.location.estimates.ObservationEstimate`)
+            #: order of the JSON's rows (:class:`~adjust.output.estimates.ObservationEstimate`)
             observations=tuple(observations),
             #: ``{station id: {"xy": [...], "source": ...}}``: the start values (None for the closed form)
             initial=initial, closed_form=closed_form,

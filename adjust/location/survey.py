@@ -14,7 +14,7 @@ from adjust.engine.datum import NetworkBlocks, plane_motions
 from adjust.engine.model import Identity, ObservationGroup, join_groups
 from adjust.engine.parameters import FIXED, ParameterBlock
 from adjust.errors import ProblemError
-from adjust.location.estimates import ObservationEstimate
+from adjust.output.estimates import ObservationEstimate
 from adjust.models.survey import (Angles, Azimuths, CoordinateDifferences, Directions, Distances, HeightDifferences,
                                   SlopeDistances, SpacePosition, Vectors, ZenithAngles, bearing)
 from adjust.problem.survey import HEIGHT_KINDS, INSTRUMENT_PARAMETERS, SPACE_KINDS, UNITS
@@ -131,7 +131,7 @@ def survey_layout(problem):
 
 
 def survey_rows(problem, result, test_fields):
-    """The observations of the survey groups (:class:`~adjust.location.estimates.ObservationEstimate`), in
+    """The observations of the survey groups (:class:`~adjust.output.estimates.ObservationEstimate`), in
     their declared units."""
     rows = []
     layout = survey_layout(problem)

@@ -1,4 +1,4 @@
-"""Typed results: the records of adjust.location.estimates, immutability, and the JSON built from them."""
+"""Typed results: the records of adjust.output.estimates, immutability, and the JSON built from them."""
 
 import dataclasses
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import adjust
-from adjust.location.estimates import CameraEstimate, LandmarkEstimate, ParameterEstimate
+from adjust.output.estimates import CameraEstimate, LandmarkEstimate, ParameterEstimate
 
 
 @pytest.fixture(scope="module")

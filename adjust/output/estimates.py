@@ -1,4 +1,5 @@
-"""Typed estimates of a located photo and the JSON built from them, in one place.
+"""Typed estimates of a located photo and the JSON built from them, in one place (the output layer: the
+location layer builds them, the writers of results read them).
 
 A :class:`~adjust.location.solution.Solution` (the single path) and a
 :class:`~adjust.batch.many.BatchResult` (the stacked kernels) hold their
@@ -12,13 +13,18 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from adjust.output.files import FrozenMapping, json_list, wrapped_degrees
+from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction, stated_scale
 
-__all__ = ["ParameterEstimate", "CameraEstimate", "LandmarkEstimate", "HeightEstimate", "ObservationEstimate",
+if TYPE_CHECKING:
+    from numpy.typing import NDArray
+
+__all__ = ["StationEstimate", "ParameterEstimate", "CameraEstimate", "LandmarkEstimate", "HeightEstimate",
+           "ObservationEstimate",
            "image_observation",
            "result_document", "named_record"]
 
@@ -266,3 +272,93 @@ def result_document(result, problem, *, made_by, method, model, stations, camera
     if initial is not None:
         out["initial"] = {"stations": initial}
     return out
+
+
+@dataclass(frozen=True)
+class StationEstimate:
+    """Adjusted position of a station [m] with its covariances [m²]."""
+
+    id: str
+    xy: NDArray[np.float64]
+    covariance: NDArray[np.float64]
+    covariance_posterior: NDArray[np.float64] | None
+    #: probability of the confidence ellipses ``ellipse_conf`` and ``ellipse_conf_post``
+    confidence: float = 0.95
+    #: degrees of freedom of the a-posteriori covariance (the redundancy r)
+    dof: int | None = None
+    #: height [m] and its a-priori σ, for stations of frame photos (None otherwise)
+    z: float | None = None
+    sigma_z: float | None = None
+    sigma_z_post: float | None = None
+
+    @property
+    def ellipse(self):
+        """Standard (1σ) error ellipse of the a-priori covariance."""
+        return error_ellipse(self.covariance)
+
+    @property
+    def ellipse_posterior(self):
+        """Standard error ellipse of the a-posteriori covariance, or None."""
+        return None if self.covariance_posterior is None else error_ellipse(self.covariance_posterior)
+
+    @property
+    def ellipse_confidence(self):
+        """Confidence ellipse of the a-priori covariance: scaled by √χ²₂(p)."""
+        return error_ellipse(self.covariance, self.confidence)
+
+    @property
+    def ellipse_confidence_posterior(self):
+        """Confidence ellipse of the a-posteriori covariance: scaled by √(2 F₂,ᵣ(p)); None when r = 0."""
+        if self.covariance_posterior is None:
+            return None
+        return error_ellipse(self.covariance_posterior, self.confidence, self.dof)
+
+    @property
+    def variance_ratio(self):
+        """σ̂0²/σ0² of the solution (None when r = 0): the a-posteriori covariance over the a-priori one."""
+        if self.covariance_posterior is None:
+            return None
+        return float(np.trace(self.covariance_posterior) / np.trace(self.covariance))
+
+    @property
+    def region_scale(self):
+        """(k, basis) of the stated region: k times the a-priori standard ellipse (:func:`stated_scale`)."""
+        return stated_scale(self.confidence, self.dof, self.variance_ratio)
+
+    @property
+    def ellipse_stated(self):
+        """The region the answer states: the larger of the a-priori and a-posteriori confidence ellipses."""
+        k, basis = self.region_scale
+        e = error_ellipse(self.covariance)
+        return {"semi_major": k * e["semi_major"], "semi_minor": k * e["semi_minor"], "angle_deg": e["angle_deg"],
+                "confidence": self.confidence, "scale": k, "basis": basis}
+
+    def inside_stated_region(self, xy):
+        """Whether a point [m] lies in the stated region: (x − x̂)ᵀ Σ⁻¹ (x − x̂) ≤ k² (Σ a priori)."""
+        delta = np.asarray(xy, dtype=float) - self.xy
+        return float(delta @ np.linalg.solve(self.covariance, delta)) <= self.region_scale[0] ** 2
+
+    @property
+    def sigma(self):
+        """(σx, σy) a priori [m]."""
+        return np.sqrt(np.diag(self.covariance))
+
+    def sigma_in_direction(self, angle_deg, posterior=False):
+        """Standard deviation [m] along the direction ``angle_deg`` (ccw from +x): √(nᵀ Σ n)."""
+        cov = self.covariance_posterior if posterior else self.covariance
+        return sigma_in_direction(cov, np.radians(angle_deg))
+
+    def pedal_curve(self, points=361, posterior=False):
+        """The article's "glòbul": σ(θ)·(cos θ, sin θ) around the station, shape (points, 2) [m]."""
+        if posterior and self.covariance_posterior is None:
+            raise ValueError(f"station {self.id}: no a-posteriori covariance (redundancy 0)")
+        return self.xy + pedal_curve(self.covariance_posterior if posterior else self.covariance, points)
+
+    def to_dict(self):
+        out = {"xy": json_list(self.xy), "sigma": json_list(self.sigma), "cov": json_list(self.covariance),
+               "cov_post": json_list(self.covariance_posterior), "ellipse": self.ellipse,
+               "ellipse_post": self.ellipse_posterior, "ellipse_conf": self.ellipse_confidence,
+               "ellipse_conf_post": self.ellipse_confidence_posterior, "ellipse_stated": self.ellipse_stated}
+        if self.z is not None:
+            out.update({"z": self.z, "sigma_z": self.sigma_z, "sigma_z_post": self.sigma_z_post})
+        return out
