@@ -41,7 +41,7 @@ _HOMES = {
     "join_groups": "adjust.engine.model", "numerical_jacobian": "adjust.engine.model",
     "ParameterBlock": "adjust.engine.parameters",
     "Problem": "adjust.problem.file", "from_dict": "adjust.problem.file", "load": "adjust.problem.file",
-    "Solution": "adjust.location.solution",
+    "Solution": "adjust.location.solution", "LocatedResult": "adjust.output.estimates",
     "AdjustmentResult": "adjust.engine.result",
 }
 
@@ -80,4 +80,5 @@ if TYPE_CHECKING:   # what static checkers and IDEs see (``X as X``: re-exported
         SingularConfigurationError as SingularConfigurationError, SolveError as SolveError)
     from adjust.location.solution import Solution as Solution
     from adjust.location.solver import build_adjustment as build_adjustment, solve as solve
+    from adjust.output.estimates import LocatedResult as LocatedResult
     from adjust.problem.file import Problem as Problem, from_dict as from_dict, load as load

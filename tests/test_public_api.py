@@ -35,7 +35,7 @@ def _members(cls):
             yield name, member.fget
         elif isinstance(member, cached_property):
             yield name, member.func
-        elif inspect.isfunction(member):
+        elif inspect.isfunction(member) and member.__module__ == cls.__module__:   # not typing's Protocol __init__
             yield name, member
 
 

@@ -31,6 +31,17 @@ def batch(paths: list[str]) -> list[float]:
     return [float(r.redundancy) for r in results]
 
 
+def worst_residual(result: adjust.LocatedResult) -> float:
+    """The largest |v| of any result, whichever path solved it (a Solution or a BatchResult)."""
+    return max(abs(o.residual) for o in result.observations)
+
+
+def both_paths(path: str) -> list[float]:
+    """The same problem through the single path and the batch, read by one interface."""
+    problem = adjust.load(path)
+    return [worst_residual(adjust.solve(problem)), *(worst_residual(r) for r in adjust.solve_many([problem]))]
+
+
 def design(path: str) -> list[str]:
     """The best five landmarks of a design problem."""
     ranking: adjust.SubsetRanking = adjust.rank_subsets(adjust.load(path), 5)

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 
@@ -23,7 +23,7 @@ from adjust.stats.ellipse import error_ellipse, pedal_curve, sigma_in_direction,
 if TYPE_CHECKING:
     from numpy.typing import NDArray
 
-__all__ = ["StationEstimate", "ParameterEstimate", "CameraEstimate", "LandmarkEstimate", "HeightEstimate",
+__all__ = ["LocatedResult", "StationEstimate", "ParameterEstimate", "CameraEstimate", "LandmarkEstimate", "HeightEstimate",
            "ObservationEstimate",
            "image_observation",
            "result_document", "named_record"]
@@ -247,9 +247,64 @@ def named_record(name, record):
     return {"name": name or None, **record}
 
 
+@runtime_checkable
+class LocatedResult(Protocol):
+    """What every result of a located problem gives, whichever path solved it: a
+    :class:`~adjust.location.solution.Solution` (the single path) and a :class:`~adjust.batch.many.BatchResult`
+    (either of its roles) alike, by the same names; :func:`result_document` writes their shared JSON from it.
+
+    ``stations``, ``landmark_estimates``: the typed records by id (:class:`StationEstimate`,
+    :class:`LandmarkEstimate`); ``observations``: :class:`ObservationEstimate` in the JSON's order; the
+    iteration's ``converged``, ``iterations``, ``message``; ``redundancy`` r, ``sigma0_prior`` σ0 and
+    ``sigma0_post`` σ̂0 (None when r = 0); ``to_dict()`` the JSON document.
+
+    Examples
+    --------
+    From the root of a clone of the repository (its ``examples/`` folder is not installed):
+
+    >>> import adjust
+    >>> problem = adjust.load("examples/barcelona_port.toml")
+    >>> results = [adjust.solve(problem), *adjust.solve_many([problem])]
+    >>> all(isinstance(r, adjust.LocatedResult) for r in results)
+    True
+    >>> [r.stations["mirador"].xy.round(1).tolist() for r in results]
+    [[-3932.1, -1852.2], [-3932.1, -1852.2]]
+    """
+
+    @property
+    def stations(self) -> Mapping[str, StationEstimate]: ...
+
+    @property
+    def landmark_estimates(self) -> Mapping[str, LandmarkEstimate]: ...
+
+    @property
+    def observations(self) -> tuple[ObservationEstimate, ...]: ...
+
+    @property
+    def converged(self) -> bool: ...
+
+    @property
+    def iterations(self) -> int: ...
+
+    @property
+    def message(self) -> str: ...
+
+    @property
+    def redundancy(self) -> int: ...
+
+    @property
+    def sigma0_prior(self) -> float: ...
+
+    @property
+    def sigma0_post(self) -> float | None: ...
+
+    def to_dict(self) -> dict[str, Any]: ...
+
+
 def result_document(result, problem, *, made_by, method, model, stations, cameras, landmarks, observations,
                     warnings=None, initial=None):
-    """The keys a Solution's and a BatchResult's JSON share, from ``title`` to ``initial``, in order.
+    """The keys a Solution's and a BatchResult's JSON share, from ``title`` to ``initial``, in order
+    (``result``: a :class:`LocatedResult`).
 
     ``made_by`` is the record of the program, the date and the solver (:func:`adjust.about.made_by`).
 

@@ -119,3 +119,18 @@ def test_an_observation_record_cannot_be_changed(port_solution):
         obs.tests["w"] = 0.0
     with pytest.raises(AttributeError):
         port_solution.observations.append(obs)
+
+
+def test_a_solution_and_both_batch_roles_are_located_results(repo_root):
+    """One interface (adjust.LocatedResult) for every path's result: the single path's Solution, a stacked
+    BatchResult and one the batch handed to the single path, with the same station and observations."""
+    problem = adjust.load(repo_root / "examples" / "barcelona_port.toml")
+    two_photos = adjust.load(repo_root / "examples" / "two_photos_one_station.toml")
+    solution = adjust.solve(problem)
+    stacked, single = adjust.solve_many([problem, two_photos])
+    assert (stacked.solved_by, single.solved_by) == ("batch", "single")
+    for result in (solution, stacked, single):
+        assert isinstance(result, adjust.LocatedResult)
+    np.testing.assert_allclose(stacked.stations["mirador"].xy, solution.stations["mirador"].xy, rtol=1e-9)
+    assert [o.landmark for o in stacked.observations] == [o.landmark for o in solution.observations]
+    assert not isinstance(solution.stations["mirador"], adjust.LocatedResult)
