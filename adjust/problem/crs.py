@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import numpy as np
 
@@ -96,14 +97,37 @@ class Georeference:
         ellipsoid = source.ellipsoid
         radius2 = gaussian_radius2(ellipsoid, lat)
         to_plane = Transformer.from_crs(source, plane, always_xy=True)
-        x, _ = Transformer.from_crs(source.geodetic_crs, plane, always_xy=True).transform(
-            *np.asarray(lonlat_points, dtype=float).T)
+        from_geodetic = Transformer.from_crs(source.geodetic_crs, plane, always_xy=True)
+        x, _ = from_geodetic.transform(*np.asarray(lonlat_points, dtype=float).T)
         # k of a transverse Mercator with k₀ = 1: 1 + x²/(2ρν) to the order that matters here
         scale_error = float(np.max(np.asarray(x) ** 2) / (2 * radius2))
-        return cls(crs=str(crs), origin=(float(lon), float(lat)), ellipsoid=ellipsoid.name,
+        made = cls(crs=str(crs), origin=(float(lon), float(lat)), ellipsoid=ellipsoid.name,
                    scale_error=scale_error, radius2=radius2, _to_plane=to_plane,
                    _from_plane=Transformer.from_crs(plane, source, always_xy=True),
                    _to_lonlat=Transformer.from_crs(plane, WGS84, always_xy=True), _plane_crs=plane)
+        made.__dict__["_geodetic_to_plane"] = from_geodetic        # the cached property's value, made already
+        return made
+
+    # PROJ's transformations cost ~20 ms each to make (a database search): each is made once per georeference
+    @cached_property
+    def _geodetic_to_plane(self):
+        from pyproj import Transformer
+        return Transformer.from_crs(self._plane_crs.geodetic_crs, self._plane_crs, always_xy=True)
+
+    @cached_property
+    def _wgs84_to_plane(self):
+        from pyproj import Transformer
+        return Transformer.from_crs(WGS84, self._plane_crs, always_xy=True)
+
+    @cached_property
+    def _plane_to_geodetic(self):
+        from pyproj import Transformer
+        return Transformer.from_crs(self._plane_crs, self._plane_crs.geodetic_crs, always_xy=True)
+
+    @cached_property
+    def _plane_projection(self):
+        from pyproj import Proj
+        return Proj(self._plane_crs)
 
     @property
     def projection(self):
@@ -115,18 +139,14 @@ class Georeference:
 
     def from_geodetic(self, lonlat):
         """(lon, lat) (n, 2) on the plane's own datum → plane (n, 2) [m]."""
-        from pyproj import Transformer
         lonlat = np.atleast_2d(np.asarray(lonlat, dtype=float))
-        t = Transformer.from_crs(self._plane_crs.geodetic_crs, self._plane_crs, always_xy=True)
-        return np.column_stack(t.transform(lonlat[:, 0], lonlat[:, 1]))
+        return np.column_stack(self._geodetic_to_plane.transform(lonlat[:, 0], lonlat[:, 1]))
 
     def from_wgs84(self, lonlat):
         """WGS 84 (lon, lat) (n, 2) [°] → plane (n, 2) [m] (a GPS position; an ETRS89 plane by PROJ's
         transformation)."""
-        from pyproj import Transformer
         lonlat = np.atleast_2d(np.asarray(lonlat, dtype=float))
-        t = Transformer.from_crs(WGS84, self._plane_crs, always_xy=True)
-        return np.column_stack(t.transform(lonlat[:, 0], lonlat[:, 1]))
+        return np.column_stack(self._wgs84_to_plane.transform(lonlat[:, 0], lonlat[:, 1]))
 
     def to_plane(self, xy):
         """Input-CRS coordinates (n, 2) → plane (n, 2) [m]."""
@@ -168,10 +188,8 @@ class Georeference:
 
     def convergence_deg(self, xy):
         """Meridian convergence [°] at a plane point: the angle from grid north to true north."""
-        from pyproj import Proj, Transformer
-        geodetic = Transformer.from_crs(self._plane_crs, self._plane_crs.geodetic_crs, always_xy=True)
-        lon, lat = geodetic.transform(*np.asarray(xy, dtype=float))
-        return float(Proj(self._plane_crs).get_factors(lon, lat).meridian_convergence)
+        lon, lat = self._plane_to_geodetic.transform(*np.asarray(xy, dtype=float))
+        return float(self._plane_projection.get_factors(lon, lat).meridian_convergence)
 
 
 # ------------------------------------------------------------------ problem files

@@ -184,3 +184,22 @@ def test_a_landmark_id_that_is_no_text_is_named_beside_a_joint_covariance():
             "photos": [{"id": "p", "station": "s", "u": {"B": 1.0}}]}
     with pytest.raises(adjust.ProblemError, match=r"landmarks\[0\].id: expected a non-empty string"):
         adjust.from_dict(data)
+
+
+def test_each_transformation_is_made_once_per_solve(repo_root, tmp_path, monkeypatch):
+    """A PROJ transformation costs ~20 ms to make (a database search): a solve with its report, JSON, GeoJSON
+    and KML makes each one (source, target) once — the meridian convergence of every bearing made one per
+    call (27 for example 1 in UTM, 0.78 s against 0.38 s for the whole command)."""
+    from adjust.cli import main
+    made = []
+    original = pyproj.Transformer.from_crs
+
+    def counted(source, target, *args, **kwargs):
+        made.append((str(source), str(target)))
+        return original(source, target, *args, **kwargs)
+
+    monkeypatch.setattr(pyproj.Transformer, "from_crs", staticmethod(counted))
+    argv = ["solve", str(repo_root / "examples" / "barcelona_port_utm.toml"), "-q", "--json", str(tmp_path / "a.json"),
+            "--geojson", str(tmp_path / "a.geojson"), "--kml", str(tmp_path / "a.kml")]
+    assert main(argv) == 0
+    assert made and len(made) == len(set(made)), made
