@@ -94,13 +94,13 @@ def camera_faults(problem, photo, station, camera):
 
 def camera_caveats(solution, photo):
     """Sentences about one photo's camera at the solution (none: an empty list)."""
-    problem, out = solution.problem, []
+    out = []
     camera = solution.cameras.get(photo.id)
     station = solution.stations.get(photo.station)
     if camera is None or station is None or camera.principal_distance is None:
         return out
     c = camera.principal_distance
-    mirrored, behind = camera_faults(problem, photo, station, camera)
+    mirrored, behind = solution.camera_faults[photo.id]
     if behind:
         out.append(f"photo {photo.id}: landmark(s) {', '.join(behind)} behind the camera at the solution: no "
                    f"photograph is taken so; the station is not located (a wrong start or a misidentified landmark)")

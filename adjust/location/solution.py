@@ -7,7 +7,7 @@ None when the redundancy is 0).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
 from functools import cached_property
 from typing import TYPE_CHECKING, Any, Literal
 
@@ -25,7 +25,7 @@ from adjust.location.frame_photos import frame_parameters
 from adjust.location.initial import initial_camera
 from adjust.location.survey import in_plane, instrument_estimates, require_plane, survey_rows, terrain_rows
 from adjust.output.answer import answer
-from adjust.output.files import json_list
+from adjust.output.files import FrozenMapping, json_list
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -45,15 +45,21 @@ def _sigma_post(result, block):
     return None if covariance is None else float(np.sqrt(covariance[0, 0]))
 
 
-def _camera_warnings(problem, stations, cameras):
-    """Mirrored images (c < 0) and landmarks behind the camera, at the solution."""
+def camera_fault_table(problem, stations, cameras):
+    """{photo id: (mirrored, [landmarks behind])} of every photo with a camera at the solution
+    (:func:`~adjust.location.caveats.camera_faults`), made once for the warnings, the caveats and the solver."""
+    return {photo.id: camera_faults(problem, photo, stations[photo.station], cameras[photo.id])
+            for photo in problem.photos if cameras[photo.id].principal_distance is not None}
+
+
+def _camera_warnings(problem, cameras, faults):
+    """Mirrored images (c < 0) and landmarks behind the camera, at the solution (``faults``: the table)."""
     warnings = []
     for photo in problem.photos:
-        camera = cameras[photo.id]
-        c = camera.principal_distance
-        if c is None:
+        if photo.id not in faults:
             continue
-        mirrored, behind = camera_faults(problem, photo, stations[photo.station], camera)
+        c = cameras[photo.id].principal_distance
+        mirrored, behind = faults[photo.id]
         if mirrored:
             warnings.append(f"photo {photo.id}: the principal distance is not positive ({c:.1f}): the image is "
                             f"mirrored, or the map is (x must point east, y north, u grow to the right)")
@@ -113,6 +119,7 @@ class Solution:
     instruments: dict[str, Any]
     heights: dict[str, HeightEstimate]
     warnings: list[str]
+    camera_faults: Mapping[str, tuple[bool, list[str]]]
     made_by: dict[str, Any]
 
     def __init__(self, *, problem: Problem, method: str, model: str, converged: bool, iterations: int, message: str,
@@ -123,7 +130,8 @@ class Solution:
                  adjustment: AdjustmentResult | None = None, warnings: Iterable[str] = (),
                  diagnostics: Diagnostics | None = None, variance_components: dict[str, VarianceComponent] | None = None,
                  robust: dict[str, Any] | None = None, instruments: dict[str, Any] | None = None,
-                 made_by: dict[str, Any] | None = None, heights: dict[str, HeightEstimate] | None = None) -> None:
+                 made_by: dict[str, Any] | None = None, heights: dict[str, HeightEstimate] | None = None,
+                 camera_faults: dict[str, tuple[bool, list[str]]] | None = None) -> None:
         self.__dict__.update(
             problem=problem, title=problem.title, method=method, model=model, converged=converged,
             iterations=iterations, message=message, redundancy=redundancy, sigma0_prior=sigma0_prior,
@@ -153,6 +161,9 @@ class Solution:
             heights=heights or {},
             #: one line per condition the user should know of (weak geometry, mirrored image, …)
             warnings=list(warnings),
+            #: ``{photo id: (mirrored, [landmarks behind])}`` of the cameras at the solution (camera_fault_table)
+            camera_faults=FrozenMapping(camera_faults if camera_faults is not None
+                                        else camera_fault_table(problem, stations, cameras)),
             #: program, version, date of the solve, backend and linear solver (:func:`adjust.about.made_by`)
             made_by=made_by if made_by is not None else about.made_by(
                 {"backend": getattr(adjustment, "backend", "closed form"),
@@ -295,7 +306,8 @@ class Solution:
         if problem.survey:
             observations += survey_rows(problem, result, test_fields)
         observations += terrain_rows(problem, result, test_fields)
-        warnings = [*warnings, *_camera_warnings(problem, stations, cameras)]
+        faults = camera_fault_table(problem, stations, cameras)
+        warnings = [*warnings, *_camera_warnings(problem, cameras, faults)]
         warnings += checks(stations) if checks is not None else []
         return cls(problem=problem, method="adjustment", model=model, converged=result.converged,
                    iterations=result.iterations, message=result.message, redundancy=result.redundancy,
@@ -303,7 +315,8 @@ class Solution:
                    cameras=cameras, landmark_estimates=landmarks, observations=observations, initial=initial,
                    adjustment=result, warnings=warnings, diagnostics=diagnostics,
                    variance_components=variance_components, robust=robust,
-                   instruments=instrument_estimates(problem, result), heights=_heights(problem, result, initial))
+                   instruments=instrument_estimates(problem, result), heights=_heights(problem, result, initial),
+                   camera_faults=faults)
 
     @classmethod
     def from_closed_form(cls, problem: Problem, chasles: Any, propagation: dict[str, Any],
@@ -333,13 +346,14 @@ class Solution:
                        "terms": ["x^2", "y^2", "xy", "x", "y", "1"]},
             "h": propagation["h"], "j": propagation["j"], "k": propagation["k"],
             "M": json_list(propagation["M"]), "det_M": propagation["det_M"]}
-        warnings = [*warnings, *_camera_warnings(problem, stations, cameras)]
+        faults = camera_fault_table(problem, stations, cameras)
+        warnings = [*warnings, *_camera_warnings(problem, cameras, faults)]
         warnings += checks(stations) if checks is not None else []
         return cls(problem=problem, method="closed-form", model="chasles", converged=True, iterations=0,
                    message="closed form (intersection of two Chasles conics)", redundancy=0,
                    sigma0_prior=problem.sigma0, sigma0_post=None, stations=stations,
                    cameras=cameras, landmark_estimates=landmarks, observations=observations,
-                   initial=None, closed_form=closed_form, warnings=warnings)
+                   initial=None, closed_form=closed_form, warnings=warnings, camera_faults=faults)
 
     # ----------------------------------------------------------------- output
     def to_dict(self) -> dict[str, Any]:

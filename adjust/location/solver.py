@@ -32,7 +32,6 @@ import numpy as np
 from adjust.models import HorizontalPhoto, PencilCrossRatio, chasles_station, closed_form_covariance
 from adjust.models.cross_ratio import image_cross_ratios
 
-from adjust.location.caveats import camera_faults
 from adjust.location.configuration import MAX_SIGHT, WEAK_CONDITION, check_problem, check_solution, check_station, explain_singularity
 from adjust.engine.datum import InnerConstraintResult, solve_inner_constraints
 from adjust.stats.diagnostics import Diagnostics
@@ -522,7 +521,7 @@ def _mirrored(problem, solution):
         camera = solution.cameras[photo.id]
         if photo.camera == "frame" or camera.principal_distance is None:
             continue
-        mirrored, behind = camera_faults(problem, photo, solution.stations[photo.station], camera)
+        mirrored, behind = solution.camera_faults[photo.id]
         if mirrored or behind:
             return True
     return False

@@ -141,3 +141,21 @@ def test_a_solution_pickles_deep_copies_and_comes_back_from_a_process_pool(repo_
     parameters = adjust.solve(adjust.load(paths[0])).cameras["photo1"].parameters
     with pytest.raises(TypeError):
         parameters["kappa"] = None                 # still read-only
+
+
+def test_the_cameras_are_checked_once_at_the_solution(repo_root, monkeypatch):
+    """HorizontalPhoto.check of a photo at the solution once (Solution.camera_faults), read by the warnings, the
+    caveats and the solver's mirror check — it ran three times — besides the start's check of the camera."""
+    from adjust.models.photo1d import HorizontalPhoto
+    calls = []
+    original = HorizontalPhoto.check
+
+    def counted(self, *blocks):
+        calls.append(1)
+        return original(self, *blocks)
+
+    monkeypatch.setattr(HorizontalPhoto, "check", counted)
+    solution = adjust.solve(adjust.load(repo_root / "examples" / "barcelona_port.toml"))
+    solution.summary(), solution.to_dict(), solution.caveats
+    assert len(calls) == 2                       # the start (location.initial.start_camera) and the solution
+    assert dict(solution.camera_faults) == {"photo1": (False, [])}
