@@ -280,15 +280,22 @@ def run_time_climbs(run):
     seen = {}
 
     def profile(frame, event, arg):
-        if event != "call" or frame.f_back is None:
+        if event != "call" or not frame.f_globals.get("__name__", "").startswith("adjust"):
             return
-        callee, caller = frame.f_globals.get("__name__", ""), frame.f_back.f_globals.get("__name__", "")
-        low, high = layer_of(caller), layer_of(callee)
-        if low is None or high is None or high <= low or not caller.startswith("adjust"):
+        # the caller: the nearest adjust frame up the stack, through the library's (a cached_property's
+        # __get__, a sort's key, a map): what asked for the call
+        caller = frame.f_back
+        while caller is not None and not caller.f_globals.get("__name__", "").startswith("adjust"):
+            caller = caller.f_back
+        if caller is None:
+            return
+        callee, calling = frame.f_globals["__name__"], caller.f_globals["__name__"]
+        low, high = layer_of(calling), layer_of(callee)
+        if low is None or high is None or high <= low:
             return
         name = frame.f_code.co_qualname
         if not _implements_protocol(callee, name, low):
-            key = (caller, frame.f_back.f_code.co_qualname, callee, name)
+            key = (calling, caller.f_code.co_qualname, callee, name)
             seen[key] = seen.get(key, 0) + 1
     sys.setprofile(profile)
     threading.setprofile(profile)

@@ -423,7 +423,7 @@ class Solution:
     @cached_property
     def answer(self) -> Answer:
         """Where, how sure, which way the camera looked, map links (:func:`adjust.output.answer.answer`)."""
-        return answer(self)
+        return answer(self, self.gps_checks, self.caveats, self.defaults)
 
     def plot(self, ax: Axes | None = None, **options: Any) -> Axes:
         """The map (landmarks, rays, station ellipse and glòbul, Chasles conics); returns the Axes.
@@ -447,12 +447,12 @@ class Solution:
         renderers = {"text": render_text, "markdown": render_markdown, "html": render_document}
         if format not in renderers:
             raise ValueError(f"format: expected 'text', 'markdown' or 'html', got {format!r}")
-        return renderers[format](self)
+        return renderers[format](self, self.answer)
 
     def _repr_html_(self):
         """Notebook summary: header, stations, warnings (:func:`adjust.output.report.render_html`)."""
         from adjust.output.report import render_html
-        return render_html(self)
+        return render_html(self, self.answer)
 
     def __repr__(self):
         from adjust.output.report import model_description

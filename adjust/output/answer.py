@@ -154,12 +154,14 @@ def _ellipse(covariance, confidence, dof, convergence, scale=None, basis=None):
     return FrozenMapping(out)
 
 
-def answer(solution):
-    """The :class:`Answer` of a solved problem (a :class:`~adjust.location.solution.Solution`)."""
+def answer(solution, gps_checks=None, caveats=None, defaults=()):
+    """The :class:`Answer` of a solved problem (a :class:`~adjust.location.solution.Solution`'s stations, cameras
+    and problem), with what the location layer found of it: ``gps_checks`` ({station: the EXIF GPS check}),
+    ``caveats`` ({station: why its region may not hold}) and ``defaults`` (the σ the file left out)."""
     georeference = solution.problem.georeference
-    checks = getattr(solution, "gps_checks", {}) or {}
-    caveats = getattr(solution, "caveats", {}) or {}
-    defaults = tuple(getattr(solution, "defaults", ()) or ())
+    checks = gps_checks or {}
+    caveats = caveats or {}
+    defaults = tuple(defaults or ())
     photos_of = {}
     for pid, camera in solution.cameras.items():
         photos_of.setdefault(camera.station, []).append((pid, camera))

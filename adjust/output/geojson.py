@@ -206,7 +206,7 @@ def _views(solution, georeference):
         if camera is None or camera.kappa is None:
             continue
         station = solution.stations[photo.station].xy
-        length = max(np.linalg.norm(np.asarray(solution.landmarks[k]["xy"]) - station) for k in photo.landmarks)
+        length = max(np.linalg.norm(solution.landmark_estimates[k].xy - station) for k in photo.landmarks)
         end = _along(station, math.degrees(camera.kappa), length)
         axis = camera.parameters.get("kappa", camera.parameters.get("heading"))
         out.append(_feature("view", "LineString", lonlat_positions(georeference, np.vstack([station, end])),
@@ -227,7 +227,7 @@ def _rays(solution, georeference):
     for photo in solution.problem.photos:
         station = solution.stations[photo.station].xy
         for lid in photo.landmarks:
-            point = np.asarray(solution.landmarks[lid]["xy"], dtype=float)
+            point = np.asarray(solution.landmark_estimates[lid].xy, dtype=float)
             out.append(_feature("ray", "LineString", lonlat_positions(georeference, np.vstack([station, point])),
                                 photo=photo.id, station=photo.station, landmark=lid,
                                 name=solution.problem.landmarks[lid].name or None,
@@ -240,11 +240,11 @@ def _rays(solution, georeference):
 
 def _landmarks(solution, georeference):
     out = []
-    for lid, entry in solution.landmarks.items():
-        residual = np.asarray(entry["xy"]) - np.asarray(entry["given"])
-        sigma = np.sqrt(np.diag(np.asarray(entry["cov"], dtype=float)))
-        out.append(_feature("landmark", "Point", lonlat_positions(georeference, entry["xy"])[0], id=lid,
-                            name=solution.problem.landmarks[lid].name or None, status=entry["status"],
+    for lid, entry in solution.landmark_estimates.items():
+        residual = np.asarray(entry.xy) - np.asarray(entry.given)
+        sigma = np.sqrt(np.diag(np.asarray(entry.covariance, dtype=float)))
+        out.append(_feature("landmark", "Point", lonlat_positions(georeference, entry.xy)[0], id=lid,
+                            name=solution.problem.landmarks[lid].name or None, status=entry.status,
                             sigma_x_m=_metres(sigma[0]), sigma_y_m=_metres(sigma[1]),
                             map_residual_x_m=_metres(residual[0]), map_residual_y_m=_metres(residual[1])))
     return out
@@ -271,7 +271,7 @@ def _exif(solution, georeference):
                             distance_m=_metres(check.get("distance_m")) if mine else None,
                             consistent=check.get("consistent") if mine else None))
         if direction is not None:
-            length = max(np.linalg.norm(np.asarray(solution.landmarks[k]["xy"]) - gps) for k in photo.landmarks)
+            length = max(np.linalg.norm(solution.landmark_estimates[k].xy - gps) for k in photo.landmarks)
             angle = math.radians(90.0 - direction - georeference.convergence_deg(gps))     # bearing → ccw from +x
             end = gps + length * np.array([math.cos(angle), math.sin(angle)])
             out.append(_feature("exif_direction", "LineString", lonlat_positions(georeference, np.vstack([gps, end])),

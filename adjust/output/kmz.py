@@ -72,7 +72,7 @@ def camera_views(solution):
             v0 = info.height / 2 if v0 is None else v0.value
             fov = tuple(math.degrees(v) for v in (-math.atan(u0 / c), math.atan((info.width - u0) / c),
                                                   -math.atan(v0 / c), math.atan((info.height - v0) / c)))
-        nearest = min(np.hypot(*(np.asarray(solution.landmarks[k]["xy"]) - station.xy)) for k in photo.landmarks)
+        nearest = min(np.hypot(*(np.asarray(solution.landmark_estimates[k].xy) - station.xy)) for k in photo.landmarks)
         views.append({"photo": photo.id, "station": photo.station, "lon": float(lon), "lat": float(lat),
                       "altitude": EYE_HEIGHT_M if station.z is None else float(station.z),
                       "altitude_mode": "relativeToGround" if station.z is None else "absolute",

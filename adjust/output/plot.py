@@ -101,7 +101,7 @@ def _rays(ax, solution, gid_suffix="", label=True):
     for i, photo in enumerate(solution.problem.photos):
         station = solution.stations[photo.station].xy
         for j, lid in enumerate(photo.landmarks):
-            end = np.asarray(solution.landmarks[lid]["xy"])
+            end = np.asarray(solution.landmark_estimates[lid].xy)
             ax.plot([station[0], end[0]], [station[1], end[1]], color=_COLOURS[i % len(_COLOURS)],
                     linestyle=_DASHES[i % len(_DASHES)], linewidth=1.0, zorder=3,
                     label=f"rays of {photo.id}" if label and j == 0 else None,
@@ -155,7 +155,7 @@ def plot_solution(solution, ax=None, *, conics=True, inset=None):
         1σ semi-major axis is under :data:`INSET_BELOW` of the map's extent.
     """
     plt = _pyplot(ax)
-    landmarks = np.array([entry["xy"] for entry in solution.landmarks.values()]).reshape(-1, 2)
+    landmarks = np.array([entry.xy for entry in solution.landmark_estimates.values()]).reshape(-1, 2)
     stations = np.array([s.xy for s in solution.stations.values()]).reshape(-1, 2)
     reach = max(s.ellipse_confidence["semi_major"] for s in solution.stations.values())
     points = np.vstack([landmarks, stations + reach, stations - reach])
@@ -168,12 +168,12 @@ def plot_solution(solution, ax=None, *, conics=True, inset=None):
         _, ax = plt.subplots(figsize=(8, max(min(8 * aspect, 9) + 2.6, 4.5)), constrained_layout=True)
 
     _rays(ax, solution)
-    for lid, entry in solution.landmarks.items():
-        xy = np.asarray(entry["xy"])
+    for lid, entry in solution.landmark_estimates.items():
+        xy = np.asarray(entry.xy)
         ax.plot(*xy, marker="o", markersize=5, color="black", linestyle="none", zorder=5,
-                label="landmark" if lid == next(iter(solution.landmarks)) else None, gid=f"landmark:{lid}")
-        if entry["status"] == "stochastic":
-            ax.add_patch(_ellipse_patch(xy, error_ellipse(entry["cov"]), edgecolor="0.35", linewidth=0.8,
+                label="landmark" if lid == next(iter(solution.landmark_estimates)) else None, gid=f"landmark:{lid}")
+        if entry.status == "stochastic":
+            ax.add_patch(_ellipse_patch(xy, error_ellipse(entry.covariance), edgecolor="0.35", linewidth=0.8,
                                         zorder=5, gid=f"landmark-ellipse:{lid}"))
         ax.annotate(lid, xy, xytext=(5, 5), textcoords="offset points", fontsize=9, fontweight="bold",
                     zorder=8, gid=f"landmark-label:{lid}")

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from adjust.about import made_by_text
-from adjust.output.answer import answer, answer_pairs
+from adjust.output.answer import answer_pairs
 from adjust.problem.text import visible
 
 __all__ = ["render_text", "render_markdown", "render_html", "render_document", "map_figure_svg", "sections",
@@ -228,7 +228,7 @@ def _photos(solution):
     return Section("Photos", "cameras; σ a priori", table=table, notes=notes)
 
 
-def _exif(solution):
+def _exif(solution, found):
     """What each photo's EXIF said (:mod:`adjust.problem.exif`), beside what the solution found."""
     notes = []
     for photo in solution.problem.photos:
@@ -244,9 +244,8 @@ def _exif(solution):
             notes.append(f"  {info.principal_distance_source} → c = {info.principal_distance:.1f} ± "
                          f"{info.principal_distance_sigma:.1f} px, u0 = {info.principal_point:g} px; {how}")
         if info.image_direction_deg is not None:
-            found = [d for st in solution.answer.stations for d in st.directions if d.photo == photo.id] \
-                if hasattr(solution, "answer") else []
-            versus = f"; the solution's optical axis {found[0].bearing_deg:.1f}°" if found else ""
+            directions = [d for st in found.stations for d in st.directions if d.photo == photo.id]
+            versus = f"; the solution's optical axis {directions[0].bearing_deg:.1f}°" if directions else ""
             notes.append(f"  GPSImgDirection {info.image_direction_deg:.1f}° "
                          f"({ {'T': 'true', 'M': 'magnetic'}.get(info.image_direction_ref, 'unstated')} north){versus}")
         if info.has_gps:
@@ -315,18 +314,18 @@ def _observations(solution):
 
 
 def _landmarks(solution):
-    heights = any("z" in lm for lm in solution.landmarks.values())
-    names = {lid: getattr(solution.problem.landmarks.get(lid), "name", "") for lid in solution.landmarks}
+    heights = any(lm.z is not None for lm in solution.landmark_estimates.values())
+    names = {lid: getattr(solution.problem.landmarks.get(lid), "name", "") for lid in solution.landmark_estimates}
     named = any(names.values())
     table = Table([("id", False), ("x", True), ("y", True), ("vx", True), ("vy", True)]
                   + ([("z", True), ("vz", True)] if heights else []) + [("status", False)]
                   + ([("name", False)] if named else []))
-    for lid, lm in solution.landmarks.items():
-        v = lm.get("residual") or (None, None)
-        row = [lid, f"{lm['xy'][0]:.3f}", f"{lm['xy'][1]:.3f}", _fmt(v[0], ".3f"), _fmt(v[1], ".3f")]
+    for lid, lm in solution.landmark_estimates.items():
+        v = (None, None) if lm.residual is None else [float(r) for r in lm.residual]
+        row = [lid, f"{lm.xy[0]:.3f}", f"{lm.xy[1]:.3f}", _fmt(v[0], ".3f"), _fmt(v[1], ".3f")]
         if heights:
-            row += ([f"{lm['z']:.3f}", _fmt(lm["z"] - lm["given_z"], ".3f")] if "z" in lm else ["—", "—"])
-        table.rows.append(row + [lm["status"]] + ([names[lid]] if named else []))
+            row += ([f"{lm.z:.3f}", _fmt(lm.z - lm.given_z, ".3f")] if lm.z is not None else ["—", "—"])
+        table.rows.append(row + [lm.status] + ([names[lid]] if named else []))
     return Section("Landmarks [m]", "adjusted; v = adjusted − given", table=table)
 
 
@@ -339,17 +338,17 @@ def _closed_form(solution):
                                          f"j = {cf['j']:.6g}, k = {cf['k']:.6g}, det M = {cf['det_M']:.6g}"])
 
 
-def _answer(solution):
+def _answer(found):
     """The answer first (:mod:`adjust.output.answer`): where, how sure, which way, a link."""
     return Section("Answer", "bearings clockwise from north; the photo's is its optical axis",
-                   pairs=answer_pairs(answer(solution)))
+                   pairs=answer_pairs(found))
 
 
-def sections(solution):
-    """The report's non-empty sections, in order: the answer, header, parameters, observations, landmarks,
-    warnings."""
-    parts = [_answer(solution), _header(solution), _variance_components(solution), _stations(solution),
-             _heights(solution), _georeference(solution), _photos(solution), _exif(solution), _instruments(solution),
+def sections(solution, found):
+    """The report's non-empty sections, in order: the answer (``found``, the solution's
+    :class:`~adjust.output.answer.Answer`), header, parameters, observations, landmarks, warnings."""
+    parts = [_answer(found), _header(solution), _variance_components(solution), _stations(solution),
+             _heights(solution), _georeference(solution), _photos(solution), _exif(solution, found), _instruments(solution),
              _observations(solution), _landmarks(solution), _closed_form(solution),
              Section("Warnings", notes=[f"WARNING: {w}" for w in solution.warnings])]
     return [s for s in parts if s.pairs or s.notes or (s.table is not None and s.table.rows)]
@@ -371,11 +370,11 @@ def _text_table(table):
     return lines
 
 
-def render_text(solution):
+def render_text(solution, found):
     """The report printed by ``adjust solve`` (fixed-width columns)."""
     title = _title(solution)
     lines = [title, "=" * min(78, len(title))]
-    for section in sections(solution):
+    for section in sections(solution, found):
         lines.append("")
         if section.title:
             lines.append(section.title + (f"   ({section.caption})" if section.caption else ""))
@@ -409,10 +408,10 @@ def _md_table(columns, rows, bold_first=False):
     return lines
 
 
-def render_markdown(solution):
+def render_markdown(solution, found):
     """The report as Markdown: headings and GitHub tables (``adjust solve --format markdown``)."""
     lines = [f"# {_md_cell(_title(solution))}"]
-    for section in sections(solution):
+    for section in sections(solution, found):
         lines.append("")
         if section.title:
             lines += [f"## {_md_cell(section.title)}", ""]
@@ -488,14 +487,14 @@ def _html_section(section):
     return "".join(parts)
 
 
-def render_html(solution, full=False):
+def render_html(solution, found, full=False):
     """The report as an HTML fragment in a ``div.adjust-report`` with its style (text escaped).
 
     ``full=False`` (the notebook summary, ``Solution._repr_html_``): the header, the stations and the
     warnings; ``full=True``: every section, as the text report.
     """
     parts = [f"<div class='adjust-report'><style>{CSS}</style><h1>{_html(_title(solution))}</h1>"]
-    for section in sections(solution):
+    for section in sections(solution, found):
         if full or section.pairs or section.title in ("Stations [m]", "Warnings"):
             parts.append(_html_section(section))
     if not full:
@@ -519,14 +518,14 @@ def map_figure_svg(solution):
     return buffer.getvalue().decode("utf-8")
 
 
-def render_document(solution, figure=True):
+def render_document(solution, found, figure=True):
     """A self-contained HTML page of the full report (``adjust solve --format html``).
 
     Inline CSS (:data:`CSS`, with a print layout) and, with ``figure``, the map embedded as an SVG
     ``data:`` URI: the file opens and prints anywhere, with nothing fetched.
     """
     import base64
-    body = render_html(solution, full=True)
+    body = render_html(solution, found, full=True)
     if figure and solution.in_plane:
         svg = base64.b64encode(map_figure_svg(solution).encode("utf-8")).decode("ascii")
         body = body.removesuffix("</div>") + (

@@ -237,5 +237,5 @@ def export(kind, page):
     elif kind == "kml":
         text = to_kml(solution)
     else:
-        text = render_document(solution)
+        text = render_document(solution, solution.answer)
     return name, media, text
