@@ -28,13 +28,14 @@ a-priori covariance), hence ::
 from __future__ import annotations
 
 import math
+import threading
 from dataclasses import dataclass, field
 from functools import cached_property
 
 import numpy as np
 
 
-__all__ = ["Georeference", "georeference_problem", "arc_to_chord", "WGS84"]
+__all__ = ["Georeference", "georeference_problem", "arc_to_chord", "transformer", "WGS84"]
 
 #: lon/lat on WGS 84, the CRS of ``lonlat = [lon, lat]`` and of GeoJSON (RFC 7946) and KML
 WGS84 = "EPSG:4326"
@@ -56,6 +57,28 @@ def gaussian_radius2(ellipsoid, latitude_deg):
     a, e2 = ellipsoid.semi_major_metre, 1 - (ellipsoid.semi_minor_metre / ellipsoid.semi_major_metre) ** 2
     w2 = 1 - e2 * math.sin(math.radians(latitude_deg)) ** 2
     return a * a * (1 - e2) / w2 ** 2
+
+
+#: PROJ's transformations made so far in this thread, by (source, target): each costs ~20 ms to make (a search
+#: of PROJ's database) and a Transformer is not to be shared between threads (pyproj's advice)
+_TRANSFORMERS = threading.local()
+#: transformations kept per thread (a problem makes up to 8)
+KEPT_TRANSFORMERS = 64
+
+
+def transformer(source, target):
+    """The always-xy ``pyproj.Transformer`` from ``source`` to ``target`` (CRS objects or names), made once per
+    pair and thread."""
+    from pyproj import CRS, Transformer
+    made = _TRANSFORMERS.__dict__.setdefault("made", {})
+    key = (CRS.from_user_input(source), CRS.from_user_input(target))
+    if key in made:
+        made[key] = made.pop(key)                   # the most recent last
+    else:
+        made[key] = Transformer.from_crs(key[0], key[1], always_xy=True)
+        if len(made) > KEPT_TRANSFORMERS:           # each problem has a plane of its own: keep the recent ones
+            made.pop(next(iter(made)))
+    return made[key]
 
 
 @dataclass(frozen=True)
@@ -85,7 +108,7 @@ class Georeference:
     @classmethod
     def centred(cls, crs, lonlat_points):
         """The transverse Mercator (k₀ = 1) at the centroid of ``lonlat_points`` (lon, lat in ``crs``'s datum)."""
-        from pyproj import CRS, Transformer
+        from pyproj import CRS
         from pyproj.crs import ProjectedCRS
         from pyproj.crs.coordinate_operation import TransverseMercatorConversion
 
@@ -96,33 +119,30 @@ class Georeference:
                              geodetic_crs=source.geodetic_crs)
         ellipsoid = source.ellipsoid
         radius2 = gaussian_radius2(ellipsoid, lat)
-        to_plane = Transformer.from_crs(source, plane, always_xy=True)
-        from_geodetic = Transformer.from_crs(source.geodetic_crs, plane, always_xy=True)
+        to_plane = transformer(source, plane)
+        from_geodetic = transformer(source.geodetic_crs, plane)
         x, _ = from_geodetic.transform(*np.asarray(lonlat_points, dtype=float).T)
         # k of a transverse Mercator with k₀ = 1: 1 + x²/(2ρν) to the order that matters here
         scale_error = float(np.max(np.asarray(x) ** 2) / (2 * radius2))
         made = cls(crs=str(crs), origin=(float(lon), float(lat)), ellipsoid=ellipsoid.name,
                    scale_error=scale_error, radius2=radius2, _to_plane=to_plane,
-                   _from_plane=Transformer.from_crs(plane, source, always_xy=True),
-                   _to_lonlat=Transformer.from_crs(plane, WGS84, always_xy=True), _plane_crs=plane)
+                   _from_plane=transformer(plane, source),
+                   _to_lonlat=transformer(plane, WGS84), _plane_crs=plane)
         made.__dict__["_geodetic_to_plane"] = from_geodetic        # the cached property's value, made already
         return made
 
     # PROJ's transformations cost ~20 ms each to make (a database search): each is made once per georeference
     @cached_property
     def _geodetic_to_plane(self):
-        from pyproj import Transformer
-        return Transformer.from_crs(self._plane_crs.geodetic_crs, self._plane_crs, always_xy=True)
+        return transformer(self._plane_crs.geodetic_crs, self._plane_crs)
 
     @cached_property
     def _wgs84_to_plane(self):
-        from pyproj import Transformer
-        return Transformer.from_crs(WGS84, self._plane_crs, always_xy=True)
+        return transformer(WGS84, self._plane_crs)
 
     @cached_property
     def _plane_to_geodetic(self):
-        from pyproj import Transformer
-        return Transformer.from_crs(self._plane_crs, self._plane_crs.geodetic_crs, always_xy=True)
+        return transformer(self._plane_crs, self._plane_crs.geodetic_crs)
 
     @cached_property
     def _plane_projection(self):
@@ -229,9 +249,8 @@ def georeference_problem(rd, data):
     wgs84 = CRS.from_user_input(WGS84)
     source = crs if crs is not None else wgs84
     lonlat = []        # (lon, lat) of every landmark on the datum of the plane
-    from pyproj import Transformer
-    to_geodetic = Transformer.from_crs(source, source.geodetic_crs, always_xy=True)
-    from_wgs84 = Transformer.from_crs(wgs84, source.geodetic_crs, always_xy=True)
+    to_geodetic = transformer(source, source.geodetic_crs)
+    from_wgs84 = transformer(wgs84, source.geodetic_crs)
     for i, entry in enumerate(landmarks):
         where = f"landmarks[{i}]"
         rd.table(entry, where)

@@ -119,8 +119,8 @@ class Terrain:
         lonlat = np.atleast_2d(np.asarray(lonlat, dtype=float))
         if self.crs in ("EPSG:4326", "OGC:CRS84"):
             return self.sample(lonlat[:, 0], lonlat[:, 1])
-        from pyproj import Transformer
-        x, y = Transformer.from_crs("EPSG:4326", self.crs, always_xy=True).transform(lonlat[:, 0], lonlat[:, 1])
+        from adjust.problem.crs import transformer
+        x, y = transformer("EPSG:4326", self.crs).transform(lonlat[:, 0], lonlat[:, 1])
         return self.sample(x, y)
 
 
@@ -137,8 +137,8 @@ class PlaneSurface:
         if terrain.crs in ("EPSG:4326", "OGC:CRS84"):
             self._to_dem = georeference.lonlat
         else:
-            from pyproj import Transformer
-            to_dem = Transformer.from_crs("EPSG:4326", terrain.crs, always_xy=True)
+            from adjust.problem.crs import transformer
+            to_dem = transformer("EPSG:4326", terrain.crs)
 
             def plane_to_dem(xy):
                 lonlat = georeference.lonlat(xy)

@@ -38,6 +38,7 @@ import tomli_w
 
 from adjust.errors import ProblemError
 from adjust.output.pick import level_u
+from adjust.problem.crs import transformer
 from adjust.problem.file import loads, parse
 from adjust.problem.text import refusal
 
@@ -131,7 +132,7 @@ def problem_data(page):
             _fail("crs", str(exc))
         if frame != "lonlat":
             _fail("crs", "a problem in a CRS is drawn on the lon/lat map")
-        to_crs = _transformer("EPSG:4326", crs)
+        to_crs = transformer("EPSG:4326", crs)
     entries, seen, left_out, tilts = [], [{} for _ in photos], [], []
     for i, entry in enumerate(landmarks):
         where = f"landmarks[{i}]"
@@ -322,7 +323,7 @@ def page_from_file(text, name):
                 refuse(f"photos[{k}].{key}", f"photos with {', '.join(PHOTO_FIELDS)}")
     crs = data.get("crs")
     geographic = crs is not None or any("lonlat" in lm or "latlon" in lm for lm in data.get("landmarks", []))
-    to_lonlat = _transformer(crs, "EPSG:4326") if crs is not None else None
+    to_lonlat = transformer(crs, "EPSG:4326") if crs is not None else None
     pages = [_page_photo(photo, data) for photo in photos]
     landmarks = []
     for i, lm in enumerate(data.get("landmarks", [])):
@@ -343,10 +344,6 @@ def page_from_file(text, name):
             "landmarks": landmarks, **({"crs": crs} if crs is not None else {}),
             "survey": {key: data[key] for key in SECTIONS if key in data}}
 
-
-def _transformer(source, target):
-    from pyproj import Transformer
-    return Transformer.from_crs(source, target, always_xy=True)
 
 
 def _landmark_values(photo, ident):

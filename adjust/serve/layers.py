@@ -131,11 +131,9 @@ def _csv(text, name, crs, frame):
     if not geographic and frame == "lonlat":
         if not crs:
             raise ProblemError(f"{name}: x and y columns on a lon/lat map: give the layer's CRS (e.g. EPSG:25831)")
-        from pyproj import Transformer
-
-        from adjust.problem.crs import horizontal_crs
+        from adjust.problem.crs import horizontal_crs, transformer
         try:
-            transform = Transformer.from_crs(horizontal_crs(crs), "EPSG:4326", always_xy=True).transform
+            transform = transformer(horizontal_crs(crs), "EPSG:4326").transform
         except ValueError as exc:
             raise ProblemError(f"{name}: crs: {exc}"[:300]) from None
         points = [(label, *transform(x, y)) for label, x, y in points]

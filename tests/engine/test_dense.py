@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from scipy.linalg import cho_factor, cho_solve, solve_triangular
+from scipy.linalg import cho_factor, cho_solve
 from scipy.linalg.lapack import dpocon
 
 from adjust.engine.dense import cholesky, inverse_norm_estimate, rcond_spd, triangular_inverse

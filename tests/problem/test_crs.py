@@ -189,7 +189,9 @@ def test_a_landmark_id_that_is_no_text_is_named_beside_a_joint_covariance():
 def test_each_transformation_is_made_once_per_solve(repo_root, tmp_path, monkeypatch):
     """A PROJ transformation costs ~20 ms to make (a database search): a solve with its report, JSON, GeoJSON
     and KML makes each one (source, target) once — the meridian convergence of every bearing made one per
-    call (27 for example 1 in UTM, 0.78 s against 0.38 s for the whole command)."""
+    call (27 for example 1 in UTM, 0.8 s against 0.4 s for the whole command; benchmarks/georeferenced.py)."""
+    import threading
+
     from adjust.cli import main
     made = []
     original = pyproj.Transformer.from_crs
@@ -201,5 +203,11 @@ def test_each_transformation_is_made_once_per_solve(repo_root, tmp_path, monkeyp
     monkeypatch.setattr(pyproj.Transformer, "from_crs", staticmethod(counted))
     argv = ["solve", str(repo_root / "examples" / "barcelona_port_utm.toml"), "-q", "--json", str(tmp_path / "a.json"),
             "--geojson", str(tmp_path / "a.geojson"), "--kml", str(tmp_path / "a.kml")]
-    assert main(argv) == 0
-    assert made and len(made) == len(set(made)), made
+    status = []
+    for _ in range(2):        # in a new thread: the transformations are kept per thread (problem.crs.transformer)
+        thread = threading.Thread(target=lambda: status.append(main(argv)))
+        thread.start()
+        thread.join()
+        assert made and len(made) == len(set(made)), made
+        first, made[:] = len(made), []
+    assert status == [0, 0] and first == 7

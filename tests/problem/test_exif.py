@@ -9,7 +9,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from PIL import Image
 from PIL.TiffImagePlugin import IFDRational
 
 import adjust

@@ -9,7 +9,6 @@ import os
 import re
 import subprocess
 import sys
-import tomllib
 
 import numpy as np
 import pytest
@@ -20,7 +19,7 @@ from adjust.output.pick import level_u
 from adjust.serve.document import page_from_file
 from adjust.serve.layers import read_layer
 from adjust.serve.server import MAX_BODY
-from serve_helpers import EXAMPLE, ROOT, example_page, request, running_server
+from serve_helpers import EXAMPLE, example_page, request, running_server
 
 from adjust.errors import ProblemError
 

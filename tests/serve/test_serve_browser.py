@@ -140,7 +140,7 @@ def test_pairing_example_1_on_the_page_gives_the_cli_s_station(browser, tmp_path
         assert caveats[0].startswith("redundancy r = 0") and browser.find_element("id", "caveats").is_displayed()
         assert len(browser.find_elements("css selector", "#overlay line.predicted")) == 5
         browser.save_screenshot(str(shots / "serve_solved.png"))
-    run = subprocess.run([sys.executable, "-m", "adjust.cli", "solve", str(EXAMPLE), "--json", "cli.json", "--quiet"],
+    subprocess.run([sys.executable, "-m", "adjust.cli", "solve", str(EXAMPLE), "--json", "cli.json", "--quiet"],
                          cwd=tmp_path, capture_output=True, text=True, check=True)
     cli = json.loads((tmp_path / "cli.json").read_text())["stations"]["mirador"]
     (station,) = page["result"]["stations"].values()
