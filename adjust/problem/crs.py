@@ -30,7 +30,6 @@ from __future__ import annotations
 import math
 import threading
 from dataclasses import dataclass, field
-from functools import cached_property
 
 import numpy as np
 
@@ -59,26 +58,39 @@ def gaussian_radius2(ellipsoid, latitude_deg):
     return a * a * (1 - e2) / w2 ** 2
 
 
-#: PROJ's transformations made so far in this thread, by (source, target): each costs ~20 ms to make (a search
-#: of PROJ's database) and a Transformer is not to be shared between threads (pyproj's advice)
+#: PROJ's transformations made so far in this thread: each costs ~20 ms to make (a search of PROJ's database),
+#: and neither a Transformer nor a Proj is to be shared between threads (pyproj's advice)
 _TRANSFORMERS = threading.local()
 #: transformations kept per thread (a problem makes up to 8)
 KEPT_TRANSFORMERS = 64
+
+
+def _kept(key, make):
+    """``make()``, made once per ``key`` and thread; the KEPT_TRANSFORMERS most recent are kept (each problem
+    has a plane of its own)."""
+    made = _TRANSFORMERS.__dict__.setdefault("made", {})
+    if key in made:
+        made[key] = made.pop(key)                   # the most recent last
+    else:
+        made[key] = make()
+        if len(made) > KEPT_TRANSFORMERS:
+            made.pop(next(iter(made)))
+    return made[key]
 
 
 def transformer(source, target):
     """The always-xy ``pyproj.Transformer`` from ``source`` to ``target`` (CRS objects or names), made once per
     pair and thread."""
     from pyproj import CRS, Transformer
-    made = _TRANSFORMERS.__dict__.setdefault("made", {})
     key = (CRS.from_user_input(source), CRS.from_user_input(target))
-    if key in made:
-        made[key] = made.pop(key)                   # the most recent last
-    else:
-        made[key] = Transformer.from_crs(key[0], key[1], always_xy=True)
-        if len(made) > KEPT_TRANSFORMERS:           # each problem has a plane of its own: keep the recent ones
-            made.pop(next(iter(made)))
-    return made[key]
+    return _kept(key, lambda: Transformer.from_crs(key[0], key[1], always_xy=True))
+
+
+def projection(crs):
+    """The ``pyproj.Proj`` of a projected CRS (its scale factors and meridian convergence), once per thread."""
+    from pyproj import CRS, Proj
+    crs = CRS.from_user_input(crs)
+    return _kept(("factors", crs), lambda: Proj(crs))
 
 
 @dataclass(frozen=True)
@@ -95,9 +107,6 @@ class Georeference:
     ellipsoid: str
     scale_error: float
     radius2: float
-    _to_plane: object = field(repr=False, compare=False, default=None)
-    _from_plane: object = field(repr=False, compare=False, default=None)
-    _to_lonlat: object = field(repr=False, compare=False, default=None)
     _plane_crs: object = field(repr=False, compare=False, default=None)
 
     @property
@@ -119,35 +128,11 @@ class Georeference:
                              geodetic_crs=source.geodetic_crs)
         ellipsoid = source.ellipsoid
         radius2 = gaussian_radius2(ellipsoid, lat)
-        to_plane = transformer(source, plane)
-        from_geodetic = transformer(source.geodetic_crs, plane)
-        x, _ = from_geodetic.transform(*np.asarray(lonlat_points, dtype=float).T)
+        x, _ = transformer(source.geodetic_crs, plane).transform(*np.asarray(lonlat_points, dtype=float).T)
         # k of a transverse Mercator with k₀ = 1: 1 + x²/(2ρν) to the order that matters here
         scale_error = float(np.max(np.asarray(x) ** 2) / (2 * radius2))
-        made = cls(crs=str(crs), origin=(float(lon), float(lat)), ellipsoid=ellipsoid.name,
-                   scale_error=scale_error, radius2=radius2, _to_plane=to_plane,
-                   _from_plane=transformer(plane, source),
-                   _to_lonlat=transformer(plane, WGS84), _plane_crs=plane)
-        made.__dict__["_geodetic_to_plane"] = from_geodetic        # the cached property's value, made already
-        return made
-
-    # PROJ's transformations cost ~20 ms each to make (a database search): each is made once per georeference
-    @cached_property
-    def _geodetic_to_plane(self):
-        return transformer(self._plane_crs.geodetic_crs, self._plane_crs)
-
-    @cached_property
-    def _wgs84_to_plane(self):
-        return transformer(WGS84, self._plane_crs)
-
-    @cached_property
-    def _plane_to_geodetic(self):
-        return transformer(self._plane_crs, self._plane_crs.geodetic_crs)
-
-    @cached_property
-    def _plane_projection(self):
-        from pyproj import Proj
-        return Proj(self._plane_crs)
+        return cls(crs=str(crs), origin=(float(lon), float(lat)), ellipsoid=ellipsoid.name,
+                   scale_error=scale_error, radius2=radius2, _plane_crs=plane)
 
     @property
     def projection(self):
@@ -160,28 +145,29 @@ class Georeference:
     def from_geodetic(self, lonlat):
         """(lon, lat) (n, 2) on the plane's own datum → plane (n, 2) [m]."""
         lonlat = np.atleast_2d(np.asarray(lonlat, dtype=float))
-        return np.column_stack(self._geodetic_to_plane.transform(lonlat[:, 0], lonlat[:, 1]))
+        t = transformer(self._plane_crs.geodetic_crs, self._plane_crs)
+        return np.column_stack(t.transform(lonlat[:, 0], lonlat[:, 1]))
 
     def from_wgs84(self, lonlat):
         """WGS 84 (lon, lat) (n, 2) [°] → plane (n, 2) [m] (a GPS position; an ETRS89 plane by PROJ's
         transformation)."""
         lonlat = np.atleast_2d(np.asarray(lonlat, dtype=float))
-        return np.column_stack(self._wgs84_to_plane.transform(lonlat[:, 0], lonlat[:, 1]))
+        return np.column_stack(transformer(WGS84, self._plane_crs).transform(lonlat[:, 0], lonlat[:, 1]))
 
     def to_plane(self, xy):
         """Input-CRS coordinates (n, 2) → plane (n, 2) [m]."""
         xy = np.atleast_2d(np.asarray(xy, dtype=float))
-        return np.column_stack(self._to_plane.transform(xy[:, 0], xy[:, 1]))
+        return np.column_stack(transformer(self.crs, self._plane_crs).transform(xy[:, 0], xy[:, 1]))
 
     def from_plane(self, xy):
         """Plane (n, 2) [m] → input-CRS coordinates (n, 2)."""
         xy = np.atleast_2d(np.asarray(xy, dtype=float))
-        return np.column_stack(self._from_plane.transform(xy[:, 0], xy[:, 1]))
+        return np.column_stack(transformer(self._plane_crs, self.crs).transform(xy[:, 0], xy[:, 1]))
 
     def lonlat(self, xy):
         """Plane (n, 2) [m] → WGS 84 (lon, lat) (n, 2) [°], for GeoJSON and KML."""
         xy = np.atleast_2d(np.asarray(xy, dtype=float))
-        return np.column_stack(self._to_lonlat.transform(xy[:, 0], xy[:, 1]))
+        return np.column_stack(transformer(self._plane_crs, WGS84).transform(xy[:, 0], xy[:, 1]))
 
     def scale(self, xy):
         """Point scale factor k of the plane at plane points (n,) — 1 + x²/(2ρν)."""
@@ -208,8 +194,8 @@ class Georeference:
 
     def convergence_deg(self, xy):
         """Meridian convergence [°] at a plane point: the angle from grid north to true north."""
-        lon, lat = self._plane_to_geodetic.transform(*np.asarray(xy, dtype=float))
-        return float(self._plane_projection.get_factors(lon, lat).meridian_convergence)
+        lon, lat = transformer(self._plane_crs, self._plane_crs.geodetic_crs).transform(*np.asarray(xy, dtype=float))
+        return float(projection(self._plane_crs).get_factors(lon, lat).meridian_convergence)
 
 
 # ------------------------------------------------------------------ problem files

@@ -189,7 +189,8 @@ def test_a_landmark_id_that_is_no_text_is_named_beside_a_joint_covariance():
 def test_each_transformation_is_made_once_per_solve(repo_root, tmp_path, monkeypatch):
     """A PROJ transformation costs ~20 ms to make (a database search): a solve with its report, JSON, GeoJSON
     and KML makes each one (source, target) once — the meridian convergence of every bearing made one per
-    call (27 for example 1 in UTM, 0.8 s against 0.4 s for the whole command; benchmarks/georeferenced.py)."""
+    call (27 for example 1 in UTM, 0.8 s against 0.4 s for the whole command; benchmarks/georeferenced.py), and the
+    input CRS → plane one was made for every problem though reading a problem never uses it."""
     import threading
 
     from adjust.cli import main
@@ -210,4 +211,4 @@ def test_each_transformation_is_made_once_per_solve(repo_root, tmp_path, monkeyp
         thread.join()
         assert made and len(made) == len(set(made)), made
         first, made[:] = len(made), []
-    assert status == [0, 0] and first == 7
+    assert status == [0, 0] and first == 6
