@@ -52,8 +52,7 @@ from adjust.output.estimates import StationEstimate
 from adjust.location.solver import solve
 from adjust.kernels.frame import FrameStack
 from adjust.location.frame_photos import attitude_estimates
-from adjust.location.stack import (ENGINES, frame_shape, kernel_engine, prepare_stack, solve_stacked, stack_shape,
-                                   stacked_solver)
+from adjust.location.stack import ENGINES, kernel_engine, prepare_stack, solve_stacked, stacked_solver
 from adjust.output.files import json_list
 
 if TYPE_CHECKING:
@@ -126,16 +125,18 @@ def solve_many(problems: Iterable[Problem], *, confidence: float = 0.95, errors:
     kernel_engine(engine, threads)     # validates both before any work
     problems = list(problems)
     results: list[Any] = [None] * len(problems)      # each place filled below
-    single = [i for i, problem in enumerate(problems) if stack_shape(problem) is None and frame_shape(problem) is None]
+    single, stacked = [], np.zeros(len(problems), dtype=bool)
     made_by = about.made_by(stacked_solver(engine, threads))
     for chunk, stack, solved, starts in solve_stacked(problems, engine, threads, frames=True, **options):
-        framed = isinstance(stack, FrameStack)
+        kind = FrameStackedResult if isinstance(stack, FrameStack) else StackedResult
         store = _Store(stack, solved, starts, made_by)
-        for row, i in enumerate(chunk):
-            if solved.failed[row]:
+        stacked[chunk] = True
+        for row, (i, failed) in enumerate(zip(chunk, solved.failed.tolist())):
+            if failed:
                 single.append(i)
             else:
-                results[i] = (FrameStackedResult if framed else StackedResult)(problems[i], store, row, confidence)
+                results[i] = kind(problems[i], store, row, confidence)
+    single.extend(np.flatnonzero(~stacked).tolist())          # of neither shape (solve_stacked leaves them out)
     for i in sorted(single):
         try:
             results[i] = SingleResult(solve(problems[i], confidence=confidence, **options))

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import logging
 from functools import lru_cache, partial
+from operator import attrgetter
 
 import numpy as np
 
@@ -26,7 +27,7 @@ from adjust.kernels.gauss_newton import PhotoStack
 from adjust.kernels import frame as stack_frame
 from adjust.kernels.frame import FrameStack
 from adjust.kernels.initial import fit_cameras
-from adjust.engine.covariance import is_diagonal
+from adjust.engine.covariance import dense, is_diagonal
 from adjust.location.frame_photos import START_SOURCES, point_covariance, uv_blocks
 from adjust.location.initial import initial_station, start_camera
 from adjust.models.photo1d import camera_faults
@@ -46,15 +47,20 @@ ENGINES = ("compiled", "numpy")
 CHUNK = 4096
 
 
+_height = attrgetter("z")
+
+
 def stack_shape(problem):
     """(n, camera) of a problem the stack takes, or None."""
     if len(problem.photos) != 1 or problem.survey or problem.landmark_covariances:
         return None     # the stack holds one 2 × 2 covariance per landmark, no cross-covariances
     photo = problem.photos[0]
-    if photo.camera not in ("projective", "calibrated") or set(photo.landmarks) != set(problem.landmarks):
+    if photo.camera not in ("projective", "calibrated") or problem.landmarks.keys() != set(photo.landmarks):
         return None
-    if any(lm.z is not None for lm in problem.landmarks.values()) or photo.interior_covariance is not None:
+    if photo.interior_covariance is not None:
         return None     # the stack holds c, u0 free or fixed, not known to a σ
+    if list(map(_height, problem.landmarks.values())).count(None) != len(problem.landmarks):
+        return None     # a landmark with a height (no genexpr: this runs once per problem of a batch)
     return len(photo.landmarks), photo.camera
 
 
@@ -175,18 +181,30 @@ def _packed(arrays, shape):
     return np.concatenate(arrays).reshape(shape)
 
 
+def _packed_covariances(covariances):
+    """(B, n, n) Σ_u of photos of n image coordinates, each held as a matrix or as its diagonal
+    (:mod:`adjust.engine.covariance`; diagonals are not made into B matrices one by one)."""
+    if all(is_diagonal(c) for c in covariances):
+        variances = np.array(covariances)
+        count, n = variances.shape
+        stacked = np.zeros((count, n, n))
+        stacked[:, np.arange(n), np.arange(n)] = variances
+        return stacked
+    return np.array([dense(c) for c in covariances])
+
+
 def pack_stack(problems, camera, engine=None, threads=1):
     """The :class:`PhotoStack` of problems of one shape, and the sources of their starts."""
     photos = [p.photos[0] for p in problems]
     count, zero = len(problems), np.zeros((2, 2))
     calibrated = camera == "calibrated"
     xy0 = [p.stations[ph.station].xy0 for p, ph in zip(problems, photos)]
+    points = [p.landmarks[k] for p, ph in zip(problems, photos) for k in ph.landmarks]
     stack, accepted = prepare_stack(
-        u=np.array([ph.u for ph in photos]), u_covariance=np.array([ph.covariance for ph in photos]),
-        landmarks=_packed([p.landmarks[k].xy for p, ph in zip(problems, photos) for k in ph.landmarks],
-                          (count, -1, 2)),
-        landmark_covariance=_packed([zero if p.landmarks[k].fixed else p.landmarks[k].covariance
-                                     for p, ph in zip(problems, photos) for k in ph.landmarks], (count, -1, 2, 2)),
+        u=np.array([ph.u for ph in photos]), u_covariance=_packed_covariances([ph.u_covariance for ph in photos]),
+        landmarks=_packed([lm.xy for lm in points], (count, -1, 2)),
+        landmark_covariance=_packed([zero if lm.covariance is None else lm.covariance for lm in points],
+                                    (count, -1, 2, 2)),
         xy0=np.array([x if x is not None else (np.nan, np.nan) for x in xy0], dtype=float).reshape(-1, 2),
         focal=np.array([ph.focal for ph in photos]) if calibrated else None,
         principal_point=np.array([ph.principal_point for ph in photos]) if calibrated else None, engine=engine,
