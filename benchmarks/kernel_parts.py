@@ -1,13 +1,16 @@
 """Where the compiled batch's time goes: each part of adjust/kernels/compiled.py timed alone.
 
 Run:  python benchmarks/kernel_parts.py [--count 4096] [--repeat 5] [--problem examples/barcelona_port.toml]
+                                        [--first 8]
 
-On ``--count`` noisy copies of the problem (one stack), each part is called
+On ``--count`` noisy copies of the problem (one stack; its photo's first ``--first`` landmarks only, as
+benchmarks/batch.py's), each part is called
 once per problem inside a compiled loop (so that no Python call is timed),
 ten times over, best of ``--repeat``; printed per problem in µs:
 
-* the closed-form station (24 directions), the camera fit with its score, and
-  the expected reprojection error — the start, per candidate five-subset;
+* the closed-form station (24 directions), the camera fit with its score, the
+  five's own prediction variances and the expected reprojection error — the
+  start, per candidate five-subset;
 * one linearisation (reduced normal equations, their equilibrated inverse,
   diag Z) and one cost evaluation — the Gauss-Newton iteration's pieces;
 * the two kernels whole (``initial_values``, ``solve_stack``), as
@@ -20,20 +23,21 @@ for _name in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_name, "1")
 
 import argparse  # noqa: E402
+import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 from numba import njit  # noqa: E402
 
-import adjust  # noqa: E402
 from adjust.kernels import compiled as bc  # noqa: E402
-from adjust.batch.many import noisy_copies  # noqa: E402
 from adjust.location.stack import pack_stack  # noqa: E402
 from adjust.models.chasles import CUBIC_DIRECTIONS as _DIRECTIONS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 REPS = 10
+sys.path.insert(0, str(ROOT / "benchmarks"))
+from batch import problems as noisy_problems  # noqa: E402
 
 
 @njit(error_model="numpy")
@@ -61,14 +65,28 @@ def _camera_fits(landmarks, u, station, reps):
 
 
 @njit(error_model="numpy")
+def _candidate_variances(landmarks, u_covariance, landmark_covariance, station, kappa, interior, reps):
+    n = landmarks.shape[1]
+    own, design, m5, s5 = np.empty(n), np.empty((n, 5)), np.empty((7, 5, 5)), np.empty(5)
+    five = np.arange(5)
+    total = 0.0
+    for _ in range(reps):
+        for b in range(landmarks.shape[0]):
+            bc._candidate_variances(landmarks[b], station[b, 0], station[b, 1], kappa[b], interior[b, 0], five, 5,
+                                    False, u_covariance[b], landmark_covariance[b], own, design, m5, s5)
+            total += own[0]
+    return total
+
+
+@njit(error_model="numpy")
 def _expected_errors(landmarks, u_covariance, landmark_covariance, station, kappa, interior, reps):
     n = landmarks.shape[1]
-    variance, work = np.empty(n), np.empty(n)
+    variance, work, own = np.empty(n), np.empty(n), np.zeros(n)
     total = 0.0
     for _ in range(reps):
         for b in range(landmarks.shape[0]):
             total += bc._expected_error(landmarks[b], station[b, 0], station[b, 1], kappa[b], interior[b, 0],
-                                        u_covariance[b], landmark_covariance[b], variance, work)
+                                        u_covariance[b], landmark_covariance[b], own, variance, work)
     return total
 
 
@@ -113,8 +131,9 @@ def main(argv=None):
     parser.add_argument("--count", type=int, default=4096)
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--problem", default=str(ROOT / "examples" / "barcelona_port.toml"))
+    parser.add_argument("--first", type=int, help="keep only the photo's first N landmarks")
     args = parser.parse_args(argv)
-    problems = noisy_copies(adjust.load(args.problem), args.count, seed=1)
+    problems = noisy_problems(args.count, args.problem, args.first)
     s = pack_stack(problems, "projective")[0]
     if not np.all(s.u_covariance[:, ~np.eye(s.u.shape[1], dtype=bool)] == 0):
         raise SystemExit("kernel_parts.py times the diagonal-Σ_u path: give a problem with independent u")
@@ -124,6 +143,9 @@ def main(argv=None):
                                                                        s.landmarks, s.u, _DIRECTIONS, REPS)),
         ("start: camera fit and its score", best(args.repeat, args.count, _camera_fits, s.landmarks, s.u,
                                                  s.station, REPS)),
+        ("start: the five's own variances a_iᵀ Q_S a_i", best(args.repeat, args.count, _candidate_variances,
+                                                               s.landmarks, s.u_covariance, s.landmark_covariance,
+                                                               s.station, s.kappa, s.interior, REPS)),
         ("start: expected reprojection error", best(args.repeat, args.count, _expected_errors, s.landmarks,
                                                     s.u_covariance, s.landmark_covariance, s.station, s.kappa,
                                                     s.interior, REPS)),

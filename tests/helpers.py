@@ -122,14 +122,17 @@ ONE_PHOTO_SCENES = {
 
 
 def one_photo_problem(n, seed, camera="projective", fixed=(), correlated=False, xy0=None, sigma0=None,
-                      reverse=False):
-    """A synthetic one-photo problem with noise: n landmarks 400–3000 m away, σ_u 1.5, σ_map 4 m."""
+                      reverse=False, blunders=None):
+    """A synthetic one-photo problem with noise: n landmarks 400–3000 m away, σ_u 1.5, σ_map 4 m; ``blunders``
+    ({landmark index: image units}) added to u."""
     import adjust
 
     rng = np.random.default_rng(seed)
     station = np.array([120.0, -340.0])
     landmarks = fan_of_landmarks(n, station=station, heading_deg=35.0, spread_deg=100.0, seed=seed)
     u = image_coordinates(station, landmarks, np.radians(35.0), 1800.0, 12.0) + rng.normal(0, 1.5, n)
+    for i, size in (blunders or {}).items():
+        u[i] += size
     entries = []
     for i, (x, y) in enumerate(landmarks + rng.normal(0, 4.0, landmarks.shape)):
         entry = {"id": f"L{i}", "xy": [float(x), float(y)]}

@@ -39,20 +39,23 @@ import numpy as np
 from numba import njit
 
 from adjust.engine import termination
+from adjust.engine.linalg import CONDITION_LIMIT
+from adjust.kernels import acceptance
 from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT, PhotoStack, StackSolution
 from adjust.models.chasles import CUBIC_DIRECTIONS as _DIRECTIONS
-from adjust.models.resection import NEGLIGIBLE, NULL_SHIFT, SETTLED
+from adjust.models.resection import NEGLIGIBLE, NULL_ITERATIONS, NULL_SHIFT, SETTLED
 from adjust.kernels.search import subsets
 from adjust.models.geometry import COINCIDENT
 
 __all__ = ["initial_values", "solve_stack", "COMPILED_HOMES", "jit", "spd_inverse_into", "finite_median_of",
-           "run_parts"]
+           "run_parts", "equilibrated_inverse"]
 
 jit = njit(cache=True, error_model="numpy", nogil=True)
 
 #: The line search's acceptance and the stopping rule of :mod:`adjust.engine.termination`, compiled from
-#: the very functions the numpy stack and the single path call (no copy).
+#: the very functions the numpy stack and the single path call (no copy); and the start rule's linearity guard.
 step_accepted = jit(termination.step_accepted)
+linear_prediction_holds = jit(acceptance.linear_prediction_holds)
 termination_status = jit(termination.termination_status)
 at_cost_floor = jit(termination.at_cost_floor)
 relaxation = jit(termination.relaxation)
@@ -64,6 +67,7 @@ relaxation = jit(termination.relaxation)
 #: of ``_linearize`` (checked with it); the two kernels, the loops over problems, are checked whole.
 COMPILED_HOMES = {
     "step_accepted": "adjust.engine.termination:step_accepted",
+    "linear_prediction_holds": "adjust.kernels.acceptance:linear_prediction_holds",
     "termination_status": "adjust.engine.termination:termination_status",
     "at_cost_floor": "adjust.engine.termination:at_cost_floor",
     "relaxation": "adjust.engine.termination:relaxation",
@@ -75,6 +79,8 @@ COMPILED_HOMES = {
     "_second_root": "adjust.models.chasles:second_roots",
     "_closed_form": "adjust.models.chasles:closed_form_stations",
     "_fit_camera": "adjust.models.resection:fit_cameras",
+    "equilibrated_inverse": "adjust.kernels.gauss_newton:reduced_solution",
+    "_candidate_variances": "adjust.kernels.acceptance:candidate_variances",
     "_expected_error": "adjust.kernels.acceptance:expected_errors",
     "_accepts": "adjust.kernels.acceptance:accepts",
     "_initial_kernel": "adjust.kernels.initial:initial_values",
@@ -270,7 +276,7 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
         m0, m1 = m0 / n, m1 / n
         norm = np.sqrt(m0 * m0 + m1 * m1)
         m0, m1 = m0 / norm, m1 / norm
-        # the linear fit with q = a0 + μ a0⊥, then two inverse iterations with the 4 × 4 Gram matrix
+        # the linear fit with q = a0 + μ a0⊥, then inverse iterations with the 4 × 4 Gram matrix until settled
         m3[:, :] = 0.0
         g4, shifted = m4[0], m4[1]
         g4[:, :] = 0.0
@@ -301,7 +307,8 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
         for p in range(4):
             shifted[p, p] += NULL_SHIFT * trace
         spd_inverse_into(shifted, 4, chol, inv, out)
-        for _ in range(2):
+        settled = False
+        for _ in range(NULL_ITERATIONS):
             norm = dot = 0.0
             for p in range(4):
                 previous[p] = null[p]
@@ -313,14 +320,18 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
                 dot += s * null[p]
             norm = np.sqrt(norm)
             sign = np.sign(dot / norm)
+            moved = 0.0
             for p in range(4):
                 null[p] = nxt[p] / norm * sign
-        finite_gram, moved = True, 0.0
+                moved += (null[p] - previous[p]) ** 2
+            if np.sqrt(moved) < SETTLED:
+                settled = True
+                break
+        finite_gram = True
         for p in range(4):
-            moved += (null[p] - previous[p]) ** 2
             for q in range(4):
                 finite_gram = finite_gram and np.isfinite(g4[p, q])
-        if not (np.sqrt(moved) < SETTLED):     # not settled (λ₁/λ₂ not small): LAPACK's eigh
+        if not settled:     # not settled (λ₁/λ₂ not small): LAPACK's eigh
             null[:] = np.linalg.eigh(g4 if finite_gram else np.where(np.isfinite(g4), g4, 0.0))[1][:, 0]
         finite = finite_gram
         for p in range(4):
@@ -349,40 +360,119 @@ def _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch,
 
 
 @jit
-def _expected_error(landmarks, x, y, kappa, c, u_covariance, landmark_covariance, variance, work):
-    """Median σ of a correct start's reprojection errors, as :func:`adjust.kernels.acceptance.expected_errors`."""
+def equilibrated_inverse(normal, k, out, scaled, inverse, chol, inv, scale):
+    """N⁻¹ (k × k) into ``out``, solved column-equilibrated (D = √diag N), and the 1-norm condition of the
+    equilibrated N (:func:`adjust.kernels.gauss_newton.reduced_solution`)."""
+    for p in range(k):
+        scale[p] = np.sqrt(normal[p, p])
+    for p in range(k):
+        for q in range(k):
+            scaled[p, q] = normal[p, q] / (scale[p] * scale[q])
+    spd_inverse_into(scaled, k, chol, inv, inverse)
+    norm_n = norm_i = 0.0
+    finite = True            # a NaN column makes the condition NaN, as numpy's max does (Python's max drops it)
+    for q in range(k):
+        col_n = col_i = 0.0
+        for p in range(k):
+            col_n += abs(scaled[p, q])
+            col_i += abs(inverse[p, q])
+        finite = finite and not (np.isnan(col_n) or np.isnan(col_i))
+        norm_n, norm_i = max(norm_n, col_n), max(norm_i, col_i)
+    for p in range(k):
+        for q in range(k):
+            out[p, q] = inverse[p, q] / (scale[p] * scale[q])
+    return norm_n * norm_i if finite else np.nan
+
+
+@jit
+def _candidate_variances(landmarks, x, y, kappa, c, subset, size, calibrated, u_covariance, landmark_covariance,
+                         own, design, m5, s5):
+    """a_iᵀ Q_S a_i of each landmark into ``own`` for a candidate from the landmarks ``subset[:size]``, zero
+    if the subset's normal matrix fails the singularity rule or its station is too uncertain for a linear
+    prediction: :func:`adjust.kernels.acceptance.candidate_variances`
+    for one candidate (``design`` (n, 5), ``m5`` (7, 5, 5), ``s5`` (5,) scratch)."""
+    n = landmarks.shape[0]
+    k = 3 if calibrated else 5
+    cos, sin = np.cos(kappa), np.sin(kappa)
+    nearest = np.inf
+    for i in range(n):
+        _, tangent, c_secant2, gx, gy = _photo_terms(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c)
+        design[i, 0], design[i, 1], design[i, 2], design[i, 3], design[i, 4] = -gx, -gy, c_secant2, tangent, 1.0
+        distance = np.hypot(landmarks[i, 0] - x, landmarks[i, 1] - y)
+        if np.isfinite(distance) and distance < nearest:
+            nearest = distance
+        s = landmark_covariance[i]
+        own[i] = gx * (s[0, 0] * gx + s[0, 1] * gy) + gy * (s[1, 0] * gx + s[1, 1] * gy)    # g_iᵀ Σ_i g_i
+    c_matrix, weight, normal, q = m5[0], m5[1], m5[2], m5[3]
+    for a in range(size):
+        for b in range(size):
+            c_matrix[a, b] = u_covariance[subset[a], subset[b]]
+        c_matrix[a, a] += own[subset[a]]
+    spd_inverse_into(c_matrix, size, m5[4], m5[5], weight)
+    for p in range(k):
+        for r in range(p + 1):
+            t = 0.0
+            for a in range(size):
+                for b in range(size):
+                    t += design[subset[a], p] * weight[a, b] * design[subset[b], r]
+            normal[p, r] = normal[r, p] = t
+    condition = equilibrated_inverse(normal, k, q, m5[6], c_matrix, m5[4], m5[5], s5)
+    usable = ((1.0 / condition) * CONDITION_LIMIT > 1.0         # adjust.engine.linalg.well_conditioned
+              and linear_prediction_holds(q[0, 0], q[0, 1], q[1, 1], nearest))
+    for i in range(n):
+        t = 0.0
+        if usable:
+            for p in range(k):
+                for r in range(k):
+                    t += design[i, p] * q[p, r] * design[i, r]
+        own[i] = t
+
+
+@jit
+def _expected_error(landmarks, x, y, kappa, c, u_covariance, landmark_covariance, own, variance, work):
+    """Median σ of a correct start's reprojection errors, the candidate's own a_iᵀ Q_S a_i (``own``) counted,
+    as :func:`adjust.kernels.acceptance.expected_errors`."""
     n = landmarks.shape[0]
     cos, sin = np.cos(kappa), np.sin(kappa)
     for i in range(n):
         _, _, _, gx, gy = _photo_terms(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c)
         s = landmark_covariance[i]
-        variance[i] = u_covariance[i, i] + gx * (s[0, 0] * gx + s[0, 1] * gy) + gy * (s[1, 0] * gx + s[1, 1] * gy)
+        variance[i] = (u_covariance[i, i] + gx * (s[0, 0] * gx + s[0, 1] * gy) + gy * (s[1, 0] * gx + s[1, 1] * gy)
+                       + own[i])
     median = finite_median_of(variance, n, work)
     return np.sqrt(median) if np.isfinite(median) else 0.0
 
 
 @jit
-def _accepts(behind, error, image_floor, landmarks, x, y, kappa, c, u_covariance, landmark_covariance, variance,
+def _accepts(behind, error, image_floor, landmarks, x, y, kappa, c, u_covariance, landmark_covariance, own, variance,
              work):
     """:func:`adjust.kernels.acceptance.accepts` with its expected size, for one start.
 
-    ``image_floor`` = √min Σ_u,ii: the expected size √median(Σ_u,ii + g_iᵀ Σ_i g_i) over the landmarks
-    with a finite g_i is at least that, so an error below it is accepted without computing the median.
+    ``image_floor`` = √min Σ_u,ii: the expected size √median(Σ_u,ii + g_iᵀ Σ_i g_i + a_iᵀ Q_S a_i) over the
+    landmarks with a finite g_i is at least that, so an error below it is accepted without computing the median.
     """
     return behind == 0 and (error <= image_floor
                             or error <= _expected_error(landmarks, x, y, kappa, c, u_covariance, landmark_covariance,
-                                                        variance, work))
+                                                        own, variance, work))
 
 
 @jit
 def _scored(landmarks, u, x, y, calibrated, focal, principal_point, scratch, vectors, m3, m4, chol, inv, out,
-            image_floor, u_covariance, landmark_covariance):
-    """(κ, c, u0, behind, error, accepted) of a candidate station: the camera fitted there, its score and the
-    start rule's verdict (:func:`adjust.kernels.initial.fit_cameras` and :func:`_accepts`)."""
+            image_floor, u_covariance, landmark_covariance, subset, size, own, design, m5, s5):
+    """(κ, c, u0, behind, error, accepted) of a candidate station from the landmarks ``subset[:size]``: the
+    camera fitted there, its score and the start rule's verdict (:func:`adjust.kernels.initial.fit_cameras`,
+    :func:`_candidate_variances` and :func:`_accepts`)."""
     k, c, u0, behind, error = _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch, vectors, m3,
                                           m4, chol, inv, out)
-    ok = not np.isnan(error) and _accepts(behind, error, image_floor, landmarks, x, y, k, c, u_covariance,
-                                          landmark_covariance, scratch[0], scratch[4])
+    ok = False
+    if not np.isnan(error):
+        if behind == 0 and error > image_floor:        # the own variances only where the floor does not decide
+            _candidate_variances(landmarks, x, y, k, c, subset, size, calibrated, u_covariance, landmark_covariance,
+                                 own, design, m5, s5)
+        else:
+            own[:] = 0.0
+        ok = _accepts(behind, error, image_floor, landmarks, x, y, k, c, u_covariance, landmark_covariance, own,
+                      scratch[0], scratch[4])
     return k, c, u0, behind, error, ok
 
 
@@ -428,6 +518,7 @@ def _initial_kernel(calibrated, directions, subsets, triples, u, u_covariance, l
     m3, m4 = np.empty((3, 3)), np.empty((2, 4, 4))
     chol, inv, out = np.zeros((4, 4)), np.zeros((4, 4)), np.zeros((4, 4))
     five, five_u, rays = np.empty((5, 2)), np.empty(5), np.empty(n)
+    own, design, m5, s5 = np.empty(n), np.empty((n, 5)), np.empty((7, 5, 5)), np.empty(5)
     for b in range(count):
         f = focal[b] if calibrated else 0.0
         p = principal_point[b] if calibrated else 0.0
@@ -452,7 +543,8 @@ def _initial_kernel(calibrated, directions, subsets, triples, u, u_covariance, l
                 deferred = True    # (chasles_station); the Python search takes the row
                 break
             k, c, u0, behind, error, ok = _scored(lb, ub, x, y, calibrated, f, p, scratch, vectors, m3, m4, chol, inv,
-                                                  out, image_floor, u_covariance[b], landmark_covariance[b])
+                                                  out, image_floor, u_covariance[b], landmark_covariance[b],
+                                                  subsets[candidate], 5, own, design, m5, s5)
             if np.isnan(error):
                 continue
             if not found or behind < best_behind or (behind == best_behind and error < best_error):
@@ -470,7 +562,8 @@ def _initial_kernel(calibrated, directions, subsets, triples, u, u_covariance, l
                 if np.isnan(x):
                     continue
                 k, c, u0, behind, error, ok = _scored(lb, ub, x, y, calibrated, f, p, scratch, vectors, m3, m4, chol,
-                                                      inv, out, image_floor, u_covariance[b], landmark_covariance[b])
+                                                      inv, out, image_floor, u_covariance[b], landmark_covariance[b],
+                                                      triples[candidate], 3, own, design, m5, s5)
                 if np.isnan(error):
                     continue
                 if not found or behind < best_behind or (behind == best_behind and error < best_error):

@@ -25,8 +25,8 @@ from __future__ import annotations
 import numpy as np
 
 from adjust.engine import termination
-from adjust.kernels.compiled import (at_cost_floor, finite_median_of, jit, relaxation, run_parts, spd_inverse_into,
-                                     step_accepted, termination_status)
+from adjust.kernels.compiled import (at_cost_floor, equilibrated_inverse, finite_median_of, jit, relaxation,
+                                     run_parts, step_accepted, termination_status)
 from adjust.kernels import frame
 from adjust.kernels.gauss_newton import BATCH_CONDITION_LIMIT
 from adjust.kernels.search import subsets
@@ -52,7 +52,6 @@ COMPILED_HOMES = {
     "_predicted": "adjust.kernels.frame:FrameLinearization.predicted",
     "_in_sigma": "adjust.kernels.gauss_newton:step_in_sigma",
     "_solve3": "numpy:linalg.solve",
-    "_equilibrated_inverse": "adjust.kernels.gauss_newton:reduced_solution",
     "_triad": "adjust.models.space_resection:triads",
     "_workspace": "adjust.kernels.frame:FrameLinearization",
     "_mul3": "numpy:matmul",
@@ -298,7 +297,7 @@ def _pose_accepted(rotation, centre, uv, uv_covariance, points, point_covariance
     rms = rms if np.isfinite(rms) else np.inf
     if behind or not (np.isfinite(centre[0]) and np.isfinite(centre[1]) and np.isfinite(centre[2])):
         return False, rms
-    condition = _equilibrated_inverse(normal, q, m6, np.empty((6, 6)), np.zeros((6, 6)), np.zeros((6, 6)),
+    condition = equilibrated_inverse(normal, 6, q, m6, np.empty((6, 6)), np.zeros((6, 6)), np.zeros((6, 6)),
                                       np.empty(6))
     if not condition < limit:
         return False, rms
@@ -387,31 +386,6 @@ def _mul3(a, b, out):
 
 
 @jit
-def _equilibrated_inverse(normal, out, scaled, inverse, chol, inv, scale):
-    """N⁻¹ (6 × 6) into ``out``, solved column-equilibrated (D = √diag N), and the 1-norm condition of the
-    equilibrated N (:func:`adjust.kernels.gauss_newton.reduced_solution`)."""
-    for p in range(6):
-        scale[p] = np.sqrt(normal[p, p])
-    for p in range(6):
-        for q in range(6):
-            scaled[p, q] = normal[p, q] / (scale[p] * scale[q])
-    spd_inverse_into(scaled, 6, chol, inv, inverse)
-    norm_n = norm_i = 0.0
-    finite = True            # a NaN column makes the condition NaN, as numpy's max does (Python's max drops it)
-    for q in range(6):
-        col_n = col_i = 0.0
-        for p in range(6):
-            col_n += abs(scaled[p, q])
-            col_i += abs(inverse[p, q])
-        finite = finite and not (np.isnan(col_n) or np.isnan(col_i))
-        norm_n, norm_i = max(norm_n, col_n), max(norm_i, col_i)
-    for p in range(6):
-        for q in range(6):
-            out[p, q] = inverse[p, q] / (scale[p] * scale[q])
-    return norm_n * norm_i if finite else np.nan
-
-
-@jit
 def _linearize(uv, uv_covariance, prior, point_covariance, interior, reference, core, points, curvature, w):
     """The reduced normal equations at (S, θ, L) into the workspace ``w``; returns the condition of the
     equilibrated N (:class:`adjust.kernels.frame.FrameLinearization`)."""
@@ -463,7 +437,7 @@ def _linearize(uv, uv_covariance, prior, point_covariance, interior, reference, 
     for p in range(6):
         for q in range(p):
             normal[q, p] = normal[p, q]
-    condition = _equilibrated_inverse(normal, q_core, scaled, inverse, chol, inv, w[20])
+    condition = equilibrated_inverse(normal, 6, q_core, scaled, inverse, chol, inv, w[20])
     kaq = w[21]
     for i in range(n):                                         # Z_i = K_i − K_i A_i Q A_iᵀ K_i
         for row in range(2):

@@ -19,7 +19,7 @@ import numpy as np
 from adjust.models.chasles import closed_form_stations
 from adjust.models.resection import fit_cameras as fit_projective, fit_orientations
 
-from adjust.kernels.acceptance import accepts, expected_errors, reprojection_scores
+from adjust.kernels.acceptance import accepts, candidate_variances, expected_errors, reprojection_scores
 
 __all__ = ["closed_form_stations", "fit_cameras", "initial_values"]
 
@@ -49,7 +49,8 @@ def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, fo
 
     Stations: ``xy0`` where finite, else the closed form on the first five landmarks; the camera from
     :func:`fit_cameras`; accepted: given, or by :func:`adjust.kernels.acceptance.accepts` (all landmarks
-    in front with a median reprojection error within :func:`adjust.kernels.acceptance.expected_errors`).
+    in front with a median reprojection error within :func:`adjust.kernels.acceptance.expected_errors`, the
+    five's own uncertainty counted).
     """
     count, n = u.shape
     station = np.full((count, 2), np.nan) if xy0 is None else np.array(xy0, dtype=float)
@@ -59,5 +60,9 @@ def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, fo
         station[todo] = closed_form_stations(landmarks[todo, :5], u[todo, :5])
     kappa, c, u0 = _cameras(landmarks, u, station, focal, principal_point)
     behind, error = reprojection_scores(station, kappa, c, u0, landmarks, u)
-    noise = expected_errors(station, kappa, c, landmarks, np.einsum("bii->bi", u_covariance), landmark_covariance)
+    first_five = np.broadcast_to(np.arange(min(n, 5)), (count, min(n, 5)))
+    own = candidate_variances(station, kappa, c, landmarks, first_five, u_covariance, landmark_covariance,
+                              focal is None)
+    noise = expected_errors(station, kappa, c, landmarks, np.einsum("bii->bi", u_covariance), landmark_covariance,
+                            own)
     return station, kappa, np.column_stack([c, u0]), given | accepts(behind, error, noise), np.zeros(count, dtype=bool)

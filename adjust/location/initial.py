@@ -8,7 +8,8 @@ are scored by the median absolute reprojection error of *all* the photo's
 landmarks with the camera fitted linearly at the candidate station (fewer
 landmarks behind the camera first); the search stops at the first candidate
 with every landmark in front and the median error at its expected size (the
-image noise and the map noise carried into the image), and otherwise keeps the best — so one blunder does not
+image noise, the map noise carried into the image and the candidate's own
+uncertainty from its subset: :mod:`adjust.kernels.acceptance`), and otherwise keeps the best — so one blunder does not
 spoil the start.
 """
 
@@ -21,24 +22,27 @@ from adjust.models.photo1d import image_coordinates
 from adjust.models.resection import camera_bearings
 
 from adjust.errors import SingularConfigurationError, SolveError
-from adjust.kernels.acceptance import accepts, expected_errors, reprojection_scores
+from adjust.kernels.acceptance import accepts, candidate_variances, expected_errors, reprojection_scores
 from adjust.kernels.search import subsets
 
 __all__ = ["initial_station", "initial_camera", "start_camera", "subsets"]
 
-def _score(photo, points, station, map_covariances=None):
+def _score(photo, points, station, subset, map_covariances=None):
     """(landmarks behind the camera, median absolute reprojection error, its expected size) of the
-    camera fitted at ``station`` (the rule of :mod:`adjust.kernels.acceptance`, for one photo); None if
-    no reprojection error is finite.
+    camera fitted at ``station``, a candidate computed from the landmarks ``subset`` (the rule of
+    :mod:`adjust.kernels.acceptance`, for one photo); None if no reprojection error is finite.
     """
     kappa, c, u0 = (np.array([value]) for value in initial_camera(photo, points, station))
     landmarks, at = points[None], np.asarray(station, dtype=float)[None]
     behind, error = reprojection_scores(at, kappa, c, u0, landmarks, photo.u[None])
     if not np.isfinite(error[0]):
         return None
-    variance = photo.variances[::2 if photo.camera == "frame" else 1]   # frame: u₁, v₁, …
-    expected = expected_errors(at, kappa, c, landmarks, variance[None],
-                               None if map_covariances is None else map_covariances[None])
+    step = 2 if photo.camera == "frame" else 1                          # frame: u₁, v₁, …
+    u_covariance = photo.covariance[::step, ::step][None]
+    map_covariance = None if map_covariances is None else map_covariances[None]
+    own = candidate_variances(at, kappa, c, landmarks, np.array([subset]), u_covariance, map_covariance,
+                              photo.focal is None)
+    expected = expected_errors(at, kappa, c, landmarks, photo.variances[::step][None], map_covariance, own)
     return int(behind[0]), float(error[0]), float(expected[0])
 
 
@@ -48,7 +52,7 @@ def _candidates(photo, points):
         for subset in subsets(n, 5):
             idx = list(subset)
             try:
-                yield chasles_station(points[idx], photo.u[idx]).station, "chasles"
+                yield chasles_station(points[idx], photo.u[idx]).station, "chasles", idx
             except SingularConfigurationError:
                 continue
     if photo.focal is not None and n >= 3:           # calibrated, or a calibrated frame photo
@@ -57,7 +61,7 @@ def _candidates(photo, points):
             idx = list(subset)
             x = three_ray_resection(points[idx], rays[idx])
             if x is not None:
-                yield x, "three-ray resection"
+                yield x, "three-ray resection", idx
 
 
 def initial_station(problem, station_id):
@@ -77,8 +81,8 @@ def initial_station(problem, station_id):
         points = np.array([problem.landmarks[k].xy for k in photo.landmarks])
         map_covariances = np.array([np.zeros((2, 2)) if problem.landmarks[k].fixed
                                     else problem.landmarks[k].covariance for k in photo.landmarks])
-        for x, source in _candidates(photo, points):
-            score = _score(photo, points, x, map_covariances)
+        for x, source, subset in _candidates(photo, points):
+            score = _score(photo, points, x, subset, map_covariances)
             if score is None:
                 continue
             if best is None or score[:2] < best[0]:

@@ -30,6 +30,10 @@ NEGLIGIBLE = 1e-12
 NULL_SHIFT = 1e-14
 #: Change of the unit null vector between two inverse iterations below which it has settled.
 SETTLED = 1e-12
+#: Most inverse iterations of the camera fit: each shrinks the distance to the null vector by λ₁/λ₂, so a
+#: ratio up to 0.1 settles to SETTLED within them (a noisy redundant photo: 1e-3 typically, 4–7 iterations);
+#: beyond, LAPACK's ``eigh``.
+NULL_ITERATIONS = 12
 
 __all__ = ["fit_camera", "fit_cameras", "fit_orientation", "fit_orientations", "camera_system",
            "dlt_resection", "three_ray_resection", "camera_bearings"]
@@ -60,10 +64,11 @@ def fit_cameras(station, landmarks, u):
 
     The null vector (q, p) of :func:`camera_system` M, i.e. the eigenvector of the Gram matrix G = MᵀM
     of its smallest eigenvalue λ₁: the linear fit with q = a0 + μ a0⊥ (a0 the mean ray; the landmarks
-    are in front, q·a0 = λ > 0), then two inverse iterations with G, each of which shrinks the distance
-    to that eigenvector by λ₁/λ₂ ≪ 1; where they have not settled (λ₁/λ₂ not small: an inconsistent
-    start), LAPACK's ``eigh``.  The sign of λ puts the landmarks in front of the camera (a·d_i > 0 for
-    most of them).  Exact for five landmarks, least squares beyond.
+    are in front, q·a0 = λ > 0), then inverse iterations with G, each of which shrinks the distance
+    to that eigenvector by λ₁/λ₂ ≪ 1, until it moves by less than SETTLED (at most NULL_ITERATIONS; the
+    linear fit is not a unit vector, so at least two); where it has not settled (λ₁/λ₂ not small: an
+    inconsistent start), LAPACK's ``eigh``.  The sign of λ puts the landmarks in front of the camera
+    (a·d_i > 0 for most of them).  Exact for five landmarks, least squares beyond.
     """
     landmarks = np.asarray(landmarks, dtype=float)
     with np.errstate(all="ignore"):
@@ -81,12 +86,15 @@ def fit_cameras(station, landmarks, u):
         gram = np.swapaxes(system, 1, 2) @ system
         # a tiny shift keeps G + δI positive definite when the data are exactly consistent (λ₁ = 0)
         inverse = spd_inverse(gram + NULL_SHIFT * np.einsum("bii->b", gram)[:, None, None] * np.eye(4))
-        for _ in range(2):
-            previous = null
-            null = (inverse @ null[..., None])[..., 0]
-            null = null / np.linalg.norm(null, axis=1)[:, None]
-            null = null * np.sign(np.einsum("bi,bi->b", null, previous))[:, None]
-        unsettled = np.flatnonzero(~(np.linalg.norm(null - previous, axis=1) < SETTLED))
+        unsettled = np.arange(len(null))
+        for _ in range(NULL_ITERATIONS):
+            previous = null[unsettled]
+            moved = (inverse[unsettled] @ previous[..., None])[..., 0]
+            moved = moved / np.linalg.norm(moved, axis=1)[:, None]
+            null[unsettled] = moved = moved * np.sign(np.einsum("bi,bi->b", moved, previous))[:, None]
+            unsettled = unsettled[~(np.linalg.norm(moved - previous, axis=1) < SETTLED)]
+            if not unsettled.size:
+                break
         if unsettled.size:
             finite_gram = np.where(np.isfinite(gram[unsettled]), gram[unsettled], 0.0)
             null[unsettled] = np.linalg.eigh(finite_gram)[1][..., 0]

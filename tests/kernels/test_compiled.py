@@ -14,9 +14,10 @@ import numpy as np
 import pytest
 
 from adjust.engine import termination
-from adjust.kernels import compiled
-from adjust.kernels.acceptance import accepts, expected_errors, finite_median, reprojection_scores
-from adjust.kernels.gauss_newton import HorizontalModel, PhotoStack, step_in_sigma, weighted_norm
+from adjust.kernels import acceptance, compiled
+from adjust.kernels.acceptance import (accepts, candidate_variances, expected_errors, finite_median,
+                                       reprojection_scores)
+from adjust.kernels.gauss_newton import HorizontalModel, PhotoStack, reduced_solution, step_in_sigma, weighted_norm
 from adjust.models.chasles import CUBIC_DIRECTIONS, closed_form_stations, second_roots
 from adjust.models.photo1d import image_coordinates as image_coordinates_of_stack, jacobian_terms, tangents
 from adjust.models.resection import fit_cameras, fit_orientations, three_ray_resection
@@ -112,8 +113,10 @@ def test_expected_error_and_acceptance_equal_the_rule():
     stations, kappa, c, u0, landmarks, u = _scenes(60, 6, 1.0, 4)
     count, n = u.shape
     u_covariance, landmark_covariance = _covariances(count, n, 6)
+    own = np.random.default_rng(9).uniform(0, 20, (count, n))           # a candidate's a_iᵀ Q_S a_i
+    own[::3] = 0.0
     expected = expected_errors(stations, kappa, c, landmarks, np.einsum("bii->bi", u_covariance),
-                               landmark_covariance)
+                               landmark_covariance, own)
     rng = np.random.default_rng(8)
     error = expected * rng.uniform(0.3, 3.0, count)                  # either side of the expected size
     error[:5] = np.sqrt(np.min(np.einsum("bii->bi", u_covariance[:5]), axis=1)) * 0.5      # below the floor
@@ -123,11 +126,73 @@ def test_expected_error_and_acceptance_equal_the_rule():
     variance, work = np.empty(n), np.empty(n)
     for b in range(count):
         got = compiled._expected_error(landmarks[b], stations[b, 0], stations[b, 1], kappa[b], c[b], u_covariance[b],
-                                       landmark_covariance[b], variance, work)
+                                       landmark_covariance[b], own[b], variance, work)
         np.testing.assert_allclose(got, expected[b], rtol=1e-14)
         floor = np.sqrt(np.min(np.diag(u_covariance[b])))
         assert compiled._accepts(behind[b], error[b], floor, landmarks[b], stations[b, 0], stations[b, 1], kappa[b],
-                                 c[b], u_covariance[b], landmark_covariance[b], variance, work) == rule[b]
+                                 c[b], u_covariance[b], landmark_covariance[b], own[b], variance, work) == rule[b]
+
+
+@pytest.mark.parametrize("calibrated, size", [(False, 5), (True, 5), (True, 3)])
+def test_candidate_variances_equal_the_rule(calibrated, size):
+    """_candidate_variances against candidate_variances: a_iᵀ Q_S a_i from the subset's reduced normal matrix
+    (full Σ_u), zero where the subset fails the singularity rule (the last: its landmarks made one) or the
+    linearity guard (the first: a landmark 0.7 m from the station; and those the random scenes make)."""
+    stations, kappa, c, u0, landmarks, u = _scenes(30, 8, 1.0, 12)
+    count, n = u.shape
+    u_covariance, landmark_covariance = _covariances(count, n, 13)
+    a = np.random.default_rng(14).normal(size=(count, n, n))
+    u_covariance = u_covariance + 0.1 * a @ np.swapaxes(a, 1, 2)
+    subset = np.array([np.sort(np.random.default_rng(b).choice(n, size, replace=False)) for b in range(count)])
+    landmarks[-1, subset[-1]] = landmarks[-1, subset[-1, 0]]             # a singular subset: one point
+    outside = np.setdiff1d(np.arange(n), subset[0])[0]
+    landmarks[0, outside] = stations[0] + 0.5                            # 0.7 m away: no linear prediction
+    expected = candidate_variances(stations, kappa, c, landmarks, subset, u_covariance, landmark_covariance,
+                                   not calibrated)
+    zero = np.all(expected == 0, axis=1)
+    assert zero[0] and zero[-1] and not zero.all() and np.all((expected > 0) | zero[:, None])
+    own, design, m5, s5 = np.empty(n), np.empty((n, 5)), np.empty((7, 5, 5)), np.empty(5)
+    for b in range(count):
+        compiled._candidate_variances(landmarks[b], stations[b, 0], stations[b, 1], kappa[b], c[b], subset[b], size,
+                                      calibrated, u_covariance[b], landmark_covariance[b], own, design, m5, s5)
+        # the same sums in another order (Σ over the subset's K entries): cond of the small N (≲1e8) × ε
+        np.testing.assert_allclose(own, expected[b], rtol=1e-7)
+
+
+def test_the_equilibrated_inverse_equals_reduced_solution_and_its_nan():
+    """equilibrated_inverse against reduced_solution: Q and the condition of well-scaled and badly scaled 6 × 6
+    normal matrices, and NaN for a singular one (Cholesky gives NaN; Python's max would drop a NaN column and
+    call the matrix well conditioned, numpy's max does not)."""
+    rng = np.random.default_rng(11)
+    design = rng.normal(size=(4, 12, 6)) * rng.uniform(0.01, 100, (4, 1, 6))
+    design[3, :, 5] = 0.0                                                # a column of zeros: singular
+    with np.errstate(all="ignore"):                                     # 0/0 in the singular one
+        q, _, condition = reduced_solution(design, design, np.zeros((4, 12)))
+    assert np.isnan(condition[3]) and np.all(np.isfinite(condition[:3]))
+    for b in range(4):
+        out = np.empty((6, 6))
+        got = compiled.equilibrated_inverse(design[b].T @ design[b], 6, out, np.empty((6, 6)), np.empty((6, 6)),
+                                                   np.zeros((6, 6)), np.zeros((6, 6)), np.empty(6))
+        if b == 3:
+            assert np.isnan(got)
+            continue
+        assert got == pytest.approx(condition[b], rel=1e-9)
+        np.testing.assert_allclose(out, q[b], rtol=1e-9, atol=1e-9 * np.abs(q[b]).max())
+
+
+@pytest.mark.parametrize("k", [3, 5, 6])
+def test_equilibrated_inverse_equals_reduced_solution(k):
+    rng = np.random.default_rng(k)
+    a = rng.normal(size=(10, 2 * k, k)) * rng.uniform(0.01, 100, (10, 1, k))        # badly scaled columns
+    weight = np.broadcast_to(np.eye(2 * k), (10, 2 * k, 2 * k))
+    q, _, condition = reduced_solution(a, weight @ a, np.zeros((10, 2 * k)))
+    for b in range(10):
+        normal = a[b].T @ a[b]
+        out = np.empty((k, k))
+        got = compiled.equilibrated_inverse(normal, k, out, np.empty((k, k)), np.empty((k, k)), np.zeros((k, k)),
+                                            np.zeros((k, k)), np.empty(k))
+        assert got == pytest.approx(condition[b], rel=1e-9)
+        np.testing.assert_allclose(out, q[b], rtol=1e-9, atol=1e-9 * np.abs(q[b]).max())
 
 
 # ------------------------------------------------------------------ the conformance suite: every copy paired
@@ -274,12 +339,14 @@ def test_the_compiled_rules_are_the_homes_themselves():
     """The line search, the stopping rule and the relaxation are compiled from termination's own functions."""
     for name in ("step_accepted", "termination_status", "at_cost_floor", "relaxation"):
         assert getattr(compiled, name).py_func is getattr(termination, name)
+    assert compiled.linear_prediction_holds.py_func is acceptance.linear_prediction_holds
 
 
 #: The check of each compiled function of adjust.kernels.compiled against its home (COMPILED_HOMES); a kernel
 #: (the loop over problems) is checked whole, against the numpy stack and the single path.
 CONFORMANCE = {
     "step_accepted": test_the_compiled_rules_are_the_homes_themselves,
+    "linear_prediction_holds": test_the_compiled_rules_are_the_homes_themselves,
     "termination_status": test_the_compiled_rules_are_the_homes_themselves,
     "at_cost_floor": test_the_compiled_rules_are_the_homes_themselves,
     "relaxation": test_the_compiled_rules_are_the_homes_themselves,
@@ -291,6 +358,8 @@ CONFORMANCE = {
     "_second_root": test_second_root_equals_the_closed_forms,
     "_closed_form": test_closed_form_equals_closed_form_stations,
     "_fit_camera": test_fit_camera_equals_the_camera_fit_and_its_score,
+    "equilibrated_inverse": test_equilibrated_inverse_equals_reduced_solution,
+    "_candidate_variances": test_candidate_variances_equal_the_rule,
     "_expected_error": test_expected_error_and_acceptance_equal_the_rule,
     "_accepts": test_expected_error_and_acceptance_equal_the_rule,
     "_initial_kernel": "tests/kernels/test_compiled_stack.py::test_compiled_initial_values_follow_the_single_paths_search",

@@ -113,8 +113,11 @@ def test_where_the_first_five_landmarks_give_the_start_both_stacks_start_alike(r
 def test_compiled_initial_values_follow_the_single_paths_search(camera, n):
     """The whole search: over five-subsets (n = 12: the seeded sample of 300 of the 792), and for a calibrated
     photo on to the three-ray resections of the three-subsets (n = 4: those alone); the start and its source
-    are the single path's."""
-    problems = [one_photo_problem(n, seed, camera=camera) for seed in range(12)]
+    are the single path's.  Blunders of 150 units (100 σ) in the first landmarks, so that the first subsets fail
+    the start rule — in every five-subset of a calibrated photo (three of seven, two of five), which goes on to
+    its three-ray resections."""
+    blunders = dict(zip(range(3 if (camera, n) == ("calibrated", 7) else 2 if n > 4 else 1), (150.0, -150.0, 150.0)))
+    problems = [one_photo_problem(n, seed, camera=camera, blunders=blunders) for seed in range(12)]
     station, kappa, interior, accepted, three_ray = compiled.initial_values(*_arrays(problems, camera))
     numpy_accepted = initial_values(*_arrays(problems, camera))[3]
     assert accepted.all() and accepted.sum() > numpy_accepted.sum()

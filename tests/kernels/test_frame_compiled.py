@@ -191,28 +191,6 @@ def test_linearisation_step_cost_and_prediction_equal_the_numpy_stacks():
             pytest.approx(want, rel=1e-14)
 
 
-def test_the_equilibrated_inverse_equals_reduced_solution_and_its_nan():
-    """_equilibrated_inverse against reduced_solution: Q and the condition of well-scaled and badly scaled 6 × 6
-    normal matrices, and NaN for a singular one (Cholesky gives NaN; Python's max would drop a NaN column and
-    call the matrix well conditioned, numpy's max does not)."""
-    from adjust.kernels.gauss_newton import reduced_solution
-    rng = np.random.default_rng(11)
-    design = rng.normal(size=(4, 12, 6)) * rng.uniform(0.01, 100, (4, 1, 6))
-    design[3, :, 5] = 0.0                                                # a column of zeros: singular
-    with np.errstate(all="ignore"):                                     # 0/0 in the singular one
-        q, _, condition = reduced_solution(design, design, np.zeros((4, 12)))
-    assert np.isnan(condition[3]) and np.all(np.isfinite(condition[:3]))
-    for b in range(4):
-        out = np.empty((6, 6))
-        got = frame_compiled._equilibrated_inverse(design[b].T @ design[b], out, np.empty((6, 6)), np.empty((6, 6)),
-                                                   np.zeros((6, 6)), np.zeros((6, 6)), np.empty(6))
-        if b == 3:
-            assert np.isnan(got)
-            continue
-        assert got == pytest.approx(condition[b], rel=1e-9)
-        np.testing.assert_allclose(out, q[b], rtol=1e-9, atol=1e-9 * np.abs(q[b]).max())
-
-
 def test_the_compiled_start_and_solve_equal_the_numpy_ones():
     s = _stack(count=16, seed=40)
     order = frame.triple_order(unit_rays(s.uv, s.interior), np.asarray(subsets(8, 3)))
@@ -247,7 +225,6 @@ FRAME_CONFORMANCE = {
     "_point_terms": test_point_terms_equal_the_tilted_photos,
     "_three_point_poses": test_three_point_poses_and_their_parts_equal_the_stacks,
     "_solve3": test_three_point_poses_and_their_parts_equal_the_stacks,
-    "_equilibrated_inverse": test_the_equilibrated_inverse_equals_reduced_solution_and_its_nan,
     "_triad": test_three_point_poses_and_their_parts_equal_the_stacks,
     "_pose_accepted": test_pose_accepted_equals_the_rule,
     "_initial_kernel": test_the_compiled_start_and_solve_equal_the_numpy_ones,

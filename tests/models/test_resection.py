@@ -22,6 +22,34 @@ def test_fit_camera_recovers_kappa_c_u0(seed):
     assert np.isclose(np.cos(fit_orientation(station, landmarks, u, c, u0) - kappa), 1, atol=1e-12)
 
 
+@pytest.mark.parametrize("noise", [0.5, 30.0, 3000.0])
+def test_the_camera_fit_is_the_gram_matrixs_smallest_eigenvector(noise):
+    """On noisy redundant photos (8 landmarks) fit_cameras equals the camera of LAPACK's eigenvector of the
+    smallest eigenvalue of G = MᵀM: by inverse iteration where λ₁/λ₂ ≲ 0.1 (0.5 and 30 units of noise), by
+    ``eigh`` itself where it does not settle (3000 units: noise of the image's size).  An eigenvector's
+    error is ~ε·‖G‖/(λ₂ − λ₁) ≈ 1e-13 here; the camera inherits it times c/λ ~ 1e3: 1e-9 relative."""
+    from adjust.models.resection import camera_system, fit_cameras
+    rng = np.random.default_rng(int(noise))
+    count = 40
+    stations = rng.normal(0, 100, (count, 2))
+    heading = rng.uniform(-180, 180, count)
+    landmarks = np.array([fan_of_landmarks(8, station=s, heading_deg=h, spread_deg=100, seed=i)
+                          for i, (s, h) in enumerate(zip(stations, heading))])
+    u = np.array([image_coordinates(s, p, np.radians(h), 1500.0, 40.0)
+                  for s, p, h in zip(stations, landmarks, heading)]) + rng.normal(0, noise, (count, 8))
+    kappa, c, u0 = fit_cameras(stations, landmarks, u)
+    system, rays, _, shift, scale = camera_system(stations, landmarks, u)
+    null = np.linalg.eigh(np.swapaxes(system, 1, 2) @ system)[1][..., 0]
+    null *= np.where(np.sum(np.einsum("bni,bi->bn", rays, null[:, :2]) > 0, axis=1) < 4, -1.0, 1.0)[:, None]
+    lam = np.linalg.norm(null[:, :2], axis=1)
+    axis = null[:, :2] / lam[:, None]
+    np.testing.assert_allclose(np.cos(kappa - np.arctan2(axis[:, 1], axis[:, 0])), 1.0, atol=1e-12)
+    np.testing.assert_allclose(c, np.einsum("bi,bi->b", null[:, 2:], np.column_stack([axis[:, 1], -axis[:, 0]]))
+                               / lam * scale, rtol=1e-9)
+    np.testing.assert_allclose(u0, np.einsum("bi,bi->b", null[:, 2:], axis) / lam * scale + shift, rtol=1e-9,
+                               atol=1e-9 * scale.max())
+
+
 def test_mirrored_image_gives_a_negative_principal_distance():
     station = np.zeros(2)
     landmarks = fan_of_landmarks(6, station=station, seed=1)
