@@ -502,18 +502,25 @@ def test_a_session_file_moves_the_whole_work_to_a_fresh_page(browser, tmp_path):
     np.testing.assert_allclose(again["xy"], first["xy"], rtol=0, atol=1e-9)
 
 
-def click_when_settled(driver, selector, tries=20):
-    """Click the element of ``selector``, found anew while the page redraws it (each answer of the server redraws
-    the table)."""
+def click_when_settled(driver, selector, status, tries=20):
+    """Click the element of ``selector`` until the page's status line starts with ``status``: found anew while
+    the page redraws it (each answer of the server redraws the table), and clicked again when a redraw took
+    the click (on a loaded machine the button can be replaced between Selenium's finding and its click)."""
     import time
     from selenium.common.exceptions import StaleElementReferenceException
+    confirmed = f"return document.getElementById('status').textContent.startsWith({json.dumps(status)})"
     for _ in range(tries):
         try:
             driver.find_element("css selector", selector).click()
-            return
         except StaleElementReferenceException:
             time.sleep(0.1)
-    raise AssertionError(f"{selector} kept being redrawn")
+            continue
+        try:
+            wait_for(driver, confirmed, timeout=3)
+            return
+        except AssertionError:
+            continue
+    raise AssertionError(f"{selector} kept being redrawn, or its click never said {status!r}")
 
 
 def test_two_photos_of_one_station_on_the_page(browser, tmp_path):
@@ -545,7 +552,8 @@ def test_two_photos_of_one_station_on_the_page(browser, tmp_path):
         Image.new("RGB", (width, 600), (150, 170, 190)).save(tmp_path / "second.png")
         choose_file(browser, "photo-file", tmp_path / "second.png")
         wait_for(browser, f"return document.getElementById('photo').naturalWidth === {width}")
-        click_when_settled(browser, f"#landmarks tr[data-id='{unseen}'] button.place")   # the table redraws
+        click_when_settled(browser, f"#landmarks tr[data-id='{unseen}'] button.place",      # the table redraws
+                           f"click {unseen} on photo {second['id']}")
         x, y = photo_screen_point(browser, 100.0, 300.0)
         viewport_click(browser, x, y)
         wait_for(browser, f"return document.getElementById('status').textContent.startsWith('{unseen} placed')")
