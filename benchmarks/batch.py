@@ -51,8 +51,8 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 
-def problems(count, path, first=None, seed=1):
-    """``count`` noisy copies of the (one-photo, projective) problem in ``path``, with its first landmarks."""
+def unperturbed(path, first=None):
+    """The (one-photo, projective) problem in ``path``, with its photo's first landmarks."""
     base = adjust.load(path)
     if first is not None:
         photo = base.photos[0]
@@ -60,12 +60,19 @@ def problems(count, path, first=None, seed=1):
         base = dataclasses.replace(
             base, landmarks={k: base.landmarks[k] for k in keep},
             photos=(photo.select(range(first)),))
-    return noisy_copies(base, count, seed)
+    return base
 
 
-def calibrated_copies(copies):
-    """The problems with their photo calibrated: c and u0 held at the values adjust.solve gives the first."""
-    camera = adjust.solve(copies[0]).cameras[copies[0].photos[0].id].parameters
+def problems(count, path, first=None, seed=1):
+    """``count`` noisy copies of the (one-photo, projective) problem in ``path``, with its first landmarks."""
+    return noisy_copies(unperturbed(path, first), count, seed)
+
+
+def calibrated_copies(copies, source):
+    """The problems with their photo calibrated: c and u0 held at the values adjust.solve gives ``source``, the
+    unperturbed problem the copies are drawn around — the simulation's truth (the first copy's, used before,
+    were 3 % off on example 1: a miscalibrated camera, whose starts and iterations are another matter)."""
+    camera = adjust.solve(source).cameras[source.photos[0].id].parameters
     c, u0 = camera["principal_distance"].value, camera["principal_point"].value
     return [dataclasses.replace(p, photos=(dataclasses.replace(p.photos[0], camera="calibrated", focal=c,
                                                                principal_point=u0),)) for p in copies]
@@ -329,9 +336,9 @@ def main(argv=None):
     t_many = best_of(args.repeat, adjust.solve_many, batch_problems)
     results = t_many[2]
     rows.append(("solve_many (Problem objects → BatchResult)", args.count) + t_many[:2])
-    calibrated = calibrated_copies(batch_problems)
+    calibrated = calibrated_copies(batch_problems, unperturbed(args.problem, args.first))
     t_calibrated = best_of(args.repeat, adjust.solve_many, calibrated)
-    rows.append(("solve_many, the same calibrated (c, u0 held at the first's adjusted values)", args.count)
+    rows.append(("solve_many, the same calibrated (c, u0 held at the unperturbed problem's)", args.count)
                 + t_calibrated[:2])
     t_pack = best_of(args.repeat, lambda: [pack_stack(batch_problems[i:i + CHUNK], "projective")
                                            for i in range(0, args.count, CHUNK)])

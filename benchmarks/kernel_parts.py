@@ -9,7 +9,7 @@ once per problem inside a compiled loop (so that no Python call is timed),
 ten times over, best of ``--repeat``; printed per problem in µs:
 
 * the closed-form station (24 directions), the camera fit with its score, the
-  five's own prediction variances and the expected reprojection error — the
+  residuals' first-order variances and the expected reprojection error — the
   start, per candidate five-subset;
 * one linearisation (reduced normal equations, their equilibrated inverse,
   diag Z) and one cost evaluation — the Gauss-Newton iteration's pieces;
@@ -68,12 +68,13 @@ def _camera_fits(landmarks, u, station, reps):
 def _candidate_variances(landmarks, u_covariance, landmark_covariance, station, kappa, interior, reps):
     n = landmarks.shape[1]
     own, design, m5, s5 = np.empty(n), np.empty((n, 5)), np.empty((7, 5, 5)), np.empty(5)
+    v, kn = np.empty((n, n)), np.empty((9, n))
     five = np.arange(5)
     total = 0.0
     for _ in range(reps):
         for b in range(landmarks.shape[0]):
             bc._candidate_variances(landmarks[b], station[b, 0], station[b, 1], kappa[b], interior[b, 0], five, 5,
-                                    False, u_covariance[b], landmark_covariance[b], own, design, m5, s5)
+                                    False, False, u_covariance[b], landmark_covariance[b], own, design, m5, s5, v, kn)
             total += own[0]
     return total
 
@@ -81,12 +82,11 @@ def _candidate_variances(landmarks, u_covariance, landmark_covariance, station, 
 @njit(error_model="numpy")
 def _expected_errors(landmarks, u_covariance, landmark_covariance, station, kappa, interior, reps):
     n = landmarks.shape[1]
-    variance, work, own = np.empty(n), np.empty(n), np.zeros(n)
+    variance, work, own = np.empty(n), np.empty(n), np.ones(n)
     total = 0.0
     for _ in range(reps):
         for b in range(landmarks.shape[0]):
-            total += bc._expected_error(landmarks[b], station[b, 0], station[b, 1], kappa[b], interior[b, 0],
-                                        u_covariance[b], landmark_covariance[b], own, variance, work)
+            total += bc._expected_error(u_covariance[b], own, variance, work)
     return total
 
 
@@ -143,7 +143,7 @@ def main(argv=None):
                                                                        s.landmarks, s.u, _DIRECTIONS, REPS)),
         ("start: camera fit and its score", best(args.repeat, args.count, _camera_fits, s.landmarks, s.u,
                                                  s.station, REPS)),
-        ("start: the five's own variances a_iᵀ Q_S a_i", best(args.repeat, args.count, _candidate_variances,
+        ("start: the residuals' variances (candidate_variances)", best(args.repeat, args.count, _candidate_variances,
                                                                s.landmarks, s.u_covariance, s.landmark_covariance,
                                                                s.station, s.kappa, s.interior, REPS)),
         ("start: expected reprojection error", best(args.repeat, args.count, _expected_errors, s.landmarks,

@@ -1,14 +1,16 @@
 """Measurement: how often the one-dimensional start rule accepts the first five-subset of a redundant photo,
-with the subset's own uncertainty counted (the program's rule) and without it (the rule before).
+with the candidate's own uncertainty counted (the program's rule) and without it (the rule before) — on clean
+photos, and with a blunder in one image coordinate, inside the five or outside them.
 
-Run:  python benchmarks/redundant_start.py [--count 2000] [--first 8]
+Run:  python benchmarks/redundant_start.py [--count 2000] [--first 8] [--blunder 150]
 
 The problems are benchmarks/batch.py's: noisy copies of examples/design_candidates.toml with the photo's
 first ``--first`` landmarks (6 m of map noise at ~200 m).  For each, the closed form on the first five
 landmarks gives a station, the camera is fitted there (kernels.initial.fit_cameras), and the start rule
 (kernels.acceptance) is applied twice: as the program applies it (the median |u − û| of all landmarks
-within √median(Σ_u,ii + gᵢᵀΣᵢgᵢ + aᵢᵀQ₅aᵢ), Q₅ the five's covariance: kernels.acceptance.candidate_variances),
-and without the last term.
+within the expected size of those residuals to first order, kernels.acceptance.candidate_variances), and with
+σ_i² = Σ_u,ii + gᵢᵀΣᵢgᵢ (the rule before).  With a blunder in the five the first subset should be refused
+(the search then goes on to another); with one outside, the median should let a clean five pass.
 """
 
 import os
@@ -35,28 +37,31 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--count", type=int, default=2000)
     parser.add_argument("--first", type=int, default=8)
+    parser.add_argument("--blunder", type=float, default=150.0, help="image units (σ_u = 1.5 here)")
     args = parser.parse_args()
     copies = problems(args.count, ROOT / "examples" / "design_candidates.toml", first=args.first)
     u = np.array([p.photos[0].u for p in copies])
     landmarks = np.array([[p.landmarks[k].xy for k in p.photos[0].landmarks] for p in copies])
     u_cov = np.array([p.photos[0].covariance for p in copies])
     map_cov = np.array([[p.landmarks[k].covariance for k in p.photos[0].landmarks] for p in copies])
-    station = closed_form_stations(landmarks[:, :5], u[:, :5])
-    kappa, c, u0, _, _ = fit_cameras(landmarks, u, station)
-    behind, error = reprojection_scores(station, kappa, c, u0, landmarks, u)
-    variances = np.einsum("bii->bi", u_cov)
-    without = expected_errors(station, kappa, c, landmarks, variances, map_cov)
-    own = candidate_variances(station, kappa, c, landmarks, np.broadcast_to(np.arange(5), (len(u), 5)), u_cov,
-                              map_cov, True)
-    with_own = expected_errors(station, kappa, c, landmarks, variances, map_cov, own)
     print(f"{args.count} copies of examples/design_candidates.toml, first {args.first} landmarks: the first "
           f"five-subset accepted")
-    print(f"  by the program's rule (the five's own uncertainty counted): "
-          f"{np.mean((behind == 0) & (error <= with_own)):7.2%}")
-    print(f"  without it (the rule before):                               "
-          f"{np.mean((behind == 0) & (error <= without)):7.2%}")
-    print(f"  median expected size, with / without: {np.median(with_own / without):.2f}")
-
+    print(f"{'':34s} {'program':>8s} {'before':>8s}   median error / expected (program)")
+    first_five = np.broadcast_to(np.arange(5), (len(u), 5))
+    for label, index in (("clean", None), (f"{args.blunder:g} units on landmark 0 (in)", 0),
+                         (f"{args.blunder:g} units on landmark 6 (out)", 6)):
+        observed = u.copy()
+        if index is not None:
+            observed[:, index] += args.blunder
+        station = closed_form_stations(landmarks[:, :5], observed[:, :5])
+        kappa, c, u0, _, _ = fit_cameras(landmarks, observed, station)
+        behind, error = reprojection_scores(station, kappa, c, u0, landmarks, observed)
+        variances = np.einsum("bii->bi", u_cov)
+        before = expected_errors(station, kappa, c, landmarks, variances, map_cov)
+        own = candidate_variances(station, kappa, c, landmarks, first_five, u_cov, map_cov, True)
+        program = expected_errors(station, kappa, c, landmarks, variances, map_cov, candidate_variance=own)
+        print(f"  {label:32s} {np.mean((behind == 0) & (error <= program)):8.2%} "
+              f"{np.mean((behind == 0) & (error <= before)):8.2%}   {np.median(error / program):.2f}")
 
 if __name__ == "__main__":
     main()

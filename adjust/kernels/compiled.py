@@ -56,6 +56,7 @@ jit = njit(cache=True, error_model="numpy", nogil=True)
 #: the very functions the numpy stack and the single path call (no copy); and the start rule's linearity guard.
 step_accepted = jit(termination.step_accepted)
 linear_prediction_holds = jit(acceptance.linear_prediction_holds)
+refit_weights = jit(acceptance.refit_weights)
 termination_status = jit(termination.termination_status)
 at_cost_floor = jit(termination.at_cost_floor)
 relaxation = jit(termination.relaxation)
@@ -68,6 +69,7 @@ relaxation = jit(termination.relaxation)
 COMPILED_HOMES = {
     "step_accepted": "adjust.engine.termination:step_accepted",
     "linear_prediction_holds": "adjust.kernels.acceptance:linear_prediction_holds",
+    "refit_weights": "adjust.kernels.acceptance:refit_weights",
     "termination_status": "adjust.engine.termination:termination_status",
     "at_cost_floor": "adjust.engine.termination:at_cost_floor",
     "relaxation": "adjust.engine.termination:relaxation",
@@ -385,94 +387,173 @@ def equilibrated_inverse(normal, k, out, scaled, inverse, chol, inv, scale):
 
 
 @jit
-def _candidate_variances(landmarks, x, y, kappa, c, subset, size, calibrated, u_covariance, landmark_covariance,
-                         own, design, m5, s5):
-    """a_iᵀ Q_S a_i of each landmark into ``own`` for a candidate from the landmarks ``subset[:size]``, zero
-    if the subset's normal matrix fails the singularity rule or its station is too uncertain for a linear
-    prediction: :func:`adjust.kernels.acceptance.candidate_variances`
-    for one candidate (``design`` (n, 5), ``m5`` (7, 5, 5), ``s5`` (5,) scratch)."""
+def _candidate_variances(landmarks, x, y, kappa, c, subset, size, calibrated, subset_calibrated, u_covariance,
+                         landmark_covariance, own, design, m5, s5, v, kn):
+    """σ_i² of u_i − û_i into ``own`` for a candidate from the landmarks ``subset[:size]`` (solved with c, u0
+    unknown unless ``subset_calibrated``; the camera refitted with them unless ``calibrated``), C_ii where the
+    candidate is not regular or too uncertain for the propagation: :func:`adjust.kernels.acceptance.candidate_variances`
+    for one candidate (``design`` (n, 5), ``m5`` (7, 5, 5), ``s5`` (5,), ``v`` (n, n), ``kn`` (9, n) scratch)."""
     n = landmarks.shape[0]
-    k = 3 if calibrated else 5
+    k_subset = 3 if subset_calibrated else 5
+    k_camera = 1 if calibrated else 3
     cos, sin = np.cos(kappa), np.sin(kappa)
-    nearest = np.inf
+    reach = np.inf
+    spread = kn[7]
     for i in range(n):
         _, tangent, c_secant2, gx, gy = _photo_terms(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c)
         design[i, 0], design[i, 1], design[i, 2], design[i, 3], design[i, 4] = -gx, -gy, c_secant2, tangent, 1.0
-        distance = np.hypot(landmarks[i, 0] - x, landmarks[i, 1] - y)
-        if np.isfinite(distance) and distance < nearest:
-            nearest = distance
+        r = abs(np.hypot(landmarks[i, 0] - x, landmarks[i, 1] - y)) / (0.5 + abs(tangent))   # acceptance.linear_reach
+        if np.isfinite(r) and r < reach:
+            reach = r
         s = landmark_covariance[i]
-        own[i] = gx * (s[0, 0] * gx + s[0, 1] * gy) + gy * (s[1, 0] * gx + s[1, 1] * gy)    # g_iᵀ Σ_i g_i
+        spread[i] = gx * (s[0, 0] * gx + s[0, 1] * gy) + gy * (s[1, 0] * gx + s[1, 1] * gy)    # g_iᵀ Σ_i g_i
+    diagonal = True
+    for i in range(n):                                               # C = Σ_u + diag(g_iᵀ Σ_i g_i)
+        for j in range(n):
+            v[i, j] = u_covariance[i, j]
+            diagonal = diagonal and (i == j or u_covariance[i, j] == 0)
+        v[i, i] += spread[i]
+        own[i] = v[i, i]
     c_matrix, weight, normal, q = m5[0], m5[1], m5[2], m5[3]
     for a in range(size):
         for b in range(size):
-            c_matrix[a, b] = u_covariance[subset[a], subset[b]]
-        c_matrix[a, a] += own[subset[a]]
+            c_matrix[a, b] = v[subset[a], subset[b]]
     spd_inverse_into(c_matrix, size, m5[4], m5[5], weight)
-    for p in range(k):
+    for p in range(k_subset):
         for r in range(p + 1):
             t = 0.0
             for a in range(size):
                 for b in range(size):
                     t += design[subset[a], p] * weight[a, b] * design[subset[b], r]
             normal[p, r] = normal[r, p] = t
-    condition = equilibrated_inverse(normal, k, q, m5[6], c_matrix, m5[4], m5[5], s5)
-    usable = ((1.0 / condition) * CONDITION_LIMIT > 1.0         # adjust.engine.linalg.well_conditioned
-              and linear_prediction_holds(q[0, 0], q[0, 1], q[1, 1], nearest))
+    condition = equilibrated_inverse(normal, k_subset, q, m5[6], c_matrix, m5[4], m5[5], s5)
+    if not ((1.0 / condition) * CONDITION_LIMIT > 1.0          # adjust.engine.linalg.well_conditioned
+            and linear_prediction_holds(q[0, 0], q[0, 1], q[1, 1], reach)):
+        return                                                  # own = C_ii
+    h = m5[4]                                                    # H = (Q A_Sᵀ W_S)[:2] (2 × size)
+    for a in range(size):
+        for m in range(2):
+            t = 0.0
+            for p in range(k_subset):
+                w = 0.0
+                for b in range(size):
+                    w += design[subset[b], p] * weight[b, a]
+                t += q[m, p] * w
+            h[m, a] = t
+    kx, ky = kn[0], kn[1]                                        # Kᵀ = (H C[S, :])ᵀ (n × 2)
+    for j in range(n):
+        tx = ty = 0.0
+        if diagonal:
+            for a in range(size):
+                if subset[a] == j:
+                    tx, ty = h[0, a] * v[j, j], h[1, a] * v[j, j]
+        else:
+            for a in range(size):
+                cs = v[subset[a], j]
+                tx += h[0, a] * cs
+                ty += h[1, a] * cs
+        kx[j], ky[j] = tx, ty
+    weights = kn[8]                                              # the refit's weights (acceptance.refit_weights)
     for i in range(n):
-        t = 0.0
-        if usable:
-            for p in range(k):
-                for r in range(k):
-                    t += design[i, p] * q[p, r] * design[i, r]
+        weights[i] = refit_weights(design[i, 3], not calibrated)
+    gram = m5[5]                                                 # G = (AᵀWA)⁻¹ AᵀW, A = the columns 2…
+    for p in range(k_camera):
+        for r in range(k_camera):
+            t = 0.0
+            for i in range(n):
+                t += design[i, 2 + p] * weights[i] * design[i, 2 + r]
+            normal[p, r] = t
+    spd_inverse_into(normal, k_camera, m5[4], m5[6], gram)
+    fit = kn[2:2 + k_camera]
+    for p in range(k_camera):
+        for i in range(n):
+            t = 0.0
+            for r in range(k_camera):
+                t += gram[p, r] * design[i, 2 + r]
+            fit[p, i] = t * weights[i]
+    # diag P V Pᵀ, V = C − B K − Kᵀ Bᵀ + B Q_xy Bᵀ, P = I − A G, without forming V (the home forms it):
+    # diag P C Pᵀ − 2 Σ_m (PB)_im (PKᵀ)_im + (PB)_i Q_xy (PB)_iᵀ
+    gc, gcg, gb = kn[5:5 + k_camera], m5[6], m5[4]               # G C (k_c × n), G C Gᵀ, [G B | G Kᵀ] (k_c × 4)
+    for p in range(k_camera):
+        for i in range(n):
+            if diagonal:
+                gc[p, i] = fit[p, i] * v[i, i]
+            else:
+                t = 0.0
+                for j in range(n):
+                    t += fit[p, j] * v[j, i]
+                gc[p, i] = t
+        for r in range(k_camera):
+            t = 0.0
+            for j in range(n):
+                t += gc[p, j] * fit[r, j]
+            gcg[p, r] = t
+        t0 = t1 = t2 = t3 = 0.0
+        for j in range(n):
+            t0 += fit[p, j] * design[j, 0]
+            t1 += fit[p, j] * design[j, 1]
+            t2 += fit[p, j] * kx[j]
+            t3 += fit[p, j] * ky[j]
+        gb[p, 0], gb[p, 1], gb[p, 2], gb[p, 3] = t0, t1, t2, t3
+    for i in range(n):
+        t = v[i, i]
+        pbx, pby, pkx, pky = design[i, 0], design[i, 1], kx[i], ky[i]
+        for p in range(k_camera):
+            a_ip = design[i, 2 + p]
+            t -= 2.0 * a_ip * gc[p, i]
+            for r in range(k_camera):
+                t += a_ip * gcg[p, r] * design[i, 2 + r]
+            pbx -= a_ip * gb[p, 0]
+            pby -= a_ip * gb[p, 1]
+            pkx -= a_ip * gb[p, 2]
+            pky -= a_ip * gb[p, 3]
+        t -= 2.0 * (pbx * pkx + pby * pky)
+        t += pbx * (q[0, 0] * pbx + q[0, 1] * pby) + pby * (q[1, 0] * pbx + q[1, 1] * pby)
         own[i] = t
 
 
 @jit
-def _expected_error(landmarks, x, y, kappa, c, u_covariance, landmark_covariance, own, variance, work):
-    """Median σ of a correct start's reprojection errors, the candidate's own a_iᵀ Q_S a_i (``own``) counted,
-    as :func:`adjust.kernels.acceptance.expected_errors`."""
-    n = landmarks.shape[0]
-    cos, sin = np.cos(kappa), np.sin(kappa)
+def _expected_error(u_covariance, own, variance, work):
+    """max(√median σ_i², √median Σ_u,ii) over the finite ones, σ_i² in ``own``; 0 where none is finite: the
+    expected size of :func:`adjust.kernels.acceptance.expected_errors`."""
+    n = own.shape[0]
     for i in range(n):
-        _, _, _, gx, gy = _photo_terms(landmarks[i, 0], landmarks[i, 1], x, y, cos, sin, c)
-        s = landmark_covariance[i]
-        variance[i] = (u_covariance[i, i] + gx * (s[0, 0] * gx + s[0, 1] * gy) + gy * (s[1, 0] * gx + s[1, 1] * gy)
-                       + own[i])
-    median = finite_median_of(variance, n, work)
+        variance[i] = own[i]
+    candidate = finite_median_of(variance, n, work)
+    for i in range(n):
+        variance[i] = u_covariance[i, i]
+    image = finite_median_of(variance, n, work)
+    median = image if np.isnan(candidate) else (candidate if np.isnan(image) else max(candidate, image))
     return np.sqrt(median) if np.isfinite(median) else 0.0
 
 
 @jit
-def _accepts(behind, error, image_floor, landmarks, x, y, kappa, c, u_covariance, landmark_covariance, own, variance,
-             work):
-    """:func:`adjust.kernels.acceptance.accepts` with its expected size, for one start.
-
-    ``image_floor`` = √min Σ_u,ii: the expected size √median(Σ_u,ii + g_iᵀ Σ_i g_i + a_iᵀ Q_S a_i) over the
-    landmarks with a finite g_i is at least that, so an error below it is accepted without computing the median.
-    """
-    return behind == 0 and (error <= image_floor
-                            or error <= _expected_error(landmarks, x, y, kappa, c, u_covariance, landmark_covariance,
-                                                        own, variance, work))
+def _accepts(behind, error, expected):
+    """:func:`adjust.kernels.acceptance.accepts` for one start."""
+    return behind == 0 and error <= expected
 
 
 @jit
 def _scored(landmarks, u, x, y, calibrated, focal, principal_point, scratch, vectors, m3, m4, chol, inv, out,
-            image_floor, u_covariance, landmark_covariance, subset, size, own, design, m5, s5):
-    """(κ, c, u0, behind, error, accepted) of a candidate station from the landmarks ``subset[:size]``: the
-    camera fitted there, its score and the start rule's verdict (:func:`adjust.kernels.initial.fit_cameras`,
-    :func:`_candidate_variances` and :func:`_accepts`)."""
+            image_floor, u_covariance, landmark_covariance, subset, size, own, design, m5, s5, v, kn):
+    """(κ, c, u0, behind, error, accepted) of a candidate station from the landmarks ``subset[:size]`` (five: the
+    Chasles closed form, c and u0 among its unknowns; three: a calibrated photo's three-ray resection): the camera
+    fitted there, its score and the start rule's verdict (:func:`adjust.kernels.initial.fit_cameras`,
+    :func:`_candidate_variances`, :func:`_expected_error`, :func:`_accepts`).
+
+    ``image_floor`` = √min Σ_u,ii: the expected size is at least √median Σ_u,ii ≥ that, so an error below it is
+    accepted without the candidate's variances.
+    """
     k, c, u0, behind, error = _fit_camera(landmarks, u, x, y, calibrated, focal, principal_point, scratch, vectors, m3,
                                           m4, chol, inv, out)
     ok = False
     if not np.isnan(error):
-        if behind == 0 and error > image_floor:        # the own variances only where the floor does not decide
-            _candidate_variances(landmarks, x, y, k, c, subset, size, calibrated, u_covariance, landmark_covariance,
-                                 own, design, m5, s5)
+        if behind == 0 and error > image_floor:
+            _candidate_variances(landmarks, x, y, k, c, subset, size, calibrated, size == 3, u_covariance,
+                                 landmark_covariance, own, design, m5, s5, v, kn)
+            ok = _accepts(behind, error, _expected_error(u_covariance, own, scratch[0], scratch[4]))
         else:
-            own[:] = 0.0
-        ok = _accepts(behind, error, image_floor, landmarks, x, y, k, c, u_covariance, landmark_covariance, own,
-                      scratch[0], scratch[4])
+            ok = _accepts(behind, error, image_floor)
     return k, c, u0, behind, error, ok
 
 
@@ -507,7 +588,7 @@ def _initial_kernel(calibrated, directions, subsets, triples, u, u_covariance, l
 
     ``xy0`` where finite; else the closed form on each five-subset in turn, scored by (landmarks behind,
     median |error|) with the camera fitted at it, stopping at the first with none behind and the median
-    at its expected size, keeping the best otherwise; a calibrated photo goes on, as the single path does,
+    at its expected size (that one the start), keeping the best otherwise; a calibrated photo goes on, as the single path does,
     to the three-ray resection of each three-subset (``triples``; ``three_ray`` says the start is one).
     Accepted: a given xy0, that stop, or the best candidate.  Not accepted (the Python search takes the
     row): a subset whose first labelling is degenerate (two landmarks on one ray: equal u), for which
@@ -519,6 +600,7 @@ def _initial_kernel(calibrated, directions, subsets, triples, u, u_covariance, l
     chol, inv, out = np.zeros((4, 4)), np.zeros((4, 4)), np.zeros((4, 4))
     five, five_u, rays = np.empty((5, 2)), np.empty(5), np.empty(n)
     own, design, m5, s5 = np.empty(n), np.empty((n, 5)), np.empty((7, 5, 5)), np.empty(5)
+    v, kn = np.empty((n, n)), np.empty((9, n))
     for b in range(count):
         f = focal[b] if calibrated else 0.0
         p = principal_point[b] if calibrated else 0.0
@@ -544,12 +626,12 @@ def _initial_kernel(calibrated, directions, subsets, triples, u, u_covariance, l
                 break
             k, c, u0, behind, error, ok = _scored(lb, ub, x, y, calibrated, f, p, scratch, vectors, m3, m4, chol, inv,
                                                   out, image_floor, u_covariance[b], landmark_covariance[b],
-                                                  subsets[candidate], 5, own, design, m5, s5)
+                                                  subsets[candidate], 5, own, design, m5, s5, v, kn)
             if np.isnan(error):
                 continue
-            if not found or behind < best_behind or (behind == best_behind and error < best_error):
+            if ok or not found or behind < best_behind or (behind == best_behind and error < best_error):
                 best, best_behind, best_error, found = (x, y, k, c, u0), behind, error, True
-            if ok:
+            if ok:                 # the accepted candidate itself (its expected size is its own)
                 stop = True
                 break
         three_ray[b] = False
@@ -563,10 +645,10 @@ def _initial_kernel(calibrated, directions, subsets, triples, u, u_covariance, l
                     continue
                 k, c, u0, behind, error, ok = _scored(lb, ub, x, y, calibrated, f, p, scratch, vectors, m3, m4, chol,
                                                       inv, out, image_floor, u_covariance[b], landmark_covariance[b],
-                                                      triples[candidate], 3, own, design, m5, s5)
+                                                      triples[candidate], 3, own, design, m5, s5, v, kn)
                 if np.isnan(error):
                     continue
-                if not found or behind < best_behind or (behind == best_behind and error < best_error):
+                if ok or not found or behind < best_behind or (behind == best_behind and error < best_error):
                     best, best_behind, best_error, found, three_ray[b] = (x, y, k, c, u0), behind, error, True, True
                 if ok:
                     stop = True

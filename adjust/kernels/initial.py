@@ -62,7 +62,7 @@ def initial_values(u, u_covariance, landmarks, landmark_covariance, xy0=None, fo
     behind, error = reprojection_scores(station, kappa, c, u0, landmarks, u)
     first_five = np.broadcast_to(np.arange(min(n, 5)), (count, min(n, 5)))
     own = candidate_variances(station, kappa, c, landmarks, first_five, u_covariance, landmark_covariance,
-                              focal is None)
+                              focal is None, subset_interior_free=True)            # the Chasles closed form
     noise = expected_errors(station, kappa, c, landmarks, np.einsum("bii->bi", u_covariance), landmark_covariance,
-                            own)
+                            candidate_variance=own)
     return station, kappa, np.column_stack([c, u0]), given | accepts(behind, error, noise), np.zeros(count, dtype=bool)

@@ -8,9 +8,10 @@ are scored by the median absolute reprojection error of *all* the photo's
 landmarks with the camera fitted linearly at the candidate station (fewer
 landmarks behind the camera first); the search stops at the first candidate
 with every landmark in front and the median error at its expected size (the
-image noise, the map noise carried into the image and the candidate's own
-uncertainty from its subset: :mod:`adjust.kernels.acceptance`), and otherwise keeps the best — so one blunder does not
-spoil the start.
+first-order variance of those residuals: the image noise, the map noise carried
+into the image and the candidate's own uncertainty from its subset,
+:mod:`adjust.kernels.acceptance`) — that candidate is the start — and otherwise
+keeps the best — so one blunder does not spoil the start.
 """
 
 from __future__ import annotations
@@ -27,10 +28,11 @@ from adjust.kernels.search import subsets
 
 __all__ = ["initial_station", "initial_camera", "start_camera", "subsets"]
 
-def _score(photo, points, station, subset, map_covariances=None):
+def _score(photo, points, station, subset, source, map_covariances=None):
     """(landmarks behind the camera, median absolute reprojection error, its expected size) of the
-    camera fitted at ``station``, a candidate computed from the landmarks ``subset`` (the rule of
-    :mod:`adjust.kernels.acceptance`, for one photo); None if no reprojection error is finite.
+    camera fitted at ``station``, a candidate computed from the landmarks ``subset`` by ``source`` (the rule of
+    :mod:`adjust.kernels.acceptance`, for one photo: the Chasles closed form solves for c and u0 too); None if
+    no reprojection error is finite.
     """
     kappa, c, u0 = (np.array([value]) for value in initial_camera(photo, points, station))
     landmarks, at = points[None], np.asarray(station, dtype=float)[None]
@@ -41,8 +43,9 @@ def _score(photo, points, station, subset, map_covariances=None):
     u_covariance = photo.covariance[::step, ::step][None]
     map_covariance = None if map_covariances is None else map_covariances[None]
     own = candidate_variances(at, kappa, c, landmarks, np.array([subset]), u_covariance, map_covariance,
-                              photo.focal is None)
-    expected = expected_errors(at, kappa, c, landmarks, photo.variances[::step][None], map_covariance, own)
+                              photo.focal is None, subset_interior_free=source == "chasles")
+    expected = expected_errors(at, kappa, c, landmarks, photo.variances[::step][None], map_covariance,
+                               candidate_variance=own)
     return int(behind[0]), float(error[0]), float(expected[0])
 
 
@@ -82,13 +85,13 @@ def initial_station(problem, station_id):
         map_covariances = np.array([np.zeros((2, 2)) if problem.landmarks[k].fixed
                                     else problem.landmarks[k].covariance for k in photo.landmarks])
         for x, source, subset in _candidates(photo, points):
-            score = _score(photo, points, x, subset, map_covariances)
+            score = _score(photo, points, x, subset, source, map_covariances)
             if score is None:
                 continue
             if best is None or score[:2] < best[0]:
                 best = (score[:2], x, f"{source} (photo {photo.id})")
-            if accepts(*score):                 # all in front, median error at the noise level: done
-                return best[1], best[2]
+            if accepts(*score):                 # all in front, median error within its own expected size: done
+                return x, f"{source} (photo {photo.id})"
     if best is None:
         calibrated = any(p.camera == "calibrated" for p in problem.photos_of(station_id))
         hint = (" — for a calibrated photo the station may lie on the circle through its landmarks (the danger "

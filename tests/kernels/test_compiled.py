@@ -110,53 +110,63 @@ def test_fit_camera_equals_the_camera_fit_and_its_score(calibrated, noise):
 
 
 def test_expected_error_and_acceptance_equal_the_rule():
+    """_expected_error and _accepts against expected_errors and accepts: σ_i² given (some NaN, some rows all
+    below the image noise, whose median then decides), errors either side of the expected size, some landmarks
+    behind."""
     stations, kappa, c, u0, landmarks, u = _scenes(60, 6, 1.0, 4)
     count, n = u.shape
     u_covariance, landmark_covariance = _covariances(count, n, 6)
-    own = np.random.default_rng(9).uniform(0, 20, (count, n))           # a candidate's a_iᵀ Q_S a_i
-    own[::3] = 0.0
-    expected = expected_errors(stations, kappa, c, landmarks, np.einsum("bii->bi", u_covariance),
-                               landmark_covariance, own)
-    rng = np.random.default_rng(8)
+    rng = np.random.default_rng(9)
+    variances = rng.uniform(0, 20, (count, n))                          # a candidate's σ_i²
+    variances[::3] *= 0.01                                              # below the image noise: its floor decides
+    variances[1::7, 2] = np.nan
+    image = np.einsum("bii->bi", u_covariance)
+    expected = expected_errors(stations, kappa, c, landmarks, image, landmark_covariance,
+                               candidate_variance=variances)
     error = expected * rng.uniform(0.3, 3.0, count)                  # either side of the expected size
-    error[:5] = np.sqrt(np.min(np.einsum("bii->bi", u_covariance[:5]), axis=1)) * 0.5      # below the floor
     behind = (rng.uniform(size=count) < 0.2).astype(int)
     rule = accepts(behind, error, expected)
     assert rule.any() and not rule.all()
     variance, work = np.empty(n), np.empty(n)
     for b in range(count):
-        got = compiled._expected_error(landmarks[b], stations[b, 0], stations[b, 1], kappa[b], c[b], u_covariance[b],
-                                       landmark_covariance[b], own[b], variance, work)
+        got = compiled._expected_error(u_covariance[b], variances[b], variance, work)
         np.testing.assert_allclose(got, expected[b], rtol=1e-14)
-        floor = np.sqrt(np.min(np.diag(u_covariance[b])))
-        assert compiled._accepts(behind[b], error[b], floor, landmarks[b], stations[b, 0], stations[b, 1], kappa[b],
-                                 c[b], u_covariance[b], landmark_covariance[b], own[b], variance, work) == rule[b]
+        assert compiled._accepts(behind[b], error[b], got) == rule[b]
 
 
-@pytest.mark.parametrize("calibrated, size", [(False, 5), (True, 5), (True, 3)])
-def test_candidate_variances_equal_the_rule(calibrated, size):
-    """_candidate_variances against candidate_variances: a_iᵀ Q_S a_i from the subset's reduced normal matrix
-    (full Σ_u), zero where the subset fails the singularity rule (the last: its landmarks made one) or the
-    linearity guard (the first: a landmark 0.7 m from the station; and those the random scenes make)."""
+@pytest.mark.parametrize("calibrated, size, correlated", [(False, 5, True), (True, 5, True), (True, 3, True),
+                                                        (False, 5, False), (True, 3, False)])
+def test_candidate_variances_equal_the_rule(calibrated, size, correlated):
+    """_candidate_variances against candidate_variances: the first-order σ_i² of the residuals (a full Σ_u, or a
+    diagonal one, which the copy sums in O(n); a five-subset solved with c, u0 free, as the Chasles closed form, on
+    a calibrated photo too), and C_ii where the
+    subset fails the singularity rule (the last: its landmarks made one) or the linearity guard (the first: a
+    landmark 0.7 m from the station; and those the random scenes make).  The same sums in other orders: the
+    variances are differences of terms of C's size (a candidate fits its own landmarks), so they agree to
+    cond(N_S) ε ≲ 1e-8 of C_ii."""
     stations, kappa, c, u0, landmarks, u = _scenes(30, 8, 1.0, 12)
     count, n = u.shape
     u_covariance, landmark_covariance = _covariances(count, n, 13)
-    a = np.random.default_rng(14).normal(size=(count, n, n))
-    u_covariance = u_covariance + 0.1 * a @ np.swapaxes(a, 1, 2)
+    if correlated:
+        a = np.random.default_rng(14).normal(size=(count, n, n))
+        u_covariance = u_covariance + 0.1 * a @ np.swapaxes(a, 1, 2)
     subset = np.array([np.sort(np.random.default_rng(b).choice(n, size, replace=False)) for b in range(count)])
     landmarks[-1, subset[-1]] = landmarks[-1, subset[-1, 0]]             # a singular subset: one point
     outside = np.setdiff1d(np.arange(n), subset[0])[0]
     landmarks[0, outside] = stations[0] + 0.5                            # 0.7 m away: no linear prediction
     expected = candidate_variances(stations, kappa, c, landmarks, subset, u_covariance, landmark_covariance,
-                                   not calibrated)
-    zero = np.all(expected == 0, axis=1)
-    assert zero[0] and zero[-1] and not zero.all() and np.all((expected > 0) | zero[:, None])
+                                   not calibrated, subset_interior_free=size == 5)
+    _, _, g = jacobian_terms(stations, kappa, c, landmarks)
+    plain = np.einsum("bii->bi", u_covariance) + np.einsum("bni,bnij,bnj->bn", g, landmark_covariance, g)
+    noise_only = np.all(expected == plain, axis=1)
+    assert noise_only[0] and noise_only[-1] and not noise_only.all()
     own, design, m5, s5 = np.empty(n), np.empty((n, 5)), np.empty((7, 5, 5)), np.empty(5)
+    v, kn = np.empty((n, n)), np.empty((9, n))
     for b in range(count):
         compiled._candidate_variances(landmarks[b], stations[b, 0], stations[b, 1], kappa[b], c[b], subset[b], size,
-                                      calibrated, u_covariance[b], landmark_covariance[b], own, design, m5, s5)
-        # the same sums in another order (Σ over the subset's K entries): cond of the small N (≲1e8) × ε
-        np.testing.assert_allclose(own, expected[b], rtol=1e-7)
+                                      calibrated, size == 3, u_covariance[b], landmark_covariance[b], own, design,
+                                      m5, s5, v, kn)
+        np.testing.assert_allclose(own, expected[b], rtol=1e-7, atol=1e-8 * np.max(plain[b]))
 
 
 def test_the_equilibrated_inverse_equals_reduced_solution_and_its_nan():
@@ -340,6 +350,7 @@ def test_the_compiled_rules_are_the_homes_themselves():
     for name in ("step_accepted", "termination_status", "at_cost_floor", "relaxation"):
         assert getattr(compiled, name).py_func is getattr(termination, name)
     assert compiled.linear_prediction_holds.py_func is acceptance.linear_prediction_holds
+    assert compiled.refit_weights.py_func is acceptance.refit_weights
 
 
 #: The check of each compiled function of adjust.kernels.compiled against its home (COMPILED_HOMES); a kernel
@@ -347,6 +358,7 @@ def test_the_compiled_rules_are_the_homes_themselves():
 CONFORMANCE = {
     "step_accepted": test_the_compiled_rules_are_the_homes_themselves,
     "linear_prediction_holds": test_the_compiled_rules_are_the_homes_themselves,
+    "refit_weights": test_the_compiled_rules_are_the_homes_themselves,
     "termination_status": test_the_compiled_rules_are_the_homes_themselves,
     "at_cost_floor": test_the_compiled_rules_are_the_homes_themselves,
     "relaxation": test_the_compiled_rules_are_the_homes_themselves,
