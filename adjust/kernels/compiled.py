@@ -419,26 +419,29 @@ def _candidate_variances(landmarks, x, y, kappa, c, subset, size, calibrated, su
         for b in range(size):
             c_matrix[a, b] = v[subset[a], subset[b]]
     spd_inverse_into(c_matrix, size, m5[4], m5[5], weight)
+    weighted = m5[6]                                             # W_S A_S (size × k_S)
+    for a in range(size):
+        for p in range(k_subset):
+            t = 0.0
+            for b in range(size):
+                t += weight[a, b] * design[subset[b], p]
+            weighted[a, p] = t
     for p in range(k_subset):
         for r in range(p + 1):
             t = 0.0
             for a in range(size):
-                for b in range(size):
-                    t += design[subset[a], p] * weight[a, b] * design[subset[b], r]
+                t += design[subset[a], p] * weighted[a, r]
             normal[p, r] = normal[r, p] = t
-    condition = equilibrated_inverse(normal, k_subset, q, m5[6], c_matrix, m5[4], m5[5], s5)
+    h = weight                                                   # H = (Q A_Sᵀ W_S)[:2] (2 × size), W_S no longer needed
+    condition = equilibrated_inverse(normal, k_subset, q, c_matrix, m5[1], m5[4], m5[5], s5)
     if not ((1.0 / condition) * CONDITION_LIMIT > 1.0          # adjust.engine.linalg.well_conditioned
             and linear_prediction_holds(q[0, 0], q[0, 1], q[1, 1], reach)):
         return                                                  # own = C_ii
-    h = m5[4]                                                    # H = (Q A_Sᵀ W_S)[:2] (2 × size)
     for a in range(size):
         for m in range(2):
             t = 0.0
             for p in range(k_subset):
-                w = 0.0
-                for b in range(size):
-                    w += design[subset[b], p] * weight[b, a]
-                t += q[m, p] * w
+                t += q[m, p] * weighted[a, p]
             h[m, a] = t
     kx, ky = kn[0], kn[1]                                        # Kᵀ = (H C[S, :])ᵀ (n × 2)
     for j in range(n):
