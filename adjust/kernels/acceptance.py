@@ -93,8 +93,9 @@ def linear_prediction_holds(q_xx, q_xy, q_yy, reach):
     station displaced by δ turns the direction to a landmark at d by δθ ≈ δ⊥/d, with a second-order part of at
     most ½(|δ|/d)²; u = u0 + c tan φ adds c sec²φ tan φ δθ², so u_i = J δ + ½ δᵀ H δ with |J| = c sec²φ / d and
     |H| ≤ 2 c sec²φ (½ + |tan φ|)/d².  For δ ~ N(0, Q) the variance is J Q Jᵀ + ½ tr(HQHQ) (exact for a
-    quadratic; Förstner & Wrobel 2016, §2.7.6); along the major axis the neglected part is 2 (σ_S/ρ)² of the
-    linear one, at most 0.1 when σ_S ≤ ρ/√20 for every landmark.  False where Q_S or ρ is NaN.  Scalars or
+    quadratic: Var ½δᵀHδ = ½ tr(HQHQ) for a Gaussian δ, uncorrelated with J δ, its odd moments vanishing); along
+    the major axis the neglected part is 2 (σ_S/ρ)² of the linear one, at most 0.1 when σ_S ≤ ρ/√20 for every
+    landmark.  False where Q_S or ρ is NaN.  Scalars or
     arrays (the compiled copy's arithmetic, :mod:`adjust.kernels.compiled`).
     """
     half_trace, half_gap = 0.5 * (q_xx + q_yy), 0.5 * (q_xx - q_yy)
