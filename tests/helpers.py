@@ -365,3 +365,16 @@ def validate_rfc7946(document):
                 assert (area > 0) if r == 0 else (area < 0), f"{where}: right-hand rule (§3.1.6)"
         else:  # pragma: no cover - not written by adjust
             raise AssertionError(f"{where}: unexpected {kind}")
+
+
+def singular_subset_scene(spread):
+    """A projective photo whose first five landmarks lie on two rays but for ``spread`` [rad]: the station is
+    well fixed (σ_S ≈ 12 m at 0.5–1.4 km) and the camera nearly not (two directions for κ, c, u0), so the five's
+    normal matrix fails the singularity rule alone when spread = 1e-5 (κ ≈ 1.2e13 > 1e12; 1e-3: 1.2e9)."""
+    station, kappa, c = np.array([0.0, 0.0]), 0.0, 1500.0
+    angles = np.array([0.1, 0.1, 0.1 + spread, -0.2, -0.2 - 2 * spread])
+    distance = np.array([500.0, 900.0, 1400.0, 700.0, 1200.0])
+    landmarks = np.vstack([np.column_stack([distance * np.cos(angles), distance * np.sin(angles)]),
+                           [[2000 * np.cos(0.3), 2000 * np.sin(0.3)], [1800 * np.cos(-0.35), 1800 * np.sin(-0.35)],
+                            [2500.0, 100.0]]])
+    return station, kappa, c, landmarks, np.eye(8), np.zeros((8, 2, 2))

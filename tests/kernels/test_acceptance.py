@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from adjust.kernels.acceptance import accepts, expected_errors, finite_median, reprojection_scores
-from helpers import fan_of_landmarks, image_coordinates
+from helpers import fan_of_landmarks, image_coordinates, singular_subset_scene
 
 
 @pytest.mark.parametrize("values", [[3.0], [2.0, 1.0], [5.0, -1.0, 4.0, 4.0, 0.5], [1.0, 2.0, 3.0, 9.0],
@@ -137,3 +137,24 @@ def test_a_candidate_too_uncertain_for_the_propagation_is_scored_by_the_noise_al
             assert np.all(got[:5] < plain[:5])
         else:
             np.testing.assert_allclose(got, plain, rtol=1e-12)
+
+
+@pytest.mark.parametrize("spread, singular", [(1e-5, True), (1e-3, False)])
+def test_a_subset_failing_the_singularity_rule_alone_is_scored_by_the_noise(spread, singular):
+    """The singularity rule on its own: a subset whose station passes the linearity guard (σ_S ≈ 12 m against
+    ρ/√20 ≈ 186 m) but whose normal matrix is singular by the rule: σ_i² = Σ_u,ii (fixed landmarks); the same
+    photo with the rays 1e-3 apart is regular, and the first-order variances are used."""
+    from adjust.engine.linalg import CONDITION_LIMIT
+    from adjust.kernels.acceptance import candidate_variances, linear_reach
+    from adjust.kernels.gauss_newton import reduced_solution
+    from adjust.models.photo1d import core_design, jacobian_terms
+    station, kappa, c, landmarks, u_covariance, landmark_covariance = singular_subset_scene(spread)
+    tangent, c_secant2, g = jacobian_terms(station[None], np.array([kappa]), np.array([c]), landmarks[None])
+    design = core_design(tangent, c_secant2, g, True)[:, :5]
+    q, _, condition = reduced_solution(design, design, np.zeros((1, 5)))
+    assert (condition[0] > CONDITION_LIMIT) == singular
+    reach = linear_reach(np.hypot(*landmarks.T)[None], tangent)[0]
+    assert np.sqrt(np.linalg.eigvalsh(q[0, :2, :2])[-1]) < reach / np.sqrt(20.0) / 10      # the guard holds, widely
+    got = candidate_variances(station[None], np.array([kappa]), np.array([c]), landmarks[None], np.arange(5)[None],
+                              u_covariance[None], landmark_covariance[None], True)[0]
+    assert np.all(got == 1.0) == singular

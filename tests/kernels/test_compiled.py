@@ -21,7 +21,7 @@ from adjust.kernels.gauss_newton import HorizontalModel, PhotoStack, reduced_sol
 from adjust.models.chasles import CUBIC_DIRECTIONS, closed_form_stations, second_roots
 from adjust.models.photo1d import image_coordinates as image_coordinates_of_stack, jacobian_terms, tangents
 from adjust.models.resection import fit_cameras, fit_orientations, three_ray_resection
-from helpers import check_conformance, fan_of_landmarks, image_coordinates
+from helpers import check_conformance, fan_of_landmarks, image_coordinates, singular_subset_scene
 
 
 def _scenes(count, n, noise, seed):
@@ -167,6 +167,19 @@ def test_candidate_variances_equal_the_rule(calibrated, size, correlated):
                                       calibrated, size == 3, u_covariance[b], landmark_covariance[b], own, design,
                                       m5, s5, v, kn)
         np.testing.assert_allclose(own, expected[b], rtol=1e-7, atol=1e-8 * np.max(plain[b]))
+
+
+@pytest.mark.parametrize("spread", [1e-5, 1e-3])
+def test_candidate_variances_follow_the_singularity_rule_alone(spread):
+    """The copy on test_acceptance's subset that fails the singularity rule alone (1e-5) or is regular (1e-3)."""
+    station, kappa, c, landmarks, u_covariance, landmark_covariance = singular_subset_scene(spread)
+    expected = candidate_variances(station[None], np.array([kappa]), np.array([c]), landmarks[None],
+                                   np.arange(5)[None], u_covariance[None], landmark_covariance[None], True)[0]
+    own = np.empty(8)
+    compiled._candidate_variances(landmarks, station[0], station[1], kappa, c, np.arange(5), 5, False, False,
+                                  u_covariance, landmark_covariance, own, np.empty((8, 5)), np.empty((7, 5, 5)),
+                                  np.empty(5), np.empty((8, 8)), np.empty((9, 8)))
+    np.testing.assert_allclose(own, expected, rtol=1e-6, atol=1e-8)
 
 
 def test_the_equilibrated_inverse_equals_reduced_solution_and_its_nan():
@@ -371,7 +384,7 @@ CONFORMANCE = {
     "_closed_form": test_closed_form_equals_closed_form_stations,
     "_fit_camera": test_fit_camera_equals_the_camera_fit_and_its_score,
     "equilibrated_inverse": test_equilibrated_inverse_equals_reduced_solution,
-    "_candidate_variances": test_candidate_variances_equal_the_rule,
+    "_candidate_variances": test_candidate_variances_equal_the_rule,      # and …_follow_the_singularity_rule_alone
     "_expected_error": test_expected_error_and_acceptance_equal_the_rule,
     "_accepts": test_expected_error_and_acceptance_equal_the_rule,
     "_initial_kernel": "tests/kernels/test_compiled_stack.py::test_compiled_initial_values_follow_the_single_paths_search",
