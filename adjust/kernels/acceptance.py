@@ -121,14 +121,15 @@ def candidate_variances(station, kappa, principal_distance, landmarks, subset, u
     ``subset_interior_free`` (None: as ``interior_free``) — δ = H e_S, H the station rows of (A_Sᵀ W_S A_S)⁻¹ A_Sᵀ
     W_S, W_S = C_SS⁻¹, Q_S = (A_Sᵀ W_S A_S)⁻¹ (:func:`adjust.kernels.gauss_newton.reduced_solution`); the camera
     refitted at the candidate from all the landmarks — κ, and c, u0 when ``interior_free`` — by linear least
-    squares weighted as the fits are (:func:`refit_weights`); then Var r = P (C − B K − Kᵀ Bᵀ + B Q_S,xy Bᵀ) Pᵀ, K = H C[S, :] (module docstring;
-    rows from :func:`adjust.models.photo1d.core_design` at the station and the camera fitted there).
+    squares weighted as the fits are (:func:`refit_weights`); then Var r = P (C − B K − Kᵀ Bᵀ + B Q_S,xy Bᵀ) Pᵀ,
+    K = H C[S, :] (module docstring; rows from :func:`adjust.models.photo1d.core_design` at the station and the
+    camera fitted there).
     ``u_covariance`` (B, n, n), ``landmark_covariance`` (B, n, 2, 2) or None (fixed).  Where the subset fails
     the singularity rule (:func:`adjust.engine.linalg.well_conditioned`) or the candidate is too uncertain for
     the propagation (:func:`linear_prediction_holds`): C_ii = Σ_u,ii + g_iᵀ Σ_P,i g_i.
     """
     subset = np.asarray(subset)
-    count, n = np.shape(landmarks)[:2]
+    n = np.shape(landmarks)[1]
     solved_free = interior_free if subset_interior_free is None else subset_interior_free
     with np.errstate(all="ignore"):
         tangent, c_secant2, g = jacobian_terms(station, kappa, principal_distance, landmarks)
